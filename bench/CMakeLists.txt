@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+# Benchmarks are not part of the default test run: build them with `cmake --build build --target bench`.
+add_custom_target(bench)
+file(GLOB _areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area ${_areas})
+  get_filename_component(_name ${area} NAME)
+  if(IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt AND (NOT DEFINED MSD_TEST_AREAS OR _name IN_LIST MSD_TEST_AREAS))
+    add_subdirectory(${area})
+  endif()
+endforeach()

@@ -1,0 +1,10 @@
+# engine: the MSD physics. No audio or MIDI library is included here.
+add_library(msd_engine STATIC
+  force_table.cpp
+  model.cpp
+  step.cpp
+  stability.cpp
+  descriptors.cpp
+)
+target_include_directories(msd_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(msd_engine PUBLIC Eigen3::Eigen)

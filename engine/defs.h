@@ -1,0 +1,59 @@
+// Definition structs for the MSD model (report ch. 4, STYLE.md 3): a loader fills
+// them, and the Model is built from them. Values are in model units, Te = 1 (eq. 4.5).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace msd {
+
+class ForceTable;
+
+// The widest space a Model accepts. The report's evolving scale (§5.3.2) needs 13.
+inline constexpr int kMaxDims = 32;
+
+// The kinds of link of §4.3 and §4.4.3, plus the table link of perspective 6.2.
+enum class LinkKind : std::uint8_t {
+  kPlain,       // Euclidean length, eqs. 4.13-4.17
+  kTangential,  // length along a unit vector, eqs. 4.21-4.23
+  kNormal,      // length in the hyperplane orthogonal to a vector, eqs. 4.24-4.26
+  kTable,       // Euclidean length, spring force read from a table (perspective 6.2)
+};
+
+// How a tick advances the model. kMsd is the report's scheme (eq. 4.5) and the reference.
+enum class IntegratorKind : std::uint8_t {
+  kMsd,              // x[n+1] = F/M + 2x[n] - x[n-1], damping on L[n] - L[n-1]
+  kCentredDamping,   // as kMsd, damping on the centred difference (L[n+1] - L[n-1]) / 2
+  kSymplecticEuler,  // v += F(x, v)/M; x += v
+  kVelocityVerlet,   // x += v + a/2; v += (a + a')/2
+  kRk4,              // classical Runge-Kutta on x' = v, v' = F(x, v)/M
+};
+
+struct MassDef {
+  std::string name;
+  double mass = 1.0;  // M > 0; refused otherwise
+  bool mobile = true;
+  std::vector<double> position;  // one value per dimension; missing values are 0
+};
+
+struct LinkDef {
+  std::string name;
+  int mass1 = 0;  // creation numbers of the linked masses
+  int mass2 = 0;
+  LinkKind kind = LinkKind::kPlain;
+  double stiffness = 0.0;      // K
+  double damping = 0.0;        // D, on the change of length (eq. 4.10)
+  double groundDamping = 0.0;  // D2: adds -D2 v to each of the two masses
+  double power = 1.0;          // P of eq. 4.19, any real
+  double minLength = 0.0;      // Lmin of eq. 4.18
+  double maxLength = std::numeric_limits<double>::infinity();  // Lmax of eq. 4.18
+  bool hasRestLength = false;               // when false, L0 is the length at creation, as in msd
+  double restLength = 0.0;                  // L0
+  std::vector<double> direction;            // tangential and normal links: the vector Xa
+  std::shared_ptr<const ForceTable> table;  // table links only
+};
+
+}  // namespace msd

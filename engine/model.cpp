@@ -1,0 +1,414 @@
+// Structure and messages of the Model. The tick itself is in step.cpp.
+#include "engine/model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace msd {
+
+namespace {
+bool AllFinite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+template <typename V>
+void EraseAt(V& v, size_t at, size_t count = 1) {
+  v.erase(v.begin() + static_cast<std::ptrdiff_t>(at),
+          v.begin() + static_cast<std::ptrdiff_t>(at + count));
+}
+}  // namespace
+
+template <typename S>
+Model<S>::Model(int dims, IntegratorKind integrator, int substeps)
+    : dims_(dims), integrator_(integrator), substeps_(substeps) {
+  if (dims < 1 || dims > kMaxDims)
+    throw std::invalid_argument("dims must be 1 to " + std::to_string(kMaxDims));
+  if (substeps < 1) throw std::invalid_argument("substeps must be at least 1");
+  wallMin_.assign(dims, static_cast<S>(-1e10));
+  wallMax_.assign(dims, static_cast<S>(1e10));
+  grabTarget_.assign(dims, S(0));
+  guardLimit_ = static_cast<S>(1e12);
+}
+
+template <typename S>
+void Model<S>::SetIntegrator(IntegratorKind kind, int substeps) {
+  if (substeps < 1) throw std::invalid_argument("substeps must be at least 1");
+  // Carry the speed over: the velocity schemes keep v, the report's scheme keeps x[n-1].
+  const bool wasVel = !vel_.empty();
+  std::vector<S> speed(pos_.size());
+  for (size_t i = 0; i < pos_.size(); ++i)
+    speed[i] = wasVel ? vel_[i] : (pos_[i] - prev_[i]) * static_cast<S>(substeps_);
+  integrator_ = kind;
+  substeps_ = substeps;
+  const S h = S(1) / static_cast<S>(substeps_);
+  for (size_t i = 0; i < pos_.size(); ++i) prev_[i] = pos_[i] - speed[i] * h;
+  ResizeScratch();
+  if (!vel_.empty()) vel_ = speed;
+}
+
+template <typename S>
+void Model<S>::ResizeScratch() {
+  const size_t n = pos_.size();
+  const bool velocityScheme = integrator_ == IntegratorKind::kSymplecticEuler ||
+                              integrator_ == IntegratorKind::kVelocityVerlet ||
+                              integrator_ == IntegratorKind::kRk4;
+  if (velocityScheme) {
+    vel_.resize(n, S(0));
+    acc_.resize(n, S(0));
+  } else {
+    vel_.clear();
+    acc_.clear();
+  }
+  const bool multiStage =
+      integrator_ == IntegratorKind::kRk4 || integrator_ == IntegratorKind::kCentredDamping;
+  x0_.resize(multiStage ? n : 0);
+  v0_.resize(multiStage ? n : 0);
+  kx_.resize(integrator_ == IntegratorKind::kRk4 ? n : 0);
+  kv_.resize(integrator_ == IntegratorKind::kRk4 ? n : 0);
+}
+
+template <typename S>
+void Model<S>::Reserve(int masses, int links) {
+  const size_t rows = static_cast<size_t>(masses) * dims_;
+  for (auto* v : {&pos_, &prev_, &ext_, &force_, &rest_}) v->reserve(rows);
+  invMass_.reserve(masses);
+  massValue_.reserve(masses);
+  mobile_.reserve(masses);
+  massId_.reserve(masses);
+  massName_.reserve(masses);
+  for (auto* v : {&m1_, &m2_, &linear_, &general_, &linkId_}) v->reserve(links);
+  for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) v->reserve(links);
+  dir_.reserve(static_cast<size_t>(links) * dims_);
+  kind_.reserve(links);
+  isLinear_.reserve(links);
+  table_.reserve(links);
+  linkName_.reserve(links);
+}
+
+template <typename S>
+int Model<S>::AddMass(const MassDef& def) {
+  if (!(def.mass > 0.0) || !std::isfinite(def.mass))
+    throw std::invalid_argument("mass M must be a finite number > 0");
+  if (!AllFinite(def.position)) throw std::invalid_argument("mass position must be finite");
+  if (static_cast<int>(def.position.size()) > dims_)
+    throw std::invalid_argument("mass position has more values than dims");
+  for (int a = 0; a < dims_; ++a) {
+    const S x = a < static_cast<int>(def.position.size()) ? static_cast<S>(def.position[a]) : S(0);
+    pos_.push_back(x);
+    prev_.push_back(x);
+    rest_.push_back(x);
+    ext_.push_back(S(0));
+    force_.push_back(S(0));
+  }
+  massValue_.push_back(static_cast<S>(def.mass));
+  invMass_.push_back(def.mobile ? static_cast<S>(1.0 / def.mass) : S(0));
+  mobile_.push_back(def.mobile ? 1 : 0);
+  massId_.push_back(nextMassId_);
+  massName_.push_back(def.name);
+  ResizeScratch();
+  return nextMassId_++;
+}
+
+template <typename S>
+int Model<S>::AddLink(const LinkDef& def) {
+  const int i1 = MassIndexOfId(def.mass1), i2 = MassIndexOfId(def.mass2);
+  if (i1 < 0 || i2 < 0) throw std::invalid_argument("link refers to an unknown mass");
+  const double values[] = {def.stiffness, def.damping,   def.groundDamping,
+                           def.power,     def.minLength, def.restLength};
+  for (double v : values)
+    if (!std::isfinite(v)) throw std::invalid_argument("link parameters must be finite");
+  if (std::isnan(def.maxLength)) throw std::invalid_argument("Lmax must be a number");
+  if (!AllFinite(def.direction)) throw std::invalid_argument("link direction must be finite");
+  const bool oriented = def.kind == LinkKind::kTangential || def.kind == LinkKind::kNormal;
+  std::vector<S> u(dims_, S(0));
+  if (oriented) {
+    if (static_cast<int>(def.direction.size()) != dims_)
+      throw std::invalid_argument("an oriented link needs a vector of dims values");
+    double norm = 0;
+    for (double c : def.direction) norm += c * c;
+    norm = std::sqrt(norm);
+    if (!(norm > 0)) throw std::invalid_argument("an oriented link needs a non-zero vector");
+    for (int a = 0; a < dims_; ++a) u[a] = static_cast<S>(def.direction[a] / norm);
+  }
+  if (def.kind == LinkKind::kTable && !def.table)
+    throw std::invalid_argument("a table link needs a force table");
+
+  const size_t at = m1_.size();
+  m1_.push_back(i1);
+  m2_.push_back(i2);
+  kind_.push_back(def.kind);
+  k_.push_back(static_cast<S>(def.stiffness));
+  d_.push_back(static_cast<S>(def.damping));
+  d2_.push_back(static_cast<S>(def.groundDamping));
+  p_.push_back(static_cast<S>(def.power));
+  lMin_.push_back(static_cast<S>(def.minLength));
+  lMax_.push_back(static_cast<S>(def.maxLength));
+  dir_.insert(dir_.end(), u.begin(), u.end());
+  table_.push_back(def.table);
+  linkId_.push_back(nextLinkId_);
+  linkName_.push_back(def.name);
+  l0_.push_back(S(0));
+  prevL_.push_back(S(0));
+  isLinear_.push_back(0);
+  const int link = static_cast<int>(at);
+  // L0 defaults to the length at creation, as in msd; L[n-1] starts there too, so a link
+  // created at rest exerts no damping force on its first tick.
+  const S length = Length(link);
+  l0_[at] = def.hasRestLength ? static_cast<S>(def.restLength) : length;
+  prevL_[at] = length;
+  isLinear_[at] = 2;  // neither group yet: Classify places it
+  Classify(link);
+  return nextLinkId_++;
+}
+
+template <typename S>
+void Model<S>::DeleteLink(int index) {
+  const size_t i = static_cast<size_t>(index);
+  for (auto* v : {&m1_, &m2_, &linkId_}) EraseAt(*v, i);
+  for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) EraseAt(*v, i);
+  EraseAt(kind_, i);
+  EraseAt(isLinear_, i);
+  EraseAt(table_, i);
+  EraseAt(linkName_, i);
+  EraseAt(dir_, i * dims_, dims_);
+  RebuildGroups();
+}
+
+template <typename S>
+void Model<S>::DeleteMass(int index) {
+  for (int l = LinkCount() - 1; l >= 0; --l)
+    if (m1_[l] == index || m2_[l] == index) DeleteLink(l);
+  for (int& m : m1_) m -= (m > index);
+  for (int& m : m2_) m -= (m > index);
+  const size_t row = Row(index);
+  for (auto* v : {&pos_, &prev_, &ext_, &force_, &rest_}) EraseAt(*v, row, dims_);
+  EraseAt(invMass_, index);
+  EraseAt(massValue_, index);
+  EraseAt(mobile_, index);
+  EraseAt(massId_, index);
+  EraseAt(massName_, index);
+  if (grabbed_ == index)
+    grabbed_ = -1;
+  else if (grabbed_ > index)
+    --grabbed_;
+  ResizeScratch();
+}
+
+template <typename S>
+int Model<S>::MassIndexOfId(int id) const {
+  // Creation numbers are stored in increasing order, deletions keep that order.
+  auto it = std::lower_bound(massId_.begin(), massId_.end(), id);
+  return (it != massId_.end() && *it == id) ? static_cast<int>(it - massId_.begin()) : -1;
+}
+
+template <typename S>
+int Model<S>::LinkIndexOfId(int id) const {
+  auto it = std::lower_bound(linkId_.begin(), linkId_.end(), id);
+  return (it != linkId_.end() && *it == id) ? static_cast<int>(it - linkId_.begin()) : -1;
+}
+
+template <typename S>
+void Model<S>::MassesNamed(std::string_view name, std::vector<int>& out) const {
+  for (int i = 0; i < MassCount(); ++i)
+    if (massName_[i] == name) out.push_back(i);
+}
+
+template <typename S>
+void Model<S>::LinksNamed(std::string_view name, std::vector<int>& out) const {
+  for (int i = 0; i < LinkCount(); ++i)
+    if (linkName_[i] == name) out.push_back(i);
+}
+
+template <typename S>
+bool Model<S>::Finite(S v) {
+  if (std::isfinite(v)) return true;
+  ++rejected_;
+  return false;
+}
+
+template <typename S>
+void Model<S>::AddForce(int mass, int axis, S f) {
+  if (Finite(f)) ext_[Row(mass) + axis] += f;
+}
+
+template <typename S>
+void Model<S>::SetPosition(int mass, int axis, S x) {
+  if (!Finite(x)) return;
+  const size_t r = Row(mass) + axis;
+  pos_[r] = prev_[r] = x;
+  if (!vel_.empty()) vel_[r] = S(0);
+  ResetLinkLengths(mass);
+}
+
+template <typename S>
+void Model<S>::SetSpeed(int mass, int axis, S v) {
+  if (!Finite(v)) return;
+  const size_t r = Row(mass) + axis;
+  prev_[r] = pos_[r] - v / static_cast<S>(substeps_);
+  if (!vel_.empty()) vel_[r] = v;
+}
+
+template <typename S>
+void Model<S>::SetMass(int mass, S m) {
+  if (!Finite(m) || !(m > S(0))) return;
+  massValue_[mass] = m;
+  if (mobile_[mass]) invMass_[mass] = S(1) / m;
+}
+
+template <typename S>
+void Model<S>::SetMobile(int mass, bool mobile) {
+  mobile_[mass] = mobile ? 1 : 0;
+  invMass_[mass] = mobile ? S(1) / massValue_[mass] : S(0);
+  if (!mobile) {
+    // A fixed mass never moves: it stops where it is.
+    const size_t r = Row(mass);
+    for (int a = 0; a < dims_; ++a) {
+      prev_[r + a] = pos_[r + a];
+      if (!vel_.empty()) vel_[r + a] = S(0);
+    }
+  }
+}
+
+template <typename S>
+void Model<S>::SetStiffness(int link, S k) {
+  if (Finite(k)) k_[link] = k;
+}
+template <typename S>
+void Model<S>::SetDamping(int link, S d) {
+  if (Finite(d)) d_[link] = d;
+}
+template <typename S>
+void Model<S>::SetGroundDamping(int link, S d2) {
+  if (!Finite(d2)) return;
+  d2_[link] = d2;
+  Classify(link);
+}
+template <typename S>
+void Model<S>::SetRestLength(int link, S l0) {
+  if (Finite(l0)) l0_[link] = l0;
+}
+template <typename S>
+void Model<S>::SetMinLength(int link, S lmin) {
+  if (!Finite(lmin)) return;
+  lMin_[link] = lmin;
+  Classify(link);
+}
+template <typename S>
+void Model<S>::SetMaxLength(int link, S lmax) {
+  if (std::isnan(lmax)) {
+    ++rejected_;
+    return;
+  }
+  lMax_[link] = lmax;
+  Classify(link);
+}
+template <typename S>
+void Model<S>::SetPower(int link, S p) {
+  if (!Finite(p)) return;
+  p_[link] = p;
+  Classify(link);
+}
+
+template <typename S>
+void Model<S>::SetWallMin(int axis, S lo) {
+  if (!std::isnan(lo)) wallMin_[axis] = lo;
+}
+template <typename S>
+void Model<S>::SetWallMax(int axis, S hi) {
+  if (!std::isnan(hi)) wallMax_[axis] = hi;
+}
+
+template <typename S>
+int Model<S>::Grab(std::span<const S> point) {
+  int best = -1;
+  S bestDist = std::numeric_limits<S>::infinity();
+  for (int m = 0; m < MassCount(); ++m) {
+    if (!mobile_[m]) continue;
+    S dist = 0;
+    for (int a = 0; a < dims_; ++a) {
+      const S c = a < static_cast<int>(point.size()) ? point[a] : S(0);
+      dist += (pos_[Row(m) + a] - c) * (pos_[Row(m) + a] - c);
+    }
+    if (dist < bestDist) bestDist = dist, best = m;
+  }
+  if (best >= 0) GrabMass(best), MoveGrab(point);
+  return best;
+}
+
+template <typename S>
+int Model<S>::GrabMass(int mass) {
+  if (mass < 0 || mass >= MassCount() || !mobile_[mass]) return -1;
+  grabbed_ = mass;
+  for (int a = 0; a < dims_; ++a) grabTarget_[a] = pos_[Row(mass) + a];
+  return mass;
+}
+
+template <typename S>
+void Model<S>::MoveGrab(std::span<const S> point) {
+  for (int a = 0; a < dims_ && a < static_cast<int>(point.size()); ++a)
+    if (Finite(point[a])) grabTarget_[a] = point[a];
+}
+
+template <typename S>
+void Model<S>::Release() {
+  grabbed_ = -1;
+}
+
+template <typename S>
+S Model<S>::Speed(int mass, int axis) const {
+  const size_t r = Row(mass) + axis;
+  if (!vel_.empty()) return vel_[r];
+  return (pos_[r] - prev_[r]) * static_cast<S>(substeps_);
+}
+
+template <typename S>
+S Model<S>::Length(int link) const {
+  const S* x1 = &pos_[Row(m1_[link])];
+  const S* x2 = &pos_[Row(m2_[link])];
+  const S* u = Direction(link);
+  S s = 0, sq = 0;
+  for (int a = 0; a < dims_; ++a) {
+    s += (x1[a] - x2[a]) * u[a];
+    sq += (x1[a] - x2[a]) * (x1[a] - x2[a]);
+  }
+  switch (kind_[link]) {
+    case LinkKind::kTangential:
+      return std::abs(s);  // eq. 4.21-4.23: the component along the vector
+    case LinkKind::kNormal:
+      return std::sqrt(std::max(S(0), sq - s * s));  // eq. 4.24-4.26: in the hyperplane
+    default:
+      return std::sqrt(sq);  // eq. 4.13-4.14
+  }
+}
+
+template <typename S>
+void Model<S>::Classify(int link) {
+  const std::uint8_t linear =
+      kind_[link] == LinkKind::kPlain && p_[link] == S(1) && lMin_[link] <= S(0) &&
+      lMax_[link] == std::numeric_limits<S>::infinity() && d2_[link] == S(0);
+  if (isLinear_[link] == linear) return;
+  isLinear_[link] = linear;
+  RebuildGroups();
+}
+
+template <typename S>
+void Model<S>::RebuildGroups() {
+  // Capacity was reserved with the links, so a rebuild on the audio thread does not allocate.
+  linear_.clear();
+  general_.clear();
+  linear_.reserve(m1_.capacity());
+  general_.reserve(m1_.capacity());
+  for (int l = 0; l < LinkCount(); ++l) (isLinear_[l] ? linear_ : general_).push_back(l);
+}
+
+template <typename S>
+void Model<S>::ResetLinkLengths(int mass) {
+  for (int l = 0; l < LinkCount(); ++l)
+    if (m1_[l] == mass || m2_[l] == mass) prevL_[l] = Length(l);
+}
+
+template class Model<float>;
+template class Model<double>;
+
+}  // namespace msd

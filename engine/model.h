@@ -1,0 +1,198 @@
+// The mass-spring-damper model of the report's chapter 4, in N dimensions.
+//
+// Hot state (positions, previous positions, forces, link parameters) sits in contiguous
+// arrays, one row of `Dims()` values per mass; names and creation numbers sit apart
+// (STYLE.md 5). A tick is a fixed pipeline: links, masses, grab, guard (STYLE.md 6).
+// Te = 1 at the tick (eq. 4.5).
+//
+// Threads: structural calls (AddMass, AddLink, Delete*, Reserve) may allocate and belong
+// off the audio thread, or within reserved capacity. All other calls are index based,
+// never allocate, and are safe on the audio thread that owns the model.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/defs.h"
+#include "engine/force_table.h"
+
+namespace msd {
+
+template <typename S>
+class Model {
+ public:
+  using Scalar = S;
+
+  explicit Model(int dims, IntegratorKind integrator = IntegratorKind::kMsd, int substeps = 1);
+
+  int Dims() const { return dims_; }
+  IntegratorKind Integrator() const { return integrator_; }
+  int Substeps() const { return substeps_; }
+  // Switches the integrator; speeds carry over.
+  void SetIntegrator(IntegratorKind kind, int substeps = 1);
+  std::uint64_t Tick() const { return tick_; }
+
+  // ---- Structure (may allocate) -------------------------------------------------------
+  void Reserve(int masses, int links);
+  // Returns the creation number. Throws std::invalid_argument for M <= 0 or a non-finite value.
+  int AddMass(const MassDef& def);
+  // Returns the creation number. Throws std::invalid_argument for unknown masses, a zero
+  // direction vector on an oriented link, a table link without table, or non-finite values.
+  int AddLink(const LinkDef& def);
+  // Deleting a mass deletes its links, as msd does. Indices after it shift down by one;
+  // creation numbers never change and are never reused.
+  void DeleteMass(int index);
+  void DeleteLink(int index);
+
+  int MassCount() const { return static_cast<int>(massId_.size()); }
+  int LinkCount() const { return static_cast<int>(linkId_.size()); }
+  // Index of the element with creation number `id`, or -1.
+  int MassIndexOfId(int id) const;
+  int LinkIndexOfId(int id) const;
+  int MassId(int index) const { return massId_[index]; }
+  int LinkId(int index) const { return linkId_[index]; }
+  const std::string& MassName(int index) const { return massName_[index]; }
+  const std::string& LinkName(int index) const { return linkName_[index]; }
+  // Appends to `out` the indices of every element that carries `name`.
+  void MassesNamed(std::string_view name, std::vector<int>& out) const;
+  void LinksNamed(std::string_view name, std::vector<int>& out) const;
+
+  // ---- Messages (index based, no allocation) -------------------------------------------
+  // Non-finite values are refused and counted as guard events (RejectedValues()).
+  void AddForce(int mass, int axis, S f);     // adds to the forces of the coming tick
+  void SetPosition(int mass, int axis, S x);  // moves the mass and zeroes its speed, as msd
+  void SetSpeed(int mass, int axis, S v);     // speed in model units per tick
+  void SetMass(int mass, S m);                // M <= 0 is refused
+  void SetMobile(int mass, bool mobile);
+  void SetStiffness(int link, S k);
+  void SetDamping(int link, S d);
+  void SetGroundDamping(int link, S d2);
+  void SetRestLength(int link, S l0);
+  void SetMinLength(int link, S lmin);
+  void SetMaxLength(int link, S lmax);
+  void SetPower(int link, S p);
+  // The walls of the space: every mobile mass is clamped to [lo, hi] on `axis`.
+  void SetWallMin(int axis, S lo);
+  void SetWallMax(int axis, S hi);
+  // msd's grabMass: takes the mobile mass nearest `point` (Dims() values); while held it
+  // follows MoveGrab, one tick at a time, and on Release it keeps the speed of its last
+  // move, so it is thrown. Returns the index grabbed, or -1.
+  int Grab(std::span<const S> point);
+  int GrabMass(int mass);
+  void MoveGrab(std::span<const S> point);
+  void Release();
+  int Grabbed() const { return grabbed_; }
+
+  // ---- Computation -----------------------------------------------------------------------
+  void Step();  // one tick: Substeps() steps of 1/Substeps()
+  void Run(std::uint64_t ticks) {
+    for (std::uint64_t i = 0; i < ticks; ++i) Step();
+  }
+
+  // ---- Attributes (§4.5.3) ------------------------------------------------------------
+  const S* Position(int mass) const { return &pos_[Row(mass)]; }
+  S Position(int mass, int axis) const { return pos_[Row(mass) + axis]; }
+  // Speed in model units per tick: x[n] - x[n-1] for the report's scheme (as msd).
+  S Speed(int mass, int axis) const;
+  // The force the mass received in the last tick (links and messages).
+  S Force(int mass, int axis) const { return force_[Row(mass) + axis]; }
+  S Mass(int mass) const { return massValue_[mass]; }
+  bool IsMobile(int mass) const { return mobile_[mass] != 0; }
+  S WallMin(int axis) const { return wallMin_[axis]; }
+  S WallMax(int axis) const { return wallMax_[axis]; }
+
+  int LinkMass1(int link) const { return m1_[link]; }
+  int LinkMass2(int link) const { return m2_[link]; }
+  LinkKind Kind(int link) const { return kind_[link]; }
+  S Stiffness(int link) const { return k_[link]; }
+  S Damping(int link) const { return d_[link]; }
+  S GroundDamping(int link) const { return d2_[link]; }
+  S RestLength(int link) const { return l0_[link]; }
+  S MinLength(int link) const { return lMin_[link]; }
+  S MaxLength(int link) const { return lMax_[link]; }
+  S Power(int link) const { return p_[link]; }
+  const S* Direction(int link) const { return &dir_[static_cast<size_t>(link) * dims_]; }
+  // L[n] of the link for its kind, from the current positions.
+  S Length(int link) const;
+
+  // ---- Stability guard ---------------------------------------------------------------
+  // A position beyond this magnitude counts as diverged.
+  void SetGuardLimit(S limit) { guardLimit_ = limit; }
+  std::uint64_t GuardEvents() const { return guardEvents_; }  // masses reset to rest
+  int LastGuardMass() const { return lastGuardMass_; }        // index, or -1
+  std::uint64_t RejectedValues() const { return rejected_; }
+
+  // Raw rows for descriptors, tests and display: MassCount() x Dims() values.
+  std::span<const S> Positions() const { return pos_; }
+  std::span<const S> Forces() const { return force_; }
+
+ private:
+  friend struct ModelKernels;
+  size_t Row(int mass) const { return static_cast<size_t>(mass) * dims_; }
+  bool Finite(S v);  // counts a refusal when v is not finite
+  void Classify(int link);
+  void RebuildGroups();
+  void ResizeScratch();
+  void StepMsd(S h);
+  void StepCentredDamping(S h);
+  void StepSymplecticEuler(S h);
+  void StepVelocityVerlet(S h);
+  void StepRk4(S h);
+  void EvalForces(const S* pos, const S* prev, const S* vel, S invH, bool updatePrevLength);
+  void ApplyWalls(S* pos) const;
+  void ApplyGrab();
+  void Guard();
+  void ResetLinkLengths(int mass);
+
+  int dims_;
+  IntegratorKind integrator_;
+  int substeps_;
+  std::uint64_t tick_ = 0;
+
+  // Masses: hot rows.
+  std::vector<S> pos_, prev_, vel_, ext_, force_;
+  std::vector<S> invMass_;
+  std::vector<std::uint8_t> mobile_;
+  std::vector<S> rest_;  // where the guard puts a diverged mass back
+  // Masses: cold.
+  std::vector<S> massValue_;
+  std::vector<int> massId_;
+  std::vector<std::string> massName_;
+  int nextMassId_ = 0;
+
+  // Links: hot.
+  std::vector<int> m1_, m2_;
+  std::vector<LinkKind> kind_;
+  std::vector<S> k_, d_, d2_, p_, l0_, lMin_, lMax_, prevL_;
+  std::vector<S> dir_;  // unit vectors, Dims() per link (zero for plain and table links)
+  std::vector<std::shared_ptr<const ForceTable>> table_;
+  // Links grouped by the kernel they need, so a plain linear link skips Pow, limits and
+  // projection (STYLE.md 7). Rebuilt only when a link changes group.
+  std::vector<int> linear_, general_;
+  std::vector<std::uint8_t> isLinear_;
+  // Links: cold.
+  std::vector<int> linkId_;
+  std::vector<std::string> linkName_;
+  int nextLinkId_ = 0;
+
+  std::vector<S> wallMin_, wallMax_;
+
+  // Scratch for the multi-stage integrators.
+  std::vector<S> x0_, v0_, acc_, kx_, kv_;
+
+  int grabbed_ = -1;
+  std::vector<S> grabTarget_;
+
+  S guardLimit_;
+  std::uint64_t guardEvents_ = 0;
+  int lastGuardMass_ = -1;
+  std::uint64_t rejected_ = 0;
+};
+
+extern template class Model<float>;
+extern template class Model<double>;
+
+}  // namespace msd

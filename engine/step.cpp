@@ -1,0 +1,386 @@
+// One tick of the Model: links, then masses, then grab, then guard (STYLE.md 6).
+// Te = 1 at the tick (eq. 4.5); a substep has h = 1 / substeps, so with one substep every
+// factor of h below is exactly 1 and the report's scheme is computed as written.
+#include <algorithm>
+#include <cmath>
+
+#include "engine/model.h"
+
+namespace msd {
+
+struct ModelKernels {
+  // kDim > 0 fixes the width at compile time (1, 2, 3); kDim == 0 loops over dims.
+  // kVelocity: damping uses dL/dt from the masses' velocities instead of L[n] - L[n-1].
+
+  // Plain links with P = 1, no limits and no ground damping: eqs. 4.11-4.17 and nothing else.
+  template <int kDim, bool kVelocity, typename S>
+  static void LinearLinks(Model<S>& m, const S* pos, const S* vel, S* force, S invH,
+                          bool updatePrevLength) {
+    const int dims = kDim > 0 ? kDim : m.dims_;
+    const int* m1 = m.m1_.data();
+    const int* m2 = m.m2_.data();
+    const S* k = m.k_.data();
+    const S* dmp = m.d_.data();
+    const S* l0 = m.l0_.data();
+    S* prevL = m.prevL_.data();
+    S d[kDim > 0 ? kDim : kMaxDims];
+    for (int l : m.linear_) {
+      const S* a = pos + static_cast<size_t>(m1[l]) * dims;
+      const S* b = pos + static_cast<size_t>(m2[l]) * dims;
+      S sq = 0;
+      for (int c = 0; c < dims; ++c) {
+        d[c] = a[c] - b[c];
+        sq += d[c] * d[c];
+      }
+      const S L = std::sqrt(sq);  // eq. 4.13-4.14
+      if (L > S(0)) {
+        S dL;
+        if constexpr (kVelocity) {
+          const S* va = vel + static_cast<size_t>(m1[l]) * dims;
+          const S* vb = vel + static_cast<size_t>(m2[l]) * dims;
+          S dot = 0;
+          for (int c = 0; c < dims; ++c) dot += d[c] * (va[c] - vb[c]);
+          dL = dot / L;
+        } else {
+          dL = (L - prevL[l]) * invH;  // eq. 4.10
+        }
+        const S F = (k[l] * (L - l0[l]) + dmp[l] * dL) / L;  // eq. 4.11, projected by 4.15-4.17
+        S* fa = force + static_cast<size_t>(m1[l]) * dims;
+        S* fb = force + static_cast<size_t>(m2[l]) * dims;
+        for (int c = 0; c < dims; ++c) {
+          fa[c] -= F * d[c];
+          fb[c] += F * d[c];  // eq. 4.12
+        }
+      }
+      if (updatePrevLength) prevL[l] = L;
+    }
+  }
+
+  // Every other link: kinds, power P, limits, ground damping, tables.
+  template <int kDim, bool kVelocity, typename S>
+  static void GeneralLinks(Model<S>& m, const S* pos, const S* prev, const S* vel, S* force, S invH,
+                           bool updatePrevLength) {
+    const int dims = kDim > 0 ? kDim : m.dims_;
+    S d[kDim > 0 ? kDim : kMaxDims];
+    for (int l : m.general_) {
+      const int i1 = m.m1_[l], i2 = m.m2_[l];
+      const size_t r1 = static_cast<size_t>(i1) * dims, r2 = static_cast<size_t>(i2) * dims;
+      const S* a = pos + r1;
+      const S* b = pos + r2;
+      const S* u = m.dir_.data() + static_cast<size_t>(l) * dims;
+      const LinkKind kind = m.kind_[l];
+      S s = 0;  // component of the difference along the link's vector
+      for (int c = 0; c < dims; ++c) {
+        d[c] = a[c] - b[c];
+        s += d[c] * u[c];
+      }
+      // d becomes the difference projected for the link's kind.
+      if (kind == LinkKind::kTangential) {
+        for (int c = 0; c < dims; ++c) d[c] = s * u[c];  // eq. 4.21-4.23
+      } else if (kind == LinkKind::kNormal) {
+        for (int c = 0; c < dims; ++c) d[c] -= s * u[c];  // eq. 4.24-4.26
+      }
+      S sq = 0;
+      for (int c = 0; c < dims; ++c) sq += d[c] * d[c];
+      const S L = std::sqrt(sq);
+
+      S* fa = force + r1;
+      S* fb = force + r2;
+      if (L > m.lMin_[l] && L < m.lMax_[l] && L > S(0)) {  // eq. 4.18: no force outside
+        S dL;
+        if constexpr (kVelocity) {
+          S dot = 0;
+          for (int c = 0; c < dims; ++c) dot += d[c] * (vel[r1 + c] - vel[r2 + c]);
+          dL = dot / L;
+        } else {
+          dL = (L - m.prevL_[l]) * invH;
+        }
+        const S e = L - m.l0_[l];
+        S spring;
+        if (kind == LinkKind::kTable) {
+          spring = static_cast<S>((*m.table_[l])(static_cast<double>(e)));
+        } else if (m.p_[l] == S(1)) {
+          spring = m.k_[l] * e;
+        } else if (e == S(0)) {
+          spring = 0;  // sgn(0) = 0, also for P < 0
+        } else {
+          // eq. 4.19: sgn(L - L0) K |L - L0|^P
+          spring = std::copysign(m.k_[l] * std::pow(std::abs(e), m.p_[l]), e);
+        }
+        const S F = (spring + m.d_[l] * dL) / L;
+        for (int c = 0; c < dims; ++c) {
+          fa[c] -= F * d[c];
+          fb[c] += F * d[c];
+        }
+      }
+      const S d2 = m.d2_[l];
+      if (d2 != S(0)) {  // ground damping: -D2 v on each of the two masses
+        for (int c = 0; c < dims; ++c) {
+          const S v1 = kVelocity ? vel[r1 + c] : (a[c] - prev[r1 + c]) * invH;
+          const S v2 = kVelocity ? vel[r2 + c] : (b[c] - prev[r2 + c]) * invH;
+          fa[c] -= d2 * v1;
+          fb[c] -= d2 * v2;
+        }
+      }
+      if (updatePrevLength) m.prevL_[l] = L;
+    }
+  }
+
+  template <int kDim, bool kVelocity, typename S>
+  static void Links(Model<S>& m, const S* pos, const S* prev, const S* vel, S invH,
+                    bool updatePrevLength) {
+    S* force = m.force_.data();
+    LinearLinks<kDim, kVelocity>(m, pos, vel, force, invH, updatePrevLength);
+    if (!m.general_.empty())
+      GeneralLinks<kDim, kVelocity>(m, pos, prev, vel, force, invH, updatePrevLength);
+  }
+
+  template <bool kVelocity, typename S>
+  static void DispatchLinks(Model<S>& m, const S* pos, const S* prev, const S* vel, S invH,
+                            bool updatePrevLength) {
+    switch (m.dims_) {
+      case 1:
+        return Links<1, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
+      case 2:
+        return Links<2, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
+      case 3:
+        return Links<3, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
+      default:
+        return Links<0, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
+    }
+  }
+
+  // eq. 4.5-4.7 with Te = h: x[n+1] = h^2 F/M + 2 x[n] - x[n-1], then the walls.
+  template <int kDim, typename S>
+  static void MsdMasses(Model<S>& m, S h2, const S* prev, S* next) {
+    const int dims = kDim > 0 ? kDim : m.dims_;
+    const S* pos = m.pos_.data();
+    const S* force = m.force_.data();
+    const S* lo = m.wallMin_.data();
+    const S* hi = m.wallMax_.data();
+    const int n = m.MassCount();
+    for (int i = 0; i < n; ++i) {
+      const size_t r = static_cast<size_t>(i) * dims;
+      if (!m.mobile_[i]) {
+        for (int c = 0; c < dims; ++c) next[r + c] = pos[r + c];
+        continue;
+      }
+      const S w = m.invMass_[i] * h2;
+      for (int c = 0; c < dims; ++c) {
+        const S x = force[r + c] * w + S(2) * pos[r + c] - prev[r + c];
+        next[r + c] = std::min(std::max(x, lo[c]), hi[c]);
+      }
+    }
+  }
+
+  template <typename S>
+  static void DispatchMsdMasses(Model<S>& m, S h2, const S* prev, S* next) {
+    switch (m.dims_) {
+      case 1:
+        return MsdMasses<1>(m, h2, prev, next);
+      case 2:
+        return MsdMasses<2>(m, h2, prev, next);
+      case 3:
+        return MsdMasses<3>(m, h2, prev, next);
+      default:
+        return MsdMasses<0>(m, h2, prev, next);
+    }
+  }
+};
+
+template <typename S>
+void Model<S>::EvalForces(const S* pos, const S* prev, const S* vel, S invH,
+                          bool updatePrevLength) {
+  std::copy(ext_.begin(), ext_.end(), force_.begin());  // messages add to the tick's forces
+  if (vel)
+    ModelKernels::DispatchLinks<true>(*this, pos, prev, vel, invH, updatePrevLength);
+  else
+    ModelKernels::DispatchLinks<false>(*this, pos, prev, vel, invH, updatePrevLength);
+}
+
+template <typename S>
+void Model<S>::ApplyWalls(S* pos) const {
+  for (int i = 0; i < MassCount(); ++i) {
+    if (!mobile_[i]) continue;
+    for (int c = 0; c < dims_; ++c) {
+      S& x = pos[Row(i) + c];
+      x = std::min(std::max(x, wallMin_[c]), wallMax_[c]);
+    }
+  }
+}
+
+template <typename S>
+void Model<S>::StepMsd(S h) {
+  EvalForces(pos_.data(), prev_.data(), nullptr, S(1) / h, true);
+  // x[n+1] is written over x[n-1], which it no longer needs; then the two rows swap roles.
+  ModelKernels::DispatchMsdMasses(*this, h * h, prev_.data(), prev_.data());
+  pos_.swap(prev_);
+}
+
+template <typename S>
+void Model<S>::StepCentredDamping(S h) {
+  // Predictor: the report's scheme gives x~[n+1]; the corrector then takes the damping on
+  // the centred speed (x~[n+1] - x[n-1]) / 2h, which removes the first-order decay error of
+  // the backward difference of eq. 4.10.
+  const S invH = S(1) / h;
+  EvalForces(pos_.data(), prev_.data(), nullptr, invH, false);
+  ModelKernels::DispatchMsdMasses(*this, h * h, prev_.data(), x0_.data());
+  for (size_t r = 0; r < pos_.size(); ++r) v0_[r] = (x0_[r] - prev_[r]) * (S(0.5) * invH);
+  EvalForces(pos_.data(), prev_.data(), v0_.data(), invH, true);
+  ModelKernels::DispatchMsdMasses(*this, h * h, prev_.data(), prev_.data());
+  pos_.swap(prev_);
+}
+
+template <typename S>
+void Model<S>::StepSymplecticEuler(S h) {
+  EvalForces(pos_.data(), prev_.data(), vel_.data(), S(1) / h, true);
+  for (int i = 0; i < MassCount(); ++i) {
+    for (int c = 0; c < dims_; ++c) {
+      const size_t r = Row(i) + c;
+      vel_[r] += h * force_[r] * invMass_[i];
+      prev_[r] = pos_[r];
+      pos_[r] += h * vel_[r];
+    }
+  }
+}
+
+template <typename S>
+void Model<S>::StepVelocityVerlet(S h) {
+  const S invH = S(1) / h;
+  EvalForces(pos_.data(), prev_.data(), vel_.data(), invH, false);
+  for (int i = 0; i < MassCount(); ++i) {
+    for (int c = 0; c < dims_; ++c) {
+      const size_t r = Row(i) + c;
+      acc_[r] = force_[r] * invMass_[i];
+      prev_[r] = pos_[r];
+      pos_[r] += h * vel_[r] + S(0.5) * h * h * acc_[r];
+      vel_[r] += h * acc_[r];  // predicted speed for the damping of the second evaluation
+    }
+  }
+  EvalForces(pos_.data(), prev_.data(), vel_.data(), invH, true);
+  for (int i = 0; i < MassCount(); ++i) {
+    for (int c = 0; c < dims_; ++c) {
+      const size_t r = Row(i) + c;
+      // v[n+1] = v[n] + h (a + a') / 2, with v[n] = predicted - h a
+      vel_[r] += S(0.5) * h * (force_[r] * invMass_[i] - acc_[r]);
+    }
+  }
+}
+
+template <typename S>
+void Model<S>::StepRk4(S h) {
+  const S invH = S(1) / h;
+  const size_t n = pos_.size();
+  std::copy(pos_.begin(), pos_.end(), x0_.begin());
+  std::copy(vel_.begin(), vel_.end(), v0_.begin());
+  std::fill(kx_.begin(), kx_.end(), S(0));
+  std::fill(kv_.begin(), kv_.end(), S(0));
+  static constexpr S kWeight[4] = {1, 2, 2, 1};
+  static constexpr S kAdvance[3] = {0.5, 0.5, 1};
+  for (int stage = 0; stage < 4; ++stage) {
+    EvalForces(pos_.data(), x0_.data(), vel_.data(), invH, stage == 3);
+    for (int i = 0; i < MassCount(); ++i) {
+      for (int c = 0; c < dims_; ++c) {
+        const size_t r = Row(i) + c;
+        const S a = force_[r] * invMass_[i];
+        kx_[r] += kWeight[stage] * vel_[r];
+        kv_[r] += kWeight[stage] * a;
+        if (stage < 3) {
+          const S step = kAdvance[stage] * h;
+          const S v = vel_[r];
+          pos_[r] = x0_[r] + step * v;
+          vel_[r] = v0_[r] + step * a;
+        }
+      }
+    }
+  }
+  for (size_t r = 0; r < n; ++r) {
+    prev_[r] = x0_[r];
+    pos_[r] = x0_[r] + h / S(6) * kx_[r];
+    vel_[r] = v0_[r] + h / S(6) * kv_[r];
+  }
+}
+
+template <typename S>
+void Model<S>::ApplyGrab() {
+  if (grabbed_ < 0) return;
+  const size_t r = Row(grabbed_);
+  const S h = S(1) / static_cast<S>(substeps_);
+  for (int c = 0; c < dims_; ++c) {
+    const S target = std::min(std::max(grabTarget_[c], wallMin_[c]), wallMax_[c]);
+    const S speed = target - pos_[r + c];  // per tick: thrown with it on release
+    pos_[r + c] = target;
+    prev_[r + c] = target - speed * h;
+    if (!vel_.empty()) vel_[r + c] = speed;
+  }
+}
+
+template <typename S>
+void Model<S>::Guard() {
+  // One cheap pass; the per-mass search runs only when something diverged.
+  bool bad = false;
+  for (S x : pos_) bad |= !(std::abs(x) <= guardLimit_);
+  if (!bad) return;
+  for (int i = 0; i < MassCount(); ++i) {
+    const size_t r = Row(i);
+    bool massBad = false;
+    for (int c = 0; c < dims_; ++c) massBad |= !(std::abs(pos_[r + c]) <= guardLimit_);
+    if (!massBad) continue;
+    // Contain: back to rest, no speed, no pending force. Counted for the host to report.
+    for (int c = 0; c < dims_; ++c) {
+      pos_[r + c] = prev_[r + c] = rest_[r + c];
+      ext_[r + c] = force_[r + c] = S(0);
+      if (!vel_.empty()) vel_[r + c] = S(0);
+    }
+    ResetLinkLengths(i);
+    ++guardEvents_;
+    lastGuardMass_ = i;
+  }
+}
+
+template <typename S>
+void Model<S>::Step() {
+  const S h = S(1) / static_cast<S>(substeps_);
+  for (int s = 0; s < substeps_; ++s) {
+    switch (integrator_) {
+      case IntegratorKind::kMsd:
+        StepMsd(h);
+        break;
+      case IntegratorKind::kCentredDamping:
+        StepCentredDamping(h);
+        break;
+      case IntegratorKind::kSymplecticEuler:
+        StepSymplecticEuler(h);
+        break;
+      case IntegratorKind::kVelocityVerlet:
+        StepVelocityVerlet(h);
+        break;
+      case IntegratorKind::kRk4:
+        StepRk4(h);
+        break;
+    }
+    if (integrator_ != IntegratorKind::kMsd && integrator_ != IntegratorKind::kCentredDamping)
+      ApplyWalls(pos_.data());
+  }
+  std::fill(ext_.begin(), ext_.end(), S(0));
+  ApplyGrab();
+  Guard();
+  ++tick_;
+}
+
+#define MSD_INSTANTIATE_STEP(S)                                              \
+  template void Model<S>::EvalForces(const S*, const S*, const S*, S, bool); \
+  template void Model<S>::ApplyWalls(S*) const;                              \
+  template void Model<S>::StepMsd(S);                                        \
+  template void Model<S>::StepCentredDamping(S);                             \
+  template void Model<S>::StepSymplecticEuler(S);                            \
+  template void Model<S>::StepVelocityVerlet(S);                             \
+  template void Model<S>::StepRk4(S);                                        \
+  template void Model<S>::ApplyGrab();                                       \
+  template void Model<S>::Guard();                                           \
+  template void Model<S>::Step();
+MSD_INSTANTIATE_STEP(float)
+MSD_INSTANTIATE_STEP(double)
+#undef MSD_INSTANTIATE_STEP
+
+}  // namespace msd

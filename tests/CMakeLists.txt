@@ -1,0 +1,10 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# Each area keeps its own tests in a subfolder with its own CMakeLists.txt.
+file(GLOB _areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area ${_areas})
+  get_filename_component(_name ${area} NAME)
+  if(IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt AND (NOT DEFINED MSD_TEST_AREAS OR _name IN_LIST MSD_TEST_AREAS))
+    add_subdirectory(${area})
+  endif()
+endforeach()

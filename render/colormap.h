@@ -1,0 +1,12 @@
+#pragma once
+// A perceptual dark-to-bright colour map for dB values.
+
+#include "render/rgb_image.h"
+
+namespace msd::render {
+
+// t in [0, 1] (clamped) to a colour: piecewise linear through nine anchors sampled from
+// matplotlib's 'magma' (black, purple, red, orange, pale yellow), rounded to the nearest integer.
+Rgb MagmaColour(float t);
+
+}  // namespace msd::render

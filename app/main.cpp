@@ -1,0 +1,34 @@
+// msdsynth: the command line. A thin layer that parses arguments and calls the rest.
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "app/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"msdsynth: a real-time instrument built on mass-spring-damper physics"};
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, msd::app::Runner>> commands;
+  auto add = [&](msd::app::Runner (*registrar)(CLI::App&)) {
+    const size_t before = app.get_subcommands({}).size();
+    msd::app::Runner run = registrar(app);
+    commands.emplace_back(app.get_subcommands({})[before], std::move(run));
+  };
+  add(msd::app::AddSimulateCommand);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "msdsynth: %s\n", e.what());
+    return 2;
+  }
+  try {
+    for (auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,102 @@
+// `msdsynth simulate SCENE --ticks N [--every K] [--what pos|speed|force] ...`
+// Writes `tick,mass,name,x1,...,xN` CSV with round-trip precision (DESIGN.md).
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "app/commands.h"
+#include "app/output_file.h"
+#include "engine/stability.h"
+#include "instruments/msd_script.h"
+
+namespace msd::app {
+
+namespace {
+
+struct SimulateOptions {
+  std::string scene;
+  std::int64_t ticks = 0;
+  std::int64_t every = 1;
+  std::string what = "pos";
+  std::string integrator = "msd";
+  int substeps = 1;
+  std::string precision = "double";
+  std::string out;
+};
+
+const std::map<std::string, IntegratorKind> kIntegrators = {
+    {"msd", IntegratorKind::kMsd},
+    {"centred", IntegratorKind::kCentredDamping},
+    {"symplectic-euler", IntegratorKind::kSymplecticEuler},
+    {"verlet", IntegratorKind::kVelocityVerlet},
+    {"rk4", IntegratorKind::kRk4},
+};
+
+template <typename S>
+void WriteRows(std::FILE* f, const Model<S>& model, std::int64_t tick, const std::string& what) {
+  // %.17g round-trips a double, %.9g a float.
+  const char* fmt = sizeof(S) == sizeof(double) ? ",%.17g" : ",%.9g";
+  for (int m = 0; m < model.MassCount(); ++m) {
+    std::fprintf(f, "%lld,%d,%s", static_cast<long long>(tick), model.MassId(m),
+                 model.MassName(m).c_str());
+    for (int a = 0; a < model.Dims(); ++a) {
+      const double v = what == "pos"     ? model.Position(m, a)
+                       : what == "speed" ? model.Speed(m, a)
+                                         : model.Force(m, a);
+      std::fprintf(f, fmt, v);
+    }
+    std::fputc('\n', f);
+  }
+}
+
+template <typename S>
+int Simulate(const SimulateOptions& o) {
+  const MsdScript script = LoadMsdScript(o.scene);
+  Model<S> model = BuildModel<S>(script, kIntegrators.at(o.integrator), o.substeps);
+  for (const auto& w : CheckStability(model))
+    std::fprintf(stderr, "%s: warning: %s\n", o.scene.c_str(), w.text.c_str());
+  MsdSchedule schedule(script);
+  OutputFile out(o.out);
+  std::fprintf(out.get(), "tick,mass,name");
+  for (int a = 1; a <= model.Dims(); ++a) std::fprintf(out.get(), ",x%d", a);
+  std::fputc('\n', out.get());
+  for (std::int64_t t = 0;; ++t) {
+    if (t % o.every == 0) WriteRows(out.get(), model, t, o.what);
+    if (t == o.ticks) break;
+    schedule.Before(model, t);  // `at t` messages apply before step t
+    model.Step();
+  }
+  if (model.GuardEvents() > 0)
+    std::fprintf(stderr, "%s: warning: guard reset %llu diverged masses (last: mass %d)\n",
+                 o.scene.c_str(), static_cast<unsigned long long>(model.GuardEvents()),
+                 model.MassId(model.LastGuardMass()));
+  out.Commit();
+  return 0;
+}
+
+}  // namespace
+
+Runner AddSimulateCommand(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* sub = app.add_subcommand("simulate", "Run a scene or msd script and write CSV");
+  sub->add_option("scene", o->scene, "Scene file or msd script")->required();
+  sub->add_option("--ticks", o->ticks, "Number of steps")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--every", o->every, "Emit every K ticks")->check(CLI::PositiveNumber);
+  sub->add_option("--what", o->what, "pos, speed or force")
+      ->check(CLI::IsMember({"pos", "speed", "force"}));
+  std::vector<std::string> names;
+  for (const auto& [name, kind] : kIntegrators) names.push_back(name);
+  sub->add_option("--integrator", o->integrator, "Integration scheme")->check(CLI::IsMember(names));
+  sub->add_option("--substeps", o->substeps, "Substeps per tick")->check(CLI::Range(1, 1024));
+  sub->add_option("--precision", o->precision, "float or double")
+      ->check(CLI::IsMember({"float", "double"}));
+  sub->add_option("-o,--output", o->out, "Output CSV (default: standard output)");
+  return [o] { return o->precision == "float" ? Simulate<float>(*o) : Simulate<double>(*o); };
+}
+
+}  // namespace msd::app

@@ -1,0 +1,62 @@
+// A running scene: the model ticking at its control rate inside the audio callback, the
+// mapping from model attributes to voice parameters, and the voices (DESIGN.md).
+// The live host and `msdsynth render` both drive a scene through Process(), one code path.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+namespace msd {
+
+// A MIDI channel message at a sample offset inside the block being processed.
+struct MidiMessage {
+  std::uint32_t frame = 0;  // 0 .. frames-1 of the current Process() call
+  std::uint8_t status = 0, data1 = 0, data2 = 0;
+};
+
+// A parameter change from another thread (terminal, GUI): plain, copied through an SPSC queue.
+struct SceneCommand {
+  enum class Kind : std::uint8_t { kControlChange, kSetTonic, kGrab, kMoveGrab, kRelease };
+  Kind kind = Kind::kControlChange;
+  std::uint8_t cc = 0;       // kControlChange: behaves as that MIDI CC
+  float value = 0;           // CC value 0..127, or tonic (MIDI note)
+  float point[3] = {0, 0, 0};  // kGrab / kMoveGrab, first dims of the model
+};
+
+struct SceneCounters {
+  std::uint64_t ticks = 0;
+  std::uint64_t guardEvents = 0;     // masses reset by the model's guard
+  std::uint64_t samplesSanitised = 0;  // NaN/Inf replaced by 0 at the output
+  std::uint64_t midiEvents = 0;
+};
+
+class Scene;  // the loaded definition (scene file or msd script)
+
+class ScenePlayer {
+ public:
+  // Builds everything (allocates); off the audio thread. Throws std::runtime_error.
+  ScenePlayer(std::shared_ptr<const Scene> scene, double sampleRate, int maxBlockFrames);
+  ~ScenePlayer();
+  ScenePlayer(const ScenePlayer&) = delete;
+  ScenePlayer& operator=(const ScenePlayer&) = delete;
+
+  int Channels() const;  // 1 or 2
+  double SampleRate() const;
+  // Audio thread only: no allocation, lock, wait or I/O. `out` holds frames*Channels()
+  // interleaved floats; `midi` is sorted by frame. Ticks span block edges exactly.
+  void Process(std::span<const MidiMessage> midi, std::span<float> out, int frames);
+  void Apply(const SceneCommand& command);  // audio thread only
+  SceneCounters Counters() const;           // audio thread, or after it stopped
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Loads a bundled preset by name ("additive", "granular", "scale13") or a scene file path
+// (*.toml) or an msd script (*.msd). Throws std::runtime_error with "FILE:LINE: FIELD: ...".
+std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath);
+
+}  // namespace msd

@@ -128,6 +128,15 @@ void OscillatorBank::EndFrequencyRamp() {
   std::fill(incrementStep_.begin(), incrementStep_.end(), 0u);
 }
 
+void OscillatorBank::JumpToTargets() {
+  StartAmplitudeRamp();
+  StartFrequencyRamp();
+  EndAmplitudeRamp();
+  EndFrequencyRamp();
+  amplitudeDirty_ = frequencyDirty_ = false;
+  ampRampLeft_ = freqRampLeft_ = 0;
+}
+
 void OscillatorBank::BuildActiveChunks() {
   numActiveChunks_ = 0;
   const std::size_t chunks = numPadded_ / kLanes;

@@ -45,6 +45,10 @@ class OscillatorBank {
   void SetAmplitudeGlide(float seconds);
   void SetFrequencyGlide(float seconds);
 
+  // Sets every current value to its target at once, skipping the glides. For use before
+  // playing (after Init, to start on pitch); on a sounding bank it would click.
+  void JumpToTargets();
+
   // Mono output. On a stereo bank this writes (left + right) * sqrt(1/2).
   float Process();
   void ProcessBlock(std::span<float> out);

@@ -1,4 +1,5 @@
 add_executable(bench_synth EXCLUDE_FROM_ALL
+  bench_granular.cpp
   bench_oscillator_bank.cpp
 )
 target_link_libraries(bench_synth PRIVATE msd_synth benchmark::benchmark benchmark::benchmark_main)

@@ -82,6 +82,10 @@ void DrawColourBar(RgbImage& image, int x0, int y0, int height, float top, float
 
 }  // namespace
 
+PlotRect SpectrogramPlotRect(const Spectrogram& s, const SpectrogramPngOptions& o) {
+  return {kLeft, kTop, o.width > 0 ? o.width : std::clamp(s.frames(), 320, 2400), o.height};
+}
+
 RgbImage RenderSpectrogramImage(const Spectrogram& s, const SpectrogramPngOptions& o) {
   if (s.frames() == 0 || s.bins() < 2) throw std::invalid_argument("spectrogram is empty");
   const double nyquist = s.BinFrequency(s.bins() - 1);
@@ -92,8 +96,9 @@ RgbImage RenderSpectrogramImage(const Spectrogram& s, const SpectrogramPngOption
   if (!(o.rangeDb > 0.0f) || o.height < 16 || o.width < 0) {
     throw std::invalid_argument("spectrogram picture: bad size or dB range");
   }
-  const int plotW = o.width > 0 ? o.width : std::clamp(s.frames(), 320, 2400);
-  const int plotH = o.height;
+  const PlotRect plot = SpectrogramPlotRect(s, o);
+  const int plotW = plot.width;
+  const int plotH = plot.height;
   RgbImage image(kLeft + plotW + kRight, kTop + plotH + kBottom, kBackground);
 
   const float top = s.db.maxCoeff() + o.topDb;

@@ -21,6 +21,12 @@ struct SpectrogramPngOptions {
   double maxHz = 0.0;   // upper edge; 0: the Nyquist frequency
 };
 
+// Where the plot (without axes) sits in the picture: columns [x, x + width), rows [y, y + height).
+struct PlotRect {
+  int x, y, width, height;
+};
+PlotRect SpectrogramPlotRect(const Spectrogram& spectrogram, const SpectrogramPngOptions& options);
+
 // Each pixel shows the highest dB among the frames and bins it covers (so narrow partials stay
 // visible when many bins share a pixel row), or the value interpolated between the two nearest
 // bins when it covers none. Throws std::invalid_argument on an empty spectrogram or bad options.

@@ -1,10 +1,10 @@
 add_executable(test_render
   test_wav.cpp
   test_midi.cpp
-#  test_spectrogram.cpp
-#  test_spectrogram_files.cpp
-#  test_spectrogram_compare.cpp
-#  test_spectral_features.cpp
+  test_spectrogram.cpp
+  test_spectrogram_files.cpp
+  test_spectrogram_compare.cpp
+  test_spectral_features.cpp
 )
 target_link_libraries(test_render PRIVATE msd_render_io GTest::gtest_main)
 gtest_discover_tests(test_render)

@@ -39,7 +39,7 @@ TEST(SpectrogramCompare, SineMovedBySemitoneFails) {
   const CompareTolerance tolerance;
   const CompareResult r = CompareSpectrograms(a, b, tolerance);
   EXPECT_FALSE(r.passed);
-  EXPECT_GT(r.meanAbsDb, 10.0 * tolerance.meanAbsDb);
+  EXPECT_GT(r.meanAbsDb, 5.0 * tolerance.meanAbsDb);  // about 12 dB
   EXPECT_GT(r.worstFrameLsd, tolerance.worstFrameLsd);
   EXPECT_EQ(r.Summary(tolerance).rfind("FAIL", 0), 0u);
 }

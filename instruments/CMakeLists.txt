@@ -1,6 +1,15 @@
 # instruments: scenes (model + mapping + MIDI bindings + voices) and their loaders.
+# The mapping is the only place where physics meets sound.
 add_library(msd_instruments STATIC
   msd_script.cpp
+  toml_fields.cpp
+  generators.cpp
+  scene_loader.cpp
+  presets.cpp
+  physics.cpp
+  voices.cpp
+  scene_player.cpp
 )
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(msd_instruments PUBLIC msd_engine)
+target_link_libraries(msd_instruments PUBLIC msd_engine msd_synth msd_synth_io PRIVATE PkgConfig::TOMLPP)
+target_compile_definitions(msd_instruments PRIVATE MSD_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets")

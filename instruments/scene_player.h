@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace msd {
 
@@ -20,14 +22,14 @@ struct MidiMessage {
 struct SceneCommand {
   enum class Kind : std::uint8_t { kControlChange, kSetTonic, kGrab, kMoveGrab, kRelease };
   Kind kind = Kind::kControlChange;
-  std::uint8_t cc = 0;       // kControlChange: behaves as that MIDI CC
-  float value = 0;           // CC value 0..127, or tonic (MIDI note)
+  std::uint8_t cc = 0;         // kControlChange: behaves as that MIDI CC
+  float value = 0;             // CC value 0..127, or tonic (MIDI note)
   float point[3] = {0, 0, 0};  // kGrab / kMoveGrab, first dims of the model
 };
 
 struct SceneCounters {
   std::uint64_t ticks = 0;
-  std::uint64_t guardEvents = 0;     // masses reset by the model's guard
+  std::uint64_t guardEvents = 0;       // masses reset by the model's guard
   std::uint64_t samplesSanitised = 0;  // NaN/Inf replaced by 0 at the output
   std::uint64_t midiEvents = 0;
 };
@@ -49,6 +51,16 @@ class ScenePlayer {
   void Process(std::span<const MidiMessage> midi, std::span<float> out, int frames);
   void Apply(const SceneCommand& command);  // audio thread only
   SceneCounters Counters() const;           // audio thread, or after it stopped
+
+  // Load-time warnings (stability of the scheme), one line each. Any thread, after construction.
+  const std::vector<std::string>& Warnings() const;
+  // Model attributes by creation number, for traces and display: what = 0 position,
+  // 1 speed, 2 force. Audio thread, or from the thread that calls Process offline.
+  double MassValue(int massId, int axis, int what) const;
+  int Dims() const;
+  // Called after every tick, on the thread that calls Process (offline traces; keep it
+  // null on the live audio thread unless it is real-time safe).
+  void SetTickObserver(std::function<void(const ScenePlayer&)> observer);
 
  private:
   struct Impl;

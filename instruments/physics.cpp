@@ -1,0 +1,135 @@
+#include "instruments/physics.h"
+
+#include "engine/descriptors.h"
+#include "engine/stability.h"
+
+namespace msd {
+
+namespace {
+
+template <typename S>
+class PhysicsOf final : public Physics {
+ public:
+  explicit PhysicsOf(const SceneDef& def)
+      : model_(def.dims, def.integrator, def.substeps),
+        script_(def.script ? &*def.script : nullptr) {
+    model_.Reserve(static_cast<int>(def.masses.size()), static_cast<int>(def.links.size()));
+    for (const auto& m : def.masses) model_.AddMass(m);
+    for (const auto& l : def.links) model_.AddLink(l);
+    for (int a = 0; a < static_cast<int>(def.wallMin.size()); ++a) {
+      model_.SetWallMin(a, static_cast<S>(def.wallMin[a]));
+      model_.SetWallMax(a, static_cast<S>(def.wallMax[a]));
+    }
+    if (script_) {
+      for (const auto& m : script_->atLoad) ApplyMsdMessage(model_, m, script_->file);
+      schedule_.emplace(*script_);
+    }
+    point_.resize(def.dims);
+  }
+
+  int Dims() const override { return model_.Dims(); }
+  void BeforeTick(std::int64_t tick) override {
+    if (schedule_) schedule_->Before(model_, tick);
+  }
+  void Step() override { model_.Step(); }
+
+  double Read(SourceKind source, int massId, int linkId, int axis) const override {
+    switch (source) {
+      case SourceKind::kPosition:
+        return Mass(massId, axis, 0);
+      case SourceKind::kSpeed:
+        return Mass(massId, axis, 1);
+      case SourceKind::kForce:
+        return Mass(massId, axis, 2);
+      case SourceKind::kLength: {
+        const int l = model_.LinkIndexOfId(linkId);
+        return l < 0 ? 0.0 : static_cast<double>(model_.Length(l));
+      }
+      case SourceKind::kMeanPosition:
+        return MassStatistic(model_, MassQuantity::kPosition, axis).mean;
+      case SourceKind::kStdPosition:
+        return MassStatistic(model_, MassQuantity::kPosition, axis).stddev;
+      case SourceKind::kMeanSpeed:
+        return MassStatistic(model_, MassQuantity::kSpeed, axis).mean;
+      case SourceKind::kStdSpeed:
+        return MassStatistic(model_, MassQuantity::kSpeed, axis).stddev;
+      case SourceKind::kMeanForce:
+        return MassStatistic(model_, MassQuantity::kForce, axis).mean;
+      case SourceKind::kStdForce:
+        return MassStatistic(model_, MassQuantity::kForce, axis).stddev;
+      case SourceKind::kMeanLength:
+        return LengthStatistic(model_).mean;
+      case SourceKind::kStdLength:
+        return LengthStatistic(model_).stddev;
+    }
+    return 0.0;
+  }
+
+  double MassValue(int massId, int axis, int what) const override {
+    return Mass(massId, axis, what);
+  }
+
+  void AddForce(int massId, int axis, double f) override {
+    const int m = model_.MassIndexOfId(massId);
+    if (m >= 0 && axis < model_.Dims()) model_.AddForce(m, axis, static_cast<S>(f));
+  }
+
+  void SetLinkParam(CcParam param, int linkId, double value) override {
+    const int l = model_.LinkIndexOfId(linkId);
+    if (l < 0) return;
+    const S v = static_cast<S>(value);
+    switch (param) {
+      case CcParam::kStiffness:
+        model_.SetStiffness(l, v);
+        break;
+      case CcParam::kDamping:
+        model_.SetDamping(l, v);
+        break;
+      case CcParam::kRestLength:
+        model_.SetRestLength(l, v);
+        break;
+      case CcParam::kTonic:
+        break;
+    }
+  }
+
+  void Grab(int massId) override { model_.GrabMass(model_.MassIndexOfId(massId)); }
+  bool GrabAt(const double* point) override {
+    for (int a = 0; a < model_.Dims(); ++a) point_[a] = static_cast<S>(point[a]);
+    return model_.Grab(point_) >= 0;
+  }
+  void MoveGrab(const double* point) override {
+    for (int a = 0; a < model_.Dims(); ++a) point_[a] = static_cast<S>(point[a]);
+    model_.MoveGrab(point_);
+  }
+  void Release() override { model_.Release(); }
+  std::uint64_t GuardEvents() const override { return model_.GuardEvents(); }
+  std::vector<std::string> StabilityWarnings() const override {
+    std::vector<std::string> out;
+    for (const auto& w : CheckStability(model_)) out.push_back(w.text);
+    return out;
+  }
+
+ private:
+  double Mass(int massId, int axis, int what) const {
+    const int m = model_.MassIndexOfId(massId);
+    if (m < 0 || axis < 0 || axis >= model_.Dims()) return 0.0;
+    return what == 0   ? model_.Position(m, axis)
+           : what == 1 ? model_.Speed(m, axis)
+                       : model_.Force(m, axis);
+  }
+
+  Model<S> model_;
+  const MsdScript* script_;
+  std::optional<MsdSchedule> schedule_;
+  std::vector<S> point_;
+};
+
+}  // namespace
+
+std::unique_ptr<Physics> MakePhysics(const SceneDef& def) {
+  if (def.doublePrecision) return std::make_unique<PhysicsOf<double>>(def);
+  return std::make_unique<PhysicsOf<float>>(def);
+}
+
+}  // namespace msd

@@ -1,0 +1,33 @@
+// The scene's model behind one interface, in float or double (the scene chooses).
+// Called at control rate from the audio thread: nothing here allocates, except the
+// scheduled messages of an included msd script (meant for offline renders).
+#pragma once
+
+#include <memory>
+
+#include "instruments/scene.h"
+
+namespace msd {
+
+class Physics {
+ public:
+  virtual ~Physics() = default;
+  virtual int Dims() const = 0;
+  virtual void BeforeTick(std::int64_t tick) = 0;  // scheduled script messages
+  virtual void Step() = 0;
+  virtual double Read(SourceKind source, int massId, int linkId, int axis) const = 0;
+  virtual double MassValue(int massId, int axis, int what) const = 0;
+  virtual void AddForce(int massId, int axis, double f) = 0;
+  virtual void SetLinkParam(CcParam param, int linkId, double value) = 0;
+  virtual void Grab(int massId) = 0;
+  virtual bool GrabAt(const double* point) = 0;
+  virtual void MoveGrab(const double* point) = 0;
+  virtual void Release() = 0;
+  virtual std::uint64_t GuardEvents() const = 0;
+  virtual std::vector<std::string> StabilityWarnings() const = 0;  // off the audio thread
+};
+
+// Builds the model of the scene: masses, links, walls, then the included script.
+std::unique_ptr<Physics> MakePhysics(const SceneDef& def);
+
+}  // namespace msd

@@ -1,0 +1,60 @@
+// Where bundled presets are found, and turning a name or path into a Scene.
+#include <unistd.h>
+#include <cstdlib>
+#include <filesystem>
+
+#include "instruments/scene.h"
+#include "instruments/scene_player.h"
+
+#ifndef MSD_PRESET_DIR
+#define MSD_PRESET_DIR ""
+#endif
+
+namespace msd {
+
+namespace fs = std::filesystem;
+
+std::string FindPreset(const std::string& name) {
+  // $MSD_PRESETS, then presets/ beside the program's build folder, then the source tree.
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("MSD_PRESETS")) dirs.emplace_back(env);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    dirs.push_back(exe.parent_path() / "presets");
+    dirs.push_back(exe.parent_path().parent_path() / "presets");
+  }
+  dirs.emplace_back(MSD_PRESET_DIR);
+  for (const auto& d : dirs) {
+    const fs::path p = d / name / (name + ".toml");
+    if (!d.empty() && fs::exists(p, ec)) return p.string();
+  }
+  return "";
+}
+
+std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath) {
+  const fs::path p(presetOrPath);
+  if (p.extension() == ".msd") return std::make_shared<Scene>(SceneFromMsdScript(presetOrPath));
+  if (p.extension() == ".toml") return std::make_shared<Scene>(LoadSceneFile(presetOrPath));
+  const std::string found = FindPreset(presetOrPath);
+  if (found.empty())
+    throw ScriptError(presetOrPath +
+                      ":0: preset: no bundled preset of that name and no .toml or .msd file "
+                      "(presets: additive, granular, scale13)");
+  return std::make_shared<Scene>(LoadSceneFile(found));
+}
+
+std::vector<std::shared_ptr<const synth::SoundBuffer>> Scene::LoadSounds(double sampleRate) const {
+  std::vector<std::shared_ptr<const synth::SoundBuffer>> out;
+  for (const VoiceDef& v : def_.voices) {
+    if (v.kind != VoiceKind::kGranular) {
+      out.push_back(nullptr);
+      continue;
+    }
+    out.push_back(std::make_shared<synth::SoundBuffer>(
+        synth::LoadSoundFile(v.source, static_cast<float>(sampleRate))));
+  }
+  return out;
+}
+
+}  // namespace msd

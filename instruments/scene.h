@@ -1,0 +1,161 @@
+// A scene: model + mapping + MIDI bindings + voices (DESIGN.md), as loaded from a scene
+// file (docs/scenes.md) or an msd script. Definition structs map one to one onto the
+// scene file (STYLE.md 3); all units are converted to model units (Te = 1) at load.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/defs.h"
+#include "instruments/msd_script.h"
+#include "synth/io/sound_file.h"
+
+namespace msd {
+
+// What a mapping reads from the model (§4.5.3 attributes, §5.2 descriptors).
+enum class SourceKind : std::uint8_t {
+  kPosition,
+  kSpeed,
+  kForce,   // of one mass, on one axis
+  kLength,  // of one link
+  kMeanPosition,
+  kStdPosition,
+  kMeanSpeed,
+  kStdSpeed,
+  kMeanForce,
+  kStdForce,  // all masses
+  kMeanLength,
+  kStdLength,  // all links
+};
+
+// What a mapping drives.
+enum class TargetKind : std::uint8_t {
+  kPartialAmplitude,  // additive voice: partial `index`
+  kPartialFrequency,  // additive voice: partial `index`, Hz
+  kHeadPosition,      // granular voice: read head `index`, 0..1 in the source
+  kHeadGain,          // granular voice: read head `index`
+  kScaleAmplitude,    // evolving scale: degree `index`
+};
+
+struct MappingDef {
+  SourceKind source = SourceKind::kSpeed;
+  int mass = -1;  // creation number (mass sources)
+  int link = -1;  // creation number (link sources)
+  int axis = 0;
+  bool absolute = false;              // take |value| first
+  double inMin = 0.0, inMax = 1.0;    // clamped and normalised to 0..1
+  double curve = 1.0;                 // y = t^curve
+  double outMin = 0.0, outMax = 1.0;  // then scaled
+  TargetKind target = TargetKind::kPartialAmplitude;
+  int voice = 0;  // index into SceneDef::voices
+  int index = 0;
+  int line = 0;  // where it was defined, for messages
+};
+
+enum class VoiceKind : std::uint8_t { kAdditive, kGranular, kScale, kSine };
+
+struct VoiceDef {
+  VoiceKind kind = VoiceKind::kAdditive;
+  std::string name;
+  float gain = 1.0f;
+  // additive
+  std::vector<float> frequencies;  // Hz, one per partial
+  std::vector<float> pans;         // -1..1, empty for centre
+  // granular
+  std::string source;  // sound file path, resolved against the scene file's folder
+  std::shared_ptr<const synth::SoundBuffer> sound;  // loaded at the engine rate
+  int heads = 8;
+  float grainSeconds = 0.08f;
+  float density = 40.0f;  // grains per second per head
+  float pitch = 1.0f;
+  float positionJitter = 0.0f;
+  // evolving scale
+  float tonic = 60.0f;  // MIDI note
+  // sine: polyphony and envelope
+  int polyphony = 16;
+  float attack = 0.005f, decay = 0.1f, sustain = 0.7f, release = 0.3f;
+  bool playsNotes = false;  // sine voice: MIDI notes start and stop it
+};
+
+// A MIDI note becomes a force impulse on masses, scaled by velocity.
+struct NoteBinding {
+  int low = 0, high = 127;
+  std::vector<int> masses;    // creation numbers
+  int axis = 0;               // used unless axisFromNote
+  bool axisFromNote = false;  // axis = note - low (the 13-D scale: one axis per degree)
+  double force = 1.0;         // at velocity 127
+  int line = 0;
+};
+
+enum class CcParam : std::uint8_t { kStiffness, kDamping, kRestLength, kTonic };
+
+// A CC sets a link parameter of a named group, or the tonic, over a range.
+struct CcBinding {
+  int cc = 1;
+  CcParam param = CcParam::kStiffness;
+  std::vector<int> links;  // creation numbers
+  int voice = -1;          // kTonic: the scale voice
+  double outMin = 0.0, outMax = 1.0;
+  int line = 0;
+};
+
+// Scripted gestures for offline work, in ticks.
+struct GestureDef {
+  enum class Kind : std::uint8_t { kGrab, kForce, kControlChange, kNote };
+  Kind kind = Kind::kForce;
+  std::int64_t tick = 0;
+  std::int64_t durationTicks = 0;  // kGrab: drag time, then release (thrown)
+  int mass = -1;                   // creation number
+  std::vector<double> to;          // kGrab: where the drag ends
+  int axis = 0;
+  double value = 0.0;  // force, CC value, or velocity
+  int number = 0;      // CC number or note
+  int line = 0;
+};
+
+struct SceneDef {
+  std::string name;
+  std::string description;
+  std::string file;  // where it came from
+  int dims = 2;
+  double tickRate = 200.0;  // ticks per second
+  int ticksEvery = 0;       // if > 0: a tick every N samples instead of tickRate
+  IntegratorKind integrator = IntegratorKind::kMsd;
+  int substeps = 1;
+  bool doublePrecision = true;
+  int channels = 1;
+  float gain = 0.5f;
+  double defaultSeconds = 10.0;
+  std::vector<MassDef> masses;
+  std::vector<LinkDef> links;
+  std::vector<double> wallMin, wallMax;  // per axis; empty: the default walls
+  std::optional<MsdScript> script;       // an included msd script (or the whole scene)
+  std::vector<MappingDef> mappings;
+  std::vector<VoiceDef> voices;
+  std::vector<NoteBinding> notes;
+  std::vector<CcBinding> ccs;
+  std::vector<GestureDef> gestures;  // sorted by tick
+  std::string demoMidi;              // a bundled MIDI file for `render` without --midi
+};
+
+class Scene {
+ public:
+  explicit Scene(SceneDef def) : def_(std::move(def)) {}
+  const SceneDef& Def() const { return def_; }
+  // Loads the granular sources at `sampleRate` (resampled when they differ); off the audio thread.
+  std::vector<std::shared_ptr<const synth::SoundBuffer>> LoadSounds(double sampleRate) const;
+
+ private:
+  SceneDef def_;
+};
+
+// Parses a TOML scene file. Throws ScriptError "FILE:LINE: FIELD: problem".
+SceneDef LoadSceneFile(const std::string& path);
+// An msd script played as a scene: no voices, the model only.
+SceneDef SceneFromMsdScript(const std::string& path);
+// Finds a bundled preset by name; returns the path or "" (see presets.cpp for the search).
+std::string FindPreset(const std::string& name);
+
+}  // namespace msd

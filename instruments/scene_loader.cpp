@@ -1,0 +1,642 @@
+// The TOML scene file (docs/scenes.md) to a SceneDef. Every value is checked here, so a
+// scene that loads can be played; units are converted to model units once (STYLE.md 4).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "engine/tuning.h"
+#include "instruments/generators.h"
+#include "instruments/scene.h"
+#include "instruments/toml_fields.h"
+
+namespace msd {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Masses created so far, for resolving references by creation number or name.
+struct MassTable {
+  std::vector<std::string> names;  // by creation number
+  std::vector<double> mass;
+
+  // A reference: an integer creation number, or a name that stands for every mass with it.
+  std::vector<int> Resolve(const TomlFields& f, const std::string& key) const {
+    const toml::node* n = f.Node(key);
+    if (!n) f.Fail(key, "is required");
+    std::vector<int> out;
+    auto one = [&](const toml::node& e) {
+      if (e.is_integer()) {
+        const long long id = e.value<long long>().value();
+        if (id < 0 || id >= static_cast<long long>(names.size()))
+          f.Fail(key, "no mass has creation number " + std::to_string(id));
+        out.push_back(static_cast<int>(id));
+      } else if (e.is_string()) {
+        const std::string name = e.value<std::string>().value();
+        const size_t before = out.size();
+        for (size_t i = 0; i < names.size(); ++i)
+          if (names[i] == name) out.push_back(static_cast<int>(i));
+        if (out.size() == before) f.Fail(key, "no mass is named '" + name + "'");
+      } else {
+        f.Fail(key, "must be a creation number or a name");
+      }
+    };
+    if (const toml::array* a = n->as_array())
+      for (const toml::node& e : *a) one(e);
+    else
+      one(*n);
+    return out;
+  }
+  int ResolveOne(const TomlFields& f, const std::string& key) const {
+    auto all = Resolve(f, key);
+    if (all.size() != 1)
+      f.Fail(key, "names " + std::to_string(all.size()) + " masses; use a creation number");
+    return all[0];
+  }
+};
+
+int Axis(const TomlFields& f, const std::string& key, int dims, int fallback) {
+  const toml::node* n = f.Node(key);
+  if (!n) return fallback;
+  if (n->is_string()) {
+    const std::string s = n->value<std::string>().value();
+    if (s == "x" && dims >= 1) return 0;
+    if (s == "y" && dims >= 2) return 1;
+    if (s == "z" && dims >= 3) return 2;
+    f.Fail(key, "'" + s + "' is not an axis of this " + std::to_string(dims) + "-D space");
+  }
+  // Axes count from 1, as msd's DIM does.
+  return static_cast<int>(f.Integer(key, 1, 1, dims)) - 1;
+}
+
+std::vector<double> Vector(const TomlFields& f, const std::string& key, int dims) {
+  std::vector<double> v = f.Numbers(key);
+  if (static_cast<int>(v.size()) > dims)
+    f.Fail(key, "has " + std::to_string(v.size()) + " values for a " + std::to_string(dims) +
+                    "-D space");
+  v.resize(dims, 0.0);
+  return v;
+}
+
+std::string Relative(const std::string& sceneFile, const std::string& path) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(sceneFile).parent_path() / path).lexically_normal().string();
+}
+
+// Link parameters shared by inline links and generators. Physical units convert here:
+// frequency_hz (and decay_s) for a mass M to ground at the scene's tick rate.
+void ReadLinkParams(const TomlFields& f, LinkDef& def, double mass, double tickRate) {
+  def.name = f.String("name", def.name);
+  def.stiffness = f.Number("stiffness", def.stiffness);
+  def.damping = f.Number("damping", def.damping);
+  if (f.Has("frequency_hz"))
+    def.stiffness =
+        tuning::StiffnessForFrequency(f.Number("frequency_hz", 1, 0, tickRate / 2), mass, tickRate);
+  if (f.Has("decay_s"))
+    def.damping = tuning::DampingForDecayTime(f.Number("decay_s", 1, 1e-6, 1e9), mass, tickRate);
+  def.groundDamping = f.Number("ground_damping", def.groundDamping);
+  def.power = f.Number("power", def.power);
+  def.minLength = f.Number("min_length", def.minLength);
+  if (f.Has("max_length")) def.maxLength = f.Number("max_length", def.maxLength);
+  if (f.Has("rest_length")) {
+    def.hasRestLength = true;
+    def.restLength = f.Number("rest_length", 0.0);
+  }
+}
+
+const char* const kLinkKeys[] = {"name",        "stiffness",     "damping",    "frequency_hz",
+                                 "decay_s",     "power",         "min_length", "max_length",
+                                 "rest_length", "ground_damping"};
+
+bool IsLinkKey(const std::string& k) {
+  for (const char* s : kLinkKeys)
+    if (k == s) return true;
+  return false;
+}
+
+void OnlyLinkKeysAnd(const TomlFields& f, const toml::table& t,
+                     std::initializer_list<const char*> extra) {
+  for (const auto& [k, v] : t) {
+    const std::string key(k.str());
+    if (IsLinkKey(key)) continue;
+    bool ok = false;
+    for (const char* s : extra) ok |= key == s;
+    if (!ok) f.Fail(key, "unknown field");
+  }
+}
+
+template <typename F>
+void ForEachTable(const toml::table& root, const std::string& file, const char* key, F&& fn) {
+  const toml::node* n = root.get(key);
+  if (!n) return;
+  const toml::array* a = n->as_array();
+  if (!a)
+    throw ScriptError(file + ":" + std::to_string(n->source().begin.line) + ": " + key +
+                      ": must be an array of tables ([[" + key + "]])");
+  int i = 0;
+  for (const toml::node& e : *a) {
+    const toml::table* t = e.as_table();
+    if (!t)
+      throw ScriptError(file + ":" + std::to_string(e.source().begin.line) + ": " + key +
+                        ": must be a table");
+    fn(TomlFields(*t, file, std::string(key) + "[" + std::to_string(i++) + "]"), *t);
+  }
+}
+
+class Loader {
+ public:
+  Loader(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
+
+  SceneDef Load() {
+    TomlFields top(root_, file_, "");
+    top.Only({"scene", "model", "mass", "link", "generate", "walls", "voice", "map", "note", "cc",
+              "gesture", "render"});
+    def_.file = file_;
+    ReadSceneAndModel();
+    ForEachTable(root_, file_, "mass",
+                 [&](const TomlFields& f, const toml::table&) { ReadMass(f); });
+    ForEachTable(root_, file_, "generate",
+                 [&](const TomlFields& f, const toml::table& t) { ReadGenerator(f, t); });
+    ForEachTable(root_, file_, "link",
+                 [&](const TomlFields& f, const toml::table& t) { ReadLink(f, t); });
+    ReadScript();
+    ReadWalls();
+    ForEachTable(root_, file_, "voice",
+                 [&](const TomlFields& f, const toml::table&) { ReadVoice(f); });
+    ForEachTable(root_, file_, "map",
+                 [&](const TomlFields& f, const toml::table&) { ReadMapping(f); });
+    ForEachTable(root_, file_, "note",
+                 [&](const TomlFields& f, const toml::table&) { ReadNote(f); });
+    ForEachTable(root_, file_, "cc", [&](const TomlFields& f, const toml::table&) { ReadCc(f); });
+    ForEachTable(root_, file_, "gesture",
+                 [&](const TomlFields& f, const toml::table&) { ReadGesture(f); });
+    std::stable_sort(def_.gestures.begin(), def_.gestures.end(),
+                     [](const GestureDef& a, const GestureDef& b) { return a.tick < b.tick; });
+    return std::move(def_);
+  }
+
+ private:
+  const toml::table* Sub(const char* key) const {
+    const toml::node* n = root_.get(key);
+    if (!n) return nullptr;
+    if (!n->is_table())
+      throw ScriptError(file_ + ":" + std::to_string(n->source().begin.line) + ": " + key +
+                        ": must be a table ([" + key + "])");
+    return n->as_table();
+  }
+
+  void ReadSceneAndModel() {
+    if (const toml::table* s = Sub("scene")) {
+      TomlFields f(*s, file_, "scene");
+      f.Only({"name", "description", "channels", "gain"});
+      def_.name = f.String("name", "");
+      def_.description = f.String("description", "");
+      def_.channels = static_cast<int>(f.Integer("channels", 1, 1, 2));
+      def_.gain = static_cast<float>(f.Number("gain", 0.5, 0, 10));
+    }
+    const toml::table* m = Sub("model");
+    if (!m) throw ScriptError(file_ + ":1: model: a scene needs a [model] table");
+    TomlFields f(*m, file_, "model");
+    f.Only({"dims", "tick_rate", "ticks_every", "integrator", "substeps", "precision", "script"});
+    def_.dims = static_cast<int>(f.Integer("dims", 2, 1, kMaxDims));
+    def_.tickRate = f.Number("tick_rate", 200.0, 1.0, 192000.0);
+    def_.ticksEvery = static_cast<int>(f.Integer("ticks_every", 0, 0, 1 << 20));
+    static const std::map<std::string, IntegratorKind> kIntegrators = {
+        {"msd", IntegratorKind::kMsd},
+        {"centred", IntegratorKind::kCentredDamping},
+        {"symplectic-euler", IntegratorKind::kSymplecticEuler},
+        {"verlet", IntegratorKind::kVelocityVerlet},
+        {"rk4", IntegratorKind::kRk4}};
+    const std::string integ = f.String("integrator", "msd");
+    auto it = kIntegrators.find(integ);
+    if (it == kIntegrators.end())
+      f.Fail("integrator", "'" + integ + "' is not msd, centred, symplectic-euler, verlet or rk4");
+    def_.integrator = it->second;
+    def_.substeps = static_cast<int>(f.Integer("substeps", 1, 1, 1024));
+    const std::string precision = f.String("precision", "double");
+    if (precision != "double" && precision != "float")
+      f.Fail("precision", "'" + precision + "' is not float or double");
+    def_.doublePrecision = precision == "double";
+    scriptPath_ = Relative(file_, f.String("script", ""));
+    scriptLine_ = f.Line("script");
+    if (const toml::table* r = Sub("render")) {
+      TomlFields rf(*r, file_, "render");
+      rf.Only({"seconds", "midi"});
+      def_.defaultSeconds = rf.Number("seconds", 10.0, 0.01, 3600.0);
+      def_.demoMidi = Relative(file_, rf.String("midi", ""));
+    }
+  }
+
+  int AddMass(MassDef m) {
+    masses_.names.push_back(m.name);
+    masses_.mass.push_back(m.mass);
+    def_.masses.push_back(std::move(m));
+    return static_cast<int>(def_.masses.size()) - 1;
+  }
+
+  void ReadMass(const TomlFields& f) {
+    f.Only({"name", "mass", "mobile", "position"});
+    MassDef m;
+    m.name = f.String("name", "");
+    m.mass = f.Number("mass", 1.0);
+    if (!(m.mass > 0)) f.Fail("mass", "must be > 0");
+    m.mobile = f.Bool("mobile", true);
+    m.position = Vector(f, "position", def_.dims);
+    AddMass(std::move(m));
+  }
+
+  void ReadGenerator(const TomlFields& f, const toml::table& t) {
+    f.Only({"type", "name", "count", "rows", "cols", "mass", "layout", "box_min", "box_max", "seed",
+            "start", "step", "spacing", "origin", "fixed_ends", "fixed_border", "link"});
+    GeneratorDef g;
+    const std::string type = f.String("type");
+    if (type == "chain")
+      g.type = GeneratorDef::Type::kChain;
+    else if (type == "grid")
+      g.type = GeneratorDef::Type::kGrid;
+    else
+      f.Fail("type", "'" + type + "' is not chain or grid");
+    g.name = f.String("name", "");
+    g.count = static_cast<int>(f.Integer("count", 10, 1, 10'000'000));
+    g.rows = static_cast<int>(f.Integer("rows", 5, 1, 100000));
+    g.cols = static_cast<int>(f.Integer("cols", 5, 1, 100000));
+    g.mass = f.Number("mass", 1.0);
+    if (!(g.mass > 0)) f.Fail("mass", "must be > 0");
+    const std::string layout = f.String("layout", "line");
+    if (layout != "line" && layout != "random")
+      f.Fail("layout", "'" + layout + "' is not line or random");
+    g.random = layout == "random";
+    g.boxMin = Vector(f, "box_min", def_.dims);
+    g.boxMax =
+        f.Has("box_max") ? Vector(f, "box_max", def_.dims) : std::vector<double>(def_.dims, 1.0);
+    g.seed = static_cast<std::uint64_t>(f.Integer("seed", 1, 0, INT64_MAX));
+    g.start = Vector(f, "start", def_.dims);
+    g.step = f.Has("step") ? Vector(f, "step", def_.dims) : std::vector<double>();
+    g.spacing = f.Has("spacing") ? Vector(f, "spacing", def_.dims) : std::vector<double>();
+    g.origin = Vector(f, "origin", def_.dims);
+    g.fixedEnds = f.Bool("fixed_ends", false);
+    g.fixedBorder = f.Bool("fixed_border", false);
+    if (g.type == GeneratorDef::Type::kGrid && def_.dims < 2)
+      f.Fail("type", "a grid needs dims >= 2");
+    if (const toml::node* ln = t.get("link")) {
+      const toml::table* lt = ln->as_table();
+      if (!lt) f.Fail("link", "must be a table");
+      TomlFields lf(*lt, file_, f.FieldName("link"));
+      OnlyLinkKeysAnd(lf, *lt, {});
+      g.hasLinks = true;
+      ReadLinkParams(lf, g.link, g.mass, def_.tickRate);
+    }
+    const int first = static_cast<int>(def_.masses.size());
+    GeneratedStructure s = Generate(g, def_.dims, first);
+    for (auto& m : s.masses) AddMass(std::move(m));
+    for (auto& l : s.links) def_.links.push_back(std::move(l));
+  }
+
+  void ReadLink(const TomlFields& f, const toml::table& t) {
+    OnlyLinkKeysAnd(f, t, {"mass1", "mass2", "kind", "direction", "per_axis", "table"});
+    LinkDef def;
+    const std::vector<int> a = masses_.Resolve(f, "mass1");
+    const std::vector<int> b = masses_.Resolve(f, "mass2");
+    const std::string kind = f.String("kind", "plain");
+    if (kind == "plain")
+      def.kind = LinkKind::kPlain;
+    else if (kind == "tangential")
+      def.kind = LinkKind::kTangential;
+    else if (kind == "normal")
+      def.kind = LinkKind::kNormal;
+    else if (kind == "table")
+      def.kind = LinkKind::kTable;
+    else
+      f.Fail("kind", "'" + kind + "' is not plain, tangential, normal or table");
+    const bool perAxis = f.Bool("per_axis", false);
+    if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
+      f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");
+    ReadLinkParams(f, def, masses_.mass[b[0]], def_.tickRate);
+    if (def.kind == LinkKind::kTable) {
+      const std::string path = Relative(file_, f.String("table"));
+      try {
+        def.table = std::make_shared<ForceTable>(ForceTable::Load(path));
+      } catch (const std::exception& e) {
+        f.Fail("table", e.what());
+      }
+    }
+    // per_axis: one link a dimension along e_i, with stiffness/damping given per axis
+    // (the 13 damping links of the evolving scale, §5.3.2).
+    std::vector<std::vector<double>> directions;
+    std::vector<double> ks(1, def.stiffness), ds(1, def.damping);
+    if (perAxis) {
+      if (f.Has("stiffness") && f.Node("stiffness")->is_array()) ks = f.Numbers("stiffness");
+      if (f.Has("damping") && f.Node("damping")->is_array()) ds = f.Numbers("damping");
+      for (auto* v : {&ks, &ds})
+        if (v->size() != 1 && static_cast<int>(v->size()) != def_.dims)
+          f.Fail(v == &ks ? "stiffness" : "damping", "needs 1 or dims values");
+      for (int i = 0; i < def_.dims; ++i) {
+        std::vector<double> e(def_.dims, 0.0);
+        e[i] = 1.0;
+        directions.push_back(e);
+      }
+    } else if (def.kind == LinkKind::kTangential || def.kind == LinkKind::kNormal) {
+      directions.push_back(Vector(f, "direction", def_.dims));
+      double norm = 0;
+      for (double c : directions[0]) norm += c * c;
+      if (!(norm > 0)) f.Fail("direction", "an oriented link needs a non-zero vector");
+    } else {
+      directions.push_back({});
+    }
+    for (int i : a)
+      for (int j : b) {
+        if (i == j) continue;
+        for (size_t k = 0; k < directions.size(); ++k) {
+          LinkDef l = def;
+          l.mass1 = i;
+          l.mass2 = j;
+          l.direction = directions[k];
+          l.stiffness = ks[ks.size() == 1 ? 0 : k];
+          l.damping = ds[ds.size() == 1 ? 0 : k];
+          if (perAxis && !def.name.empty()) l.name = def.name;
+          def_.links.push_back(std::move(l));
+        }
+      }
+  }
+
+  void ReadScript() {
+    if (scriptPath_.empty()) return;
+    MsdScript script = LoadMsdScript(scriptPath_);
+    if (script.dims != def_.dims)
+      throw ScriptError(file_ + ":" + std::to_string(scriptLine_) + ": model.script: '" +
+                        scriptPath_ + "' is " + std::to_string(script.dims) +
+                        "-D but the scene is " + std::to_string(def_.dims) + "-D");
+    // The script's masses come after the scene's own; mirror them for references.
+    Model<double> scratch(def_.dims);
+    for (const auto& m : def_.masses) scratch.AddMass(m);
+    const int before = scratch.MassCount();
+    for (const auto& m : script.atLoad) ApplyMsdMessage(scratch, m, script.file);
+    for (int i = before; i < scratch.MassCount(); ++i) {
+      masses_.names.push_back(scratch.MassName(i));
+      masses_.mass.push_back(scratch.Mass(i));
+    }
+    def_.script = std::move(script);
+  }
+
+  void ReadWalls() {
+    const toml::table* w = Sub("walls");
+    if (!w) return;
+    TomlFields f(*w, file_, "walls");
+    f.Only({"min", "max"});
+    def_.wallMin =
+        f.Has("min") ? Vector(f, "min", def_.dims) : std::vector<double>(def_.dims, -1e10);
+    def_.wallMax =
+        f.Has("max") ? Vector(f, "max", def_.dims) : std::vector<double>(def_.dims, 1e10);
+    for (int a = 0; a < def_.dims; ++a)
+      if (!(def_.wallMin[a] < def_.wallMax[a])) f.Fail("min", "each min must be below its max");
+  }
+
+  void ReadVoice(const TomlFields& f) {
+    f.Only({"type", "name", "gain", "frequencies", "pans", "source", "heads", "grain_ms", "density",
+            "pitch", "jitter", "tonic", "polyphony", "attack", "decay", "sustain", "release",
+            "notes"});
+    VoiceDef v;
+    const std::string type = f.String("type");
+    v.name = f.String("name", type);
+    v.gain = static_cast<float>(f.Number("gain", 1.0, 0.0, 100.0));
+    if (type == "additive") {
+      v.kind = VoiceKind::kAdditive;
+      for (double hz : f.Numbers("frequencies")) {
+        if (!(hz > 0 && hz < 20000)) f.Fail("frequencies", "each must be from 0 to 20000 Hz");
+        v.frequencies.push_back(static_cast<float>(hz));
+      }
+      if (v.frequencies.empty()) f.Fail("frequencies", "an additive voice needs partials");
+      for (double p : f.Numbers("pans"))
+        v.pans.push_back(static_cast<float>(std::clamp(p, -1.0, 1.0)));
+      if (!v.pans.empty() && v.pans.size() != v.frequencies.size())
+        f.Fail("pans", "needs one pan per frequency");
+    } else if (type == "granular") {
+      v.kind = VoiceKind::kGranular;
+      v.source = Relative(file_, f.String("source"));
+      if (!fs::exists(v.source)) f.Fail("source", "'" + v.source + "': no such sound file");
+      v.heads = static_cast<int>(f.Integer("heads", 8, 1, 64));
+      v.grainSeconds = static_cast<float>(f.Number("grain_ms", 80, 1, 2000) / 1000.0);
+      v.density = static_cast<float>(f.Number("density", 40, 0.1, 2000));
+      v.pitch = static_cast<float>(f.Number("pitch", 1, 0.0625, 16));
+      v.positionJitter = static_cast<float>(f.Number("jitter", 0, 0, 1));
+    } else if (type == "scale") {
+      v.kind = VoiceKind::kScale;
+      v.tonic = static_cast<float>(f.Number("tonic", 60, 0, 127));
+    } else if (type == "sine") {
+      v.kind = VoiceKind::kSine;
+      v.polyphony = static_cast<int>(f.Integer("polyphony", 16, 1, 256));
+      v.attack = static_cast<float>(f.Number("attack", 0.005, 0, 10));
+      v.decay = static_cast<float>(f.Number("decay", 0.1, 0, 10));
+      v.sustain = static_cast<float>(f.Number("sustain", 0.7, 0, 1));
+      v.release = static_cast<float>(f.Number("release", 0.3, 0, 30));
+      v.playsNotes = f.Bool("notes", true);
+    } else {
+      f.Fail("type", "'" + type + "' is not additive, granular, scale or sine");
+    }
+    def_.voices.push_back(std::move(v));
+  }
+
+  int VoiceIndex(const TomlFields& f, const std::string& key) const {
+    const toml::node* n = f.Node(key);
+    if (!n) {
+      if (def_.voices.size() == 1) return 0;
+      f.Fail(key, "is required when the scene has several voices");
+    }
+    const std::string name = f.String(key);
+    for (size_t i = 0; i < def_.voices.size(); ++i)
+      if (def_.voices[i].name == name) return static_cast<int>(i);
+    f.Fail(key, "no voice is named '" + name + "'");
+  }
+
+  void ReadMapping(const TomlFields& f) {
+    f.Only({"from", "mass", "link", "axis", "abs", "in", "curve", "out", "to", "voice", "index"});
+    static const std::map<std::string, SourceKind> kSources = {
+        {"position", SourceKind::kPosition},
+        {"speed", SourceKind::kSpeed},
+        {"force", SourceKind::kForce},
+        {"length", SourceKind::kLength},
+        {"mean_position", SourceKind::kMeanPosition},
+        {"std_position", SourceKind::kStdPosition},
+        {"mean_speed", SourceKind::kMeanSpeed},
+        {"std_speed", SourceKind::kStdSpeed},
+        {"mean_force", SourceKind::kMeanForce},
+        {"std_force", SourceKind::kStdForce},
+        {"mean_length", SourceKind::kMeanLength},
+        {"std_length", SourceKind::kStdLength}};
+    static const std::map<std::string, TargetKind> kTargets = {
+        {"amplitude", TargetKind::kPartialAmplitude},
+        {"frequency", TargetKind::kPartialFrequency},
+        {"head_position", TargetKind::kHeadPosition},
+        {"head_gain", TargetKind::kHeadGain},
+        {"scale_amplitude", TargetKind::kScaleAmplitude}};
+    MappingDef m;
+    m.line = f.Line();
+    const std::string from = f.String("from");
+    auto s = kSources.find(from);
+    if (s == kSources.end()) f.Fail("from", "'" + from + "' is not a model attribute");
+    m.source = s->second;
+    const std::string to = f.String("to");
+    auto t = kTargets.find(to);
+    if (t == kTargets.end()) f.Fail("to", "'" + to + "' is not a voice parameter");
+    m.target = t->second;
+    m.voice = VoiceIndex(f, "voice");
+    const VoiceDef& v = def_.voices[m.voice];
+    const bool wantsAdditive =
+        m.target == TargetKind::kPartialAmplitude || m.target == TargetKind::kPartialFrequency;
+    const bool wantsGranular =
+        m.target == TargetKind::kHeadPosition || m.target == TargetKind::kHeadGain;
+    if ((wantsAdditive && v.kind != VoiceKind::kAdditive) ||
+        (wantsGranular && v.kind != VoiceKind::kGranular) ||
+        (m.target == TargetKind::kScaleAmplitude && v.kind != VoiceKind::kScale))
+      f.Fail("to", "'" + to + "' is not a parameter of voice '" + v.name + "'");
+    m.axis = Axis(f, "axis", def_.dims, 0);
+    m.absolute = f.Bool("abs", false);
+    const std::vector<double> in = f.Has("in") ? f.Numbers("in") : std::vector<double>{0, 1};
+    const std::vector<double> out = f.Has("out") ? f.Numbers("out") : std::vector<double>{0, 1};
+    if (in.size() != 2 || !(in[0] != in[1])) f.Fail("in", "must be [min, max] with min != max");
+    if (out.size() != 2) f.Fail("out", "must be [min, max]");
+    m.inMin = in[0], m.inMax = in[1], m.outMin = out[0], m.outMax = out[1];
+    m.curve = f.Number("curve", 1.0, 0.01, 100.0);
+    const int capacity = v.kind == VoiceKind::kAdditive   ? static_cast<int>(v.frequencies.size())
+                         : v.kind == VoiceKind::kGranular ? v.heads
+                         : v.kind == VoiceKind::kScale    ? 13
+                                                          : 0;
+    // mass and index may be arrays of the same length: one mapping per pair.
+    std::vector<int> masses{-1};
+    const bool massSource = m.source == SourceKind::kPosition || m.source == SourceKind::kSpeed ||
+                            m.source == SourceKind::kForce;
+    if (massSource) masses = masses_.Resolve(f, "mass");
+    std::vector<double> indices = f.Has("index") ? f.Numbers("index") : std::vector<double>{0};
+    if (indices.size() != masses.size() && masses.size() != 1 && indices.size() != 1)
+      f.Fail("index", "needs as many values as 'mass' names");
+    const size_t n = std::max(indices.size(), masses.size());
+    for (size_t i = 0; i < n; ++i) {
+      MappingDef e = m;
+      e.mass = masses[masses.size() == 1 ? 0 : i];
+      const double idx = indices[indices.size() == 1 ? 0 : i];
+      if (idx != std::floor(idx) || idx < 0 || idx >= capacity)
+        f.Fail("index", "must be a whole number from 0 to " + std::to_string(capacity - 1));
+      e.index = static_cast<int>(idx);
+      if (m.source == SourceKind::kLength) {
+        e.link = static_cast<int>(
+            f.Integer("link", 0, 0, static_cast<long long>(def_.links.size()) + 1000000));
+      }
+      def_.mappings.push_back(e);
+    }
+  }
+
+  void ReadNote(const TomlFields& f) {
+    f.Only({"low", "high", "mass", "axis", "force"});
+    NoteBinding b;
+    b.line = f.Line();
+    b.low = static_cast<int>(f.Integer("low", 0, 0, 127));
+    b.high = static_cast<int>(f.Integer("high", 127, b.low, 127));
+    b.masses = masses_.Resolve(f, "mass");
+    const toml::node* ax = f.Node("axis");
+    if (ax && ax->is_string() && ax->value<std::string>().value() == "note") {
+      b.axisFromNote = true;
+      if (b.high - b.low >= def_.dims)
+        f.Fail("axis", "'note' needs high - low < dims (" + std::to_string(def_.dims) + ")");
+    } else {
+      b.axis = Axis(f, "axis", def_.dims, 0);
+    }
+    b.force = f.Number("force", 1.0);
+    def_.notes.push_back(std::move(b));
+  }
+
+  void ReadCc(const TomlFields& f) {
+    f.Only({"cc", "param", "links", "voice", "out"});
+    CcBinding b;
+    b.line = f.Line();
+    b.cc = static_cast<int>(f.Integer("cc", 1, 0, 127));
+    const std::string p = f.String("param");
+    if (p == "K")
+      b.param = CcParam::kStiffness;
+    else if (p == "D")
+      b.param = CcParam::kDamping;
+    else if (p == "L0")
+      b.param = CcParam::kRestLength;
+    else if (p == "tonic")
+      b.param = CcParam::kTonic;
+    else
+      f.Fail("param", "'" + p + "' is not K, D, L0 or tonic");
+    const std::vector<double> out = f.Numbers("out");
+    if (out.size() != 2) f.Fail("out", "must be [min, max]");
+    b.outMin = out[0], b.outMax = out[1];
+    if (b.param == CcParam::kTonic) {
+      b.voice = VoiceIndex(f, "voice");
+      if (def_.voices[b.voice].kind != VoiceKind::kScale) f.Fail("voice", "must be a scale voice");
+    } else {
+      const std::string group = f.String("links");
+      for (size_t i = 0; i < def_.links.size(); ++i)
+        if (def_.links[i].name == group) b.links.push_back(static_cast<int>(i));
+      if (b.links.empty()) f.Fail("links", "no link is named '" + group + "'");
+    }
+    def_.ccs.push_back(std::move(b));
+  }
+
+  void ReadGesture(const TomlFields& f) {
+    f.Only({"at", "type", "mass", "to", "duration", "axis", "value", "cc", "note", "velocity"});
+    GestureDef g;
+    g.line = f.Line();
+    const double at = f.Number("at", 0.0, 0.0, 1e6);
+    g.tick = static_cast<std::int64_t>(std::llround(at * def_.tickRate));
+    const std::string type = f.String("type");
+    if (type == "grab") {
+      g.kind = GestureDef::Kind::kGrab;
+      g.mass = masses_.ResolveOne(f, "mass");
+      g.to = Vector(f, "to", def_.dims);
+      g.durationTicks = std::max<std::int64_t>(
+          1, std::llround(f.Number("duration", 0.1, 0.0, 1e6) * def_.tickRate));
+    } else if (type == "force") {
+      g.kind = GestureDef::Kind::kForce;
+      g.mass = masses_.ResolveOne(f, "mass");
+      g.axis = Axis(f, "axis", def_.dims, 0);
+      g.value = f.Number("value");
+    } else if (type == "cc") {
+      g.kind = GestureDef::Kind::kControlChange;
+      g.number = static_cast<int>(f.Integer("cc", 1, 0, 127));
+      g.value = f.Number("value", 0, 0, 127);
+    } else if (type == "note") {
+      g.kind = GestureDef::Kind::kNote;
+      g.number = static_cast<int>(f.Integer("note", 60, 0, 127));
+      g.value = f.Number("velocity", 100, 0, 127);
+    } else {
+      f.Fail("type", "'" + type + "' is not grab, force, cc or note");
+    }
+    def_.gestures.push_back(std::move(g));
+  }
+
+  const toml::table& root_;
+  std::string file_;
+  SceneDef def_;
+  MassTable masses_;
+  std::string scriptPath_;
+  int scriptLine_ = 0;
+};
+
+}  // namespace
+
+SceneDef LoadSceneFile(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    if (!fs::exists(path)) throw ScriptError(path + ":0: file: cannot open");
+    throw ScriptError(path + ":" + std::to_string(e.source().begin.line) +
+                      ": syntax: " + std::string(e.description()));
+  }
+  return Loader(root, path).Load();
+}
+
+SceneDef SceneFromMsdScript(const std::string& path) {
+  SceneDef def;
+  def.file = path;
+  def.script = LoadMsdScript(path);
+  def.dims = def.script->dims;
+  def.name = fs::path(path).stem().string();
+  return def;
+}
+
+}  // namespace msd

@@ -1,0 +1,254 @@
+// The callback path shared by live play and `msdsynth render`: split the block at MIDI
+// events and tick boundaries (STYLE.md 10), tick the model at its control rate, map its
+// attributes to voice targets, render the voices.
+#include "instruments/scene_player.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "instruments/physics.h"
+#include "instruments/scene.h"
+#include "instruments/voices.h"
+
+namespace msd {
+
+struct ScenePlayer::Impl {
+  Impl(std::shared_ptr<const Scene> s, double rate, int maxBlock)
+      : scene(std::move(s)),
+        def(scene->Def()),
+        sampleRate(rate),
+        maxBlockFrames(maxBlock),
+        physics(MakePhysics(def)),
+        voices(def, rate, maxBlock, scene->LoadSounds(rate)),
+        warnings(physics->StabilityWarnings()) {
+    voices.SetGlide(static_cast<float>(TickSample(1) / sampleRate));
+    grabFrom.resize(def.dims);
+    grabTo.resize(def.dims);
+    point.resize(def.dims);
+  }
+
+  // Tick k falls on sample floor(k * rate / tickRate): the rate is held exactly over any
+  // length, and ticks span block edges.
+  std::int64_t TickSample(std::int64_t k) const {
+    if (def.ticksEvery > 0) return k * def.ticksEvery;
+    return static_cast<std::int64_t>(
+        std::floor(static_cast<double>(k) * sampleRate / def.tickRate));
+  }
+
+  void Tick() {
+    ApplyGestures();
+    Drag();
+    physics->BeforeTick(ticks);
+    physics->Step();
+    MapToVoices();
+    ++ticks;
+    nextTickSample = TickSample(ticks);
+    if (observer) observer(*owner);
+  }
+
+  void ApplyGestures() {
+    const auto& g = def.gestures;
+    while (nextGesture < g.size() && g[nextGesture].tick <= ticks) {
+      const GestureDef& e = g[nextGesture++];
+      switch (e.kind) {
+        case GestureDef::Kind::kGrab:
+          physics->Grab(e.mass);
+          for (int a = 0; a < def.dims; ++a) {
+            grabFrom[a] = physics->MassValue(e.mass, a, 0);
+            grabTo[a] = e.to[a];
+          }
+          dragStart = ticks;
+          dragTicks = e.durationTicks;
+          dragging = true;
+          break;
+        case GestureDef::Kind::kForce:
+          physics->AddForce(e.mass, e.axis, e.value);
+          break;
+        case GestureDef::Kind::kControlChange:
+          ControlChange(e.number, static_cast<float>(e.value));
+          break;
+        case GestureDef::Kind::kNote:
+          NoteOn(e.number, static_cast<int>(e.value));
+          break;
+      }
+    }
+  }
+
+  // A scripted drag moves the held mass in a straight line, then lets go: the mass keeps
+  // the speed of the last tick of the drag and is thrown (msd grabMass).
+  void Drag() {
+    if (!dragging) return;
+    const double t = std::min(1.0, static_cast<double>(ticks - dragStart + 1) / dragTicks);
+    for (int a = 0; a < def.dims; ++a) point[a] = grabFrom[a] + t * (grabTo[a] - grabFrom[a]);
+    physics->MoveGrab(point.data());
+    if (t >= 1.0) {
+      releaseNext = true;
+      dragging = false;
+    } else if (releaseNext) {
+      releaseNext = false;
+    }
+  }
+
+  void MapToVoices() {
+    if (releaseNext && !dragging) {
+      // The grab moved the mass on this tick's Step; let go now, so it keeps that speed.
+      physics->Release();
+      releaseNext = false;
+    }
+    for (const MappingDef& m : def.mappings) {
+      double x = physics->Read(m.source, m.mass, m.link, m.axis);
+      if (m.absolute) x = std::abs(x);
+      double t = std::clamp((x - m.inMin) / (m.inMax - m.inMin), 0.0, 1.0);
+      if (m.curve != 1.0) t = std::pow(t, m.curve);
+      const double y = m.outMin + t * (m.outMax - m.outMin);
+      voices.SetTarget(m.target, m.voice, m.index, static_cast<float>(y));
+    }
+  }
+
+  void NoteOn(int note, int velocity) {
+    for (const NoteBinding& b : def.notes) {
+      if (note < b.low || note > b.high) continue;
+      const int axis = b.axisFromNote ? note - b.low : b.axis;
+      const double f = b.force * velocity / 127.0;
+      for (int id : b.masses) physics->AddForce(id, axis, f);  // lands on the coming tick
+    }
+    voices.NoteOn(note, velocity);
+  }
+
+  void ControlChange(int cc, float value) {
+    for (const CcBinding& b : def.ccs) {
+      if (b.cc != cc) continue;
+      const double v = b.outMin + (std::clamp(value, 0.0f, 127.0f) / 127.0) * (b.outMax - b.outMin);
+      if (b.param == CcParam::kTonic)
+        voices.SetTonic(b.voice, static_cast<float>(v));
+      else
+        for (int link : b.links) physics->SetLinkParam(b.param, link, v);
+    }
+  }
+
+  void Midi(const MidiMessage& m) {
+    ++midiEvents;
+    const int kind = m.status & 0xF0;
+    if (kind == 0x90 && m.data2 > 0)
+      NoteOn(m.data1, m.data2);
+    else if (kind == 0x80 || kind == 0x90)
+      voices.NoteOff(m.data1);
+    else if (kind == 0xB0)
+      ControlChange(m.data1, m.data2);
+  }
+
+  void Render(float* out, int frames) {
+    const int ch = def.channels;
+    std::fill(out, out + static_cast<size_t>(frames) * ch, 0.0f);
+    voices.Render(out, frames, ch);
+    const float gain = def.gain;
+    for (int i = 0; i < frames * ch; ++i) {
+      float v = out[i] * gain;
+      if (!std::isfinite(v)) {  // never reaches the output: counted and silenced
+        v = 0.0f;
+        ++sanitised;
+      }
+      out[i] = v;
+    }
+  }
+
+  std::shared_ptr<const Scene> scene;
+  const SceneDef& def;
+  double sampleRate;
+  int maxBlockFrames;
+  std::unique_ptr<Physics> physics;
+  Voices voices;
+  std::vector<std::string> warnings;
+  const ScenePlayer* owner = nullptr;
+  std::function<void(const ScenePlayer&)> observer;
+
+  std::int64_t sampleClock = 0;
+  std::int64_t ticks = 0;
+  std::int64_t nextTickSample = 0;
+  size_t nextGesture = 0;
+  bool dragging = false, releaseNext = false;
+  std::int64_t dragStart = 0, dragTicks = 1;
+  std::vector<double> grabFrom, grabTo, point;
+  std::uint64_t sanitised = 0, midiEvents = 0;
+};
+
+ScenePlayer::ScenePlayer(std::shared_ptr<const Scene> scene, double sampleRate, int maxBlockFrames)
+    : impl_(std::make_unique<Impl>(std::move(scene), sampleRate, maxBlockFrames)) {
+  impl_->owner = this;
+}
+
+ScenePlayer::~ScenePlayer() = default;
+
+int ScenePlayer::Channels() const {
+  return impl_->def.channels;
+}
+double ScenePlayer::SampleRate() const {
+  return impl_->sampleRate;
+}
+int ScenePlayer::Dims() const {
+  return impl_->def.dims;
+}
+const std::vector<std::string>& ScenePlayer::Warnings() const {
+  return impl_->warnings;
+}
+double ScenePlayer::MassValue(int massId, int axis, int what) const {
+  return impl_->physics->MassValue(massId, axis, what);
+}
+void ScenePlayer::SetTickObserver(std::function<void(const ScenePlayer&)> observer) {
+  impl_->observer = std::move(observer);
+}
+
+void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> out, int frames) {
+  Impl& p = *impl_;
+  const int ch = p.def.channels;
+  frames = std::min<int>(frames, static_cast<int>(out.size()) / ch);
+  size_t next = 0;
+  int pos = 0;
+  while (pos < frames) {
+    while (next < midi.size() && static_cast<int>(midi[next].frame) <= pos) p.Midi(midi[next++]);
+    if (p.sampleClock >= p.nextTickSample) {
+      p.Tick();
+      continue;
+    }
+    std::int64_t end = frames;
+    if (next < midi.size()) end = std::min<std::int64_t>(end, midi[next].frame);
+    end = std::min<std::int64_t>(end, pos + (p.nextTickSample - p.sampleClock));
+    end = std::min<std::int64_t>(end, pos + p.maxBlockFrames);
+    const int n = static_cast<int>(end - pos);
+    p.Render(out.data() + static_cast<size_t>(pos) * ch, n);
+    p.sampleClock += n;
+    pos += n;
+  }
+  while (next < midi.size()) p.Midi(midi[next++]);  // stamped past the block: apply now
+}
+
+void ScenePlayer::Apply(const SceneCommand& c) {
+  Impl& p = *impl_;
+  double pt[kMaxDims] = {};
+  for (int a = 0; a < 3 && a < p.def.dims; ++a) pt[a] = c.point[a];
+  switch (c.kind) {
+    case SceneCommand::Kind::kControlChange:
+      p.ControlChange(c.cc, c.value);
+      break;
+    case SceneCommand::Kind::kSetTonic:
+      for (size_t v = 0; v < p.def.voices.size(); ++v)
+        p.voices.SetTonic(static_cast<int>(v), c.value);
+      break;
+    case SceneCommand::Kind::kGrab:
+      p.physics->GrabAt(pt);
+      break;
+    case SceneCommand::Kind::kMoveGrab:
+      p.physics->MoveGrab(pt);
+      break;
+    case SceneCommand::Kind::kRelease:
+      p.physics->Release();
+      break;
+  }
+}
+
+SceneCounters ScenePlayer::Counters() const {
+  const Impl& p = *impl_;
+  return {static_cast<std::uint64_t>(p.ticks), p.physics->GuardEvents(), p.sanitised, p.midiEvents};
+}
+
+}  // namespace msd

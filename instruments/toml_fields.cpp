@@ -1,0 +1,104 @@
+#include "instruments/toml_fields.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace msd {
+
+namespace {
+std::string toml_format(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+}  // namespace
+
+void TomlFields::Fail(const std::string& key, const std::string& what) const {
+  throw ScriptError(file_ + ":" + std::to_string(Line(key)) + ": " + FieldName(key) + ": " + what);
+}
+
+int TomlFields::Line(const std::string& key) const {
+  const toml::node* n = key.empty() ? nullptr : table_.get(key);
+  const auto& src = n ? n->source() : table_.source();
+  return static_cast<int>(src.begin.line);
+}
+
+double TomlFields::Number(const std::string& key) const {
+  if (!Has(key)) Fail(key, "is required");
+  return Number(key, 0.0);
+}
+
+double TomlFields::Number(const std::string& key, double fallback) const {
+  const toml::node* n = Node(key);
+  if (!n) return fallback;
+  std::optional<double> v = n->value<double>();  // integers convert too
+  if (!v || !n->is_number()) Fail(key, "must be a number");
+  if (!std::isfinite(*v)) Fail(key, "must be finite");
+  return *v;
+}
+
+double TomlFields::Number(const std::string& key, double fallback, double lo, double hi) const {
+  const double v = Number(key, fallback);
+  if (v < lo || v > hi)
+    Fail(key,
+         "must be from " + toml_format(lo) + " to " + toml_format(hi) + ", got " + toml_format(v));
+  return v;
+}
+
+long long TomlFields::Integer(const std::string& key, long long fallback, long long lo,
+                              long long hi) const {
+  const toml::node* n = Node(key);
+  if (!n) return fallback;
+  if (!n->is_integer()) Fail(key, "must be a whole number");
+  const long long v = n->value<long long>().value();
+  if (v < lo || v > hi)
+    Fail(key, "must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                  std::to_string(v));
+  return v;
+}
+
+bool TomlFields::Bool(const std::string& key, bool fallback) const {
+  const toml::node* n = Node(key);
+  if (!n) return fallback;
+  if (!n->is_boolean()) Fail(key, "must be true or false");
+  return n->value<bool>().value();
+}
+
+std::string TomlFields::String(const std::string& key) const {
+  if (!Has(key)) Fail(key, "is required");
+  return String(key, "");
+}
+
+std::string TomlFields::String(const std::string& key, const std::string& fallback) const {
+  const toml::node* n = Node(key);
+  if (!n) return fallback;
+  if (!n->is_string()) Fail(key, "must be a string");
+  return n->value<std::string>().value();
+}
+
+std::vector<double> TomlFields::Numbers(const std::string& key) const {
+  const toml::node* n = Node(key);
+  std::vector<double> out;
+  if (!n) return out;
+  if (n->is_number()) return {Number(key, 0.0)};
+  const toml::array* a = n->as_array();
+  if (!a) Fail(key, "must be a number or an array of numbers");
+  for (const toml::node& e : *a) {
+    std::optional<double> v = e.value<double>();
+    if (!v || !e.is_number()) Fail(key, "must hold numbers only");
+    if (!std::isfinite(*v)) Fail(key, "must hold finite numbers");
+    out.push_back(*v);
+  }
+  return out;
+}
+
+void TomlFields::Only(std::initializer_list<const char*> known) const {
+  for (const auto& [k, v] : table_) {
+    const std::string key(k.str());
+    if (std::none_of(known.begin(), known.end(), [&](const char* s) { return key == s; }))
+      Fail(key, "unknown field");
+  }
+}
+
+}  // namespace msd

@@ -1,0 +1,45 @@
+// Typed access to a TOML scene file with errors that name file, line and field.
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <string>
+#include <vector>
+
+#include "instruments/msd_script.h"
+
+namespace msd {
+
+class TomlFields {
+ public:
+  TomlFields(const toml::table& table, std::string file, std::string path)
+      : table_(table), file_(std::move(file)), path_(std::move(path)) {}
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
+  int Line(const std::string& key = "") const;
+  bool Has(const std::string& key) const { return table_.contains(key); }
+  const toml::node* Node(const std::string& key) const { return table_.get(key); }
+  std::string FieldName(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
+  const std::string& File() const { return file_; }
+
+  double Number(const std::string& key, double fallback) const;
+  double Number(const std::string& key) const;  // required
+  // A number within [lo, hi].
+  double Number(const std::string& key, double fallback, double lo, double hi) const;
+  long long Integer(const std::string& key, long long fallback, long long lo, long long hi) const;
+  bool Bool(const std::string& key, bool fallback) const;
+  std::string String(const std::string& key, const std::string& fallback) const;
+  std::string String(const std::string& key) const;           // required
+  std::vector<double> Numbers(const std::string& key) const;  // a number or an array of numbers
+  // Rejects any key not in `known`, so a typo is an error, not a silent default.
+  void Only(std::initializer_list<const char*> known) const;
+
+ private:
+  const toml::table& table_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace msd

@@ -1,0 +1,6 @@
+# Engine tests: the physics of the report's chapter 4 against hand-derived and analytic values.
+add_executable(test_engine
+  test_oscillator.cpp
+)
+target_link_libraries(test_engine PRIVATE msd_instruments GTest::gtest_main)
+gtest_discover_tests(test_engine)

@@ -1,6 +1,7 @@
 # Engine tests: the physics of the report's chapter 4 against hand-derived and analytic values.
 add_executable(test_engine
   test_oscillator.cpp
+  test_frequency_response.cpp
 )
 target_link_libraries(test_engine PRIVATE msd_instruments GTest::gtest_main)
 gtest_discover_tests(test_engine)

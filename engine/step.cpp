@@ -105,7 +105,7 @@ struct ModelKernels {
           spring = 0;  // sgn(0) = 0, also for P < 0
         } else {
           // eq. 4.19: sgn(L - L0) K |L - L0|^P
-          spring = std::copysign(m.k_[l] * std::pow(std::abs(e), m.p_[l]), e);
+          spring = m.k_[l] * std::copysign(std::pow(std::abs(e), m.p_[l]), e);  // K may be < 0
         }
         const S F = (spring + m.d_[l] * dL) / L;
         for (int c = 0; c < dims; ++c) {

@@ -2,6 +2,7 @@
 add_executable(test_engine
   test_oscillator.cpp
   test_frequency_response.cpp
+  test_links.cpp
 )
 target_link_libraries(test_engine PRIVATE msd_instruments GTest::gtest_main)
 gtest_discover_tests(test_engine)

@@ -54,7 +54,8 @@ GeneratedStructure Generate(const GeneratorDef& def, int dims, int firstId) {
         m.name = def.name;
         m.mass = def.mass;
         const bool border = r == 0 || c == 0 || r == def.rows - 1 || c == def.cols - 1;
-        m.mobile = !(def.fixedBorder && border);
+        const bool corner = (r == 0 || r == def.rows - 1) && (c == 0 || c == def.cols - 1);
+        m.mobile = !(def.fixedBorder && border) && !(def.fixedCorners && corner);
         m.position.assign(dims, 0.0);
         m.position[0] = coord(def.origin, 0, 0.0) + c * coord(def.spacing, 0, 1.0);
         m.position[1] = coord(def.origin, 1, 0.0) + r * coord(def.spacing, 1, 1.0);

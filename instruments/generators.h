@@ -25,6 +25,7 @@ struct GeneratorDef {
   std::vector<double> spacing, origin;  // grid; spacing defaults to 1
   bool fixedEnds = false;               // chain: first and last fixed
   bool fixedBorder = false;             // grid: the border fixed
+  bool fixedCorners = false;            // grid: the four corners fixed
   bool hasLinks = false;
   LinkDef link;  // template for every generated link
 };

@@ -248,7 +248,7 @@ class Loader {
 
   void ReadGenerator(const TomlFields& f, const toml::table& t) {
     f.Only({"type", "name", "count", "rows", "cols", "mass", "layout", "box_min", "box_max", "seed",
-            "start", "step", "spacing", "origin", "fixed_ends", "fixed_border", "link"});
+            "start", "step", "spacing", "origin", "fixed_ends", "fixed_border", "fixed_corners", "link"});
     GeneratorDef g;
     const std::string type = f.String("type");
     if (type == "chain")
@@ -277,6 +277,7 @@ class Loader {
     g.origin = Vector(f, "origin", def_.dims);
     g.fixedEnds = f.Bool("fixed_ends", false);
     g.fixedBorder = f.Bool("fixed_border", false);
+    g.fixedCorners = f.Bool("fixed_corners", false);
     if (g.type == GeneratorDef::Type::kGrid && def_.dims < 2)
       f.Fail("type", "a grid needs dims >= 2");
     if (const toml::node* ln = t.get("link")) {

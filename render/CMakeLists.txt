@@ -22,3 +22,8 @@ target_include_directories(msd_render_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_render_io
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::SNDFILE PkgConfig::SMF PkgConfig::PNG)
+
+# The offline renderer: the scenes' callback path run against MIDI files, into memory.
+add_library(msd_render STATIC offline_render.cpp)
+target_include_directories(msd_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(msd_render PUBLIC msd_instruments msd_render_io)

@@ -1,0 +1,110 @@
+// `msdsynth render PRESET [--midi FILE.mid] [--seconds S] [--rate HZ] -o OUT.wav`
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/output_file.h"
+#include "instruments/scene.h"
+#include "render/midi_file.h"
+#include "render/offline_render.h"
+#include "render/wav_writer.h"
+
+namespace msd::app {
+
+namespace {
+
+struct RenderOptions {
+  std::string preset;
+  std::string midi;
+  double seconds = 0;  // 0: the scene's default
+  double rate = 48000;
+  int block = 256;
+  std::string out;
+  std::string trace;
+  int traceMass = -1;
+  bool floatWav = false;
+};
+
+void ProgressBar(double fraction) {
+  const int width = 40;
+  const int done = static_cast<int>(fraction * width);
+  std::fprintf(stderr, "\r[%.*s%*s] %3d%%", done, "########################################",
+               width - done, "", static_cast<int>(fraction * 100));
+  if (fraction >= 1.0) std::fputc('\n', stderr);
+}
+
+int Render(const RenderOptions& o) {
+  auto scene = LoadScene(o.preset);
+  const SceneDef& def = scene->Def();
+  render::OfflineRenderOptions ro;
+  ro.seconds = o.seconds > 0 ? o.seconds : def.defaultSeconds;
+  ro.sampleRate = o.rate;
+  ro.blockFrames = o.block;
+  const std::string midi = !o.midi.empty() ? o.midi : def.demoMidi;
+  if (!midi.empty()) ro.midi = render::ReadMidiFile(midi);
+  if (isatty(STDERR_FILENO)) ro.progress = ProgressBar;
+
+  std::unique_ptr<OutputFile> trace;
+  if (!o.trace.empty()) {
+    // One row a tick: the traced mass's position and speed on every axis (fig. 5.4, bottom).
+    trace = std::make_unique<OutputFile>(o.trace);
+    std::fprintf(trace->get(), "tick,seconds");
+    for (int a = 1; a <= def.dims; ++a) std::fprintf(trace->get(), ",x%d", a);
+    for (int a = 1; a <= def.dims; ++a) std::fprintf(trace->get(), ",v%d", a);
+    std::fputc('\n', trace->get());
+    auto tick = std::make_shared<long long>(0);
+    const double tickRate = def.ticksEvery > 0 ? o.rate / def.ticksEvery : def.tickRate;
+    ro.tickObserver = [&, tick, tickRate](const ScenePlayer& p) {
+      std::fprintf(trace->get(), "%lld,%.6f", *tick, static_cast<double>(*tick) / tickRate);
+      for (int a = 0; a < p.Dims(); ++a)
+        std::fprintf(trace->get(), ",%.9g", p.MassValue(o.traceMass, a, 0));
+      for (int a = 0; a < p.Dims(); ++a)
+        std::fprintf(trace->get(), ",%.9g", p.MassValue(o.traceMass, a, 1));
+      std::fputc('\n', trace->get());
+      ++*tick;
+    };
+  }
+
+  const auto result = render::RenderOffline(scene, ro);
+  for (const auto& w : result.warnings)
+    std::fprintf(stderr, "%s: warning: %s\n", def.file.c_str(), w.c_str());
+  if (result.counters.guardEvents > 0)
+    std::fprintf(stderr, "%s: warning: the guard reset %llu diverged masses\n", def.file.c_str(),
+                 static_cast<unsigned long long>(result.counters.guardEvents));
+  render::WavFormat format;
+  format.sampleRate = static_cast<int>(o.rate);
+  format.channels = result.channels;
+  format.sample = o.floatWav ? render::WavSampleFormat::kFloat32 : render::WavSampleFormat::kPcm24;
+  render::WriteWav(o.out, format, result.interleaved);
+  if (trace) trace->Commit();
+  return 0;
+}
+
+}  // namespace
+
+Runner AddRenderCommand(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* sub = app.add_subcommand("render", "Render a preset or scene offline to WAV");
+  sub->add_option("preset", o->preset,
+                  "Bundled preset (additive, granular, scale13) or a .toml/.msd file")
+      ->required();
+  sub->add_option("--midi", o->midi, "Standard MIDI file (default: the preset's demo)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--seconds", o->seconds, "Length (default: the preset's)")
+      ->check(CLI::Range(0.001, 3600.0));
+  sub->add_option("--rate", o->rate, "Sample rate in Hz")->check(CLI::Range(22050.0, 192000.0));
+  sub->add_option("--block", o->block, "Callback block size in frames")->check(CLI::Range(1, 8192));
+  sub->add_option("--trace", o->trace, "Write a CSV of one mass per tick (with --trace-mass)");
+  sub->add_option("--trace-mass", o->traceMass, "Creation number of the traced mass");
+  sub->add_flag("--float", o->floatWav, "Write 32-bit float WAV (default 24-bit PCM)");
+  sub->add_option("-o,--output", o->out, "Output WAV")->required();
+  return [o] {
+    if (!o->trace.empty() && o->traceMass < 0)
+      throw std::runtime_error("render: --trace needs --trace-mass ID");
+    return Render(*o);
+  };
+}
+
+}  // namespace msd::app

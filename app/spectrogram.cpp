@@ -1,0 +1,60 @@
+// `msdsynth spectrogram IN.wav -o OUT.png [--csv OUT.csv]`: an STFT with a periodic Hann
+// window (default N = 2048, hop 512), in dB, drawn with labelled axes.
+#include <memory>
+
+#include "app/commands.h"
+#include "render/spectrogram.h"
+#include "render/spectrogram_csv.h"
+#include "render/spectrogram_png.h"
+#include "render/wav_reader.h"
+
+namespace msd::app {
+
+namespace {
+struct SpectrogramCommandOptions {
+  std::string in, png, csv;
+  int fft = 2048, hop = 512;
+  bool logFreq = false;
+  double rangeDb = 90, maxHz = 0, minHz = 20;
+};
+}  // namespace
+
+Runner AddSpectrogramCommand(CLI::App& app) {
+  auto o = std::make_shared<SpectrogramCommandOptions>();
+  CLI::App* sub = app.add_subcommand("spectrogram", "Draw the spectrogram of a WAV file");
+  sub->add_option("input", o->in, "Input sound file")->required()->check(CLI::ExistingFile);
+  sub->add_option("-o,--output", o->png, "Output PNG")->required();
+  sub->add_option("--csv", o->csv, "Also write the spectrogram as CSV (time_s,freq_hz,db)");
+  sub->add_option("--fft", o->fft, "Window length N (samples)")->check(CLI::Range(64, 65536));
+  sub->add_option("--hop", o->hop, "Hop (samples)")->check(CLI::Range(1, 65536));
+  sub->add_flag("--log-freq", o->logFreq, "Logarithmic frequency axis");
+  sub->add_option("--range-db", o->rangeDb, "Colour range below the peak (dB)")
+      ->check(CLI::Range(10.0, 200.0));
+  sub->add_option("--max-hz", o->maxHz, "Top of the frequency axis (default Nyquist)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--min-hz", o->minHz, "Bottom of a log axis")->check(CLI::PositiveNumber);
+  return [o] {
+    const render::WavData wav = render::ReadWav(o->in);
+    render::SpectrogramOptions so;
+    so.fftSize = o->fft;
+    so.hop = o->hop;
+    const auto mono = render::MixToMono(wav);
+    const render::Spectrogram s = render::ComputeSpectrogram(mono, wav.sampleRate, so);
+    render::SpectrogramPngOptions po;
+    po.axis = o->logFreq ? render::FrequencyAxis::kLog : render::FrequencyAxis::kLinear;
+    po.rangeDb = static_cast<float>(o->rangeDb);
+    po.maxHz = o->maxHz;
+    po.minHz = o->minHz;
+    // Write both or neither: the CSV first, then the PNG; a failure removes what was made.
+    if (!o->csv.empty()) render::WriteSpectrogramCsv(o->csv, s);
+    try {
+      render::WriteSpectrogramPng(o->png, s, po);
+    } catch (...) {
+      if (!o->csv.empty()) std::remove(o->csv.c_str());
+      throw;
+    }
+    return 0;
+  };
+}
+
+}  // namespace msd::app

@@ -10,5 +10,7 @@ namespace msd::app {
 using Runner = std::function<int()>;
 
 Runner AddSimulateCommand(CLI::App& app);
+Runner AddRenderCommand(CLI::App& app);
+Runner AddSpectrogramCommand(CLI::App& app);
 
 }  // namespace msd::app

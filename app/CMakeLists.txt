@@ -9,4 +9,7 @@ add_executable(msdsynth
 target_include_directories(msdsynth PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(msdsynth PRIVATE msd_instruments msd_render)
 # The contract puts the program at build/msdsynth.
+# The live host: `play` and `devices`.
+target_sources(msdsynth PRIVATE play.cpp devices.cpp)
+target_link_libraries(msdsynth PRIVATE msd_host)
 set_target_properties(msdsynth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -10,6 +10,8 @@ namespace msd::app {
 using Runner = std::function<int()>;
 
 Runner AddSimulateCommand(CLI::App& app);
+Runner AddPlayCommand(CLI::App& app);
+Runner AddDevicesCommand(CLI::App& app);
 Runner AddRenderCommand(CLI::App& app);
 Runner AddSpectrogramCommand(CLI::App& app);
 

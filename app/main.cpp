@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommands({})[before], std::move(run));
   };
   add(msd::app::AddSimulateCommand);
+  add(msd::app::AddPlayCommand);
+  add(msd::app::AddDevicesCommand);
   add(msd::app::AddRenderCommand);
   add(msd::app::AddSpectrogramCommand);
   try {

@@ -1,0 +1,253 @@
+// `msdsynth play PRESET [--audio-api jack|alsa|pulse] [--device N] [--midi-in NAME|all]
+//  [--buffer FRAMES] [--rate HZ] [--record OUT.wav] [--seconds S]`
+// Live play: the scene runs in the audio callback (engine/host/), this thread reads terminal
+// commands, builds new presets, frees old ones and shows the status line.
+#include <poll.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/commands.h"
+#include "engine/host/audio_engine.h"
+#include "engine/host/audio_stream.h"
+#include "engine/host/midi_input.h"
+#include "engine/host/recorder.h"
+#include "engine/host/stop_signal.h"
+#include "engine/host/terminal_command.h"
+
+namespace msd::app {
+
+namespace {
+
+struct PlayOptions {
+  std::string preset;
+  std::string audioApi = "jack";
+  int device = -1;
+  std::string midiIn = "all";
+  std::string midiApi;  // default: jack with the jack audio API, else alsa
+  int buffer = 256;
+  int rate = 0;
+  std::string record;
+  double seconds = 0;
+  std::string clientName = "msdsynth";
+  bool quiet = false;
+};
+
+std::string StatusLine(const host::EngineStatus& s, std::uint64_t dropped) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "cpu %5.1f%% (max %5.1f%%)  xruns %llu  midi %llu recv %llu drop  guard %llu  "
+                "nan %llu  rec-overruns %llu",
+                100 * s.cpuLoadAvg, 100 * s.cpuLoadMax, (unsigned long long)s.xruns,
+                (unsigned long long)s.midiReceived, (unsigned long long)dropped,
+                (unsigned long long)s.guardEvents, (unsigned long long)s.samplesSanitised,
+                (unsigned long long)s.recorderOverruns);
+  return buf;
+}
+
+// Reads whole lines from stdin without ever blocking the control loop.
+class LineReader {
+ public:
+  // Waits up to timeoutMs for input; returns a complete line when there is one.
+  std::optional<std::string> Poll(int timeoutMs) {
+    if (auto l = TakeLine()) return l;
+    if (eof_) {
+      usleep(timeoutMs * 1000);
+      return std::nullopt;
+    }
+    pollfd p{0, POLLIN, 0};
+    if (poll(&p, 1, timeoutMs) <= 0) return std::nullopt;
+    char buf[512];
+    const ssize_t n = read(0, buf, sizeof buf);
+    if (n <= 0) {
+      if (n == 0 || errno != EINTR) eof_ = true;
+      return std::nullopt;
+    }
+    pending_.append(buf, static_cast<std::size_t>(n));
+    return TakeLine();
+  }
+
+ private:
+  std::optional<std::string> TakeLine() {
+    const auto nl = pending_.find('\n');
+    if (nl == std::string::npos) return std::nullopt;
+    std::string line = pending_.substr(0, nl);
+    pending_.erase(0, nl + 1);
+    return line;
+  }
+  std::string pending_;
+  bool eof_ = false;
+};
+
+int Play(const PlayOptions& o) {
+  host::InstallStopSignals();
+  const bool tty = isatty(2) && !o.quiet;
+  auto scene = LoadScene(o.preset);
+
+  host::AudioStreamOptions ao;
+  ao.api = o.audioApi;
+  ao.device = o.device;
+  ao.sampleRate = o.rate;
+  ao.bufferFrames = o.buffer;
+  ao.clientName = o.clientName;
+  std::unique_ptr<host::AudioStream> stream;
+  try {
+    stream = std::make_unique<host::AudioStream>(ao);
+  } catch (const host::HostError& e) {
+    std::fprintf(stderr, "msdsynth: play: %s\n", e.what());
+    return 1;
+  }
+  const int rate = stream->SampleRate();
+  host::EngineConfig config;
+  config.sampleRate = rate;
+  config.maxBlockFrames = std::max(4096, stream->BufferFrames());
+  config.outputChannels = 2;
+  config.crossfadeFrames = rate / 100;
+  auto makePlayer = [&](std::shared_ptr<const Scene> s) {
+    return std::make_unique<ScenePlayer>(std::move(s), rate, config.maxBlockFrames);
+  };
+  host::AudioEngine engine(config, makePlayer(scene));
+  std::unique_ptr<host::Recorder> recorder;
+  if (!o.record.empty()) {
+    recorder = std::make_unique<host::Recorder>(o.record, rate, config.outputChannels);
+    engine.AttachRecorder(recorder.get());
+  }
+  if (o.seconds > 0)
+    engine.SetFrameLimit(static_cast<std::uint64_t>(std::llround(o.seconds * rate)));
+  auto& terminalMidi = engine.AddMidiSource();  // `note`/`off` typed at the terminal
+
+  host::MidiInputOptions mo;
+  mo.api = !o.midiApi.empty() ? o.midiApi : (o.audioApi == "jack" ? "jack" : "alsa");
+  mo.select = o.midiIn;
+  mo.clientName = mo.api == "jack" ? o.clientName + "-midi" : o.clientName;
+  std::unique_ptr<host::MidiInputs> midi;
+  std::string stopReason;
+  int exitCode = 0;
+  try {
+    midi = std::make_unique<host::MidiInputs>(mo, engine);
+    stream->Start(engine);
+  } catch (const host::HostError& e) {
+    std::fprintf(stderr, "msdsynth: play: %s\n", e.what());
+    midi.reset();
+    stream.reset();
+    if (recorder) recorder->Stop();
+    return 1;
+  }
+  std::fprintf(stderr, "msdsynth: play: %s on %s, %d Hz, %d frames", o.preset.c_str(),
+               o.audioApi.c_str(), rate, stream->BufferFrames());
+  for (const auto& d : midi->Describe()) std::fprintf(stderr, "; MIDI %s", d.c_str());
+  std::fprintf(stderr, "\n");
+
+  const auto start = std::chrono::steady_clock::now();
+  auto lastStatus = start;
+  LineReader stdinLines;
+  std::unique_ptr<ScenePlayer> pendingPlayer;
+  while (stopReason.empty()) {
+    if (host::StopRequested())
+      stopReason = host::StopSignal() == SIGTERM ? "SIGTERM" : "SIGINT";
+    else if (engine.Finished())
+      stopReason = "end of --seconds";
+    else if (host::AudioStream::Failed()) {
+      stopReason = "audio stream lost";
+      std::fprintf(stderr, "%smsdsynth: play: audio stream lost: %s\n", tty ? "\n" : "",
+                   host::AudioStream::FailureText().c_str());
+      exitCode = 1;
+    }
+    if (!stopReason.empty()) break;
+    engine.CollectRetired();
+    if (pendingPlayer && engine.PostPlayer(pendingPlayer)) pendingPlayer.reset();
+    if (auto line = stdinLines.Poll(20)) {
+      try {
+        const host::TerminalCommand c = host::ParseTerminalCommand(*line);
+        using K = host::TerminalCommand::Kind;
+        if (c.kind == K::kScene) {
+          if (!engine.PostCommand(c.scene)) std::fprintf(stderr, "command queue full\n");
+        } else if (c.kind == K::kNoteOn || c.kind == K::kNoteOff) {
+          host::HostMidiEvent e;
+          e.arrivalNs = host::SteadyNowNs();
+          e.status = c.kind == K::kNoteOn ? 0x90 : 0x80;
+          e.data1 = c.note;
+          e.data2 = c.kind == K::kNoteOn ? c.velocity : 0;
+          terminalMidi.TryPush(e);
+        } else if (c.kind == K::kPreset) {
+          // Built here, off the audio thread; handed over at the top of the next loop.
+          pendingPlayer = makePlayer(LoadScene(c.preset));
+          std::fprintf(stderr, "%smsdsynth: play: preset %s\n", tty ? "\n" : "", c.preset.c_str());
+        } else if (c.kind == K::kStatus) {
+          std::fprintf(stderr, "%s\n",
+                       StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str());
+        } else if (c.kind == K::kQuit) {
+          stopReason = "quit";
+        }
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", e.what());
+      }
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (tty && now - lastStatus > std::chrono::milliseconds(250)) {
+      lastStatus = now;
+      std::fprintf(stderr, "\r%s ", StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str());
+    }
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stream->Stop();
+  midi.reset();
+  std::string recordText;
+  if (recorder) {
+    try {
+      recorder->Stop();
+      recordText = ", recorded " + std::to_string(recorder->FramesWritten()) + " frames to " +
+                   recorder->Path();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "msdsynth: play: %s\n", e.what());
+      exitCode = 1;
+    }
+  }
+  const host::EngineStatus s = engine.ReadStatus();
+  std::fprintf(stderr,
+               "%smsdsynth: play: stopped (%s) after %.3f s: frames %llu, callbacks %llu, "
+               "xruns %llu, midi received %llu dropped %llu, guard %llu, sanitised %llu, "
+               "presets %llu, cpu avg %.2f%% max %.2f%%, recorder overruns %llu%s\n",
+               tty ? "\n" : "", stopReason.c_str(), wall, (unsigned long long)s.frames,
+               (unsigned long long)s.callbacks, (unsigned long long)s.xruns,
+               (unsigned long long)s.midiReceived, (unsigned long long)engine.MidiDropped(),
+               (unsigned long long)s.guardEvents, (unsigned long long)s.samplesSanitised,
+               (unsigned long long)s.presetSwitches, 100 * s.cpuLoadAvg, 100 * s.cpuLoadMax,
+               (unsigned long long)s.recorderOverruns, recordText.c_str());
+  return exitCode;
+}
+
+}  // namespace
+
+Runner AddPlayCommand(CLI::App& app) {
+  auto o = std::make_shared<PlayOptions>();
+  CLI::App* cmd = app.add_subcommand("play", "Play a preset live with a MIDI keyboard");
+  cmd->add_option("preset", o->preset, "Bundled preset (additive, granular, scale13) or scene file")
+      ->required();
+  cmd->add_option("--audio-api", o->audioApi, "jack, alsa or pulse")
+      ->check(CLI::IsMember({"jack", "alsa", "pulse"}));
+  cmd->add_option("--device", o->device, "Output device number (see `msdsynth devices`)");
+  cmd->add_option("--midi-in", o->midiIn,
+                  "MIDI inputs to connect: all, none (only msdsynth's own port) or part of a name");
+  cmd->add_option("--midi-api", o->midiApi, "alsa or jack (default: jack on JACK, else alsa)")
+      ->check(CLI::IsMember({"jack", "alsa"}));
+  cmd->add_option("--buffer", o->buffer, "Buffer size in frames")->check(CLI::Range(16, 8192));
+  cmd->add_option("--rate", o->rate, "Sample rate (default: the device's)")
+      ->check(CLI::Range(8000, 384000));
+  cmd->add_option("--record", o->record, "Also record the output to this WAV file");
+  cmd->add_option("--seconds", o->seconds, "Stop after this many seconds of audio")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--client-name", o->clientName, "JACK client / ALSA client name");
+  cmd->add_flag("--quiet", o->quiet, "No status line");
+  return [o] { return Play(*o); };
+}
+
+}  // namespace msd::app

@@ -1,0 +1,14 @@
+# engine/host: the real-time runtime (RtAudio stream, RtMidi input, lock-free queues, recorder).
+add_library(msd_host STATIC
+  audio_engine.cpp
+  audio_stream.cpp
+  midi_input.cpp
+  recorder.cpp
+  rt_probe.cpp
+  stop_signal.cpp
+  terminal_command.cpp
+)
+target_include_directories(msd_host PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(msd_host
+  PUBLIC msd_instruments msd_render_io Threads::Threads
+  PRIVATE PkgConfig::RTAUDIO PkgConfig::RTMIDI ${CMAKE_DL_LIBS})

@@ -1,0 +1,86 @@
+#include "engine/host/terminal_command.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace msd::host {
+
+namespace {
+
+double Number(const std::string& verb, const std::string& text, double lo, double hi) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v))
+    throw std::invalid_argument(verb + ": '" + text + "' is not a number");
+  if (v < lo || v > hi) {
+    std::ostringstream os;
+    os << verb << ": " << text << " is not in " << lo << ".." << hi;
+    throw std::invalid_argument(os.str());
+  }
+  return v;
+}
+
+void Arity(const std::vector<std::string>& w, std::size_t lo, std::size_t hi, const char* usage) {
+  if (w.size() - 1 < lo || w.size() - 1 > hi)
+    throw std::invalid_argument(w[0] + ": usage: " + usage);
+}
+
+}  // namespace
+
+TerminalCommand ParseTerminalCommand(const std::string& line) {
+  std::istringstream in(line.substr(0, line.find('#')));
+  std::vector<std::string> w;
+  for (std::string s; in >> s;) w.push_back(s);
+  TerminalCommand c;
+  if (w.empty()) return c;
+  const std::string& verb = w[0];
+  if (verb == "cc") {
+    Arity(w, 2, 2, "cc NUMBER VALUE");
+    c.kind = TerminalCommand::Kind::kScene;
+    c.scene.kind = SceneCommand::Kind::kControlChange;
+    c.scene.cc = static_cast<std::uint8_t>(Number(verb, w[1], 0, 127));
+    c.scene.value = static_cast<float>(Number(verb, w[2], 0, 127));
+  } else if (verb == "tonic") {
+    Arity(w, 1, 1, "tonic NOTE");
+    c.kind = TerminalCommand::Kind::kScene;
+    c.scene.kind = SceneCommand::Kind::kSetTonic;
+    c.scene.value = static_cast<float>(Number(verb, w[1], 0, 127));
+  } else if (verb == "note" || verb == "off") {
+    Arity(w, 1, verb == "note" ? 2 : 1, verb == "note" ? "note NOTE [VELOCITY]" : "off NOTE");
+    c.kind = verb == "note" ? TerminalCommand::Kind::kNoteOn : TerminalCommand::Kind::kNoteOff;
+    c.note = static_cast<std::uint8_t>(Number(verb, w[1], 0, 127));
+    c.velocity = w.size() > 2 ? static_cast<std::uint8_t>(Number(verb, w[2], 1, 127)) : 100;
+  } else if (verb == "grab" || verb == "move") {
+    Arity(w, 1, 3, "grab|move X [Y [Z]]");
+    c.kind = TerminalCommand::Kind::kScene;
+    c.scene.kind = verb == "grab" ? SceneCommand::Kind::kGrab : SceneCommand::Kind::kMoveGrab;
+    for (std::size_t i = 1; i < w.size(); ++i)
+      c.scene.point[i - 1] = static_cast<float>(Number(verb, w[i], -1e10, 1e10));
+  } else if (verb == "release") {
+    Arity(w, 0, 0, "release");
+    c.kind = TerminalCommand::Kind::kScene;
+    c.scene.kind = SceneCommand::Kind::kRelease;
+  } else if (verb == "preset") {
+    Arity(w, 1, 1, "preset NAME|FILE");
+    c.kind = TerminalCommand::Kind::kPreset;
+    c.preset = w[1];
+  } else if (verb == "status") {
+    c.kind = TerminalCommand::Kind::kStatus;
+  } else if (verb == "quit" || verb == "exit") {
+    c.kind = TerminalCommand::Kind::kQuit;
+  } else {
+    throw std::invalid_argument("unknown command '" + verb +
+                                "' (cc, tonic, note, off, grab, move, release, preset, status, "
+                                "quit)");
+  }
+  return c;
+}
+
+}  // namespace msd::host

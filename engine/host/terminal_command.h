@@ -1,0 +1,28 @@
+// The commands typed at the terminal during `msdsynth play`, one per line:
+//   cc N V          a MIDI control change to the scene (N, V in 0..127)
+//   tonic NOTE      the tonic of the scale (MIDI note, may be fractional)
+//   note N [V]      note on (velocity V, default 100); `off N` note off
+//   grab X [Y [Z]]  grab the model at a point; `move X [Y [Z]]`; `release`
+//   preset NAME     switch to another preset or scene file, crossfaded
+//   status          print the full status line;  quit | exit   stop
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "instruments/scene_player.h"
+
+namespace msd::host {
+
+struct TerminalCommand {
+  enum class Kind { kNone, kScene, kNoteOn, kNoteOff, kPreset, kStatus, kQuit };
+  Kind kind = Kind::kNone;  // kNone: an empty line or a comment
+  SceneCommand scene;       // kScene
+  std::uint8_t note = 0, velocity = 0;
+  std::string preset;  // kPreset
+};
+
+// Any thread. Throws std::invalid_argument with one line, e.g. "cc: value 300 is not in 0..127".
+TerminalCommand ParseTerminalCommand(const std::string& line);
+
+}  // namespace msd::host

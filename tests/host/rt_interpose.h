@@ -1,0 +1,14 @@
+// The counts of tests/host/rt_interpose.cpp: calls made inside the audio callback.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/host/rt_probe.h"
+
+extern "C" {
+struct RtProbeCounts {
+  std::uint64_t callbacks, allocations, frees, mutexLocks;
+};
+RtProbeCounts msd_rt_probe_counts();
+extern MsdRtProbe msd_rt_probe;
+}

@@ -1,0 +1,139 @@
+// The audio callback never allocates or locks: the real AudioEngine::Process with a real
+// ScenePlayer, driven for a whole run with MIDI arriving from another thread, terminal
+// commands, preset switches and recording, under the interposer of rt_interpose.cpp.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/host/audio_engine.h"
+#include "engine/host/recorder.h"
+#include "tests/host/rt_interpose.h"
+
+namespace msd::host {
+namespace {
+
+std::string Scene(const std::string& name) {
+  if (name == "sine") return std::string(MSD_HOST_TEST_DATA) + "/sine.toml";
+  return name;
+}
+
+class RtSafety : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RtSafety, CallbackNeitherAllocatesNorLocks) {
+  constexpr double kRate = 48000;
+  constexpr int kFrames = 64;
+  constexpr int kBlocks = 3000;  // 4 s of audio
+  EngineConfig config;
+  config.sampleRate = kRate;
+  config.maxBlockFrames = 256;
+  auto make = [&] {
+    return std::make_unique<ScenePlayer>(LoadScene(Scene(GetParam())), kRate, 256);
+  };
+  AudioEngine engine(config, make());
+  engine.SetRtProbe(&msd_rt_probe);
+  const std::string wav =
+      (std::filesystem::temp_directory_path() / ("rt_safety_" + GetParam() + ".wav")).string();
+  Recorder recorder(wav, static_cast<int>(kRate), 2);
+  engine.AttachRecorder(&recorder);
+  SpscQueue<HostMidiEvent>& keys = engine.AddMidiSource();
+  SpscQueue<HostMidiEvent>& knobs = engine.AddMidiSource();
+
+  std::atomic<int> block{0};
+  std::atomic<bool> done{false};
+  std::atomic<int> sent{0};
+  // The MIDI input thread: notes and CCs, several per block.
+  std::thread midi([&] {
+    int n = 0;
+    while (!done.load()) {
+      const std::uint8_t note = static_cast<std::uint8_t>(48 + n % 24);
+      HostMidiEvent e{SteadyNowNs(), static_cast<std::uint8_t>(n % 2 ? 0x80 : 0x90), note, 100};
+      if (keys.TryPush(e)) sent.fetch_add(1);
+      HostMidiEvent cc{SteadyNowNs(), 0xB0, 1, static_cast<std::uint8_t>(n % 128)};
+      if (knobs.TryPush(cc)) sent.fetch_add(1);
+      ++n;
+      std::this_thread::sleep_for(std::chrono::microseconds(300));
+    }
+  });
+  // The control thread: commands and two preset switches, built off the audio thread.
+  std::thread control([&] {
+    int switches = 0;
+    while (!done.load()) {
+      engine.CollectRetired();
+      const int b = block.load();
+      if (switches < 2 && b > (switches + 1) * kBlocks / 3) {
+        auto next = make();
+        while (!engine.PostPlayer(next)) engine.CollectRetired();
+        ++switches;
+      }
+      SceneCommand c;
+      c.kind = SceneCommand::Kind::kControlChange;
+      c.cc = 1;
+      c.value = static_cast<float>(b % 128);
+      engine.PostCommand(c);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  });
+
+  std::vector<float> out(kFrames * 2);
+  const RtProbeCounts before = msd_rt_probe_counts();
+  for (int i = 0; i < kBlocks; ++i) {
+    engine.Process(out.data(), kFrames, SteadyNowNs(), false);
+    block.store(i);
+    std::this_thread::sleep_for(std::chrono::microseconds(100));  // let the other threads run
+  }
+  const RtProbeCounts after = msd_rt_probe_counts();
+  done.store(true);
+  midi.join();
+  control.join();
+  // Whatever is still queued reaches the scene in the next blocks.
+  for (int i = 0; i < 50; ++i) engine.Process(out.data(), kFrames, SteadyNowNs(), false);
+  recorder.Stop();
+  const EngineStatus s = engine.ReadStatus();
+
+  EXPECT_EQ(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks));
+  EXPECT_EQ(after.allocations - before.allocations, 0u);
+  EXPECT_EQ(after.frees - before.frees, 0u);
+  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  EXPECT_EQ(s.presetSwitches, 2u);
+  EXPECT_EQ(s.midiReceived, static_cast<std::uint64_t>(sent.load()));
+  EXPECT_EQ(engine.MidiDropped(), 0u);
+  EXPECT_GT(s.midiReceived, 1000u);
+  EXPECT_EQ(s.recorderOverruns, 0u);
+  EXPECT_EQ(recorder.FramesWritten(), static_cast<std::uint64_t>(kBlocks + 50) * kFrames);
+  std::filesystem::remove(wav);
+}
+
+// The probe itself must see what it is meant to catch: a test that cannot fail proves nothing.
+TEST(RtProbe, CountsAllocationAndLockInsideTheCallbackOnly) {
+  const RtProbeCounts a = msd_rt_probe_counts();
+  auto* outside = new int(1);
+  delete outside;
+  const RtProbeCounts b = msd_rt_probe_counts();
+  EXPECT_EQ(b.allocations, a.allocations);
+  msd_rt_probe.enter();
+  // Through volatile pointers, so that the compiler cannot elide the pair.
+  void* (*volatile allocate)(std::size_t) = &std::malloc;
+  void (*volatile release)(void*) = &std::free;
+  release(allocate(100));
+  auto* volatile inside = new std::vector<int>(100);
+  delete inside;
+  pthread_mutex_t m = PTHREAD_MUTEX_INITIALIZER;
+  pthread_mutex_lock(&m);
+  pthread_mutex_unlock(&m);
+  msd_rt_probe.leave();
+  const RtProbeCounts c = msd_rt_probe_counts();
+  EXPECT_GE(c.allocations - b.allocations, 2u);
+  EXPECT_GE(c.frees - b.frees, 2u);
+  EXPECT_EQ(c.mutexLocks - b.mutexLocks, 1u);
+  EXPECT_EQ(c.callbacks - b.callbacks, 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, RtSafety, ::testing::Values("sine"),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace msd::host

@@ -1,0 +1,48 @@
+#include "engine/host/terminal_command.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace msd::host {
+namespace {
+
+using K = TerminalCommand::Kind;
+
+TEST(TerminalCommand, ParsesEachVerb) {
+  TerminalCommand c = ParseTerminalCommand("cc 1 64");
+  EXPECT_EQ(c.kind, K::kScene);
+  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kControlChange);
+  EXPECT_EQ(c.scene.cc, 1);
+  EXPECT_EQ(c.scene.value, 64.0f);
+  c = ParseTerminalCommand("  tonic 62.5  # comment");
+  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kSetTonic);
+  EXPECT_EQ(c.scene.value, 62.5f);
+  c = ParseTerminalCommand("preset granular");
+  EXPECT_EQ(c.kind, K::kPreset);
+  EXPECT_EQ(c.preset, "granular");
+  c = ParseTerminalCommand("note 60");
+  EXPECT_EQ(c.kind, K::kNoteOn);
+  EXPECT_EQ(c.velocity, 100);
+  c = ParseTerminalCommand("grab 0.5 -1");
+  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kGrab);
+  EXPECT_EQ(c.scene.point[1], -1.0f);
+  EXPECT_EQ(ParseTerminalCommand("quit").kind, K::kQuit);
+  EXPECT_EQ(ParseTerminalCommand("").kind, K::kNone);
+}
+
+TEST(TerminalCommand, RefusesBadInputWithOneLine) {
+  EXPECT_THROW(ParseTerminalCommand("cc 1 300"), std::invalid_argument);
+  EXPECT_THROW(ParseTerminalCommand("cc 1"), std::invalid_argument);
+  EXPECT_THROW(ParseTerminalCommand("tonic sixty"), std::invalid_argument);
+  EXPECT_THROW(ParseTerminalCommand("tonic nan"), std::invalid_argument);
+  EXPECT_THROW(ParseTerminalCommand("explode"), std::invalid_argument);
+  try {
+    ParseTerminalCommand("cc 1 300");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "cc: 300 is not in 0..127");
+  }
+}
+
+}  // namespace
+}  // namespace msd::host

@@ -28,7 +28,10 @@ Model<S>::Model(int dims, IntegratorKind integrator, int substeps)
   wallMin_.assign(dims, static_cast<S>(-1e10));
   wallMax_.assign(dims, static_cast<S>(1e10));
   grabTarget_.assign(dims, S(0));
-  guardLimit_ = static_cast<S>(1e12);
+  grabFrom_.assign(dims, S(0));
+  // Below the default walls (±1e10): a mass thrown out must be caught before the walls
+  // clamp it to a finite, harmless-looking 1e10.
+  guardLimit_ = static_cast<S>(1e9);
 }
 
 template <typename S>
@@ -183,6 +186,7 @@ void Model<S>::DeleteMass(int index) {
   for (int& m : m2_) m -= (m > index);
   const size_t row = Row(index);
   for (auto* v : {&pos_, &prev_, &ext_, &force_, &rest_}) EraseAt(*v, row, dims_);
+  if (!vel_.empty()) EraseAt(vel_, row, dims_);  // else the later masses take shifted speeds
   EraseAt(invMass_, index);
   EraseAt(massValue_, index);
   EraseAt(mobile_, index);
@@ -243,7 +247,7 @@ void Model<S>::SetPosition(int mass, int axis, S x) {
 
 template <typename S>
 void Model<S>::SetSpeed(int mass, int axis, S v) {
-  if (!Finite(v)) return;
+  if (!Finite(v) || !mobile_[mass]) return;  // a fixed mass has no speed to take
   const size_t r = Row(mass) + axis;
   prev_[r] = pos_[r] - v / static_cast<S>(substeps_);
   if (!vel_.empty()) vel_[r] = v;
@@ -340,7 +344,7 @@ template <typename S>
 int Model<S>::GrabMass(int mass) {
   if (mass < 0 || mass >= MassCount() || !mobile_[mass]) return -1;
   grabbed_ = mass;
-  for (int a = 0; a < dims_; ++a) grabTarget_[a] = pos_[Row(mass) + a];
+  for (int a = 0; a < dims_; ++a) grabTarget_[a] = grabFrom_[a] = pos_[Row(mass) + a];
   return mass;
 }
 

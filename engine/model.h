@@ -119,7 +119,7 @@ class Model {
   S Length(int link) const;
 
   // ---- Stability guard ---------------------------------------------------------------
-  // A position beyond this magnitude counts as diverged.
+  // A position beyond this magnitude counts as diverged (default 1e9, inside the walls).
   void SetGuardLimit(S limit) { guardLimit_ = limit; }
   std::uint64_t GuardEvents() const { return guardEvents_; }  // masses reset to rest
   int LastGuardMass() const { return lastGuardMass_; }        // index, or -1
@@ -185,6 +185,7 @@ class Model {
 
   int grabbed_ = -1;
   std::vector<S> grabTarget_;
+  std::vector<S> grabFrom_;  // where the held mass was put at the last tick
 
   S guardLimit_;
   std::uint64_t guardEvents_ = 0;

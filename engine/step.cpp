@@ -308,7 +308,10 @@ void Model<S>::ApplyGrab() {
   const S h = S(1) / static_cast<S>(substeps_);
   for (int c = 0; c < dims_; ++c) {
     const S target = std::min(std::max(grabTarget_[c], wallMin_[c]), wallMax_[c]);
-    const S speed = target - pos_[r + c];  // per tick: thrown with it on release
+    // Per tick, from where the hand was a tick ago (not from where the integration left the
+    // mass): thrown with it on release.
+    const S speed = target - grabFrom_[c];
+    grabFrom_[c] = target;
     pos_[r + c] = target;
     prev_[r + c] = target - speed * h;
     if (!vel_.empty()) vel_[r + c] = speed;

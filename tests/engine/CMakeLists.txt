@@ -3,6 +3,11 @@ add_executable(test_engine
   test_oscillator.cpp
   test_frequency_response.cpp
   test_links.cpp
+  test_oriented_scenes.cpp
+  test_masses.cpp
+  test_structure.cpp
+  test_stability.cpp
+  test_descriptors_tuning.cpp
 )
 target_link_libraries(test_engine PRIVATE msd_instruments GTest::gtest_main)
 gtest_discover_tests(test_engine)

@@ -88,8 +88,10 @@ std::string Relative(const std::string& sceneFile, const std::string& path) {
 // frequency_hz (and decay_s) for a mass M to ground at the scene's tick rate.
 void ReadLinkParams(const TomlFields& f, LinkDef& def, double mass, double tickRate) {
   def.name = f.String("name", def.name);
-  def.stiffness = f.Number("stiffness", def.stiffness);
-  def.damping = f.Number("damping", def.damping);
+  // Arrays (one value per axis) are read by per_axis links.
+  auto isArray = [&](const char* key) { return f.Has(key) && f.Node(key)->is_array(); };
+  if (!isArray("stiffness")) def.stiffness = f.Number("stiffness", def.stiffness);
+  if (!isArray("damping")) def.damping = f.Number("damping", def.damping);
   if (f.Has("frequency_hz"))
     def.stiffness =
         tuning::StiffnessForFrequency(f.Number("frequency_hz", 1, 0, tickRate / 2), mass, tickRate);
@@ -248,7 +250,8 @@ class Loader {
 
   void ReadGenerator(const TomlFields& f, const toml::table& t) {
     f.Only({"type", "name", "count", "rows", "cols", "mass", "layout", "box_min", "box_max", "seed",
-            "start", "step", "spacing", "origin", "fixed_ends", "fixed_border", "fixed_corners", "link"});
+            "start", "step", "spacing", "origin", "fixed_ends", "fixed_border", "fixed_corners",
+            "link"});
     GeneratorDef g;
     const std::string type = f.String("type");
     if (type == "chain")
@@ -491,7 +494,17 @@ class Loader {
         (wantsGranular && v.kind != VoiceKind::kGranular) ||
         (m.target == TargetKind::kScaleAmplitude && v.kind != VoiceKind::kScale))
       f.Fail("to", "'" + to + "' is not a parameter of voice '" + v.name + "'");
-    m.axis = Axis(f, "axis", def_.dims, 0);
+    // axis may be an array too (1-based numbers), paired like index.
+    std::vector<int> axes;
+    if (!f.Has("axis") || !f.Node("axis")->is_array()) {
+      axes.push_back(Axis(f, "axis", def_.dims, 0));
+    } else {
+      for (double a : f.Numbers("axis")) {
+        if (a != std::floor(a) || a < 1 || a > def_.dims)
+          f.Fail("axis", "must hold axis numbers from 1 to " + std::to_string(def_.dims));
+        axes.push_back(static_cast<int>(a) - 1);
+      }
+    }
     m.absolute = f.Bool("abs", false);
     const std::vector<double> in = f.Has("in") ? f.Numbers("in") : std::vector<double>{0, 1};
     const std::vector<double> out = f.Has("out") ? f.Numbers("out") : std::vector<double>{0, 1};
@@ -509,11 +522,13 @@ class Loader {
                             m.source == SourceKind::kForce;
     if (massSource) masses = masses_.Resolve(f, "mass");
     std::vector<double> indices = f.Has("index") ? f.Numbers("index") : std::vector<double>{0};
-    if (indices.size() != masses.size() && masses.size() != 1 && indices.size() != 1)
-      f.Fail("index", "needs as many values as 'mass' names");
-    const size_t n = std::max(indices.size(), masses.size());
+    const size_t n = std::max({indices.size(), masses.size(), axes.size()});
+    if ((indices.size() != n && indices.size() != 1) ||
+        (masses.size() != n && masses.size() != 1) || (axes.size() != n && axes.size() != 1))
+      f.Fail("index", "mass, axis and index lists must have the same length (or one value)");
     for (size_t i = 0; i < n; ++i) {
       MappingDef e = m;
+      e.axis = axes[axes.size() == 1 ? 0 : i];
       e.mass = masses[masses.size() == 1 ? 0 : i];
       const double idx = indices[indices.size() == 1 ? 0 : i];
       if (idx != std::floor(idx) || idx < 0 || idx >= capacity)

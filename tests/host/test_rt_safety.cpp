@@ -132,7 +132,8 @@ TEST(RtProbe, CountsAllocationAndLockInsideTheCallbackOnly) {
   EXPECT_EQ(c.callbacks - b.callbacks, 1u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, RtSafety, ::testing::Values("sine"),
+INSTANTIATE_TEST_SUITE_P(Scenes, RtSafety,
+                         ::testing::Values("sine", "additive", "granular", "scale13"),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

@@ -1,0 +1,180 @@
+#!/usr/bin/env bash
+# End-to-end tests of `msdsynth play` on a real JACK server (dummy backend, no audio hardware;
+# works as root in CI). Each mode starts its own uniquely named server and cleans up on exit.
+#
+#   run_e2e.sh notes    notes at known times -> spectrogram partials at the expected times;
+#                       preset switches from the terminal; allocation/lock probe on the JACK
+#                       thread; the recording's length
+#   run_e2e.sh flood    >= 1000 MIDI events/s for 10 s at 128 frames: 0 xruns, 0 lost events,
+#                       a recording as long as the run
+#   run_e2e.sh latency  MIDI-in -> sound-out latency at 64 and 256 frames (medians printed;
+#                       MSD_LATENCY_OUT=FILE also writes them there)
+#
+# Needs MSDSYNTH, JACK_TEST_CLIENT, CHECK_RECORDING and RT_PROBE (set by ctest).
+set -euo pipefail
+mode=${1:?usage: run_e2e.sh notes|flood|latency}
+: "${MSDSYNTH:?}" "${JACK_TEST_CLIENT:?}" "${CHECK_RECORDING:?}" "${RT_PROBE:?}"
+command -v jackd >/dev/null || { echo "e2e: jackd not installed (Debian: jackd2)"; exit 1; }
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/msd-e2e-$mode.XXXXXX")
+export JACK_NO_AUDIO_RESERVATION=1
+export JACK_DEFAULT_SERVER="msd-e2e-$mode-$$"
+export MSD_PRESETS="$(cd "$(dirname "$0")/../.." && pwd)/presets"
+jack_pid="" msd_pid=""
+rate=48000
+
+cleanup() {
+  local rc=$?
+  exec 3>&- 2>/dev/null || true
+  [ -n "$msd_pid" ] && kill "$msd_pid" 2>/dev/null || true
+  [ -n "$jack_pid" ] && kill "$jack_pid" 2>/dev/null || true
+  wait 2>/dev/null || true
+  if [ $rc -ne 0 ]; then
+    echo "--- e2e $mode failed; logs in $work"
+    for f in "$work"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -20 "$f"; }; done
+  else
+    rm -rf "$work"
+  fi
+  exit $rc
+}
+trap cleanup EXIT INT TERM
+
+fail() { echo "FAIL: $*"; exit 1; }
+ok() { echo "ok: $*"; }
+
+start_jack() {  # PERIOD
+  jackd -n "$JACK_DEFAULT_SERVER" -d dummy -r $rate -p "$1" >"$work/jackd-$1.log" 2>&1 &
+  jack_pid=$!
+  for _ in $(seq 100); do
+    jack_lsp >/dev/null 2>&1 && return 0
+    kill -0 "$jack_pid" 2>/dev/null || fail "jackd exited: $(tail -3 "$work/jackd-$1.log")"
+    sleep 0.1
+  done
+  fail "jackd did not start"
+}
+
+stop_jack() {
+  kill "$jack_pid" 2>/dev/null || true
+  wait "$jack_pid" 2>/dev/null || true
+  jack_pid=""
+}
+
+# start_msd PRESET SECONDS PERIOD [extra play options]: stdin is fd 3 (a FIFO), stderr a log.
+start_msd() {
+  local preset=$1 seconds=$2 period=$3
+  shift 3
+  rm -f "$work/cmd"
+  mkfifo "$work/cmd"
+  LD_PRELOAD="$RT_PROBE" MSD_RT_PROBE_REPORT="$work/probe.txt" \
+    "$MSDSYNTH" play "$preset" --audio-api jack --midi-in none --buffer "$period" \
+    --record "$work/out.wav" --seconds "$seconds" --quiet "$@" <"$work/cmd" 2>"$work/msd.log" &
+  msd_pid=$!
+  exec 3>"$work/cmd"
+  for _ in $(seq 100); do
+    jack_lsp 2>/dev/null | grep -q '^msdsynth-midi:midi_in$' && return 0
+    kill -0 "$msd_pid" 2>/dev/null || fail "msdsynth exited: $(cat "$work/msd.log")"
+    sleep 0.1
+  done
+  fail "msdsynth's MIDI port did not appear"
+}
+
+wait_msd() {
+  local rc=0
+  wait "$msd_pid" || rc=$?
+  msd_pid=""
+  exec 3>&-
+  [ $rc -eq 0 ] || fail "msdsynth exited with $rc: $(tail -3 "$work/msd.log")"
+  summary=$(grep 'stopped (' "$work/msd.log") || fail "no summary line from msdsynth"
+  echo "msdsynth: ${summary#*play: }"
+}
+
+field() {  # NAME TEXT: the number after NAME
+  sed -n "s/.*$1 \([0-9.]*\).*/\1/p" <<<"$2" | head -1
+}
+
+check_probe() {
+  local probe
+  probe=$(cat "$work/probe.txt" 2>/dev/null) || fail "no report from the RT probe"
+  echo "rt probe on the JACK thread: $probe"
+  [ "$(field callbacks "$probe")" -gt 1000 ] || fail "the probe saw too few callbacks"
+  [ "$(field allocations "$probe")" = 0 ] || fail "the callback allocated"
+  [ "$(field frees "$probe")" = 0 ] || fail "the callback freed memory"
+  [ "$(field mutex_locks "$probe")" = 0 ] || fail "the callback locked a mutex"
+  ok "no allocation, free or mutex lock inside the callback on the JACK thread"
+}
+
+case "$mode" in
+notes)
+  start_jack 128
+  start_msd sine 8 128
+  # Three notes at known JACK frames (times from the client's start).
+  "$JACK_TEST_CLIENT" --to msdsynth-midi:midi_in \
+    --notes "0.2:69:100:0.8,1.6:76:100:0.8,3.0:81:100:0.8" >"$work/client.log"
+  cat "$work/client.log"
+  [ "$(field sent "$(cat "$work/client.log")")" = 6 ] || fail "the client did not send 6 events"
+  # Two preset switches from the terminal, after the notes: built off the audio thread.
+  echo "preset scale13" >&3
+  sleep 0.4
+  echo "cc 1 100" >&3
+  echo "preset sine" >&3
+  wait_msd
+  [ "$(field 'midi received' "$summary")" = 6 ] || fail "msdsynth did not receive the 6 events"
+  [ "$(field presets "$summary")" = 2 ] || fail "the two preset switches did not happen"
+  "$CHECK_RECORDING" frames "$work/out.wav" $((8 * rate))
+  # Relative to the first onset: A4, E5, A5 at 0, 1.4 and 2.8 s, 0.8 s each.
+  "$CHECK_RECORDING" notes "$work/out.wav" "0:440:0.8,1.4:659.26:0.8,2.8:880:0.8"
+  check_probe
+  ;;
+flood)
+  start_jack 128
+  start_msd additive 13 128
+  echo status >&3
+  "$JACK_TEST_CLIENT" --to msdsynth-midi:midi_in --flood 1200 --seconds 10 >"$work/client.log"
+  echo status >&3
+  cat "$work/client.log"
+  sent=$(field sent "$(cat "$work/client.log")")
+  [ "$sent" -ge 10000 ] || fail "the client sent only $sent events"
+  [ "$(field write_failures "$(cat "$work/client.log")")" = 0 ] || fail "JACK MIDI writes failed"
+  [ "$(field xruns "$(cat "$work/client.log")")" = 0 ] || fail "the JACK server had xruns during the flood"
+  ok "$sent events in 10 s, no server xrun during the flood"
+  wait_msd
+  mapfile -t st < <(grep '^cpu' "$work/msd.log")
+  [ ${#st[@]} -eq 2 ] || fail "no status lines around the flood"
+  x0=$(field xruns "${st[0]}") x1=$(field xruns "${st[1]}")
+  [ "$x0" = "$x1" ] || fail "msdsynth counted $((x1 - x0)) xruns during the flood"
+  ok "msdsynth counted 0 xruns during the flood ($x1 in the whole run, start-up included)"
+  [ "$(field 'midi received' "$summary")" = "$sent" ] || fail "msdsynth received $(field 'midi received' "$summary") of $sent events"
+  [ "$(field dropped "$summary")" = 0 ] || fail "msdsynth dropped events"
+  ok "all $sent events reached the scene, 0 dropped"
+  [ "$(field 'recorder overruns' "$summary")" = 0 ] || fail "the recorder overran"
+  "$CHECK_RECORDING" frames "$work/out.wav" $((13 * rate))
+  wall=$(sed -n 's/.*after \([0-9.]*\) s.*/\1/p' <<<"$summary")
+  awk -v w="$wall" 'BEGIN { exit !(w > 12.5 && w < 14.0) }' || fail "the run took $wall s for 13 s of audio"
+  ok "13 s recorded in $wall s of wall time: no gap"
+  check_probe
+  ;;
+latency)
+  out=${MSD_LATENCY_OUT:-/dev/null}
+  : >"$out"
+  for period in 64 256; do
+    start_jack "$period"
+    start_msd sine 10 "$period"
+    "$JACK_TEST_CLIENT" --to msdsynth-midi:midi_in --capture "msdsynth:outport 0" \
+      --latency 16 --period 0.5 >"$work/client-$period.log"
+    wait_msd
+    stop_jack
+    log=$(cat "$work/client-$period.log")
+    med=$(field latency_median_frames "$log")
+    valid=$(field latency_valid "$log")
+    echo "latency at $period frames: median $med frames ($(field latency_median_ms "$log") ms)," \
+      "min $(field latency_min_frames "$log"), max $(field latency_max_frames "$log")," \
+      "$valid of 16 notes; JACK playback latency $(field playback_latency_frames "$log") frames"
+    echo "$period $med $(field latency_median_ms "$log") $(field latency_min_frames "$log") $(field latency_max_frames "$log") $valid $(field playback_latency_frames "$log")" >>"$out"
+    [ "$valid" -ge 12 ] || fail "only $valid of 16 onsets measured at $period frames"
+    awk -v m="$med" -v p="$period" 'BEGIN { exit !(m >= 0 && m <= 3 * p) }' ||
+      fail "median latency $med frames is over 3 periods of $period"
+  done
+  ;;
+*) fail "unknown mode $mode" ;;
+esac
+echo "e2e $mode: all checks passed"

@@ -1,0 +1,16 @@
+# The instruments' end-to-end tests: each bundled preset rendered through RenderOffline (the
+# live callback path), its spectrogram checked against a golden in tests/golden/, and the
+# behaviour the report describes for it (§5.1.2, §5.1.3, §5.3.2).
+add_executable(test_instruments
+  instrument_render.cpp
+  golden_spectrogram.cpp
+  test_golden.cpp
+  test_additive.cpp
+  test_granular.cpp
+  test_scale13.cpp
+  test_render_invariance.cpp
+)
+target_link_libraries(test_instruments PRIVATE msd_render GTest::gtest GTest::gtest_main)
+# Presets and goldens are read from the source tree, never from the environment.
+target_compile_definitions(test_instruments PRIVATE MSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_instruments DISCOVERY_TIMEOUT 30)

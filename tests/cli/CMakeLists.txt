@@ -1,0 +1,17 @@
+# Tests that run the built `msdsynth` binary against the command-line contract of DESIGN.md.
+if(NOT TARGET msdsynth)
+  message(STATUS "tests/cli: msdsynth is not in MSD_AREAS, so its tests are not built")
+  return()
+endif()
+add_executable(test_cli
+  test_simulate.cpp
+  test_examples.cpp
+)
+target_link_libraries(test_cli PRIVATE GTest::gtest_main)
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_cli PRIVATE
+  MSD_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MSD_EXAMPLES="${PROJECT_SOURCE_DIR}/presets/examples")
+add_dependencies(test_cli msdsynth)
+# The binary under test comes in through the environment (cli_util.h reads MSDSYNTH).
+gtest_discover_tests(test_cli PROPERTIES ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>")

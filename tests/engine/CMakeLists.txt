@@ -1,4 +1,8 @@
 # Engine tests: the physics of the report's chapter 4 against hand-derived and analytic values.
+if(NOT TARGET msd_instruments)
+  message(STATUS "tests/engine: msd_instruments is not in MSD_AREAS, so its tests are not built")
+  return()
+endif()
 add_executable(test_engine
   test_oscillator.cpp
   test_frequency_response.cpp

@@ -8,6 +8,10 @@ namespace msd::render {
 OfflineRenderResult RenderOffline(std::shared_ptr<const Scene> scene,
                                   const OfflineRenderOptions& o) {
   ScenePlayer player(std::move(scene), o.sampleRate, o.blockFrames);
+  return RenderOffline(player, o);
+}
+
+OfflineRenderResult RenderOffline(ScenePlayer& player, const OfflineRenderOptions& o) {
   if (o.tickObserver) player.SetTickObserver(o.tickObserver);
   OfflineRenderResult r;
   r.channels = player.Channels();

@@ -33,5 +33,8 @@ struct OfflineRenderResult {
 // Throws std::runtime_error (scene or sound-file problems).
 OfflineRenderResult RenderOffline(std::shared_ptr<const Scene> scene,
                                   const OfflineRenderOptions& options);
+// The same on a player already built at options.sampleRate and blockFrames, from where
+// it stands (so a benchmark can leave loading out of the timing).
+OfflineRenderResult RenderOffline(ScenePlayer& player, const OfflineRenderOptions& options);
 
 }  // namespace msd::render

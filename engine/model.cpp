@@ -80,7 +80,10 @@ void Model<S>::Reserve(int masses, int links) {
   mobile_.reserve(masses);
   massId_.reserve(masses);
   massName_.reserve(masses);
-  for (auto* v : {&m1_, &m2_, &linear_, &general_, &linkId_}) v->reserve(links);
+  for (auto* v : {&m1_, &m2_, &linkId_}) v->reserve(links);
+  linkPlan_.reserve(links);
+  mobileRuns_.reserve(static_cast<size_t>(masses) + 1);
+  fixedMasses_.reserve(masses);
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) v->reserve(links);
   dir_.reserve(static_cast<size_t>(links) * dims_);
   kind_.reserve(links);
@@ -110,6 +113,7 @@ int Model<S>::AddMass(const MassDef& def) {
   massId_.push_back(nextMassId_);
   massName_.push_back(def.name);
   ResizeScratch();
+  planDirty_ = true;
   return nextMassId_++;
 }
 
@@ -197,6 +201,7 @@ void Model<S>::DeleteMass(int index) {
   else if (grabbed_ > index)
     --grabbed_;
   ResizeScratch();
+  planDirty_ = true;
 }
 
 template <typename S>
@@ -233,7 +238,9 @@ bool Model<S>::Finite(S v) {
 
 template <typename S>
 void Model<S>::AddForce(int mass, int axis, S f) {
-  if (Finite(f)) ext_[Row(mass) + axis] += f;
+  if (!Finite(f)) return;
+  ext_[Row(mass) + axis] += f;
+  extPending_ = true;
 }
 
 template <typename S>
@@ -262,6 +269,7 @@ void Model<S>::SetMass(int mass, S m) {
 
 template <typename S>
 void Model<S>::SetMobile(int mass, bool mobile) {
+  if (mobile_[mass] != (mobile ? 1 : 0)) planDirty_ = true;
   mobile_[mass] = mobile ? 1 : 0;
   invMass_[mass] = mobile ? S(1) / massValue_[mass] : S(0);
   if (!mobile) {
@@ -398,12 +406,8 @@ void Model<S>::Classify(int link) {
 
 template <typename S>
 void Model<S>::RebuildGroups() {
-  // Capacity was reserved with the links, so a rebuild on the audio thread does not allocate.
-  linear_.clear();
-  general_.clear();
-  linear_.reserve(m1_.capacity());
-  general_.reserve(m1_.capacity());
-  for (int l = 0; l < LinkCount(); ++l) (isLinear_[l] ? linear_ : general_).push_back(l);
+  // The plan is rebuilt at the next Step (plan.cpp); within reserved capacity, allocation-free.
+  planDirty_ = true;
 }
 
 template <typename S>

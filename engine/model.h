@@ -129,12 +129,23 @@ class Model {
   std::span<const S> Positions() const { return pos_; }
   std::span<const S> Forces() const { return force_; }
 
+  // ---- Performance -------------------------------------------------------------------
+  // Bytes held by the model's arrays (capacities, names' heap storage). Any thread that
+  // does not mutate the model at the same time.
+  size_t MemoryBytes() const;
+  // Debug switch: with false, every link runs through the general kernel and every mass
+  // through the plain per-mass loop, so a benchmark can show what specialisation gains.
+  // Same physics either way, up to rounding order. Audio thread (owner).
+  void SetSpecialisedKernels(bool on) { specialised_ = on; }
+  bool SpecialisedKernels() const { return specialised_; }
+
  private:
   friend struct ModelKernels;
   size_t Row(int mass) const { return static_cast<size_t>(mass) * dims_; }
   bool Finite(S v);  // counts a refusal when v is not finite
   void Classify(int link);
-  void RebuildGroups();
+  void RebuildGroups();  // marks the plan for a rebuild
+  void BuildPlan();      // plan.cpp
   void ResizeScratch();
   void StepMsd(S h);
   void StepCentredDamping(S h);
@@ -169,9 +180,8 @@ class Model {
   std::vector<S> k_, d_, d2_, p_, l0_, lMin_, lMax_, prevL_;
   std::vector<S> dir_;  // unit vectors, Dims() per link (zero for plain and table links)
   std::vector<std::shared_ptr<const ForceTable>> table_;
-  // Links grouped by the kernel they need, so a plain linear link skips Pow, limits and
-  // projection (STYLE.md 7). Rebuilt only when a link changes group.
-  std::vector<int> linear_, general_;
+  // 1 for a plain link with P = 1, no limits and no ground damping: it skips Pow, limits and
+  // projection (STYLE.md 7).
   std::vector<std::uint8_t> isLinear_;
   // Links: cold.
   std::vector<int> linkId_;
@@ -186,6 +196,27 @@ class Model {
   int grabbed_ = -1;
   std::vector<S> grabTarget_;
   std::vector<S> grabFrom_;  // where the held mass was put at the last tick
+
+  // The tick compiled to its cheapest kernels (plan.cpp, issue 6): link segments in link
+  // order, mobile runs and fixed masses. Rebuilt at the next Step after a structural change
+  // or a change of a link's group; within reserved capacity it does not allocate.
+  enum class SegmentKind : std::uint8_t {
+    kRun,     // linear links l, l+1, ... joining masses b+j and b+j+offset: stride 1
+    kGather,  // linear links with arbitrary ends
+    kGeneral  // kinds, P, limits, ground damping, tables
+  };
+  struct LinkSegment {
+    int first, count;  // link indices [first, first + count)
+    int base, offset;  // kRun: mass 1 of link first + j is base + j, mass 2 is that + offset
+    SegmentKind kind;
+  };
+  std::vector<LinkSegment> linkPlan_;
+  std::vector<int> mobileRuns_;  // [begin, end) pairs of mass indices
+  std::vector<int> fixedMasses_;
+  bool planDirty_ = true;
+  bool extPending_ = false;   // a force message waits in ext_
+  bool guardSuspect_ = true;  // the tick's mass stage saw a position the guard must check
+  bool specialised_ = true;
 
   S guardLimit_;
   std::uint64_t guardEvents_ = 0;

@@ -9,13 +9,73 @@
 namespace msd {
 
 struct ModelKernels {
-  // kDim > 0 fixes the width at compile time (1, 2, 3); kDim == 0 loops over dims.
+  // kDim > 0 fixes the width at compile time (1, 2, 3, 13); kDim == 0 loops over dims.
   // kVelocity: damping uses dL/dt from the masses' velocities instead of L[n] - L[n-1].
 
-  // Plain links with P = 1, no limits and no ground damping: eqs. 4.11-4.17 and nothing else.
+  // A run of plain linear links (plan.cpp): link first + j joins masses base + j and
+  // base + j + offset, so every access is stride 1 and the compiler vectorises it. Per tile,
+  // the forces F·d go to a small buffer, then onto the masses in the order the general path
+  // adds them (link order), so both paths give the same sums.
+  template <int kDim, bool kVelocity, bool kUpdatePrev, typename S>
+  static void RunLinks(Model<S>& m, const typename Model<S>::LinkSegment& seg,
+                       const S* __restrict pos, const S* __restrict vel, S* force, S invH) {
+    const int dims = kDim > 0 ? kDim : m.dims_;
+    constexpr int kTile = kDim > 0 && kDim <= 4 ? 256 : 32;
+    S fd[kTile * (kDim > 0 ? kDim : kMaxDims)];
+    const size_t shift = static_cast<size_t>(seg.offset) * dims;
+    for (int t0 = 0; t0 < seg.count; t0 += kTile) {
+      const int n = std::min(kTile, seg.count - t0);
+      const size_t row = static_cast<size_t>(seg.base + t0) * dims;
+      const S* __restrict a = pos + row;
+      const S* __restrict b = pos + row + shift;
+      const int l = seg.first + t0;
+      const S* __restrict k = m.k_.data() + l;
+      const S* __restrict dmp = m.d_.data() + l;
+      const S* __restrict l0 = m.l0_.data() + l;
+      S* __restrict prevL = m.prevL_.data() + l;
+      for (int j = 0; j < n; ++j) {
+        S d[kDim > 0 ? kDim : kMaxDims];
+        S sq = 0;
+        for (int c = 0; c < dims; ++c) {
+          d[c] = a[j * dims + c] - b[j * dims + c];
+          sq += d[c] * d[c];
+        }
+        // eq. 4.13-4.14; in 1-D sqrt(d·d) is |d| (exact in binary floating point).
+        const S L = kDim == 1 ? std::abs(d[0]) : std::sqrt(sq);
+        S dL;
+        if constexpr (kVelocity) {
+          const S* va = vel + row + static_cast<size_t>(j) * dims;
+          const S* vb = va + shift;
+          S dot = 0;
+          for (int c = 0; c < dims; ++c) dot += d[c] * (va[c] - vb[c]);
+          dL = dot / (L > S(0) ? L : S(1));
+        } else {
+          dL = (L - prevL[j]) * invH;  // eq. 4.10
+        }
+        const bool active = L > S(0);
+        const S F = (k[j] * (L - l0[j]) + dmp[j] * dL) / (active ? L : S(1));  // eq. 4.11
+        for (int c = 0; c < dims; ++c) fd[j * dims + c] = active ? F * d[c] : S(0);
+        if constexpr (kUpdatePrev) prevL[j] = L;
+      }
+      // eq. 4.12: -F·d on mass 1, +F·d on mass 2. For mass i the link that adds to it as
+      // mass 2 (i - offset) comes before the one that subtracts as mass 1 when offset > 0.
+      S* fa = force + row;  // fa and fb overlap when |offset| < n: no __restrict
+      S* fb = force + row + shift;
+      const int comps = n * dims;
+      if (seg.offset > 0) {
+        for (int c = 0; c < comps; ++c) fb[c] += fd[c];
+        for (int c = 0; c < comps; ++c) fa[c] -= fd[c];
+      } else {
+        for (int c = 0; c < comps; ++c) fa[c] -= fd[c];
+        for (int c = 0; c < comps; ++c) fb[c] += fd[c];
+      }
+    }
+  }
+
+  // Plain links with P = 1, no limits and no ground damping, any ends: eqs. 4.11-4.17.
   template <int kDim, bool kVelocity, typename S>
-  static void LinearLinks(Model<S>& m, const S* pos, const S* vel, S* force, S invH,
-                          bool updatePrevLength) {
+  static void LinearLinks(Model<S>& m, int first, int last, const S* pos, const S* vel, S* force,
+                          S invH, bool updatePrevLength) {
     const int dims = kDim > 0 ? kDim : m.dims_;
     const int* m1 = m.m1_.data();
     const int* m2 = m.m2_.data();
@@ -24,7 +84,7 @@ struct ModelKernels {
     const S* l0 = m.l0_.data();
     S* prevL = m.prevL_.data();
     S d[kDim > 0 ? kDim : kMaxDims];
-    for (int l : m.linear_) {
+    for (int l = first; l < last; ++l) {
       const S* a = pos + static_cast<size_t>(m1[l]) * dims;
       const S* b = pos + static_cast<size_t>(m2[l]) * dims;
       S sq = 0;
@@ -32,7 +92,7 @@ struct ModelKernels {
         d[c] = a[c] - b[c];
         sq += d[c] * d[c];
       }
-      const S L = std::sqrt(sq);  // eq. 4.13-4.14
+      const S L = kDim == 1 ? std::abs(d[0]) : std::sqrt(sq);  // eq. 4.13-4.14
       if (L > S(0)) {
         S dL;
         if constexpr (kVelocity) {
@@ -58,11 +118,11 @@ struct ModelKernels {
 
   // Every other link: kinds, power P, limits, ground damping, tables.
   template <int kDim, bool kVelocity, typename S>
-  static void GeneralLinks(Model<S>& m, const S* pos, const S* prev, const S* vel, S* force, S invH,
-                           bool updatePrevLength) {
+  static void GeneralLinks(Model<S>& m, int first, int last, const S* pos, const S* prev,
+                           const S* vel, S* force, S invH, bool updatePrevLength) {
     const int dims = kDim > 0 ? kDim : m.dims_;
     S d[kDim > 0 ? kDim : kMaxDims];
-    for (int l : m.general_) {
+    for (int l = first; l < last; ++l) {
       const int i1 = m.m1_[l], i2 = m.m2_[l];
       const size_t r1 = static_cast<size_t>(i1) * dims, r2 = static_cast<size_t>(i2) * dims;
       const S* a = pos + r1;
@@ -105,7 +165,8 @@ struct ModelKernels {
           spring = 0;  // sgn(0) = 0, also for P < 0
         } else {
           // eq. 4.19: sgn(L - L0) K |L - L0|^P
-          spring = m.k_[l] * std::copysign(std::pow(std::abs(e), m.p_[l]), e);  // K may be < 0
+          // (K may be negative, as in the Cooper & Maddock pair of eq. 4.20.)
+          spring = m.k_[l] * std::copysign(std::pow(std::abs(e), m.p_[l]), e);
         }
         const S F = (spring + m.d_[l] * dL) / L;
         for (int c = 0; c < dims; ++c) {
@@ -126,13 +187,35 @@ struct ModelKernels {
     }
   }
 
+  // The plan's segments in link order, each with its kernel.
   template <int kDim, bool kVelocity, typename S>
   static void Links(Model<S>& m, const S* pos, const S* prev, const S* vel, S invH,
                     bool updatePrevLength) {
     S* force = m.force_.data();
-    LinearLinks<kDim, kVelocity>(m, pos, vel, force, invH, updatePrevLength);
-    if (!m.general_.empty())
-      GeneralLinks<kDim, kVelocity>(m, pos, prev, vel, force, invH, updatePrevLength);
+    if (!m.specialised_) {  // debug switch: everything through the general kernel
+      GeneralLinks<kDim, kVelocity>(m, 0, m.LinkCount(), pos, prev, vel, force, invH,
+                                    updatePrevLength);
+      return;
+    }
+    using Kind = typename Model<S>::SegmentKind;
+    for (const auto& seg : m.linkPlan_) {
+      switch (seg.kind) {
+        case Kind::kRun:
+          if (updatePrevLength)
+            RunLinks<kDim, kVelocity, true>(m, seg, pos, vel, force, invH);
+          else
+            RunLinks<kDim, kVelocity, false>(m, seg, pos, vel, force, invH);
+          break;
+        case Kind::kGather:
+          LinearLinks<kDim, kVelocity>(m, seg.first, seg.first + seg.count, pos, vel, force, invH,
+                                       updatePrevLength);
+          break;
+        case Kind::kGeneral:
+          GeneralLinks<kDim, kVelocity>(m, seg.first, seg.first + seg.count, pos, prev, vel, force,
+                                        invH, updatePrevLength);
+          break;
+      }
+    }
   }
 
   template <bool kVelocity, typename S>
@@ -145,12 +228,15 @@ struct ModelKernels {
         return Links<2, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
       case 3:
         return Links<3, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
+      case 13:  // the evolving scale of §5.3.2
+        return Links<13, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
       default:
         return Links<0, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
     }
   }
 
-  // eq. 4.5-4.7 with Te = h: x[n+1] = h^2 F/M + 2 x[n] - x[n-1], then the walls.
+  // eq. 4.5-4.7 with Te = h: x[n+1] = h^2 F/M + 2 x[n] - x[n-1], then the walls. The general
+  // path: one mass at a time.
   template <int kDim, typename S>
   static void MsdMasses(Model<S>& m, S h2, const S* prev, S* next) {
     const int dims = kDim > 0 ? kDim : m.dims_;
@@ -173,17 +259,83 @@ struct ModelKernels {
     }
   }
 
+  // The same over the plan's mobile runs, branch free, with the guard's test folded in:
+  // returns true when some position is not finite or beyond the guard's limit. In place
+  // (next == prev) it reads and writes through one pointer, so the compiler vectorises it.
+  template <int kDim, bool kInPlace, typename S>
+  static bool MsdMassRunsImpl(Model<S>& m, S h2, const S* __restrict prevIn, S* __restrict out) {
+    const int dims = kDim > 0 ? kDim : m.dims_;
+    const S* __restrict pos = m.pos_.data();
+    const S* __restrict force = m.force_.data();
+    const S* __restrict invMass = m.invMass_.data();
+    const S* prev = kInPlace ? out : prevIn;
+    S lo[kDim > 0 ? kDim : kMaxDims], hi[kDim > 0 ? kDim : kMaxDims];
+    for (int c = 0; c < dims; ++c) lo[c] = m.wallMin_[c], hi[c] = m.wallMax_[c];
+    const S limit = m.guardLimit_;
+    unsigned bad = 0;
+    const int* runs = m.mobileRuns_.data();
+    const size_t runCount = m.mobileRuns_.size();
+    for (size_t r = 0; r < runCount; r += 2) {
+      const int end = runs[r + 1];
+      for (int i = runs[r]; i < end; ++i) {
+        const size_t row = static_cast<size_t>(i) * dims;
+        const S w = invMass[i] * h2;
+        for (int c = 0; c < dims; ++c) {
+          S x = force[row + c] * w + S(2) * pos[row + c] - prev[row + c];
+          x = std::min(std::max(x, lo[c]), hi[c]);
+          out[row + c] = x;
+          bad |= static_cast<unsigned>(!(std::abs(x) <= limit));
+        }
+      }
+    }
+    for (int i : m.fixedMasses_) {  // a fixed mass never moves
+      const size_t row = static_cast<size_t>(i) * dims;
+      for (int c = 0; c < dims; ++c) {
+        out[row + c] = pos[row + c];
+        bad |= static_cast<unsigned>(!(std::abs(pos[row + c]) <= limit));
+      }
+    }
+    return bad != 0;
+  }
+
+  template <int kDim, typename S>
+  static bool MsdMassRuns(Model<S>& m, S h2, const S* prev, S* next) {
+    if (prev == next)
+      return MsdMassRunsImpl<kDim, true>(m, h2, static_cast<const S*>(nullptr), next);
+    return MsdMassRunsImpl<kDim, false>(m, h2, prev, next);
+  }
+
+  // Returns true when the guard must look (always on the general path).
   template <typename S>
-  static void DispatchMsdMasses(Model<S>& m, S h2, const S* prev, S* next) {
+  static bool DispatchMsdMasses(Model<S>& m, S h2, const S* prev, S* next) {
+    if (!m.specialised_) {
+      switch (m.dims_) {
+        case 1:
+          MsdMasses<1>(m, h2, prev, next);
+          break;
+        case 2:
+          MsdMasses<2>(m, h2, prev, next);
+          break;
+        case 3:
+          MsdMasses<3>(m, h2, prev, next);
+          break;
+        default:
+          MsdMasses<0>(m, h2, prev, next);
+          break;
+      }
+      return true;
+    }
     switch (m.dims_) {
       case 1:
-        return MsdMasses<1>(m, h2, prev, next);
+        return MsdMassRuns<1>(m, h2, prev, next);
       case 2:
-        return MsdMasses<2>(m, h2, prev, next);
+        return MsdMassRuns<2>(m, h2, prev, next);
       case 3:
-        return MsdMasses<3>(m, h2, prev, next);
+        return MsdMassRuns<3>(m, h2, prev, next);
+      case 13:
+        return MsdMassRuns<13>(m, h2, prev, next);
       default:
-        return MsdMasses<0>(m, h2, prev, next);
+        return MsdMassRuns<0>(m, h2, prev, next);
     }
   }
 };
@@ -191,7 +343,11 @@ struct ModelKernels {
 template <typename S>
 void Model<S>::EvalForces(const S* pos, const S* prev, const S* vel, S invH,
                           bool updatePrevLength) {
-  std::copy(ext_.begin(), ext_.end(), force_.begin());  // messages add to the tick's forces
+  // Messages add to the tick's forces; without any, the forces start from zero.
+  if (extPending_)
+    std::copy(ext_.begin(), ext_.end(), force_.begin());
+  else
+    std::fill(force_.begin(), force_.end(), S(0));
   if (vel)
     ModelKernels::DispatchLinks<true>(*this, pos, prev, vel, invH, updatePrevLength);
   else
@@ -213,7 +369,7 @@ template <typename S>
 void Model<S>::StepMsd(S h) {
   EvalForces(pos_.data(), prev_.data(), nullptr, S(1) / h, true);
   // x[n+1] is written over x[n-1], which it no longer needs; then the two rows swap roles.
-  ModelKernels::DispatchMsdMasses(*this, h * h, prev_.data(), prev_.data());
+  guardSuspect_ = ModelKernels::DispatchMsdMasses(*this, h * h, prev_.data(), prev_.data());
   pos_.swap(prev_);
 }
 
@@ -227,7 +383,7 @@ void Model<S>::StepCentredDamping(S h) {
   ModelKernels::DispatchMsdMasses(*this, h * h, prev_.data(), x0_.data());
   for (size_t r = 0; r < pos_.size(); ++r) v0_[r] = (x0_[r] - prev_[r]) * (S(0.5) * invH);
   EvalForces(pos_.data(), prev_.data(), v0_.data(), invH, true);
-  ModelKernels::DispatchMsdMasses(*this, h * h, prev_.data(), prev_.data());
+  guardSuspect_ = ModelKernels::DispatchMsdMasses(*this, h * h, prev_.data(), prev_.data());
   pos_.swap(prev_);
 }
 
@@ -320,7 +476,9 @@ void Model<S>::ApplyGrab() {
 
 template <typename S>
 void Model<S>::Guard() {
-  // One cheap pass; the per-mass search runs only when something diverged.
+  // The report's scheme tests its positions in the mass stage (guardSuspect_); otherwise one
+  // cheap pass. The per-mass search runs only when something diverged.
+  if (!guardSuspect_) return;
   bool bad = false;
   for (S x : pos_) bad |= !(std::abs(x) <= guardLimit_);
   if (!bad) return;
@@ -344,6 +502,8 @@ void Model<S>::Guard() {
 template <typename S>
 void Model<S>::Step() {
   const S h = S(1) / static_cast<S>(substeps_);
+  if (planDirty_) BuildPlan();
+  guardSuspect_ = true;  // the mass stages of the report's scheme clear it
   for (int s = 0; s < substeps_; ++s) {
     switch (integrator_) {
       case IntegratorKind::kMsd:
@@ -365,8 +525,14 @@ void Model<S>::Step() {
     if (integrator_ != IntegratorKind::kMsd && integrator_ != IntegratorKind::kCentredDamping)
       ApplyWalls(pos_.data());
   }
-  std::fill(ext_.begin(), ext_.end(), S(0));
+  if (extPending_) {
+    std::fill(ext_.begin(), ext_.end(), S(0));
+    extPending_ = false;
+  }
   ApplyGrab();
+  if (grabbed_ >= 0)  // the held mass moved after the mass stage's test
+    for (int c = 0; c < dims_; ++c)
+      guardSuspect_ |= !(std::abs(pos_[Row(grabbed_) + c]) <= guardLimit_);
   Guard();
   ++tick_;
 }

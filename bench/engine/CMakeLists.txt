@@ -1,0 +1,12 @@
+# Engine benchmarks: `cmake --build build --target bench_engine bench_engine_memory`.
+# Not part of the default build or of CI; docs/performance-engine.md has the commands.
+add_library(msd_bench_scenes STATIC EXCLUDE_FROM_ALL scenes.cpp)
+target_link_libraries(msd_bench_scenes PUBLIC msd_engine)
+
+add_executable(bench_engine EXCLUDE_FROM_ALL bench_engine.cpp)
+target_link_libraries(bench_engine PRIVATE msd_bench_scenes benchmark::benchmark)
+add_dependencies(bench bench_engine)
+
+add_executable(bench_engine_memory EXCLUDE_FROM_ALL bench_memory.cpp)
+target_link_libraries(bench_engine_memory PRIVATE msd_bench_scenes)
+add_dependencies(bench bench_engine_memory)

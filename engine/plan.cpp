@@ -1,0 +1,75 @@
+// Model::BuildPlan: compiles the scene to its cheapest kernels (issue 6, STYLE.md 7).
+//
+// Links are cut, in link order, into segments of one kernel each: runs of plain linear links
+// whose ends both advance by one mass per link (a chain's links m_i - m_{i+1}, a grid's rows
+// and columns) run stride 1 with no index gathers; other plain linear links run the gather
+// kernel; everything else runs the general kernel. Keeping link order means the forces sum
+// in the same order as the general path, so the two agree up to the FMA contraction the
+// compiler chooses. Masses are cut into runs of mobile masses and a list of fixed ones.
+#include "engine/model.h"
+
+namespace msd {
+
+namespace {
+// Shorter runs are not worth a segment of their own: they join the gather kernel.
+constexpr int kMinRun = 4;
+}  // namespace
+
+template <typename S>
+void Model<S>::BuildPlan() {
+  // Capacities follow the structure's, so a rebuild after a message (SetMobile, SetPower...)
+  // on the audio thread does not allocate.
+  linkPlan_.clear();
+  linkPlan_.reserve(m1_.capacity());
+  auto append = [this](SegmentKind kind, int first, int count, int base, int offset) {
+    if (kind != SegmentKind::kRun && !linkPlan_.empty() && linkPlan_.back().kind == kind &&
+        linkPlan_.back().first + linkPlan_.back().count == first) {
+      linkPlan_.back().count += count;  // extend the previous gather or general segment
+      return;
+    }
+    linkPlan_.push_back(LinkSegment{first, count, base, offset, kind});
+  };
+  const int links = LinkCount();
+  for (int l = 0; l < links;) {
+    if (!isLinear_[l]) {
+      append(SegmentKind::kGeneral, l, 1, 0, 0);
+      ++l;
+      continue;
+    }
+    const int offset = m2_[l] - m1_[l];
+    int end = l + 1;
+    if (offset != 0)
+      while (end < links && isLinear_[end] && m1_[end] == m1_[end - 1] + 1 &&
+             m2_[end] == m2_[end - 1] + 1)
+        ++end;
+    if (end - l >= kMinRun) {
+      append(SegmentKind::kRun, l, end - l, m1_[l], offset);
+    } else {
+      end = l + 1;
+      append(SegmentKind::kGather, l, 1, 0, 0);
+    }
+    l = end;
+  }
+
+  mobileRuns_.clear();
+  fixedMasses_.clear();
+  mobileRuns_.reserve(massId_.capacity() + 1);
+  fixedMasses_.reserve(massId_.capacity());
+  const int masses = MassCount();
+  for (int i = 0; i < masses;) {
+    if (!mobile_[i]) {
+      fixedMasses_.push_back(i++);
+      continue;
+    }
+    const int begin = i;
+    while (i < masses && mobile_[i]) ++i;
+    mobileRuns_.push_back(begin);
+    mobileRuns_.push_back(i);
+  }
+  planDirty_ = false;
+}
+
+template void Model<float>::BuildPlan();
+template void Model<double>::BuildPlan();
+
+}  // namespace msd

@@ -6,6 +6,8 @@
 //   jack_test_client --to PORT --notes "T:NOTE:VEL:DUR,..."     (T, DUR in seconds)
 //   jack_test_client --to PORT --flood RATE --seconds S
 //   jack_test_client --to PORT --latency N --capture PORT [--period S] [--note N]
+//   jack_test_client --to loopback ...   sends to its own MIDI input (a control run without
+//                                        msdsynth: are there xruns on this machine anyway?)
 //
 // Prints "sent N", "write_failures N", "xruns N" (server xruns while it ran), and in latency
 // mode one "latency_frames N" per note and "latency_median_frames" / "latency_median_ms".
@@ -34,6 +36,8 @@ struct State {
   jack_client_t* client = nullptr;
   jack_port_t* out = nullptr;
   jack_port_t* in = nullptr;
+  jack_port_t* loop = nullptr;  // --to loopback: our own MIDI input
+  std::atomic<std::size_t> looped{0};
   std::vector<Event> events;           // sorted; relative frames until started
   std::vector<jack_nframes_t> onsets;  // latency mode: the note-on frames
   std::vector<long> latency;           // latency mode: frames from note-on to sound, -1: none
@@ -73,6 +77,7 @@ int Process(jack_nframes_t n, void* arg) {
     else
       s.failures.fetch_add(1, std::memory_order_relaxed);
   }
+  if (s.loop) s.looped.fetch_add(jack_midi_get_event_count(jack_port_get_buffer(s.loop, n)));
   if (s.in) {
     const float* x = static_cast<const float*>(jack_port_get_buffer(s.in, n));
     for (jack_nframes_t i = 0; i < n; ++i) {
@@ -144,6 +149,8 @@ int main(int argc, char** argv) {
   if (!s.client) return Fail("cannot connect to the JACK server");
   const double rate = jack_get_sample_rate(s.client);
   s.out = jack_port_register(s.client, "midi_out", JACK_DEFAULT_MIDI_TYPE, JackPortIsOutput, 0);
+  if (to == "loopback")
+    s.loop = jack_port_register(s.client, "midi_in", JACK_DEFAULT_MIDI_TYPE, JackPortIsInput, 0);
   if (!capture.empty())
     s.in = jack_port_register(s.client, "capture", JACK_DEFAULT_AUDIO_TYPE, JackPortIsInput, 0);
 
@@ -198,6 +205,7 @@ int main(int argc, char** argv) {
   jack_set_xrun_callback(s.client, &OnXrun, &s);
   if (jack_activate(s.client) != 0) return Fail("cannot activate");
   const std::string self = std::string(jack_get_client_name(s.client));
+  if (s.loop) to = self + ":midi_in";
   if (jack_connect(s.client, (self + ":midi_out").c_str(), to.c_str()) != 0)
     return Fail("cannot connect to " + to);
   if (s.in && jack_connect(s.client, capture.c_str(), (self + ":capture").c_str()) != 0)
@@ -210,6 +218,7 @@ int main(int argc, char** argv) {
 
   std::printf("sent %zu\nwrite_failures %zu\nxruns %d\n", s.sent.load(), s.failures.load(),
               s.xruns.load());
+  if (s.loop) std::printf("looped %zu\n", s.looped.load());
   if (latencyCount > 0) {
     std::vector<long> valid;
     for (long l : s.latency) {

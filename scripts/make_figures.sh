@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Regenerates the report's figures in docs/figures/ from our renders (docs/figures.md):
+#   fig5_4_spectrogram.png, fig5_4_speed.png   additive, mass 25 thrown at t = 1 s
+#   fig5_6_spectrogram.png                     granular, L0 / K / L0 gestures at 2, 4, 6 s
+#   fig5_7_top.png, fig5_7_bottom.png          scale13 and plain sines, the same MIDI file
+# Usage: scripts/make_figures.sh [path/to/msdsynth]   (default: $MSD_BIN, then build-inst/msdsynth)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin="${1:-${MSD_BIN:-build-inst/msdsynth}}"
+[ -x "$bin" ] || { echo "make_figures.sh: no msdsynth at $bin (build it first)" >&2; exit 1; }
+out=docs/figures
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$out"
+
+# Spectrograms: N = 4096 (11.7 Hz bins), hop 1024 (21 ms): one column per frame, 376 columns.
+# SPEC HOP RANGE_DB: the granular texture is noise-like and compresses badly, so it gets a
+# hop of 2048 and a 70 dB range to stay under 150 KB.
+spec() { "$bin" spectrogram "$1" -o "$2" --fft 4096 --hop "${4:-1024}" --range-db "${5:-90}" --max-hz "$3"; }
+
+"$bin" render additive --rate 48000 -o "$tmp/additive.wav" --trace "$tmp/trace.csv" --trace-mass 25
+spec "$tmp/additive.wav" "$out/fig5_4_spectrogram.png" 2000
+# The first tick after the throw where mass 25 rests on an x wall (|x| = 1, x speed 0).
+hit=$(awk -F, 'NR > 1 && $2 > 1.2 && $5 == 0 && ($3 >= 1 || $3 <= -1) { print $2; exit }' "$tmp/trace.csv")
+echo "fig 5.4: mass 25 rests on the x wall from ${hit:-never} s"
+python3 scripts/plot_trace.py "$tmp/trace.csv" "$out/fig5_4_speed.png" --columns v1,v2 \
+  --labels "x speed,y speed" --title "mass 25" ${hit:+--mark "$hit"}
+
+"$bin" render granular --rate 48000 -o "$tmp/granular.wav"
+spec "$tmp/granular.wav" "$out/fig5_6_spectrogram.png" 4000 2048 70
+
+"$bin" render scale13 --rate 48000 -o "$tmp/scale13.wav"
+spec "$tmp/scale13.wav" "$out/fig5_7_top.png" 800
+"$bin" render sine --rate 48000 -o "$tmp/sine.wav"
+spec "$tmp/sine.wav" "$out/fig5_7_bottom.png" 800
+
+ls -l "$out"/fig5_*.png

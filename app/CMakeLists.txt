@@ -5,6 +5,7 @@ add_executable(msdsynth
   simulate.cpp
   render.cpp
   spectrogram.cpp
+  accuracy.cpp
 )
 target_include_directories(msdsynth PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(msdsynth PRIVATE msd_instruments msd_render)
@@ -13,3 +14,4 @@ target_link_libraries(msdsynth PRIVATE msd_instruments msd_render)
 target_sources(msdsynth PRIVATE play.cpp devices.cpp)
 target_link_libraries(msdsynth PRIVATE msd_host)
 set_target_properties(msdsynth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(msdsynth PRIVATE msd_analysis)

@@ -14,5 +14,6 @@ Runner AddPlayCommand(CLI::App& app);
 Runner AddDevicesCommand(CLI::App& app);
 Runner AddRenderCommand(CLI::App& app);
 Runner AddSpectrogramCommand(CLI::App& app);
+Runner AddAccuracyCommand(CLI::App& app);
 
 }  // namespace msd::app

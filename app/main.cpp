@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   add(msd::app::AddDevicesCommand);
   add(msd::app::AddRenderCommand);
   add(msd::app::AddSpectrogramCommand);
+  add(msd::app::AddAccuracyCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -11,4 +11,3 @@ add_library(msd_engine STATIC
 target_include_directories(msd_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_engine PUBLIC Eigen3::Eigen)
 add_subdirectory(analysis)  # msd_analysis: the accuracy sweep of issue 6
-add_subdirectory(analysis)  # msd_analysis: the accuracy sweep of issue 6

@@ -11,6 +11,8 @@
 #include "app/output_file.h"
 #include "engine/stability.h"
 #include "instruments/msd_script.h"
+#include "instruments/scene.h"
+#include "instruments/scene_model.h"
 
 namespace msd::app {
 
@@ -21,9 +23,9 @@ struct SimulateOptions {
   std::int64_t ticks = 0;
   std::int64_t every = 1;
   std::string what = "pos";
-  std::string integrator = "msd";
-  int substeps = 1;
-  std::string precision = "double";
+  std::string integrator;  // empty: the scene's (msd for an msd script)
+  int substeps = 0;        // 0: the scene's
+  std::string precision;   // empty: the scene's (double for an msd script)
   std::string out;
 };
 
@@ -53,9 +55,12 @@ void WriteRows(std::FILE* f, const Model<S>& model, std::int64_t tick, const std
 }
 
 template <typename S>
-int Simulate(const SimulateOptions& o) {
-  const MsdScript script = LoadMsdScript(o.scene);
-  Model<S> model = BuildModel<S>(script, kIntegrators.at(o.integrator), o.substeps);
+int Simulate(const SimulateOptions& o, const SceneDef& scene) {
+  static const MsdScript kNoScript;
+  const MsdScript& script = scene.script ? *scene.script : kNoScript;
+  Model<S> model = BuildSceneModel<S>(
+      scene, o.integrator.empty() ? scene.integrator : kIntegrators.at(o.integrator),
+      o.substeps > 0 ? o.substeps : scene.substeps);
   for (const auto& w : CheckStability(model))
     std::fprintf(stderr, "%s: warning: %s\n", o.scene.c_str(), w.text.c_str());
   MsdSchedule schedule(script);
@@ -96,7 +101,14 @@ Runner AddSimulateCommand(CLI::App& app) {
   sub->add_option("--precision", o->precision, "float or double")
       ->check(CLI::IsMember({"float", "double"}));
   sub->add_option("-o,--output", o->out, "Output CSV (default: standard output)");
-  return [o] { return o->precision == "float" ? Simulate<float>(*o) : Simulate<double>(*o); };
+  return [o] {
+    // An msd script, or a scene file's model (its masses, links, walls and included script;
+    // its gestures and MIDI belong to render and play).
+    const bool isScene = std::filesystem::path(o->scene).extension() == ".toml";
+    const SceneDef scene = isScene ? LoadSceneFile(o->scene) : SceneFromMsdScript(o->scene);
+    const bool useFloat = o->precision.empty() ? !scene.doublePrecision : o->precision == "float";
+    return useFloat ? Simulate<float>(*o, scene) : Simulate<double>(*o, scene);
+  };
 }
 
 }  // namespace msd::app

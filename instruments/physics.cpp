@@ -2,6 +2,8 @@
 
 #include "engine/descriptors.h"
 #include "engine/stability.h"
+#include "instruments/scene_model.h"
+#include "instruments/snapshot_fill.h"
 
 namespace msd {
 
@@ -11,19 +13,9 @@ template <typename S>
 class PhysicsOf final : public Physics {
  public:
   explicit PhysicsOf(const SceneDef& def)
-      : model_(def.dims, def.integrator, def.substeps),
+      : model_(BuildSceneModel<S>(def, def.integrator, def.substeps)),
         script_(def.script ? &*def.script : nullptr) {
-    model_.Reserve(static_cast<int>(def.masses.size()), static_cast<int>(def.links.size()));
-    for (const auto& m : def.masses) model_.AddMass(m);
-    for (const auto& l : def.links) model_.AddLink(l);
-    for (int a = 0; a < static_cast<int>(def.wallMin.size()); ++a) {
-      model_.SetWallMin(a, static_cast<S>(def.wallMin[a]));
-      model_.SetWallMax(a, static_cast<S>(def.wallMax[a]));
-    }
-    if (script_) {
-      for (const auto& m : script_->atLoad) ApplyMsdMessage(model_, m, script_->file);
-      schedule_.emplace(*script_);
-    }
+    if (script_) schedule_.emplace(*script_);
     point_.resize(def.dims);
   }
 
@@ -108,6 +100,9 @@ class PhysicsOf final : public Physics {
     std::vector<std::string> out;
     for (const auto& w : CheckStability(model_)) out.push_back(w.text);
     return out;
+  }
+  void Snapshot(SceneSnapshot& out, std::span<const float> colourById) const override {
+    FillSnapshot(model_, colourById, out);
   }
 
  private:

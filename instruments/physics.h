@@ -4,8 +4,10 @@
 #pragma once
 
 #include <memory>
+#include <span>
 
 #include "instruments/scene.h"
+#include "instruments/scene_snapshot.h"
 
 namespace msd {
 
@@ -25,6 +27,9 @@ class Physics {
   virtual void Release() = 0;
   virtual std::uint64_t GuardEvents() const = 0;
   virtual std::vector<std::string> StabilityWarnings() const = 0;  // off the audio thread
+  // Copies the state into `out` within its capacity; `colourById` is indexed by creation
+  // number. No allocation (the audio thread may call it).
+  virtual void Snapshot(SceneSnapshot& out, std::span<const float> colourById) const = 0;
 };
 
 // Builds the model of the scene: masses, links, walls, then the included script.

@@ -25,6 +25,52 @@ struct ScenePlayer::Impl {
     grabFrom.resize(def.dims);
     grabTo.resize(def.dims);
     point.resize(def.dims);
+    hand.resize(def.dims);
+    throwTo.resize(def.dims);
+    BuildDisplayTables();
+  }
+
+  // Colour keys (fig. 5.3: red to white along the partials) and link groups, for display.
+  void BuildDisplayTables() {
+    int maxIndex = 0, maxId = -1;
+    for (const MappingDef& m : def.mappings) maxIndex = std::max(maxIndex, m.index);
+    for (const MappingDef& m : def.mappings) maxId = std::max(maxId, m.mass);
+    colourById.assign(static_cast<size_t>(maxId + 1), -1.0f);
+    for (const MappingDef& m : def.mappings) {
+      if (m.mass < 0) continue;
+      const float key = maxIndex > 0 ? static_cast<float>(m.index) / maxIndex : 0.0f;
+      float& c = colourById[static_cast<size_t>(m.mass)];
+      c = c < 0 ? key : std::min(c, key);
+    }
+    for (size_t l = 0; l < def.links.size(); ++l) {
+      const LinkDef& d = def.links[l];
+      auto it = std::find_if(linkGroups.begin(), linkGroups.end(),
+                             [&](const LinkGroup& g) { return g.name == d.name; });
+      if (it == linkGroups.end()) {
+        LinkGroup g;
+        g.name = d.name;
+        g.stiffness = d.stiffness;
+        g.damping = d.damping;
+        g.restLength = d.restLength;
+        g.hasRestLength = d.hasRestLength;
+        linkGroups.push_back(g);
+        it = linkGroups.end() - 1;
+      }
+      it->links.push_back(static_cast<int>(l));
+    }
+  }
+
+  double TickRateHz() const {
+    return def.ticksEvery > 0 ? sampleRate / def.ticksEvery : def.tickRate;
+  }
+
+  // A GUI throw (SceneCommand::kThrow): one last move at the throw speed, then let go after
+  // this tick's Step, so the mass keeps that speed (msd grabMass).
+  void Throw() {
+    if (!throwPending) return;
+    throwPending = false;
+    physics->MoveGrab(throwTo.data());
+    releaseNext = true;
   }
 
   // Tick k falls on sample floor(k * rate / tickRate): the rate is held exactly over any
@@ -37,6 +83,7 @@ struct ScenePlayer::Impl {
 
   void Tick() {
     ApplyGestures();
+    Throw();
     Drag();
     physics->BeforeTick(ticks);
     physics->Step();
@@ -169,6 +216,10 @@ struct ScenePlayer::Impl {
   bool dragging = false, releaseNext = false;
   std::int64_t dragStart = 0, dragTicks = 1;
   std::vector<double> grabFrom, grabTo, point;
+  std::vector<double> hand, throwTo;  // GUI grab: where the hand holds the mass, all axes
+  bool throwPending = false;
+  std::vector<float> colourById;
+  std::vector<LinkGroup> linkGroups;
   std::uint64_t sanitised = 0, midiEvents = 0;
 };
 
@@ -187,6 +238,25 @@ double ScenePlayer::SampleRate() const {
 }
 int ScenePlayer::Dims() const {
   return impl_->def.dims;
+}
+double ScenePlayer::TickRate() const {
+  return impl_->TickRateHz();
+}
+SceneSnapshot ScenePlayer::MakeSnapshot() const {
+  SceneSnapshot s;
+  // Room for twice the masses and links at load: an included script may add some.
+  const auto& d = impl_->def;
+  s.Reserve(2 * std::max<int>(static_cast<int>(d.masses.size()), 16),
+            2 * std::max<int>(static_cast<int>(d.links.size()), 16), d.dims);
+  Snapshot(s);
+  return s;
+}
+void ScenePlayer::Snapshot(SceneSnapshot& out) const {
+  impl_->physics->Snapshot(out, impl_->colourById);
+  out.tickRate = impl_->TickRateHz();
+}
+const std::vector<LinkGroup>& ScenePlayer::LinkGroups() const {
+  return impl_->linkGroups;
 }
 const std::vector<std::string>& ScenePlayer::Warnings() const {
   return impl_->warnings;
@@ -224,8 +294,12 @@ void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> ou
 
 void ScenePlayer::Apply(const SceneCommand& c) {
   Impl& p = *impl_;
-  double pt[kMaxDims] = {};
-  for (int a = 0; a < 3 && a < p.def.dims; ++a) pt[a] = c.point[a];
+  const int dims = p.def.dims;
+  // The command's point on its axes; the other axes stay where the hand holds the mass.
+  auto onAxes = [&](const float* v, std::vector<double>& into) {
+    for (int i = 0; i < 3; ++i)
+      if (c.axes[i] >= 0 && c.axes[i] < dims) into[c.axes[i]] = v[i];
+  };
   switch (c.kind) {
     case SceneCommand::Kind::kControlChange:
       p.ControlChange(c.cc, c.value);
@@ -235,13 +309,41 @@ void ScenePlayer::Apply(const SceneCommand& c) {
         p.voices.SetTonic(static_cast<int>(v), c.value);
       break;
     case SceneCommand::Kind::kGrab:
-      p.physics->GrabAt(pt);
+      p.throwPending = false;
+      if (c.mass >= 0) {
+        for (int a = 0; a < dims; ++a) p.hand[a] = p.physics->MassValue(c.mass, a, 0);
+        onAxes(c.point, p.hand);
+        p.physics->Grab(c.mass);
+        p.physics->MoveGrab(p.hand.data());
+      } else {
+        std::fill(p.hand.begin(), p.hand.end(), 0.0);
+        onAxes(c.point, p.hand);
+        p.physics->GrabAt(p.hand.data());
+      }
       break;
     case SceneCommand::Kind::kMoveGrab:
-      p.physics->MoveGrab(pt);
+      onAxes(c.point, p.hand);
+      p.physics->MoveGrab(p.hand.data());
       break;
     case SceneCommand::Kind::kRelease:
+      p.throwPending = false;
       p.physics->Release();
+      break;
+    case SceneCommand::Kind::kThrow: {
+      onAxes(c.point, p.hand);
+      p.physics->MoveGrab(p.hand.data());
+      p.throwTo = p.hand;  // same size: no allocation
+      const double perTick = 1.0 / p.TickRateHz();
+      for (int i = 0; i < 3; ++i)
+        if (c.axes[i] >= 0 && c.axes[i] < dims) p.throwTo[c.axes[i]] += c.speed[i] * perTick;
+      p.throwPending = true;
+      break;
+    }
+    case SceneCommand::Kind::kSetLinkGroup:
+      if (c.mass >= 0 && c.mass < static_cast<int>(p.linkGroups.size()) &&
+          c.cc <= static_cast<std::uint8_t>(CcParam::kRestLength))
+        for (int link : p.linkGroups[c.mass].links)
+          p.physics->SetLinkParam(static_cast<CcParam>(c.cc), link, c.value);
       break;
   }
 }

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "instruments/scene_snapshot.h"
+
 namespace msd {
 
 // A MIDI channel message at a sample offset inside the block being processed.
@@ -20,11 +22,31 @@ struct MidiMessage {
 
 // A parameter change from another thread (terminal, GUI): plain, copied through an SPSC queue.
 struct SceneCommand {
-  enum class Kind : std::uint8_t { kControlChange, kSetTonic, kGrab, kMoveGrab, kRelease };
+  enum class Kind : std::uint8_t {
+    kControlChange,
+    kSetTonic,
+    kGrab,
+    kMoveGrab,
+    kRelease,
+    kThrow,         // release with `speed`: the next tick moves the mass by speed/tickRate
+    kSetLinkGroup,  // LinkGroups()[mass]: parameter `cc` (a CcParam) := value, model units
+  };
   Kind kind = Kind::kControlChange;
-  std::uint8_t cc = 0;         // kControlChange: behaves as that MIDI CC
-  float value = 0;             // CC value 0..127, or tonic (MIDI note)
-  float point[3] = {0, 0, 0};  // kGrab / kMoveGrab, first dims of the model
+  std::uint8_t cc = 0;              // kControlChange: behaves as that MIDI CC
+  float value = 0;                  // CC value 0..127, or tonic (MIDI note)
+  float point[3] = {0, 0, 0};       // kGrab / kMoveGrab / kThrow, on the model axes `axes`
+  int mass = -1;                    // kGrab: this mass (creation number), not the nearest to point
+  std::int8_t axes[3] = {0, 1, 2};  // the model axis of each point[] (-1: unused); other
+                                    // axes keep where the held mass was
+  float speed[3] = {0, 0, 0};       // kThrow: model units per second, on `axes`
+};
+
+// Links that share a name, for the GUI's sliders; values as loaded, in model units.
+struct LinkGroup {
+  std::string name;
+  std::vector<int> links;  // creation numbers
+  double stiffness = 0, damping = 0, restLength = 0;
+  bool hasRestLength = false;  // false: each link's L0 is its length at creation
 };
 
 struct SceneCounters {
@@ -58,6 +80,14 @@ class ScenePlayer {
   // 1 speed, 2 force. Audio thread, or from the thread that calls Process offline.
   double MassValue(int massId, int axis, int what) const;
   int Dims() const;
+  double TickRate() const;
+  // Display (instruments/scene_snapshot.h). MakeSnapshot allocates one with room for this
+  // scene (any thread but the audio one); Snapshot fills it within its capacity without
+  // allocating (audio thread, or the thread that calls Process offline).
+  SceneSnapshot MakeSnapshot() const;
+  void Snapshot(SceneSnapshot& out) const;
+  // Link groups by name, as loaded (any thread, after construction).
+  const std::vector<LinkGroup>& LinkGroups() const;
   // Called after every tick, on the thread that calls Process (offline traces; keep it
   // null on the live audio thread unless it is real-time safe).
   void SetTickObserver(std::function<void(const ScenePlayer&)> observer);

@@ -165,3 +165,35 @@ TEST(Simulate, UnstableSceneWarnsOnStderrAndStillRuns) {
 
 }  // namespace
 }  // namespace msd::cli::test
+
+namespace msd::cli::test {
+namespace {
+
+// A scene file's model runs too: its masses, links (given in Hz and seconds, converted at
+// load) and walls, in the scene's precision.
+TEST(Simulate, SceneFileRunsItsModel) {
+  ScratchDir dir;
+  const std::string scene = dir.Write("pair.toml",
+                                      "[model]\ndims = 1\ntick_rate = 100\nprecision = \"float\"\n"
+                                      "[[mass]]\nname = \"wall\"\nmobile = false\nposition = [0]\n"
+                                      "[[mass]]\nname = \"bob\"\nposition = [0.75]\n"
+                                      "[[link]]\nmass1 = \"bob\"\nmass2 = \"wall\"\n"
+                                      "frequency_hz = 1.0\nrest_length = 0.5\n");
+  const Result r = RunMsdsynth(dir, "simulate " + scene + " --ticks 50 --every 50");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Csv csv = ParseCsv(r.out);
+  EXPECT_EQ(csv.header, "tick,mass,name,x1");
+  ASSERT_EQ(csv.rows.size(), 4u);
+  EXPECT_EQ(csv.rows[3][2], "bob");
+  // K = 2M(1 - cos(2π/100)) rings the bob at exactly 1 Hz about L0 = 0.5 (released at rest,
+  // y[n] = A cos(ω(n + 1/2))): after half a period (50 ticks) it stands at 0.5 - 0.25.
+  EXPECT_NEAR(std::stod(csv.rows[3][3]), 0.25, 1e-5);
+  EXPECT_LE(csv.rows[3][3].size(), 16u);  // float precision, not %.17g
+  const Result bad =
+      RunMsdsynth(dir, "simulate " + dir.Write("bad.toml", "[model]\ndims = 0\n") + " --ticks 1");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("bad.toml:2: model.dims:"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace msd::cli::test

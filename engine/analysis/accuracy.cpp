@@ -16,8 +16,8 @@ namespace msd::analysis {
 namespace {
 
 // Small enough that a mass never reaches its anchor at -1, even when the report's scheme near
-// K/M = 4 swings to 1/cos(θ/2) times its start.
-constexpr double kAmplitude = 0.1;
+// K/M + 2D/M = 4 swings to 1/cos(θ/2) times its start (14 times at K/M = 3.9, ζ = 0.01).
+constexpr double kAmplitude = 0.01;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double Cents(double measured, double expected) {
@@ -27,7 +27,7 @@ double Cents(double measured, double expected) {
 // Floors below which a record is rounding noise: the link length ~1 is rounded to its ulp.
 template <typename S>
 double NoiseFloor() {
-  return sizeof(S) == sizeof(float) ? 1e-5 : 1e-10;
+  return sizeof(S) == sizeof(float) ? 1e-4 : 1e-10;
 }
 template <typename S>
 double GrowthTolerance() {
@@ -57,9 +57,12 @@ std::vector<std::vector<double>> RecordBank(Model<S>& model, int count, std::int
   return x;
 }
 
+// Beyond 1000 times its start, or halfway to the bank's anchor at -1 (past it the link's
+// length |x + 1| folds and the oscillator is no longer linear).
 bool Diverged(const std::vector<double>& x, double amplitude) {
+  const double bound = std::min(1e3 * amplitude, 0.5);
   for (double v : x)
-    if (!std::isfinite(v) || std::abs(v) > 1e3 * amplitude) return true;
+    if (!std::isfinite(v) || std::abs(v) > bound) return true;
   return false;
 }
 
@@ -84,7 +87,7 @@ std::vector<OscillatorResult> MeasureOscillators(const SweepOptions& o, Integrat
     const double alpha = r.dOverM / 2;                      // eq. 3.15, Te = 1
     r.omegaExpected = std::sqrt(r.kOverM - alpha * alpha);  // eq. 3.16
     r.tauExpected = alpha > 0 ? 1 / alpha : kNaN;
-    if (Diverged(x[i], kAmplitude)) continue;
+    if (Diverged(x[i], kAmplitude)) continue;  // or it reached its anchor
     const size_t n = UsefulLength(x[i], NoiseFloor<S>() * kAmplitude);
     const OscillationFit fit = FitOscillation(std::span<const double>(x[i].data(), n));
     if (!fit.oscillates || fit.radius > 1 + GrowthTolerance<S>()) continue;

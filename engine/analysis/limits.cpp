@@ -6,10 +6,7 @@
 
 namespace msd::analysis {
 
-namespace {
-
-// The substep's map on (x, h·v), or on (x[n], x[n-1]) for the two-step schemes.
-Eigen::Matrix2d StepMatrix(IntegratorKind kind, double k, double c) {
+Eigen::Matrix2d SubstepMap(IntegratorKind kind, double k, double c) {
   Eigen::Matrix2d a;
   switch (kind) {
     case IntegratorKind::kMsd:
@@ -34,10 +31,8 @@ Eigen::Matrix2d StepMatrix(IntegratorKind kind, double k, double c) {
   return a;
 }
 
-}  // namespace
-
 double SpectralRadius(IntegratorKind kind, double k, double c) {
-  const Eigen::Matrix2d a = StepMatrix(kind, k, c);
+  const Eigen::Matrix2d a = SubstepMap(kind, k, c);
   const double t = a.trace(), det = a.determinant();
   const double disc = t * t - 4 * det;
   if (disc < 0) return std::sqrt(det);

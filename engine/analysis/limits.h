@@ -12,9 +12,15 @@
 //                           undamped k < 8 (ωh < 2√2); damped, found numerically.
 #pragma once
 
+#include <Eigen/Dense>
+
 #include "engine/defs.h"
 
 namespace msd::analysis {
+
+// One substep's exact linear map, with k = h²K/M and c = hD/M: on (x, h·v) for the velocity
+// schemes, on (x[n], x[n-1]) for the two-step ones. A tick is its S-th power.
+Eigen::Matrix2d SubstepMap(IntegratorKind kind, double k, double c);
 
 // Spectral radius of one substep's map, with k = h²K/M and c = hD/M.
 double SpectralRadius(IntegratorKind kind, double k, double c);

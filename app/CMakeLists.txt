@@ -15,3 +15,6 @@ target_sources(msdsynth PRIVATE play.cpp devices.cpp)
 target_link_libraries(msdsynth PRIVATE msd_host)
 set_target_properties(msdsynth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(msdsynth PRIVATE msd_analysis)
+# The model on screen: `play --gui` and `render --video` (app/gui/).
+add_subdirectory(gui)
+target_link_libraries(msdsynth PRIVATE msd_gui)

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/gui/video.h"
 #include "app/output_file.h"
 #include "instruments/scene.h"
 #include "render/midi_file.h"
@@ -25,6 +26,8 @@ struct RenderOptions {
   std::string trace;
   int traceMass = -1;
   bool floatWav = false;
+  std::string video;  // a PNG sequence of the model, in sync with the WAV
+  double fps = 25;
 };
 
 void ProgressBar(double fraction) {
@@ -67,6 +70,13 @@ int Render(const RenderOptions& o) {
     };
   }
 
+  std::unique_ptr<gui::VideoWriter> video;
+  if (!o.video.empty()) {
+    video = std::make_unique<gui::VideoWriter>(gui::VideoOptions{o.video, o.fps});
+    video->SetSeconds(ro.seconds);
+    ro.tickObserver = video->Observer(std::move(ro.tickObserver));
+  }
+
   const auto result = render::RenderOffline(scene, ro);
   for (const auto& w : result.warnings)
     std::fprintf(stderr, "%s: warning: %s\n", def.file.c_str(), w.c_str());
@@ -79,6 +89,9 @@ int Render(const RenderOptions& o) {
   format.sample = o.floatWav ? render::WavSampleFormat::kFloat32 : render::WavSampleFormat::kPcm24;
   render::WriteWav(o.out, format, result.interleaved);
   if (trace) trace->Commit();
+  if (video)
+    std::fprintf(stderr, "msdsynth: render: %d frames at %g fps in %s\n", video->FramesWritten(),
+                 o.fps, o.video.c_str());
   return 0;
 }
 
@@ -100,6 +113,8 @@ Runner AddRenderCommand(CLI::App& app) {
   sub->add_option("--trace-mass", o->traceMass, "Creation number of the traced mass");
   sub->add_flag("--float", o->floatWav, "Write 32-bit float WAV (default 24-bit PCM)");
   sub->add_option("-o,--output", o->out, "Output WAV")->required();
+  sub->add_option("--video", o->video, "Also write the model's animation here as PNG frames");
+  sub->add_option("--fps", o->fps, "Frames per second of --video")->check(CLI::Range(1.0, 240.0));
   return [o] {
     if (!o->trace.empty() && o->traceMass < 0)
       throw std::runtime_error("render: --trace needs --trace-mass ID");

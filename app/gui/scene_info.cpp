@@ -1,0 +1,65 @@
+// The panel's view of a scene (no SDL here, so it builds with or without GUI support).
+#include <cstdio>
+
+#include "app/gui/window.h"
+#include "instruments/scene.h"
+
+namespace msd::gui {
+
+namespace {
+
+const char* IntegratorLabel(IntegratorKind k) {
+  switch (k) {
+    case IntegratorKind::kMsd:
+      return "msd (eq. 4.5)";
+    case IntegratorKind::kCentredDamping:
+      return "centred damping";
+    case IntegratorKind::kSymplecticEuler:
+      return "symplectic Euler";
+    case IntegratorKind::kVelocityVerlet:
+      return "velocity Verlet";
+    case IntegratorKind::kRk4:
+      return "RK4";
+  }
+  return "?";
+}
+
+const char* ParamLabel(CcParam p) {
+  switch (p) {
+    case CcParam::kStiffness:
+      return "K";
+    case CcParam::kDamping:
+      return "D";
+    case CcParam::kRestLength:
+      return "L0";
+    case CcParam::kTonic:
+      return "tonic";
+  }
+  return "?";
+}
+
+}  // namespace
+
+WindowScene DescribeScene(const ScenePlayer& player, const Scene& scene, const std::string& name) {
+  const SceneDef& def = scene.Def();
+  WindowScene w;
+  w.name = name;
+  w.tickRate = player.TickRate();
+  w.integrator = IntegratorLabel(def.integrator);
+  if (def.substeps > 1) w.integrator += ", " + std::to_string(def.substeps) + " substeps";
+  w.linkGroups = player.LinkGroups();
+  for (const CcBinding& b : def.ccs) {
+    char label[96];
+    std::snprintf(label, sizeof label, "CC %d: %s %.3g..%.3g", b.cc, ParamLabel(b.param), b.outMin,
+                  b.outMax);
+    w.ccs.push_back({b.cc, label});
+  }
+  for (const VoiceDef& v : def.voices)
+    if (v.kind == VoiceKind::kScale) {
+      w.hasTonic = true;
+      w.tonic = v.tonic;
+    }
+  return w;
+}
+
+}  // namespace msd::gui

@@ -11,3 +11,5 @@ add_library(msd_engine STATIC
 target_include_directories(msd_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_engine PUBLIC Eigen3::Eigen)
 add_subdirectory(analysis)  # msd_analysis: the accuracy sweep of issue 6
+# sqrt without errno lets the link kernels vectorise; the results do not change.
+target_compile_options(msd_engine PRIVATE -fno-math-errno)

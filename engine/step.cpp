@@ -33,36 +33,73 @@ struct ModelKernels {
       const S* __restrict dmp = m.d_.data() + l;
       const S* __restrict l0 = m.l0_.data() + l;
       S* __restrict prevL = m.prevL_.data() + l;
-      for (int j = 0; j < n; ++j) {
-        S d[kDim > 0 ? kDim : kMaxDims];
-        S sq = 0;
-        for (int c = 0; c < dims; ++c) {
-          d[c] = a[j * dims + c] - b[j * dims + c];
-          sq += d[c] * d[c];
+      if constexpr (kDim == 0 || kDim > 3) {
+        // Wide rows (13-D): in passes, so each pass vectorises: differences over the
+        // tile's components, then lengths and F across links, then F·d.
+        const int comps = n * dims;
+        for (int c = 0; c < comps; ++c) fd[c] = a[c] - b[c];
+        S sq[kTile], F[kTile];
+        for (int j = 0; j < n; ++j) sq[j] = 0;
+        for (int c = 0; c < dims; ++c)  // the same order of sums as the general kernel
+          for (int j = 0; j < n; ++j) sq[j] += fd[j * dims + c] * fd[j * dims + c];
+        for (int j = 0; j < n; ++j) {
+          const S L = std::sqrt(sq[j]);
+          const S on = static_cast<S>(L > S(0));
+          S dL;
+          if constexpr (kVelocity) {
+            const S* va = vel + row + static_cast<size_t>(j) * dims;
+            const S* vb = va + shift;
+            S dot = 0;
+            for (int c = 0; c < dims; ++c) dot += fd[j * dims + c] * (va[c] - vb[c]);
+            dL = dot / (L + (S(1) - on));
+          } else {
+            dL = (L - prevL[j]) * invH;  // eq. 4.10
+          }
+          F[j] = on * (k[j] * (L - l0[j]) + dmp[j] * dL) / (L + (S(1) - on));  // eq. 4.11
+          if constexpr (kUpdatePrev) prevL[j] = L;
         }
-        // eq. 4.13-4.14; in 1-D sqrt(d·d) is |d| (exact in binary floating point).
-        const S L = kDim == 1 ? std::abs(d[0]) : std::sqrt(sq);
-        S dL;
-        if constexpr (kVelocity) {
-          const S* va = vel + row + static_cast<size_t>(j) * dims;
-          const S* vb = va + shift;
-          S dot = 0;
-          for (int c = 0; c < dims; ++c) dot += d[c] * (va[c] - vb[c]);
-          dL = dot / (L > S(0) ? L : S(1));
-        } else {
-          dL = (L - prevL[j]) * invH;  // eq. 4.10
+        for (int j = 0; j < n; ++j)
+          for (int c = 0; c < dims; ++c) fd[j * dims + c] *= F[j];
+      } else {
+        for (int j = 0; j < n; ++j) {
+          S d[kDim > 0 ? kDim : kMaxDims];
+          S sq = 0;
+          for (int c = 0; c < dims; ++c) {
+            d[c] = a[j * dims + c] - b[j * dims + c];
+            sq += d[c] * d[c];
+          }
+          // eq. 4.13-4.14; in 1-D sqrt(d·d) is |d| (exact in binary floating point).
+          const S L = kDim == 1 ? std::abs(d[0]) : std::sqrt(sq);
+          const S on = static_cast<S>(L > S(0));
+          S dL;
+          if constexpr (kVelocity) {
+            const S* va = vel + row + static_cast<size_t>(j) * dims;
+            const S* vb = va + shift;
+            S dot = 0;
+            for (int c = 0; c < dims; ++c) dot += d[c] * (va[c] - vb[c]);
+            dL = dot / (L + (S(1) - on));
+          } else {
+            dL = (L - prevL[j]) * invH;  // eq. 4.10
+          }
+          // eq. 4.11 when L > 0 (on = 1: the same operations as the general kernel), else no
+          // force (on = 0). Arithmetic instead of a branch, so the loop vectorises.
+          const S F = on * (k[j] * (L - l0[j]) + dmp[j] * dL) / (L + (S(1) - on));
+          for (int c = 0; c < dims; ++c) fd[j * dims + c] = F * d[c];
+          if constexpr (kUpdatePrev) prevL[j] = L;
         }
-        const bool active = L > S(0);
-        const S F = (k[j] * (L - l0[j]) + dmp[j] * dL) / (active ? L : S(1));  // eq. 4.11
-        for (int c = 0; c < dims; ++c) fd[j * dims + c] = active ? F * d[c] : S(0);
-        if constexpr (kUpdatePrev) prevL[j] = L;
       }
       // eq. 4.12: -F·d on mass 1, +F·d on mass 2. For mass i the link that adds to it as
       // mass 2 (i - offset) comes before the one that subtracts as mass 1 when offset > 0.
       S* fa = force + row;  // fa and fb overlap when |offset| < n: no __restrict
       S* fb = force + row + shift;
       const int comps = n * dims;
-      if (seg.offset > 0) {
+      if (seg.offset > 0 && shift < static_cast<size_t>(comps)) {
+        // Overlapping ends (a chain: offset 1): one pass, each force loaded and stored once.
+        const int sh = static_cast<int>(shift);
+        for (int c = 0; c < sh; ++c) fa[c] -= fd[c];
+        for (int c = sh; c < comps; ++c) fa[c] = (fa[c] + fd[c - sh]) - fd[c];
+        for (int c = comps; c < comps + sh; ++c) fa[c] += fd[c - sh];
+      } else if (seg.offset > 0) {
         for (int c = 0; c < comps; ++c) fb[c] += fd[c];
         for (int c = 0; c < comps; ++c) fa[c] -= fd[c];
       } else {
@@ -272,19 +309,44 @@ struct ModelKernels {
     S lo[kDim > 0 ? kDim : kMaxDims], hi[kDim > 0 ? kDim : kMaxDims];
     for (int c = 0; c < dims; ++c) lo[c] = m.wallMin_[c], hi[c] = m.wallMax_[c];
     const S limit = m.guardLimit_;
-    unsigned bad = 0;
+    // Counted in S: an integer OR or a mixed-width count would not vectorise (SSE2, double).
+    S bad = 0;
     const int* runs = m.mobileRuns_.data();
     const size_t runCount = m.mobileRuns_.size();
-    for (size_t r = 0; r < runCount; r += 2) {
-      const int end = runs[r + 1];
-      for (int i = runs[r]; i < end; ++i) {
-        const size_t row = static_cast<size_t>(i) * dims;
-        const S w = invMass[i] * h2;
-        for (int c = 0; c < dims; ++c) {
-          S x = force[row + c] * w + S(2) * pos[row + c] - prev[row + c];
-          x = std::min(std::max(x, lo[c]), hi[c]);
-          out[row + c] = x;
-          bad |= static_cast<unsigned>(!(std::abs(x) <= limit));
+    if constexpr (kDim == 1) {
+      for (size_t r = 0; r < runCount; r += 2) {
+        const int end = runs[r + 1];
+        for (int i = runs[r]; i < end; ++i) {
+          S x = force[i] * (invMass[i] * h2) + S(2) * pos[i] - prev[i];
+          x = std::min(std::max(x, lo[0]), hi[0]);
+          out[i] = x;
+          bad += std::abs(x) <= limit ? S(0) : S(1);
+        }
+      }
+    } else {
+      // Rows of several axes: tiles of masses flattened to components, with the per-mass
+      // weight and the per-axis walls spread out, so the loop is stride 1 for any width.
+      constexpr int kTile = kDim > 0 && kDim <= 4 ? 128 : 16;
+      constexpr int kWidth = kDim > 0 ? kDim : kMaxDims;
+      S wallLo[kTile * kWidth], wallHi[kTile * kWidth], weight[kTile * kWidth];
+      for (int j = 0; j < kTile; ++j)
+        for (int c = 0; c < dims; ++c) wallLo[j * dims + c] = lo[c], wallHi[j * dims + c] = hi[c];
+      for (size_t r = 0; r < runCount; r += 2) {
+        const int end = runs[r + 1];
+        for (int t0 = runs[r]; t0 < end; t0 += kTile) {
+          const int n = std::min(kTile, end - t0);
+          for (int j = 0; j < n; ++j) {
+            const S w = invMass[t0 + j] * h2;
+            for (int c = 0; c < dims; ++c) weight[j * dims + c] = w;
+          }
+          const size_t row = static_cast<size_t>(t0) * dims;
+          const int comps = n * dims;
+          for (int c = 0; c < comps; ++c) {
+            S x = force[row + c] * weight[c] + S(2) * pos[row + c] - prev[row + c];
+            x = std::min(std::max(x, wallLo[c]), wallHi[c]);
+            out[row + c] = x;
+            bad += std::abs(x) <= limit ? S(0) : S(1);
+          }
         }
       }
     }
@@ -292,10 +354,10 @@ struct ModelKernels {
       const size_t row = static_cast<size_t>(i) * dims;
       for (int c = 0; c < dims; ++c) {
         out[row + c] = pos[row + c];
-        bad |= static_cast<unsigned>(!(std::abs(pos[row + c]) <= limit));
+        bad += std::abs(pos[row + c]) <= limit ? S(0) : S(1);
       }
     }
-    return bad != 0;
+    return bad != S(0);
   }
 
   template <int kDim, typename S>

@@ -48,7 +48,8 @@ LinkDef Link(int a, int b, double k, double d) {
   l.damping = d;
   return l;
 }
-// A small deterministic displacement so that every axis moves.
+// A small deterministic initial speed so that every axis moves (SetSpeed, not SetPosition,
+// which recomputes the lengths of the mass's links and would make building O(N^2)).
 double Wiggle(int i, int axis) {
   return 0.01 * std::sin(0.7 * i + 1.3 * axis);
 }
@@ -66,7 +67,7 @@ Model<S> MakeChain(int dims, int elements, IntegratorKind integrator) {
   }
   for (int i = 0; i + 1 < n; ++i) m.AddLink(Link(i, i + 1, 0.3, 0.002));
   for (int i = 1; i + 1 < n; ++i)
-    for (int a = 0; a < dims; ++a) m.SetPosition(i, a, m.Position(i, a) + S(Wiggle(i, a)));
+    for (int a = 0; a < dims; ++a) m.SetSpeed(i, a, S(Wiggle(i, a)));
   return m;
 }
 
@@ -89,7 +90,7 @@ Model<S> MakeGrid(int dims, int elements, IntegratorKind integrator) {
     for (int c = 0; c < w; ++c) m.AddLink(Link(r * w + c, (r + 1) * w + c, 0.3, 0.002));
   for (int i = 0; i < m.MassCount(); ++i)
     if (m.IsMobile(i))
-      for (int a = 0; a < dims; ++a) m.SetPosition(i, a, m.Position(i, a) + S(Wiggle(i, a)));
+      for (int a = 0; a < dims; ++a) m.SetSpeed(i, a, S(Wiggle(i, a)));
   return m;
 }
 

@@ -159,6 +159,10 @@ void AudioStream::Stop() {
   }
 }
 
+bool AudioStream::Running() const {
+  return audio_ && audio_->isStreamRunning();
+}
+
 bool AudioStream::Failed() {
   return gFailed.load(std::memory_order_acquire);
 }

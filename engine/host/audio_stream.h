@@ -59,7 +59,9 @@ class AudioStream {
   // SampleRate() and at least BufferFrames(). Throws HostError.
   void Start(AudioEngine& engine);
   void Stop();  // control thread; drains the last block; never throws
-  // Any thread: the stream stopped on its own (server shut down, device lost).
+  // Control thread: the stream is still running (false once JACK shut the client down).
+  bool Running() const;
+  // Any thread: the audio API reported an error (device lost, server gone).
   static bool Failed();
   static std::string FailureText();  // after Failed()
 

@@ -7,6 +7,8 @@
 #                       thread; the recording's length
 #   run_e2e.sh flood    >= 1000 MIDI events/s for 10 s at 128 frames: 0 xruns, 0 lost events,
 #                       a recording as long as the run
+#   run_e2e.sh errors   no JACK server, a missing device, and the server dying mid-run: one
+#                       clear line, a non-zero exit, and a finalised recording
 #   run_e2e.sh latency  MIDI-in -> sound-out latency at 64 and 256 frames (medians printed;
 #                       MSD_LATENCY_OUT=FILE also writes them there)
 #
@@ -200,6 +202,37 @@ latency)
     awk -v m="$med" -v p="$period" 'BEGIN { exit !(m >= 0 && m <= 3 * p) }' ||
       fail "median latency $med frames is over 3 periods of $period"
   done
+  ;;
+errors)
+  rc=0
+  "$MSDSYNTH" play sine --audio-api jack --midi-in none --quiet 2>"$work/noserver.log" || rc=$?
+  [ $rc -ne 0 ] || fail "play without a JACK server exited 0"
+  grep -q '^msdsynth: play: no audio output device on jack (is the JACK server running?)$' \
+    "$work/noserver.log" || fail "no clear line without a server: $(cat "$work/noserver.log")"
+  ok "no JACK server: exit $rc, '$(grep '^msdsynth:' "$work/noserver.log")'"
+  start_jack 128
+  rc=0
+  "$MSDSYNTH" play sine --audio-api jack --device 9 --record "$work/never.wav" --quiet \
+    2>"$work/nodevice.log" || rc=$?
+  [ $rc -ne 0 ] || fail "play on a missing device exited 0"
+  grep -q '^msdsynth: play: audio device 9 does not exist on jack' "$work/nodevice.log" ||
+    fail "no clear line for a missing device: $(cat "$work/nodevice.log")"
+  [ ! -e "$work/never.wav" ] && [ ! -e "$work/never.wav.tmp" ] || fail "a file was left behind"
+  ok "missing device: exit $rc, '$(grep '^msdsynth:' "$work/nodevice.log")'"
+  start_msd sine 60 128
+  sleep 1.5
+  stop_jack
+  for _ in $(seq 50); do kill -0 "$msd_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$msd_pid" 2>/dev/null && fail "msdsynth still runs 5 s after the server died"
+  rc=0
+  wait "$msd_pid" || rc=$?
+  msd_pid=""
+  [ $rc -ne 0 ] || fail "msdsynth exited 0 after losing the server"
+  grep -q '^msdsynth: play: audio stream lost' "$work/msd.log" || fail "no 'audio stream lost' line"
+  frames=$(sed -n 's/.*recorded \([0-9]*\) frames.*/\1/p' "$work/msd.log")
+  [ "${frames:-0}" -gt 48000 ] || fail "the recording has ${frames:-no} frames"
+  "$CHECK_RECORDING" frames "$work/out.wav" "$frames"
+  ok "server lost: exit $rc, '$(grep '^msdsynth: play: audio stream lost' "$work/msd.log")', recording finalised"
   ;;
 *) fail "unknown mode $mode" ;;
 esac

@@ -15,10 +15,12 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/gui/window.h"
 #include "engine/host/audio_engine.h"
 #include "engine/host/audio_stream.h"
 #include "engine/host/midi_input.h"
 #include "engine/host/recorder.h"
+#include "engine/host/snapshot_feed.h"
 #include "engine/host/stop_signal.h"
 #include "engine/host/terminal_command.h"
 
@@ -38,6 +40,8 @@ struct PlayOptions {
   double seconds = 0;
   std::string clientName = "msdsynth";
   bool quiet = false;
+  bool gui = false;  // open the window (app/gui/) on this thread; audio runs as without it
+  gui::WindowOptions window;
 };
 
 std::string StatusLine(const host::EngineStatus& s, std::uint64_t dropped) {
@@ -90,6 +94,10 @@ int Play(const PlayOptions& o) {
   host::InstallStopSignals();
   const bool tty = isatty(2) && !o.quiet;
   auto scene = LoadScene(o.preset);
+  if (o.gui && !gui::WindowAvailable()) {
+    std::fprintf(stderr, "msdsynth: play: --gui: built without GUI support (SDL2, Dear ImGui)\n");
+    return 1;
+  }
 
   host::AudioStreamOptions ao;
   ao.api = o.audioApi;
@@ -110,10 +118,19 @@ int Play(const PlayOptions& o) {
   config.maxBlockFrames = std::max(4096, stream->BufferFrames());
   config.outputChannels = 2;
   config.crossfadeFrames = rate / 100;
+  // The window's snapshots: room for large scenes, fixed before the audio thread starts.
+  std::unique_ptr<host::SnapshotFeed> feed;
+  if (o.gui) feed = std::make_unique<host::SnapshotFeed>(4096, 8192, kMaxDims);
   auto makePlayer = [&](std::shared_ptr<const Scene> s) {
-    return std::make_unique<ScenePlayer>(std::move(s), rate, config.maxBlockFrames);
+    auto p = std::make_unique<ScenePlayer>(std::move(s), rate, config.maxBlockFrames);
+    if (feed) p->SetTickObserver(feed->Observer());  // real-time safe (snapshot_feed.h)
+    return p;
   };
-  host::AudioEngine engine(config, makePlayer(scene));
+  auto firstPlayer = makePlayer(scene);
+  if (feed) feed->SetActive(firstPlayer.get());
+  const gui::WindowScene firstScene =
+      o.gui ? gui::DescribeScene(*firstPlayer, *scene, o.preset) : gui::WindowScene{};
+  host::AudioEngine engine(config, std::move(firstPlayer));
   std::unique_ptr<host::Recorder> recorder;
   if (!o.record.empty()) {
     recorder = std::make_unique<host::Recorder>(o.record, rate, config.outputChannels);
@@ -139,6 +156,19 @@ int Play(const PlayOptions& o) {
     stream.reset();
     if (recorder) recorder->Stop();
     return 1;
+  }
+  std::unique_ptr<gui::Window> window;
+  if (o.gui) {
+    try {
+      window = std::make_unique<gui::Window>(o.window, engine, *feed);
+      window->SetScene(firstScene);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "msdsynth: play: --gui: %s\n", e.what());
+      stream->Stop();
+      midi.reset();
+      if (recorder) recorder->Stop();
+      return 1;
+    }
   }
   std::fprintf(stderr, "msdsynth: play: %s on %s, %d Hz, %d frames", o.preset.c_str(),
                o.audioApi.c_str(), rate, stream->BufferFrames());
@@ -180,7 +210,8 @@ int Play(const PlayOptions& o) {
     if (!stopReason.empty()) break;
     engine.CollectRetired();
     if (pendingPlayer && engine.PostPlayer(pendingPlayer)) pendingPlayer.reset();
-    if (auto line = stdinLines.Poll(20)) {
+    if (window && !window->Frame(engine.ReadStatus())) stopReason = "window closed";
+    if (auto line = stdinLines.Poll(window ? 0 : 20)) {
       try {
         const host::TerminalCommand c = host::ParseTerminalCommand(*line);
         using K = host::TerminalCommand::Kind;
@@ -195,7 +226,12 @@ int Play(const PlayOptions& o) {
           terminalMidi.TryPush(e);
         } else if (c.kind == K::kPreset) {
           // Built here, off the audio thread; handed over at the top of the next loop.
-          pendingPlayer = makePlayer(LoadScene(c.preset));
+          auto next = LoadScene(c.preset);
+          pendingPlayer = makePlayer(next);
+          if (window) {
+            feed->SetActive(pendingPlayer.get());
+            window->SetScene(gui::DescribeScene(*pendingPlayer, *next, c.preset));
+          }
           std::fprintf(stderr, "%smsdsynth: play: preset %s\n", tty ? "\n" : "", c.preset.c_str());
         } else if (c.kind == K::kStatus) {
           std::fprintf(stderr, "%s\n",
@@ -215,6 +251,12 @@ int Play(const PlayOptions& o) {
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (window) {
+    window->Finish(engine.ReadStatus());
+    std::fprintf(stderr, "msdsynth: play: gui: %llu frames drawn, %.1f fps, %llu snapshots\n",
+                 (unsigned long long)window->Frames(), window->Frames() / std::max(wall, 1e-3),
+                 (unsigned long long)feed->Published());
+  }
   stream->Stop();
   midi.reset();
   std::string recordText;
@@ -264,6 +306,12 @@ Runner AddPlayCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--client-name", o->clientName, "JACK client / ALSA client name");
   cmd->add_flag("--quiet", o->quiet, "No status line");
+  cmd->add_flag("--gui", o->gui, "Open a window: see, grab and throw the model (SDL2, Dear ImGui)");
+  cmd->add_option("--screenshot", o->window.screenshot, "--gui: write the last frame to this PNG");
+  cmd->add_option("--screenshot-start", o->window.screenshotStart,
+                  "--gui: write a frame 0.5 s after the model appears to this PNG");
+  cmd->add_option("--gui-layout", o->window.layoutFile,
+                  "--gui: write each mass's window position to this file (for tests)");
   return [o] { return Play(*o); };
 }
 

@@ -115,7 +115,7 @@ notes)
   cat "$work/client.log"
   [ "$(field sent "$(cat "$work/client.log")")" = 6 ] || fail "the client did not send 6 events"
   # Two preset switches from the terminal, after the notes: built off the audio thread.
-  echo "preset scale13" >&3
+  echo "preset additive" >&3
   sleep 0.4
   echo "cc 1 100" >&3
   echo "preset sine" >&3

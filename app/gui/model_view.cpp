@@ -42,6 +42,15 @@ void ModelView::Fit(const SceneSnapshot& s) {
   Layout();
 }
 
+void ModelView::Follow(const SceneSnapshot& s, float rate) {
+  if (s.grabbed >= 0 || s.massCount == 0) return;
+  for (int a = 0; a < dims_ && a < s.dims; ++a) {
+    const float d = s.meanPosition[a] - centre_[a];
+    // Only once the mean leaves the middle third of the view: a model at rest does not move.
+    if (std::abs(d) > extent_ / 3) centre_[a] += rate * (d - std::copysign(extent_ / 3, d));
+  }
+}
+
 void ModelView::SetCanvas(float x, float y, float width, float height) {
   canvasX_ = x;
   canvasY_ = y;

@@ -31,6 +31,10 @@ class ModelView {
   // the same scale on both screen axes. The view does not follow the masses afterwards, so a
   // drag or a throw is seen moving.
   void Fit(const SceneSnapshot& s);
+  // Moves the view's centre a fraction `rate` (0..1) of the way to the masses' mean position
+  // (§5.2 descriptor), so a model that drifts off stays in sight. Not while a mass is held:
+  // the hand must stay where the pointer is.
+  void Follow(const SceneSnapshot& s, float rate);
   // The canvas in pixels: the model plot, and for N-D scenes the bars on its right.
   void SetCanvas(float x, float y, float width, float height);
 

@@ -43,6 +43,7 @@ void VideoWriter::OnTick(const ScenePlayer& player) {
   while ((limit_ < 0 || frame_ < limit_) && frame_ / options_.fps < next - 1e-12 &&
          frame_ / options_.fps >= (done - 1) / tickRate - 1e-12) {
     player.Snapshot(snapshot_);
+    view_.Follow(snapshot_, 0.15f);
     Write();
   }
 }

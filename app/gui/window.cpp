@@ -98,7 +98,8 @@ struct Window::Impl {
   }
 
   void WriteLayout(const SceneSnapshot& s) {
-    std::FILE* f = std::fopen(options.layoutFile.c_str(), "w");
+    const std::string tmp = options.layoutFile + ".tmp";
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
     if (!f) return;
     int w = 0, h = 0;
     SDL_GetWindowSize(window, &w, &h);
@@ -108,6 +109,7 @@ struct Window::Impl {
       std::fprintf(f, "mass %d %.1f %.1f\n", s.massId[m], p.x, p.y);
     }
     std::fclose(f);
+    std::rename(tmp.c_str(), options.layoutFile.c_str());
   }
 
   // Mouse: grab the nearest mass under the pointer, drag it, throw it on release with the
@@ -115,9 +117,12 @@ struct Window::Impl {
   // that speed and lets go, as msd grabMass).
   void Mouse(const SceneSnapshot& s) {
     const ImGuiIO& io = ImGui::GetIO();
-    const ImVec2 mp = io.MousePos;
+    const ImVec2 mp = pointer;
+    const bool overPanel = mp.x >= view.Plot().x + view.Plot().w || io.WantCaptureMouse;
     const double now = std::chrono::duration<double>(Clock::now() - opened).count();
-    if (!held && ImGui::IsMouseClicked(0) && !io.WantCaptureMouse) {
+    const bool clicked = pressed;
+    pressed = false;
+    if (!held && clicked && !overPanel) {
       int best = -1;
       float bestD = 4.0f * view.MassRadius() + 8.0f;
       for (int m = 0; m < s.massCount; ++m) {
@@ -135,11 +140,13 @@ struct Window::Impl {
         c.mass = heldId;
         view.Unproject(mp.x, mp.y, heldDepth, c.point, c.axes);
         Post(c);
+        // Model time is the recording's time (tick / tick rate): tests line the two up.
+        std::fprintf(stderr, "msdsynth: gui: grab mass %d at %.3f s\n", heldId, s.Seconds());
         trail.clear();
         trail.push_back({now, mp.x, mp.y});
         lastSent = mp;
       }
-    } else if (held && ImGui::IsMouseDown(0)) {
+    } else if (held && leftDown) {
       if (mp.x != lastSent.x || mp.y != lastSent.y) {
         SceneCommand c;
         c.kind = SceneCommand::Kind::kMoveGrab;
@@ -166,6 +173,8 @@ struct Window::Impl {
       }
       Post(c);
       ++throws;
+      std::fprintf(stderr, "msdsynth: gui: throw mass %d at %.3f s, speed %.3g %.3g %.3g /s\n",
+                   heldId, s.Seconds(), c.speed[0], c.speed[1], c.speed[2]);
     }
     // Right drag turns a 3-D model.
     if (view.Dims() == 3 && ImGui::IsMouseDragging(1) && !io.WantCaptureMouse) {
@@ -319,6 +328,15 @@ struct Window::Impl {
     while (SDL_PollEvent(&e)) {
       ImGui_ImplSDL2_ProcessEvent(&e);
       if (e.type == SDL_QUIT) closed = true;
+      // The pointer from SDL's events, not ImGui's polled state: that one needs keyboard focus,
+      // which a bare X server (no window manager) may never give.
+      if (e.type == SDL_MOUSEMOTION) pointer = {float(e.motion.x), float(e.motion.y)};
+      if ((e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEBUTTONUP) &&
+          e.button.button == SDL_BUTTON_LEFT) {
+        pointer = {float(e.button.x), float(e.button.y)};
+        if (e.type == SDL_MOUSEBUTTONDOWN) pressed = leftDown = true;
+        if (e.type == SDL_MOUSEBUTTONUP) leftDown = false;
+      }
       if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) closed = true;
     }
     const SceneSnapshot& s = feed.Read();
@@ -333,6 +351,7 @@ struct Window::Impl {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplSDL2_NewFrame();
     ImGui::NewFrame();
+    if (fitted && !held) view.Follow(s, 0.05f);
     if (fitted) {
       Mouse(s);
       DrawModel(s);
@@ -350,7 +369,13 @@ struct Window::Impl {
     if (fitted && !startShot && now - opened > std::chrono::milliseconds(500)) {
       startShot = true;
       if (!options.screenshotStart.empty()) SaveFramebuffer(options.screenshotStart);
-      if (!options.layoutFile.empty()) WriteLayout(s);
+    }
+    // The layout follows the view (it recentres on a drifting model): rewritten 10 times a
+    // second, atomically, so a test can aim at a mass's current position.
+    if (startShot && !options.layoutFile.empty() &&
+        now - lastLayout > std::chrono::milliseconds(100)) {
+      lastLayout = now;
+      WriteLayout(s);
     }
     if (closed && !shotWritten && !options.screenshot.empty()) {
       SaveFramebuffer(options.screenshot);
@@ -401,7 +426,7 @@ struct Window::Impl {
   std::vector<int> ccValues;
   float tonic = 60;
   bool fitted = false, closed = false, startShot = false, shotWritten = false;
-  Clock::time_point opened, lastFrame, rateStart;
+  Clock::time_point opened, lastFrame, rateStart, lastLayout;
   std::uint64_t frames = 0, rateFrames = 0, droppedCommands = 0, throws = 0;
   double fps = 0;
   std::vector<ScreenPoint> points;
@@ -415,6 +440,8 @@ struct Window::Impl {
   int heldId = -1;
   float heldDepth = 0;
   ImVec2 lastSent{0, 0};
+  ImVec2 pointer{-1, -1};
+  bool pressed = false, leftDown = false;
 };
 
 Window::Window(const WindowOptions& options, host::AudioEngine& engine, host::SnapshotFeed& feed)

@@ -10,4 +10,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   librtaudio-dev librtmidi-dev libeigen3-dev libsndfile1-dev \
   libsamplerate0-dev libsmf-dev libtomlplusplus-dev libcli11-dev libpng-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  jackd2 libjack-jackd2-dev sox
+  jackd2 libjack-jackd2-dev sox \
+  libsdl2-dev libimgui-dev libgl-dev xvfb xdotool

@@ -1,5 +1,8 @@
 # tests/e2e: msdsynth play on a real JACK server (dummy backend), driven by a JACK MIDI test
 # client, checked on its recording. Each script starts and stops its own server.
+if(NOT TARGET msdsynth OR NOT TARGET msd_host)
+  return()  # MSD_AREAS left out app or engine/host
+endif()
 if(NOT TARGET PkgConfig::JACK)
   message(STATUS "e2e: libjack not found, the JACK end-to-end tests are not built")
   return()

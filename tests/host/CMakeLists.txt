@@ -1,5 +1,8 @@
 # tests/host: the real-time runtime (queues, triple buffer, recorder, callback) and the
 # real-time safety test with an allocation/lock interposer.
+if(NOT TARGET msd_host)
+  return()  # MSD_AREAS left out engine/host
+endif()
 add_executable(host_tests
   test_spsc_queue.cpp
   test_triple_buffer.cpp

@@ -101,7 +101,7 @@ Runner AddRenderCommand(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* sub = app.add_subcommand("render", "Render a preset or scene offline to WAV");
   sub->add_option("preset", o->preset,
-                  "Bundled preset (additive, granular, scale13) or a .toml/.msd file")
+                  "Bundled preset (additive, granular, scale13, sine) or a .toml/.msd file")
       ->required();
   sub->add_option("--midi", o->midi, "Standard MIDI file (default: the preset's demo)")
       ->check(CLI::ExistingFile);

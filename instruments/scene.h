@@ -60,6 +60,7 @@ struct VoiceDef {
   VoiceKind kind = VoiceKind::kAdditive;
   std::string name;
   float gain = 1.0f;
+  float glideSeconds = 0.0f;  // additive and scale: amplitude glide; 0: one tick
   // additive
   std::vector<float> frequencies;  // Hz, one per partial
   std::vector<float> pans;         // -1..1, empty for centre

@@ -399,11 +399,12 @@ class Loader {
   void ReadVoice(const TomlFields& f) {
     f.Only({"type", "name", "gain", "frequencies", "pans", "source", "heads", "grain_ms", "density",
             "pitch", "jitter", "tonic", "polyphony", "attack", "decay", "sustain", "release",
-            "notes"});
+            "notes", "glide_ms"});
     VoiceDef v;
     const std::string type = f.String("type");
     v.name = f.String("name", type);
     v.gain = static_cast<float>(f.Number("gain", 1.0, 0.0, 100.0));
+    v.glideSeconds = static_cast<float>(f.Number("glide_ms", 0.0, 0.0, 10000.0) / 1000.0);
     if (type == "additive") {
       v.kind = VoiceKind::kAdditive;
       for (double hz : f.Numbers("frequencies")) {

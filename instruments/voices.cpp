@@ -20,7 +20,7 @@ Voices::Voices(const SceneDef& def, double sampleRate, int maxBlockFrames,
           if (!v.pans.empty()) bank->SetPan(p, v.pans[p]);
         }
         bank->JumpToTargets();  // start on pitch and silent
-        slots_.push_back({v.kind, static_cast<int>(additive_.size()), v.gain});
+        slots_.push_back({v.kind, static_cast<int>(additive_.size()), v.gain, v.glideSeconds});
         additive_.push_back(std::move(bank));
         break;
       }
@@ -36,7 +36,7 @@ Voices::Voices(const SceneDef& def, double sampleRate, int maxBlockFrames,
         g->SetPitch(v.pitch);
         g->SetPositionJitter(v.positionJitter);
         for (int h = 0; h < v.heads; ++h) g->SetHeadGain(h, 0.0f);
-        slots_.push_back({v.kind, static_cast<int>(granular_.size()), v.gain});
+        slots_.push_back({v.kind, static_cast<int>(granular_.size()), v.gain, 0.0f});
         granular_.push_back(std::move(g));
         break;
       }
@@ -44,7 +44,7 @@ Voices::Voices(const SceneDef& def, double sampleRate, int maxBlockFrames,
         auto s = std::make_unique<synth::EvolvingScale>(channels_);
         s->Init(rate);
         s->SetTonicMidi(v.tonic);
-        slots_.push_back({v.kind, static_cast<int>(scale_.size()), v.gain});
+        slots_.push_back({v.kind, static_cast<int>(scale_.size()), v.gain, v.glideSeconds});
         scale_.push_back(std::move(s));
         break;
       }
@@ -52,7 +52,8 @@ Voices::Voices(const SceneDef& def, double sampleRate, int maxBlockFrames,
         auto s = std::make_unique<synth::SinePlayer>(v.polyphony);
         s->Init(rate);
         s->SetEnvelope({v.attack, v.decay, v.sustain, v.release});
-        slots_.push_back({v.kind, static_cast<int>(sine_.size()), v.playsNotes ? v.gain : 0.0f});
+        slots_.push_back(
+            {v.kind, static_cast<int>(sine_.size()), v.playsNotes ? v.gain : 0.0f, 0.0f});
         sine_.push_back(std::move(s));
         break;
       }
@@ -62,9 +63,12 @@ Voices::Voices(const SceneDef& def, double sampleRate, int maxBlockFrames,
   right_.assign(static_cast<size_t>(maxBlockFrames), 0.0f);
 }
 
-void Voices::SetGlide(float seconds) {
-  for (auto& b : additive_) b->SetAmplitudeGlide(seconds);
-  for (auto& s : scale_) s->SetAmplitudeGlide(seconds);
+void Voices::SetGlide(float tickSeconds) {
+  for (const Slot& s : slots_) {
+    const float glide = std::max(tickSeconds, s.glideSeconds);
+    if (s.kind == VoiceKind::kAdditive) additive_[s.index]->SetAmplitudeGlide(glide);
+    if (s.kind == VoiceKind::kScale) scale_[s.index]->SetAmplitudeGlide(glide);
+  }
 }
 
 void Voices::SetTarget(TargetKind target, int voice, int index, float value) {

@@ -19,8 +19,8 @@ class Voices {
   Voices(const SceneDef& def, double sampleRate, int maxBlockFrames,
          std::vector<std::shared_ptr<const synth::SoundBuffer>> sounds);
 
-  // Control-rate targets glide over one tick period.
-  void SetGlide(float seconds);
+  // Control-rate targets glide over one tick period, or the voice's longer glide_ms.
+  void SetGlide(float tickSeconds);
   void SetTarget(TargetKind target, int voice, int index, float value);
   void SetTonic(int voice, float midiNote);
   void NoteOn(int note, int velocity);
@@ -33,6 +33,7 @@ class Voices {
     VoiceKind kind;
     int index;  // into the vector of its kind
     float gain;
+    float glideSeconds;
   };
   std::vector<Slot> slots_;
   std::vector<std::unique_ptr<synth::OscillatorBank>> additive_;

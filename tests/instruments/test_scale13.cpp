@@ -89,7 +89,7 @@ TEST(Scale13, SecondNoteReExcitesTheFirstPitchButNotInPlainSines) {
               << " dB against C4 alone\n";
   }
   // The centre link (P = 2) lengthens with B4 and pushes C4's axis again: C4 sounds louder.
-  EXPECT_GT(gain[0], 1.0);
+  EXPECT_GT(gain[0], 4.0);  // measured 7.4 dB with the preset of this commit
   // Plain sines are independent voices: B4 leaves C4 as it was.
   EXPECT_LT(std::abs(gain[1]), 0.05);
 }

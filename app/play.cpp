@@ -258,6 +258,7 @@ int Play(const PlayOptions& o) {
                  (unsigned long long)feed->Published());
   }
   stream->Stop();
+  const std::uint64_t midiErrors = midi->Errors();  // RtMidi's own errors and overflows
   midi.reset();
   std::string recordText;
   if (recorder) {
@@ -274,13 +275,15 @@ int Play(const PlayOptions& o) {
   std::fprintf(stderr,
                "%smsdsynth: play: stopped (%s) after %.3f s: frames %llu, callbacks %llu, "
                "xruns %llu, midi received %llu dropped %llu, guard %llu, sanitised %llu, "
-               "presets %llu, cpu avg %.2f%% max %.2f%%, recorder overruns %llu%s\n",
+               "presets %llu, cpu avg %.2f%% max %.2f%%, recorder overruns %llu, "
+               "midi-in errors %llu%s\n",
                tty ? "\n" : "", stopReason.c_str(), wall, (unsigned long long)s.frames,
                (unsigned long long)s.callbacks, (unsigned long long)s.xruns,
                (unsigned long long)s.midiReceived, (unsigned long long)engine.MidiDropped(),
                (unsigned long long)s.guardEvents, (unsigned long long)s.samplesSanitised,
                (unsigned long long)s.presetSwitches, 100 * s.cpuLoadAvg, 100 * s.cpuLoadMax,
-               (unsigned long long)s.recorderOverruns, recordText.c_str());
+               (unsigned long long)s.recorderOverruns, (unsigned long long)midiErrors,
+               recordText.c_str());
   return exitCode;
 }
 

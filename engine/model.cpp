@@ -94,9 +94,16 @@ void Model<S>::Reserve(int masses, int links) {
 
 template <typename S>
 int Model<S>::AddMass(const MassDef& def) {
-  if (!(def.mass > 0.0) || !std::isfinite(def.mass))
-    throw std::invalid_argument("mass M must be a finite number > 0");
+  // Checked in the model's own precision: M and 1/M must both be finite and > 0 as S (1e-50
+  // is 0 in float), and a position must lie within the guard's limit, which is where the
+  // guard would put the mass back.
+  const S mass = static_cast<S>(def.mass);
+  if (!(mass > S(0)) || !std::isfinite(mass) || !std::isfinite(S(1) / mass))
+    throw std::invalid_argument("mass M must be a finite number > 0 whose inverse is finite");
   if (!AllFinite(def.position)) throw std::invalid_argument("mass position must be finite");
+  for (double x : def.position)
+    if (!(std::abs(x) <= static_cast<double>(guardLimit_)))
+      throw std::invalid_argument("mass position beyond the guard limit");
   if (static_cast<int>(def.position.size()) > dims_)
     throw std::invalid_argument("mass position has more values than dims");
   for (int a = 0; a < dims_; ++a) {
@@ -107,8 +114,8 @@ int Model<S>::AddMass(const MassDef& def) {
     ext_.push_back(S(0));
     force_.push_back(S(0));
   }
-  massValue_.push_back(static_cast<S>(def.mass));
-  invMass_.push_back(def.mobile ? static_cast<S>(1.0 / def.mass) : S(0));
+  massValue_.push_back(mass);
+  invMass_.push_back(def.mobile ? S(1) / mass : S(0));
   mobile_.push_back(def.mobile ? 1 : 0);
   massId_.push_back(nextMassId_);
   massName_.push_back(def.name);

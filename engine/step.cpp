@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/denormals.h"
 #include "engine/model.h"
 
 namespace msd {
@@ -563,6 +564,7 @@ void Model<S>::Guard() {
 
 template <typename S>
 void Model<S>::Step() {
+  const ScopedFlushDenormals flush;
   const S h = S(1) / static_cast<S>(substeps_);
   if (planDirty_) BuildPlan();
   guardSuspect_ = true;  // the mass stages of the report's scheme clear it

@@ -117,17 +117,21 @@ double DenormalSlowdown(double* maxAbs) {
   return late / early;
 }
 
-// The engine alone, with the CPU's default (no FTZ/DAZ): measured 8x (float) and 2.4x
-// (double) on the development host, so disabled until the engine flushes tiny values itself
-// (docs/accuracy.md "Denormals"). Run with --gtest_also_run_disabled_tests.
-TEST(LongRuns, DISABLED_DenormalRangeDecayDoesNotSlowDownWithoutFlush) {
+// The engine alone, the caller's MXCSR at the CPU's default (no FTZ/DAZ): Model::Step flushes
+// for the length of the tick (engine/denormals.h). Before it did, this measured 8x (float)
+// and 2.4x (double) on the development host (docs/accuracy.md "Denormals").
+TEST(LongRuns, DenormalRangeDecayDoesNotSlowDownWithoutHostFlush) {
   double yf = 0, yd = 0;
   const double sf = DenormalSlowdown<float>(&yf);
   const double sd = DenormalSlowdown<double>(&yd);
   std::printf("subnormal decay, no FTZ: float %.2fx (max |x| %.3g), double %.2fx (%.3g)\n", sf, yf,
               sd, yd);
-  EXPECT_LT(yf, double(std::numeric_limits<float>::min()));
-  EXPECT_LT(yd, std::numeric_limits<double>::min());
+  // Flushed, the motion comes down to within 1000 of the smallest normal number (measured
+  // 3.9e-37 in float, 7.2e-307 in double, from 1e-3) and stays there: once the change of
+  // length is itself subnormal, the damping term flushes to 0 and that last normal-range
+  // residue rings undamped, an inaudible limit cycle with no subnormal arithmetic in it.
+  EXPECT_LT(yf, 1e3 * double(std::numeric_limits<float>::min()));
+  EXPECT_LT(yd, 1e3 * std::numeric_limits<double>::min());
   EXPECT_LT(sf, 3.0);
   EXPECT_LT(sd, 3.0);
 }

@@ -54,24 +54,17 @@ TEST(ValuesExtremes, NonPositiveOrNonFiniteMassIsRefused) {
   EXPECT_EQ(m.Mass(0), 1.0);
 }
 
-// Documented gap (docs/accuracy.md): Model<float> validates in double, then casts. M = 1e-50
-// becomes 0 (so 1/M = inf, and the guard resets the mass on every tick), M = 1e50 becomes
-// inf, and a position of 1e50 becomes inf and stays inf (the guard's rest is inf too).
-// Enable once AddMass checks the value after the cast.
-TEST(ValuesExtremes, DISABLED_FloatOutOfRangeDefinitionsAreRefused) {
+// Model<float> checks a definition in float: M = 1e-50 (0 in float), M = 1e50 (inf in
+// float) and a position of 1e50 (beyond the guard's limit, inf in float) are refused.
+TEST(ValuesExtremes, FloatOutOfRangeDefinitionsAreRefused) {
   Model<float> m(1);
   EXPECT_THROW(m.AddMass(MassAt({0.0}, 1e-50)), std::invalid_argument);
   EXPECT_THROW(m.AddMass(MassAt({0.0}, 1e50)), std::invalid_argument);
   EXPECT_THROW(m.AddMass(MassAt({1e50})), std::invalid_argument);
-}
-
-// What the gap does today: contained (finite masses stay finite), but not refused.
-TEST(ValuesExtremes, FloatOutOfRangeDefinitionsToday) {
-  Model<float> m = Pendulum<float>(1e-50, 1.0);
-  for (int t = 0; t < 10; ++t) m.Step();
-  EXPECT_EQ(m.Mass(1), 0.0f);
-  EXPECT_EQ(m.GuardEvents(), 10u);  // reset on every tick
-  EXPECT_TRUE(AllFinite(m));
+  EXPECT_EQ(m.MassCount(), 0);
+  Model<double> d(1);  // the same values are within double's range
+  EXPECT_NO_THROW(d.AddMass(MassAt({0.0}, 1e-50)));
+  EXPECT_NO_THROW(d.AddMass(MassAt({0.0}, 1e50)));
 }
 
 // A value that is not finite never enters the model: each one is refused and counted.

@@ -2,13 +2,13 @@
 // Writes `tick,mass,name,x1,...,xN` CSV with round-trip precision (DESIGN.md).
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "app/commands.h"
 #include "app/output_file.h"
+#include "engine/integrator_names.h"
 #include "engine/stability.h"
 #include "instruments/msd_script.h"
 #include "instruments/scene.h"
@@ -27,14 +27,6 @@ struct SimulateOptions {
   int substeps = 0;        // 0: the scene's
   std::string precision;   // empty: the scene's (double for an msd script)
   std::string out;
-};
-
-const std::map<std::string, IntegratorKind> kIntegrators = {
-    {"msd", IntegratorKind::kMsd},
-    {"centred", IntegratorKind::kCentredDamping},
-    {"symplectic-euler", IntegratorKind::kSymplecticEuler},
-    {"verlet", IntegratorKind::kVelocityVerlet},
-    {"rk4", IntegratorKind::kRk4},
 };
 
 template <typename S>
@@ -59,7 +51,7 @@ int Simulate(const SimulateOptions& o, const SceneDef& scene) {
   static const MsdScript kNoScript;
   const MsdScript& script = scene.script ? *scene.script : kNoScript;
   Model<S> model = BuildSceneModel<S>(
-      scene, o.integrator.empty() ? scene.integrator : kIntegrators.at(o.integrator),
+      scene, o.integrator.empty() ? scene.integrator : *ParseIntegrator(o.integrator),
       o.substeps > 0 ? o.substeps : scene.substeps);
   for (const auto& w : CheckStability(model))
     std::fprintf(stderr, "%s: warning: %s\n", o.scene.c_str(), w.text.c_str());
@@ -95,7 +87,7 @@ Runner AddSimulateCommand(CLI::App& app) {
   sub->add_option("--what", o->what, "pos, speed or force")
       ->check(CLI::IsMember({"pos", "speed", "force"}));
   std::vector<std::string> names;
-  for (const auto& [name, kind] : kIntegrators) names.push_back(name);
+  for (const auto& [name, kind] : kIntegratorNames) names.emplace_back(name);
   sub->add_option("--integrator", o->integrator, "Integration scheme")->check(CLI::IsMember(names));
   sub->add_option("--substeps", o->substeps, "Substeps per tick")->check(CLI::Range(1, 1024));
   sub->add_option("--precision", o->precision, "float or double")

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "engine/integrator_names.h"
 #include "engine/tuning.h"
 #include "instruments/generators.h"
 #include "instruments/scene.h"
@@ -204,17 +205,11 @@ class Loader {
     def_.dims = static_cast<int>(f.Integer("dims", 2, 1, kMaxDims));
     def_.tickRate = f.Number("tick_rate", 200.0, 1.0, 192000.0);
     def_.ticksEvery = static_cast<int>(f.Integer("ticks_every", 0, 0, 1 << 20));
-    static const std::map<std::string, IntegratorKind> kIntegrators = {
-        {"msd", IntegratorKind::kMsd},
-        {"centred", IntegratorKind::kCentredDamping},
-        {"symplectic-euler", IntegratorKind::kSymplecticEuler},
-        {"verlet", IntegratorKind::kVelocityVerlet},
-        {"rk4", IntegratorKind::kRk4}};
     const std::string integ = f.String("integrator", "msd");
-    auto it = kIntegrators.find(integ);
-    if (it == kIntegrators.end())
+    const auto kind = ParseIntegrator(integ);
+    if (!kind)
       f.Fail("integrator", "'" + integ + "' is not msd, centred, symplectic-euler, verlet or rk4");
-    def_.integrator = it->second;
+    def_.integrator = *kind;
     def_.substeps = static_cast<int>(f.Integer("substeps", 1, 1, 1024));
     const std::string precision = f.String("precision", "double");
     if (precision != "double" && precision != "float")

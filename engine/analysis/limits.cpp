@@ -77,20 +77,4 @@ double StiffnessLimitClosedForm(IntegratorKind kind, int substeps, double dOverM
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-const char* IntegratorName(IntegratorKind kind) {
-  switch (kind) {
-    case IntegratorKind::kMsd:
-      return "msd";
-    case IntegratorKind::kCentredDamping:
-      return "centred";
-    case IntegratorKind::kSymplecticEuler:
-      return "symplectic-euler";
-    case IntegratorKind::kVelocityVerlet:
-      return "verlet";
-    case IntegratorKind::kRk4:
-      return "rk4";
-  }
-  return "?";
-}
-
 }  // namespace msd::analysis

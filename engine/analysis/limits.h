@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include "engine/defs.h"
+#include "engine/integrator_names.h"
 
 namespace msd::analysis {
 
@@ -31,7 +32,5 @@ double StiffnessLimit(IntegratorKind kind, int substeps, double dOverM);
 
 // The closed form where there is one (every kind but damped kRk4); NaN otherwise.
 double StiffnessLimitClosedForm(IntegratorKind kind, int substeps, double dOverM);
-
-const char* IntegratorName(IntegratorKind kind);  // as `simulate --integrator`
 
 }  // namespace msd::analysis

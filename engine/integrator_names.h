@@ -1,0 +1,32 @@
+// The integrators' names, as scene files and `simulate --integrator` spell them.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include "engine/defs.h"
+
+namespace msd {
+
+inline constexpr std::array<std::pair<std::string_view, IntegratorKind>, 5> kIntegratorNames{{
+    {"msd", IntegratorKind::kMsd},
+    {"centred", IntegratorKind::kCentredDamping},
+    {"symplectic-euler", IntegratorKind::kSymplecticEuler},
+    {"verlet", IntegratorKind::kVelocityVerlet},
+    {"rk4", IntegratorKind::kRk4},
+}};
+
+inline const char* IntegratorName(IntegratorKind kind) {
+  for (const auto& [name, k] : kIntegratorNames)
+    if (k == kind) return name.data();
+  return "?";
+}
+
+inline std::optional<IntegratorKind> ParseIntegrator(std::string_view name) {
+  for (const auto& [n, k] : kIntegratorNames)
+    if (n == name) return k;
+  return std::nullopt;
+}
+
+}  // namespace msd

@@ -13,6 +13,7 @@
 
 #include "engine/host/audio_engine.h"
 #include "engine/host/recorder.h"
+#include "engine/host/snapshot_feed.h"
 
 namespace {
 
@@ -26,12 +27,22 @@ double ThreadCpuSeconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-void BM_Callback(benchmark::State& state, const std::string& preset) {
+// withDisplay: the GUI's side of the audio thread's work, the snapshot published after each
+// tick into the triple buffer (engine/host/snapshot_feed.h), as `play --gui` sets it up.
+void BM_Callback(benchmark::State& state, const std::string& preset, bool withDisplay = false) {
   msd::host::EngineConfig config;
   config.sampleRate = kRate;
   config.maxBlockFrames = kFrames;
-  msd::host::AudioEngine engine(
-      config, std::make_unique<msd::ScenePlayer>(msd::LoadScene(preset), kRate, kFrames));
+  auto player = std::make_unique<msd::ScenePlayer>(msd::LoadScene(preset), kRate, kFrames);
+  std::unique_ptr<msd::host::SnapshotFeed> feed;
+  if (withDisplay) {
+    const msd::SceneSnapshot shape = player->MakeSnapshot();
+    feed = std::make_unique<msd::host::SnapshotFeed>(shape.massCapacity, shape.linkCapacity,
+                                                     shape.dimsCapacity);
+    feed->SetActive(player.get());
+    player->SetTickObserver(feed->Observer());
+  }
+  msd::host::AudioEngine engine(config, std::move(player));
   auto& midi = engine.AddMidiSource();
   std::vector<float> out(kFrames * 2);
   std::int64_t now = 0;
@@ -69,6 +80,20 @@ BENCHMARK_CAPTURE(BM_Callback, scale13, std::string("scale13"))
     ->ReportAggregatesOnly(true)
     ->MinTime(0.5);
 BENCHMARK_CAPTURE(BM_Callback, sine, std::string("sine"))
+    ->Repetitions(7)
+    ->ReportAggregatesOnly(true)
+    ->MinTime(0.5);
+
+// The same callback with the display's snapshots published, for the GUI's cost (issue 7).
+BENCHMARK_CAPTURE(BM_Callback, additive_display, std::string("additive"), true)
+    ->Repetitions(7)
+    ->ReportAggregatesOnly(true)
+    ->MinTime(0.5);
+BENCHMARK_CAPTURE(BM_Callback, granular_display, std::string("granular"), true)
+    ->Repetitions(7)
+    ->ReportAggregatesOnly(true)
+    ->MinTime(0.5);
+BENCHMARK_CAPTURE(BM_Callback, scale13_display, std::string("scale13"), true)
     ->Repetitions(7)
     ->ReportAggregatesOnly(true)
     ->MinTime(0.5);

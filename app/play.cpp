@@ -23,6 +23,7 @@
 #include "engine/host/snapshot_feed.h"
 #include "engine/host/stop_signal.h"
 #include "engine/host/terminal_command.h"
+#include "instruments/scene.h"
 
 namespace msd::app {
 
@@ -122,7 +123,10 @@ int Play(const PlayOptions& o) {
   std::unique_ptr<host::SnapshotFeed> feed;
   if (o.gui) feed = std::make_unique<host::SnapshotFeed>(4096, 8192, kMaxDims);
   auto makePlayer = [&](std::shared_ptr<const Scene> s) {
+    const std::string file = s->Def().file;
     auto p = std::make_unique<ScenePlayer>(std::move(s), rate, config.maxBlockFrames);
+    for (const auto& w : p->Warnings())
+      std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), w.c_str());
     if (feed) p->SetTickObserver(feed->Observer());  // real-time safe (snapshot_feed.h)
     return p;
   };

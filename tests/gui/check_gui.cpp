@@ -115,7 +115,10 @@ int Screens(const char* start, const char* end, const char* ref, int plotWidth) 
   Check(e.total >= 5 * 120,
         "masses present at the end: " + std::to_string(e.total) + " disc pixels");
   const double dRef = Disagreement(s, r), dEnd = Disagreement(s, e);
-  Check(dRef <= 0.05, "start matches the reference: " + Num(100 * dRef) + " % of cells differ");
+  // Loosely (issue 7): the first frame's timing varies with the machine's load, and the model
+  // may have moved a little by then (measured up to 5.9 % on a loaded CI run); a wrong
+  // picture differs by far more (the end frame, after the drag: 98 %).
+  Check(dRef <= 0.15, "start matches the reference: " + Num(100 * dRef) + " % of cells differ");
   Check(dEnd >= 0.03, "the masses moved by the end: " + Num(100 * dEnd) + " % of cells differ");
   return failures ? 1 : 0;
 }

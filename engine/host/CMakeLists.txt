@@ -12,3 +12,7 @@ target_include_directories(msd_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_host
   PUBLIC msd_instruments msd_render_io Threads::Threads
   PRIVATE PkgConfig::RTAUDIO PkgConfig::RTMIDI ${CMAKE_DL_LIBS})
+if(TARGET PkgConfig::ALSA)
+  target_link_libraries(msd_host PRIVATE PkgConfig::ALSA)
+  target_compile_definitions(msd_host PRIVATE MSD_HAVE_ALSA)
+endif()

@@ -1,6 +1,9 @@
 #include "engine/host/audio_stream.h"
 
 #include <RtAudio.h>
+#ifdef MSD_HAVE_ALSA
+#include <alsa/asoundlib.h>
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -27,7 +30,17 @@ void OnStreamError(RtAudioError::Type type, const std::string& text) {
   }
 }
 
+#ifdef MSD_HAVE_ALSA
+// libasound reports a missing card with its own lines on stderr before RtAudio returns; our
+// own one-line error says it. Silence libasound's (once, before the first RtAudio).
+void QuietAlsa(const char*, int, const char*, int, const char*, ...) {}
+#endif
+
 RtAudio::Api ApiByName(const std::string& name) {
+#ifdef MSD_HAVE_ALSA
+  static const bool quiet = (snd_lib_error_set_handler(QuietAlsa), true);
+  (void)quiet;
+#endif
   const RtAudio::Api api = RtAudio::getCompiledApiByName(name);
   if (api == RtAudio::UNSPECIFIED) {
     std::string have;

@@ -29,6 +29,7 @@ Model<S>::Model(int dims, IntegratorKind integrator, int substeps)
   wallMax_.assign(dims, static_cast<S>(1e10));
   grabTarget_.assign(dims, S(0));
   grabFrom_.assign(dims, S(0));
+  zeroDir_.assign(dims, S(0));
   // Below the default walls (±1e10): a mass thrown out must be caught before the walls
   // clamp it to a finite, harmless-looking 1e10.
   guardLimit_ = static_cast<S>(1e9);
@@ -85,10 +86,8 @@ void Model<S>::Reserve(int masses, int links) {
   mobileRuns_.reserve(static_cast<size_t>(masses) + 1);
   fixedMasses_.reserve(masses);
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) v->reserve(links);
-  dir_.reserve(static_cast<size_t>(links) * dims_);
   kind_.reserve(links);
   isLinear_.reserve(links);
-  table_.reserve(links);
   linkName_.reserve(links);
 }
 
@@ -118,7 +117,7 @@ int Model<S>::AddMass(const MassDef& def) {
   invMass_.push_back(def.mobile ? S(1) / mass : S(0));
   mobile_.push_back(def.mobile ? 1 : 0);
   massId_.push_back(nextMassId_);
-  massName_.push_back(def.name);
+  massName_.push_back(names_.Intern(def.name));
   ResizeScratch();
   planDirty_ = true;
   return nextMassId_++;
@@ -149,6 +148,7 @@ int Model<S>::AddLink(const LinkDef& def) {
     throw std::invalid_argument("a table link needs a force table");
 
   const size_t at = m1_.size();
+  if (at >= (size_t{1} << kSegmentShift)) throw std::invalid_argument("too many links");
   m1_.push_back(i1);
   m2_.push_back(i2);
   kind_.push_back(def.kind);
@@ -158,10 +158,13 @@ int Model<S>::AddLink(const LinkDef& def) {
   p_.push_back(static_cast<S>(def.power));
   lMin_.push_back(static_cast<S>(def.minLength));
   lMax_.push_back(static_cast<S>(def.maxLength));
-  dir_.insert(dir_.end(), u.begin(), u.end());
-  table_.push_back(def.table);
+  if (def.kind != LinkKind::kPlain) {
+    sideLink_.push_back(static_cast<int>(at));
+    sideDir_.insert(sideDir_.end(), u.begin(), u.end());
+    sideTable_.push_back(def.kind == LinkKind::kTable ? def.table : nullptr);
+  }
   linkId_.push_back(nextLinkId_);
-  linkName_.push_back(def.name);
+  linkName_.push_back(names_.Intern(def.name));
   l0_.push_back(S(0));
   prevL_.push_back(S(0));
   isLinear_.push_back(0);
@@ -183,9 +186,14 @@ void Model<S>::DeleteLink(int index) {
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) EraseAt(*v, i);
   EraseAt(kind_, i);
   EraseAt(isLinear_, i);
-  EraseAt(table_, i);
   EraseAt(linkName_, i);
-  EraseAt(dir_, i * dims_, dims_);
+  const int side = SideIndex(index);
+  if (side >= 0) {
+    EraseAt(sideLink_, static_cast<size_t>(side));
+    EraseAt(sideDir_, static_cast<size_t>(side) * dims_, dims_);
+    EraseAt(sideTable_, static_cast<size_t>(side));
+  }
+  for (int& l : sideLink_) l -= (l > index);
   RebuildGroups();
 }
 
@@ -226,14 +234,31 @@ int Model<S>::LinkIndexOfId(int id) const {
 
 template <typename S>
 void Model<S>::MassesNamed(std::string_view name, std::vector<int>& out) const {
+  const std::uint32_t id = names_.Find(name);
+  if (id == NameTable::kNone) return;
   for (int i = 0; i < MassCount(); ++i)
-    if (massName_[i] == name) out.push_back(i);
+    if (massName_[i] == id) out.push_back(i);
 }
 
 template <typename S>
 void Model<S>::LinksNamed(std::string_view name, std::vector<int>& out) const {
+  const std::uint32_t id = names_.Find(name);
+  if (id == NameTable::kNone) return;
   for (int i = 0; i < LinkCount(); ++i)
-    if (linkName_[i] == name) out.push_back(i);
+    if (linkName_[i] == id) out.push_back(i);
+}
+
+template <typename S>
+int Model<S>::SideIndex(int link) const {
+  if (kind_[link] == LinkKind::kPlain) return -1;
+  auto it = std::lower_bound(sideLink_.begin(), sideLink_.end(), link);
+  return static_cast<int>(it - sideLink_.begin());
+}
+
+template <typename S>
+const S* Model<S>::Direction(int link) const {
+  const int side = SideIndex(link);
+  return side < 0 ? zeroDir_.data() : &sideDir_[static_cast<size_t>(side) * dims_];
 }
 
 template <typename S>

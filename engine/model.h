@@ -18,6 +18,7 @@
 
 #include "engine/defs.h"
 #include "engine/force_table.h"
+#include "engine/name_table.h"
 
 namespace msd {
 
@@ -54,8 +55,9 @@ class Model {
   int LinkIndexOfId(int id) const;
   int MassId(int index) const { return massId_[index]; }
   int LinkId(int index) const { return linkId_[index]; }
-  const std::string& MassName(int index) const { return massName_[index]; }
-  const std::string& LinkName(int index) const { return linkName_[index]; }
+  // The reference stays valid until the next AddMass or AddLink.
+  const std::string& MassName(int index) const { return names_.Name(massName_[index]); }
+  const std::string& LinkName(int index) const { return names_.Name(linkName_[index]); }
   // Appends to `out` the indices of every element that carries `name`.
   void MassesNamed(std::string_view name, std::vector<int>& out) const;
   void LinksNamed(std::string_view name, std::vector<int>& out) const;
@@ -114,7 +116,8 @@ class Model {
   S MinLength(int link) const { return lMin_[link]; }
   S MaxLength(int link) const { return lMax_[link]; }
   S Power(int link) const { return p_[link]; }
-  const S* Direction(int link) const { return &dir_[static_cast<size_t>(link) * dims_]; }
+  // The unit vector of a tangential or normal link; zeros for the other kinds.
+  const S* Direction(int link) const;
   // L[n] of the link for its kind, from the current positions.
   S Length(int link) const;
 
@@ -157,6 +160,8 @@ class Model {
   void ApplyGrab();
   void Guard();
   void ResetLinkLengths(int mass);
+  // Index in the side table of `link` (tangential, normal and table links), or -1.
+  int SideIndex(int link) const;
 
   int dims_;
   IntegratorKind integrator_;
@@ -171,22 +176,29 @@ class Model {
   // Masses: cold.
   std::vector<S> massValue_;
   std::vector<int> massId_;
-  std::vector<std::string> massName_;
+  std::vector<std::uint32_t> massName_;  // ids into names_
   int nextMassId_ = 0;
 
   // Links: hot.
   std::vector<int> m1_, m2_;
   std::vector<LinkKind> kind_;
   std::vector<S> k_, d_, d2_, p_, l0_, lMin_, lMax_, prevL_;
-  std::vector<S> dir_;  // unit vectors, Dims() per link (zero for plain and table links)
-  std::vector<std::shared_ptr<const ForceTable>> table_;
+  // Side table of the links that are not plain (few in most scenes), in link order: the
+  // link index, its unit vector (Dims() values, zero for table links) and its force table
+  // (null for oriented links). Plain links pay nothing for them.
+  std::vector<int> sideLink_;
+  std::vector<S> sideDir_;
+  std::vector<std::shared_ptr<const ForceTable>> sideTable_;
+  std::vector<S> zeroDir_;  // Direction() of a link without a vector
   // 1 for a plain link with P = 1, no limits and no ground damping: it skips Pow, limits and
   // projection (STYLE.md 7).
   std::vector<std::uint8_t> isLinear_;
   // Links: cold.
   std::vector<int> linkId_;
-  std::vector<std::string> linkName_;
+  std::vector<std::uint32_t> linkName_;  // ids into names_
   int nextLinkId_ = 0;
+
+  NameTable names_;  // the distinct names of masses and links
 
   std::vector<S> wallMin_, wallMax_;
 
@@ -210,7 +222,18 @@ class Model {
     int base, offset;  // kRun: mass 1 of link first + j is base + j, mass 2 is that + offset
     SegmentKind kind;
   };
-  std::vector<LinkSegment> linkPlan_;
+  // Stored packed, 4 bytes per segment: first | kind << 30; a segment ends where the next
+  // begins, and a run's base and offset are read from its first link.
+  static constexpr int kSegmentShift = 30;
+  std::vector<std::uint32_t> linkPlan_;
+  LinkSegment Segment(size_t s) const {
+    constexpr std::uint32_t kFirstMask = (1u << kSegmentShift) - 1;
+    const int first = static_cast<int>(linkPlan_[s] & kFirstMask);
+    const int end =
+        s + 1 < linkPlan_.size() ? static_cast<int>(linkPlan_[s + 1] & kFirstMask) : LinkCount();
+    const auto kind = static_cast<SegmentKind>(linkPlan_[s] >> kSegmentShift);
+    return LinkSegment{first, end - first, m1_[first], m2_[first] - m1_[first], kind};
+  }
   std::vector<int> mobileRuns_;  // [begin, end) pairs of mass indices
   std::vector<int> fixedMasses_;
   bool planDirty_ = true;

@@ -10,13 +10,6 @@ template <typename V>
 size_t Bytes(const V& v) {
   return v.capacity() * sizeof(typename V::value_type);
 }
-size_t NameBytes(const std::vector<std::string>& names) {
-  size_t bytes = Bytes(names);
-  const size_t inlineCapacity = std::string().capacity();  // short-string buffer
-  for (const auto& s : names)
-    if (s.capacity() > inlineCapacity) bytes += s.capacity() + 1;
-  return bytes;
-}
 }  // namespace
 
 template <typename S>
@@ -24,14 +17,15 @@ size_t Model<S>::MemoryBytes() const {
   size_t bytes = sizeof(*this);
   for (const auto* v : {&pos_, &prev_, &vel_, &ext_, &force_, &invMass_, &rest_, &massValue_})
     bytes += Bytes(*v);
-  bytes += Bytes(mobile_) + Bytes(massId_) + NameBytes(massName_);
+  bytes += Bytes(mobile_) + Bytes(massId_) + Bytes(massName_);
   bytes += Bytes(m1_) + Bytes(m2_) + Bytes(kind_);
-  for (const auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_, &dir_})
+  for (const auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_, &sideDir_, &zeroDir_})
     bytes += Bytes(*v);
-  bytes += Bytes(table_) + Bytes(isLinear_);
+  bytes += Bytes(sideLink_) + Bytes(sideTable_) + Bytes(isLinear_);
   bytes += Bytes(linkPlan_) + Bytes(mobileRuns_) + Bytes(fixedMasses_);
-  bytes += Bytes(linkId_) + NameBytes(linkName_);
-  for (const auto* v : {&wallMin_, &wallMax_, &x0_, &v0_, &acc_, &kx_, &kv_, &grabTarget_})
+  bytes += Bytes(linkId_) + Bytes(linkName_) + names_.MemoryBytes();
+  for (const auto* v :
+       {&wallMin_, &wallMax_, &x0_, &v0_, &acc_, &kx_, &kv_, &grabTarget_, &grabFrom_})
     bytes += Bytes(*v);
   return bytes;
 }

@@ -20,19 +20,19 @@ void Model<S>::BuildPlan() {
   // Capacities follow the structure's, so a rebuild after a message (SetMobile, SetPower...)
   // on the audio thread does not allocate.
   linkPlan_.clear();
-  linkPlan_.reserve(m1_.capacity());
-  auto append = [this](SegmentKind kind, int first, int count, int base, int offset) {
-    if (kind != SegmentKind::kRun && !linkPlan_.empty() && linkPlan_.back().kind == kind &&
-        linkPlan_.back().first + linkPlan_.back().count == first) {
-      linkPlan_.back().count += count;  // extend the previous gather or general segment
-      return;
-    }
-    linkPlan_.push_back(LinkSegment{first, count, base, offset, kind});
+  linkPlan_.reserve(m1_.capacity());  // at most one segment per link, 4 bytes each
+  SegmentKind last = SegmentKind::kRun;
+  auto append = [this, &last](SegmentKind kind, int first) {
+    if (kind != SegmentKind::kRun && !linkPlan_.empty() && last == kind)
+      return;  // extends the previous gather or general segment
+    linkPlan_.push_back(static_cast<std::uint32_t>(first) | static_cast<std::uint32_t>(kind)
+                                                                << kSegmentShift);
+    last = kind;
   };
   const int links = LinkCount();
   for (int l = 0; l < links;) {
     if (!isLinear_[l]) {
-      append(SegmentKind::kGeneral, l, 1, 0, 0);
+      append(SegmentKind::kGeneral, l);
       ++l;
       continue;
     }
@@ -43,10 +43,10 @@ void Model<S>::BuildPlan() {
              m2_[end] == m2_[end - 1] + 1)
         ++end;
     if (end - l >= kMinRun) {
-      append(SegmentKind::kRun, l, end - l, m1_[l], offset);
+      append(SegmentKind::kRun, l);
     } else {
       end = l + 1;
-      append(SegmentKind::kGather, l, 1, 0, 0);
+      append(SegmentKind::kGather, l);
     }
     l = end;
   }

@@ -160,23 +160,29 @@ struct ModelKernels {
                            const S* vel, S* force, S invH, bool updatePrevLength) {
     const int dims = kDim > 0 ? kDim : m.dims_;
     S d[kDim > 0 ? kDim : kMaxDims];
+    // The side table (vectors, force tables) in link order: a cursor follows l.
+    size_t side = static_cast<size_t>(
+        std::lower_bound(m.sideLink_.begin(), m.sideLink_.end(), first) - m.sideLink_.begin());
     for (int l = first; l < last; ++l) {
       const int i1 = m.m1_[l], i2 = m.m2_[l];
       const size_t r1 = static_cast<size_t>(i1) * dims, r2 = static_cast<size_t>(i2) * dims;
       const S* a = pos + r1;
       const S* b = pos + r2;
-      const S* u = m.dir_.data() + static_cast<size_t>(l) * dims;
       const LinkKind kind = m.kind_[l];
-      S s = 0;  // component of the difference along the link's vector
-      for (int c = 0; c < dims; ++c) {
-        d[c] = a[c] - b[c];
-        s += d[c] * u[c];
-      }
-      // d becomes the difference projected for the link's kind.
-      if (kind == LinkKind::kTangential) {
-        for (int c = 0; c < dims; ++c) d[c] = s * u[c];  // eq. 4.21-4.23
-      } else if (kind == LinkKind::kNormal) {
-        for (int c = 0; c < dims; ++c) d[c] -= s * u[c];  // eq. 4.24-4.26
+      for (int c = 0; c < dims; ++c) d[c] = a[c] - b[c];
+      const ForceTable* table = nullptr;
+      if (kind != LinkKind::kPlain) {
+        const S* u = m.sideDir_.data() + side * dims;
+        table = m.sideTable_[side].get();
+        ++side;
+        S s = 0;  // component of the difference along the link's vector
+        for (int c = 0; c < dims; ++c) s += d[c] * u[c];
+        // d becomes the difference projected for the link's kind.
+        if (kind == LinkKind::kTangential) {
+          for (int c = 0; c < dims; ++c) d[c] = s * u[c];  // eq. 4.21-4.23
+        } else if (kind == LinkKind::kNormal) {
+          for (int c = 0; c < dims; ++c) d[c] -= s * u[c];  // eq. 4.24-4.26
+        }
       }
       S sq = 0;
       for (int c = 0; c < dims; ++c) sq += d[c] * d[c];
@@ -196,7 +202,7 @@ struct ModelKernels {
         const S e = L - m.l0_[l];
         S spring;
         if (kind == LinkKind::kTable) {
-          spring = static_cast<S>((*m.table_[l])(static_cast<double>(e)));
+          spring = static_cast<S>((*table)(static_cast<double>(e)));
         } else if (m.p_[l] == S(1)) {
           spring = m.k_[l] * e;
         } else if (e == S(0)) {
@@ -236,7 +242,9 @@ struct ModelKernels {
       return;
     }
     using Kind = typename Model<S>::SegmentKind;
-    for (const auto& seg : m.linkPlan_) {
+    const size_t segments = m.linkPlan_.size();
+    for (size_t s = 0; s < segments; ++s) {
+      const auto seg = m.Segment(s);
       switch (seg.kind) {
         case Kind::kRun:
           if (updatePrevLength)

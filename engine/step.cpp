@@ -2,7 +2,10 @@
 // Te = 1 at the tick (eq. 4.5); a substep has h = 1 / substeps, so with one substep every
 // factor of h below is exactly 1 and the report's scheme is computed as written.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 
 #include "engine/denormals.h"
 #include "engine/model.h"
@@ -318,8 +321,12 @@ struct ModelKernels {
     S lo[kDim > 0 ? kDim : kMaxDims], hi[kDim > 0 ? kDim : kMaxDims];
     for (int c = 0; c < dims; ++c) lo[c] = m.wallMin_[c], hi[c] = m.wallMax_[c];
     const S limit = m.guardLimit_;
-    // Counted in S: an integer OR or a mixed-width count would not vectorise (SSE2, double).
-    S bad = 0;
+    // The flag (0 or 1 in S) is OR-ed as the bits of S: a count in S would be a sequential
+    // floating-point reduction (two dependent adds per vector), and a bool turned into an
+    // integer does not vectorise for double on SSE2. Bits of 1.0 are non-zero, of 0.0 zero.
+    using Mask = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+    auto flag = [limit](S x) { return std::bit_cast<Mask>(std::abs(x) <= limit ? S(0) : S(1)); };
+    Mask bad = 0;
     const int* runs = m.mobileRuns_.data();
     const size_t runCount = m.mobileRuns_.size();
     if constexpr (kDim == 1) {
@@ -329,7 +336,7 @@ struct ModelKernels {
           S x = force[i] * (invMass[i] * h2) + S(2) * pos[i] - prev[i];
           x = std::min(std::max(x, lo[0]), hi[0]);
           out[i] = x;
-          bad += std::abs(x) <= limit ? S(0) : S(1);
+          bad |= flag(x);
         }
       }
     } else {
@@ -354,7 +361,7 @@ struct ModelKernels {
             S x = force[row + c] * weight[c] + S(2) * pos[row + c] - prev[row + c];
             x = std::min(std::max(x, wallLo[c]), wallHi[c]);
             out[row + c] = x;
-            bad += std::abs(x) <= limit ? S(0) : S(1);
+            bad |= flag(x);
           }
         }
       }
@@ -363,10 +370,10 @@ struct ModelKernels {
       const size_t row = static_cast<size_t>(i) * dims;
       for (int c = 0; c < dims; ++c) {
         out[row + c] = pos[row + c];
-        bad += std::abs(pos[row + c]) <= limit ? S(0) : S(1);
+        bad |= flag(pos[row + c]);
       }
     }
-    return bad != S(0);
+    return bad != 0;
   }
 
   template <int kDim, typename S>

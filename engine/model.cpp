@@ -1,6 +1,8 @@
 // Structure and messages of the Model. The tick itself is in step.cpp.
 #include "engine/model.h"
 
+#include "engine/sum_squares.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -411,11 +413,13 @@ S Model<S>::Length(int link) const {
   const S* x1 = &pos_[Row(m1_[link])];
   const S* x2 = &pos_[Row(m2_[link])];
   const S* u = Direction(link);
-  S s = 0, sq = 0;
+  S d[kMaxDims];
+  S s = 0;
   for (int a = 0; a < dims_; ++a) {
-    s += (x1[a] - x2[a]) * u[a];
-    sq += (x1[a] - x2[a]) * (x1[a] - x2[a]);
+    d[a] = x1[a] - x2[a];
+    s += d[a] * u[a];
   }
+  const S sq = SumSquares(d, dims_);
   switch (kind_[link]) {
     case LinkKind::kTangential:
       return std::abs(s);  // eq. 4.21-4.23: the component along the vector

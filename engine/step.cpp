@@ -9,6 +9,7 @@
 
 #include "engine/denormals.h"
 #include "engine/model.h"
+#include "engine/sum_squares.h"
 
 namespace msd {
 
@@ -43,9 +44,7 @@ struct ModelKernels {
         const int comps = n * dims;
         for (int c = 0; c < comps; ++c) fd[c] = a[c] - b[c];
         S sq[kTile], F[kTile];
-        for (int j = 0; j < n; ++j) sq[j] = 0;
-        for (int c = 0; c < dims; ++c)  // the same order of sums as the general kernel
-          for (int j = 0; j < n; ++j) sq[j] += fd[j * dims + c] * fd[j * dims + c];
+        for (int j = 0; j < n; ++j) sq[j] = SumSquares(fd + j * dims, dims);
         for (int j = 0; j < n; ++j) {
           const S L = std::sqrt(sq[j]);
           const S on = static_cast<S>(L > S(0));
@@ -67,11 +66,8 @@ struct ModelKernels {
       } else {
         for (int j = 0; j < n; ++j) {
           S d[kDim > 0 ? kDim : kMaxDims];
-          S sq = 0;
-          for (int c = 0; c < dims; ++c) {
-            d[c] = a[j * dims + c] - b[j * dims + c];
-            sq += d[c] * d[c];
-          }
+          for (int c = 0; c < dims; ++c) d[c] = a[j * dims + c] - b[j * dims + c];
+          const S sq = SumSquares(d, dims);
           // eq. 4.13-4.14; in 1-D sqrt(d·d) is |d| (exact in binary floating point).
           const S L = kDim == 1 ? std::abs(d[0]) : std::sqrt(sq);
           const S on = static_cast<S>(L > S(0));
@@ -128,11 +124,8 @@ struct ModelKernels {
     for (int l = first; l < last; ++l) {
       const S* a = pos + static_cast<size_t>(m1[l]) * dims;
       const S* b = pos + static_cast<size_t>(m2[l]) * dims;
-      S sq = 0;
-      for (int c = 0; c < dims; ++c) {
-        d[c] = a[c] - b[c];
-        sq += d[c] * d[c];
-      }
+      for (int c = 0; c < dims; ++c) d[c] = a[c] - b[c];
+      const S sq = SumSquares(d, dims);
       const S L = kDim == 1 ? std::abs(d[0]) : std::sqrt(sq);  // eq. 4.13-4.14
       if (L > S(0)) {
         S dL;
@@ -187,9 +180,7 @@ struct ModelKernels {
           for (int c = 0; c < dims; ++c) d[c] -= s * u[c];  // eq. 4.24-4.26
         }
       }
-      S sq = 0;
-      for (int c = 0; c < dims; ++c) sq += d[c] * d[c];
-      const S L = std::sqrt(sq);
+      const S L = std::sqrt(SumSquares(d, dims));
 
       S* fa = force + r1;
       S* fb = force + r2;
@@ -311,7 +302,9 @@ struct ModelKernels {
   // The same over the plan's mobile runs, branch free, with the guard's test folded in:
   // returns true when some position is not finite or beyond the guard's limit. In place
   // (next == prev) it reads and writes through one pointer, so the compiler vectorises it.
-  template <int kDim, bool kInPlace, typename S>
+  // kUniformWalls: every axis has the same walls (the default ±1e10), so the clamp takes two
+  // constants instead of two spread-out rows (two loads fewer per component).
+  template <int kDim, bool kInPlace, bool kUniformWalls, typename S>
   static bool MsdMassRunsImpl(Model<S>& m, S h2, const S* __restrict prevIn, S* __restrict out) {
     const int dims = kDim > 0 ? kDim : m.dims_;
     const S* __restrict pos = m.pos_.data();
@@ -359,7 +352,10 @@ struct ModelKernels {
           const int comps = n * dims;
           for (int c = 0; c < comps; ++c) {
             S x = force[row + c] * weight[c] + S(2) * pos[row + c] - prev[row + c];
-            x = std::min(std::max(x, wallLo[c]), wallHi[c]);
+            if constexpr (kUniformWalls)
+              x = std::min(std::max(x, lo[0]), hi[0]);
+            else
+              x = std::min(std::max(x, wallLo[c]), wallHi[c]);
             out[row + c] = x;
             bad |= flag(x);
           }
@@ -378,9 +374,16 @@ struct ModelKernels {
 
   template <int kDim, typename S>
   static bool MsdMassRuns(Model<S>& m, S h2, const S* prev, S* next) {
-    if (prev == next)
-      return MsdMassRunsImpl<kDim, true>(m, h2, static_cast<const S*>(nullptr), next);
-    return MsdMassRunsImpl<kDim, false>(m, h2, prev, next);
+    bool uniform = kDim != 1;  // 1-D has one wall pair anyway
+    for (int c = 1; c < m.dims_; ++c)
+      uniform &= m.wallMin_[c] == m.wallMin_[0] && m.wallMax_[c] == m.wallMax_[0];
+    if (prev == next) {
+      if (uniform)
+        return MsdMassRunsImpl<kDim, true, true>(m, h2, static_cast<const S*>(nullptr), next);
+      return MsdMassRunsImpl<kDim, true, false>(m, h2, static_cast<const S*>(nullptr), next);
+    }
+    if (uniform) return MsdMassRunsImpl<kDim, false, true>(m, h2, prev, next);
+    return MsdMassRunsImpl<kDim, false, false>(m, h2, prev, next);
   }
 
   // Returns true when the guard must look (always on the general path).

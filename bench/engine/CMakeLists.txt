@@ -10,3 +10,7 @@ add_dependencies(bench bench_engine)
 add_executable(bench_engine_memory EXCLUDE_FROM_ALL bench_memory.cpp)
 target_link_libraries(bench_engine_memory PRIVATE msd_bench_scenes)
 add_dependencies(bench bench_engine_memory)
+
+add_executable(bench_engine_edit EXCLUDE_FROM_ALL bench_edit.cpp)
+target_link_libraries(bench_engine_edit PRIVATE msd_bench_scenes benchmark::benchmark)
+add_dependencies(bench bench_engine_edit)

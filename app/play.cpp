@@ -114,6 +114,12 @@ int Play(const PlayOptions& o) {
     return 1;
   }
   const int rate = stream->SampleRate();
+  if (rate < 22050 || rate > 192000) {  // the voices' range (synth/sample_rate.h)
+    std::fprintf(stderr,
+                 "msdsynth: play: the device runs at %d Hz; msdsynth plays at 22050 to 192000 Hz\n",
+                 rate);
+    return 1;
+  }
   host::EngineConfig config;
   config.sampleRate = rate;
   config.maxBlockFrames = std::max(4096, stream->BufferFrames());
@@ -307,7 +313,7 @@ Runner AddPlayCommand(CLI::App& app) {
       ->check(CLI::IsMember({"jack", "alsa"}));
   cmd->add_option("--buffer", o->buffer, "Buffer size in frames")->check(CLI::Range(16, 8192));
   cmd->add_option("--rate", o->rate, "Sample rate (default: the device's)")
-      ->check(CLI::Range(8000, 384000));
+      ->check(CLI::Range(22050, 192000));
   cmd->add_option("--record", o->record, "Also record the output to this WAV file");
   cmd->add_option("--seconds", o->seconds, "Stop after this many seconds of audio")
       ->check(CLI::PositiveNumber);

@@ -92,9 +92,14 @@ struct NoteBinding {
 
 enum class CcParam : std::uint8_t { kStiffness, kDamping, kRestLength, kTonic };
 
-// A CC sets a link parameter of a named group, or the tonic, over a range.
+// A CC sets a link parameter of a named group, or the tonic, over a range. Pitch bend and
+// channel (or polyphonic) aftertouch bind the same way, as the controllers kPitchBendCc and
+// kAftertouchCc, their values scaled to 0..127.
+inline constexpr int kPitchBendCc = 128;
+inline constexpr int kAftertouchCc = 129;
+
 struct CcBinding {
-  int cc = 1;
+  int cc = 1;  // 0..127, kPitchBendCc or kAftertouchCc
   CcParam param = CcParam::kStiffness;
   std::vector<int> links;  // creation numbers
   int voice = -1;          // kTonic: the scale voice

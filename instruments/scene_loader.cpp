@@ -561,7 +561,18 @@ class Loader {
     f.Only({"cc", "param", "links", "voice", "out"});
     CcBinding b;
     b.line = f.Line();
-    b.cc = static_cast<int>(f.Integer("cc", 1, 0, 127));
+    const toml::node* ccNode = f.Node("cc");
+    if (ccNode && ccNode->is_string()) {
+      const std::string which = f.String("cc");
+      if (which == "bend")
+        b.cc = kPitchBendCc;
+      else if (which == "aftertouch")
+        b.cc = kAftertouchCc;
+      else
+        f.Fail("cc", "'" + which + "' is not a CC number, \"bend\" or \"aftertouch\"");
+    } else {
+      b.cc = static_cast<int>(f.Integer("cc", 1, 0, 127));
+    }
     const std::string p = f.String("param");
     if (p == "K")
       b.param = CcParam::kStiffness;

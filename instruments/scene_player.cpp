@@ -187,6 +187,12 @@ struct ScenePlayer::Impl {
       voices.NoteOff(m.data1);
     else if (kind == 0xB0)
       ControlChange(m.data1, m.data2);
+    else if (kind == 0xE0)  // 14-bit pitch bend, 0..16383, to 0..127
+      ControlChange(kPitchBendCc, static_cast<float>((m.data2 << 7 | m.data1) * (127.0 / 16383.0)));
+    else if (kind == 0xD0)  // channel pressure
+      ControlChange(kAftertouchCc, m.data1);
+    else if (kind == 0xA0)  // polyphonic pressure: the key's pressure, as channel pressure
+      ControlChange(kAftertouchCc, m.data2);
   }
 
   void Render(float* out, int frames) {

@@ -49,8 +49,15 @@ WindowScene DescribeScene(const ScenePlayer& player, const Scene& scene, const s
   if (def.substeps > 1) w.integrator += ", " + std::to_string(def.substeps) + " substeps";
   w.linkGroups = player.LinkGroups();
   for (const CcBinding& b : def.ccs) {
+    char source[16];
+    if (b.cc == kPitchBendCc)
+      std::snprintf(source, sizeof source, "bend");
+    else if (b.cc == kAftertouchCc)
+      std::snprintf(source, sizeof source, "aftertouch");
+    else
+      std::snprintf(source, sizeof source, "CC %d", b.cc);
     char label[96];
-    std::snprintf(label, sizeof label, "CC %d: %s %.3g..%.3g", b.cc, ParamLabel(b.param), b.outMin,
+    std::snprintf(label, sizeof label, "%s: %s %.3g..%.3g", source, ParamLabel(b.param), b.outMin,
                   b.outMax);
     w.ccs.push_back({b.cc, label});
   }

@@ -24,6 +24,7 @@
 #include "engine/host/stop_signal.h"
 #include "engine/host/terminal_command.h"
 #include "instruments/scene.h"
+#include "instruments/scene_edit.h"
 
 namespace msd::app {
 
@@ -137,6 +138,7 @@ int Play(const PlayOptions& o) {
     return p;
   };
   auto firstPlayer = makePlayer(scene);
+  ScenePlayer* livePlayer = firstPlayer.get();  // the player edits are prepared on
   if (feed) feed->SetActive(firstPlayer.get());
   const gui::WindowScene firstScene =
       o.gui ? gui::DescribeScene(*firstPlayer, *scene, o.preset) : gui::WindowScene{};
@@ -219,7 +221,12 @@ int Play(const PlayOptions& o) {
     }
     if (!stopReason.empty()) break;
     engine.CollectRetired();
-    if (pendingPlayer && engine.PostPlayer(pendingPlayer)) pendingPlayer.reset();
+    livePlayer->CollectEdits();
+    ScenePlayer* const next = pendingPlayer.get();
+    if (pendingPlayer && engine.PostPlayer(pendingPlayer)) {
+      pendingPlayer.reset();
+      livePlayer = next;  // the retired one is freed only by CollectRetired, on this thread
+    }
     if (window && !window->Frame(engine.ReadStatus())) stopReason = "window closed";
     if (auto line = stdinLines.Poll(window ? 0 : 20)) {
       try {
@@ -243,6 +250,16 @@ int Play(const PlayOptions& o) {
             window->SetScene(gui::DescribeScene(*pendingPlayer, *next, c.preset));
           }
           std::fprintf(stderr, "%smsdsynth: play: preset %s\n", tty ? "\n" : "", c.preset.c_str());
+        } else if (c.kind == K::kEdit) {
+          // Resolved and compiled here, on the player's copy of the model; the callback only
+          // applies it and swaps the plan in (ScenePlayer::PrepareEdit).
+          SceneCommand sc;
+          sc.kind = SceneCommand::Kind::kEdit;
+          sc.edit = livePlayer->PrepareEdit(c.edit);
+          if (!engine.PostCommand(sc)) {
+            delete sc.edit;
+            std::fprintf(stderr, "command queue full\n");
+          }
         } else if (c.kind == K::kStatus) {
           std::fprintf(stderr, "%s\n",
                        StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str());
@@ -294,6 +311,10 @@ int Play(const PlayOptions& o) {
                (unsigned long long)s.presetSwitches, 100 * s.cpuLoadAvg, 100 * s.cpuLoadMax,
                (unsigned long long)s.recorderOverruns, (unsigned long long)midiErrors,
                recordText.c_str());
+  if (livePlayer->EditsInstalled() + livePlayer->EditsRebuiltInPlace() > 0)
+    std::fprintf(stderr, "msdsynth: play: edits installed %llu, rebuilt in place %llu\n",
+                 (unsigned long long)livePlayer->EditsInstalled(),
+                 (unsigned long long)livePlayer->EditsRebuiltInPlace());
   return exitCode;
 }
 

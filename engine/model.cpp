@@ -121,7 +121,7 @@ int Model<S>::AddMass(const MassDef& def) {
   massId_.push_back(nextMassId_);
   massName_.push_back(names_.Intern(def.name));
   ResizeScratch();
-  planDirty_ = true;
+  MarkStructureChanged(StructureChange::kAddMass, static_cast<std::uint64_t>(nextMassId_));
   return nextMassId_++;
 }
 
@@ -196,7 +196,7 @@ void Model<S>::DeleteLink(int index) {
     EraseAt(sideTable_, static_cast<size_t>(side));
   }
   for (int& l : sideLink_) l -= (l > index);
-  RebuildGroups();
+  MarkStructureChanged(StructureChange::kDeleteLink, static_cast<std::uint64_t>(index));
 }
 
 template <typename S>
@@ -218,7 +218,7 @@ void Model<S>::DeleteMass(int index) {
   else if (grabbed_ > index)
     --grabbed_;
   ResizeScratch();
-  planDirty_ = true;
+  MarkStructureChanged(StructureChange::kDeleteMass, static_cast<std::uint64_t>(index));
 }
 
 template <typename S>
@@ -303,7 +303,9 @@ void Model<S>::SetMass(int mass, S m) {
 
 template <typename S>
 void Model<S>::SetMobile(int mass, bool mobile) {
-  if (mobile_[mass] != (mobile ? 1 : 0)) planDirty_ = true;
+  if (mobile_[mass] != (mobile ? 1 : 0))
+    MarkStructureChanged(StructureChange::kMobility,
+                         static_cast<std::uint64_t>(mass) << 1 | (mobile ? 1u : 0u));
   mobile_[mass] = mobile ? 1 : 0;
   invMass_[mass] = mobile ? S(1) / massValue_[mass] : S(0);
   if (!mobile) {
@@ -437,13 +439,7 @@ void Model<S>::Classify(int link) {
       lMax_[link] == std::numeric_limits<S>::infinity() && d2_[link] == S(0);
   if (isLinear_[link] == linear) return;
   isLinear_[link] = linear;
-  RebuildGroups();
-}
-
-template <typename S>
-void Model<S>::RebuildGroups() {
-  // The plan is rebuilt at the next Step (plan.cpp); within reserved capacity, allocation-free.
-  planDirty_ = true;
+  MarkStructureChanged(StructureChange::kLinkGroup, static_cast<std::uint64_t>(link) << 1 | linear);
 }
 
 template <typename S>

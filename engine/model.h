@@ -22,6 +22,13 @@
 
 namespace msd {
 
+// A model's compiled plan (see Model::CompilePlan): the same for float and double.
+struct TickPlan {
+  std::vector<std::uint32_t> links;
+  std::vector<int> mobileRuns, fixedMasses;
+  std::uint64_t structureVersion = 0;
+};
+
 template <typename S>
 class Model {
  public:
@@ -142,13 +149,52 @@ class Model {
   void SetSpecialisedKernels(bool on) { specialised_ = on; }
   bool SpecialisedKernels() const { return specialised_; }
 
+  // ---- The compiled plan, off the audio thread (issue 6) ----------------------------------
+  // The kernels a tick runs (stride-1 link runs, gathers, general links; runs of mobile
+  // masses) follow the structure. A structural change (a link's P, Lmin, Lmax or D2, a mass
+  // fixed or freed, a deletion) marks the plan stale and the next Step rebuilds it in place.
+  // Or: a copy of the model, given the same change on another thread, compiles the plan
+  // there, and InstallPlan swaps it in, so the audio thread does not rebuild it.
+  using TickPlan = msd::TickPlan;
+  // Identifies the structure by the changes made to it; a copy starts with the same.
+  std::uint64_t StructureVersion() const { return structureVersion_; }
+  std::size_t LinkCapacity() const { return m1_.capacity(); }
+  std::size_t MassCapacity() const { return massId_.capacity(); }
+  // Any thread that owns this model (or a copy): compiles the plan into `out`, with room
+  // for `linkCapacity` links and `massCapacity` masses, so the model it is installed in can
+  // later rebuild in place without allocating. Allocates.
+  void CompilePlan(TickPlan& out, std::size_t linkCapacity, std::size_t massCapacity) const;
+  // Audio thread: takes `plan` if it was compiled for this structure (the same version);
+  // the old plan's storage is left in `plan`, to be freed elsewhere. Never allocates.
+  bool InstallPlan(TickPlan& plan);
+
  private:
   friend struct ModelKernels;
   size_t Row(int mass) const { return static_cast<size_t>(mass) * dims_; }
   bool Finite(S v);  // counts a refusal when v is not finite
   void Classify(int link);
-  void RebuildGroups();  // marks the plan for a rebuild
-  void BuildPlan();      // plan.cpp
+  // Marks the plan for a rebuild (plan.cpp; within reserved capacity, allocation-free), and
+  // folds the change into the structure's version: a hash of the sequence of changes, so a
+  // copy given the same changes has the same version, and one given others (almost surely)
+  // does not.
+  enum class StructureChange : std::uint64_t {
+    kAddMass = 1,
+    kDeleteMass,
+    kDeleteLink,
+    kMobility,
+    kLinkGroup,
+  };
+  void MarkStructureChanged(StructureChange kind, std::uint64_t detail) {
+    planDirty_ = true;
+    std::uint64_t z = structureVersion_ ^ (static_cast<std::uint64_t>(kind) << 58) ^ detail;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;  // SplitMix64's finaliser
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    structureVersion_ = z ^ (z >> 31);
+  }
+  void BuildPlan();  // plan.cpp
+  void BuildPlanInto(std::vector<std::uint32_t>& links, std::vector<int>& mobileRuns,
+                     std::vector<int>& fixedMasses, std::size_t linkCapacity,
+                     std::size_t massCapacity) const;
   void ResizeScratch();
   void StepMsd(S h);
   void StepCentredDamping(S h);
@@ -237,6 +283,7 @@ class Model {
   std::vector<int> mobileRuns_;  // [begin, end) pairs of mass indices
   std::vector<int> fixedMasses_;
   bool planDirty_ = true;
+  std::uint64_t structureVersion_ = 0;
   bool extPending_ = false;   // a force message waits in ext_
   bool guardSuspect_ = true;  // the tick's mass stage saw a position the guard must check
   bool specialised_ = true;

@@ -6,6 +6,8 @@
 // kernel; everything else runs the general kernel. Keeping link order means the forces sum
 // in the same order as the general path, so the two agree up to the FMA contraction the
 // compiler chooses. Masses are cut into runs of mobile masses and a list of fixed ones.
+#include <algorithm>
+
 #include "engine/model.h"
 
 namespace msd {
@@ -19,14 +21,40 @@ template <typename S>
 void Model<S>::BuildPlan() {
   // Capacities follow the structure's, so a rebuild after a message (SetMobile, SetPower...)
   // on the audio thread does not allocate.
-  linkPlan_.clear();
-  linkPlan_.reserve(m1_.capacity());  // at most one segment per link, 4 bytes each
+  BuildPlanInto(linkPlan_, mobileRuns_, fixedMasses_, m1_.capacity(), massId_.capacity());
+  planDirty_ = false;
+}
+
+template <typename S>
+void Model<S>::CompilePlan(TickPlan& out, std::size_t linkCapacity,
+                           std::size_t massCapacity) const {
+  BuildPlanInto(out.links, out.mobileRuns, out.fixedMasses, std::max(linkCapacity, m1_.capacity()),
+                std::max(massCapacity, massId_.capacity()));
+  out.structureVersion = structureVersion_;
+}
+
+template <typename S>
+bool Model<S>::InstallPlan(TickPlan& plan) {
+  if (plan.structureVersion != structureVersion_) return false;  // compiled for another structure
+  linkPlan_.swap(plan.links);
+  mobileRuns_.swap(plan.mobileRuns);
+  fixedMasses_.swap(plan.fixedMasses);
+  planDirty_ = false;
+  return true;
+}
+
+template <typename S>
+void Model<S>::BuildPlanInto(std::vector<std::uint32_t>& linkPlan, std::vector<int>& mobileRuns,
+                             std::vector<int>& fixedMasses, std::size_t linkCapacity,
+                             std::size_t massCapacity) const {
+  linkPlan.clear();
+  linkPlan.reserve(linkCapacity);  // at most one segment per link, 4 bytes each
   SegmentKind last = SegmentKind::kRun;
-  auto append = [this, &last](SegmentKind kind, int first) {
-    if (kind != SegmentKind::kRun && !linkPlan_.empty() && last == kind)
+  auto append = [&linkPlan, &last](SegmentKind kind, int first) {
+    if (kind != SegmentKind::kRun && !linkPlan.empty() && last == kind)
       return;  // extends the previous gather or general segment
-    linkPlan_.push_back(static_cast<std::uint32_t>(first) | static_cast<std::uint32_t>(kind)
-                                                                << kSegmentShift);
+    linkPlan.push_back(static_cast<std::uint32_t>(first) | static_cast<std::uint32_t>(kind)
+                                                               << kSegmentShift);
     last = kind;
   };
   const int links = LinkCount();
@@ -51,25 +79,32 @@ void Model<S>::BuildPlan() {
     l = end;
   }
 
-  mobileRuns_.clear();
-  fixedMasses_.clear();
-  mobileRuns_.reserve(massId_.capacity() + 1);
-  fixedMasses_.reserve(massId_.capacity());
+  mobileRuns.clear();
+  fixedMasses.clear();
+  mobileRuns.reserve(massCapacity + 1);  // [begin, end) pairs: at most (n + 1) / 2 runs
+  fixedMasses.reserve(massCapacity);
   const int masses = MassCount();
   for (int i = 0; i < masses;) {
     if (!mobile_[i]) {
-      fixedMasses_.push_back(i++);
+      fixedMasses.push_back(i++);
       continue;
     }
     const int begin = i;
     while (i < masses && mobile_[i]) ++i;
-    mobileRuns_.push_back(begin);
-    mobileRuns_.push_back(i);
+    mobileRuns.push_back(begin);
+    mobileRuns.push_back(i);
   }
-  planDirty_ = false;
 }
 
 template void Model<float>::BuildPlan();
 template void Model<double>::BuildPlan();
+template void Model<float>::CompilePlan(TickPlan&, std::size_t, std::size_t) const;
+template void Model<double>::CompilePlan(TickPlan&, std::size_t, std::size_t) const;
+template bool Model<float>::InstallPlan(TickPlan&);
+template bool Model<double>::InstallPlan(TickPlan&);
+template void Model<float>::BuildPlanInto(std::vector<std::uint32_t>&, std::vector<int>&,
+                                          std::vector<int>&, std::size_t, std::size_t) const;
+template void Model<double>::BuildPlanInto(std::vector<std::uint32_t>&, std::vector<int>&,
+                                           std::vector<int>&, std::size_t, std::size_t) const;
 
 }  // namespace msd

@@ -155,16 +155,16 @@ void AddLinks(Model<S>& model, const Reader& r, LinkKind kind) {
 
 MsdScript ParseMsdScript(const std::string& text, const std::string& file) {
   static const Shape kShapes[] = {
-      {"dims", 1, 1},       {"mass", -1, -1},     {"link", 5, 8},       {"tLink", -1, -1},
-      {"nLink", -1, -1},    {"deleteMass", 1, 1}, {"deleteLink", 1, 1}, {"forceX", 2, 2},
-      {"forceY", 2, 2},     {"forceZ", 2, 2},     {"forceN", 3, 3},     {"posX", 2, 2},
-      {"posY", 2, 2},       {"posZ", 2, 2},       {"posN", 3, 3},       {"Xmin", 1, 1},
-      {"Xmax", 1, 1},       {"Ymin", 1, 1},       {"Ymax", 1, 1},       {"Zmin", 1, 1},
-      {"Zmax", 1, 1},       {"Nmin", 2, 2},       {"Nmax", 2, 2},       {"setK", 2, 2},
-      {"setD", 2, 2},       {"setD2", 2, 2},      {"setL", 2, 2},       {"setLMin", 2, 2},
-      {"setLMax", 2, 2},    {"setM", 2, 2},       {"setFixed", 1, 1},   {"setMobile", 1, 1},
-      {"speedX", 2, 2},     {"speedY", 2, 2},     {"speedZ", 2, 2},     {"speedN", 3, 3},
-      {"grabMass", -1, -1},
+      {"dims", 1, 1},      {"mass", -1, -1},     {"link", 5, 8},       {"tLink", -1, -1},
+      {"nLink", -1, -1},   {"deleteMass", 1, 1}, {"deleteLink", 1, 1}, {"forceX", 2, 2},
+      {"forceY", 2, 2},    {"forceZ", 2, 2},     {"forceN", 3, 3},     {"posX", 2, 2},
+      {"posY", 2, 2},      {"posZ", 2, 2},       {"posN", 3, 3},       {"Xmin", 1, 1},
+      {"Xmax", 1, 1},      {"Ymin", 1, 1},       {"Ymax", 1, 1},       {"Zmin", 1, 1},
+      {"Zmax", 1, 1},      {"Nmin", 2, 2},       {"Nmax", 2, 2},       {"setK", 2, 2},
+      {"setD", 2, 2},      {"setD2", 2, 2},      {"setL", 2, 2},       {"setLMin", 2, 2},
+      {"setLMax", 2, 2},   {"setPow", 2, 2},     {"setM", 2, 2},       {"setFixed", 1, 1},
+      {"setMobile", 1, 1}, {"speedX", 2, 2},     {"speedY", 2, 2},     {"speedZ", 2, 2},
+      {"speedN", 3, 3},    {"grabMass", -1, -1},
   };
   MsdScript script;
   script.file = file;
@@ -310,6 +310,8 @@ void ApplyMsdMessage(Model<S>& model, const MsdMessage& message, const std::stri
         model.SetRestLength(l, x);
       else if (v == "setLMin")
         model.SetMinLength(l, x);
+      else if (v == "setPow")
+        model.SetPower(l, x);
       else
         model.SetMaxLength(l, x);
     }

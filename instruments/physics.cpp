@@ -2,6 +2,7 @@
 
 #include "engine/descriptors.h"
 #include "engine/stability.h"
+#include "instruments/msd_edit.h"
 #include "instruments/scene_model.h"
 #include "instruments/snapshot_fill.h"
 
@@ -96,6 +97,48 @@ class PhysicsOf final : public Physics {
   }
   void Release() override { model_.Release(); }
   std::uint64_t GuardEvents() const override { return model_.GuardEvents(); }
+  std::unique_ptr<Physics> Clone() const override { return std::make_unique<PhysicsOf>(*this); }
+
+  void ResolveEdit(const std::string& message, std::vector<EditOp>& ops) const override {
+    ResolveMsdEdit(model_, message, ops);
+  }
+  void CompilePlan(TickPlan& plan, std::size_t linkCapacity,
+                   std::size_t massCapacity) const override {
+    model_.CompilePlan(plan, linkCapacity, massCapacity);
+  }
+  std::size_t LinkCapacity() const override { return model_.LinkCapacity(); }
+  std::size_t MassCapacity() const override { return model_.MassCapacity(); }
+
+  void ApplyEdit(const std::vector<EditOp>& ops) override {
+    for (const EditOp& op : ops) {
+      const S v = static_cast<S>(op.value);
+      switch (op.kind) {
+        case EditOp::Kind::kSetPower:
+          model_.SetPower(op.index, v);
+          break;
+        case EditOp::Kind::kSetMinLength:
+          model_.SetMinLength(op.index, v);
+          break;
+        case EditOp::Kind::kSetMaxLength:
+          model_.SetMaxLength(op.index, v);
+          break;
+        case EditOp::Kind::kSetGroundDamping:
+          model_.SetGroundDamping(op.index, v);
+          break;
+        case EditOp::Kind::kSetMobile:
+          model_.SetMobile(op.index, op.value != 0.0);
+          break;
+        case EditOp::Kind::kDeleteMass:
+          model_.DeleteMass(op.index);
+          break;
+        case EditOp::Kind::kDeleteLink:
+          model_.DeleteLink(op.index);
+          break;
+      }
+    }
+  }
+  bool InstallPlan(TickPlan& plan) override { return model_.InstallPlan(plan); }
+
   std::vector<std::string> StabilityWarnings() const override {
     std::vector<std::string> out;
     for (const auto& w : CheckStability(model_)) out.push_back(w.text);

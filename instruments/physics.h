@@ -7,6 +7,7 @@
 #include <span>
 
 #include "instruments/scene.h"
+#include "instruments/scene_edit.h"
 #include "instruments/scene_snapshot.h"
 
 namespace msd {
@@ -27,6 +28,19 @@ class Physics {
   virtual void Release() = 0;
   virtual std::uint64_t GuardEvents() const = 0;
   virtual std::vector<std::string> StabilityWarnings() const = 0;  // off the audio thread
+
+  // Structural edits (scene_edit.h). Off the audio thread: a copy, and an msd message
+  // (setLMin, setLMax, setD2, setPow, setFixed, setMobile, deleteMass, deleteLink) resolved
+  // to index-based operations against this model. Throws ScriptError.
+  virtual std::unique_ptr<Physics> Clone() const = 0;
+  virtual void ResolveEdit(const std::string& message, std::vector<EditOp>& ops) const = 0;
+  virtual void CompilePlan(TickPlan& plan, std::size_t linkCapacity,
+                           std::size_t massCapacity) const = 0;
+  virtual std::size_t LinkCapacity() const = 0;
+  virtual std::size_t MassCapacity() const = 0;
+  // Either thread that owns this model; on the live one, the audio thread: no allocation.
+  virtual void ApplyEdit(const std::vector<EditOp>& ops) = 0;
+  virtual bool InstallPlan(TickPlan& plan) = 0;
   // Copies the state into `out` within its capacity; `colourById` is indexed by creation
   // number. No allocation (the audio thread may call it).
   virtual void Snapshot(SceneSnapshot& out, std::span<const float> colourById) const = 0;

@@ -4,10 +4,13 @@
 #include "instruments/scene_player.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 
 #include "instruments/physics.h"
 #include "instruments/scene.h"
+#include "instruments/scene_edit.h"
 #include "instruments/voices.h"
 
 namespace msd {
@@ -215,6 +218,14 @@ struct ScenePlayer::Impl {
   double sampleRate;
   int maxBlockFrames;
   std::unique_ptr<Physics> physics;
+  // Structural edits (scene_edit.h): the control thread's copy of the model, the live
+  // model's capacities at load, and the slots where the audio thread leaves used edits.
+  std::unique_ptr<Physics> shadow = physics->Clone();
+  const std::size_t linkCapacity = physics->LinkCapacity();
+  const std::size_t massCapacity = physics->MassCapacity();
+  std::array<std::atomic<SceneEdit*>, ScenePlayer::kMaxEditsInFlight> usedEdits{};
+  int editsInFlight = 0;                               // control thread
+  std::uint64_t editsInstalled = 0, editsRebuilt = 0;  // audio thread
   Voices voices;
   std::vector<std::string> warnings;
   const ScenePlayer* owner = nullptr;
@@ -239,7 +250,44 @@ ScenePlayer::ScenePlayer(std::shared_ptr<const Scene> scene, double sampleRate, 
   impl_->owner = this;
 }
 
-ScenePlayer::~ScenePlayer() = default;
+ScenePlayer::~ScenePlayer() {
+  CollectEdits();
+}
+
+SceneEdit* ScenePlayer::PrepareEdit(const std::string& message) {
+  Impl& p = *impl_;
+  if (p.editsInFlight >= kMaxEditsInFlight) CollectEdits();
+  if (p.editsInFlight >= kMaxEditsInFlight)
+    throw ScriptError("edit: queue: " + std::to_string(kMaxEditsInFlight) +
+                      " edits wait for the audio thread");
+  auto e = std::make_unique<SceneEdit>();
+  e->owner = this;
+  p.shadow->ResolveEdit(message, e->ops);  // throws before the copy changes
+  p.shadow->ApplyEdit(e->ops);
+  p.shadow->CompilePlan(e->plan, p.linkCapacity, p.massCapacity);
+  ++p.editsInFlight;
+  return e.release();
+}
+
+int ScenePlayer::CollectEdits() {
+  Impl& p = *impl_;
+  int n = 0;
+  for (auto& slot : p.usedEdits)
+    if (SceneEdit* e = slot.exchange(nullptr, std::memory_order_acq_rel)) {
+      if (e->owner == this) --p.editsInFlight;
+      delete e;
+      ++n;
+    }
+  return n;
+}
+
+std::uint64_t ScenePlayer::EditsInstalled() const {
+  return impl_->editsInstalled;
+}
+
+std::uint64_t ScenePlayer::EditsRebuiltInPlace() const {
+  return impl_->editsRebuilt;
+}
 
 int ScenePlayer::Channels() const {
   return impl_->def.channels;
@@ -350,6 +398,21 @@ void ScenePlayer::Apply(const SceneCommand& c) {
       p.throwPending = true;
       break;
     }
+    case SceneCommand::Kind::kEdit:
+      if (SceneEdit* e = c.edit) {
+        if (e->owner == this) {  // prepared on this player's copy of the model
+          p.physics->ApplyEdit(e->ops);
+          e->installed = p.physics->InstallPlan(e->plan);
+          ++(e->installed ? p.editsInstalled : p.editsRebuilt);
+        }
+        // Back to the control thread, which frees it (CollectEdits). At most
+        // kMaxEditsInFlight of this player's edits are out, so a slot is free.
+        for (auto& slot : p.usedEdits) {
+          SceneEdit* empty = nullptr;
+          if (slot.compare_exchange_strong(empty, e, std::memory_order_acq_rel)) break;
+        }
+      }
+      break;
     case SceneCommand::Kind::kSetLinkGroup:
       if (c.mass >= 0 && c.mass < static_cast<int>(p.linkGroups.size()) &&
           c.cc <= static_cast<std::uint8_t>(CcParam::kRestLength))

@@ -20,6 +20,8 @@ struct MidiMessage {
   std::uint8_t status = 0, data1 = 0, data2 = 0;
 };
 
+struct SceneEdit;  // instruments/scene_edit.h
+
 // A parameter change from another thread (terminal, GUI): plain, copied through an SPSC queue.
 struct SceneCommand {
   enum class Kind : std::uint8_t {
@@ -30,6 +32,7 @@ struct SceneCommand {
     kRelease,
     kThrow,         // release with `speed`: the next tick moves the mass by speed/tickRate
     kSetLinkGroup,  // LinkGroups()[mass]: parameter `cc` (a CcParam) := value, model units
+    kEdit,          // install `edit`, prepared by PrepareEdit
   };
   Kind kind = Kind::kControlChange;
   std::uint8_t cc = 0;              // kControlChange: behaves as that MIDI CC
@@ -39,6 +42,7 @@ struct SceneCommand {
   std::int8_t axes[3] = {0, 1, 2};  // the model axis of each point[] (-1: unused); other
                                     // axes keep where the held mass was
   float speed[3] = {0, 0, 0};       // kThrow: model units per second, on `axes`
+  SceneEdit* edit = nullptr;        // kEdit: owned by the player from here on
 };
 
 // Links that share a name, for the GUI's sliders; values as loaded, in model units.
@@ -73,6 +77,20 @@ class ScenePlayer {
   void Process(std::span<const MidiMessage> midi, std::span<float> out, int frames);
   void Apply(const SceneCommand& command);  // audio thread only
   SceneCounters Counters() const;           // audio thread, or after it stopped
+
+  // Structural edits while playing (issue 6; instruments/scene_edit.h). Control thread, one
+  // thread at a time: resolves an msd message (setLMin, setLMax, setD2, setPow, setFixed,
+  // setMobile, deleteMass, deleteLink) on the player's own copy of the model, applies it
+  // there and compiles the tick plan; send the result in a SceneCommand{kEdit}. Throws
+  // ScriptError for a bad message, or when kMaxEditsInFlight edits wait to be collected.
+  static constexpr int kMaxEditsInFlight = 16;
+  SceneEdit* PrepareEdit(const std::string& message);
+  // Control thread: frees the edits the audio thread is done with; returns how many.
+  int CollectEdits();
+  // Edits installed with their off-thread plan, and those whose plan did not fit the live
+  // structure (then the tick rebuilt it in place). Audio thread, or after it stopped.
+  std::uint64_t EditsInstalled() const;
+  std::uint64_t EditsRebuiltInPlace() const;
 
   // Load-time warnings (stability of the scheme), one line each. Any thread, after construction.
   const std::vector<std::string>& Warnings() const;

@@ -71,14 +71,21 @@ TerminalCommand ParseTerminalCommand(const std::string& line) {
     Arity(w, 1, 1, "preset NAME|FILE");
     c.kind = TerminalCommand::Kind::kPreset;
     c.preset = w[1];
+  } else if (verb == "edit") {
+    // A structural msd message for the running model (ScenePlayer::PrepareEdit checks it).
+    if (w.size() < 2)
+      throw std::invalid_argument("edit: takes an msd message, e.g. edit setLMax chain 2");
+    c.kind = TerminalCommand::Kind::kEdit;
+    for (std::size_t i = 1; i < w.size(); ++i) c.edit += (i > 1 ? " " : "") + w[i];
   } else if (verb == "status") {
     c.kind = TerminalCommand::Kind::kStatus;
   } else if (verb == "quit" || verb == "exit") {
     c.kind = TerminalCommand::Kind::kQuit;
   } else {
-    throw std::invalid_argument("unknown command '" + verb +
-                                "' (cc, tonic, note, off, grab, move, release, preset, status, "
-                                "quit)");
+    throw std::invalid_argument(
+        "unknown command '" + verb +
+        "' (cc, tonic, note, off, grab, move, release, edit, preset, status, "
+        "quit)");
   }
   return c;
 }

@@ -15,11 +15,12 @@
 namespace msd::host {
 
 struct TerminalCommand {
-  enum class Kind { kNone, kScene, kNoteOn, kNoteOff, kPreset, kStatus, kQuit };
+  enum class Kind { kNone, kScene, kNoteOn, kNoteOff, kPreset, kEdit, kStatus, kQuit };
   Kind kind = Kind::kNone;  // kNone: an empty line or a comment
   SceneCommand scene;       // kScene
   std::uint8_t note = 0, velocity = 0;
   std::string preset;  // kPreset
+  std::string edit;    // kEdit: the msd message, e.g. "setLMax chain 2"
 };
 
 // Any thread. Throws std::invalid_argument with one line, e.g. "cc: value 300 is not in 0..127".

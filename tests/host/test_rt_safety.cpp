@@ -11,6 +11,7 @@
 
 #include "engine/host/audio_engine.h"
 #include "engine/host/recorder.h"
+#include "instruments/scene_player.h"
 #include "tests/host/rt_interpose.h"
 
 namespace msd::host {
@@ -130,6 +131,60 @@ TEST(RtProbe, CountsAllocationAndLockInsideTheCallbackOnly) {
   EXPECT_GE(c.frees - b.frees, 2u);
   EXPECT_EQ(c.mutexLocks - b.mutexLocks, 1u);
   EXPECT_EQ(c.callbacks - b.callbacks, 1u);
+}
+
+// Structural edits while playing (issue 6): each one is resolved and its tick plan compiled
+// on the control thread; the callback only applies a few index operations and swaps the plan
+// in. Under the interposer, with the callback running: 0 allocations, 0 frees, 0 locks.
+TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
+  constexpr double kRate = 48000;
+  constexpr int kFrames = 64;
+  constexpr int kBlocks = 2000;
+  EngineConfig config;
+  config.sampleRate = kRate;
+  config.maxBlockFrames = 256;
+  auto player = std::make_unique<ScenePlayer>(LoadScene("additive"), kRate, 256);
+  ScenePlayer* live = player.get();
+  AudioEngine engine(config, std::move(player));
+  engine.SetRtProbe(&msd_rt_probe);
+  const std::vector<std::string> edits = {
+      "setLMax chain 2",   "setPow 5 2",    "setFixed 7",  "setD2 3 0.01", "setLMin chain 0.1",
+      "setLMax chain inf", "setPow 5 1",    "setMobile 7", "setD2 3 0",    "setLMin chain 0",
+      "deleteLink 20",     "deleteMass 29", "setFixed m",  "setMobile m"};
+  std::atomic<int> block{0};
+  std::atomic<bool> done{false};
+  int posted = 0;
+  std::thread control([&] {
+    while (!done.load()) {
+      live->CollectEdits();
+      if (posted < static_cast<int>(edits.size()) && block.load() > 100 * (posted + 1)) {
+        SceneCommand c;
+        c.kind = SceneCommand::Kind::kEdit;
+        c.edit = live->PrepareEdit(edits[posted]);
+        ASSERT_TRUE(engine.PostCommand(c));
+        ++posted;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  std::vector<float> out(kFrames * 2);
+  const RtProbeCounts before = msd_rt_probe_counts();
+  for (int i = 0; i < kBlocks; ++i) {
+    engine.Process(out.data(), kFrames, SteadyNowNs(), false);
+    block.store(i);
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  const RtProbeCounts after = msd_rt_probe_counts();
+  done.store(true);
+  control.join();
+  live->CollectEdits();
+  EXPECT_EQ(posted, static_cast<int>(edits.size()));
+  EXPECT_EQ(live->EditsInstalled(), edits.size());  // every plan fitted the live structure
+  EXPECT_EQ(live->EditsRebuiltInPlace(), 0u);
+  EXPECT_EQ(after.allocations - before.allocations, 0u);
+  EXPECT_EQ(after.frees - before.frees, 0u);
+  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  EXPECT_EQ(engine.ReadStatus().samplesSanitised, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RtSafety,

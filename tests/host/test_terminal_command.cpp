@@ -31,6 +31,13 @@ TEST(TerminalCommand, ParsesEachVerb) {
   EXPECT_EQ(ParseTerminalCommand("").kind, K::kNone);
 }
 
+TEST(TerminalCommand, EditCarriesTheMsdMessage) {
+  const TerminalCommand c = ParseTerminalCommand("  edit setLMax   chain 2 ");
+  EXPECT_EQ(c.kind, TerminalCommand::Kind::kEdit);
+  EXPECT_EQ(c.edit, "setLMax chain 2");
+  EXPECT_THROW(ParseTerminalCommand("edit"), std::invalid_argument);
+}
+
 TEST(TerminalCommand, RefusesBadInputWithOneLine) {
   EXPECT_THROW(ParseTerminalCommand("cc 1 300"), std::invalid_argument);
   EXPECT_THROW(ParseTerminalCommand("cc 1"), std::invalid_argument);

@@ -1,0 +1,38 @@
+// A structural edit of a running scene, prepared off the audio thread (issue 6, "editing
+// stays cheap"). The control thread resolves an msd message against its own copy of the
+// model, applies it there, and compiles that copy's tick plan; the audio thread then applies
+// the same few index-based operations to the live model and swaps the plan in, so it neither
+// parses, allocates nor rebuilds. Only plain data crosses: the packet travels as a pointer
+// in a SceneCommand and comes back to the control thread to be freed.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/model.h"
+
+namespace msd {
+
+struct EditOp {
+  enum class Kind : std::uint8_t {
+    kSetPower,
+    kSetMinLength,
+    kSetMaxLength,
+    kSetGroundDamping,
+    kSetMobile,
+    kDeleteMass,
+    kDeleteLink,
+  };
+  Kind kind = Kind::kSetPower;
+  int index = 0;  // mass or link index at the time the operation runs
+  double value = 0.0;
+};
+
+struct SceneEdit {
+  const void* owner = nullptr;  // the ScenePlayer it was prepared for
+  std::vector<EditOp> ops;
+  TickPlan plan;           // compiled for the structure after `ops`
+  bool installed = false;  // set by the audio thread: the plan matched and was swapped in
+};
+
+}  // namespace msd

@@ -7,32 +7,21 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "tests/engine/test_util.h"
 
 namespace msd::test {
 
+// The engine tests' helpers (tests/engine/test_util.h), with the argument order these tests
+// read best in.
 inline MassDef MassAt(std::vector<double> x, double m = 1, bool mobile = true,
                       std::string name = {}) {
-  MassDef def;
-  def.name = std::move(name);
-  def.mass = m;
-  def.mobile = mobile;
-  def.position = std::move(x);
-  return def;
+  return Mass(m, mobile, std::move(x), std::move(name));
 }
 
 inline LinkDef LinkOf(int a, int b, double k, double d = 0, double rest = -1,
                       std::string name = {}) {
-  LinkDef def;
-  def.name = std::move(name);
-  def.mass1 = a;
-  def.mass2 = b;
-  def.stiffness = k;
-  def.damping = d;
-  if (rest >= 0) {
-    def.hasRestLength = true;
-    def.restLength = rest;
-  }
-  return def;
+  LinkDef def = Link(a, b, k, d, LinkKind::kPlain, {}, std::move(name));
+  return rest >= 0 ? WithRest(def, rest) : def;
 }
 
 template <typename S>

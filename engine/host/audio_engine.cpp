@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/host/denormals.h"
+#include "engine/denormals.h"
 
 namespace msd::host {
 

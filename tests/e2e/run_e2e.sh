@@ -22,8 +22,10 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/msd-e2e-$mode.XXXXXX")
 export JACK_NO_AUDIO_RESERVATION=1
 export JACK_DEFAULT_SERVER="msd-e2e-$mode-$$"
 export MSD_PRESETS="$(cd "$(dirname "$0")/../.." && pwd)/presets"
-jack_pid="" msd_pid=""
+msd_pid=""
 rate=48000
+# shellcheck source=../lib/jack_dummy.sh
+. "$(dirname "$0")/../lib/jack_dummy.sh"
 
 cleanup() {
   local rc=$?
@@ -43,23 +45,6 @@ trap cleanup EXIT INT TERM
 
 fail() { echo "FAIL: $*"; exit 1; }
 ok() { echo "ok: $*"; }
-
-start_jack() {  # PERIOD
-  jackd -n "$JACK_DEFAULT_SERVER" -d dummy -r $rate -p "$1" >"$work/jackd-$1.log" 2>&1 &
-  jack_pid=$!
-  for _ in $(seq 100); do
-    jack_lsp >/dev/null 2>&1 && return 0
-    kill -0 "$jack_pid" 2>/dev/null || fail "jackd exited: $(tail -3 "$work/jackd-$1.log")"
-    sleep 0.1
-  done
-  fail "jackd did not start"
-}
-
-stop_jack() {
-  kill "$jack_pid" 2>/dev/null || true
-  wait "$jack_pid" 2>/dev/null || true
-  jack_pid=""
-}
 
 # start_msd PRESET SECONDS PERIOD [extra play options]: stdin is fd 3 (a FIFO), stderr a log.
 start_msd() {

@@ -17,7 +17,10 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/msd-gui.XXXXXX")
 export JACK_NO_AUDIO_RESERVATION=1
 export JACK_DEFAULT_SERVER="msd-gui-$$"
 export MSD_PRESETS="$here/../../presets"
-xvfb_pid="" jack_pid="" msd_pid=""
+xvfb_pid="" msd_pid=""
+rate=48000
+# shellcheck source=../lib/jack_dummy.sh
+. "$here/../lib/jack_dummy.sh"
 reference="$here/reference/additive-start.png"
 drag_mass=3          # feeds partials 14 and 15 (1650, 1760 Hz), silent until the drag
 band_lo=1600 band_hi=1800
@@ -55,13 +58,7 @@ for _ in $(seq 50); do
   sleep 0.1
 done
 
-jackd -n "$JACK_DEFAULT_SERVER" -d dummy -r 48000 -p 256 >"$work/jackd.log" 2>&1 &
-jack_pid=$!
-for _ in $(seq 100); do
-  jack_lsp >/dev/null 2>&1 && break
-  kill -0 "$jack_pid" 2>/dev/null || fail "jackd exited: $(tail -3 "$work/jackd.log")"
-  sleep 0.1
-done
+start_jack 256
 
 "$MSDSYNTH" play additive --gui --audio-api jack --midi-in none --buffer 256 --quiet \
   --record "$work/out.wav" --seconds 7 --screenshot "$work/end.png" \

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end tests of `msdsynth play` on a real JACK server (dummy backend, no audio hardware;
-# works as root in CI). Each mode starts its own uniquely named server and cleans up on exit.
+# works as root in CI). Each mode runs its own server under a fixed name
+# (tests/lib/jack_dummy.sh says why) and cleans up on exit.
 #
 #   run_e2e.sh notes    notes at known times -> spectrogram partials at the expected times;
 #                       preset switches from the terminal; allocation/lock probe on the JACK
@@ -19,8 +20,6 @@ mode=${1:?usage: run_e2e.sh notes|flood|latency}
 command -v jackd >/dev/null || { echo "e2e: jackd not installed (Debian: jackd2)"; exit 1; }
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/msd-e2e-$mode.XXXXXX")
-export JACK_NO_AUDIO_RESERVATION=1
-export JACK_DEFAULT_SERVER="msd-e2e-$mode-$$"
 export MSD_PRESETS="$(cd "$(dirname "$0")/../.." && pwd)/presets"
 msd_pid=""
 rate=48000
@@ -45,6 +44,7 @@ trap cleanup EXIT INT TERM
 
 fail() { echo "FAIL: $*"; exit 1; }
 ok() { echo "ok: $*"; }
+use_jack_server "msd-e2e-$mode"
 
 # start_msd PRESET SECONDS PERIOD [extra play options]: stdin is fd 3 (a FIFO), stderr a log.
 start_msd() {

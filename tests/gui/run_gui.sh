@@ -14,8 +14,6 @@ for tool in Xvfb xdotool jackd jack_lsp; do
 done
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/msd-gui.XXXXXX")
-export JACK_NO_AUDIO_RESERVATION=1
-export JACK_DEFAULT_SERVER="msd-gui-$$"
 export MSD_PRESETS="$here/../../presets"
 xvfb_pid="" msd_pid=""
 rate=48000
@@ -42,6 +40,7 @@ cleanup() {
 }
 trap cleanup EXIT INT TERM
 fail() { echo "FAIL: $*"; exit 1; }
+use_jack_server msd-gui
 
 # A free display number.
 display=""

@@ -113,12 +113,16 @@ notes)
   check_probe
   ;;
 flood)
-  # Server xruns on a loaded machine are not msdsynth's doing: when the run has some, up to two
-  # more runs are tried, and if all have xruns a control run without msdsynth decides: three
-  # trivial clients (as many as msdsynth, its MIDI input and the test client), each flooding
-  # its own input. msdsynth fails if the control run is clean.
+  # On a shared VM the dummy server itself xruns: its timer wakes late ("JackTimedDriver::Process
+  # XRun") and the cycle's clients, msdsynth among them, are still "Triggered" (never scheduled).
+  # Those are not msdsynth's doing, and JACK MIDI written in a skipped cycle is lost upstream of
+  # msdsynth. So: up to three runs look for a clean one (0 xruns, every event received). A run
+  # with xruns fails at once if JACK names an msdsynth client as still "Running" at one (its
+  # callback overran), or if msdsynth's slowest callback took half its period. If no run is
+  # clean and none was msdsynth's, the 0-xrun check is reported inconclusive.
   start_jack 128
   for attempt in 1 2 3; do
+    log_from=$(($(wc -l <"$work/jackd-128.log") + 1))
     start_msd additive 13 128
     echo status >&3
     "$JACK_TEST_CLIENT" --to msdsynth-midi:midi_in --flood 1200 --seconds 10 >"$work/client.log"
@@ -137,6 +141,9 @@ flood)
       fail "the run took $wall s for 13 s of audio"
     ok "13 s recorded in $wall s of wall time: no gap"
     check_probe
+    cpu_max=$(sed -n 's/.*cpu avg [0-9.]*% max \([0-9.]*\)%.*/\1/p' <<<"$summary")
+    awk -v c="$cpu_max" 'BEGIN { exit !(c < 50) }' ||
+      fail "msdsynth's slowest callback took $cpu_max% of its period"
     mapfile -t st < <(grep '^cpu' "$work/msd.log")
     [ ${#st[@]} -eq 2 ] || fail "no status lines around the flood"
     x0=$(field xruns "${st[0]}") x1=$(field xruns "${st[1]}")
@@ -147,23 +154,17 @@ flood)
       ok "all $sent events (1200/s for 10 s) reached the scene, 0 dropped"
       break
     fi
-    # A server xrun skips a cycle of the graph, and JACK MIDI written in it is lost upstream
-    # of msdsynth: the event count is only meaningful in a run without xruns.
-    echo "attempt $attempt: $((x1 - x0)) xruns in msdsynth, $server on the server during the" \
-      "flood; $received of $sent events received"
-    if [ "$attempt" = 3 ]; then
-      "$JACK_TEST_CLIENT" --to loopback --flood 1200 --seconds 10 >/dev/null &
-      c1=$!
-      "$JACK_TEST_CLIENT" --to loopback --flood 1200 --seconds 10 >/dev/null &
-      c2=$!
-      "$JACK_TEST_CLIENT" --to loopback --flood 1200 --seconds 10 >"$work/control.log"
-      wait "$c1" "$c2" || true
-      control=$(field xruns "$(cat "$work/control.log")")
-      [ "$control" -gt 0 ] ||
-        fail "xruns with msdsynth in three runs, none in a control run without it"
-      echo "warning: this machine xruns without msdsynth too ($control in a control run):" \
-        "the xrun check is inconclusive here; every other check passed"
-    fi
+    xrun_lines=$(tail -n +"$log_from" "$work/jackd-128.log" | grep 'JackEngine::XRun' || true)
+    overran=$(grep -c 'client = msdsynth[^ ]* was not finished, state = Running' \
+      <<<"$xrun_lines" || true)
+    [ "$overran" = 0 ] || fail "JACK found msdsynth still running at $overran xruns"
+    late=$(tail -n +"$log_from" "$work/jackd-128.log" | grep -c 'JackTimedDriver::Process XRun' ||
+      true)
+    echo "attempt $attempt: $((x1 - x0)) xruns in msdsynth, $server on the server (its timer" \
+      "woke late $late times), none with msdsynth running; slowest callback $cpu_max% of the" \
+      "period; $received of $sent events received"
+    [ "$attempt" = 3 ] && echo "warning: the server xruns on its own here in three runs: the" \
+      "0-xrun check is inconclusive on this machine; every other check passed"
   done
   ;;
 latency)

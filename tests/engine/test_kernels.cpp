@@ -1,0 +1,93 @@
+// The compiled kernels (stride-1 link runs, gathers, mobile-mass runs) against the general
+// path (Model::SetSpecialisedKernels(false): every link through the general kernel, every mass
+// through the per-mass loop). Both add each link's force to its masses in link order, so they
+// agree to rounding: checked to 1e-12 of the motion's scale in double and 1e-4 in float over
+// 400 ticks of scenes that use every kind of segment, at every compiled width and a general one.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "engine/model.h"
+#include "test_util.h"
+
+namespace msd::test {
+namespace {
+
+// A chain (one run, offset 1), a grid's columns (a run with offset `width`), a few random
+// links (gathers), two fixed masses, a non-plain link (general), walls on axis 0, and a
+// random start so every axis moves.
+template <typename S>
+Model<S> MixedScene(int dims, IntegratorKind kind) {
+  constexpr int kWidth = 6, kRows = 5, kMasses = kWidth * kRows;
+  Model<S> model(dims, kind);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (int i = 0; i < kMasses; ++i) {
+    std::vector<double> x(dims);
+    for (int c = 0; c < dims; ++c) x[c] = jitter(rng);
+    x[0] += i % kWidth;
+    if (dims > 1) x[1] += i / kWidth;
+    model.AddMass(Mass(1.0 + 0.1 * (i % 3), i != 0 && i != 17, x));
+  }
+  for (int i = 0; i + 1 < kMasses; ++i) model.AddLink(WithRest(Link(i, i + 1, 0.05, 0.01), 1.0));
+  for (int i = 0; i + kWidth < kMasses; ++i)
+    model.AddLink(WithRest(Link(i, i + kWidth, 0.04, 0.02), 1.0));
+  std::uniform_int_distribution<int> pick(0, kMasses - 1);
+  for (int n = 0; n < 8; ++n) {
+    const int a = pick(rng), b = pick(rng);
+    if (a != b) model.AddLink(Link(a, b, 0.01, 0.005));
+  }
+  const int powered = model.AddLink(WithRest(Link(3, 20, 0.02, 0.01), 2.0));
+  model.SetPower(model.LinkIndexOfId(powered), S(1.5));
+  model.SetWallMin(0, S(-0.2));
+  model.SetWallMax(0, S(5.1));
+  for (int i = 0; i < kMasses; i += 4) model.SetSpeed(i, dims - 1, S(0.05));
+  return model;
+}
+
+template <typename S>
+void ExpectPathsAgree(int dims, IntegratorKind kind, double tolerance) {
+  Model<S> specialised = MixedScene<S>(dims, kind);
+  Model<S> general = MixedScene<S>(dims, kind);
+  general.SetSpecialisedKernels(false);
+  double worst = 0, scale = 0;
+  for (int t = 0; t < 400; ++t) {
+    specialised.Step();
+    general.Step();
+    const auto a = specialised.Positions();
+    const auto b = general.Positions();
+    for (size_t r = 0; r < a.size(); ++r) {
+      worst = std::max(worst, std::abs(static_cast<double>(a[r]) - static_cast<double>(b[r])));
+      scale = std::max(scale, std::abs(static_cast<double>(b[r])));
+    }
+  }
+  EXPECT_LE(worst, tolerance * scale) << dims << "-D, worst difference " << worst;
+  // The scene moves: a check on equal positions that could not tell a frozen model.
+  const Model<S> start = MixedScene<S>(dims, kind);
+  double moved = 0;
+  for (size_t r = 0; r < start.Positions().size(); ++r)
+    moved = std::max(moved, std::abs(static_cast<double>(start.Positions()[r]) -
+                                     static_cast<double>(general.Positions()[r])));
+  EXPECT_GT(moved, 0.01);
+  EXPECT_EQ(specialised.GuardEvents(), 0u);
+}
+
+class KernelPaths : public ::testing::TestWithParam<int> {};
+
+TEST_P(KernelPaths, SpecialisedAgreesWithGeneralInDouble) {
+  ExpectPathsAgree<double>(GetParam(), IntegratorKind::kMsd, 1e-12);
+  ExpectPathsAgree<double>(GetParam(), IntegratorKind::kCentredDamping, 1e-12);
+}
+
+TEST_P(KernelPaths, SpecialisedAgreesWithGeneralInFloat) {
+  ExpectPathsAgree<float>(GetParam(), IntegratorKind::kMsd, 1e-4);
+}
+
+// 1, 2, 3 and 13 have compiled widths; 5 and 16 take the loop over dims.
+INSTANTIATE_TEST_SUITE_P(Widths, KernelPaths, ::testing::Values(1, 2, 3, 5, 13, 16));
+
+}  // namespace
+}  // namespace msd::test

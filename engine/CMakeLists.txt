@@ -3,6 +3,8 @@ add_library(msd_engine STATIC
   force_table.cpp
   model.cpp
   step.cpp
+  step_avx2.cpp
+  kernel_isa.cpp
   stability.cpp
   descriptors.cpp
   model_memory.cpp

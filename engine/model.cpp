@@ -35,6 +35,15 @@ Model<S>::Model(int dims, IntegratorKind integrator, int substeps)
   // Below the default walls (±1e10): a mass thrown out must be caught before the walls
   // clamp it to a finite, harmless-looking 1e10.
   guardLimit_ = static_cast<S>(1e9);
+  SetKernelIsa(BestKernelIsa());
+}
+
+template <typename S>
+bool Model<S>::SetKernelIsa(KernelIsa isa) {
+  if (!KernelIsaAvailable(isa)) return false;
+  isa_ = isa;
+  kernels_ = isa == KernelIsa::kAvx2 ? Avx2Kernels<S>() : BaselineKernels<S>();
+  return true;
 }
 
 template <typename S>

@@ -18,6 +18,7 @@
 
 #include "engine/defs.h"
 #include "engine/force_table.h"
+#include "engine/kernel_isa.h"
 #include "engine/name_table.h"
 
 namespace msd {
@@ -148,6 +149,11 @@ class Model {
   // Same physics either way, up to rounding order. Audio thread (owner).
   void SetSpecialisedKernels(bool on) { specialised_ = on; }
   bool SpecialisedKernels() const { return specialised_; }
+  // The instruction set the kernels run in (engine/kernel_isa.h): BestKernelIsa() from the
+  // start. SetKernelIsa returns false, and changes nothing, when `isa` is not available.
+  // Same bits either way. Audio thread (owner).
+  bool SetKernelIsa(KernelIsa isa);
+  KernelIsa GetKernelIsa() const { return isa_; }
 
   // ---- The compiled plan, off the audio thread (issue 6) ----------------------------------
   // The kernels a tick runs (stride-1 link runs, gathers, general links; runs of mobile
@@ -169,6 +175,7 @@ class Model {
   bool InstallPlan(TickPlan& plan);
 
  private:
+  template <typename Isa>
   friend struct ModelKernels;
   size_t Row(int mass) const { return static_cast<size_t>(mass) * dims_; }
   bool Finite(S v);  // counts a refusal when v is not finite
@@ -284,9 +291,12 @@ class Model {
   std::vector<int> fixedMasses_;
   bool planDirty_ = true;
   std::uint64_t structureVersion_ = 0;
-  bool extPending_ = false;   // a force message waits in ext_
-  bool guardSuspect_ = true;  // the tick's mass stage saw a position the guard must check
+  bool extPending_ = false;     // a force message waits in ext_
+  bool guardSuspect_ = true;    // the tick's mass stage saw a position the guard must check
+  bool freshFirstRun_ = false;  // EvalForces left the first run's force rows to the run
   bool specialised_ = true;
+  KernelIsa isa_ = KernelIsa::kBaseline;
+  const KernelTable<S>* kernels_ = nullptr;
 
   S guardLimit_;
   std::uint64_t guardEvents_ = 0;

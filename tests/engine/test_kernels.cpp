@@ -3,6 +3,7 @@
 // through the per-mass loop). Both add each link's force to its masses in link order, so they
 // agree to rounding: checked to 1e-12 of the motion's scale in double and 1e-4 in float over
 // 400 ticks of scenes that use every kind of segment, at every compiled width and a general one.
+// And the kernels compiled for AVX2 against the baseline's: the same bits (engine/kernel_isa.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -84,6 +85,37 @@ TEST_P(KernelPaths, SpecialisedAgreesWithGeneralInDouble) {
 
 TEST_P(KernelPaths, SpecialisedAgreesWithGeneralInFloat) {
   ExpectPathsAgree<float>(GetParam(), IntegratorKind::kMsd, 1e-4);
+}
+
+template <typename S>
+void ExpectIsasGiveTheSameBits(int dims, IntegratorKind kind) {
+  Model<S> baseline = MixedScene<S>(dims, kind);
+  Model<S> avx2 = MixedScene<S>(dims, kind);
+  ASSERT_TRUE(baseline.SetKernelIsa(KernelIsa::kBaseline));
+  ASSERT_TRUE(avx2.SetKernelIsa(KernelIsa::kAvx2));
+  for (int t = 0; t < 400; ++t) {
+    baseline.Step();
+    avx2.Step();
+    ASSERT_EQ(HashPositions(baseline), HashPositions(avx2)) << dims << "-D, tick " << t;
+  }
+  EXPECT_NE(HashPositions(baseline), HashPositions(MixedScene<S>(dims, kind)));  // it moved
+}
+
+TEST_P(KernelPaths, Avx2GivesTheBaselinesBits) {
+  if (!KernelIsaAvailable(KernelIsa::kAvx2))
+    GTEST_SKIP() << "this build or CPU has no AVX2 kernels";
+  ExpectIsasGiveTheSameBits<double>(GetParam(), IntegratorKind::kMsd);
+  ExpectIsasGiveTheSameBits<double>(GetParam(), IntegratorKind::kCentredDamping);
+  ExpectIsasGiveTheSameBits<float>(GetParam(), IntegratorKind::kMsd);
+}
+
+TEST(KernelIsa, ModelsStartWithTheBestAvailable) {
+  const Model<double> model(13);
+  EXPECT_EQ(model.GetKernelIsa(), BestKernelIsa());
+  EXPECT_TRUE(KernelIsaAvailable(model.GetKernelIsa()));
+  Model<double> copy = model;
+  EXPECT_TRUE(copy.SetKernelIsa(KernelIsa::kBaseline));
+  EXPECT_EQ(copy.GetKernelIsa(), KernelIsa::kBaseline);
 }
 
 // 1, 2, 3 and 13 have compiled widths; 5 and 16 take the loop over dims.

@@ -1,8 +1,9 @@
 // The compiled kernels (stride-1 link runs, gathers, mobile-mass runs) against the general
 // path (Model::SetSpecialisedKernels(false): every link through the general kernel, every mass
-// through the per-mass loop). Both add each link's force to its masses in link order, so they
-// agree to rounding: checked to 1e-12 of the motion's scale in double and 1e-4 in float over
-// 400 ticks of scenes that use every kind of segment, at every compiled width and a general one.
+// through the per-mass loop). Both add each link's force to its masses in link order with the
+// same operations, so they agree bit for bit; a build that may contract into FMA (-march=native)
+// is held to 1e-12 of the motion's scale in double and 1e-4 in float. Over 400 ticks of scenes
+// that use every kind of segment, at every compiled width and a general one.
 // And the kernels compiled for AVX2 against the baseline's: the same bits (engine/kernel_isa.h).
 #include <gtest/gtest.h>
 
@@ -49,8 +50,15 @@ Model<S> MixedScene(int dims, IntegratorKind kind) {
   return model;
 }
 
+#ifdef __FMA__
+constexpr bool kMayContract = true;
+#else
+constexpr bool kMayContract = false;
+#endif
+
 template <typename S>
-void ExpectPathsAgree(int dims, IntegratorKind kind, double tolerance) {
+void ExpectPathsAgree(int dims, IntegratorKind kind, double fmaTolerance) {
+  const double tolerance = kMayContract ? fmaTolerance : 0.0;
   Model<S> specialised = MixedScene<S>(dims, kind);
   Model<S> general = MixedScene<S>(dims, kind);
   general.SetSpecialisedKernels(false);

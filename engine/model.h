@@ -291,9 +291,9 @@ class Model {
   std::vector<int> fixedMasses_;
   bool planDirty_ = true;
   std::uint64_t structureVersion_ = 0;
-  bool extPending_ = false;     // a force message waits in ext_
-  bool guardSuspect_ = true;    // the tick's mass stage saw a position the guard must check
-  bool freshFirstRun_ = false;  // EvalForces left the first run's force rows to the run
+  bool extPending_ = false;   // a force message waits in ext_
+  bool guardSuspect_ = true;  // the tick's mass stage saw a position the guard must check
+  int freshRuns_ = 0;         // EvalForces left the force rows of the plan's first runs to them
   bool specialised_ = true;
   KernelIsa isa_ = KernelIsa::kBaseline;
   const KernelTable<S>* kernels_ = nullptr;

@@ -27,24 +27,26 @@ template const KernelTable<double>* BaselineKernels<double>();
 template <typename S>
 void Model<S>::EvalForces(const S* pos, const S* prev, const S* vel, S invH,
                           bool updatePrevLength) {
-  // Messages add to the tick's forces; without any, the forces start from zero. A chain's
-  // run (the plan's first segment, offset 1) then writes its masses' rows itself instead of
-  // adding to zeroed ones (the same bits), which saves a pass over the forces; only the
-  // rows outside it are zeroed here.
-  freshFirstRun_ = false;
-  if (!extPending_ && specialised_ && !linkPlan_.empty()) {
-    const LinkSegment first = Segment(0);
-    if (first.kind == SegmentKind::kRun && first.offset == 1) {
-      freshFirstRun_ = true;
-      const size_t begin = Row(first.base), end = Row(first.base + first.count + 1);
-      std::fill(force_.begin(), force_.begin() + begin, S(0));
-      std::fill(force_.begin() + end, force_.end(), S(0));
-    }
-  }
-  if (extPending_)
+  // Messages add to the tick's forces; without any, the forces start from zero. The plan's
+  // leading runs of offset 1 over disjoint, rising rows (a chain; a grid's rows) then write
+  // their masses' rows themselves (0 + F·d, the same bits as adding to a zeroed row), which
+  // saves a pass over the forces; only the rows outside them are zeroed here.
+  freshRuns_ = 0;
+  if (extPending_) {
     std::copy(ext_.begin(), ext_.end(), force_.begin());
-  else if (!freshFirstRun_)
-    std::fill(force_.begin(), force_.end(), S(0));
+  } else {
+    int cursor = 0;  // rows below it are set
+    if (specialised_) {
+      for (size_t s = 0; s < linkPlan_.size(); ++s) {
+        const LinkSegment seg = Segment(s);
+        if (seg.kind != SegmentKind::kRun || seg.offset != 1 || seg.base < cursor) break;
+        std::fill(force_.begin() + Row(cursor), force_.begin() + Row(seg.base), S(0));
+        cursor = seg.base + seg.count + 1;
+        ++freshRuns_;
+      }
+    }
+    std::fill(force_.begin() + Row(cursor), force_.end(), S(0));
+  }
   kernels_->evalLinks(*this, pos, prev, vel, invH, updatePrevLength);
 }
 

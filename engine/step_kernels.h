@@ -312,7 +312,7 @@ struct ModelKernels {
     const size_t segments = m.linkPlan_.size();
     for (size_t s = 0; s < segments; ++s) {
       const auto seg = m.Segment(s);
-      const bool fresh = s == 0 && m.freshFirstRun_;
+      const bool fresh = s < static_cast<size_t>(m.freshRuns_);
       switch (seg.kind) {
         case Kind::kRun:
           if (updatePrevLength)

@@ -18,11 +18,18 @@
 namespace msd::test {
 namespace {
 
-// A chain (one run, offset 1), a grid's columns (a run with offset `width`), a few random
-// links (gathers), two fixed masses, a non-plain link (general), walls on axis 0, and a
-// random start so every axis moves.
+// Which links come first: they decide which leading runs write their force rows fresh
+// (Model::EvalForces).
+enum class Layout {
+  kChainFirst,  // one chain through every mass: one fresh run over all rows
+  kRowsFirst,   // rows 0, 1, 3, 4 of the grid first (four fresh runs, row 2 zeroed between)
+};
+
+// Links between consecutive masses (a chain, or the grid's rows), a grid's columns (a run
+// with offset `width`), a few random links (gathers), two fixed masses, a non-plain link
+// (general), walls on axis 0, and a random start so every axis moves.
 template <typename S>
-Model<S> MixedScene(int dims, IntegratorKind kind) {
+Model<S> MixedScene(int dims, IntegratorKind kind, Layout layout = Layout::kChainFirst) {
   constexpr int kWidth = 6, kRows = 5, kMasses = kWidth * kRows;
   Model<S> model(dims, kind);
   std::mt19937 rng(7);
@@ -34,9 +41,18 @@ Model<S> MixedScene(int dims, IntegratorKind kind) {
     if (dims > 1) x[1] += i / kWidth;
     model.AddMass(Mass(1.0 + 0.1 * (i % 3), i != 0 && i != 17, x));
   }
-  for (int i = 0; i + 1 < kMasses; ++i) model.AddLink(WithRest(Link(i, i + 1, 0.05, 0.01), 1.0));
+  auto row = [&](int r) {
+    for (int i = r * kWidth; i + 1 < (r + 1) * kWidth; ++i)
+      model.AddLink(WithRest(Link(i, i + 1, 0.05, 0.01), 1.0));
+  };
+  if (layout == Layout::kChainFirst) {
+    for (int i = 0; i + 1 < kMasses; ++i) model.AddLink(WithRest(Link(i, i + 1, 0.05, 0.01), 1.0));
+  } else {
+    for (int r : {0, 1, 3, 4}) row(r);
+  }
   for (int i = 0; i + kWidth < kMasses; ++i)
     model.AddLink(WithRest(Link(i, i + kWidth, 0.04, 0.02), 1.0));
+  if (layout == Layout::kRowsFirst) row(2);  // a run after other segments: not fresh
   std::uniform_int_distribution<int> pick(0, kMasses - 1);
   for (int n = 0; n < 8; ++n) {
     const int a = pick(rng), b = pick(rng);
@@ -57,10 +73,10 @@ constexpr bool kMayContract = false;
 #endif
 
 template <typename S>
-void ExpectPathsAgree(int dims, IntegratorKind kind, double fmaTolerance) {
+void ExpectPathsAgree(int dims, IntegratorKind kind, double fmaTolerance, Layout layout) {
   const double tolerance = kMayContract ? fmaTolerance : 0.0;
-  Model<S> specialised = MixedScene<S>(dims, kind);
-  Model<S> general = MixedScene<S>(dims, kind);
+  Model<S> specialised = MixedScene<S>(dims, kind, layout);
+  Model<S> general = MixedScene<S>(dims, kind, layout);
   general.SetSpecialisedKernels(false);
   double worst = 0, scale = 0;
   for (int t = 0; t < 400; ++t) {
@@ -75,13 +91,19 @@ void ExpectPathsAgree(int dims, IntegratorKind kind, double fmaTolerance) {
   }
   EXPECT_LE(worst, tolerance * scale) << dims << "-D, worst difference " << worst;
   // The scene moves: a check on equal positions that could not tell a frozen model.
-  const Model<S> start = MixedScene<S>(dims, kind);
+  const Model<S> start = MixedScene<S>(dims, kind, layout);
   double moved = 0;
   for (size_t r = 0; r < start.Positions().size(); ++r)
     moved = std::max(moved, std::abs(static_cast<double>(start.Positions()[r]) -
                                      static_cast<double>(general.Positions()[r])));
   EXPECT_GT(moved, 0.01);
   EXPECT_EQ(specialised.GuardEvents(), 0u);
+}
+
+template <typename S>
+void ExpectPathsAgree(int dims, IntegratorKind kind, double fmaTolerance) {
+  for (Layout layout : {Layout::kChainFirst, Layout::kRowsFirst})
+    ExpectPathsAgree<S>(dims, kind, fmaTolerance, layout);
 }
 
 class KernelPaths : public ::testing::TestWithParam<int> {};
@@ -97,16 +119,18 @@ TEST_P(KernelPaths, SpecialisedAgreesWithGeneralInFloat) {
 
 template <typename S>
 void ExpectIsasGiveTheSameBits(int dims, IntegratorKind kind) {
-  Model<S> baseline = MixedScene<S>(dims, kind);
-  Model<S> avx2 = MixedScene<S>(dims, kind);
-  ASSERT_TRUE(baseline.SetKernelIsa(KernelIsa::kBaseline));
-  ASSERT_TRUE(avx2.SetKernelIsa(KernelIsa::kAvx2));
-  for (int t = 0; t < 400; ++t) {
-    baseline.Step();
-    avx2.Step();
-    ASSERT_EQ(HashPositions(baseline), HashPositions(avx2)) << dims << "-D, tick " << t;
+  for (Layout layout : {Layout::kChainFirst, Layout::kRowsFirst}) {
+    Model<S> baseline = MixedScene<S>(dims, kind, layout);
+    Model<S> avx2 = MixedScene<S>(dims, kind, layout);
+    ASSERT_TRUE(baseline.SetKernelIsa(KernelIsa::kBaseline));
+    ASSERT_TRUE(avx2.SetKernelIsa(KernelIsa::kAvx2));
+    for (int t = 0; t < 400; ++t) {
+      baseline.Step();
+      avx2.Step();
+      ASSERT_EQ(HashPositions(baseline), HashPositions(avx2)) << dims << "-D, tick " << t;
+    }
+    EXPECT_NE(HashPositions(baseline), HashPositions(MixedScene<S>(dims, kind, layout)));
   }
-  EXPECT_NE(HashPositions(baseline), HashPositions(MixedScene<S>(dims, kind)));  // it moved
 }
 
 TEST_P(KernelPaths, Avx2GivesTheBaselinesBits) {

@@ -109,8 +109,10 @@ void ExpectPathsAgree(int dims, IntegratorKind kind, double fmaTolerance) {
 class KernelPaths : public ::testing::TestWithParam<int> {};
 
 TEST_P(KernelPaths, SpecialisedAgreesWithGeneralInDouble) {
-  ExpectPathsAgree<double>(GetParam(), IntegratorKind::kMsd, 1e-12);
-  ExpectPathsAgree<double>(GetParam(), IntegratorKind::kCentredDamping, 1e-12);
+  for (IntegratorKind kind :
+       {IntegratorKind::kMsd, IntegratorKind::kCentredDamping, IntegratorKind::kSymplecticEuler,
+        IntegratorKind::kVelocityVerlet, IntegratorKind::kRk4})
+    ExpectPathsAgree<double>(GetParam(), kind, 1e-12);
 }
 
 TEST_P(KernelPaths, SpecialisedAgreesWithGeneralInFloat) {

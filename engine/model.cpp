@@ -193,12 +193,12 @@ int Model<S>::AddLink(const LinkDef& def) {
 template <typename S>
 void Model<S>::DeleteLink(int index) {
   const size_t i = static_cast<size_t>(index);
+  const int side = SideIndex(index);  // before kind_ loses the link's kind
   for (auto* v : {&m1_, &m2_, &linkId_}) EraseAt(*v, i);
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) EraseAt(*v, i);
   EraseAt(kind_, i);
   EraseAt(isLinear_, i);
   EraseAt(linkName_, i);
-  const int side = SideIndex(index);
   if (side >= 0) {
     EraseAt(sideLink_, static_cast<size_t>(side));
     EraseAt(sideDir_, static_cast<size_t>(side) * dims_, dims_);
@@ -449,6 +449,68 @@ void Model<S>::Classify(int link) {
   if (isLinear_[link] == linear) return;
   isLinear_[link] = linear;
   MarkStructureChanged(StructureChange::kLinkGroup, static_cast<std::uint64_t>(link) << 1 | linear);
+}
+
+template <typename S>
+void Model<S>::SetLinkKind(int link, LinkKind kind, std::span<const double> direction) {
+  if (kind == LinkKind::kTable)
+    throw std::invalid_argument("a link cannot become a table link while running");
+  std::vector<S> u;
+  if (kind == LinkKind::kTangential || kind == LinkKind::kNormal) {
+    if (static_cast<int>(direction.size()) != dims_)
+      throw std::invalid_argument("an oriented link needs a vector of dims values");
+    double norm = 0;
+    for (double c : direction) norm += c * c;
+    norm = std::sqrt(norm);
+    if (!std::isfinite(norm) || !(norm > 0))
+      throw std::invalid_argument("an oriented link needs a finite, non-zero vector");
+    for (double c : direction) u.push_back(static_cast<S>(c / norm));
+  }
+  // The new side table, built apart and swapped in: the same steps as an edit prepared on a
+  // copy, so the two paths cannot differ.
+  SideTable table;
+  CopySideTable(table);
+  const int side = SideIndex(link);
+  const auto pos = static_cast<size_t>(
+      std::lower_bound(table.links.begin(), table.links.end(), link) - table.links.begin());
+  if (side >= 0 && u.empty()) {  // oriented (or table) -> plain: its row goes
+    EraseAt(table.links, pos);
+    EraseAt(table.dirs, pos * dims_, dims_);
+    EraseAt(table.tables, pos);
+  } else if (side >= 0) {  // a new vector in its row; a table is dropped
+    std::copy(u.begin(), u.end(), table.dirs.begin() + static_cast<std::ptrdiff_t>(pos * dims_));
+    table.tables[pos] = nullptr;
+  } else if (!u.empty()) {  // plain -> oriented: a row is inserted in link order
+    table.links.insert(table.links.begin() + static_cast<std::ptrdiff_t>(pos), link);
+    table.dirs.insert(table.dirs.begin() + static_cast<std::ptrdiff_t>(pos * dims_), u.begin(),
+                      u.end());
+    table.tables.insert(table.tables.begin() + static_cast<std::ptrdiff_t>(pos), nullptr);
+  }
+  SwapSideTable(table);
+  SetLinkKindFromSideTable(link, kind);
+}
+
+template <typename S>
+void Model<S>::CopySideTable(SideTable& out) const {
+  out.links = sideLink_;
+  out.dirs = sideDir_;
+  out.tables = sideTable_;
+}
+
+template <typename S>
+void Model<S>::SwapSideTable(SideTable& table) {
+  sideLink_.swap(table.links);
+  sideDir_.swap(table.dirs);
+  sideTable_.swap(table.tables);
+}
+
+template <typename S>
+void Model<S>::SetLinkKindFromSideTable(int link, LinkKind kind) {
+  kind_[link] = kind;
+  // L[n-1] restarts at the new kind's length (eq. 4.21-4.26), so the change brings no
+  // damping jolt; L0 is kept.
+  prevL_[link] = Length(link);
+  Classify(link);
 }
 
 template <typename S>

@@ -56,6 +56,24 @@ class Model {
   void DeleteMass(int index);
   void DeleteLink(int index);
 
+  // Changes a link's kind (§4.4; an extension, msd has no message for it): plain,
+  // tangential or normal, the oriented kinds along the unit vector of `direction` (dims
+  // values). L0 is kept; L[n-1] restarts at the new kind's length. May allocate (the side
+  // table). Throws std::invalid_argument for a table kind or a zero or missing vector.
+  void SetLinkKind(int link, LinkKind kind, std::span<const double> direction);
+  // The side table (vectors of oriented links, force tables), so an edit prepared on a copy
+  // (instruments/scene_edit.h) reaches the audio thread without allocating: the copy's table
+  // is copied out, swapped into the live model there, then each changed link's kind is set.
+  struct SideTable {
+    std::vector<int> links;
+    std::vector<S> dirs;
+    std::vector<std::shared_ptr<const ForceTable>> tables;
+  };
+  void CopySideTable(SideTable& out) const;  // allocates
+  void SwapSideTable(SideTable& table);      // no allocation; the old table is left in `table`
+  // The link's row must already be in the side table (oriented kinds). No allocation.
+  void SetLinkKindFromSideTable(int link, LinkKind kind);
+
   int MassCount() const { return static_cast<int>(massId_.size()); }
   int LinkCount() const { return static_cast<int>(linkId_.size()); }
   // Index of the element with creation number `id`, or -1.

@@ -44,6 +44,49 @@ std::vector<int> Elements(const Model<S>& model, const std::string& word, bool l
   return out;
 }
 
+double ParseFinite(const std::string& v, const std::string& field) {
+  double value = 0;
+  auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), value);
+  if (ec != std::errc() || p != v.data() + v.size() || !std::isfinite(value))
+    Fail(field, "'" + v + "' is not a finite number");
+  return value;
+}
+
+// "setLinkKind l plain" or "setLinkKind l tangential|normal x1 .. xN".
+template <typename S>
+void ResolveLinkKind(const Model<S>& model, const std::vector<std::string>& w,
+                     std::vector<EditOp>& ops) {
+  if (w.size() < 3) Fail("setLinkKind", "takes l KIND [x1 .. xN]");
+  EditOp op;
+  op.kind = EditOp::Kind::kSetLinkKind;
+  const std::string& kind = w[2];
+  LinkKind k;
+  if (kind == "plain")
+    k = LinkKind::kPlain;
+  else if (kind == "tangential")
+    k = LinkKind::kTangential;
+  else if (kind == "normal")
+    k = LinkKind::kNormal;
+  else
+    Fail("kind", "'" + kind + "' is not plain, tangential or normal");
+  const size_t values = k == LinkKind::kPlain ? 0 : static_cast<size_t>(model.Dims());
+  if (w.size() != 3 + values)
+    Fail("setLinkKind", kind + " takes " + std::to_string(values) + " vector values (dims " +
+                            std::to_string(model.Dims()) + "), got " +
+                            std::to_string(w.size() - 3));
+  double norm = 0;
+  for (size_t a = 0; a < values; ++a) {
+    op.direction[a] = ParseFinite(w[3 + a], "x" + std::to_string(a + 1));
+    norm += op.direction[a] * op.direction[a];
+  }
+  if (values > 0 && !(norm > 0)) Fail("x1", "the vector is zero");
+  op.value = static_cast<double>(static_cast<int>(k));
+  for (int i : Elements(model, w[1], true)) {
+    op.index = i;
+    ops.push_back(op);
+  }
+}
+
 }  // namespace
 
 template <typename S>
@@ -53,6 +96,7 @@ void ResolveMsdEdit(const Model<S>& model, const std::string& message, std::vect
   for (std::string t; in >> t;) w.push_back(t);
   if (w.empty()) Fail("message", "empty");
   const std::string& verb = w[0];
+  if (verb == "setLinkKind") return ResolveLinkKind(model, w, ops);
   struct Form {
     const char* verb;
     EditOp::Kind kind;
@@ -74,7 +118,7 @@ void ResolveMsdEdit(const Model<S>& model, const std::string& message, std::vect
   if (!form)
     Fail(verb,
          "not a structural edit (setLMin, setLMax, setD2, setPow, setFixed, setMobile, "
-         "deleteMass, deleteLink)");
+         "deleteMass, deleteLink, setLinkKind)");
   const size_t args = form->value ? 2 : 1;
   if (w.size() != args + 1)
     Fail(verb, "takes " + std::string(form->link ? "l" : "m") + (form->value ? " v" : "") +
@@ -86,9 +130,7 @@ void ResolveMsdEdit(const Model<S>& model, const std::string& message, std::vect
     if (infinite) {
       value = HUGE_VAL;
     } else {
-      auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), value);
-      if (ec != std::errc() || p != v.data() + v.size() || !std::isfinite(value))
-        Fail("v", "'" + v + "' is not a finite number");
+      value = ParseFinite(v, "v");
     }
   }
   for (int i : Elements(model, w[1], form->link)) ops.push_back({form->kind, i, value});

@@ -11,8 +11,10 @@
 namespace msd {
 
 // message: "setLMin l v", "setLMax l v", "setD2 l v", "setPow l v", "setFixed m",
-// "setMobile m", "deleteMass m" or "deleteLink l"; l and m are creation numbers or names (a
-// name stands for every element that carries it), as in msd scripts. Appends the operations
+// "setMobile m", "deleteMass m", "deleteLink l", or (an extension: msd has no message for it)
+// "setLinkKind l plain" / "setLinkKind l tangential|normal x1 .. xN" (N = dims); l and m are
+// creation numbers or names (a name stands for every element that carries it), as in msd
+// scripts. Appends the operations
 // in the order they must run. Throws ScriptError "edit: FIELD: problem".
 template <typename S>
 void ResolveMsdEdit(const Model<S>& model, const std::string& message, std::vector<EditOp>& ops);

@@ -109,10 +109,24 @@ class PhysicsOf final : public Physics {
   std::size_t LinkCapacity() const override { return model_.LinkCapacity(); }
   std::size_t MassCapacity() const override { return model_.MassCapacity(); }
 
-  void ApplyEdit(const std::vector<EditOp>& ops) override {
+  void ApplyEdit(const std::vector<EditOp>& ops, void* sideTable) override {
+    bool swapped = false;
     for (const EditOp& op : ops) {
       const S v = static_cast<S>(op.value);
       switch (op.kind) {
+        case EditOp::Kind::kSetLinkKind: {
+          const auto kind = static_cast<LinkKind>(static_cast<int>(op.value));
+          if (!sideTable) {
+            model_.SetLinkKind(op.index, kind,
+                               std::span<const double>(op.direction.data(), model_.Dims()));
+            break;
+          }
+          if (!swapped)  // the copy's table holds every op's row already
+            model_.SwapSideTable(*static_cast<typename Model<S>::SideTable*>(sideTable));
+          swapped = true;
+          model_.SetLinkKindFromSideTable(op.index, kind);
+          break;
+        }
         case EditOp::Kind::kSetPower:
           model_.SetPower(op.index, v);
           break;
@@ -138,6 +152,11 @@ class PhysicsOf final : public Physics {
     }
   }
   bool InstallPlan(TickPlan& plan) override { return model_.InstallPlan(plan); }
+  std::shared_ptr<void> CopySideTable() const override {
+    auto table = std::make_shared<typename Model<S>::SideTable>();
+    model_.CopySideTable(*table);
+    return table;
+  }
 
   std::vector<std::string> StabilityWarnings() const override {
     std::vector<std::string> out;

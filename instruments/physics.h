@@ -30,16 +30,20 @@ class Physics {
   virtual std::vector<std::string> StabilityWarnings() const = 0;  // off the audio thread
 
   // Structural edits (scene_edit.h). Off the audio thread: a copy, and an msd message
-  // (setLMin, setLMax, setD2, setPow, setFixed, setMobile, deleteMass, deleteLink) resolved
-  // to index-based operations against this model. Throws ScriptError.
+  // (setLMin, setLMax, setD2, setPow, setFixed, setMobile, deleteMass, deleteLink,
+  // setLinkKind) resolved to index-based operations against this model. Throws ScriptError.
   virtual std::unique_ptr<Physics> Clone() const = 0;
   virtual void ResolveEdit(const std::string& message, std::vector<EditOp>& ops) const = 0;
   virtual void CompilePlan(TickPlan& plan, std::size_t linkCapacity,
                            std::size_t massCapacity) const = 0;
   virtual std::size_t LinkCapacity() const = 0;
   virtual std::size_t MassCapacity() const = 0;
-  // Either thread that owns this model; on the live one, the audio thread: no allocation.
-  virtual void ApplyEdit(const std::vector<EditOp>& ops) = 0;
+  // Either thread that owns this model. On the live one (the audio thread, no allocation)
+  // `sideTable` is the SceneEdit's: kSetLinkKind swaps it in instead of building one. Without
+  // it (the copy, off the audio thread) kSetLinkKind builds the new side table.
+  virtual void ApplyEdit(const std::vector<EditOp>& ops, void* sideTable = nullptr) = 0;
+  // Off the audio thread: a copy of the side table (a Model<S>::SideTable) for a SceneEdit.
+  virtual std::shared_ptr<void> CopySideTable() const = 0;
   virtual bool InstallPlan(TickPlan& plan) = 0;
   // Copies the state into `out` within its capacity; `colourById` is indexed by creation
   // number. No allocation (the audio thread may call it).

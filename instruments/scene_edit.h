@@ -6,7 +6,9 @@
 // in a SceneCommand and comes back to the control thread to be freed.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "engine/model.h"
@@ -22,16 +24,21 @@ struct EditOp {
     kSetMobile,
     kDeleteMass,
     kDeleteLink,
+    kSetLinkKind,  // value: the LinkKind; direction: its vector (oriented kinds)
   };
   Kind kind = Kind::kSetPower;
   int index = 0;  // mass or link index at the time the operation runs
   double value = 0.0;
+  std::array<double, kMaxDims> direction{};
 };
 
 struct SceneEdit {
   const void* owner = nullptr;  // the ScenePlayer it was prepared for
   std::vector<EditOp> ops;
-  TickPlan plan;           // compiled for the structure after `ops`
+  TickPlan plan;  // compiled for the structure after `ops`
+  // For kSetLinkKind: the copy's side table after `ops` (a Model<S>::SideTable), swapped into
+  // the live model; the live model's old one comes back in it, to be freed with the edit.
+  std::shared_ptr<void> sideTable;
   bool installed = false;  // set by the audio thread: the plan matched and was swapped in
 };
 

@@ -264,6 +264,11 @@ SceneEdit* ScenePlayer::PrepareEdit(const std::string& message) {
   e->owner = this;
   p.shadow->ResolveEdit(message, e->ops);  // throws before the copy changes
   p.shadow->ApplyEdit(e->ops);
+  for (const EditOp& op : e->ops)
+    if (op.kind == EditOp::Kind::kSetLinkKind) {
+      e->sideTable = p.shadow->CopySideTable();
+      break;
+    }
   p.shadow->CompilePlan(e->plan, p.linkCapacity, p.massCapacity);
   ++p.editsInFlight;
   return e.release();
@@ -401,7 +406,7 @@ void ScenePlayer::Apply(const SceneCommand& c) {
     case SceneCommand::Kind::kEdit:
       if (SceneEdit* e = c.edit) {
         if (e->owner == this) {  // prepared on this player's copy of the model
-          p.physics->ApplyEdit(e->ops);
+          p.physics->ApplyEdit(e->ops, e->sideTable.get());
           e->installed = p.physics->InstallPlan(e->plan);
           ++(e->installed ? p.editsInstalled : p.editsRebuilt);
         }

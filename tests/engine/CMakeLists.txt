@@ -15,6 +15,7 @@ add_executable(test_engine
   test_msd_script.cpp
   test_plan_install.cpp
   test_kernels.cpp
+  test_link_kind.cpp
 )
 target_link_libraries(test_engine PRIVATE msd_instruments GTest::gtest_main)
 gtest_discover_tests(test_engine)

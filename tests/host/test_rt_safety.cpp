@@ -139,7 +139,7 @@ TEST(RtProbe, CountsAllocationAndLockInsideTheCallbackOnly) {
 TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
   constexpr double kRate = 48000;
   constexpr int kFrames = 64;
-  constexpr int kBlocks = 2000;
+  constexpr int kBlocks = 2400;  // room for the 18 edits, one every 100 blocks
   EngineConfig config;
   config.sampleRate = kRate;
   config.maxBlockFrames = 256;
@@ -147,10 +147,24 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
   ScenePlayer* live = player.get();
   AudioEngine engine(config, std::move(player));
   engine.SetRtProbe(&msd_rt_probe);
-  const std::vector<std::string> edits = {
-      "setLMax chain 2",   "setPow 5 2",    "setFixed 7",  "setD2 3 0.01", "setLMin chain 0.1",
-      "setLMax chain inf", "setPow 5 1",    "setMobile 7", "setD2 3 0",    "setLMin chain 0",
-      "deleteLink 20",     "deleteMass 29", "setFixed m",  "setMobile m"};
+  const std::vector<std::string> edits = {"setLMax chain 2",
+                                          "setPow 5 2",
+                                          "setFixed 7",
+                                          "setD2 3 0.01",
+                                          "setLMin chain 0.1",
+                                          "setLMax chain inf",
+                                          "setPow 5 1",
+                                          "setMobile 7",
+                                          "setD2 3 0",
+                                          "setLMin chain 0",
+                                          "deleteLink 20",
+                                          "deleteMass 29",
+                                          "setFixed m",
+                                          "setMobile m",
+                                          "setLinkKind 5 tangential 1 0",
+                                          "setLinkKind 5 normal 0 1",
+                                          "setLinkKind chain tangential 1 1",
+                                          "setLinkKind chain plain"};
   std::atomic<int> block{0};
   std::atomic<bool> done{false};
   int posted = 0;

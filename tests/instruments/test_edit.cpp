@@ -81,10 +81,46 @@ TEST(SceneEdit, InstalledEditsMoveTheModelExactlyAsScheduledMessages) {
   EXPECT_NE(Positions(unedited), b);
 }
 
+TEST(SceneEdit, LinkKindEditTicksAsTheLinkCreatedWithThatKind) {
+  // setLinkKind (no msd message does it): link 2 (masses 2-3) turned tangential along x before
+  // the first tick runs bit for bit as the scene that creates it so (both with L0 = 0.8).
+  std::string created = kChain;
+  created.replace(created.find("link chain 2 3 0.05 0.01\n"),
+                  std::string("link chain 2 3 0.05 0.01\n").size(),
+                  "tLink chain 2 3 0.05 0.01 1 0\n");
+  ScenePlayer reference(LoadScene(Write("tangential.msd", created)), 48000, kTickFrames);
+  ScenePlayer live(LoadScene(Write("plain4.msd", kChain)), 48000, kTickFrames);
+  SceneCommand c;
+  c.kind = SceneCommand::Kind::kEdit;
+  c.edit = live.PrepareEdit("setLinkKind 2 tangential 1 0");
+  live.Apply(c);
+  std::vector<float> out(kTickFrames);
+  for (int block = 0; block < 200; ++block) {
+    if (block == 120) {  // and back to plain while it moves: installed, not rebuilt
+      SceneCommand back;
+      back.kind = SceneCommand::Kind::kEdit;
+      back.edit = live.PrepareEdit("setLinkKind chain plain");
+      live.Apply(back);
+    }
+    reference.Process({}, out, kTickFrames);
+    live.Process({}, out, kTickFrames);
+    live.CollectEdits();
+    if (block == 119) {
+      const auto a = Positions(reference), b = Positions(live);
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+    }
+  }
+  EXPECT_EQ(live.EditsInstalled(), 2u);
+  EXPECT_EQ(live.EditsRebuiltInPlace(), 0u);
+  EXPECT_NE(Positions(reference), Positions(live));  // plain again: the motions part
+}
+
 TEST(SceneEdit, BadEditsAreRefusedWithOneLineAndChangeNothing) {
   ScenePlayer p(LoadScene(Write("plain3.msd", kChain)), 48000, kTickFrames);
   for (const char* bad :
-       {"setK chain 1", "setLMax nolink 1", "setPow chain nan", "deleteMass", "deleteMass 99"}) {
+       {"setK chain 1", "setLMax nolink 1", "setPow chain nan", "deleteMass", "deleteMass 99",
+        "setLinkKind 2 table", "setLinkKind 2 tangential 1", "setLinkKind 2 normal 0 0",
+        "setLinkKind 2 plain 1 0", "setLinkKind 2 tangential 1 x"}) {
     try {
       delete p.PrepareEdit(bad);
       FAIL() << "accepted: " << bad;

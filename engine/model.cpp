@@ -50,16 +50,34 @@ template <typename S>
 void Model<S>::SetIntegrator(IntegratorKind kind, int substeps) {
   if (substeps < 1) throw std::invalid_argument("substeps must be at least 1");
   // Carry the speed over: the velocity schemes keep v, the report's scheme keeps x[n-1].
+  // Element by element, so no temporary row is needed.
   const bool wasVel = !vel_.empty();
-  std::vector<S> speed(pos_.size());
-  for (size_t i = 0; i < pos_.size(); ++i)
-    speed[i] = wasVel ? vel_[i] : (pos_[i] - prev_[i]) * static_cast<S>(substeps_);
+  const S oldSubsteps = static_cast<S>(substeps_);
   integrator_ = kind;
   substeps_ = substeps;
   const S h = S(1) / static_cast<S>(substeps_);
-  for (size_t i = 0; i < pos_.size(); ++i) prev_[i] = pos_[i] - speed[i] * h;
-  ResizeScratch();
-  if (!vel_.empty()) vel_ = speed;
+  const size_t n = pos_.size();
+  if (!wasVel) vel_.resize(n);  // the speeds, for a moment (within ReserveIntegratorScratch)
+  for (size_t i = 0; i < n; ++i) {
+    const S speed = wasVel ? vel_[i] : (pos_[i] - prev_[i]) * oldSubsteps;
+    vel_[i] = speed;
+    prev_[i] = pos_[i] - speed * h;
+  }
+  ResizeScratch();  // keeps vel_ (the speeds) for the velocity schemes, clears it otherwise
+}
+
+template <typename S>
+void Model<S>::ReserveIntegratorScratch() {
+  const size_t n = pos_.capacity();
+  for (auto* v : {&vel_, &acc_, &x0_, &v0_, &kx_, &kv_}) v->reserve(n);
+}
+
+template <typename S>
+bool Model<S>::IntegratorScratchReserved() const {
+  const size_t n = pos_.size();
+  for (auto* v : {&vel_, &acc_, &x0_, &v0_, &kx_, &kv_})
+    if (v->capacity() < n) return false;
+  return true;
 }
 
 template <typename S>

@@ -40,8 +40,14 @@ class Model {
   int Dims() const { return dims_; }
   IntegratorKind Integrator() const { return integrator_; }
   int Substeps() const { return substeps_; }
-  // Switches the integrator; speeds carry over.
+  // Switches the integrator; speeds carry over. Allocates, unless ReserveIntegratorScratch
+  // made room for the masses there are (IntegratorScratchReserved()): then it is safe on
+  // the audio thread.
   void SetIntegrator(IntegratorKind kind, int substeps = 1);
+  // Reserves every integrator's scratch rows for the masses' reserved capacity (may
+  // allocate: structural).
+  void ReserveIntegratorScratch();
+  bool IntegratorScratchReserved() const;
   std::uint64_t Tick() const { return tick_; }
 
   // ---- Structure (may allocate) -------------------------------------------------------

@@ -25,6 +25,13 @@ class PhysicsOf final : public Physics {
     if (schedule_) schedule_->Before(model_, tick);
   }
   void Step() override { model_.Step(); }
+  void SetIntegrator(IntegratorKind kind, int substeps) override {
+    model_.SetIntegrator(kind, substeps);
+  }
+  void ReserveIntegratorScratch() override { model_.ReserveIntegratorScratch(); }
+  bool IntegratorScratchReserved() const override { return model_.IntegratorScratchReserved(); }
+  IntegratorKind Integrator() const override { return model_.Integrator(); }
+  int Substeps() const override { return model_.Substeps(); }
 
   double Read(SourceKind source, int massId, int linkId, int axis) const override {
     switch (source) {

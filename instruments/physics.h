@@ -18,6 +18,12 @@ class Physics {
   virtual int Dims() const = 0;
   virtual void BeforeTick(std::int64_t tick) = 0;  // scheduled script messages
   virtual void Step() = 0;
+  // Audio thread when IntegratorScratchReserved() (no allocation); otherwise off it.
+  virtual void SetIntegrator(IntegratorKind kind, int substeps) = 0;
+  virtual void ReserveIntegratorScratch() = 0;  // off the audio thread
+  virtual bool IntegratorScratchReserved() const = 0;
+  virtual IntegratorKind Integrator() const = 0;
+  virtual int Substeps() const = 0;
   virtual double Read(SourceKind source, int massId, int linkId, int axis) const = 0;
   virtual double MassValue(int massId, int axis, int what) const = 0;
   virtual void AddForce(int massId, int axis, double f) = 0;

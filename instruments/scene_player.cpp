@@ -25,6 +25,10 @@ struct ScenePlayer::Impl {
         voices(def, rate, maxBlock, scene->LoadSounds(rate)),
         warnings(physics->StabilityWarnings()) {
     voices.SetGlide(static_cast<float>(TickSample(1) / sampleRate));
+    // Small models keep every integrator's scratch rows, so the integrator can be switched
+    // while playing (SceneCommand::kSetIntegrator) without allocating.
+    if (static_cast<std::size_t>(def.dims) * massCapacity <= kSwitchableRows)
+      physics->ReserveIntegratorScratch();
     grabFrom.resize(def.dims);
     grabTo.resize(def.dims);
     point.resize(def.dims);
@@ -68,8 +72,31 @@ struct ScenePlayer::Impl {
     }
   }
 
-  double TickRateHz() const {
-    return def.ticksEvery > 0 ? sampleRate / def.ticksEvery : def.tickRate;
+  double TickRateHz() const { return ticksEvery > 0 ? sampleRate / ticksEvery : tickRate; }
+
+  // SceneCommand::kSetTickRate: from the next tick on, `hz` (clamped to 1 Hz .. the sample
+  // rate). The ticks keep their count; their times restart from the next tick's sample.
+  void SetTickRate(double hz) {
+    if (!std::isfinite(hz)) return;
+    hz = std::clamp(hz, 1.0, sampleRate);
+    const std::int64_t next = std::max(nextTickSample, sampleClock);
+    ticksEvery = 0;
+    tickRate = hz;
+    tickAnchor = ticks;
+    sampleAnchor = next;
+    nextTickSample = TickSample(ticks);
+    voices.SetGlide(static_cast<float>(1.0 / hz));
+  }
+
+  // SceneCommand::kSetIntegrator: refused (counted) when the model is too large to hold
+  // every integrator's scratch rows.
+  void SetIntegrator(int kind, int substeps) {
+    if (kind < 0 || kind > static_cast<int>(IntegratorKind::kRk4) || substeps < 1 ||
+        substeps > kMaxSubsteps || !physics->IntegratorScratchReserved()) {
+      ++refusedCommands;
+      return;
+    }
+    physics->SetIntegrator(static_cast<IntegratorKind>(kind), substeps);
   }
 
   // A GUI throw (SceneCommand::kThrow): one last move at the throw speed, then let go after
@@ -81,12 +108,13 @@ struct ScenePlayer::Impl {
     releaseNext = true;
   }
 
-  // Tick k falls on sample floor(k * rate / tickRate): the rate is held exactly over any
-  // length, and ticks span block edges.
+  // Tick k falls on sample floor(k * rate / tickRate) (counted from the last tick-rate
+  // change): the rate is held exactly over any length, and ticks span block edges.
   std::int64_t TickSample(std::int64_t k) const {
-    if (def.ticksEvery > 0) return k * def.ticksEvery;
-    return static_cast<std::int64_t>(
-        std::floor(static_cast<double>(k) * sampleRate / def.tickRate));
+    const std::int64_t since = k - tickAnchor;
+    if (ticksEvery > 0) return sampleAnchor + since * ticksEvery;
+    return sampleAnchor + static_cast<std::int64_t>(
+                              std::floor(static_cast<double>(since) * sampleRate / tickRate));
   }
 
   void Tick() {
@@ -231,6 +259,12 @@ struct ScenePlayer::Impl {
   const ScenePlayer* owner = nullptr;
   std::function<void(const ScenePlayer&)> observer;
 
+  static constexpr std::size_t kSwitchableRows = std::size_t{1} << 16;
+  static constexpr int kMaxSubsteps = 64;
+  double tickRate = def.tickRate;  // Hz, when ticksEvery is 0
+  int ticksEvery = def.ticksEvery;
+  std::int64_t tickAnchor = 0, sampleAnchor = 0;  // the last tick-rate change
+  std::uint64_t refusedCommands = 0;
   std::int64_t sampleClock = 0;
   std::int64_t ticks = 0;
   std::int64_t nextTickSample = 0;
@@ -403,6 +437,12 @@ void ScenePlayer::Apply(const SceneCommand& c) {
       p.throwPending = true;
       break;
     }
+    case SceneCommand::Kind::kSetTickRate:
+      p.SetTickRate(c.value);
+      break;
+    case SceneCommand::Kind::kSetIntegrator:
+      p.SetIntegrator(c.mass, c.cc);
+      break;
     case SceneCommand::Kind::kEdit:
       if (SceneEdit* e = c.edit) {
         if (e->owner == this) {  // prepared on this player's copy of the model
@@ -429,7 +469,18 @@ void ScenePlayer::Apply(const SceneCommand& c) {
 
 SceneCounters ScenePlayer::Counters() const {
   const Impl& p = *impl_;
-  return {static_cast<std::uint64_t>(p.ticks), p.physics->GuardEvents(), p.sanitised, p.midiEvents};
+  return {static_cast<std::uint64_t>(p.ticks), p.physics->GuardEvents(), p.sanitised, p.midiEvents,
+          p.refusedCommands};
+}
+
+IntegratorKind ScenePlayer::Integrator() const {
+  return impl_->physics->Integrator();
+}
+int ScenePlayer::Substeps() const {
+  return impl_->physics->Substeps();
+}
+bool ScenePlayer::CanSwitchIntegrator() const {
+  return impl_->physics->IntegratorScratchReserved();
 }
 
 }  // namespace msd

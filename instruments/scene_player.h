@@ -30,9 +30,12 @@ struct SceneCommand {
     kGrab,
     kMoveGrab,
     kRelease,
-    kThrow,         // release with `speed`: the next tick moves the mass by speed/tickRate
-    kSetLinkGroup,  // LinkGroups()[mass]: parameter `cc` (a CcParam) := value, model units
-    kEdit,          // install `edit`, prepared by PrepareEdit
+    kThrow,          // release with `speed`: the next tick moves the mass by speed/tickRate
+    kSetLinkGroup,   // LinkGroups()[mass]: parameter `cc` (a CcParam) := value, model units
+    kEdit,           // install `edit`, prepared by PrepareEdit
+    kSetTickRate,    // `value` Hz from the next tick (clamped to 1 Hz .. the sample rate)
+    kSetIntegrator,  // `mass` an IntegratorKind, `cc` substeps (1..64); refused for models
+                     // too large to keep every integrator's scratch (CanSwitchIntegrator)
   };
   Kind kind = Kind::kControlChange;
   std::uint8_t cc = 0;              // kControlChange: behaves as that MIDI CC
@@ -58,6 +61,7 @@ struct SceneCounters {
   std::uint64_t guardEvents = 0;       // masses reset by the model's guard
   std::uint64_t samplesSanitised = 0;  // NaN/Inf replaced by 0 at the output
   std::uint64_t midiEvents = 0;
+  std::uint64_t commandsRefused = 0;  // kSetIntegrator out of range or not switchable
 };
 
 class Scene;  // the loaded definition (scene file or msd script)
@@ -98,7 +102,12 @@ class ScenePlayer {
   // 1 speed, 2 force. Audio thread, or from the thread that calls Process offline.
   double MassValue(int massId, int axis, int what) const;
   int Dims() const;
-  double TickRate() const;
+  double TickRate() const;  // Hz, as it is now (kSetTickRate changes it)
+  IntegratorKind Integrator() const;
+  int Substeps() const;
+  // Whether kSetIntegrator can switch this scene's model on the audio thread (models up to
+  // 65,536 position values keep every integrator's scratch). Any thread, after construction.
+  bool CanSwitchIntegrator() const;
   // Display (instruments/scene_snapshot.h). MakeSnapshot allocates one with room for this
   // scene (any thread but the audio one); Snapshot fills it within its capacity without
   // allocating (audio thread, or the thread that calls Process offline).

@@ -59,9 +59,10 @@ TEST_P(RtSafety, CallbackNeitherAllocatesNorLocks) {
       std::this_thread::sleep_for(std::chrono::microseconds(300));
     }
   });
-  // The control thread: commands and two preset switches, built off the audio thread.
+  // The control thread: commands (CCs, tick-rate and integrator switches) and two preset
+  // switches, built off the audio thread.
   std::thread control([&] {
-    int switches = 0;
+    int switches = 0, commands = 0;
     while (!done.load()) {
       engine.CollectRetired();
       const int b = block.load();
@@ -74,6 +75,14 @@ TEST_P(RtSafety, CallbackNeitherAllocatesNorLocks) {
       c.kind = SceneCommand::Kind::kControlChange;
       c.cc = 1;
       c.value = static_cast<float>(b % 128);
+      if (++commands % 16 == 5) {
+        c.kind = SceneCommand::Kind::kSetTickRate;
+        c.value = commands % 32 < 16 ? 400.0f : 150.0f;
+      } else if (commands % 16 == 13) {
+        c.kind = SceneCommand::Kind::kSetIntegrator;
+        c.mass = (commands / 16) % 5;  // every integrator in turn
+        c.cc = static_cast<std::uint8_t>(1 + (commands / 16) % 2);
+      }
       engine.PostCommand(c);
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }

@@ -47,6 +47,9 @@ WindowScene DescribeScene(const ScenePlayer& player, const Scene& scene, const s
   w.tickRate = player.TickRate();
   w.integrator = IntegratorLabel(def.integrator);
   if (def.substeps > 1) w.integrator += ", " + std::to_string(def.substeps) + " substeps";
+  w.integratorKind = static_cast<int>(player.Integrator());
+  w.substeps = player.Substeps();
+  w.canSwitchIntegrator = player.CanSwitchIntegrator();
   w.linkGroups = player.LinkGroups();
   for (const CcBinding& b : def.ccs) {
     char source[16];

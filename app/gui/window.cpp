@@ -237,6 +237,33 @@ struct Window::Impl {
       }
     }
   }
+  // The model's clock and scheme (SceneCommand::kSetTickRate, kSetIntegrator): the model's
+  // time is its ticks, so the tick rate speeds the whole instrument up or down.
+  void TickControls() {
+    if (ImGui::SliderFloat("tick Hz", &tickRate, 10.0f, 4000.0f, "%.0f",
+                           ImGuiSliderFlags_Logarithmic)) {
+      SceneCommand c;
+      c.kind = SceneCommand::Kind::kSetTickRate;
+      c.value = tickRate;
+      Post(c);
+    }
+    static const char* kIntegrators[] = {"msd (eq. 4.5)", "centred damping", "symplectic Euler",
+                                         "velocity Verlet", "RK4"};
+    if (!scene.canSwitchIntegrator) {  // too large to switch without allocating
+      ImGui::Text("integrator %s", scene.integrator.c_str());
+      return;
+    }
+    bool changed = ImGui::Combo("integrator", &integrator, kIntegrators, 5);
+    changed |= ImGui::SliderInt("substeps", &substeps, 1, 8);
+    if (changed) {
+      SceneCommand c;
+      c.kind = SceneCommand::Kind::kSetIntegrator;
+      c.mass = integrator;
+      c.cc = static_cast<std::uint8_t>(substeps);
+      Post(c);
+    }
+  }
+
   static int BarMassOf(const SceneSnapshot& s) {
     if (s.grabbed >= 0) return s.grabbed;
     for (int m = 0; m < s.massCount; ++m)
@@ -253,7 +280,7 @@ struct Window::Impl {
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::Text("%s: %d-D, %d masses, %d links", scene.name.c_str(), s.dims, s.massCount,
                 s.linkCount);
-    ImGui::Text("tick rate %.0f Hz, %s", scene.tickRate, scene.integrator.c_str());
+    TickControls();
     ImGui::Text("t = %.2f s   display %.0f fps", s.Seconds(), fps);
     ImGui::Text("cpu %.1f%% (max %.1f%%)  xruns %llu", 100 * st.cpuLoadAvg, 100 * st.cpuLoadMax,
                 static_cast<unsigned long long>(st.xruns));
@@ -411,6 +438,9 @@ struct Window::Impl {
     }
     ccValues.assign(scene.ccs.size(), 64);
     tonic = scene.tonic;
+    tickRate = static_cast<float>(scene.tickRate);
+    integrator = scene.integratorKind;
+    substeps = scene.substeps;
     fitted = false;
     held = false;
   }
@@ -425,6 +455,8 @@ struct Window::Impl {
   std::vector<std::array<float, 3>> groupValues, groupInit;
   std::vector<int> ccValues;
   float tonic = 60;
+  float tickRate = 100;
+  int integrator = 0, substeps = 1;
   bool fitted = false, closed = false, startShot = false, shotWritten = false;
   Clock::time_point opened, lastFrame, rateStart, lastLayout;
   std::uint64_t frames = 0, rateFrames = 0, droppedCommands = 0, throws = 0;

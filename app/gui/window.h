@@ -30,7 +30,10 @@ struct WindowOptions {
 struct WindowScene {
   std::string name;
   double tickRate = 0;
-  std::string integrator;
+  std::string integrator;  // label, as loaded
+  int integratorKind = 0;  // an IntegratorKind, as loaded
+  int substeps = 1;
+  bool canSwitchIntegrator = false;  // ScenePlayer::CanSwitchIntegrator
   std::vector<LinkGroup> linkGroups;
   struct Cc {
     int cc = 0;

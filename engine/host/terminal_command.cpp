@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/integrator_names.h"
+
 namespace msd::host {
 
 namespace {
@@ -52,6 +54,21 @@ TerminalCommand ParseTerminalCommand(const std::string& line) {
     c.kind = TerminalCommand::Kind::kScene;
     c.scene.kind = SceneCommand::Kind::kSetTonic;
     c.scene.value = static_cast<float>(Number(verb, w[1], 0, 127));
+  } else if (verb == "tickrate") {
+    Arity(w, 1, 1, "tickrate HZ");
+    c.kind = TerminalCommand::Kind::kScene;
+    c.scene.kind = SceneCommand::Kind::kSetTickRate;
+    c.scene.value = static_cast<float>(Number(verb, w[1], 1, 192000));
+  } else if (verb == "integrator") {
+    Arity(w, 1, 2, "integrator NAME [SUBSTEPS]");
+    const auto kind = ParseIntegrator(w[1]);
+    if (!kind)
+      throw std::invalid_argument("integrator: '" + w[1] +
+                                  "' is not msd, centred, symplectic-euler, verlet or rk4");
+    c.kind = TerminalCommand::Kind::kScene;
+    c.scene.kind = SceneCommand::Kind::kSetIntegrator;
+    c.scene.mass = static_cast<int>(*kind);
+    c.scene.cc = static_cast<std::uint8_t>(w.size() > 2 ? Number(verb, w[2], 1, 64) : 1);
   } else if (verb == "note" || verb == "off") {
     Arity(w, 1, verb == "note" ? 2 : 1, verb == "note" ? "note NOTE [VELOCITY]" : "off NOTE");
     c.kind = verb == "note" ? TerminalCommand::Kind::kNoteOn : TerminalCommand::Kind::kNoteOff;
@@ -84,8 +101,8 @@ TerminalCommand ParseTerminalCommand(const std::string& line) {
   } else {
     throw std::invalid_argument(
         "unknown command '" + verb +
-        "' (cc, tonic, note, off, grab, move, release, edit, preset, status, "
-        "quit)");
+        "' (cc, tonic, tickrate, integrator, note, off, grab, move, release, edit, preset, "
+        "status, quit)");
   }
   return c;
 }

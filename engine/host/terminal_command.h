@@ -1,6 +1,8 @@
 // The commands typed at the terminal during `msdsynth play`, one per line:
 //   cc N V          a MIDI control change to the scene (N, V in 0..127)
 //   tonic NOTE      the tonic of the scale (MIDI note, may be fractional)
+//   tickrate HZ     the model's tick rate from the next tick (1 .. 192000)
+//   integrator NAME [SUBSTEPS]   msd, centred, symplectic-euler, verlet or rk4 (1..64)
 //   note N [V]      note on (velocity V, default 100); `off N` note off
 //   grab X [Y [Z]]  grab the model at a point; `move X [Y [Z]]`; `release`
 //   preset NAME     switch to another preset or scene file, crossfaded

@@ -31,6 +31,23 @@ TEST(TerminalCommand, ParsesEachVerb) {
   EXPECT_EQ(ParseTerminalCommand("").kind, K::kNone);
 }
 
+TEST(TerminalCommand, TickRateAndIntegrator) {
+  TerminalCommand c = ParseTerminalCommand("tickrate 400");
+  EXPECT_EQ(c.kind, K::kScene);
+  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kSetTickRate);
+  EXPECT_EQ(c.scene.value, 400.0f);
+  c = ParseTerminalCommand("integrator rk4 2");
+  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kSetIntegrator);
+  EXPECT_EQ(c.scene.mass, static_cast<int>(IntegratorKind::kRk4));
+  EXPECT_EQ(c.scene.cc, 2);
+  c = ParseTerminalCommand("integrator msd");
+  EXPECT_EQ(c.scene.mass, static_cast<int>(IntegratorKind::kMsd));
+  EXPECT_EQ(c.scene.cc, 1);
+  for (const char* bad : {"tickrate", "tickrate 0", "tickrate fast", "integrator euler",
+                          "integrator rk4 0", "integrator rk4 100", "integrator"})
+    EXPECT_THROW(ParseTerminalCommand(bad), std::invalid_argument) << bad;
+}
+
 TEST(TerminalCommand, EditCarriesTheMsdMessage) {
   const TerminalCommand c = ParseTerminalCommand("  edit setLMax   chain 2 ");
   EXPECT_EQ(c.kind, TerminalCommand::Kind::kEdit);

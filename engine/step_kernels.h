@@ -75,6 +75,22 @@ struct ModelKernels {
     }
   }
 
+  // dL/dt of a run's link of length L (on = L > 0 as 0 or 1, so no branch): from the masses'
+  // velocities (rows `at` and `at + shift` of vel), or eq. 4.10 from the last tick's length.
+  template <bool kVelocity, typename S>
+  static S LengthRate(const S* d, const S* vel, size_t at, size_t shift, int dims, S L, S on,
+                      S prevL, S invH) {
+    if constexpr (kVelocity) {
+      const S* va = vel + at;
+      const S* vb = va + shift;
+      S dot = 0;
+      for (int c = 0; c < dims; ++c) dot += d[c] * (va[c] - vb[c]);
+      return dot / (L + (S(1) - on));
+    } else {
+      return (L - prevL) * invH;  // eq. 4.10
+    }
+  }
+
   // A run of plain linear links (plan.cpp): link first + j joins masses base + j and
   // base + j + offset, so every access is stride 1 and the compiler vectorises it. Per tile,
   // the forces F·d go to a small buffer, then onto the masses in the order the general path
@@ -109,16 +125,9 @@ struct ModelKernels {
         for (int j = 0; j < n; ++j) {
           const S L = std::sqrt(sq[j]);
           const S on = static_cast<S>(L > S(0));
-          S dL;
-          if constexpr (kVelocity) {
-            const S* va = vel + row + static_cast<size_t>(j) * dims;
-            const S* vb = va + shift;
-            S dot = 0;
-            for (int c = 0; c < dims; ++c) dot += fd[j * dims + c] * (va[c] - vb[c]);
-            dL = dot / (L + (S(1) - on));
-          } else {
-            dL = (L - prevL[j]) * invH;  // eq. 4.10
-          }
+          const S dL =
+              LengthRate<kVelocity>(fd + j * dims, vel, row + static_cast<size_t>(j) * dims, shift,
+                                    dims, L, on, prevL[j], invH);
           F[j] = on * (k[j] * (L - l0[j]) + dmp[j] * dL) / (L + (S(1) - on));  // eq. 4.11
           if constexpr (kUpdatePrev) prevL[j] = L;
         }
@@ -134,16 +143,8 @@ struct ModelKernels {
           // eq. 4.13-4.14; in 1-D sqrt(d·d) is |d| (exact in binary floating point).
           const S L = kDim == 1 ? std::abs(d[0]) : std::sqrt(sq);
           const S on = static_cast<S>(L > S(0));
-          S dL;
-          if constexpr (kVelocity) {
-            const S* va = vel + row + static_cast<size_t>(j) * dims;
-            const S* vb = va + shift;
-            S dot = 0;
-            for (int c = 0; c < dims; ++c) dot += d[c] * (va[c] - vb[c]);
-            dL = dot / (L + (S(1) - on));
-          } else {
-            dL = (L - prevL[j]) * invH;  // eq. 4.10
-          }
+          const S dL = LengthRate<kVelocity>(d, vel, row + static_cast<size_t>(j) * dims, shift,
+                                             dims, L, on, prevL[j], invH);
           // eq. 4.11 when L > 0 (on = 1: the same operations as the general kernel), else no
           // force (on = 0). Arithmetic instead of a branch, so the loop vectorises.
           const S F = on * (k[j] * (L - l0[j]) + dmp[j] * dL) / (L + (S(1) - on));

@@ -16,6 +16,14 @@ class Model;
 
 enum class KernelIsa { kBaseline, kAvx2 };
 
+// The mass stages of the velocity schemes (KernelTable::velocityMasses).
+enum class VelocityStage {
+  kSymplecticEuler,  // v += h F/M; x += h v
+  kVerletPredict,    // a = F/M; x += h v + h^2 a / 2; v += h a (predicted)
+  kVerletCorrect,    // v += h (a' - a) / 2
+  kRk4,              // one of RK4's four stages (the stage number is passed with it)
+};
+
 // The entry points a tick calls through (Model::Step, step.cpp).
 template <typename S>
 struct KernelTable {
@@ -24,6 +32,8 @@ struct KernelTable {
                     bool updatePrevLength);
   // The report's mass stage (eq. 4.5-4.7) into `next`; true when the guard must look.
   bool (*msdMasses)(Model<S>&, S h2, const S* prev, S* next);
+  // A velocity scheme's mass stage, at the scene's width.
+  void (*velocityMasses)(Model<S>&, VelocityStage stage, int rk4Stage, S h);
 };
 
 // Whether this build has kernels for `isa` and this CPU can run them.

@@ -86,37 +86,16 @@ void Model<S>::StepCentredDamping(S h) {
 template <typename S>
 void Model<S>::StepSymplecticEuler(S h) {
   EvalForces(pos_.data(), prev_.data(), vel_.data(), S(1) / h, true);
-  for (int i = 0; i < MassCount(); ++i) {
-    for (int c = 0; c < dims_; ++c) {
-      const size_t r = Row(i) + c;
-      vel_[r] += h * force_[r] * invMass_[i];
-      prev_[r] = pos_[r];
-      pos_[r] += h * vel_[r];
-    }
-  }
+  kernels_->velocityMasses(*this, VelocityStage::kSymplecticEuler, 0, h);
 }
 
 template <typename S>
 void Model<S>::StepVelocityVerlet(S h) {
   const S invH = S(1) / h;
   EvalForces(pos_.data(), prev_.data(), vel_.data(), invH, false);
-  for (int i = 0; i < MassCount(); ++i) {
-    for (int c = 0; c < dims_; ++c) {
-      const size_t r = Row(i) + c;
-      acc_[r] = force_[r] * invMass_[i];
-      prev_[r] = pos_[r];
-      pos_[r] += h * vel_[r] + S(0.5) * h * h * acc_[r];
-      vel_[r] += h * acc_[r];  // predicted speed for the damping of the second evaluation
-    }
-  }
+  kernels_->velocityMasses(*this, VelocityStage::kVerletPredict, 0, h);
   EvalForces(pos_.data(), prev_.data(), vel_.data(), invH, true);
-  for (int i = 0; i < MassCount(); ++i) {
-    for (int c = 0; c < dims_; ++c) {
-      const size_t r = Row(i) + c;
-      // v[n+1] = v[n] + h (a + a') / 2, with v[n] = predicted - h a
-      vel_[r] += S(0.5) * h * (force_[r] * invMass_[i] - acc_[r]);
-    }
-  }
+  kernels_->velocityMasses(*this, VelocityStage::kVerletCorrect, 0, h);
 }
 
 template <typename S>
@@ -127,24 +106,9 @@ void Model<S>::StepRk4(S h) {
   std::copy(vel_.begin(), vel_.end(), v0_.begin());
   std::fill(kx_.begin(), kx_.end(), S(0));
   std::fill(kv_.begin(), kv_.end(), S(0));
-  static constexpr S kWeight[4] = {1, 2, 2, 1};
-  static constexpr S kAdvance[3] = {0.5, 0.5, 1};
   for (int stage = 0; stage < 4; ++stage) {
     EvalForces(pos_.data(), x0_.data(), vel_.data(), invH, stage == 3);
-    for (int i = 0; i < MassCount(); ++i) {
-      for (int c = 0; c < dims_; ++c) {
-        const size_t r = Row(i) + c;
-        const S a = force_[r] * invMass_[i];
-        kx_[r] += kWeight[stage] * vel_[r];
-        kv_[r] += kWeight[stage] * a;
-        if (stage < 3) {
-          const S step = kAdvance[stage] * h;
-          const S v = vel_[r];
-          pos_[r] = x0_[r] + step * v;
-          vel_[r] = v0_[r] + step * a;
-        }
-      }
-    }
+    kernels_->velocityMasses(*this, VelocityStage::kRk4, stage, h);
   }
   for (size_t r = 0; r < n; ++r) {
     prev_[r] = x0_[r];

@@ -495,7 +495,87 @@ struct ModelKernels {
     }
   }
 
-  // The two entry points of a tick that the table below exposes.
+  // The velocity schemes' mass stages, one mass at a time at the scene's width (its weight
+  // 1/M in a register); the expressions are the schemes' as step.cpp wrote them per element.
+  template <int kDim, VelocityStage kStage, typename S>
+  static void VelocityMassesImpl(Model<S>& m, int rk4Stage, S h) {
+    const int dims = kDim > 0 ? kDim : m.dims_;
+    const int n = m.MassCount();
+    S* __restrict pos = m.pos_.data();
+    S* __restrict prev = m.prev_.data();
+    S* __restrict vel = m.vel_.data();
+    S* __restrict acc = m.acc_.data();
+    const S* __restrict force = m.force_.data();
+    const S* __restrict invMass = m.invMass_.data();
+    S* __restrict x0 = m.x0_.data();
+    S* __restrict v0 = m.v0_.data();
+    S* __restrict kx = m.kx_.data();
+    S* __restrict kv = m.kv_.data();
+    static constexpr S kWeight[4] = {1, 2, 2, 1};
+    static constexpr S kAdvance[3] = {0.5, 0.5, 1};
+    for (int i = 0; i < n; ++i) {
+      const S w = invMass[i];  // 0 for a fixed mass: it never accelerates
+      const size_t row = static_cast<size_t>(i) * dims;
+      for (int c = 0; c < dims; ++c) {
+        const size_t r = row + c;
+        if constexpr (kStage == VelocityStage::kSymplecticEuler) {
+          vel[r] += h * force[r] * w;
+          prev[r] = pos[r];
+          pos[r] += h * vel[r];
+        } else if constexpr (kStage == VelocityStage::kVerletPredict) {
+          acc[r] = force[r] * w;
+          prev[r] = pos[r];
+          pos[r] += h * vel[r] + S(0.5) * h * h * acc[r];
+          vel[r] += h * acc[r];  // predicted speed for the damping of the second evaluation
+        } else if constexpr (kStage == VelocityStage::kVerletCorrect) {
+          // v[n+1] = v[n] + h (a + a') / 2, with v[n] = predicted - h a
+          vel[r] += S(0.5) * h * (force[r] * w - acc[r]);
+        } else {
+          const S a = force[r] * w;
+          kx[r] += kWeight[rk4Stage] * vel[r];
+          kv[r] += kWeight[rk4Stage] * a;
+          if (rk4Stage < 3) {
+            const S step = kAdvance[rk4Stage] * h;
+            const S v = vel[r];
+            pos[r] = x0[r] + step * v;
+            vel[r] = v0[r] + step * a;
+          }
+        }
+      }
+    }
+  }
+
+  template <int kDim, typename S>
+  static void VelocityMassesOf(Model<S>& m, VelocityStage stage, int rk4Stage, S h) {
+    switch (stage) {
+      case VelocityStage::kSymplecticEuler:
+        return VelocityMassesImpl<kDim, VelocityStage::kSymplecticEuler>(m, rk4Stage, h);
+      case VelocityStage::kVerletPredict:
+        return VelocityMassesImpl<kDim, VelocityStage::kVerletPredict>(m, rk4Stage, h);
+      case VelocityStage::kVerletCorrect:
+        return VelocityMassesImpl<kDim, VelocityStage::kVerletCorrect>(m, rk4Stage, h);
+      case VelocityStage::kRk4:
+        return VelocityMassesImpl<kDim, VelocityStage::kRk4>(m, rk4Stage, h);
+    }
+  }
+
+  template <typename S>
+  static void VelocityMasses(Model<S>& m, VelocityStage stage, int rk4Stage, S h) {
+    switch (m.dims_) {
+      case 1:
+        return VelocityMassesOf<1>(m, stage, rk4Stage, h);
+      case 2:
+        return VelocityMassesOf<2>(m, stage, rk4Stage, h);
+      case 3:
+        return VelocityMassesOf<3>(m, stage, rk4Stage, h);
+      case 13:
+        return VelocityMassesOf<13>(m, stage, rk4Stage, h);
+      default:
+        return VelocityMassesOf<0>(m, stage, rk4Stage, h);
+    }
+  }
+
+  // The entry points of a tick that the table below exposes.
   template <typename S>
   static void EvalLinks(Model<S>& m, const S* pos, const S* prev, const S* vel, S invH,
                         bool updatePrevLength) {
@@ -506,7 +586,7 @@ struct ModelKernels {
   }
 
   template <typename S>
-  static constexpr KernelTable<S> kTable{&EvalLinks<S>, &DispatchMsdMasses<S>};
+  static constexpr KernelTable<S> kTable{&EvalLinks<S>, &DispatchMsdMasses<S>, &VelocityMasses<S>};
 };
 
 }  // namespace msd

@@ -138,9 +138,12 @@ void ExpectIsasGiveTheSameBits(int dims, IntegratorKind kind) {
 TEST_P(KernelPaths, Avx2GivesTheBaselinesBits) {
   if (!KernelIsaAvailable(KernelIsa::kAvx2))
     GTEST_SKIP() << "this build or CPU has no AVX2 kernels";
-  ExpectIsasGiveTheSameBits<double>(GetParam(), IntegratorKind::kMsd);
-  ExpectIsasGiveTheSameBits<double>(GetParam(), IntegratorKind::kCentredDamping);
+  for (IntegratorKind kind :
+       {IntegratorKind::kMsd, IntegratorKind::kCentredDamping, IntegratorKind::kSymplecticEuler,
+        IntegratorKind::kVelocityVerlet, IntegratorKind::kRk4})
+    ExpectIsasGiveTheSameBits<double>(GetParam(), kind);
   ExpectIsasGiveTheSameBits<float>(GetParam(), IntegratorKind::kMsd);
+  ExpectIsasGiveTheSameBits<float>(GetParam(), IntegratorKind::kRk4);
 }
 
 TEST(KernelIsa, ModelsStartWithTheBestAvailable) {

@@ -122,6 +122,12 @@ class Model {
 
   // ---- Computation -----------------------------------------------------------------------
   void Step();  // one tick: Substeps() steps of 1/Substeps()
+  // Compiles the tick plan now if the structure changed since (allocates the first time, to
+  // the elements' capacity): a model built off the audio thread calls it there, so its first
+  // Step on the audio thread does not allocate.
+  void PreparePlan() {
+    if (planDirty_) BuildPlan();
+  }
   void Run(std::uint64_t ticks) {
     for (std::uint64_t i = 0; i < ticks; ++i) Step();
   }

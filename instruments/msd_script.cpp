@@ -74,9 +74,11 @@ class Reader {
   const std::string& file_;
 };
 
+// The masses (links) a word names, into `out` (cleared): within its capacity, no allocation.
 template <typename S>
-std::vector<int> Masses(const Model<S>& model, const Reader& r, size_t i, const char* field) {
-  std::vector<int> out;
+const std::vector<int>& Masses(const Model<S>& model, const Reader& r, size_t i, const char* field,
+                               std::vector<int>& out) {
+  out.clear();
   long long id;
   if (ParseInt(r.Word(i), id)) {
     const int idx = id >= 0 && id <= INT32_MAX ? model.MassIndexOfId(static_cast<int>(id)) : -1;
@@ -90,8 +92,9 @@ std::vector<int> Masses(const Model<S>& model, const Reader& r, size_t i, const 
 }
 
 template <typename S>
-std::vector<int> Links(const Model<S>& model, const Reader& r, size_t i) {
-  std::vector<int> out;
+const std::vector<int>& Links(const Model<S>& model, const Reader& r, size_t i,
+                              std::vector<int>& out) {
+  out.clear();
   long long id;
   if (ParseInt(r.Word(i), id)) {
     const int idx = id >= 0 && id <= INT32_MAX ? model.LinkIndexOfId(static_cast<int>(id)) : -1;
@@ -139,8 +142,9 @@ void AddLinks(Model<S>& model, const Reader& r, LinkKind kind) {
     def.minLength = r.Number(base + 1, "Lmin");
     def.maxLength = r.Limit(base + 2, "Lmax");
   }
-  const auto first = Masses(model, r, 1, "m1");
-  const auto second = Masses(model, r, 2, "m2");
+  std::vector<int> first, second;
+  Masses(model, r, 1, "m1", first);
+  Masses(model, r, 2, "m2", second);
   // A name stands for every mass that carries it: link every pair, as msd does.
   for (int a : first)
     for (int b : second) {
@@ -238,6 +242,13 @@ MsdScript LoadMsdScript(const std::string& path) {
 
 template <typename S>
 void ApplyMsdMessage(Model<S>& model, const MsdMessage& message, const std::string& file) {
+  std::vector<int> scratch;
+  ApplyMsdMessage(model, message, file, scratch);
+}
+
+template <typename S>
+void ApplyMsdMessage(Model<S>& model, const MsdMessage& message, const std::string& file,
+                     std::vector<int>& scratch) {
   const Reader r(message, file);
   const std::string& v = r.Verb();
   const int dims = model.Dims();
@@ -264,17 +275,17 @@ void ApplyMsdMessage(Model<S>& model, const MsdMessage& message, const std::stri
   } else if (v == "nLink") {
     AddLinks(model, r, LinkKind::kNormal);
   } else if (v == "deleteMass") {
-    auto masses = Masses(model, r, 0, "m");
+    const auto& masses = Masses(model, r, 0, "m", scratch);
     for (auto it = masses.rbegin(); it != masses.rend(); ++it) model.DeleteMass(*it);
   } else if (v == "deleteLink") {
-    auto links = Links(model, r, 0);
+    const auto& links = Links(model, r, 0, scratch);
     for (auto it = links.rbegin(); it != links.rend(); ++it) model.DeleteLink(*it);
   } else if (v.rfind("force", 0) == 0 || v.rfind("pos", 0) == 0 || v.rfind("speed", 0) == 0) {
     const bool n = v.back() == 'N';
     const int axis = n ? r.Dim(0, dims) : Axis(r, v.back(), dims);
     const size_t at = n ? 1 : 0;
     const S value = static_cast<S>(r.Number(at + 1, v[0] == 'f' ? "f" : v[0] == 'p' ? "x" : "v"));
-    for (int m : Masses(model, r, at, "m")) {
+    for (int m : Masses(model, r, at, "m", scratch)) {
       if (v[0] == 'f')
         model.AddForce(m, axis, value);
       else if (v[0] == 'p')
@@ -293,12 +304,12 @@ void ApplyMsdMessage(Model<S>& model, const MsdMessage& message, const std::stri
   } else if (v == "setM") {
     const double m = r.Number(1, "v");
     if (!(m > 0)) r.Error("v", "mass must be > 0, got " + r.Word(1));
-    for (int i : Masses(model, r, 0, "m")) model.SetMass(i, static_cast<S>(m));
+    for (int i : Masses(model, r, 0, "m", scratch)) model.SetMass(i, static_cast<S>(m));
   } else if (v == "setFixed" || v == "setMobile") {
-    for (int i : Masses(model, r, 0, "m")) model.SetMobile(i, v == "setMobile");
+    for (int i : Masses(model, r, 0, "m", scratch)) model.SetMobile(i, v == "setMobile");
   } else if (v.rfind("set", 0) == 0) {
     const double value = v == "setLMax" ? r.Limit(1, "v") : r.Number(1, "v");
-    for (int l : Links(model, r, 0)) {
+    for (int l : Links(model, r, 0, scratch)) {
       const S x = static_cast<S>(value);
       if (v == "setK")
         model.SetStiffness(l, x);
@@ -317,10 +328,12 @@ void ApplyMsdMessage(Model<S>& model, const MsdMessage& message, const std::stri
     }
   } else if (v == "grabMass") {
     // grabMass x1..xN 1|0: take the nearest mobile mass to the point, move it, let go.
-    r.Count(dims + 1, dims + 1, "x1..x" + std::to_string(dims) + " grab(1|0)");
-    std::vector<S> point;
+    if (r.Args() != static_cast<size_t>(dims) + 1)  // the form is built only to report it
+      r.Count(dims + 1, dims + 1, "x1..x" + std::to_string(dims) + " grab(1|0)");
+    S coords[kMaxDims];
     for (int a = 0; a < dims; ++a)
-      point.push_back(static_cast<S>(r.Number(a, "x" + std::to_string(a + 1))));
+      coords[a] = static_cast<S>(r.Number(a, "x" + std::to_string(a + 1)));
+    const std::span<const S> point(coords, static_cast<size_t>(dims));
     const std::string& grab = r.Word(dims);
     if (grab != "0" && grab != "1") r.Error("grab", "'" + grab + "' is not 1 or 0");
     if (grab == "1") {
@@ -345,6 +358,15 @@ Model<S> BuildModel(const MsdScript& script, IntegratorKind integrator, int subs
 
 template void ApplyMsdMessage(Model<float>&, const MsdMessage&, const std::string&);
 template void ApplyMsdMessage(Model<double>&, const MsdMessage&, const std::string&);
+template void ApplyMsdMessage(Model<float>&, const MsdMessage&, const std::string&,
+                              std::vector<int>&);
+template void ApplyMsdMessage(Model<double>&, const MsdMessage&, const std::string&,
+                              std::vector<int>&);
+
+bool MsdMessageAllocates(const MsdMessage& message) {
+  const std::string& v = message.words[0];
+  return v == "mass" || v == "link" || v == "tLink" || v == "nLink";
+}
 template Model<float> BuildModel(const MsdScript&, IntegratorKind, int);
 template Model<double> BuildModel(const MsdScript&, IntegratorKind, int);
 

@@ -39,6 +39,13 @@ MsdScript ParseMsdScript(const std::string& text, const std::string& file);
 // Applies one message to the model. Throws ScriptError naming file and line.
 template <typename S>
 void ApplyMsdMessage(Model<S>& model, const MsdMessage& message, const std::string& file);
+// The same, resolving names into `scratch`: a message that creates nothing allocates nothing
+// once scratch holds as many indices as the model has masses and links (MsdSchedule).
+template <typename S>
+void ApplyMsdMessage(Model<S>& model, const MsdMessage& message, const std::string& file,
+                     std::vector<int>& scratch);
+// Creation messages (mass, link, tLink, nLink) allocate whatever the scratch.
+bool MsdMessageAllocates(const MsdMessage& message);
 
 // Builds the model with the script's load-time messages applied.
 template <typename S>
@@ -48,17 +55,22 @@ Model<S> BuildModel(const MsdScript& script, IntegratorKind integrator = Integra
 // Plays the scheduled messages: call Before(tick) before each step.
 class MsdSchedule {
  public:
-  explicit MsdSchedule(const MsdScript& script) : script_(&script) {}
+  // `elements`: room for that many masses or links named by one message (allocates here).
+  explicit MsdSchedule(const MsdScript& script, std::size_t elements = 0) : script_(&script) {
+    scratch_.reserve(elements);
+  }
+  // No allocation for messages that create nothing, within the room reserved.
   template <typename S>
   void Before(Model<S>& model, std::int64_t tick) {
     const auto& list = script_->scheduled;
     while (next_ < list.size() && list[next_].atTick <= tick)
-      ApplyMsdMessage(model, list[next_++], script_->file);
+      ApplyMsdMessage(model, list[next_++], script_->file, scratch_);
   }
 
  private:
   const MsdScript* script_;
   size_t next_ = 0;
+  std::vector<int> scratch_;
 };
 
 }  // namespace msd

@@ -16,7 +16,11 @@ class PhysicsOf final : public Physics {
   explicit PhysicsOf(const SceneDef& def)
       : model_(BuildSceneModel<S>(def, def.integrator, def.substeps)),
         script_(def.script ? &*def.script : nullptr) {
-    if (script_) schedule_.emplace(*script_);
+    // Room for every mass and link a scheduled message may name, so only creation messages
+    // allocate when they run (on the audio thread, live).
+    if (script_)
+      schedule_.emplace(*script_, std::max(model_.MassCapacity(), model_.LinkCapacity()) + 64);
+    model_.PreparePlan();  // not on the audio thread's first tick
     point_.resize(def.dims);
   }
 

@@ -35,11 +35,15 @@ struct ScenePlayer::Impl {
     hand.resize(def.dims);
     throwTo.resize(def.dims);
     BuildDisplayTables();
-    if (def.script && !def.script->scheduled.empty())
-      warnings.push_back(std::to_string(def.script->scheduled.size()) +
-                         " scheduled 'at' messages of " + def.script->file +
-                         " are parsed on the audio thread and allocate: fine offline, not for"
-                         " live play");
+    if (def.script) {
+      std::size_t creations = 0;
+      for (const MsdMessage& m : def.script->scheduled) creations += MsdMessageAllocates(m);
+      if (creations > 0)
+        warnings.push_back(std::to_string(creations) + " scheduled 'at' messages of " +
+                           def.script->file +
+                           " create masses or links, which allocates on the audio thread: fine"
+                           " offline, not for live play");
+    }
   }
 
   // Colour keys (fig. 5.3: red to white along the partials) and link groups, for display.

@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -213,6 +215,74 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
 INSTANTIATE_TEST_SUITE_P(Scenes, RtSafety,
                          ::testing::Values("sine", "additive", "granular", "scale13"),
                          [](const auto& info) { return info.param; });
+
+// A scene's msd script with scheduled `at` messages (a Pd patch ported over), played by the
+// callback: every kind of message that creates nothing runs with 0 allocations, names
+// resolved at the tick into reserved room. A scheduled creation does allocate, and the same
+// probe sees it (so the first check can fail). Before the fix, each of these scenes also
+// allocated 3 times in its first tick (the tick plan, built on the audio thread), and
+// grabMass once more (its error text, built before the check).
+std::string ScheduledScript(bool withCreation) {
+  std::string text =
+      "dims 2\n"
+      "mass end fixed 1 0 0\n"
+      "mass m mobile 1 1 0.2\nmass m mobile 1 2 -0.1\nmass m mobile 1 3 0.3\n"
+      "mass end fixed 1 4 0\n"
+      "link chain 0 1 0.05 0.01\nlink chain 1 2 0.05 0.01\nlink chain 2 3 0.05 0.01\n"
+      "link chain 3 4 0.05 0.01\n"
+      "at 10 forceX m 0.5\nat 12 forceN 2 m -0.2\nat 14 posY 2 0.4\nat 16 speedX 3 0.01\n"
+      "at 18 setK chain 0.06\nat 20 setD chain 0.02\nat 22 setL chain 0.9\nat 24 setM m 2\n"
+      "at 26 setLMax chain 3\nat 28 setPow 2 2\nat 30 setD2 1 0.001\nat 32 setLMin chain 0\n"
+      "at 34 Xmin -5\nat 36 Nmax 2 5\nat 38 grabMass 2 0.2 1\nat 40 grabMass 2.1 0.3 1\n"
+      "at 42 grabMass 2.1 0.3 0\nat 44 setFixed 3\nat 46 setMobile 3\nat 48 deleteLink 3\n"
+      "at 50 deleteMass 3\n";
+  if (withCreation) text += "at 60 mass late mobile 1 9 9\n";
+  return text;
+}
+
+RtProbeCounts RunScheduled(const std::string& name, bool withCreation, ScenePlayer** player) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  {
+    std::ofstream out(path);
+    out << ScheduledScript(withCreation);
+  }
+  EngineConfig config;
+  config.sampleRate = 48000;
+  config.maxBlockFrames = 256;
+  auto owned = std::make_unique<ScenePlayer>(LoadScene(path.string()), 48000.0, 256);
+  *player = owned.get();
+  auto engine = std::make_unique<AudioEngine>(config, std::move(owned));
+  engine->SetRtProbe(&msd_rt_probe);
+  std::vector<float> out(64 * 2);
+  const RtProbeCounts before = msd_rt_probe_counts();
+  for (int i = 0; i < 400; ++i) engine->Process(out.data(), 64, SteadyNowNs(), false);
+  const RtProbeCounts after = msd_rt_probe_counts();
+  static std::vector<std::unique_ptr<AudioEngine>> keep;  // the player outlives the call
+  keep.push_back(std::move(engine));
+  return {after.callbacks - before.callbacks, after.allocations - before.allocations,
+          after.frees - before.frees, after.mutexLocks - before.mutexLocks};
+}
+
+TEST(RtSafetyScript, ScheduledMessagesRunWithoutAllocating) {
+  ScenePlayer* player = nullptr;
+  const RtProbeCounts n = RunScheduled("msd_rt_scheduled.msd", false, &player);
+  EXPECT_EQ(n.callbacks, 400u);
+  EXPECT_GT(player->Counters().ticks, 60u);     // every scheduled tick has passed
+  EXPECT_EQ(player->MassValue(3, 0, 0), 0.0);   // deleteMass 3 ran: it reads 0 now
+  EXPECT_NE(player->MassValue(2, 1, 0), -0.1);  // the rest moved
+  EXPECT_EQ(n.allocations, 0u);
+  EXPECT_EQ(n.frees, 0u);
+  EXPECT_EQ(n.mutexLocks, 0u);
+}
+
+TEST(RtSafetyScript, AScheduledCreationAllocatesAndTheProbeSeesIt) {
+  ScenePlayer* player = nullptr;
+  const RtProbeCounts n = RunScheduled("msd_rt_scheduled_creation.msd", true, &player);
+  EXPECT_GT(player->Counters().ticks, 60u);
+  EXPECT_GT(n.allocations, 0u);
+  ASSERT_FALSE(player->Warnings().empty());
+  EXPECT_NE(player->Warnings().back().find("create masses or links"), std::string::npos);
+}
 
 }  // namespace
 }  // namespace msd::host

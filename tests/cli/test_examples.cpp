@@ -1,5 +1,5 @@
-// The three examples of presets/examples/ (README): each runs through `msdsynth simulate` and
-// does what its comment says.
+// The examples of presets/examples/ (README): each runs through `msdsynth simulate` and does
+// what its comment says.
 #include <cmath>
 #include <map>
 
@@ -83,6 +83,32 @@ TEST(Examples, ThirteenDimensionalMassIsDampedByTangentialLinks) {
   // as e^(-0.002 t), the radial ringing as e^(-0.001 t) (α = D/2M): e^-5 after the last kick.
   EXPECT_LT(late, 0.02 * early);
   EXPECT_EQ(norm(t.at(3000).at("centre")), 0.0);
+}
+
+TEST(Examples, CylinderTurnsAndSlidesAtItsRadius) {
+  // Fig. 4.4 in 3-D: normal links to the z axis hold the helix at radius 1 (to a few percent,
+  // the links being springs) while it turns and slides between the z walls.
+  ScratchDir dir;
+  const Csv csv = Simulate(dir, "cylinder.msd", "--ticks 4000 --every 50");
+  EXPECT_EQ(csv.header, "tick,mass,name,x1,x2,x3");
+  auto t = Table(csv);
+  double radiusError = 0, moved = 0, zLo = 0, zHi = 0;
+  for (const auto& [tick, masses] : t)
+    for (const auto& [name, x] : masses) {
+      if (name == "axis") {
+        EXPECT_EQ(x, (std::vector<double>{0, 0, 0}));
+        continue;
+      }
+      radiusError = std::max(radiusError, std::abs(std::hypot(x[0], x[1]) - 1));
+      const auto& x0 = t.at(0).at(name);
+      moved = std::max(moved, std::hypot(x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]));
+      zLo = std::min(zLo, x[2]);
+      zHi = std::max(zHi, x[2]);
+    }
+  EXPECT_LT(radiusError, 0.05);
+  EXPECT_GT(moved, 1.0);  // it did move: the radius check is not of a still helix
+  EXPECT_GE(zLo, -3.0);
+  EXPECT_LE(zHi, 3.0);
 }
 
 }  // namespace

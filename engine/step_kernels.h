@@ -23,6 +23,24 @@ namespace msd {
 // kVelocity: damping uses dL/dt from the masses' velocities instead of L[n] - L[n-1].
 template <typename Isa>
 struct ModelKernels {
+  // Calls f with the scene's width as a compile-time constant: 1, 2, 3 and the 13 of the
+  // evolving scale (§5.3.2); 0 for any other width (the kernels then loop over dims).
+  template <typename F>
+  static decltype(auto) WithWidth(int dims, F&& f) {
+    switch (dims) {
+      case 1:
+        return f(std::integral_constant<int, 1>{});
+      case 2:
+        return f(std::integral_constant<int, 2>{});
+      case 3:
+        return f(std::integral_constant<int, 3>{});
+      case 13:
+        return f(std::integral_constant<int, 13>{});
+      default:
+        return f(std::integral_constant<int, 0>{});
+    }
+  }
+
   // eq. 4.12 for a tile of a wide run: row j of d (n rows of `dims`) times F[j], taken from
   // mass 1 (fa, row j) and added to mass 2 (fb = fa + offset rows). For each mass the link that
   // adds to it as mass 2 comes first when offset > 0, as in the general path, so both give the
@@ -336,18 +354,9 @@ struct ModelKernels {
   template <bool kVelocity, typename S>
   static void DispatchLinks(Model<S>& m, const S* pos, const S* prev, const S* vel, S invH,
                             bool updatePrevLength) {
-    switch (m.dims_) {
-      case 1:
-        return Links<1, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
-      case 2:
-        return Links<2, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
-      case 3:
-        return Links<3, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
-      case 13:  // the evolving scale of §5.3.2
-        return Links<13, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
-      default:
-        return Links<0, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
-    }
+    WithWidth(m.dims_, [&](auto width) {
+      Links<decltype(width)::value, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
+    });
   }
 
   // eq. 4.5-4.7 with Te = h: x[n+1] = h^2 F/M + 2 x[n] - x[n-1], then the walls. The general
@@ -465,34 +474,12 @@ struct ModelKernels {
   template <typename S>
   static bool DispatchMsdMasses(Model<S>& m, S h2, const S* prev, S* next) {
     if (!m.specialised_) {
-      switch (m.dims_) {
-        case 1:
-          MsdMasses<1>(m, h2, prev, next);
-          break;
-        case 2:
-          MsdMasses<2>(m, h2, prev, next);
-          break;
-        case 3:
-          MsdMasses<3>(m, h2, prev, next);
-          break;
-        default:
-          MsdMasses<0>(m, h2, prev, next);
-          break;
-      }
+      WithWidth(m.dims_, [&](auto width) { MsdMasses<decltype(width)::value>(m, h2, prev, next); });
       return true;
     }
-    switch (m.dims_) {
-      case 1:
-        return MsdMassRuns<1>(m, h2, prev, next);
-      case 2:
-        return MsdMassRuns<2>(m, h2, prev, next);
-      case 3:
-        return MsdMassRuns<3>(m, h2, prev, next);
-      case 13:
-        return MsdMassRuns<13>(m, h2, prev, next);
-      default:
-        return MsdMassRuns<0>(m, h2, prev, next);
-    }
+    return WithWidth(m.dims_, [&](auto width) {
+      return MsdMassRuns<decltype(width)::value>(m, h2, prev, next);
+    });
   }
 
   // The velocity schemes' mass stages, one mass at a time at the scene's width (its weight
@@ -561,18 +548,8 @@ struct ModelKernels {
 
   template <typename S>
   static void VelocityMasses(Model<S>& m, VelocityStage stage, int rk4Stage, S h) {
-    switch (m.dims_) {
-      case 1:
-        return VelocityMassesOf<1>(m, stage, rk4Stage, h);
-      case 2:
-        return VelocityMassesOf<2>(m, stage, rk4Stage, h);
-      case 3:
-        return VelocityMassesOf<3>(m, stage, rk4Stage, h);
-      case 13:
-        return VelocityMassesOf<13>(m, stage, rk4Stage, h);
-      default:
-        return VelocityMassesOf<0>(m, stage, rk4Stage, h);
-    }
+    WithWidth(m.dims_,
+              [&](auto width) { VelocityMassesOf<decltype(width)::value>(m, stage, rk4Stage, h); });
   }
 
   // The entry points of a tick that the table below exposes.

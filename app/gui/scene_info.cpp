@@ -8,22 +8,6 @@ namespace msd::gui {
 
 namespace {
 
-const char* IntegratorLabel(IntegratorKind k) {
-  switch (k) {
-    case IntegratorKind::kMsd:
-      return "msd (eq. 4.5)";
-    case IntegratorKind::kCentredDamping:
-      return "centred damping";
-    case IntegratorKind::kSymplecticEuler:
-      return "symplectic Euler";
-    case IntegratorKind::kVelocityVerlet:
-      return "velocity Verlet";
-    case IntegratorKind::kRk4:
-      return "RK4";
-  }
-  return "?";
-}
-
 const char* ParamLabel(CcParam p) {
   switch (p) {
     case CcParam::kStiffness:
@@ -39,6 +23,22 @@ const char* ParamLabel(CcParam p) {
 }
 
 }  // namespace
+
+const char* IntegratorLabel(IntegratorKind k) {
+  switch (k) {
+    case IntegratorKind::kMsd:
+      return "msd (eq. 4.5)";
+    case IntegratorKind::kCentredDamping:
+      return "centred damping";
+    case IntegratorKind::kSymplecticEuler:
+      return "symplectic Euler";
+    case IntegratorKind::kVelocityVerlet:
+      return "velocity Verlet";
+    case IntegratorKind::kRk4:
+      return "RK4";
+  }
+  return "?";
+}
 
 WindowScene DescribeScene(const ScenePlayer& player, const Scene& scene, const std::string& name) {
   const SceneDef& def = scene.Def();

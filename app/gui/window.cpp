@@ -247,13 +247,16 @@ struct Window::Impl {
       c.value = tickRate;
       Post(c);
     }
-    static const char* kIntegrators[] = {"msd (eq. 4.5)", "centred damping", "symplectic Euler",
-                                         "velocity Verlet", "RK4"};
+    static const std::array<const char*, 5> kIntegrators = {
+        IntegratorLabel(IntegratorKind::kMsd), IntegratorLabel(IntegratorKind::kCentredDamping),
+        IntegratorLabel(IntegratorKind::kSymplecticEuler),
+        IntegratorLabel(IntegratorKind::kVelocityVerlet), IntegratorLabel(IntegratorKind::kRk4)};
     if (!scene.canSwitchIntegrator) {  // too large to switch without allocating
       ImGui::Text("integrator %s", scene.integrator.c_str());
       return;
     }
-    bool changed = ImGui::Combo("integrator", &integrator, kIntegrators, 5);
+    bool changed = ImGui::Combo("integrator", &integrator, kIntegrators.data(),
+                                static_cast<int>(kIntegrators.size()));
     changed |= ImGui::SliderInt("substeps", &substeps, 1, 8);
     if (changed) {
       SceneCommand c;

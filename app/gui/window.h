@@ -44,6 +44,8 @@ struct WindowScene {
   float tonic = 60;
 };
 WindowScene DescribeScene(const ScenePlayer& player, const Scene& scene, const std::string& name);
+// The panel's name of an integrator, e.g. "msd (eq. 4.5)".
+const char* IntegratorLabel(IntegratorKind kind);
 
 class Window {
  public:

@@ -32,13 +32,7 @@ cleanup() {
   [ -n "$msd_pid" ] && kill "$msd_pid" 2>/dev/null || true
   [ -n "$jack_pid" ] && kill "$jack_pid" 2>/dev/null || true
   wait 2>/dev/null || true
-  if [ $rc -ne 0 ]; then
-    echo "--- e2e $mode failed; logs in $work"
-    for f in "$work"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -20 "$f"; }; done
-  else
-    rm -rf "$work"
-  fi
-  exit $rc
+  finish_work $rc "e2e $mode"
 }
 trap cleanup EXIT INT TERM
 

@@ -30,13 +30,7 @@ cleanup() {
   [ -n "$jack_pid" ] && kill "$jack_pid" 2>/dev/null || true
   [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
   wait 2>/dev/null || true
-  if [ $rc -ne 0 ]; then
-    echo "--- gui test failed; logs and screenshots in $work"
-    for f in "$work"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -20 "$f"; }; done
-  else
-    rm -rf "$work"
-  fi
-  exit $rc
+  finish_work $rc "gui test (screenshots too)"
 }
 trap cleanup EXIT INT TERM
 fail() { echo "FAIL: $*"; exit 1; }

@@ -240,7 +240,14 @@ std::string ScheduledScript(bool withCreation) {
   return text;
 }
 
-RtProbeCounts RunScheduled(const std::string& name, bool withCreation, ScenePlayer** player) {
+// The script's scene played for 400 blocks of 64 frames; `counts`: the probe's over them.
+struct ScheduledRun {
+  ScenePlayer* player = nullptr;  // owned by engine
+  std::unique_ptr<AudioEngine> engine;
+  RtProbeCounts counts{};
+};
+
+ScheduledRun RunScheduled(const std::string& name, bool withCreation) {
   const auto path = std::filesystem::temp_directory_path() / name;
   {
     std::ofstream out(path);
@@ -250,38 +257,37 @@ RtProbeCounts RunScheduled(const std::string& name, bool withCreation, ScenePlay
   config.sampleRate = 48000;
   config.maxBlockFrames = 256;
   auto owned = std::make_unique<ScenePlayer>(LoadScene(path.string()), 48000.0, 256);
-  *player = owned.get();
-  auto engine = std::make_unique<AudioEngine>(config, std::move(owned));
-  engine->SetRtProbe(&msd_rt_probe);
+  ScheduledRun run;
+  run.player = owned.get();
+  run.engine = std::make_unique<AudioEngine>(config, std::move(owned));
+  run.engine->SetRtProbe(&msd_rt_probe);
   std::vector<float> out(64 * 2);
   const RtProbeCounts before = msd_rt_probe_counts();
-  for (int i = 0; i < 400; ++i) engine->Process(out.data(), 64, SteadyNowNs(), false);
+  for (int i = 0; i < 400; ++i) run.engine->Process(out.data(), 64, SteadyNowNs(), false);
   const RtProbeCounts after = msd_rt_probe_counts();
-  static std::vector<std::unique_ptr<AudioEngine>> keep;  // the player outlives the call
-  keep.push_back(std::move(engine));
-  return {after.callbacks - before.callbacks, after.allocations - before.allocations,
-          after.frees - before.frees, after.mutexLocks - before.mutexLocks};
+  run.counts = {after.callbacks - before.callbacks, after.allocations - before.allocations,
+                after.frees - before.frees, after.mutexLocks - before.mutexLocks};
+  return run;
 }
 
 TEST(RtSafetyScript, ScheduledMessagesRunWithoutAllocating) {
-  ScenePlayer* player = nullptr;
-  const RtProbeCounts n = RunScheduled("msd_rt_scheduled.msd", false, &player);
-  EXPECT_EQ(n.callbacks, 400u);
-  EXPECT_GT(player->Counters().ticks, 60u);     // every scheduled tick has passed
-  EXPECT_EQ(player->MassValue(3, 0, 0), 0.0);   // deleteMass 3 ran: it reads 0 now
-  EXPECT_NE(player->MassValue(2, 1, 0), -0.1);  // the rest moved
-  EXPECT_EQ(n.allocations, 0u);
-  EXPECT_EQ(n.frees, 0u);
-  EXPECT_EQ(n.mutexLocks, 0u);
+  const ScheduledRun run = RunScheduled("msd_rt_scheduled.msd", false);
+  const ScenePlayer& player = *run.player;
+  EXPECT_EQ(run.counts.callbacks, 400u);
+  EXPECT_GT(player.Counters().ticks, 60u);     // every scheduled tick has passed
+  EXPECT_EQ(player.MassValue(3, 0, 0), 0.0);   // deleteMass 3 ran: it reads 0 now
+  EXPECT_NE(player.MassValue(2, 1, 0), -0.1);  // the rest moved
+  EXPECT_EQ(run.counts.allocations, 0u);
+  EXPECT_EQ(run.counts.frees, 0u);
+  EXPECT_EQ(run.counts.mutexLocks, 0u);
 }
 
 TEST(RtSafetyScript, AScheduledCreationAllocatesAndTheProbeSeesIt) {
-  ScenePlayer* player = nullptr;
-  const RtProbeCounts n = RunScheduled("msd_rt_scheduled_creation.msd", true, &player);
-  EXPECT_GT(player->Counters().ticks, 60u);
-  EXPECT_GT(n.allocations, 0u);
-  ASSERT_FALSE(player->Warnings().empty());
-  EXPECT_NE(player->Warnings().back().find("create masses or links"), std::string::npos);
+  const ScheduledRun run = RunScheduled("msd_rt_scheduled_creation.msd", true);
+  EXPECT_GT(run.player->Counters().ticks, 60u);
+  EXPECT_GT(run.counts.allocations, 0u);
+  ASSERT_FALSE(run.player->Warnings().empty());
+  EXPECT_NE(run.player->Warnings().back().find("create masses or links"), std::string::npos);
 }
 
 }  // namespace

@@ -61,6 +61,18 @@ start_jack() {  # PERIOD: starts the server and waits until it answers
   fail "jackd did not start: $(grep -v '^$' "$log" | tail -3 | tr '\n' ' ')"
 }
 
+# The end of a test script (after its own processes are stopped): with a failure, the tail of
+# each log in `work` and where the folder is; else the folder goes. Exits with RC.
+finish_work() {  # RC WHAT
+  if [ "$1" -ne 0 ]; then
+    echo "--- $2 failed; logs in $work"
+    for f in "$work"/*.log; do [ -f "$f" ] && { echo "--- $f"; tail -20 "$f"; }; done
+  else
+    rm -rf "$work"
+  fi
+  exit "$1"
+}
+
 stop_jack() {
   [ -n "$jack_pid" ] || return 0
   kill "$jack_pid" 2>/dev/null || true

@@ -50,11 +50,11 @@ std::string StatusLine(const host::EngineStatus& s, std::uint64_t dropped) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "cpu %5.1f%% (max %5.1f%%)  xruns %llu  midi %llu recv %llu drop  guard %llu  "
-                "nan %llu  rec-overruns %llu",
+                "nan %llu  rec-overruns %llu  msd-skipped %llu",
                 100 * s.cpuLoadAvg, 100 * s.cpuLoadMax, (unsigned long long)s.xruns,
                 (unsigned long long)s.midiReceived, (unsigned long long)dropped,
                 (unsigned long long)s.guardEvents, (unsigned long long)s.samplesSanitised,
-                (unsigned long long)s.recorderOverruns);
+                (unsigned long long)s.recorderOverruns, (unsigned long long)s.messagesSkipped);
   return buf;
 }
 
@@ -252,14 +252,10 @@ int Play(const PlayOptions& o) {
           std::fprintf(stderr, "%smsdsynth: play: preset %s\n", tty ? "\n" : "", c.preset.c_str());
         } else if (c.kind == K::kEdit) {
           // Resolved and compiled here, on the player's copy of the model; the callback only
-          // applies it and swaps the plan in (ScenePlayer::PrepareEdit).
-          SceneCommand sc;
-          sc.kind = SceneCommand::Kind::kEdit;
-          sc.edit = livePlayer->PrepareEdit(c.edit);
-          if (!engine.PostCommand(sc)) {
-            delete sc.edit;
+          // runs the ops and swaps the plan in (ScenePlayer::PrepareEdit).
+          if (!livePlayer->SubmitEdit(
+                  c.edit, [&](const SceneCommand& sc) { return engine.PostCommand(sc); }))
             std::fprintf(stderr, "command queue full\n");
-          }
         } else if (c.kind == K::kStatus) {
           std::fprintf(stderr, "%s\n",
                        StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str());
@@ -315,6 +311,12 @@ int Play(const PlayOptions& o) {
     std::fprintf(stderr, "msdsynth: play: edits installed %llu, rebuilt in place %llu\n",
                  (unsigned long long)livePlayer->EditsInstalled(),
                  (unsigned long long)livePlayer->EditsRebuiltInPlace());
+  const SceneCounters sc = livePlayer->Counters();  // the audio thread has stopped
+  std::fprintf(stderr,
+               "msdsynth: play: msd messages applied %llu, skipped %llu (target gone), "
+               "refused %llu (no room reserved)\n",
+               (unsigned long long)sc.messagesApplied, (unsigned long long)sc.messagesMissing,
+               (unsigned long long)sc.messagesNoRoom);
   return exitCode;
 }
 

@@ -1,8 +1,9 @@
 // `msdsynth simulate SCENE --ticks N [--every K] [--what pos|speed|force] ...`
-// Writes `tick,mass,name,x1,...,xN` CSV with round-trip precision (DESIGN.md).
+// Writes `tick,mass,name,x1,...,xN` CSV with round-trip precision (docs/design.md).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +28,37 @@ struct SimulateOptions {
   int substeps = 0;        // 0: the scene's
   std::string precision;   // empty: the scene's (double for an msd script)
   std::string out;
+  std::string answers;  // the answers of `get` messages, as CSV
+};
+
+// `get` answers as CSV rows: tick,selector,id,name,v1,...,vN.
+class CsvAnswers : public MsdAnswerSink {
+ public:
+  // Rows have `dims` value columns; a link's length fills the first and leaves the rest empty.
+  CsvAnswers(std::FILE* f, int dims, bool isFloat)
+      : f_(f), dims_(dims), fmt_(isFloat ? ",%.9g" : ",%.17g") {
+    if (!f_) return;
+    std::fputs("tick,selector,id,name", f_);
+    for (int i = 1; i <= dims_; ++i) std::fprintf(f_, ",v%d", i);
+    std::fputc('\n', f_);
+  }
+  std::int64_t tick = 0;
+  void Answer(const MsdOp& op, int id, const std::string& name, const double* v,
+              int count) override {
+    if (!f_) return;
+    static const char* const kSelectors[] = {"massesPos", "massesSpeeds", "massesForces",
+                                             "linksLengths"};
+    std::fprintf(f_, "%lld,%s,%d,%s", static_cast<long long>(tick),
+                 kSelectors[static_cast<int>(op.selector)], id, name.c_str());
+    for (int i = 0; i < count; ++i) std::fprintf(f_, fmt_, v[i]);
+    for (int i = count; i < dims_; ++i) std::fputc(',', f_);
+    std::fputc('\n', f_);
+  }
+
+ private:
+  std::FILE* f_;
+  int dims_;
+  const char* fmt_;
 };
 
 template <typename S>
@@ -55,22 +87,35 @@ int Simulate(const SimulateOptions& o, const SceneDef& scene) {
       o.substeps > 0 ? o.substeps : scene.substeps);
   for (const auto& w : CheckStability(model))
     std::fprintf(stderr, "%s: warning: %s\n", o.scene.c_str(), w.text.c_str());
-  MsdSchedule schedule(script);
+  MsdSchedule schedule(script, model);
+  const Model<S> atLoad = model;  // for `reset`
   OutputFile out(o.out);
+  std::optional<OutputFile> answersFile;
+  if (!o.answers.empty()) answersFile.emplace(o.answers);
+  CsvAnswers answers(answersFile ? answersFile->get() : nullptr, model.Dims(),
+                     sizeof(S) == sizeof(float));
+  MsdCounters counters;
   std::fprintf(out.get(), "tick,mass,name");
   for (int a = 1; a <= model.Dims(); ++a) std::fprintf(out.get(), ",x%d", a);
   std::fputc('\n', out.get());
   for (std::int64_t t = 0;; ++t) {
     if (t % o.every == 0) WriteRows(out.get(), model, t, o.what);
     if (t == o.ticks) break;
-    schedule.Before(model, t);  // `at t` messages apply before step t
+    answers.tick = t;
+    // `at t` messages apply before step t
+    schedule.RunBefore(model, t, counters, &answers, [&] { model = atLoad; });
     model.Step();
   }
   if (model.GuardEvents() > 0)
     std::fprintf(stderr, "%s: warning: guard reset %llu diverged masses (last: mass %d)\n",
                  o.scene.c_str(), static_cast<unsigned long long>(model.GuardEvents()),
                  model.MassId(model.LastGuardMass()));
+  if (counters.missing + counters.noRoom > 0)
+    std::fprintf(stderr, "%s: warning: %llu scheduled messages found no target or no room\n",
+                 o.scene.c_str(),
+                 static_cast<unsigned long long>(counters.missing + counters.noRoom));
   out.Commit();
+  if (answersFile) answersFile->Commit();
   return 0;
 }
 
@@ -93,6 +138,8 @@ Runner AddSimulateCommand(CLI::App& app) {
   sub->add_option("--precision", o->precision, "float or double")
       ->check(CLI::IsMember({"float", "double"}));
   sub->add_option("-o,--output", o->out, "Output CSV (default: standard output)");
+  sub->add_option("--answers", o->answers,
+                  "Write the answers of the script's `get` messages to this CSV");
   return [o] {
     // An msd script, or a scene file's model (its masses, links, walls and included script;
     // its gestures and MIDI belong to render and play).

@@ -9,6 +9,8 @@ add_library(msd_engine STATIC
   descriptors.cpp
   model_memory.cpp
   plan.cpp
+  msd_message.cpp
+  msd_program.cpp
 )
 target_include_directories(msd_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_engine PUBLIC Eigen3::Eigen)

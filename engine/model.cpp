@@ -68,6 +68,7 @@ void Model<S>::SetIntegrator(IntegratorKind kind, int substeps) {
 
 template <typename S>
 void Model<S>::ReserveIntegratorScratch() {
+  scratchReserved_ = true;
   const size_t n = pos_.capacity();
   for (auto* v : {&vel_, &acc_, &x0_, &v0_, &kx_, &kv_}) v->reserve(n);
 }
@@ -134,19 +135,59 @@ int Model<S>::AddMass(const MassDef& def) {
       throw std::invalid_argument("mass position beyond the guard limit");
   if (static_cast<int>(def.position.size()) > dims_)
     throw std::invalid_argument("mass position has more values than dims");
+  return InsertMass(names_.Intern(def.name), def.mobile, mass, def.position.data(),
+                    static_cast<int>(def.position.size()));
+}
+
+template <typename S>
+int Model<S>::TryAddMass(std::uint32_t nameId, bool mobile, double m, const double* x) noexcept {
+  const S mass = static_cast<S>(m);
+  if (!(mass > S(0)) || !std::isfinite(mass) || !std::isfinite(S(1) / mass)) return -1;
+  for (int a = 0; a < dims_; ++a)
+    if (!(std::abs(x[a]) <= static_cast<double>(guardLimit_))) return -1;
+  if (nameId >= names_.Count() || !RoomForMass()) return -1;
+  return InsertMass(nameId, mobile, mass, x, dims_);
+}
+
+template <typename S>
+bool Model<S>::RoomForMass() const {
+  const size_t rows = pos_.size() + dims_;
+  for (auto* v : {&pos_, &prev_, &rest_, &ext_, &force_})
+    if (v->capacity() < rows) return false;
+  if (massId_.capacity() < massId_.size() + 1 || invMass_.capacity() < massId_.size() + 1 ||
+      massValue_.capacity() < massId_.size() + 1 || mobile_.capacity() < massId_.size() + 1 ||
+      massName_.capacity() < massId_.size() + 1)
+    return false;
+  // The integrator's scratch rows that ResizeScratch will size for one more mass.
+  for (auto* v : {&vel_, &acc_, &x0_, &v0_, &kx_, &kv_})
+    if (!v->empty() && v->capacity() < rows) return false;
+  const bool velocityScheme = integrator_ == IntegratorKind::kSymplecticEuler ||
+                              integrator_ == IntegratorKind::kVelocityVerlet ||
+                              integrator_ == IntegratorKind::kRk4;
+  if (velocityScheme && (vel_.capacity() < rows || acc_.capacity() < rows)) return false;
+  if ((integrator_ == IntegratorKind::kRk4 || integrator_ == IntegratorKind::kCentredDamping) &&
+      (x0_.capacity() < rows || v0_.capacity() < rows))
+    return false;
+  if (integrator_ == IntegratorKind::kRk4 && (kx_.capacity() < rows || kv_.capacity() < rows))
+    return false;
+  return true;
+}
+
+template <typename S>
+int Model<S>::InsertMass(std::uint32_t nameId, bool mobile, S mass, const double* x, int values) {
   for (int a = 0; a < dims_; ++a) {
-    const S x = a < static_cast<int>(def.position.size()) ? static_cast<S>(def.position[a]) : S(0);
-    pos_.push_back(x);
-    prev_.push_back(x);
-    rest_.push_back(x);
+    const S v = a < values ? static_cast<S>(x[a]) : S(0);
+    pos_.push_back(v);
+    prev_.push_back(v);
+    rest_.push_back(v);
     ext_.push_back(S(0));
     force_.push_back(S(0));
   }
   massValue_.push_back(mass);
-  invMass_.push_back(def.mobile ? S(1) / mass : S(0));
-  mobile_.push_back(def.mobile ? 1 : 0);
+  invMass_.push_back(mobile ? S(1) / mass : S(0));
+  mobile_.push_back(mobile ? 1 : 0);
   massId_.push_back(nextMassId_);
-  massName_.push_back(names_.Intern(def.name));
+  massName_.push_back(nameId);
   ResizeScratch();
   MarkStructureChanged(StructureChange::kAddMass, static_cast<std::uint64_t>(nextMassId_));
   return nextMassId_++;
@@ -163,7 +204,7 @@ int Model<S>::AddLink(const LinkDef& def) {
   if (std::isnan(def.maxLength)) throw std::invalid_argument("Lmax must be a number");
   if (!AllFinite(def.direction)) throw std::invalid_argument("link direction must be finite");
   const bool oriented = def.kind == LinkKind::kTangential || def.kind == LinkKind::kNormal;
-  std::vector<S> u(dims_, S(0));
+  S u[kMaxDims] = {};
   if (oriented) {
     if (static_cast<int>(def.direction.size()) != dims_)
       throw std::invalid_argument("an oriented link needs a vector of dims values");
@@ -175,25 +216,76 @@ int Model<S>::AddLink(const LinkDef& def) {
   }
   if (def.kind == LinkKind::kTable && !def.table)
     throw std::invalid_argument("a table link needs a force table");
+  if (m1_.size() >= (size_t{1} << kSegmentShift)) throw std::invalid_argument("too many links");
+  return InsertLink(names_.Intern(def.name), i1, i2, def.kind, def, u, def.table);
+}
 
+template <typename S>
+int Model<S>::TryAddLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, double stiffness,
+                         double damping, double power, double minLength, double maxLength,
+                         const double* direction) noexcept {
+  if (i1 < 0 || i2 < 0 || i1 >= MassCount() || i2 >= MassCount() || nameId >= names_.Count())
+    return -1;
+  const double values[] = {stiffness, damping, power, minLength};
+  for (double v : values)
+    if (!std::isfinite(v)) return -1;
+  if (std::isnan(maxLength) || kind == LinkKind::kTable) return -1;
+  const bool oriented = kind != LinkKind::kPlain;
+  S u[kMaxDims] = {};
+  if (oriented) {
+    double norm = 0;
+    for (int a = 0; a < dims_; ++a) norm += direction[a] * direction[a];
+    norm = std::sqrt(norm);
+    if (!std::isfinite(norm) || !(norm > 0)) return -1;
+    for (int a = 0; a < dims_; ++a) u[a] = static_cast<S>(direction[a] / norm);
+  }
+  if (!RoomForLink(oriented) || m1_.size() >= (size_t{1} << kSegmentShift)) return -1;
+  LinkDef params;  // no name, direction or table: nothing here allocates
+  params.stiffness = stiffness;
+  params.damping = damping;
+  params.power = power;
+  params.minLength = minLength;
+  params.maxLength = maxLength;
+  return InsertLink(nameId, i1, i2, kind, params, u, nullptr);
+}
+
+template <typename S>
+bool Model<S>::RoomForLink(bool sideRow) const {
+  const size_t n = m1_.size() + 1;
+  for (auto* v : {&m1_, &m2_, &linkId_})
+    if (v->capacity() < n) return false;
+  for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_})
+    if (v->capacity() < n) return false;
+  if (kind_.capacity() < n || isLinear_.capacity() < n || linkName_.capacity() < n ||
+      linkPlan_.capacity() < n)
+    return false;
+  if (sideRow && (sideLink_.capacity() < sideLink_.size() + 1 ||
+                  sideDir_.capacity() < sideDir_.size() + dims_ ||
+                  sideTable_.capacity() < sideTable_.size() + 1))
+    return false;
+  return true;
+}
+
+template <typename S>
+int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, const LinkDef& def,
+                         const S* u, std::shared_ptr<const ForceTable> table) {
   const size_t at = m1_.size();
-  if (at >= (size_t{1} << kSegmentShift)) throw std::invalid_argument("too many links");
   m1_.push_back(i1);
   m2_.push_back(i2);
-  kind_.push_back(def.kind);
+  kind_.push_back(kind);
   k_.push_back(static_cast<S>(def.stiffness));
   d_.push_back(static_cast<S>(def.damping));
   d2_.push_back(static_cast<S>(def.groundDamping));
   p_.push_back(static_cast<S>(def.power));
   lMin_.push_back(static_cast<S>(def.minLength));
   lMax_.push_back(static_cast<S>(def.maxLength));
-  if (def.kind != LinkKind::kPlain) {
+  if (kind != LinkKind::kPlain) {  // the newest link: its row goes last
     sideLink_.push_back(static_cast<int>(at));
-    sideDir_.insert(sideDir_.end(), u.begin(), u.end());
-    sideTable_.push_back(def.kind == LinkKind::kTable ? def.table : nullptr);
+    sideDir_.insert(sideDir_.end(), u, u + dims_);
+    sideTable_.push_back(kind == LinkKind::kTable ? std::move(table) : nullptr);
   }
   linkId_.push_back(nextLinkId_);
-  linkName_.push_back(names_.Intern(def.name));
+  linkName_.push_back(nameId);
   l0_.push_back(S(0));
   prevL_.push_back(S(0));
   isLinear_.push_back(0);
@@ -206,6 +298,35 @@ int Model<S>::AddLink(const LinkDef& def) {
   isLinear_[at] = 2;  // neither group yet: Classify places it
   Classify(link);
   return nextLinkId_++;
+}
+
+template <typename S>
+typename Model<S>::Capacity Model<S>::Capacities() const {
+  return {massId_.capacity(), m1_.capacity(), sideLink_.capacity(), names_.Capacity()};
+}
+
+template <typename S>
+void Model<S>::ReserveCapacity(const Capacity& room) {
+  Reserve(static_cast<int>(room.masses), static_cast<int>(room.links));
+  sideLink_.reserve(room.sideRows);
+  sideDir_.reserve(room.sideRows * dims_);
+  sideTable_.reserve(room.sideRows);
+  names_.Reserve(room.names);
+  if (scratchReserved_) {
+    ReserveIntegratorScratch();
+    return;
+  }
+  // The scratch rows the current integrator sizes for each mass (ResizeScratch).
+  const size_t n = pos_.capacity();
+  const bool velocityScheme = integrator_ == IntegratorKind::kSymplecticEuler ||
+                              integrator_ == IntegratorKind::kVelocityVerlet ||
+                              integrator_ == IntegratorKind::kRk4;
+  if (velocityScheme)
+    for (auto* v : {&vel_, &acc_}) v->reserve(n);
+  if (integrator_ == IntegratorKind::kRk4 || integrator_ == IntegratorKind::kCentredDamping)
+    for (auto* v : {&x0_, &v0_}) v->reserve(n);
+  if (integrator_ == IntegratorKind::kRk4)
+    for (auto* v : {&kx_, &kv_}) v->reserve(n);
 }
 
 template <typename S>
@@ -473,62 +594,63 @@ template <typename S>
 void Model<S>::SetLinkKind(int link, LinkKind kind, std::span<const double> direction) {
   if (kind == LinkKind::kTable)
     throw std::invalid_argument("a link cannot become a table link while running");
-  std::vector<S> u;
-  if (kind == LinkKind::kTangential || kind == LinkKind::kNormal) {
-    if (static_cast<int>(direction.size()) != dims_)
-      throw std::invalid_argument("an oriented link needs a vector of dims values");
+  const bool oriented = kind != LinkKind::kPlain;
+  if (oriented && static_cast<int>(direction.size()) != dims_)
+    throw std::invalid_argument("an oriented link needs a vector of dims values");
+  if (oriented && SideIndex(link) < 0) {  // room for one more row
+    sideLink_.reserve(sideLink_.size() + 1);
+    sideDir_.reserve(sideDir_.size() + dims_);
+    sideTable_.reserve(sideTable_.size() + 1);
+  }
+  if (!TrySetLinkKind(link, kind, direction.data()))
+    throw std::invalid_argument("an oriented link needs a finite, non-zero vector");
+}
+
+template <typename S>
+bool Model<S>::TrySetLinkKind(int link, LinkKind kind, const double* direction) noexcept {
+  if (link < 0 || link >= LinkCount() || kind == LinkKind::kTable) return false;
+  const bool oriented = kind != LinkKind::kPlain;
+  S u[kMaxDims] = {};
+  if (oriented) {
     double norm = 0;
-    for (double c : direction) norm += c * c;
+    for (int a = 0; a < dims_; ++a) norm += direction[a] * direction[a];
     norm = std::sqrt(norm);
-    if (!std::isfinite(norm) || !(norm > 0))
-      throw std::invalid_argument("an oriented link needs a finite, non-zero vector");
-    for (double c : direction) u.push_back(static_cast<S>(c / norm));
+    if (!std::isfinite(norm) || !(norm > 0)) return false;
+    for (int a = 0; a < dims_; ++a) u[a] = static_cast<S>(direction[a] / norm);
+    if (SideIndex(link) < 0 && (sideLink_.capacity() == sideLink_.size() ||
+                                sideDir_.capacity() < sideDir_.size() + dims_ ||
+                                sideTable_.capacity() == sideTable_.size()))
+      return false;  // no room for its row
   }
-  // The new side table, built apart and swapped in: the same steps as an edit prepared on a
-  // copy, so the two paths cannot differ.
-  SideTable table;
-  CopySideTable(table);
-  const int side = SideIndex(link);
-  const auto pos = static_cast<size_t>(
-      std::lower_bound(table.links.begin(), table.links.end(), link) - table.links.begin());
-  if (side >= 0 && u.empty()) {  // oriented (or table) -> plain: its row goes
-    EraseAt(table.links, pos);
-    EraseAt(table.dirs, pos * dims_, dims_);
-    EraseAt(table.tables, pos);
-  } else if (side >= 0) {  // a new vector in its row; a table is dropped
-    std::copy(u.begin(), u.end(), table.dirs.begin() + static_cast<std::ptrdiff_t>(pos * dims_));
-    table.tables[pos] = nullptr;
-  } else if (!u.empty()) {  // plain -> oriented: a row is inserted in link order
-    table.links.insert(table.links.begin() + static_cast<std::ptrdiff_t>(pos), link);
-    table.dirs.insert(table.dirs.begin() + static_cast<std::ptrdiff_t>(pos * dims_), u.begin(),
-                      u.end());
-    table.tables.insert(table.tables.begin() + static_cast<std::ptrdiff_t>(pos), nullptr);
-  }
-  SwapSideTable(table);
-  SetLinkKindFromSideTable(link, kind);
-}
-
-template <typename S>
-void Model<S>::CopySideTable(SideTable& out) const {
-  out.links = sideLink_;
-  out.dirs = sideDir_;
-  out.tables = sideTable_;
-}
-
-template <typename S>
-void Model<S>::SwapSideTable(SideTable& table) {
-  sideLink_.swap(table.links);
-  sideDir_.swap(table.dirs);
-  sideTable_.swap(table.tables);
-}
-
-template <typename S>
-void Model<S>::SetLinkKindFromSideTable(int link, LinkKind kind) {
+  SetSideRow(link, oriented, u);
   kind_[link] = kind;
   // L[n-1] restarts at the new kind's length (eq. 4.21-4.26), so the change brings no
   // damping jolt; L0 is kept.
   prevL_[link] = Length(link);
   Classify(link);
+  return true;
+}
+
+template <typename S>
+void Model<S>::SetSideRow(int link, bool oriented, const S* u) {
+  // Rows are kept in link order; within capacity, insert and erase move rows in place.
+  const int side = SideIndex(link);
+  const auto pos = static_cast<size_t>(
+      std::lower_bound(sideLink_.begin(), sideLink_.end(), link) - sideLink_.begin());
+  const auto at = static_cast<std::ptrdiff_t>(pos);
+  const auto row = static_cast<std::ptrdiff_t>(pos * dims_);
+  if (side >= 0 && !oriented) {  // oriented (or table) -> plain: its row goes
+    EraseAt(sideLink_, pos);
+    EraseAt(sideDir_, pos * dims_, dims_);
+    EraseAt(sideTable_, pos);
+  } else if (side >= 0) {  // a new vector in its row; a table is dropped
+    std::copy(u, u + dims_, sideDir_.begin() + row);
+    sideTable_[pos] = nullptr;
+  } else if (oriented) {  // plain -> oriented: a row is inserted in link order
+    sideLink_.insert(sideLink_.begin() + at, link);
+    sideDir_.insert(sideDir_.begin() + row, u, u + dims_);
+    sideTable_.insert(sideTable_.begin() + at, nullptr);
+  }
 }
 
 template <typename S>

@@ -67,18 +67,38 @@ class Model {
   // values). L0 is kept; L[n-1] restarts at the new kind's length. May allocate (the side
   // table). Throws std::invalid_argument for a table kind or a zero or missing vector.
   void SetLinkKind(int link, LinkKind kind, std::span<const double> direction);
-  // The side table (vectors of oriented links, force tables), so an edit prepared on a copy
-  // (instruments/scene_edit.h) reaches the audio thread without allocating: the copy's table
-  // is copied out, swapped into the live model there, then each changed link's kind is set.
-  struct SideTable {
-    std::vector<int> links;
-    std::vector<S> dirs;
-    std::vector<std::shared_ptr<const ForceTable>> tables;
+
+  // ---- Structure within reserved room (audio thread: never allocates or throws) --------
+  // The same as AddMass, AddLink and SetLinkKind, for the typed messages of
+  // engine/msd_program.h: masses and links are given by index and names by their id in the
+  // model's name table. Each returns -1 (false), and changes nothing, when a value is
+  // refused or the room reserved (ReserveCapacity) is used up.
+  int TryAddMass(std::uint32_t nameId, bool mobile, double mass, const double* position) noexcept;
+  int TryAddLink(std::uint32_t nameId, int mass1, int mass2, LinkKind kind, double stiffness,
+                 double damping, double power, double minLength, double maxLength,
+                 const double* direction) noexcept;
+  bool TrySetLinkKind(int link, LinkKind kind, const double* direction) noexcept;
+  // The room the structure has: elements, rows of oriented links, distinct names.
+  struct Capacity {
+    std::size_t masses = 0, links = 0, sideRows = 0, names = 0;
   };
-  void CopySideTable(SideTable& out) const;  // allocates
-  void SwapSideTable(SideTable& table);      // no allocation; the old table is left in `table`
-  // The link's row must already be in the side table (oriented kinds). No allocation.
-  void SetLinkKindFromSideTable(int link, LinkKind kind);
+  Capacity Capacities() const;
+  // Grows every array to at least `room` (allocates; off the audio thread). A copy of a
+  // model has only the room it uses: this gives it the original's.
+  void ReserveCapacity(const Capacity& room);
+
+  // ---- Names ------------------------------------------------------------------------
+  // Element names are interned: a name's id stays the same for the model's life, and a
+  // copy of the model shares the ids it had when copied.
+  std::uint32_t FindName(std::string_view name) const { return names_.Find(name); }
+  std::uint32_t InternName(std::string_view name) { return names_.Intern(name); }  // allocates
+  std::uint32_t NameCount() const { return names_.Count(); }
+  const std::string& NameOfId(std::uint32_t id) const { return names_.Name(id); }
+  // Takes `name` (moved, so no allocation) as name id `id`, which must be the next one;
+  // true when the table then holds it there (also when it did already).
+  bool AdoptName(std::string& name, std::uint32_t id) noexcept { return names_.Adopt(name, id); }
+  std::uint32_t MassNameId(int index) const { return massName_[index]; }
+  std::uint32_t LinkNameId(int index) const { return linkName_[index]; }
 
   int MassCount() const { return static_cast<int>(massId_.size()); }
   int LinkCount() const { return static_cast<int>(linkId_.size()); }
@@ -243,6 +263,15 @@ class Model {
   void ApplyGrab();
   void Guard();
   void ResetLinkLengths(int mass);
+  // The insertions shared by AddMass/AddLink (which may grow the arrays) and the Try forms
+  // (which check the room first). Values are checked by the callers.
+  int InsertMass(std::uint32_t nameId, bool mobile, S mass, const double* position, int values);
+  int InsertLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, const LinkDef& params,
+                 const S* unit, std::shared_ptr<const ForceTable> table);
+  bool RoomForMass() const;
+  bool RoomForLink(bool sideRow) const;
+  // Inserts or removes the link's side-table row for `kind` along `unit` (dims values).
+  void SetSideRow(int link, bool oriented, const S* unit);
   // Index in the side table of `link` (tangential, normal and table links), or -1.
   int SideIndex(int link) const;
 
@@ -288,6 +317,7 @@ class Model {
   // Scratch for the multi-stage integrators.
   std::vector<S> x0_, v0_, acc_, kx_, kv_;
 
+  bool scratchReserved_ = false;  // ReserveIntegratorScratch was called: growth keeps it
   int grabbed_ = -1;
   std::vector<S> grabTarget_;
   std::vector<S> grabFrom_;  // where the held mass was put at the last tick

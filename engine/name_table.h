@@ -44,6 +44,30 @@ class NameTable {
     }
   }
   const std::string& Name(std::uint32_t id) const { return names_[id]; }
+  std::uint32_t Count() const { return static_cast<std::uint32_t>(names_.size()); }
+  std::size_t Capacity() const { return names_.capacity(); }
+
+  // Room for `count` names in all, so that Adopt within it does not allocate.
+  void Reserve(std::size_t count) {
+    names_.reserve(count);
+    if ((count + 1) * 2 > slots_.size()) {
+      std::size_t size = slots_.empty() ? 16 : slots_.size();
+      while ((count + 1) * 2 > size) size *= 2;
+      slots_.assign(size, kNone);
+      for (std::uint32_t id = 1; id < names_.size(); ++id) Insert(id);
+    }
+  }
+  // Takes `name` as id `id` by moving it in: no allocation within the reserved room. True
+  // when the table holds `name` at `id` afterwards; false (nothing changed) otherwise.
+  bool Adopt(std::string& name, std::uint32_t id) noexcept {
+    if (id < names_.size()) return names_[id] == name;
+    if (id != names_.size() || names_.size() >= names_.capacity() ||
+        (names_.size() + 1) * 2 > slots_.size() || Find(name) != kNone)
+      return false;
+    names_.push_back(std::move(name));
+    Insert(id);
+    return true;
+  }
 
   size_t MemoryBytes() const {
     size_t bytes = names_.capacity() * sizeof(std::string) + slots_.capacity() * 4;

@@ -9,7 +9,6 @@ add_library(msd_instruments STATIC
   physics.cpp
   voices.cpp
   scene_player.cpp
-  msd_edit.cpp
 )
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_instruments PUBLIC msd_engine msd_synth msd_synth_io PRIVATE PkgConfig::TOMLPP)

@@ -2,7 +2,7 @@
 
 #include "engine/descriptors.h"
 #include "engine/stability.h"
-#include "instruments/msd_edit.h"
+#include "instruments/msd_script.h"
 #include "instruments/scene_model.h"
 #include "instruments/snapshot_fill.h"
 
@@ -14,19 +14,28 @@ template <typename S>
 class PhysicsOf final : public Physics {
  public:
   explicit PhysicsOf(const SceneDef& def)
-      : model_(BuildSceneModel<S>(def, def.integrator, def.substeps)),
-        script_(def.script ? &*def.script : nullptr) {
-    // Room for every mass and link a scheduled message may name, so only creation messages
-    // allocate when they run (on the audio thread, live).
-    if (script_)
-      schedule_.emplace(*script_, std::max(model_.MassCapacity(), model_.LinkCapacity()) + 64);
+      : model_(BuildSceneModel<S>(def, def.integrator, def.substeps)) {
+    // The schedule is resolved for this model by a dry run, which also reserves the room
+    // its creations need, plus the scene's room for live ones: nothing it runs allocates.
+    static const MsdScript kNoScript;
+    schedule_ = std::make_shared<MsdSchedule>(def.script ? *def.script : kNoScript, model_,
+                                              def.reserveMasses, def.reserveLinks);
     model_.PreparePlan();  // not on the audio thread's first tick
+    initial_ = std::make_shared<const Model<S>>(model_);
     point_.resize(def.dims);
+  }
+  PhysicsOf(const PhysicsOf& live)
+      : model_(live.model_),
+        initial_(live.initial_),
+        schedule_(live.schedule_),
+        cursor_(live.cursor_),
+        point_(live.point_) {
+    model_.ReserveCapacity(live.model_.Capacities());
   }
 
   int Dims() const override { return model_.Dims(); }
   void BeforeTick(std::int64_t tick) override {
-    if (schedule_) schedule_->Before(model_, tick);
+    schedule_->RunBefore(model_, tick, counters_, nullptr, [this] { Reset(); });
   }
   void Step() override { model_.Step(); }
   void SetIntegrator(IntegratorKind kind, int substeps) override {
@@ -109,9 +118,36 @@ class PhysicsOf final : public Physics {
   void Release() override { model_.Release(); }
   std::uint64_t GuardEvents() const override { return model_.GuardEvents(); }
   std::unique_ptr<Physics> Clone() const override { return std::make_unique<PhysicsOf>(*this); }
+  std::unique_ptr<Physics> CloneAtLoad() const override {
+    auto copy = std::make_unique<PhysicsOf>(*this);
+    copy->model_ = *initial_;
+    copy->model_.ReserveCapacity(model_.Capacities());
+    copy->cursor_ = 0;
+    return copy;
+  }
 
-  void ResolveEdit(const std::string& message, std::vector<EditOp>& ops) const override {
-    ResolveMsdEdit(model_, message, ops);
+  void Apply(MsdProgram& program) noexcept override {
+    for (const MsdOp& op : program.ops) {
+      const MsdResult r = ApplyMsdOp(model_, op, program.names, nullptr);
+      if (r == MsdResult::kReset) Reset();
+      counters_.Count(r);
+    }
+  }
+  void Reset() noexcept override {
+    // Assigned within capacity: every array of the model at load is at most as large as the
+    // live one's (names, elements and plan only grow from load), so nothing allocates.
+    model_ = *initial_;
+  }
+  const MsdCounters& MessageCounters() const override { return counters_; }
+
+  void Resolve(const std::string& message, MsdProgram& program) override {
+    ResolveMsdMessage(model_, ParseMsdText(message, model_.Dims()), program);
+  }
+  void CatchUp(std::int64_t tick) override {
+    schedule_->RunOnCopy(model_, cursor_, tick, [this] { Reset(); });
+  }
+  bool ScheduleChangesStructure(std::int64_t from, std::int64_t to) const override {
+    return schedule_->StructuralBetween(from, to);
   }
   void CompilePlan(TickPlan& plan, std::size_t linkCapacity,
                    std::size_t massCapacity) const override {
@@ -119,55 +155,7 @@ class PhysicsOf final : public Physics {
   }
   std::size_t LinkCapacity() const override { return model_.LinkCapacity(); }
   std::size_t MassCapacity() const override { return model_.MassCapacity(); }
-
-  void ApplyEdit(const std::vector<EditOp>& ops, void* sideTable) override {
-    bool swapped = false;
-    for (const EditOp& op : ops) {
-      const S v = static_cast<S>(op.value);
-      switch (op.kind) {
-        case EditOp::Kind::kSetLinkKind: {
-          const auto kind = static_cast<LinkKind>(static_cast<int>(op.value));
-          if (!sideTable) {
-            model_.SetLinkKind(op.index, kind,
-                               std::span<const double>(op.direction.data(), model_.Dims()));
-            break;
-          }
-          if (!swapped)  // the copy's table holds every op's row already
-            model_.SwapSideTable(*static_cast<typename Model<S>::SideTable*>(sideTable));
-          swapped = true;
-          model_.SetLinkKindFromSideTable(op.index, kind);
-          break;
-        }
-        case EditOp::Kind::kSetPower:
-          model_.SetPower(op.index, v);
-          break;
-        case EditOp::Kind::kSetMinLength:
-          model_.SetMinLength(op.index, v);
-          break;
-        case EditOp::Kind::kSetMaxLength:
-          model_.SetMaxLength(op.index, v);
-          break;
-        case EditOp::Kind::kSetGroundDamping:
-          model_.SetGroundDamping(op.index, v);
-          break;
-        case EditOp::Kind::kSetMobile:
-          model_.SetMobile(op.index, op.value != 0.0);
-          break;
-        case EditOp::Kind::kDeleteMass:
-          model_.DeleteMass(op.index);
-          break;
-        case EditOp::Kind::kDeleteLink:
-          model_.DeleteLink(op.index);
-          break;
-      }
-    }
-  }
   bool InstallPlan(TickPlan& plan) override { return model_.InstallPlan(plan); }
-  std::shared_ptr<void> CopySideTable() const override {
-    auto table = std::make_shared<typename Model<S>::SideTable>();
-    model_.CopySideTable(*table);
-    return table;
-  }
 
   std::vector<std::string> StabilityWarnings() const override {
     std::vector<std::string> out;
@@ -188,8 +176,12 @@ class PhysicsOf final : public Physics {
   }
 
   Model<S> model_;
-  const MsdScript* script_;
-  std::optional<MsdSchedule> schedule_;
+  std::shared_ptr<const Model<S>> initial_;  // the state at load, for reset
+  // The script's `at` ops, resolved at load. The live model runs them through the
+  // schedule's own cursor; a copy (the control thread's) follows through cursor_.
+  std::shared_ptr<MsdSchedule> schedule_;
+  std::size_t cursor_ = 0;
+  MsdCounters counters_;
   std::vector<S> point_;
 };
 

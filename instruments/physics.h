@@ -1,13 +1,13 @@
 // The scene's model behind one interface, in float or double (the scene chooses).
-// Called at control rate from the audio thread: nothing here allocates, except the
-// scheduled messages of an included msd script (meant for offline renders).
+// Called at control rate from the audio thread: nothing here allocates, parses or throws,
+// except where a comment says "off the audio thread".
 #pragma once
 
 #include <memory>
 #include <span>
 
+#include "engine/msd_program.h"
 #include "instruments/scene.h"
-#include "instruments/scene_edit.h"
 #include "instruments/scene_snapshot.h"
 
 namespace msd {
@@ -16,7 +16,8 @@ class Physics {
  public:
   virtual ~Physics() = default;
   virtual int Dims() const = 0;
-  virtual void BeforeTick(std::int64_t tick) = 0;  // scheduled script messages
+  // The script's `at` ops due before step `tick` (counted in MessageCounters()).
+  virtual void BeforeTick(std::int64_t tick) = 0;
   virtual void Step() = 0;
   // Audio thread when IntegratorScratchReserved() (no allocation); otherwise off it.
   virtual void SetIntegrator(IntegratorKind kind, int substeps) = 0;
@@ -35,22 +36,27 @@ class Physics {
   virtual std::uint64_t GuardEvents() const = 0;
   virtual std::vector<std::string> StabilityWarnings() const = 0;  // off the audio thread
 
-  // Structural edits (scene_edit.h). Off the audio thread: a copy, and an msd message
-  // (setLMin, setLMax, setD2, setPow, setFixed, setMobile, deleteMass, deleteLink,
-  // setLinkKind) resolved to index-based operations against this model. Throws ScriptError.
+  // Typed msd messages (engine/msd_program.h). Apply runs a program on this model: the live
+  // one on the audio thread (no allocation), or the control thread's copy. `reset` puts the
+  // model back to its state at load (a copy kept at load, assigned within capacity).
+  virtual void Apply(MsdProgram& program) noexcept = 0;
+  virtual void Reset() noexcept = 0;
+  virtual const MsdCounters& MessageCounters() const = 0;
+
+  // The control thread's copy (off the audio thread). Clone copies this model with its room,
+  // so ops refused here for want of room are refused live too. Resolve parses and resolves
+  // one message against this model (ScriptError "FIELD: problem"; it may intern a new name).
+  // CatchUp runs the schedule's ops of the ticks before `tick` on the copy.
   virtual std::unique_ptr<Physics> Clone() const = 0;
-  virtual void ResolveEdit(const std::string& message, std::vector<EditOp>& ops) const = 0;
+  virtual std::unique_ptr<Physics> CloneAtLoad() const = 0;  // the state at load, same room
+  virtual void Resolve(const std::string& message, MsdProgram& program) = 0;
+  virtual void CatchUp(std::int64_t tick) = 0;
+  virtual bool ScheduleChangesStructure(std::int64_t from, std::int64_t to) const = 0;
   virtual void CompilePlan(TickPlan& plan, std::size_t linkCapacity,
                            std::size_t massCapacity) const = 0;
   virtual std::size_t LinkCapacity() const = 0;
   virtual std::size_t MassCapacity() const = 0;
-  // Either thread that owns this model. On the live one (the audio thread, no allocation)
-  // `sideTable` is the SceneEdit's: kSetLinkKind swaps it in instead of building one. Without
-  // it (the copy, off the audio thread) kSetLinkKind builds the new side table.
-  virtual void ApplyEdit(const std::vector<EditOp>& ops, void* sideTable = nullptr) = 0;
-  // Off the audio thread: a copy of the side table (a Model<S>::SideTable) for a SceneEdit.
-  virtual std::shared_ptr<void> CopySideTable() const = 0;
-  virtual bool InstallPlan(TickPlan& plan) = 0;
+  virtual bool InstallPlan(TickPlan& plan) = 0;  // audio thread: no allocation
   // Copies the state into `out` within its capacity; `colourById` is indexed by creation
   // number. No allocation (the audio thread may call it).
   virtual void Snapshot(SceneSnapshot& out, std::span<const float> colourById) const = 0;

@@ -127,10 +127,12 @@ struct SceneDef {
   std::string file;  // where it came from
   int dims = 2;
   double tickRate = 200.0;  // ticks per second
+  bool externalClock = false;  // tick_rate = "external": a tick per `bang` only
   int ticksEvery = 0;       // if > 0: a tick every N samples instead of tickRate
   IntegratorKind integrator = IntegratorKind::kMsd;
   int substeps = 1;
   bool doublePrecision = true;
+  int reserveMasses = 64, reserveLinks = 256;  // room for live creations (edit, OSC)
   int channels = 1;
   float gain = 0.5f;
   double defaultSeconds = 10.0;

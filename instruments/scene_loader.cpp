@@ -8,6 +8,7 @@
 #include "engine/integrator_names.h"
 #include "engine/tuning.h"
 #include "instruments/generators.h"
+#include "engine/msd_program.h"
 #include "instruments/scene.h"
 #include "instruments/toml_fields.h"
 
@@ -17,30 +18,40 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Masses created so far, for resolving references by creation number or name.
+// Masses created so far, mirrored in a scratch model, so that references resolve through the
+// one resolver of the msd messages (engine/msd_program.h): a creation number, or a name that
+// stands for every mass carrying it.
 struct MassTable {
-  std::vector<std::string> names;  // by creation number
-  std::vector<double> mass;
+  std::optional<Model<double>> mirror;  // made once dims is known
 
-  // A reference: an integer creation number, or a name that stands for every mass with it.
+  void Add(const TomlFields& f, const char* key, const MassDef& m) {
+    try {
+      mirror->AddMass(m);
+    } catch (const std::invalid_argument& e) {
+      f.Fail(key, e.what());
+    }
+  }
+  double Mass(int id) const { return mirror->Mass(mirror->MassIndexOfId(id)); }
+
   std::vector<int> Resolve(const TomlFields& f, const std::string& key) const {
     const toml::node* n = f.Node(key);
     if (!n) f.Fail(key, "is required");
     std::vector<int> out;
     auto one = [&](const toml::node& e) {
+      MsdRef ref;
       if (e.is_integer()) {
         const long long id = e.value<long long>().value();
-        if (id < 0 || id >= static_cast<long long>(names.size()))
-          f.Fail(key, "no mass has creation number " + std::to_string(id));
-        out.push_back(static_cast<int>(id));
+        if (id < 0 || id > INT32_MAX) f.Fail(key, "no mass has creation number " + std::to_string(id));
+        ref.id = static_cast<int>(id);
       } else if (e.is_string()) {
-        const std::string name = e.value<std::string>().value();
-        const size_t before = out.size();
-        for (size_t i = 0; i < names.size(); ++i)
-          if (names[i] == name) out.push_back(static_cast<int>(i));
-        if (out.size() == before) f.Fail(key, "no mass is named '" + name + "'");
+        ref.name = e.value<std::string>().value();
       } else {
         f.Fail(key, "must be a creation number or a name");
+      }
+      try {
+        ResolveIds(*mirror, ref, false, key.c_str(), out);
+      } catch (const ScriptError& err) {
+        f.Fail(key, std::string(err.what()).substr(key.size() + 2));  // less "KEY: "
       }
     };
     if (const toml::array* a = n->as_array())
@@ -157,6 +168,7 @@ class Loader {
               "gesture", "render"});
     def_.file = file_;
     ReadSceneAndModel();
+    masses_.mirror.emplace(def_.dims);
     ForEachTable(root_, file_, "mass",
                  [&](const TomlFields& f, const toml::table&) { ReadMass(f); });
     ForEachTable(root_, file_, "generate",
@@ -201,9 +213,20 @@ class Loader {
     const toml::table* m = Sub("model");
     if (!m) throw ScriptError(file_ + ":1: model: a scene needs a [model] table");
     TomlFields f(*m, file_, "model");
-    f.Only({"dims", "tick_rate", "ticks_every", "integrator", "substeps", "precision", "script"});
+    f.Only({"dims", "tick_rate", "ticks_every", "integrator", "substeps", "precision", "script",
+            "reserve_masses", "reserve_links"});
     def_.dims = static_cast<int>(f.Integer("dims", 2, 1, kMaxDims));
-    def_.tickRate = f.Number("tick_rate", 200.0, 1.0, 192000.0);
+    // "external": the model ticks on `bang` only (msd's clock, §4.5.2).
+    if (f.Has("tick_rate") && f.Node("tick_rate")->is_string()) {
+      if (f.String("tick_rate") != "external")
+        f.Fail("tick_rate", "'" + f.String("tick_rate") + "' is not a number of Hz or \"external\"");
+      def_.externalClock = true;
+    } else {
+      def_.tickRate = f.Number("tick_rate", 200.0, 1.0, 192000.0);
+    }
+    // Room for live creations (edit, OSC) beyond what the scene and its schedule need.
+    def_.reserveMasses = static_cast<int>(f.Integer("reserve_masses", def_.reserveMasses, 0, 1 << 24));
+    def_.reserveLinks = static_cast<int>(f.Integer("reserve_links", def_.reserveLinks, 0, 1 << 24));
     def_.ticksEvery = static_cast<int>(f.Integer("ticks_every", 0, 0, 1 << 20));
     const std::string integ = f.String("integrator", "msd");
     const auto kind = ParseIntegrator(integ);
@@ -225,9 +248,8 @@ class Loader {
     }
   }
 
-  int AddMass(MassDef m) {
-    masses_.names.push_back(m.name);
-    masses_.mass.push_back(m.mass);
+  int AddMass(const TomlFields& f, const char* key, MassDef m) {
+    masses_.Add(f, key, m);
     def_.masses.push_back(std::move(m));
     return static_cast<int>(def_.masses.size()) - 1;
   }
@@ -240,7 +262,7 @@ class Loader {
     if (!(m.mass > 0)) f.Fail("mass", "must be > 0");
     m.mobile = f.Bool("mobile", true);
     m.position = Vector(f, "position", def_.dims);
-    AddMass(std::move(m));
+    AddMass(f, "position", std::move(m));
   }
 
   void ReadGenerator(const TomlFields& f, const toml::table& t) {
@@ -288,7 +310,7 @@ class Loader {
     }
     const int first = static_cast<int>(def_.masses.size());
     GeneratedStructure s = Generate(g, def_.dims, first);
-    for (auto& m : s.masses) AddMass(std::move(m));
+    for (auto& m : s.masses) AddMass(f, "type", std::move(m));
     for (auto& l : s.links) def_.links.push_back(std::move(l));
   }
 
@@ -311,7 +333,7 @@ class Loader {
     const bool perAxis = f.Bool("per_axis", false);
     if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
       f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");
-    ReadLinkParams(f, def, masses_.mass[b[0]], def_.tickRate);
+    ReadLinkParams(f, def, masses_.Mass(b[0]), def_.tickRate);
     if (def.kind == LinkKind::kTable) {
       const std::string path = Relative(file_, f.String("table"));
       try {
@@ -366,15 +388,8 @@ class Loader {
       throw ScriptError(file_ + ":" + std::to_string(scriptLine_) + ": model.script: '" +
                         scriptPath_ + "' is " + std::to_string(script.dims) +
                         "-D but the scene is " + std::to_string(def_.dims) + "-D");
-    // The script's masses come after the scene's own; mirror them for references.
-    Model<double> scratch(def_.dims);
-    for (const auto& m : def_.masses) scratch.AddMass(m);
-    const int before = scratch.MassCount();
-    for (const auto& m : script.atLoad) ApplyMsdMessage(scratch, m, script.file);
-    for (int i = before; i < scratch.MassCount(); ++i) {
-      masses_.names.push_back(scratch.MassName(i));
-      masses_.mass.push_back(scratch.Mass(i));
-    }
+    // The script's masses come after the scene's own; the mirror takes them for references.
+    ApplyAtLoad(*masses_.mirror, script);
     def_.script = std::move(script);
   }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "engine/model.h"
+#include "instruments/msd_script.h"
 #include "instruments/scene.h"
 
 namespace msd {
@@ -17,8 +18,7 @@ Model<S> BuildSceneModel(const SceneDef& def, IntegratorKind integrator, int sub
     model.SetWallMin(a, static_cast<S>(def.wallMin[a]));
     model.SetWallMax(a, static_cast<S>(def.wallMax[a]));
   }
-  if (def.script)
-    for (const auto& m : def.script->atLoad) ApplyMsdMessage(model, m, def.script->file);
+  if (def.script) ApplyAtLoad(model, *def.script);
   return model;
 }
 

@@ -35,15 +35,7 @@ struct ScenePlayer::Impl {
     hand.resize(def.dims);
     throwTo.resize(def.dims);
     BuildDisplayTables();
-    if (def.script) {
-      std::size_t creations = 0;
-      for (const MsdMessage& m : def.script->scheduled) creations += MsdMessageAllocates(m);
-      if (creations > 0)
-        warnings.push_back(std::to_string(creations) + " scheduled 'at' messages of " +
-                           def.script->file +
-                           " create masses or links, which allocates on the audio thread: fine"
-                           " offline, not for live play");
-    }
+    if (def.externalClock) nextTickSample = kNever;
   }
 
   // Colour keys (fig. 5.3: red to white along the partials) and link groups, for display.
@@ -83,6 +75,11 @@ struct ScenePlayer::Impl {
   void SetTickRate(double hz) {
     if (!std::isfinite(hz)) return;
     hz = std::clamp(hz, 1.0, sampleRate);
+    if (def.externalClock) {  // the clock is `bang`: only the voices' glide follows
+      tickRate = hz;
+      voices.SetGlide(static_cast<float>(1.0 / hz));
+      return;
+    }
     const std::int64_t next = std::max(nextTickSample, sampleClock);
     ticksEvery = 0;
     tickRate = hz;
@@ -129,7 +126,11 @@ struct ScenePlayer::Impl {
     physics->Step();
     MapToVoices();
     ++ticks;
-    nextTickSample = TickSample(ticks);
+    publishedTicks.store(ticks, std::memory_order_release);
+    if (def.externalClock)  // msd's clock: one tick a `bang`, each on the next sample
+      nextTickSample = bangs > 0 ? (--bangs, sampleClock) : kNever;
+    else
+      nextTickSample = TickSample(ticks);
     if (observer) observer(*owner);
   }
 
@@ -250,14 +251,74 @@ struct ScenePlayer::Impl {
   double sampleRate;
   int maxBlockFrames;
   std::unique_ptr<Physics> physics;
-  // Structural edits (scene_edit.h): the control thread's copy of the model, the live
-  // model's capacities at load, and the slots where the audio thread leaves used edits.
+  // msd messages while playing (scene_edit.h). The control thread's copy of the model
+  // follows every structural change of the live one in the live order: the schedule's ops
+  // up to the tick the audio thread published, and each edit at the tick the audio thread
+  // stamped on it. An edit the copy ran before a scheduled structural op that the live model
+  // ran first makes the copy rebuild from the state at load (Resync). Control thread only,
+  // except publishedTicks and the edits' appliedAt.
+  struct Pending {
+    SceneEdit* edit;  // owned here until the audio thread has stamped it
+    MsdProgram ops;   // a copy, for rebuilding the copy of the model
+  };
+  struct Logged {
+    MsdProgram ops;
+    std::int64_t at;  // ticks done when the live model ran it
+  };
   std::unique_ptr<Physics> shadow = physics->Clone();
   const std::size_t linkCapacity = physics->LinkCapacity();
   const std::size_t massCapacity = physics->MassCapacity();
-  std::array<std::atomic<SceneEdit*>, ScenePlayer::kMaxEditsInFlight> usedEdits{};
-  int editsInFlight = 0;                               // control thread
+  std::vector<Pending> inFlight;
+  std::vector<Logged> log;
+  std::int64_t shadowTick = 0;
+  std::uint64_t resyncs = 0;
+  std::atomic<std::int64_t> publishedTicks{0};
   std::uint64_t editsInstalled = 0, editsRebuilt = 0;  // audio thread
+
+  void ApplyCopyOf(const MsdProgram& ops) {
+    MsdProgram copy = ops;  // the copy of the model may take (move) its new names
+    shadow->Apply(copy);
+  }
+  // The copy of the model rebuilt from the state at load, in the live order.
+  void Resync() {
+    shadow = shadow->CloneAtLoad();
+    for (const Logged& l : log) {
+      shadow->CatchUp(l.at);
+      ApplyCopyOf(l.ops);
+    }
+    for (const Pending& p : inFlight) {
+      shadow->CatchUp(p.edit->preparedAt);
+      ApplyCopyOf(p.ops);
+    }
+    shadow->CatchUp(shadowTick);
+    ++resyncs;
+  }
+  // Takes in the edits the audio thread ran (in the order posted), then catches the copy up
+  // with the ticks the live model has run.
+  void SyncCopy() {
+    bool diverged = false;
+    std::size_t done = 0;
+    for (; done < inFlight.size(); ++done) {
+      SceneEdit* e = inFlight[done].edit;
+      const std::int64_t at = e->appliedAt.load(std::memory_order_acquire);
+      if (at == -1) break;  // not run yet; nor are the ones posted after it
+      if (at >= 0) {
+        diverged |= shadow->ScheduleChangesStructure(e->preparedAt, at);
+        log.push_back({std::move(inFlight[done].ops), at});
+      } else {
+        diverged = true;  // not run on this player (kNotRun): the copy must forget it
+      }
+      delete e;
+    }
+    inFlight.erase(inFlight.begin(), inFlight.begin() + static_cast<std::ptrdiff_t>(done));
+    shadowTick = std::max(shadowTick, publishedTicks.load(std::memory_order_acquire));
+    if (diverged) Resync();
+    shadow->CatchUp(shadowTick);
+  }
+
+  static constexpr std::int64_t kNotRun = -2;  // SceneEdit::appliedAt of a foreign edit
+  static constexpr std::int64_t kNever = INT64_MAX;
+  int bangs = 0;  // audio thread: bangs waiting for their tick (external clock)
   Voices voices;
   std::vector<std::string> warnings;
   const ScenePlayer* owner = nullptr;
@@ -289,39 +350,66 @@ ScenePlayer::ScenePlayer(std::shared_ptr<const Scene> scene, double sampleRate, 
 }
 
 ScenePlayer::~ScenePlayer() {
-  CollectEdits();
+  // The audio thread has let go of this player, and ran every edit posted to it before it
+  // did (commands and player swaps share one queue), so every packet can be freed.
+  for (const auto& pending : impl_->inFlight) delete pending.edit;
 }
 
 SceneEdit* ScenePlayer::PrepareEdit(const std::string& message) {
   Impl& p = *impl_;
-  if (p.editsInFlight >= kMaxEditsInFlight) CollectEdits();
-  if (p.editsInFlight >= kMaxEditsInFlight)
+  p.SyncCopy();
+  if (p.inFlight.size() >= static_cast<std::size_t>(kMaxEditsInFlight))
     throw ScriptError("edit: queue: " + std::to_string(kMaxEditsInFlight) +
                       " edits wait for the audio thread");
   auto e = std::make_unique<SceneEdit>();
   e->owner = this;
-  p.shadow->ResolveEdit(message, e->ops);  // throws before the copy changes
-  p.shadow->ApplyEdit(e->ops);
-  for (const EditOp& op : e->ops)
-    if (op.kind == EditOp::Kind::kSetLinkKind) {
-      e->sideTable = p.shadow->CopySideTable();
-      break;
-    }
+  try {
+    p.shadow->Resolve(message, e->program);  // throws before the copy changes
+  } catch (const ScriptError& err) {
+    throw ScriptError(std::string("edit: ") + err.what());
+  }
+  MsdProgram logged = e->program;
+  const MsdCounters before = p.shadow->MessageCounters();
+  p.shadow->Apply(e->program);
+  const MsdCounters after = p.shadow->MessageCounters();
+  if (after.noRoom != before.noRoom || after.missing != before.missing) {
+    p.Resync();  // the copy forgets what it did of it
+    throw ScriptError(
+        "edit: room: the scene's reserved room is used up (raise [model] reserve_masses or "
+        "reserve_links)");
+  }
   p.shadow->CompilePlan(e->plan, p.linkCapacity, p.massCapacity);
-  ++p.editsInFlight;
+  e->preparedAt = p.shadowTick;
+  p.inFlight.push_back({e.get(), std::move(logged)});
   return e.release();
 }
 
-int ScenePlayer::CollectEdits() {
+void ScenePlayer::CancelEdit(SceneEdit* edit) {
   Impl& p = *impl_;
-  int n = 0;
-  for (auto& slot : p.usedEdits)
-    if (SceneEdit* e = slot.exchange(nullptr, std::memory_order_acq_rel)) {
-      if (e->owner == this) --p.editsInFlight;
-      delete e;
-      ++n;
-    }
-  return n;
+  auto it = std::find_if(p.inFlight.begin(), p.inFlight.end(),
+                         [edit](const Impl::Pending& q) { return q.edit == edit; });
+  if (it == p.inFlight.end()) return;
+  p.inFlight.erase(it);
+  delete edit;
+  p.Resync();
+}
+
+bool ScenePlayer::SubmitEdit(const std::string& message,
+                             const std::function<bool(const SceneCommand&)>& post) {
+  SceneEdit* e = PrepareEdit(message);
+  if (post(SceneCommand::Edit{e})) return true;
+  CancelEdit(e);
+  return false;
+}
+
+int ScenePlayer::CollectEdits() {
+  const std::size_t before = impl_->inFlight.size();
+  impl_->SyncCopy();
+  return static_cast<int>(before - impl_->inFlight.size());
+}
+
+std::uint64_t ScenePlayer::CopyResyncs() const {
+  return impl_->resyncs;
 }
 
 std::uint64_t ScenePlayer::EditsInstalled() const {
@@ -384,7 +472,8 @@ void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> ou
     }
     std::int64_t end = frames;
     if (next < midi.size()) end = std::min<std::int64_t>(end, midi[next].frame);
-    end = std::min<std::int64_t>(end, pos + (p.nextTickSample - p.sampleClock));
+    const std::int64_t untilTick = p.nextTickSample - p.sampleClock;  // kNever: no overflow
+    if (untilTick < end - pos) end = pos + untilTick;
     end = std::min<std::int64_t>(end, pos + p.maxBlockFrames);
     const int n = static_cast<int>(end - pos);
     p.Render(out.data() + static_cast<size_t>(pos) * ch, n);
@@ -398,83 +487,83 @@ void ScenePlayer::Apply(const SceneCommand& c) {
   Impl& p = *impl_;
   const int dims = p.def.dims;
   // The command's point on its axes; the other axes stay where the hand holds the mass.
-  auto onAxes = [&](const float* v, std::vector<double>& into) {
+  auto onAxes = [&](const SceneCommand::Point& pt, const float* v, std::vector<double>& into) {
     for (int i = 0; i < 3; ++i)
-      if (c.axes[i] >= 0 && c.axes[i] < dims) into[c.axes[i]] = v[i];
+      if (pt.axes[i] >= 0 && pt.axes[i] < dims) into[pt.axes[i]] = v[i];
   };
-  switch (c.kind) {
-    case SceneCommand::Kind::kControlChange:
-      p.ControlChange(c.cc, c.value);
-      break;
-    case SceneCommand::Kind::kSetTonic:
-      for (size_t v = 0; v < p.def.voices.size(); ++v)
-        p.voices.SetTonic(static_cast<int>(v), c.value);
-      break;
-    case SceneCommand::Kind::kGrab:
-      p.throwPending = false;
-      if (c.mass >= 0) {
-        for (int a = 0; a < dims; ++a) p.hand[a] = p.physics->MassValue(c.mass, a, 0);
-        onAxes(c.point, p.hand);
-        p.physics->Grab(c.mass);
-        p.physics->MoveGrab(p.hand.data());
-      } else {
-        std::fill(p.hand.begin(), p.hand.end(), 0.0);
-        onAxes(c.point, p.hand);
-        p.physics->GrabAt(p.hand.data());
-      }
-      break;
-    case SceneCommand::Kind::kMoveGrab:
-      onAxes(c.point, p.hand);
+  if (const auto* cc = c.As<SceneCommand::ControlChange>()) {
+    p.ControlChange(cc->cc, cc->value);
+  } else if (const auto* t = c.As<SceneCommand::SetTonic>()) {
+    for (size_t v = 0; v < p.def.voices.size(); ++v)
+      p.voices.SetTonic(static_cast<int>(v), t->note);
+  } else if (const auto* g = c.As<SceneCommand::Grab>()) {
+    p.throwPending = false;
+    if (g->mass >= 0) {
+      for (int a = 0; a < dims; ++a) p.hand[a] = p.physics->MassValue(g->mass, a, 0);
+      onAxes(g->point, g->point.at, p.hand);
+      p.physics->Grab(g->mass);
       p.physics->MoveGrab(p.hand.data());
-      break;
-    case SceneCommand::Kind::kRelease:
-      p.throwPending = false;
-      p.physics->Release();
-      break;
-    case SceneCommand::Kind::kThrow: {
-      onAxes(c.point, p.hand);
-      p.physics->MoveGrab(p.hand.data());
-      p.throwTo = p.hand;  // same size: no allocation
-      const double perTick = 1.0 / p.TickRateHz();
-      for (int i = 0; i < 3; ++i)
-        if (c.axes[i] >= 0 && c.axes[i] < dims) p.throwTo[c.axes[i]] += c.speed[i] * perTick;
-      p.throwPending = true;
-      break;
+    } else {
+      std::fill(p.hand.begin(), p.hand.end(), 0.0);
+      onAxes(g->point, g->point.at, p.hand);
+      p.physics->GrabAt(p.hand.data());
     }
-    case SceneCommand::Kind::kSetTickRate:
-      p.SetTickRate(c.value);
-      break;
-    case SceneCommand::Kind::kSetIntegrator:
-      p.SetIntegrator(c.mass, c.cc);
-      break;
-    case SceneCommand::Kind::kEdit:
-      if (SceneEdit* e = c.edit) {
-        if (e->owner == this) {  // prepared on this player's copy of the model
-          p.physics->ApplyEdit(e->ops, e->sideTable.get());
-          e->installed = p.physics->InstallPlan(e->plan);
-          ++(e->installed ? p.editsInstalled : p.editsRebuilt);
-        }
-        // Back to the control thread, which frees it (CollectEdits). At most
-        // kMaxEditsInFlight of this player's edits are out, so a slot is free.
-        for (auto& slot : p.usedEdits) {
-          SceneEdit* empty = nullptr;
-          if (slot.compare_exchange_strong(empty, e, std::memory_order_acq_rel)) break;
-        }
+  } else if (const auto* m = c.As<SceneCommand::MoveGrab>()) {
+    onAxes(m->point, m->point.at, p.hand);
+    p.physics->MoveGrab(p.hand.data());
+  } else if (c.As<SceneCommand::Release>()) {
+    p.throwPending = false;
+    p.physics->Release();
+  } else if (const auto* th = c.As<SceneCommand::Throw>()) {
+    onAxes(th->point, th->point.at, p.hand);
+    p.physics->MoveGrab(p.hand.data());
+    p.throwTo = p.hand;  // same size: no allocation
+    const double perTick = 1.0 / p.TickRateHz();
+    for (int i = 0; i < 3; ++i)
+      if (th->point.axes[i] >= 0 && th->point.axes[i] < dims)
+        p.throwTo[th->point.axes[i]] += th->speed[i] * perTick;
+    p.throwPending = true;
+  } else if (const auto* r = c.As<SceneCommand::SetTickRate>()) {
+    p.SetTickRate(r->hz);
+  } else if (const auto* in = c.As<SceneCommand::SetIntegrator>()) {
+    p.SetIntegrator(static_cast<int>(in->kind), in->substeps);
+  } else if (const auto* ed = c.As<SceneCommand::Edit>()) {
+    if (SceneEdit* e = ed->edit) {
+      if (e->owner == this) {  // prepared on this player's copy of the model
+        p.physics->Apply(e->program);
+        e->installed = p.physics->InstallPlan(e->plan);
+        ++(e->installed ? p.editsInstalled : p.editsRebuilt);
+        e->appliedAt.store(p.ticks,
+                           std::memory_order_release);  // the last touch: its owner frees it
+      } else {
+        e->appliedAt.store(Impl::kNotRun, std::memory_order_release);
       }
-      break;
-    case SceneCommand::Kind::kSetLinkGroup:
-      if (c.mass >= 0 && c.mass < static_cast<int>(p.linkGroups.size()) &&
-          c.cc <= static_cast<std::uint8_t>(CcParam::kRestLength))
-        for (int link : p.linkGroups[c.mass].links)
-          p.physics->SetLinkParam(static_cast<CcParam>(c.cc), link, c.value);
-      break;
+    }
+  } else if (const auto* lg = c.As<SceneCommand::SetLinkGroup>()) {
+    if (lg->group >= 0 && lg->group < static_cast<int>(p.linkGroups.size()) &&
+        lg->param <= CcParam::kRestLength)
+      for (int link : p.linkGroups[lg->group].links)
+        p.physics->SetLinkParam(lg->param, link, lg->value);
+  } else if (c.As<SceneCommand::Bang>()) {
+    // One tick at the next sample; with the model's own clock, an extra one.
+    if (p.nextTickSample == Impl::kNever)
+      p.nextTickSample = p.sampleClock;
+    else if (p.def.externalClock)
+      ++p.bangs;
+    else
+      p.Tick();
   }
 }
 
 SceneCounters ScenePlayer::Counters() const {
   const Impl& p = *impl_;
-  return {static_cast<std::uint64_t>(p.ticks), p.physics->GuardEvents(), p.sanitised, p.midiEvents,
-          p.refusedCommands};
+  const MsdCounters& m = p.physics->MessageCounters();
+  SceneCounters c{static_cast<std::uint64_t>(p.ticks), p.physics->GuardEvents(), p.sanitised,
+                  p.midiEvents, p.refusedCommands};
+  c.messagesApplied = m.applied;
+  c.messagesMissing = m.missing;
+  c.messagesNoRoom = m.noRoom;
+  return c;
 }
 
 IntegratorKind ScenePlayer::Integrator() const {

@@ -8,7 +8,10 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <variant>
 #include <vector>
+
+#include "engine/defs.h"
 
 #include "instruments/scene_snapshot.h"
 
@@ -22,30 +25,79 @@ struct MidiMessage {
 
 struct SceneEdit;  // instruments/scene_edit.h
 
-// A parameter change from another thread (terminal, GUI): plain, copied through an SPSC queue.
+enum class CcParam : std::uint8_t;  // instruments/scene.h
+
+// A change from another thread (terminal, GUI, OSC): plain data, copied through an SPSC
+// queue. Each kind carries its own payload (namespace scene_command, aliased in SceneCommand).
+namespace scene_command {
+// A point on up to three model axes (-1: unused); the other axes keep where the held mass was.
+struct Point {
+  float at[3] = {0, 0, 0};
+  std::int8_t axes[3] = {0, 1, 2};
+};
+struct ControlChange {
+  int cc = 0;       // behaves as that MIDI CC (0..127, kPitchBendCc, kAftertouchCc)
+  float value = 0;  // 0..127
+};
+struct SetTonic {
+  float note = 60;  // MIDI note, may be fractional
+};
+struct Grab {
+  int mass = -1;  // this mass (creation number), or -1: the one nearest the point
+  Point point;
+};
+struct MoveGrab {
+  Point point;
+};
+struct Release {};
+struct Throw {  // release with `speed`: the next tick moves the mass by speed/tickRate
+  Point point;
+  float speed[3] = {0, 0, 0};  // model units per second, on point.axes
+};
+struct SetLinkGroup {  // LinkGroups()[group]: `param` := value, model units
+  int group = 0;
+  CcParam param{};
+  float value = 0;
+};
+struct Edit {  // install an edit prepared by PrepareEdit; the player owns it from here on
+  SceneEdit* edit = nullptr;
+};
+struct SetTickRate {  // from the next tick (clamped to 1 Hz .. the sample rate)
+  double hz = 200;
+};
+struct SetIntegrator {  // refused (counted) for models too large to keep every
+                        // integrator's scratch (CanSwitchIntegrator)
+  IntegratorKind kind = IntegratorKind::kMsd;
+  int substeps = 1;  // 1..64
+};
+struct Bang {};  // one tick now: msd's clock (tick_rate = "external")
+}  // namespace scene_command
+
 struct SceneCommand {
-  enum class Kind : std::uint8_t {
-    kControlChange,
-    kSetTonic,
-    kGrab,
-    kMoveGrab,
-    kRelease,
-    kThrow,          // release with `speed`: the next tick moves the mass by speed/tickRate
-    kSetLinkGroup,   // LinkGroups()[mass]: parameter `cc` (a CcParam) := value, model units
-    kEdit,           // install `edit`, prepared by PrepareEdit
-    kSetTickRate,    // `value` Hz from the next tick (clamped to 1 Hz .. the sample rate)
-    kSetIntegrator,  // `mass` an IntegratorKind, `cc` substeps (1..64); refused for models
-                     // too large to keep every integrator's scratch (CanSwitchIntegrator)
-  };
-  Kind kind = Kind::kControlChange;
-  std::uint8_t cc = 0;              // kControlChange: behaves as that MIDI CC
-  float value = 0;                  // CC value 0..127, or tonic (MIDI note)
-  float point[3] = {0, 0, 0};       // kGrab / kMoveGrab / kThrow, on the model axes `axes`
-  int mass = -1;                    // kGrab: this mass (creation number), not the nearest to point
-  std::int8_t axes[3] = {0, 1, 2};  // the model axis of each point[] (-1: unused); other
-                                    // axes keep where the held mass was
-  float speed[3] = {0, 0, 0};       // kThrow: model units per second, on `axes`
-  SceneEdit* edit = nullptr;        // kEdit: owned by the player from here on
+  using Point = scene_command::Point;
+  using ControlChange = scene_command::ControlChange;
+  using SetTonic = scene_command::SetTonic;
+  using Grab = scene_command::Grab;
+  using MoveGrab = scene_command::MoveGrab;
+  using Release = scene_command::Release;
+  using Throw = scene_command::Throw;
+  using SetLinkGroup = scene_command::SetLinkGroup;
+  using Edit = scene_command::Edit;
+  using SetTickRate = scene_command::SetTickRate;
+  using SetIntegrator = scene_command::SetIntegrator;
+  using Bang = scene_command::Bang;
+
+  std::variant<ControlChange, SetTonic, Grab, MoveGrab, Release, Throw, SetLinkGroup, Edit,
+               SetTickRate, SetIntegrator, Bang>
+      payload;
+
+  SceneCommand() = default;
+  template <typename P>
+  SceneCommand(const P& p) : payload(p) {}  // NOLINT: a payload is a command
+  template <typename P>
+  const P* As() const {
+    return std::get_if<P>(&payload);
+  }
 };
 
 // Links that share a name, for the GUI's sliders; values as loaded, in model units.
@@ -61,7 +113,10 @@ struct SceneCounters {
   std::uint64_t guardEvents = 0;       // masses reset by the model's guard
   std::uint64_t samplesSanitised = 0;  // NaN/Inf replaced by 0 at the output
   std::uint64_t midiEvents = 0;
-  std::uint64_t commandsRefused = 0;  // kSetIntegrator out of range or not switchable
+  std::uint64_t commandsRefused = 0;  // SetIntegrator out of range or not switchable
+  // msd messages (scheduled, edited, commanded): applied, and counted no-ops whose mass or
+  // link no longer existed, or whose creation found no room reserved.
+  std::uint64_t messagesApplied = 0, messagesMissing = 0, messagesNoRoom = 0;
 };
 
 class Scene;  // the loaded definition (scene file or msd script)
@@ -82,19 +137,27 @@ class ScenePlayer {
   void Apply(const SceneCommand& command);  // audio thread only
   SceneCounters Counters() const;           // audio thread, or after it stopped
 
-  // Structural edits while playing (issue 6; instruments/scene_edit.h). Control thread, one
-  // thread at a time: resolves an msd message (setLMin, setLMax, setD2, setPow, setFixed,
-  // setMobile, deleteMass, deleteLink) on the player's own copy of the model, applies it
-  // there and compiles the tick plan; send the result in a SceneCommand{kEdit}. Throws
-  // ScriptError for a bad message, or when kMaxEditsInFlight edits wait to be collected.
+  // msd messages while playing (instruments/scene_edit.h): any message of the vocabulary
+  // (engine/msd_message.h), structural or not. Control thread, one thread at a time.
+  // PrepareEdit brings the player's copy of the model up to date with the live one,
+  // parses and resolves the message on it, applies it there and compiles the tick plan; send
+  // the result in a SceneCommand{Edit}. If the command cannot be posted, CancelEdit takes it
+  // back and the copy forgets it. Throws ScriptError "edit: FIELD: problem" for a bad
+  // message (the copy does not change), or when kMaxEditsInFlight edits wait.
   static constexpr int kMaxEditsInFlight = 16;
   SceneEdit* PrepareEdit(const std::string& message);
+  void CancelEdit(SceneEdit* edit);
+  // PrepareEdit, then post(command); CancelEdit when post returns false. Returns post's answer.
+  bool SubmitEdit(const std::string& message, const std::function<bool(const SceneCommand&)>& post);
   // Control thread: frees the edits the audio thread is done with; returns how many.
   int CollectEdits();
   // Edits installed with their off-thread plan, and those whose plan did not fit the live
   // structure (then the tick rebuilt it in place). Audio thread, or after it stopped.
   std::uint64_t EditsInstalled() const;
   std::uint64_t EditsRebuiltInPlace() const;
+  // How often the copy was rebuilt from the state at load because the live model ran a
+  // scheduled structural message before an edit that the copy had run after it (control thread).
+  std::uint64_t CopyResyncs() const;
 
   // Load-time warnings (stability of the scheme), one line each. Any thread, after construction.
   const std::vector<std::string>& Warnings() const;

@@ -16,6 +16,7 @@
 #include "app/gui/model_view.h"
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
+#include "instruments/scene.h"
 #include "render/png_io.h"
 
 namespace msd::gui {
@@ -113,7 +114,7 @@ struct Window::Impl {
   }
 
   // Mouse: grab the nearest mass under the pointer, drag it, throw it on release with the
-  // drag's speed over its last 60 ms (SceneCommand::kThrow; the engine moves it one tick at
+  // drag's speed over its last 60 ms (SceneCommand::Throw; the engine moves it one tick at
   // that speed and lets go, as msd grabMass).
   void Mouse(const SceneSnapshot& s) {
     const ImGuiIO& io = ImGui::GetIO();
@@ -135,10 +136,9 @@ struct Window::Impl {
         held = true;
         heldId = s.massId[best];
         heldDepth = view.Project(s, best).depth;
-        SceneCommand c;
-        c.kind = SceneCommand::Kind::kGrab;
+        SceneCommand::Grab c;
         c.mass = heldId;
-        view.Unproject(mp.x, mp.y, heldDepth, c.point, c.axes);
+        view.Unproject(mp.x, mp.y, heldDepth, c.point.at, c.point.axes);
         Post(c);
         // Model time is the recording's time (tick / tick rate): tests line the two up.
         std::fprintf(stderr, "msdsynth: gui: grab mass %d at %.3f s\n", heldId, s.Seconds());
@@ -148,9 +148,8 @@ struct Window::Impl {
       }
     } else if (held && leftDown) {
       if (mp.x != lastSent.x || mp.y != lastSent.y) {
-        SceneCommand c;
-        c.kind = SceneCommand::Kind::kMoveGrab;
-        view.Unproject(mp.x, mp.y, heldDepth, c.point, c.axes);
+        SceneCommand::MoveGrab c;
+        view.Unproject(mp.x, mp.y, heldDepth, c.point.at, c.point.axes);
         Post(c);
         lastSent = mp;
       }
@@ -158,9 +157,8 @@ struct Window::Impl {
       while (trail.size() > 2 && now - trail.front().t > 0.06) trail.pop_front();
     } else if (held) {
       held = false;
-      SceneCommand c;
-      c.kind = SceneCommand::Kind::kThrow;
-      view.Unproject(mp.x, mp.y, heldDepth, c.point, c.axes);
+      SceneCommand::Throw c;
+      view.Unproject(mp.x, mp.y, heldDepth, c.point.at, c.point.axes);
       trail.push_back({now, mp.x, mp.y});
       const Sample& a = trail.front();
       const double dt = now - a.t;
@@ -169,7 +167,7 @@ struct Window::Impl {
         std::int8_t axes[3];
         view.Unproject(a.x, a.y, heldDepth, from, axes);
         for (int i = 0; i < 3; ++i)
-          if (c.axes[i] >= 0) c.speed[i] = static_cast<float>((c.point[i] - from[i]) / dt);
+          if (c.point.axes[i] >= 0) c.speed[i] = static_cast<float>((c.point.at[i] - from[i]) / dt);
       }
       Post(c);
       ++throws;
@@ -237,15 +235,12 @@ struct Window::Impl {
       }
     }
   }
-  // The model's clock and scheme (SceneCommand::kSetTickRate, kSetIntegrator): the model's
+  // The model's clock and scheme (SceneCommand::SetTickRate, SetIntegrator): the model's
   // time is its ticks, so the tick rate speeds the whole instrument up or down.
   void TickControls() {
     if (ImGui::SliderFloat("tick Hz", &tickRate, 10.0f, 4000.0f, "%.0f",
                            ImGuiSliderFlags_Logarithmic)) {
-      SceneCommand c;
-      c.kind = SceneCommand::Kind::kSetTickRate;
-      c.value = tickRate;
-      Post(c);
+      Post(SceneCommand::SetTickRate{tickRate});
     }
     static const std::array<const char*, 5> kIntegrators = {
         IntegratorLabel(IntegratorKind::kMsd), IntegratorLabel(IntegratorKind::kCentredDamping),
@@ -259,11 +254,7 @@ struct Window::Impl {
                                 static_cast<int>(kIntegrators.size()));
     changed |= ImGui::SliderInt("substeps", &substeps, 1, 8);
     if (changed) {
-      SceneCommand c;
-      c.kind = SceneCommand::Kind::kSetIntegrator;
-      c.mass = integrator;
-      c.cc = static_cast<std::uint8_t>(substeps);
-      Post(c);
+      Post(SceneCommand::SetIntegrator{static_cast<IntegratorKind>(integrator), substeps});
     }
   }
 
@@ -309,12 +300,8 @@ struct Window::Impl {
         for (int p = 0; p < 3; ++p) {
           const float hi = std::max(4.0f * init[p], p == 2 ? 1.0f : 1e-3f);
           if (ImGui::SliderFloat(kNames[p], &v[p], 0.0f, hi, "%.4g")) {
-            SceneCommand c;
-            c.kind = SceneCommand::Kind::kSetLinkGroup;
-            c.mass = static_cast<int>(g);
-            c.cc = static_cast<std::uint8_t>(p);  // CcParam kStiffness, kDamping, kRestLength
-            c.value = v[p];
-            Post(c);
+            // p is CcParam kStiffness, kDamping, kRestLength in turn
+            Post(SceneCommand::SetLinkGroup{static_cast<int>(g), static_cast<CcParam>(p), v[p]});
           }
         }
         ImGui::PopID();
@@ -323,19 +310,12 @@ struct Window::Impl {
     if (scene.hasTonic || !scene.ccs.empty()) {
       if (ImGui::CollapsingHeader("Controls", ImGuiTreeNodeFlags_DefaultOpen)) {
         if (scene.hasTonic && ImGui::SliderFloat("tonic (MIDI)", &tonic, 24.0f, 96.0f, "%.1f")) {
-          SceneCommand c;
-          c.kind = SceneCommand::Kind::kSetTonic;
-          c.value = tonic;
-          Post(c);
+          Post(SceneCommand::SetTonic{tonic});
         }
         for (std::size_t i = 0; i < scene.ccs.size(); ++i) {
           ImGui::PushID(1000 + static_cast<int>(i));
           if (ImGui::SliderInt(scene.ccs[i].label.c_str(), &ccValues[i], 0, 127)) {
-            SceneCommand c;
-            c.kind = SceneCommand::Kind::kControlChange;
-            c.cc = static_cast<std::uint8_t>(scene.ccs[i].cc);
-            c.value = static_cast<float>(ccValues[i]);
-            Post(c);
+            Post(SceneCommand::ControlChange{scene.ccs[i].cc, static_cast<float>(ccValues[i])});
           }
           ImGui::PopID();
         }

@@ -43,6 +43,7 @@ struct EngineStatus {
   std::uint64_t guardEvents = 0;       // masses the scene's stability guard reset (current scene
                                        // plus all earlier ones)
   std::uint64_t samplesSanitised = 0;  // NaN/Inf replaced by 0 (scene and host)
+  std::uint64_t messagesSkipped = 0;   // msd messages whose target was gone or found no room
   std::uint64_t presetSwitches = 0;
   std::uint64_t recorderOverruns = 0;  // blocks the recorder's ring had no room for
   std::uint64_t framesRecorded = 0;    // frames pushed to the recorder

@@ -46,19 +46,16 @@ TerminalCommand ParseTerminalCommand(const std::string& line) {
   if (verb == "cc") {
     Arity(w, 2, 2, "cc NUMBER VALUE");
     c.kind = TerminalCommand::Kind::kScene;
-    c.scene.kind = SceneCommand::Kind::kControlChange;
-    c.scene.cc = static_cast<std::uint8_t>(Number(verb, w[1], 0, 127));
-    c.scene.value = static_cast<float>(Number(verb, w[2], 0, 127));
+    c.scene = SceneCommand::ControlChange{static_cast<int>(Number(verb, w[1], 0, 127)),
+                                          static_cast<float>(Number(verb, w[2], 0, 127))};
   } else if (verb == "tonic") {
     Arity(w, 1, 1, "tonic NOTE");
     c.kind = TerminalCommand::Kind::kScene;
-    c.scene.kind = SceneCommand::Kind::kSetTonic;
-    c.scene.value = static_cast<float>(Number(verb, w[1], 0, 127));
+    c.scene = SceneCommand::SetTonic{static_cast<float>(Number(verb, w[1], 0, 127))};
   } else if (verb == "tickrate") {
     Arity(w, 1, 1, "tickrate HZ");
     c.kind = TerminalCommand::Kind::kScene;
-    c.scene.kind = SceneCommand::Kind::kSetTickRate;
-    c.scene.value = static_cast<float>(Number(verb, w[1], 1, 192000));
+    c.scene = SceneCommand::SetTickRate{Number(verb, w[1], 1, 192000)};
   } else if (verb == "integrator") {
     Arity(w, 1, 2, "integrator NAME [SUBSTEPS]");
     const auto kind = ParseIntegrator(w[1]);
@@ -66,9 +63,8 @@ TerminalCommand ParseTerminalCommand(const std::string& line) {
       throw std::invalid_argument("integrator: '" + w[1] +
                                   "' is not msd, centred, symplectic-euler, verlet or rk4");
     c.kind = TerminalCommand::Kind::kScene;
-    c.scene.kind = SceneCommand::Kind::kSetIntegrator;
-    c.scene.mass = static_cast<int>(*kind);
-    c.scene.cc = static_cast<std::uint8_t>(w.size() > 2 ? Number(verb, w[2], 1, 64) : 1);
+    c.scene = SceneCommand::SetIntegrator{
+        *kind, static_cast<int>(w.size() > 2 ? Number(verb, w[2], 1, 64) : 1)};
   } else if (verb == "note" || verb == "off") {
     Arity(w, 1, verb == "note" ? 2 : 1, verb == "note" ? "note NOTE [VELOCITY]" : "off NOTE");
     c.kind = verb == "note" ? TerminalCommand::Kind::kNoteOn : TerminalCommand::Kind::kNoteOff;
@@ -77,19 +73,32 @@ TerminalCommand ParseTerminalCommand(const std::string& line) {
   } else if (verb == "grab" || verb == "move") {
     Arity(w, 1, 3, "grab|move X [Y [Z]]");
     c.kind = TerminalCommand::Kind::kScene;
-    c.scene.kind = verb == "grab" ? SceneCommand::Kind::kGrab : SceneCommand::Kind::kMoveGrab;
+    SceneCommand::Point point;
     for (std::size_t i = 1; i < w.size(); ++i)
-      c.scene.point[i - 1] = static_cast<float>(Number(verb, w[i], -1e10, 1e10));
+      point.at[i - 1] = static_cast<float>(Number(verb, w[i], -1e10, 1e10));
+    if (verb == "grab")
+      c.scene = SceneCommand::Grab{-1, point};
+    else
+      c.scene = SceneCommand::MoveGrab{point};
   } else if (verb == "release") {
     Arity(w, 0, 0, "release");
     c.kind = TerminalCommand::Kind::kScene;
-    c.scene.kind = SceneCommand::Kind::kRelease;
+    c.scene = SceneCommand::Release{};
+  } else if (verb == "bang") {
+    Arity(w, 0, 0, "bang");
+    c.kind = TerminalCommand::Kind::kScene;
+    c.scene = SceneCommand::Bang{};
+  } else if (verb == "reset") {
+    // Ordered with the edits, so the player's copy of the model resets in the same place.
+    Arity(w, 0, 0, "reset");
+    c.kind = TerminalCommand::Kind::kEdit;
+    c.edit = "reset";
   } else if (verb == "preset") {
     Arity(w, 1, 1, "preset NAME|FILE");
     c.kind = TerminalCommand::Kind::kPreset;
     c.preset = w[1];
   } else if (verb == "edit") {
-    // A structural msd message for the running model (ScenePlayer::PrepareEdit checks it).
+    // Any msd message for the running model (ScenePlayer::PrepareEdit checks it).
     if (w.size() < 2)
       throw std::invalid_argument("edit: takes an msd message, e.g. edit setLMax chain 2");
     c.kind = TerminalCommand::Kind::kEdit;
@@ -101,8 +110,8 @@ TerminalCommand ParseTerminalCommand(const std::string& line) {
   } else {
     throw std::invalid_argument(
         "unknown command '" + verb +
-        "' (cc, tonic, tickrate, integrator, note, off, grab, move, release, edit, preset, "
-        "status, quit)");
+        "' (cc, tonic, tickrate, integrator, note, off, grab, move, release, bang, reset, "
+        "edit, preset, status, quit)");
   }
   return c;
 }

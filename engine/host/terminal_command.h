@@ -5,6 +5,9 @@
 //   integrator NAME [SUBSTEPS]   msd, centred, symplectic-euler, verlet or rk4 (1..64)
 //   note N [V]      note on (velocity V, default 100); `off N` note off
 //   grab X [Y [Z]]  grab the model at a point; `move X [Y [Z]]`; `release`
+//   bang            one tick now (the only ticks with tick_rate = "external")
+//   reset           the model back to its state at load
+//   edit MESSAGE    any msd message, e.g. `edit setLMax chain 2`, `edit forceX 25 0.1`
 //   preset NAME     switch to another preset or scene file, crossfaded
 //   status          print the full status line;  quit | exit   stop
 #pragma once
@@ -22,7 +25,7 @@ struct TerminalCommand {
   SceneCommand scene;       // kScene
   std::uint8_t note = 0, velocity = 0;
   std::string preset;  // kPreset
-  std::string edit;    // kEdit: the msd message, e.g. "setLMax chain 2"
+  std::string edit;    // kEdit: the msd message, e.g. "setLMax chain 2" (or "reset")
 };
 
 // Any thread. Throws std::invalid_argument with one line, e.g. "cc: value 300 is not in 0..127".

@@ -88,24 +88,24 @@ TEST(LinkKind, ChangedAtCreationTicksAsIfCreatedSo) {
   EXPECT_NE(HashPositions(created), HashPositions(chain(LinkKind::kPlain)));
 }
 
-TEST(LinkKind, CopiedTableSwappedInEqualsTheDirectChange) {
-  // The path of an edit prepared on a copy: the copy changes, its side table is copied out and
-  // swapped into the original, then the kind set from it. Same bits as the direct change.
+TEST(LinkKind, InReservedRoomEqualsTheDirectChangeAndWithoutRoomIsRefused) {
+  // The audio thread's path (TrySetLinkKind: a side-table row inserted within reserved room)
+  // gives the bits of the direct change; with no room it refuses and changes nothing.
   Model<double> direct = ThreeLinks();
   Model<double> live = ThreeLinks();
-  Model<double> copy = live;
   const double v[] = {1, -2};
   direct.SetLinkKind(1, LinkKind::kTangential, v);
-  copy.SetLinkKind(1, LinkKind::kTangential, v);
-  Model<double>::SideTable table;
-  copy.CopySideTable(table);
-  live.SwapSideTable(table);
-  live.SetLinkKindFromSideTable(1, LinkKind::kTangential);
+  Model<double> tight = live;  // a copy has only the room it uses
+  Model<double>::Capacity room = live.Capacities();
+  room.sideRows += 1;
+  live.ReserveCapacity(room);
+  ASSERT_TRUE(live.TrySetLinkKind(1, LinkKind::kTangential, v));
   EXPECT_EQ(live.StructureVersion(), direct.StructureVersion());
+  EXPECT_FALSE(tight.TrySetLinkKind(1, LinkKind::kTangential, v));
+  EXPECT_EQ(tight.Kind(1), LinkKind::kPlain);
   direct.Run(200);
   live.Run(200);
   EXPECT_EQ(HashPositions(direct), HashPositions(live));
-  EXPECT_EQ(table.links.size(), 2u);  // the live model's old table came back
 }
 
 TEST(LinkKind, BadChangesAreRefused) {

@@ -147,10 +147,11 @@ TEST(MsdScript, AtTickAppliesBeforeThatStep) {
   EXPECT_EQ(script.scheduled[1].line, 3);
   EXPECT_EQ(script.scheduled[2].line, 5);
   Model<double> m = BuildModel<double>(script);
-  MsdSchedule schedule(script);
+  MsdSchedule schedule(script, m);
+  MsdCounters counters;
   std::vector<double> x;
   for (int t = 0; t < 9; ++t) {
-    schedule.Before(m, t);
+    schedule.RunBefore(m, t, counters, nullptr, [] {});
     m.Step();
     x.push_back(m.Position(0, 0));
   }
@@ -181,7 +182,7 @@ TEST(MsdScript, BadScriptsAreRefusedWithFileAndLine) {
   ExpectRefused(head + "jump a 1\n", 4, "unknown message");
   ExpectRefused(head + "forceX a\n", 4, "argument");
   ExpectRefused(head + "link l a b 1\n", 4, "argument");
-  ExpectRefused(head + "link l a b 1 0 1 0\n", 4, "argument");  // 6: neither 5 nor 8
+  ExpectRefused(head + "link l a b 1 0 1 0 9 4\n", 4, "argument");  // 9: more than 8
   ExpectRefused(head + "mass c mobile 1 0\n", 4, "argument");   // one position in 2-D
   ExpectRefused(head + "forceX nobody 1\n", 4, "nobody");
   ExpectRefused(head + "forceX 7 1\n", 4, "creation number 7");

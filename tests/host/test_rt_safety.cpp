@@ -73,17 +73,14 @@ TEST_P(RtSafety, CallbackNeitherAllocatesNorLocks) {
         while (!engine.PostPlayer(next)) engine.CollectRetired();
         ++switches;
       }
-      SceneCommand c;
-      c.kind = SceneCommand::Kind::kControlChange;
-      c.cc = 1;
-      c.value = static_cast<float>(b % 128);
+      SceneCommand c = SceneCommand::ControlChange{1, static_cast<float>(b % 128)};
       if (++commands % 16 == 5) {
-        c.kind = SceneCommand::Kind::kSetTickRate;
-        c.value = commands % 32 < 16 ? 400.0f : 150.0f;
+        c = SceneCommand::SetTickRate{commands % 32 < 16 ? 400.0 : 150.0};
       } else if (commands % 16 == 13) {
-        c.kind = SceneCommand::Kind::kSetIntegrator;
-        c.mass = (commands / 16) % 5;  // every integrator in turn
-        c.cc = static_cast<std::uint8_t>(1 + (commands / 16) % 2);
+        c = SceneCommand::SetIntegrator{static_cast<IntegratorKind>((commands / 16) % 5),
+                                        1 + (commands / 16) % 2};  // every integrator in turn
+      } else if (commands % 16 == 9) {
+        c = SceneCommand::Bang{};
       }
       engine.PostCommand(c);
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -183,10 +180,8 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
     while (!done.load()) {
       live->CollectEdits();
       if (posted < static_cast<int>(edits.size()) && block.load() > 100 * (posted + 1)) {
-        SceneCommand c;
-        c.kind = SceneCommand::Kind::kEdit;
-        c.edit = live->PrepareEdit(edits[posted]);
-        ASSERT_TRUE(engine.PostCommand(c));
+        ASSERT_TRUE(live->SubmitEdit(edits[posted],
+                                     [&](const SceneCommand& c) { return engine.PostCommand(c); }));
         ++posted;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -282,12 +277,66 @@ TEST(RtSafetyScript, ScheduledMessagesRunWithoutAllocating) {
   EXPECT_EQ(run.counts.mutexLocks, 0u);
 }
 
-TEST(RtSafetyScript, AScheduledCreationAllocatesAndTheProbeSeesIt) {
+TEST(RtSafetyScript, AScheduledCreationRunsInTheRoomReservedAtLoad) {
+  // The load-time dry run counts the schedule's creations and reserves room for them, and
+  // their names are interned at load: `at 60 mass late ...` runs with 0 allocations.
   const ScheduledRun run = RunScheduled("msd_rt_scheduled_creation.msd", true);
   EXPECT_GT(run.player->Counters().ticks, 60u);
-  EXPECT_GT(run.counts.allocations, 0u);
-  ASSERT_FALSE(run.player->Warnings().empty());
-  EXPECT_NE(run.player->Warnings().back().find("create masses or links"), std::string::npos);
+  EXPECT_EQ(run.player->MassValue(5, 0, 0), 9.0);  // it exists (creation number 5)
+  EXPECT_EQ(run.counts.allocations, 0u);
+  EXPECT_EQ(run.counts.frees, 0u);
+}
+
+TEST(RtSafetyScript, TheProbeSeesAnAllocationOnTheAudioThread) {
+  // The checks above can fail: a tick observer that allocates is counted.
+  EngineConfig config;
+  config.sampleRate = 48000;
+  config.maxBlockFrames = 256;
+  auto owned = std::make_unique<ScenePlayer>(LoadScene("sine"), 48000.0, 256);
+  std::vector<std::unique_ptr<int>> kept;
+  kept.reserve(1000);
+  owned->SetTickObserver([&kept](const ScenePlayer&) { kept.push_back(std::make_unique<int>(1)); });
+  AudioEngine engine(config, std::move(owned));
+  engine.SetRtProbe(&msd_rt_probe);
+  std::vector<float> out(64 * 2);
+  const RtProbeCounts before = msd_rt_probe_counts();
+  for (int i = 0; i < 100; ++i) engine.Process(out.data(), 64, SteadyNowNs(), false);
+  const RtProbeCounts after = msd_rt_probe_counts();
+  EXPECT_GE(after.allocations - before.allocations, kept.size());
+  EXPECT_GT(kept.size(), 0u);
+}
+
+// The first crash of the typed-vocabulary issue, on the callback path: an edit deletes a mass
+// that scheduled messages still name. They become counted no-ops: no exception (the test
+// would abort), no allocation, and the skipped counter goes up.
+TEST(RtSafetyScript, ScheduledMessagesNamingWhatAnEditRemovedAreCountedNoOps) {
+  const auto path = std::filesystem::temp_directory_path() / "msd_rt_edit_vs_schedule.msd";
+  {
+    std::ofstream out(path);
+    out << "dims 1\nmass a fixed 1 0\nmass m mobile 1 1\nlink s a m 0.1 0.01\n"
+           "at 100 forceX m 1\nat 120 setK s 0.2\nat 140 forceX 1 0.5\nat 160 deleteLink s\n";
+  }
+  EngineConfig config;
+  config.sampleRate = 48000;
+  config.maxBlockFrames = 256;
+  auto owned = std::make_unique<ScenePlayer>(LoadScene(path.string()), 48000.0, 256);
+  ScenePlayer* live = owned.get();
+  AudioEngine engine(config, std::move(owned));
+  engine.SetRtProbe(&msd_rt_probe);
+  std::vector<float> out(64 * 2);
+  for (int i = 0; i < 20; ++i) engine.Process(out.data(), 64, SteadyNowNs(), false);
+  ASSERT_TRUE(live->SubmitEdit("deleteMass m",
+                               [&](const SceneCommand& c) { return engine.PostCommand(c); }));
+  const RtProbeCounts before = msd_rt_probe_counts();
+  for (int i = 0; i < 800; ++i) engine.Process(out.data(), 64, SteadyNowNs(), false);
+  const RtProbeCounts after = msd_rt_probe_counts();
+  live->CollectEdits();
+  const SceneCounters c = live->Counters();
+  EXPECT_GT(c.ticks, 160u);
+  EXPECT_EQ(c.messagesMissing, 4u);  // forceX m, setK s, forceX 1, deleteLink s: all gone
+  EXPECT_EQ(after.allocations - before.allocations, 0u);
+  EXPECT_EQ(after.frees - before.frees, 0u);
+  EXPECT_EQ(live->EditsInstalled(), 1u);
 }
 
 }  // namespace

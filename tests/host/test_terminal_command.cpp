@@ -12,12 +12,12 @@ using K = TerminalCommand::Kind;
 TEST(TerminalCommand, ParsesEachVerb) {
   TerminalCommand c = ParseTerminalCommand("cc 1 64");
   EXPECT_EQ(c.kind, K::kScene);
-  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kControlChange);
-  EXPECT_EQ(c.scene.cc, 1);
-  EXPECT_EQ(c.scene.value, 64.0f);
+  ASSERT_NE(c.scene.As<SceneCommand::ControlChange>(), nullptr);
+  EXPECT_EQ(c.scene.As<SceneCommand::ControlChange>()->cc, 1);
+  EXPECT_EQ(c.scene.As<SceneCommand::ControlChange>()->value, 64.0f);
   c = ParseTerminalCommand("  tonic 62.5  # comment");
-  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kSetTonic);
-  EXPECT_EQ(c.scene.value, 62.5f);
+  ASSERT_NE(c.scene.As<SceneCommand::SetTonic>(), nullptr);
+  EXPECT_EQ(c.scene.As<SceneCommand::SetTonic>()->note, 62.5f);
   c = ParseTerminalCommand("preset granular");
   EXPECT_EQ(c.kind, K::kPreset);
   EXPECT_EQ(c.preset, "granular");
@@ -25,8 +25,14 @@ TEST(TerminalCommand, ParsesEachVerb) {
   EXPECT_EQ(c.kind, K::kNoteOn);
   EXPECT_EQ(c.velocity, 100);
   c = ParseTerminalCommand("grab 0.5 -1");
-  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kGrab);
-  EXPECT_EQ(c.scene.point[1], -1.0f);
+  ASSERT_NE(c.scene.As<SceneCommand::Grab>(), nullptr);
+  EXPECT_EQ(c.scene.As<SceneCommand::Grab>()->point.at[1], -1.0f);
+  c = ParseTerminalCommand("bang");
+  EXPECT_EQ(c.kind, K::kScene);
+  EXPECT_NE(c.scene.As<SceneCommand::Bang>(), nullptr);
+  c = ParseTerminalCommand("reset");  // ordered with the edits
+  EXPECT_EQ(c.kind, K::kEdit);
+  EXPECT_EQ(c.edit, "reset");
   EXPECT_EQ(ParseTerminalCommand("quit").kind, K::kQuit);
   EXPECT_EQ(ParseTerminalCommand("").kind, K::kNone);
 }
@@ -34,15 +40,15 @@ TEST(TerminalCommand, ParsesEachVerb) {
 TEST(TerminalCommand, TickRateAndIntegrator) {
   TerminalCommand c = ParseTerminalCommand("tickrate 400");
   EXPECT_EQ(c.kind, K::kScene);
-  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kSetTickRate);
-  EXPECT_EQ(c.scene.value, 400.0f);
+  ASSERT_NE(c.scene.As<SceneCommand::SetTickRate>(), nullptr);
+  EXPECT_EQ(c.scene.As<SceneCommand::SetTickRate>()->hz, 400.0);
   c = ParseTerminalCommand("integrator rk4 2");
-  EXPECT_EQ(c.scene.kind, SceneCommand::Kind::kSetIntegrator);
-  EXPECT_EQ(c.scene.mass, static_cast<int>(IntegratorKind::kRk4));
-  EXPECT_EQ(c.scene.cc, 2);
+  ASSERT_NE(c.scene.As<SceneCommand::SetIntegrator>(), nullptr);
+  EXPECT_EQ(c.scene.As<SceneCommand::SetIntegrator>()->kind, IntegratorKind::kRk4);
+  EXPECT_EQ(c.scene.As<SceneCommand::SetIntegrator>()->substeps, 2);
   c = ParseTerminalCommand("integrator msd");
-  EXPECT_EQ(c.scene.mass, static_cast<int>(IntegratorKind::kMsd));
-  EXPECT_EQ(c.scene.cc, 1);
+  EXPECT_EQ(c.scene.As<SceneCommand::SetIntegrator>()->kind, IntegratorKind::kMsd);
+  EXPECT_EQ(c.scene.As<SceneCommand::SetIntegrator>()->substeps, 1);
   for (const char* bad : {"tickrate", "tickrate 0", "tickrate fast", "integrator euler",
                           "integrator rk4 0", "integrator rk4 100", "integrator"})
     EXPECT_THROW(ParseTerminalCommand(bad), std::invalid_argument) << bad;

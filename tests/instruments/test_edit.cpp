@@ -61,10 +61,7 @@ TEST(SceneEdit, InstalledEditsMoveTheModelExactlyAsScheduledMessages) {
   for (int block = 0; block < 200; ++block) {
     if (block == 50)  // before tick 50, as `at 50` is
       for (const auto& e : edits) {
-        SceneCommand c;
-        c.kind = SceneCommand::Kind::kEdit;
-        c.edit = live.PrepareEdit(e);  // off the audio thread in a real host
-        live.Apply(c);
+        live.Apply(SceneCommand::Edit{live.PrepareEdit(e)});  // off the audio thread in a host
       }
     inPlace.Process({}, out, kTickFrames);
     live.Process({}, out, kTickFrames);
@@ -90,17 +87,11 @@ TEST(SceneEdit, LinkKindEditTicksAsTheLinkCreatedWithThatKind) {
                   "tLink chain 2 3 0.05 0.01 1 0\n");
   ScenePlayer reference(LoadScene(Write("tangential.msd", created)), 48000, kTickFrames);
   ScenePlayer live(LoadScene(Write("plain4.msd", kChain)), 48000, kTickFrames);
-  SceneCommand c;
-  c.kind = SceneCommand::Kind::kEdit;
-  c.edit = live.PrepareEdit("setLinkKind 2 tangential 1 0");
-  live.Apply(c);
+  live.Apply(SceneCommand::Edit{live.PrepareEdit("setLinkKind 2 tangential 1 0")});
   std::vector<float> out(kTickFrames);
   for (int block = 0; block < 200; ++block) {
     if (block == 120) {  // and back to plain while it moves: installed, not rebuilt
-      SceneCommand back;
-      back.kind = SceneCommand::Kind::kEdit;
-      back.edit = live.PrepareEdit("setLinkKind chain plain");
-      live.Apply(back);
+      live.Apply(SceneCommand::Edit{live.PrepareEdit("setLinkKind chain plain")});
     }
     reference.Process({}, out, kTickFrames);
     live.Process({}, out, kTickFrames);
@@ -118,7 +109,7 @@ TEST(SceneEdit, LinkKindEditTicksAsTheLinkCreatedWithThatKind) {
 TEST(SceneEdit, BadEditsAreRefusedWithOneLineAndChangeNothing) {
   ScenePlayer p(LoadScene(Write("plain3.msd", kChain)), 48000, kTickFrames);
   for (const char* bad :
-       {"setK chain 1", "setLMax nolink 1", "setPow chain nan", "deleteMass", "deleteMass 99",
+       {"setK nolink 1", "setLMax nolink 1", "setPow chain nan", "deleteMass", "deleteMass 99",
         "setLinkKind 2 table", "setLinkKind 2 tangential 1", "setLinkKind 2 normal 0 0",
         "setLinkKind 2 plain 1 0", "setLinkKind 2 tangential 1 x"}) {
     try {
@@ -130,10 +121,7 @@ TEST(SceneEdit, BadEditsAreRefusedWithOneLineAndChangeNothing) {
     }
   }
   // The copy did not change: a good edit still fits the live structure.
-  SceneCommand c;
-  c.kind = SceneCommand::Kind::kEdit;
-  c.edit = p.PrepareEdit("deleteLink 2");
-  p.Apply(c);
+  p.Apply(SceneCommand::Edit{p.PrepareEdit("deleteLink 2")});
   EXPECT_EQ(p.EditsInstalled(), 1u);
   EXPECT_EQ(p.CollectEdits(), 1);
 }

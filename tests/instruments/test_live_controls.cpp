@@ -32,17 +32,12 @@ void Play(ScenePlayer& p, double seconds) {
 }
 
 SceneCommand TickRate(float hz) {
-  SceneCommand c;
-  c.kind = SceneCommand::Kind::kSetTickRate;
-  c.value = hz;
+  SceneCommand c = SceneCommand::SetTickRate{hz};
   return c;
 }
 
 SceneCommand Integrator(IntegratorKind kind, int substeps) {
-  SceneCommand c;
-  c.kind = SceneCommand::Kind::kSetIntegrator;
-  c.mass = static_cast<int>(kind);
-  c.cc = static_cast<std::uint8_t>(substeps);
+  SceneCommand c = SceneCommand::SetIntegrator{kind, substeps};
   return c;
 }
 

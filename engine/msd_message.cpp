@@ -1,0 +1,336 @@
+#include "engine/msd_message.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace msd {
+
+namespace {
+
+bool ParseDouble(std::string_view s, double& out) {
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (first != last && *first == '+') ++first;
+  auto [ptr, ec] = std::from_chars(first, last, out);
+  return ec == std::errc() && ptr == last;
+}
+
+bool ParseInt(std::string_view s, long long& out) {
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+[[noreturn]] void Fail(const std::string& field, const std::string& what) {
+  throw ScriptError(field + ": " + what);
+}
+
+// The arguments of one message, read by position with the field names of annex .1.
+class Args {
+ public:
+  Args(std::string_view verb, std::span<const MsdArg> args) : verb_(verb), args_(args) {}
+  std::string Verb() const { return std::string(verb_); }
+  size_t Count() const { return args_.size(); }
+  std::string Text(size_t i) const {
+    if (!args_[i].isNumber) return std::string(args_[i].text);
+    char buf[32];
+    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, args_[i].number);
+    return ec == std::errc() ? std::string(buf, p) : std::string("?");
+  }
+  void Expect(size_t lo, size_t hi, const std::string& form) const {
+    if (Count() >= lo && Count() <= hi) return;
+    Fail(Verb(), "takes " + form + ", got " + std::to_string(Count()) + " argument" +
+                     (Count() == 1 ? "" : "s"));
+  }
+  // A finite number; `limit` also lets +-inf through (walls, Lmax).
+  double Number(size_t i, const std::string& field, bool limit = false) const {
+    double v = args_[i].number;
+    if (!args_[i].isNumber && !ParseDouble(args_[i].text, v))
+      Fail(field, "'" + Text(i) + "' is not a number");
+    if (std::isnan(v) || (!limit && !std::isfinite(v)))
+      Fail(field, "'" + Text(i) + "' is not finite");
+    return v;
+  }
+  MsdRef Ref(size_t i, const std::string& field) const {
+    MsdRef r;
+    long long id = 0;
+    bool whole = false;
+    if (args_[i].isNumber) {
+      const double v = args_[i].number;
+      whole = std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15;
+      if (!whole) Fail(field, "'" + Text(i) + "' is not a creation number or a name");
+      id = static_cast<long long>(v);
+    } else {
+      whole = ParseInt(args_[i].text, id);
+    }
+    if (!whole) {
+      if (args_[i].text.empty()) Fail(field, "an empty name");
+      r.name = std::string(args_[i].text);
+      return r;
+    }
+    if (id < 0 || id > std::numeric_limits<int>::max())
+      Fail(field, "no element has creation number " + Text(i));
+    r.id = static_cast<int>(id);
+    return r;
+  }
+  int Dim(size_t i, int dims) const {
+    const double v = Number(i, "DIM");
+    if (v != std::floor(v) || v < 1 || v > dims)
+      Fail("DIM", "'" + Text(i) + "' is not a dimension from 1 to " + std::to_string(dims));
+    return static_cast<int>(v) - 1;
+  }
+  // "X", "Y", "Z" of a verb's name, checked against the space.
+  int Letter(char letter, int dims) const {
+    const int axis = letter - 'X';
+    if (axis >= dims)
+      Fail(Verb(),
+           "axis " + std::string(1, letter) + " does not exist in " + std::to_string(dims) + "-D");
+    return axis;
+  }
+
+ private:
+  std::string_view verb_;
+  std::span<const MsdArg> args_;
+};
+
+std::string Form(const char* head, int dims) {
+  return std::string(head) + "x" + std::to_string(dims);
+}
+
+// NAME m1 m2 K D [v1..vN] [Pow [Lmin [Lmax]]]: the tail is optional, value by value.
+void ParseLink(const Args& a, int dims, MsdMessage& m) {
+  const bool oriented = m.kind != LinkKind::kPlain;
+  const size_t base = 5 + (oriented ? static_cast<size_t>(dims) : 0);
+  a.Expect(base, base + 3,
+           std::string("NAME m1 m2 K D") + (oriented ? " v1..v" + std::to_string(dims) : "") +
+               " [Pow [Lmin [Lmax]]]");
+  m.name = a.Text(0);
+  m.target = a.Ref(1, "m1");
+  m.second = a.Ref(2, "m2");
+  m.stiffness = a.Number(3, "K");
+  m.damping = a.Number(4, "D");
+  if (oriented) {
+    m.vectorSize = dims;
+    for (int i = 0; i < dims; ++i) m.vector[i] = a.Number(5 + i, "v" + std::to_string(i + 1));
+    if (!IsUsableDirection(m.vector.data(), dims)) Fail("v1", "the link's vector is zero");
+  }
+  if (a.Count() > base) m.power = a.Number(base, "Pow");
+  if (a.Count() > base + 1) m.minLength = a.Number(base + 1, "Lmin");
+  if (a.Count() > base + 2) m.maxLength = a.Number(base + 2, "Lmax", true);
+}
+
+void ParseMass(const Args& a, int dims, MsdMessage& m) {
+  a.Expect(3 + dims, 3 + dims, Form("NAME mobile|fixed M x1..", dims));
+  m.name = a.Text(0);
+  const std::string kind = a.Text(1);
+  if (kind == "mobile" || kind == "1")
+    m.mobile = true;
+  else if (kind == "fixed" || kind == "0")
+    m.mobile = false;
+  else
+    Fail("mobile", "'" + kind + "' is not mobile, fixed, 1 or 0");
+  m.value = a.Number(2, "M");
+  if (!(m.value > 0)) Fail("M", "mass must be > 0, got " + a.Text(2));
+  m.vectorSize = dims;
+  for (int i = 0; i < dims; ++i) m.vector[i] = a.Number(3 + i, "x" + std::to_string(i + 1));
+}
+
+void ParseSetLinkKind(const Args& a, int dims, MsdMessage& m) {
+  a.Expect(2, 2 + dims, "l plain|tangential|normal [v1..v" + std::to_string(dims) + "]");
+  m.target = a.Ref(0, "l");
+  const std::string kind = a.Text(1);
+  if (kind == "plain")
+    m.kind = LinkKind::kPlain;
+  else if (kind == "tangential")
+    m.kind = LinkKind::kTangential;
+  else if (kind == "normal")
+    m.kind = LinkKind::kNormal;
+  else
+    Fail("kind", "'" + kind + "' is not plain, tangential or normal");
+  const size_t values = m.kind == LinkKind::kPlain ? 0 : static_cast<size_t>(dims);
+  if (a.Count() != 2 + values)
+    Fail("setLinkKind", kind + " takes " + std::to_string(values) + " vector values (dims " +
+                            std::to_string(dims) + "), got " + std::to_string(a.Count() - 2));
+  m.vectorSize = static_cast<int>(values);
+  for (size_t i = 0; i < values; ++i) m.vector[i] = a.Number(2 + i, "v" + std::to_string(i + 1));
+  if (values > 0 && !IsUsableDirection(m.vector.data(), dims)) Fail("v1", "the vector is zero");
+}
+
+void ParseGrab(const Args& a, int dims, MsdMessage& m) {
+  a.Expect(dims + 1, dims + 1, Form("x1..", dims) + " grab(1|0)");
+  m.vectorSize = dims;
+  for (int i = 0; i < dims; ++i) m.vector[i] = a.Number(i, "x" + std::to_string(i + 1));
+  const std::string grab = a.Text(dims);
+  if (grab != "0" && grab != "1") Fail("grab", "'" + grab + "' is not 1 or 0");
+  m.mobile = grab == "1";
+}
+
+// get SELECTOR [N1 [N2] | NAME]; the by-name forms end in L (massesPosL NAME).
+void ParseGet(const Args& a, MsdMessage& m) {
+  a.Expect(1, 3, "SELECTOR [N1 [N2] | NAME]");
+  std::string sel = a.Text(0);
+  const bool byName = sel.size() > 1 && sel.back() == 'L';
+  if (byName) sel.pop_back();
+  if (sel == "massesPos")
+    m.selector = MsdSelector::kMassesPos;
+  else if (sel == "massesSpeeds")
+    m.selector = MsdSelector::kMassesSpeeds;
+  else if (sel == "massesForces")
+    m.selector = MsdSelector::kMassesForces;
+  else if (sel == "linksLengths")
+    m.selector = MsdSelector::kLinksLengths;
+  else
+    Fail("SELECTOR", "'" + a.Text(0) +
+                         "' is not massesPos, massesSpeeds, massesForces or linksLengths "
+                         "(or their L forms)");
+  const std::string field = m.selector == MsdSelector::kLinksLengths ? "l" : "m";
+  if (a.Count() == 1) {
+    if (byName) Fail(a.Text(0), "takes a NAME");
+    return;  // every element
+  }
+  m.target = a.Ref(1, field);
+  if (byName && m.target.id >= 0) Fail(field, "'" + a.Text(1) + "' is not a name");
+  if (a.Count() == 3) {
+    const MsdRef last = a.Ref(2, field);
+    if (m.target.id < 0 || last.id < m.target.id)
+      Fail(field, "a range is two creation numbers, the first not above the second");
+    m.rangeLast = last.id;
+  }
+}
+
+}  // namespace
+
+bool IsUsableDirection(const double* v, int n) {
+  double norm = 0;
+  for (int i = 0; i < n; ++i) norm += v[i] * v[i];
+  return std::isfinite(norm) && norm > 0;
+}
+
+bool CreatesElements(MsdVerb v) {
+  return v == MsdVerb::kMass || v == MsdVerb::kLink || v == MsdVerb::kTangentialLink ||
+         v == MsdVerb::kNormalLink;
+}
+
+bool IsStructural(MsdVerb v) {
+  switch (v) {
+    case MsdVerb::kMass:
+    case MsdVerb::kLink:
+    case MsdVerb::kTangentialLink:
+    case MsdVerb::kNormalLink:
+    case MsdVerb::kDeleteMass:
+    case MsdVerb::kDeleteLink:
+    case MsdVerb::kSetFixed:
+    case MsdVerb::kSetMobile:
+    case MsdVerb::kSetGroundDamping:
+    case MsdVerb::kSetMinLength:
+    case MsdVerb::kSetMaxLength:
+    case MsdVerb::kSetPower:
+    case MsdVerb::kSetLinkKind:
+    case MsdVerb::kReset:
+      return true;
+    default:
+      return false;
+  }
+}
+
+MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, int dims) {
+  struct Simple {
+    const char* verb;
+    MsdVerb kind;
+    char shape;  // 'm' masses + value, 'l' links + value, 'f' masses only
+  };
+  static const Simple kSimple[] = {
+      {"setK", MsdVerb::kSetStiffness, 'l'},      {"setD", MsdVerb::kSetDamping, 'l'},
+      {"setD2", MsdVerb::kSetGroundDamping, 'l'}, {"setL", MsdVerb::kSetRestLength, 'l'},
+      {"setLMin", MsdVerb::kSetMinLength, 'l'},   {"setLMax", MsdVerb::kSetMaxLength, 'l'},
+      {"setPow", MsdVerb::kSetPower, 'l'},        {"setM", MsdVerb::kSetMass, 'm'},
+      {"setFixed", MsdVerb::kSetFixed, 'f'},      {"setMobile", MsdVerb::kSetMobile, 'f'},
+      {"deleteMass", MsdVerb::kDeleteMass, 'f'},  {"deleteLink", MsdVerb::kDeleteLink, 'd'},
+  };
+  const Args a(verb, args);
+  MsdMessage m;
+  for (const Simple& s : kSimple) {
+    if (verb != s.verb) continue;
+    m.verb = s.kind;
+    const bool link = s.shape == 'l' || s.shape == 'd';
+    const bool value = s.shape == 'l' || s.shape == 'm';
+    a.Expect(value ? 2 : 1, value ? 2 : 1,
+             std::string(link ? "l" : "m") + (value ? " v" : "") + " (" +
+                 std::to_string(value ? 2 : 1) + (value ? " arguments)" : " argument)"));
+    m.target = a.Ref(0, link ? "l" : "m");
+    if (value) m.value = a.Number(1, "v", s.kind == MsdVerb::kSetMaxLength);
+    if (s.kind == MsdVerb::kSetMass && !(m.value > 0))
+      Fail("v", "mass must be > 0, got " + a.Text(1));
+    return m;
+  }
+  if (verb == "mass") {
+    m.verb = MsdVerb::kMass;
+    ParseMass(a, dims, m);
+  } else if (verb == "link" || verb == "tLink" || verb == "nLink") {
+    m.verb = verb == "link"    ? MsdVerb::kLink
+             : verb == "tLink" ? MsdVerb::kTangentialLink
+                               : MsdVerb::kNormalLink;
+    m.kind = verb == "link"    ? LinkKind::kPlain
+             : verb == "tLink" ? LinkKind::kTangential
+                               : LinkKind::kNormal;
+    ParseLink(a, dims, m);
+  } else if (verb.size() >= 4 &&
+             (verb.starts_with("force") || verb.starts_with("pos") || verb.starts_with("speed"))) {
+    const std::string_view stem = verb.substr(0, verb.size() - 1);
+    const char letter = verb.back();
+    if ((stem != "force" && stem != "pos" && stem != "speed") ||
+        (letter != 'X' && letter != 'Y' && letter != 'Z' && letter != 'N'))
+      Fail(std::string(verb), "unknown message");
+    m.verb = stem == "force" ? MsdVerb::kForce
+             : stem == "pos" ? MsdVerb::kPosition
+                             : MsdVerb::kSpeed;
+    const bool n = letter == 'N';
+    a.Expect(n ? 3 : 2, n ? 3 : 2, n ? "DIM m v (3 arguments)" : "m v (2 arguments)");
+    m.axis = n ? a.Dim(0, dims) : a.Letter(letter, dims);
+    m.target = a.Ref(n ? 1 : 0, "m");
+    m.value = a.Number(n ? 2 : 1, stem == "force" ? "f" : stem == "pos" ? "x" : "v");
+  } else if (verb.size() == 4 && (verb.ends_with("min") || verb.ends_with("max")) &&
+             (verb[0] == 'X' || verb[0] == 'Y' || verb[0] == 'Z' || verb[0] == 'N')) {
+    m.verb = verb.ends_with("min") ? MsdVerb::kWallMin : MsdVerb::kWallMax;
+    const bool n = verb[0] == 'N';
+    a.Expect(n ? 2 : 1, n ? 2 : 1, n ? "DIM v (2 arguments)" : "v (1 argument)");
+    m.axis = n ? a.Dim(0, dims) : a.Letter(verb[0], dims);
+    m.value = a.Number(n ? 1 : 0, "v", true);
+  } else if (verb == "setLinkKind") {
+    m.verb = MsdVerb::kSetLinkKind;
+    ParseSetLinkKind(a, dims, m);
+  } else if (verb == "grabMass") {
+    m.verb = MsdVerb::kGrabMass;
+    ParseGrab(a, dims, m);
+  } else if (verb == "bang" || verb == "reset") {
+    m.verb = verb == "bang" ? MsdVerb::kBang : MsdVerb::kReset;
+    a.Expect(0, 0, "no arguments");
+  } else if (verb == "get") {
+    m.verb = MsdVerb::kGet;
+    ParseGet(a, m);
+  } else {
+    Fail(std::string(verb), "unknown message");
+  }
+  return m;
+}
+
+void SplitWords(std::string_view text, std::vector<std::string_view>& out) {
+  out.clear();
+  size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    const size_t start = i;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i > start) out.push_back(text.substr(start, i - start));
+  }
+}
+
+MsdMessage ParseMsdText(std::string_view text, int dims) {
+  std::vector<std::string_view> words;
+  SplitWords(text, words);
+  if (words.empty()) Fail("message", "empty");
+  std::vector<MsdArg> args(words.size() - 1);
+  for (size_t i = 1; i < words.size(); ++i) args[i - 1].text = words[i];
+  return ParseMsdMessage(words[0], args, dims);
+}
+
+}  // namespace msd

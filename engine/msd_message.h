@@ -1,0 +1,107 @@
+// The msd message language (report §4.5, annex .1) as typed data: the one parser every way
+// in shares. A script line, a terminal line or (next) an OSC message becomes a verb and its
+// arguments (MsdArg); ParseMsdMessage checks them and gives an MsdMessage, whose masses and
+// links are still named as written. engine/msd_program.h resolves those names and applies
+// the message to a model. Parsing throws; nothing here runs on the audio thread.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/defs.h"
+
+namespace msd {
+
+// A refused message or file: what() is one line, "FIELD: problem" from the parser and
+// "FILE:LINE: FIELD: problem" once a loader adds where it was.
+class ScriptError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class MsdVerb : std::uint8_t {
+  kMass,  // creation (§4.5.1)
+  kLink,
+  kTangentialLink,
+  kNormalLink,
+  kDeleteMass,
+  kDeleteLink,
+  kForce,  // dynamic parameters (§4.5.4): on masses, along one axis
+  kPosition,
+  kSpeed,
+  kWallMin,  // of the space, along one axis
+  kWallMax,
+  kSetMass,
+  kSetFixed,
+  kSetMobile,
+  kSetStiffness,  // on links
+  kSetDamping,
+  kSetGroundDamping,
+  kSetRestLength,
+  kSetMinLength,
+  kSetMaxLength,
+  kSetPower,
+  kSetLinkKind,  // an extension: msd has no message for it
+  kGrabMass,
+  kBang,   // compute the next state (§4.5.2)
+  kReset,  // back to the state at load
+  kGet,    // attributes (§4.5.3)
+};
+
+// What `get` answers with, msd's selectors.
+enum class MsdSelector : std::uint8_t { kMassesPos, kMassesSpeeds, kMassesForces, kLinksLengths };
+
+// The masses or links a message names: a creation number, or a name that stands for every
+// element carrying it when the message runs.
+struct MsdRef {
+  int id = -1;       // a creation number >= 0, or -1 for a name
+  std::string name;  // when id < 0
+};
+
+struct MsdMessage {
+  MsdVerb verb = MsdVerb::kBang;
+  MsdRef target;                     // the masses (links) the verb acts on; link creation: mass 1
+  MsdRef second;                     // link creation: mass 2
+  std::string name;                  // creation: the new element's name
+  int axis = 0;                      // 0-based: force/pos/speed, walls
+  double value = 0;                  // force, position, speed, wall, M, or the set* value
+  bool mobile = true;                // mass: mobile or fixed; grabMass: grab (true) or let go
+  LinkKind kind = LinkKind::kPlain;  // link creation and setLinkKind
+  double stiffness = 0, damping = 0, power = 1, minLength = 0;
+  double maxLength = std::numeric_limits<double>::infinity();
+  int vectorSize = 0;                              // values used in `vector`
+  std::array<double, kMaxDims> vector{};           // mass position, link direction, grab point
+  MsdSelector selector = MsdSelector::kMassesPos;  // get
+  int rangeLast = -1;  // get N1 N2: the last creation number (target.id is the first)
+};
+
+// One argument as it arrived: text (a script or terminal word) or a number (OSC's i and f).
+struct MsdArg {
+  std::string_view text;
+  double number = 0;
+  bool isNumber = false;
+};
+
+// Checks the verb's arguments for a model of `dims` dimensions. Throws ScriptError
+// "FIELD: problem" naming the argument.
+MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, int dims);
+// The same for whitespace-separated words ("setK chain 0.3").
+MsdMessage ParseMsdText(std::string_view text, int dims);
+// Splits text into words (no allocation beyond `out`).
+void SplitWords(std::string_view text, std::vector<std::string_view>& out);
+
+// Whether a verb can change what a tick computes over (masses, links, kinds, mobility,
+// the groups of the tick plan): the ones a copy of the model must follow.
+bool IsStructural(MsdVerb verb);
+bool CreatesElements(MsdVerb verb);
+
+// A vector of `n` values that is finite and not zero: an oriented link's direction.
+bool IsUsableDirection(const double* v, int n);
+
+}  // namespace msd

@@ -1,0 +1,371 @@
+#include "engine/msd_program.h"
+
+#include <algorithm>
+
+namespace msd {
+
+namespace {
+
+[[noreturn]] void Fail(const std::string& field, const std::string& what) {
+  throw ScriptError(field + ": " + what);
+}
+
+template <typename S>
+bool AnyCarries(const Model<S>& model, std::uint32_t nameId, bool links) {
+  const int n = links ? model.LinkCount() : model.MassCount();
+  for (int i = 0; i < n; ++i)
+    if ((links ? model.LinkNameId(i) : model.MassNameId(i)) == nameId) return true;
+  return false;
+}
+
+// A reference to masses (links) that exist now in `model`.
+template <typename S>
+MsdTarget Resolve(const Model<S>& model, const MsdRef& ref, bool links, const char* field) {
+  const char* what = links ? "link" : "mass";
+  MsdTarget t;
+  if (ref.id >= 0) {
+    const int index = links ? model.LinkIndexOfId(ref.id) : model.MassIndexOfId(ref.id);
+    if (index < 0)
+      Fail(field, std::string("no ") + what + " has creation number " + std::to_string(ref.id));
+    t.kind = MsdTarget::Kind::kId;
+    t.id = ref.id;
+    return t;
+  }
+  t.nameId = model.FindName(ref.name);
+  if (t.nameId == NameTable::kNone || !AnyCarries(model, t.nameId, links))
+    Fail(field, std::string("no ") + what + " is named '" + ref.name + "'");
+  t.kind = MsdTarget::Kind::kName;
+  return t;
+}
+
+// Calls fn(index) for each element the target names now; false when there is none.
+// Descending order lets fn delete the element it is given.
+template <typename S, typename F>
+bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descending, F&& fn) {
+  const int n = links ? model.LinkCount() : model.MassCount();
+  auto indexOf = [&](int id) { return links ? model.LinkIndexOfId(id) : model.MassIndexOfId(id); };
+  switch (t.kind) {
+    case MsdTarget::Kind::kId: {
+      const int i = indexOf(t.id);
+      if (i < 0) return false;
+      fn(i);
+      return true;
+    }
+    case MsdTarget::Kind::kRange: {
+      bool any = false;
+      for (int id = t.id; id <= t.last; ++id)
+        if (const int i = indexOf(id); i >= 0) fn(i), any = true;
+      return any;
+    }
+    case MsdTarget::Kind::kAll:
+      for (int k = 0; k < n; ++k) fn(descending ? n - 1 - k : k);
+      return n > 0;
+    case MsdTarget::Kind::kName: {
+      bool any = false;
+      for (int k = 0; k < n; ++k) {
+        const int i = descending ? n - 1 - k : k;
+        if ((links ? model.LinkNameId(i) : model.MassNameId(i)) == t.nameId) fn(i), any = true;
+      }
+      return any;
+    }
+  }
+  return false;
+}
+
+bool OnLinks(MsdVerb v) {
+  switch (v) {
+    case MsdVerb::kDeleteLink:
+    case MsdVerb::kSetStiffness:
+    case MsdVerb::kSetDamping:
+    case MsdVerb::kSetGroundDamping:
+    case MsdVerb::kSetRestLength:
+    case MsdVerb::kSetMinLength:
+    case MsdVerb::kSetMaxLength:
+    case MsdVerb::kSetPower:
+    case MsdVerb::kSetLinkKind:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The name a creating op gives its element: interned here, and listed for other copies.
+template <typename S>
+void ResolveNewName(Model<S>& model, const std::string& name, MsdOp& op, MsdProgram& program) {
+  const std::uint32_t before = model.NameCount();
+  op.nameId = model.InternName(name);
+  if (op.nameId >= before) {
+    op.newName = static_cast<std::int32_t>(program.names.size());
+    program.names.push_back(name);
+  }
+}
+
+template <typename S>
+bool SetLinkValue(Model<S>& model, MsdVerb verb, int l, double value) {
+  const S x = static_cast<S>(value);
+  switch (verb) {
+    case MsdVerb::kSetStiffness:
+      model.SetStiffness(l, x);
+      break;
+    case MsdVerb::kSetDamping:
+      model.SetDamping(l, x);
+      break;
+    case MsdVerb::kSetGroundDamping:
+      model.SetGroundDamping(l, x);
+      break;
+    case MsdVerb::kSetRestLength:
+      model.SetRestLength(l, x);
+      break;
+    case MsdVerb::kSetMinLength:
+      model.SetMinLength(l, x);
+      break;
+    case MsdVerb::kSetMaxLength:
+      model.SetMaxLength(l, x);
+      break;
+    case MsdVerb::kSetPower:
+      model.SetPower(l, x);
+      break;
+    default:
+      return false;
+  }
+  return true;
+}
+
+template <typename S>
+void Answer(const Model<S>& model, const MsdOp& op, int i, MsdAnswerSink& sink) {
+  double v[kMaxDims];
+  const int dims = model.Dims();
+  if (op.selector == MsdSelector::kLinksLengths) {
+    v[0] = static_cast<double>(model.Length(i));
+    sink.Answer(op, model.LinkId(i), model.LinkName(i), v, 1);
+    return;
+  }
+  for (int a = 0; a < dims; ++a)
+    v[a] = op.selector == MsdSelector::kMassesPos      ? model.Position(i, a)
+           : op.selector == MsdSelector::kMassesSpeeds ? model.Speed(i, a)
+                                                       : model.Force(i, a);
+  sink.Answer(op, model.MassId(i), model.MassName(i), v, dims);
+}
+
+}  // namespace
+
+template <typename S>
+void ResolveIds(const Model<S>& model, const MsdRef& ref, bool links, const char* field,
+                std::vector<int>& ids) {
+  const MsdTarget t = Resolve(model, ref, links, field);
+  ForEach(model, t, links, false,
+          [&](int i) { ids.push_back(links ? model.LinkId(i) : model.MassId(i)); });
+}
+
+template <typename S>
+void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program) {
+  MsdOp op;
+  op.verb = m.verb;
+  op.axis = m.axis;
+  op.value = m.value;
+  op.mobile = m.mobile;
+  op.kind = m.kind;
+  op.stiffness = m.stiffness;
+  op.damping = m.damping;
+  op.power = m.power;
+  op.minLength = m.minLength;
+  op.maxLength = m.maxLength;
+  op.vector = m.vector;
+  op.selector = m.selector;
+  switch (m.verb) {
+    case MsdVerb::kMass:
+      ResolveNewName(model, m.name, op, program);
+      break;
+    case MsdVerb::kLink:
+    case MsdVerb::kTangentialLink:
+    case MsdVerb::kNormalLink:
+      op.target = Resolve(model, m.target, false, "m1");
+      op.second = Resolve(model, m.second, false, "m2");
+      ResolveNewName(model, m.name, op, program);
+      break;
+    case MsdVerb::kWallMin:
+    case MsdVerb::kWallMax:
+    case MsdVerb::kGrabMass:
+    case MsdVerb::kBang:
+    case MsdVerb::kReset:
+      break;
+    case MsdVerb::kGet: {
+      const bool links = m.selector == MsdSelector::kLinksLengths;
+      if (m.rangeLast >= 0) {
+        op.target = {MsdTarget::Kind::kRange, m.target.id, m.rangeLast, 0};
+      } else if (m.target.id >= 0 || !m.target.name.empty()) {
+        op.target = Resolve(model, m.target, links, links ? "l" : "m");
+      }
+      break;
+    }
+    default:
+      op.target = Resolve(model, m.target, OnLinks(m.verb), OnLinks(m.verb) ? "l" : "m");
+      break;
+  }
+  program.ops.push_back(op);
+}
+
+template <typename S>
+MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, std::vector<std::string>& names,
+                     MsdAnswerSink* answers) noexcept {
+  const bool links =
+      OnLinks(op.verb) || (op.verb == MsdVerb::kGet && op.selector == MsdSelector::kLinksLengths);
+  bool found = true;
+  switch (op.verb) {
+    case MsdVerb::kMass: {
+      if (op.newName >= 0 && !model.AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
+        return MsdResult::kNoRoom;
+      return model.TryAddMass(op.nameId, op.mobile, op.value, op.vector.data()) >= 0
+                 ? MsdResult::kApplied
+                 : MsdResult::kNoRoom;
+    }
+    case MsdVerb::kLink:
+    case MsdVerb::kTangentialLink:
+    case MsdVerb::kNormalLink: {
+      if (op.newName >= 0 && !model.AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
+        return MsdResult::kNoRoom;
+      bool fits = true, any = false;
+      // A name stands for every mass that carries it: every pair is linked, as msd does.
+      ForEach(model, op.target, false, false, [&](int a) {
+        ForEach(model, op.second, false, false, [&](int b) {
+          any = true;
+          if (a == b) return;
+          fits &= model.TryAddLink(op.nameId, a, b, op.kind, op.stiffness, op.damping, op.power,
+                                   op.minLength, op.maxLength, op.vector.data()) >= 0;
+        });
+      });
+      if (!any) return MsdResult::kMissing;
+      return fits ? MsdResult::kApplied : MsdResult::kNoRoom;
+    }
+    case MsdVerb::kDeleteMass:
+      found = ForEach(model, op.target, false, true, [&](int i) { model.DeleteMass(i); });
+      break;
+    case MsdVerb::kDeleteLink:
+      found = ForEach(model, op.target, true, true, [&](int l) { model.DeleteLink(l); });
+      break;
+    case MsdVerb::kForce:
+    case MsdVerb::kPosition:
+    case MsdVerb::kSpeed: {
+      const S v = static_cast<S>(op.value);
+      found = ForEach(model, op.target, false, false, [&](int i) {
+        if (op.verb == MsdVerb::kForce)
+          model.AddForce(i, op.axis, v);
+        else if (op.verb == MsdVerb::kPosition)
+          model.SetPosition(i, op.axis, v);
+        else
+          model.SetSpeed(i, op.axis, v);
+      });
+      break;
+    }
+    case MsdVerb::kWallMin:
+      model.SetWallMin(op.axis, static_cast<S>(op.value));
+      break;
+    case MsdVerb::kWallMax:
+      model.SetWallMax(op.axis, static_cast<S>(op.value));
+      break;
+    case MsdVerb::kSetMass:
+      found = ForEach(model, op.target, false, false,
+                      [&](int i) { model.SetMass(i, static_cast<S>(op.value)); });
+      break;
+    case MsdVerb::kSetFixed:
+    case MsdVerb::kSetMobile:
+      found = ForEach(model, op.target, false, false,
+                      [&](int i) { model.SetMobile(i, op.verb == MsdVerb::kSetMobile); });
+      break;
+    case MsdVerb::kSetLinkKind: {
+      bool fits = true;
+      found = ForEach(model, op.target, true, false,
+                      [&](int l) { fits &= model.TrySetLinkKind(l, op.kind, op.vector.data()); });
+      if (found && !fits) return MsdResult::kNoRoom;
+      break;
+    }
+    case MsdVerb::kGrabMass: {
+      S point[kMaxDims];
+      for (int a = 0; a < model.Dims(); ++a) point[a] = static_cast<S>(op.vector[a]);
+      const std::span<const S> p(point, static_cast<size_t>(model.Dims()));
+      if (!op.mobile)
+        model.Release();
+      else if (model.Grabbed() < 0)
+        model.Grab(p);
+      else
+        model.MoveGrab(p);
+      break;
+    }
+    case MsdVerb::kBang:
+      model.Step();
+      break;
+    case MsdVerb::kReset:
+      return MsdResult::kReset;
+    case MsdVerb::kGet:
+      if (answers)
+        found =
+            ForEach(model, op.target, links, false, [&](int i) { Answer(model, op, i, *answers); });
+      break;
+    default:
+      found = ForEach(model, op.target, true, false,
+                      [&](int l) { SetLinkValue(model, op.verb, l, op.value); });
+      break;
+  }
+  return found || op.target.kind == MsdTarget::Kind::kAll ? MsdResult::kApplied
+                                                          : MsdResult::kMissing;
+}
+
+template <typename S>
+void GrowFor(Model<S>& model, const MsdOp& op) {
+  int pairs = 0;
+  if (op.verb == MsdVerb::kLink || op.verb == MsdVerb::kTangentialLink ||
+      op.verb == MsdVerb::kNormalLink) {
+    int a = 0, b = 0;
+    ForEach(model, op.target, false, false, [&](int) { ++a; });
+    ForEach(model, op.second, false, false, [&](int) { ++b; });
+    pairs = a * b;
+  } else if (op.verb == MsdVerb::kSetLinkKind && op.kind != LinkKind::kPlain) {
+    ForEach(model, op.target, true, false, [&](int) { ++pairs; });
+  } else if (op.verb != MsdVerb::kMass) {
+    return;
+  }
+  typename Model<S>::Capacity room = model.Capacities();
+  const typename Model<S>::Capacity before = room;
+  // Geometric growth, so a script of many creations builds in linear time.
+  auto grow = [](std::size_t& cap, std::size_t need) {
+    if (cap < need) cap = std::max(need, cap + cap / 2);
+  };
+  const auto masses = static_cast<std::size_t>(model.MassCount());
+  const auto links = static_cast<std::size_t>(model.LinkCount());
+  const auto p = static_cast<std::size_t>(pairs);
+  if (op.verb == MsdVerb::kMass) grow(room.masses, masses + 1);
+  if (op.verb != MsdVerb::kMass && op.verb != MsdVerb::kSetLinkKind) grow(room.links, links + p);
+  if (op.kind != LinkKind::kPlain && op.verb != MsdVerb::kMass) grow(room.sideRows, links + p);
+  grow(room.names, static_cast<std::size_t>(model.NameCount()) + 1);
+  if (room.masses != before.masses || room.links != before.links ||
+      room.sideRows != before.sideRows || room.names != before.names)
+    model.ReserveCapacity(room);
+}
+
+template <typename S>
+MsdResult RunMsdMessage(Model<S>& model, const MsdMessage& message, MsdAnswerSink* answers) {
+  MsdProgram program;
+  ResolveMsdMessage(model, message, program);
+  const MsdOp& op = program.ops.back();
+  GrowFor(model, op);
+  const MsdResult r = op.verb == MsdVerb::kReset ? MsdResult::kApplied
+                                                 : ApplyMsdOp(model, op, program.names, answers);
+  if (r == MsdResult::kNoRoom || r == MsdResult::kRefused)
+    Fail("message", "refused by the model (a position beyond the guard limit of 1e9?)");
+  return r;
+}
+
+template void ResolveIds(const Model<float>&, const MsdRef&, bool, const char*, std::vector<int>&);
+template void ResolveIds(const Model<double>&, const MsdRef&, bool, const char*, std::vector<int>&);
+template void ResolveMsdMessage(Model<float>&, const MsdMessage&, MsdProgram&);
+template void ResolveMsdMessage(Model<double>&, const MsdMessage&, MsdProgram&);
+template MsdResult ApplyMsdOp(Model<float>&, const MsdOp&, std::vector<std::string>&,
+                              MsdAnswerSink*) noexcept;
+template MsdResult ApplyMsdOp(Model<double>&, const MsdOp&, std::vector<std::string>&,
+                              MsdAnswerSink*) noexcept;
+template void GrowFor(Model<float>&, const MsdOp&);
+template void GrowFor(Model<double>&, const MsdOp&);
+template MsdResult RunMsdMessage(Model<float>&, const MsdMessage&, MsdAnswerSink*);
+template MsdResult RunMsdMessage(Model<double>&, const MsdMessage&, MsdAnswerSink*);
+
+}  // namespace msd

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Regenerates docs/accuracy/: the sweep's CSVs and the error-against-cost plot
-# (docs/accuracy.md). Takes about a minute on two shared cores.
+# (docs/accuracy.md). Takes about a minute on two shared cores. The plot needs
+# python3-matplotlib (scripts/setup.sh).
 #   scripts/make_accuracy.sh [BUILD_DIR]     (default: build)
 set -eu
 cd "$(dirname "$0")/.."
@@ -10,5 +11,5 @@ out=docs/accuracy
 mkdir -p "$out"
 "$build/msdsynth" accuracy -o "$out/table.csv" --prewarp "$out/prewarp.csv" \
   --divergence "$out/divergence.csv"
-python3 scripts/plot_accuracy.py "$out/table.csv" "$out/error_vs_cost.png" "$out/summary.md"
+/usr/bin/python3 scripts/plot_accuracy.py "$out/table.csv" "$out/error_vs_cost.png" "$out/summary.md"
 echo "wrote $out/table.csv, prewarp.csv, divergence.csv, error_vs_cost.png, summary.md"

@@ -11,4 +11,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libsamplerate0-dev libsmf-dev libtomlplusplus-dev libcli11-dev libpng-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   jackd2 libjack-jackd2-dev sox \
-  libsdl2-dev libimgui-dev libgl-dev xvfb xdotool
+  libsdl2-dev libimgui-dev libgl-dev xvfb xdotool \
+  python3-matplotlib

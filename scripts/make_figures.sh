@@ -4,6 +4,7 @@
 #   fig5_6_spectrogram.png                     granular, L0 / K / L0 gestures at 2, 4, 6 s
 #   fig5_7_top.png, fig5_7_bottom.png          scale13 and plain sines, the same MIDI file
 # Usage: scripts/make_figures.sh [path/to/msdsynth]   (default: $MSD_BIN, then build-inst/msdsynth)
+# The speed plot needs python3-matplotlib (scripts/setup.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin="${1:-${MSD_BIN:-build-inst/msdsynth}}"
@@ -23,7 +24,7 @@ spec "$tmp/additive.wav" "$out/fig5_4_spectrogram.png" 2000
 # The first tick after the throw where mass 25 rests on an x wall (|x| = 1, x speed 0).
 hit=$(awk -F, 'NR > 1 && $2 > 1.2 && $5 == 0 && ($3 >= 1 || $3 <= -1) { print $2; exit }' "$tmp/trace.csv")
 echo "fig 5.4: mass 25 rests on the x wall from ${hit:-never} s"
-python3 scripts/plot_trace.py "$tmp/trace.csv" "$out/fig5_4_speed.png" --columns v1,v2 \
+/usr/bin/python3 scripts/plot_trace.py "$tmp/trace.csv" "$out/fig5_4_speed.png" --columns v1,v2 \
   --labels "x speed,y speed" --title "mass 25" ${hit:+--mark "$hit"}
 
 "$bin" render granular --rate 48000 -o "$tmp/granular.wav"

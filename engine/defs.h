@@ -1,5 +1,6 @@
-// Definition structs for the MSD model (report ch. 4, STYLE.md 3): a loader fills
-// them, and the Model is built from them. Values are in model units, Te = 1 (eq. 4.5).
+// Definition structs for the MSD model (report ch. 4): a loader fills them, one struct per
+// table of a scene file, and the Model is built from them. Values are in model units,
+// Te = 1 (eq. 4.5).
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,8 @@
 // Interned element names: each mass and link keeps a 4-byte id into one table of the
-// distinct names (cold data, STYLE.md 5). Scenes give whole groups the same name, so the
-// table stays small; a scene of all-distinct names costs one string and ~8 bytes of index
-// per name. Open addressing over ids, so copies of the table need no fix-up.
+// distinct names (cold data, kept apart from the hot position rows). Scenes give whole
+// groups the same name, so the table stays small; a scene of all-distinct names costs one
+// string and ~8 bytes of index per name. Open addressing over ids, so copies of the table
+// need no fix-up.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,5 @@
-// Model::BuildPlan: compiles the scene to its cheapest kernels (issue 6, STYLE.md 7).
+// Model::BuildPlan: compiles the scene to its cheapest kernels (issue 6): a tick computes
+// only what the scene uses.
 //
 // Links are cut, in link order, into segments of one kernel each: runs of plain linear links
 // whose ends both advance by one mass per link (a chain's links m_i - m_{i+1}, a grid's rows

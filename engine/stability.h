@@ -1,4 +1,4 @@
-// Stability of the report's scheme at load time (DESIGN.md "The physics, exactly").
+// Stability of the report's scheme at load time (docs/design.md, "Stability").
 //
 // A mass on a spring K and damper D to ground, x[n+1] = 2x[n] - x[n-1] - (K x[n] +
 // D (x[n] - x[n-1])) / M, has the characteristic polynomial z^2 - (2 - K/M - D/M) z +

@@ -1,4 +1,5 @@
-// One tick of the Model: links, then masses, then grab, then guard (STYLE.md 6).
+// One tick of the Model: links, then masses, then grab, then guard: a fixed pipeline,
+// each stage a function that can be read and timed on its own.
 // Te = 1 at the tick (eq. 4.5); a substep has h = 1 / substeps, so with one substep every
 // factor of h below is exactly 1 and the report's scheme is computed as written. The links and
 // the report's mass stage run through the kernel table of the model's instruction set

@@ -1,4 +1,5 @@
-// Physical units to model units, converted once at load (STYLE.md 4). Te = 1 at the tick.
+// Physical units to model units, converted once at load, so the tick never
+// pays for them. Te = 1 at the tick.
 #pragma once
 
 #include <cmath>

@@ -14,7 +14,7 @@ target_compile_features(msd_synth PUBLIC cxx_std_20)
 target_compile_options(msd_synth PRIVATE -Wno-psabi)
 
 # Sound-file loading (libsndfile + libsamplerate), off the audio thread. Kept apart so the
-# voices above link no I/O library (STYLE.md 11).
+# voices above link no I/O library and stay free of their host.
 add_library(msd_synth_io STATIC
   io/sound_file.cpp
 )

@@ -226,7 +226,7 @@ void Granular::Render(float* out0, float* out1, std::size_t n, bool stereoOut) {
   for (;;) {
     SpawnDue();
     if (done == n) break;
-    // Split the block at the next spawn (STYLE.md 10): grains start on their exact sample.
+    // Split the block at the next spawn : grains start on their exact sample.
     int64_t segEnd = now_ + static_cast<int64_t>(n - done);
     for (const Head& head : heads_) segEnd = std::min(segEnd, head.nextSpawn);
     const auto len = static_cast<std::size_t>(segEnd - now_);

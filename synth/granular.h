@@ -10,7 +10,8 @@
 
 namespace msd::synth {
 
-// Sizes fixed at construction (STYLE.md 2). Maps onto a scene's granular voice.
+// Sizes fixed at construction, so nothing allocates on the audio thread. Maps onto a
+// scene's granular voice.
 struct GranularDef {
   std::size_t maxGrains = 256;  // grain pool capacity; a spawn with the pool full is dropped
   int numHeads = 8;             // read heads (the instrument of §5.1.3 uses 8); 1..64

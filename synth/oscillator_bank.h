@@ -80,7 +80,7 @@ class OscillatorBank {
   float ampGlideSeconds_ = kDefaultGlideSeconds;
   float freqGlideSeconds_ = kDefaultGlideSeconds;
 
-  // Hot, structure of arrays, numPadded_ each (STYLE.md 5).
+  // Hot, structure of arrays, numPadded_ each, apart from the cold settings.
   std::vector<uint32_t> phase_;
   std::vector<uint32_t> increment_;
   std::vector<uint32_t> incrementStep_;  // two's complement signed step while gliding

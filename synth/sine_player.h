@@ -11,7 +11,8 @@ namespace msd::synth {
 // Fixed-polyphony player of SineVoices (fig. 5.7 bottom: the same MIDI file played as pure
 // sines). Voices are allocated in the constructor; nothing allocates afterwards.
 // Events take effect at the start of the next Process call: the caller splits its block at
-// each event's sample offset (STYLE.md 10). Audio thread only, after construction.
+// each event's sample offset, so each sounds on its own sample. Audio thread only, after
+// construction.
 // Voice choice on NoteOn: the voice already holding the note, else an idle voice, else the
 // quietest released voice, else the oldest voice. The new note starts from the stolen
 // voice's current level, so a steal never steps. Gain clamped to [0, 4], NaN -> 1.

@@ -1,4 +1,4 @@
-// The scene's state for display (DESIGN.md: state goes out through a triple buffer): the
+// The scene's state for display (docs/design.md: state goes out through a triple buffer): the
 // audio thread fills one of three preallocated SceneSnapshots after a tick and publishes it;
 // the window takes the newest. Neither side blocks; the snapshots' capacity is fixed here,
 // at construction, so publishing never allocates.

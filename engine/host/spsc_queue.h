@@ -1,4 +1,4 @@
-// A fixed-capacity single-producer single-consumer queue of plain structs (DESIGN.md,
+// A fixed-capacity single-producer single-consumer queue of plain structs (docs/design.md,
 // "Threads and real time"). A power-of-two ring with acquire/release indices: the producer
 // publishes a slot with a release store of tail_, the consumer sees it with an acquire load,
 // and the same the other way for head_. The storage is allocated once, in the constructor;

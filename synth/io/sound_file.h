@@ -8,7 +8,7 @@
 
 // Sound-file loading for the granular voice (issue 3). This is the only part of synth/ that
 // touches a file or a library outside the standard one; it lives in its own target,
-// msd_synth_io, so the voices in msd_synth stay free of I/O (STYLE.md 11).
+// msd_synth_io, so the voices in msd_synth stay free of I/O.
 // Off the audio thread only: it opens files and allocates.
 
 namespace msd::synth {

@@ -1,4 +1,4 @@
-# Tests that run the built `msdsynth` binary against the command-line contract of DESIGN.md.
+# Tests that run the built `msdsynth` binary against the command-line contract (docs/design.md).
 if(NOT TARGET msdsynth)
   message(STATUS "tests/cli: msdsynth is not in MSD_AREAS, so its tests are not built")
   return()

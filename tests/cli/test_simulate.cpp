@@ -1,4 +1,4 @@
-// `msdsynth simulate` against the contract of DESIGN.md: the CSV layout, --every, --what,
+// `msdsynth simulate` against the contract of docs/design.md: the CSV layout, --every, --what,
 // --precision, the Faust mi.lib reference, and refused scripts.
 #include <cmath>
 

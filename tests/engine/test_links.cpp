@@ -1,4 +1,4 @@
-// Each link kind's force against values derived by hand from eqs. 4.11-4.26 and DESIGN.md:
+// Each link kind's force against values derived by hand from eqs. 4.11-4.26 and docs/design.md:
 // F = (sgn(L-L0) K |L-L0|^P + D (L[n] - L[n-1])) / L, times the difference x1 - x2 projected
 // for the kind, subtracted from mass 1 and added to mass 2. Forces are read after one tick:
 // Force() is what the masses received in it.
@@ -137,7 +137,7 @@ TEST(PowerLink, InverseSquareFieldWithZeroRestLength) {
 }
 
 TEST(LengthLimits, NoForceOutsideLminLmax) {
-  // eq. 4.18 as DESIGN.md states it: Lmin < L < Lmax or no force at all (the damping too).
+  // eq. 4.18 as docs/design.md states it: Lmin < L < Lmax or no force at all (the damping too).
   auto limited = [](double d) {
     LinkDef def = WithRest(Link(0, 1, 2, d), 3);
     def.minLength = 2;
@@ -238,7 +238,7 @@ TEST(NormalLink, ForceInTheHyperplaneOnly) {
 }
 
 TEST(OrientedLink, ExactProjectionsIn13D) {
-  // The report's eqs. are 3-D; the projections hold in every dimension (DESIGN.md).
+  // The report's eqs. are 3-D; the projections hold in every dimension (docs/design.md).
   std::vector<double> x1(13), x2(13, 0.0), u(13, 0.0);
   for (int a = 0; a < 13; ++a) x1[a] = a + 1;
   u[6] = 1;

@@ -1,5 +1,5 @@
 // Masses: fixed ones never move, M <= 0 is refused, force messages add within a tick, the
-// walls clamp, and grabbing throws (DESIGN.md "The physics, exactly" and model.h).
+// walls clamp, and grabbing throws (docs/design.md "One tick" and model.h).
 #include <cmath>
 
 #include "tests/engine/test_util.h"

@@ -1,4 +1,4 @@
-// msd scripts (DESIGN.md "msd scripts"): every message of the table parsed and applied, and
+// msd scripts (docs/design.md "msd scripts"): every message parsed and applied, and
 // every kind of bad script refused with the file and line.
 #include <string>
 

@@ -1,5 +1,5 @@
 // Dynamic structure (§4.5): deletion keeps creation numbers and names consistent; and
-// determinism: the same scene gives the same bits (STYLE.md 13).
+// determinism: the same scene gives the same bits, checked by a hash of the state.
 #include <cmath>
 #include <random>
 

@@ -93,7 +93,7 @@ std::vector<double> Trace(Model<S>& model, int mass, int axis, int ticks) {
   return out;
 }
 
-// FNV-1a over the bytes of every position: same scene, same bits (STYLE.md 13).
+// FNV-1a over the bytes of every position: same scene, same bits (determinism as a test).
 template <typename S>
 std::uint64_t HashPositions(const Model<S>& model) {
   std::uint64_t h = 1469598103934665603ull;

@@ -89,7 +89,7 @@ TEST(LinksExtremes, PowerLawsAtLargeStretch) {
   }
 }
 
-// Coincident masses: L = 0, so no force (DESIGN.md: L[n] > 0), and no 0/0.
+// Coincident masses: L = 0, so no force (docs/design.md: L[n] > 0), and no 0/0.
 TEST(LinksExtremes, CoincidentMassesFeelNoForce) {
   for (IntegratorKind kind : {IntegratorKind::kMsd, IntegratorKind::kCentredDamping,
                               IntegratorKind::kVelocityVerlet, IntegratorKind::kRk4}) {

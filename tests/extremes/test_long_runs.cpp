@@ -136,7 +136,8 @@ TEST(LongRuns, DenormalRangeDecayDoesNotSlowDownWithoutHostFlush) {
   EXPECT_LT(sd, 3.0);
 }
 
-// As the host runs it: the audio thread sets FTZ and DAZ (DESIGN.md "Denormals are flushed").
+// As the host runs it: the audio thread sets FTZ and DAZ (docs/design.md, "Threads and real
+// time").
 TEST(LongRuns, DenormalRangeDecayDoesNotSlowDownWithHostFlush) {
 #if defined(__SSE2__)
   const unsigned saved = _mm_getcsr();

@@ -1,6 +1,6 @@
 // Offline renders are deterministic and do not depend on the callback's block size
-// (STYLE.md 13, 14): ticks fall on fixed samples and events on their sample offset, so the
-// split of a render into blocks must not change a single sample.
+// (the same output for any block size): ticks fall on fixed samples and events on their
+// sample offset, so the split of a render into blocks must not change a single sample.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>

@@ -1,5 +1,6 @@
-// No allocation after Init (issue 3, STYLE.md 2): every unit processes many blocks with
-// parameter changes while global operator new is counting.
+// No allocation after Init (issue 3: sizes on the audio path are fixed at construction):
+// every unit processes many blocks with parameter changes while global operator new is
+// counting.
 #include <gtest/gtest.h>
 
 #include <cmath>

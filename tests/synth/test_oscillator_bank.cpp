@@ -203,7 +203,7 @@ TEST(OscillatorBank, PartialAboveNyquistFadesInsteadOfAliasing) {
   for (float s : Render(sweep, 1000)) ASSERT_EQ(s, 0.0f);
 }
 
-// Block-size invariance (STYLE.md 14): the same events at the same samples give the same bits.
+// Block-size invariance: the same events at the same samples give the same bits.
 std::vector<float> RenderScenario(std::size_t block, int channels) {
   constexpr std::size_t kPartials = 100;
   constexpr std::size_t kTotal = 6000;

@@ -6,9 +6,13 @@ add_executable(msdsynth
   render.cpp
   spectrogram.cpp
   accuracy.cpp
+  compare.cpp
+  comparison_json.cpp
+  check.cpp
+  junit_report.cpp
 )
 target_include_directories(msdsynth PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(msdsynth PRIVATE msd_instruments msd_render)
+target_link_libraries(msdsynth PRIVATE msd_instruments msd_render PkgConfig::TOMLPP Threads::Threads)
 # The contract puts the program at build/msdsynth.
 # The live host: `play` and `devices`.
 target_sources(msdsynth PRIVATE play.cpp devices.cpp)

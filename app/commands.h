@@ -15,5 +15,7 @@ Runner AddDevicesCommand(CLI::App& app);
 Runner AddRenderCommand(CLI::App& app);
 Runner AddSpectrogramCommand(CLI::App& app);
 Runner AddAccuracyCommand(CLI::App& app);
+Runner AddCompareCommand(CLI::App& app);
+Runner AddCheckCommand(CLI::App& app);
 
 }  // namespace msd::app

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   add(msd::app::AddRenderCommand);
   add(msd::app::AddSpectrogramCommand);
   add(msd::app::AddAccuracyCommand);
+  add(msd::app::AddCompareCommand);
+  add(msd::app::AddCheckCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -16,6 +16,8 @@ add_library(msd_render_io STATIC
   bitmap_font.cpp
   spectrogram_png.cpp
   spectrogram_compare.cpp
+  sound_compare.cpp
+  compare_png.cpp
   spectral_features.cpp
 )
 target_include_directories(msd_render_io PUBLIC ${PROJECT_SOURCE_DIR})
@@ -24,6 +26,7 @@ target_link_libraries(msd_render_io
   PRIVATE PkgConfig::SNDFILE PkgConfig::SMF PkgConfig::PNG)
 
 # The offline renderer: the scenes' callback path run against MIDI files, into memory.
-add_library(msd_render STATIC offline_render.cpp)
+# The cases of `msdsynth check` (check_case.h) render through it.
+add_library(msd_render STATIC offline_render.cpp check_case.cpp)
 target_include_directories(msd_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(msd_render PUBLIC msd_instruments msd_render_io)
+target_link_libraries(msd_render PUBLIC msd_instruments msd_render_io PRIVATE PkgConfig::TOMLPP)

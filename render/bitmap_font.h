@@ -1,6 +1,7 @@
 #pragma once
-// A tiny 5x7 bitmap font for the spectrogram's axis labels: digits, '.', '-', '(', ')', ' ' and
-// the letters of "time (s)", "Hz", "k" and "dB".
+// A tiny 5x7 bitmap font for the spectrogram's axis labels: digits, '.', '-', '+', ':', '(', ')',
+// ' ' and the letters of "time (s)", "Hz", "k", "dB" and of the comparison picture's titles
+// ("reference", "candidate", "difference", "channel", "louder").
 
 #include <array>
 #include <cstdint>

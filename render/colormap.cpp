@@ -19,6 +19,10 @@ constexpr std::array<Rgb, 9> kAnchors = {{{0, 0, 4},
                                           {254, 194, 135},
                                           {252, 253, 191}}};
 
+// RdBu reversed at t = -1, -0.5, 0, 0.5, 1.
+constexpr std::array<Rgb, 5> kDiverging = {
+    {{5, 48, 97}, {67, 147, 195}, {247, 247, 247}, {214, 96, 77}, {103, 0, 31}}};
+
 std::uint8_t Mix(std::uint8_t a, std::uint8_t b, float u) {
   return static_cast<std::uint8_t>(std::lround(a + (b - a) * u));
 }
@@ -33,6 +37,18 @@ Rgb MagmaColour(float t) {
   const float u = position - i;
   const Rgb& a = kAnchors[i];
   const Rgb& b = kAnchors[i + 1];
+  return {Mix(a.r, b.r, u), Mix(a.g, b.g, u), Mix(a.b, b.b, u)};
+}
+
+Rgb DivergingColour(float t) {
+  if (std::isnan(t)) return kDiverging[2];
+  if (!(t > -1.0f)) return kDiverging.front();
+  if (t >= 1.0f) return kDiverging.back();
+  const float position = (t + 1.0f) * 0.5f * (kDiverging.size() - 1);
+  const int i = std::min(static_cast<int>(position), static_cast<int>(kDiverging.size()) - 2);
+  const float u = position - i;
+  const Rgb& a = kDiverging[i];
+  const Rgb& b = kDiverging[i + 1];
   return {Mix(a.r, b.r, u), Mix(a.g, b.g, u), Mix(a.b, b.b, u)};
 }
 

@@ -9,4 +9,8 @@ namespace msd::render {
 // matplotlib's 'magma' (black, purple, red, orange, pale yellow), rounded to the nearest integer.
 Rgb MagmaColour(float t);
 
+// t in [-1, 1] (clamped) to a diverging colour for signed dB differences: dark blue at -1,
+// white at 0, dark red at +1 (anchors of ColorBrewer's RdBu, reversed).
+Rgb DivergingColour(float t);
+
 }  // namespace msd::render

@@ -7,8 +7,14 @@
 //   worstFrameLsd = max over frames of sqrt(mean over the frame's active cells of (a - b)^2),
 //                   the log-spectral distance in dB (a frame with no active cell scores 0).
 // They pass when meanAbsDb <= tolerance.meanAbsDb and worstFrameLsd <= tolerance.worstFrameLsd.
+//
+// Several channels are compared as one set: the active threshold is taken from the loudest
+// cell of any channel, the mean pools the active cells of every channel, and the worst frame
+// and the largest cell are the worst over the channels.
 
+#include <span>
 #include <string>
+#include <vector>
 
 #include "render/spectrogram.h"
 
@@ -26,6 +32,18 @@ struct CompareResult {
   double meanAbsDb = 0.0;
   double worstFrameLsd = 0.0;
   int worstFrame = -1;  // -1 when no frame has an active cell
+  int worstChannel = -1;
+  // The active cell with the largest |a - b|: its value, frame, bin and channel (-1: none).
+  double largestDb = 0.0;
+  int largestFrame = -1;
+  int largestBin = -1;
+  int largestChannel = -1;
+  // Per frame (over the channels): the largest LSD and the largest |a - b|; 0 without active
+  // cells. Per bin (over frames and channels): the largest |a - b|, the sum of |a - b| and
+  // the count of active cells.
+  std::vector<double> frameLsd, frameLargestDb;
+  std::vector<double> binLargestDb, binSumAbsDb;
+  std::vector<long long> binCells;
   bool passed = false;
 
   // One line for a test failure message, e.g.
@@ -35,5 +53,11 @@ struct CompareResult {
 
 CompareResult CompareSpectrograms(const Spectrogram& reference, const Spectrogram& candidate,
                                   const CompareTolerance& tolerance = {});
+
+// The channels of two sounds, channel c of one against channel c of the other. The sets must
+// have the same size and every pair the same shape.
+CompareResult CompareSpectrogramSets(std::span<const Spectrogram> reference,
+                                     std::span<const Spectrogram> candidate,
+                                     const CompareTolerance& tolerance = {});
 
 }  // namespace msd::render

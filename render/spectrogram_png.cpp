@@ -54,24 +54,41 @@ std::vector<RowBins> MapRows(const Spectrogram& s, const SpectrogramPngOptions& 
   return rows;
 }
 
-float PixelDb(const Spectrogram& s, int frameBegin, int frameEnd, const RowBins& r) {
-  float best = -1e30f;
+// The highest value, or with `magnitude` the value farthest from 0.
+float PixelDb(const Spectrogram& s, int frameBegin, int frameEnd, const RowBins& r,
+              bool magnitude) {
+  float best = magnitude ? 0.0f : -1e30f;
+  auto take = [&](float v) {
+    if (magnitude ? std::fabs(v) > std::fabs(best) : v > best) best = v;
+  };
   for (int f = frameBegin; f < frameEnd; ++f) {
     if (r.first <= r.last) {
-      for (int b = r.first; b <= r.last; ++b) best = std::max(best, s.db(f, b));
+      for (int b = r.first; b <= r.last; ++b) take(s.db(f, b));
     } else {
       const int b0 = std::min(static_cast<int>(r.at), s.bins() - 2);
       const float u = static_cast<float>(r.at - b0);
-      best = std::max(best, s.db(f, b0) + (s.db(f, b0 + 1) - s.db(f, b0)) * u);
+      take(s.db(f, b0) + (s.db(f, b0 + 1) - s.db(f, b0)) * u);
     }
   }
   return best;
 }
 
-void DrawColourBar(RgbImage& image, int x0, int y0, int height, float top, float range) {
+// The colour of a value: magma over [top - range, top], or diverging over [-range, range].
+Rgb ColourOf(float db, float top, float range, ColourScale scale) {
+  if (scale == ColourScale::kDiverging) return DivergingColour(db / range);
+  return MagmaColour((db - (top - range)) / range);
+}
+
+void DrawColourBar(RgbImage& image, int x0, int y0, int height, float top, float range,
+                   ColourScale scale) {
+  const float span = scale == ColourScale::kDiverging ? 2.0f * range : range;
   for (int y = 0; y < height; ++y) {
-    image.FillRect(x0, y0 + y, kBarWidth, 1, MagmaColour(1.0f - (y + 0.5f) / height));
+    const float u = (y + 0.5f) / height;
+    image.FillRect(x0, y0 + y, kBarWidth, 1,
+                   scale == ColourScale::kDiverging ? DivergingColour(1.0f - 2.0f * u)
+                                                    : MagmaColour(1.0f - u));
   }
+  range = span;
   DrawText(image, x0 + kBarWidth / 2 - TextWidth("dB") / 2, kPad, "dB", kInk);
   for (const Tick& t : LinearTicks(top - range, top, std::max(2, height / 40))) {
     const int y = y0 + static_cast<int>(std::lround((top - t.value) / range * (height - 1)));
@@ -101,14 +118,15 @@ RgbImage RenderSpectrogramImage(const Spectrogram& s, const SpectrogramPngOption
   const int plotH = plot.height;
   RgbImage image(kLeft + plotW + kRight, kTop + plotH + kBottom, kBackground);
 
-  const float top = s.db.maxCoeff() + o.topDb;
+  const bool diverging = o.scale == ColourScale::kDiverging;
+  const float top = diverging ? o.rangeDb : s.db.maxCoeff() + o.topDb;
   const std::vector<RowBins> rows = MapRows(s, o, maxHz, plotH);
   for (int x = 0; x < plotW; ++x) {
     const int f0 = static_cast<int>(static_cast<long long>(x) * s.frames() / plotW);
     const int f1 = std::max(f0 + 1, static_cast<int>((x + 1LL) * s.frames() / plotW));
     for (int y = 0; y < plotH; ++y) {
-      const float db = PixelDb(s, f0, f1, rows[y]);
-      image.Set(kLeft + x, kTop + y, MagmaColour((db - (top - o.rangeDb)) / o.rangeDb));
+      const float db = PixelDb(s, f0, f1, rows[y], diverging);
+      image.Set(kLeft + x, kTop + y, ColourOf(db, top, o.rangeDb, o.scale));
     }
   }
 
@@ -146,7 +164,7 @@ RgbImage RenderSpectrogramImage(const Spectrogram& s, const SpectrogramPngOption
   }
   DrawText(image, kLeft - 1 - kTickLength - kPad - TextWidth("Hz"), kPad, "Hz", kInk);
 
-  DrawColourBar(image, kLeft + plotW + 2 * kPad, kTop, plotH, top, o.rangeDb);
+  DrawColourBar(image, kLeft + plotW + 2 * kPad, kTop, plotH, top, o.rangeDb, o.scale);
   return image;
 }
 

@@ -11,6 +11,11 @@ namespace msd::render {
 
 enum class FrequencyAxis { kLinear, kLog };
 
+enum class ColourScale {
+  kMagma,      // dB levels: topDb - rangeDb .. topDb, dark to bright
+  kDiverging,  // signed dB differences: -rangeDb .. +rangeDb around 0, blue-white-red
+};
+
 struct SpectrogramPngOptions {
   int width = 0;          // plot width in pixels; 0: one column per frame, within [320, 2400]
   int height = 480;       // plot height in pixels
@@ -19,6 +24,7 @@ struct SpectrogramPngOptions {
   FrequencyAxis axis = FrequencyAxis::kLinear;
   double minHz = 20.0;  // lower edge of a log axis (a linear axis starts at 0 Hz)
   double maxHz = 0.0;   // upper edge; 0: the Nyquist frequency
+  ColourScale scale = ColourScale::kMagma;  // kDiverging: a pixel shows its largest |value|
 };
 
 // Where the plot (without axes) sits in the picture: columns [x, x + width), rows [y, y + height).

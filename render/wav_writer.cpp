@@ -9,7 +9,9 @@ namespace msd::render {
 
 namespace {
 
-int SfFormat(WavSampleFormat sample) {
+int SfFormat(WavSampleFormat sample, SoundContainer container) {
+  if (container == SoundContainer::kFlac)
+    return SF_FORMAT_FLAC | (sample == WavSampleFormat::kPcm24 ? SF_FORMAT_PCM_24 : SF_FORMAT_FLOAT);
   switch (sample) {
     case WavSampleFormat::kFloat32:
       return SF_FORMAT_WAV | SF_FORMAT_FLOAT;
@@ -32,14 +34,14 @@ void WavStreamWriter::Open(const std::string& path, const WavFormat& format) {
   SF_INFO info{};
   info.samplerate = format.sampleRate;
   info.channels = format.channels;
-  info.format = SfFormat(format.sample);
-  if (!sf_format_check(&info)) throw RenderError(path, "libsndfile refuses this WAV format");
+  info.format = SfFormat(format.sample, format.container);
+  if (!sf_format_check(&info)) throw RenderError(path, "libsndfile refuses this sound format");
   const std::string tmp = TempPathFor(path);
   SNDFILE* file = sf_open(tmp.c_str(), SFM_WRITE, &info);
   if (file == nullptr) {
     const std::string why = sf_strerror(nullptr);
     DiscardTempFile(path);
-    throw RenderError(path, "cannot create WAV file: " + why);
+    throw RenderError(path, "cannot create the sound file: " + why);
   }
   // The PEAK chunk holds a timestamp: without it the bytes depend only on the samples.
   sf_command(file, SFC_SET_ADD_PEAK_CHUNK, nullptr, SF_FALSE);

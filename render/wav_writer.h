@@ -1,5 +1,5 @@
 #pragma once
-// WAV output through libsndfile. The bytes depend only on the samples and the format: no PEAK
+// WAV (or 24-bit FLAC) output through libsndfile. The bytes depend only on the samples and the format: no PEAK
 // chunk (it carries a timestamp), no other metadata. Files are written to "OUT.wav.tmp" and
 // renamed onto OUT.wav when complete (render/atomic_file.h).
 
@@ -16,10 +16,16 @@ enum class WavSampleFormat {
   kFloat32,  // IEEE float, bit-exact with the input
 };
 
+enum class SoundContainer {
+  kWav,
+  kFlac,  // lossless; with kPcm24 only (the goldens of `msdsynth check`)
+};
+
 struct WavFormat {
   int sampleRate = 48000;
   int channels = 2;
   WavSampleFormat sample = WavSampleFormat::kPcm24;
+  SoundContainer container = SoundContainer::kWav;
 };
 
 // Writes interleaved frames (size must be a multiple of format.channels) to path.

@@ -1,0 +1,206 @@
+// `msdsynth check DIR [--update] [--update-all] [--junit OUT.xml] [--diff-dir D] [--jobs N]`:
+// renders every case STEM.check.toml of DIR and compares it with its golden STEM.golden.flac
+// (docs/regression.md). One line a case on stdout, a progress line on stderr for long suites.
+// Exit 0: every case is the same (or was updated); 1: a case differs; 2: a case errs.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/junit_report.h"
+#include "render/check_case.h"
+#include "render/compare_png.h"
+#include "render/sound_compare.h"
+#include "render/wav_reader.h"
+
+namespace msd::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CheckOptions {
+  std::string dir, junit, diffDir;
+  bool update = false, updateAll = false;
+  int jobs = 1;
+};
+
+enum class Outcome { kSame, kDiffers, kError, kUpdated };
+
+struct CaseResult {
+  std::string file, stem;
+  Outcome outcome = Outcome::kError;
+  std::string line;     // what the case's line says after "STEM: "
+  std::string details;  // more for the JUnit failure
+  double seconds = 0;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::vector<std::string> FindCases(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a directory of cases");
+  std::vector<std::string> cases;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.size() > 11 &&
+        name.compare(name.size() - 11, 11, ".check.toml") == 0)
+      cases.push_back(entry.path().string());
+  }
+  if (ec) throw std::runtime_error(dir + ": cannot list: " + ec.message());
+  if (cases.empty()) throw std::runtime_error(dir + ": no cases (STEM.check.toml files)");
+  std::sort(cases.begin(), cases.end());
+  return cases;
+}
+
+std::string GoldenName(const render::CheckCase& c) {
+  return fs::path(c.golden).filename().string();
+}
+
+// The comparison's line, with the length mismatch after it.
+std::string Describe(const render::SoundComparison& cmp) {
+  std::string line = cmp.Line();
+  if (cmp.lengthsDiffer)
+    line += "; lengths differ: golden " + std::to_string(cmp.referenceFrames) + " frames, render " +
+            std::to_string(cmp.candidateFrames);
+  return line;
+}
+
+CaseResult RunCase(const std::string& file, const CheckOptions& o) {
+  const Clock::time_point t0 = Clock::now();
+  CaseResult r;
+  r.file = file;
+  r.stem = fs::path(file).filename().string();
+  r.stem.resize(r.stem.size() - 11);
+  try {
+    const render::CheckCase c = render::LoadCheckCase(file);
+    const render::WavData now = render::RenderCheckCase(c);
+    std::string before;  // why the golden is rewritten
+    if (o.updateAll) {
+      before = "rewritten";
+    } else if (!fs::exists(c.golden)) {
+      if (!o.update) throw std::runtime_error(c.golden + ": no golden (write one with --update)");
+      before = "it had none";
+    } else {
+      render::SoundComparison cmp;
+      try {
+        cmp = render::CompareSounds(render::ReadWav(c.golden), now, c.compare);
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(c.golden + ": cannot compare with the render: " + e.what());
+      }
+      r.line = Describe(cmp);
+      if (cmp.same) {
+        r.outcome = Outcome::kSame;
+        r.seconds = Since(t0);
+        return r;
+      }
+      if (!o.diffDir.empty())
+        render::WriteComparisonPng((fs::path(o.diffDir) / (r.stem + ".diff.png")).string(), cmp);
+      if (!o.update) {
+        r.outcome = Outcome::kDiffers;
+        r.details = r.line + "\ngolden " + c.golden + ", case " + file;
+        r.seconds = Since(t0);
+        return r;
+      }
+      before = "it " + r.line;
+    }
+    render::WriteGolden(c.golden, now);
+    r.outcome = Outcome::kUpdated;
+    r.line = "updated " + GoldenName(c) + " (" + before + ")";
+  } catch (const std::exception& e) {
+    r.outcome = Outcome::kError;
+    r.line = std::string("error: ") + e.what();
+  }
+  r.seconds = Since(t0);
+  return r;
+}
+
+int Check(const CheckOptions& o) {
+  const Clock::time_point t0 = Clock::now();
+  const std::vector<std::string> files = FindCases(o.dir);
+  if (!o.diffDir.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.diffDir, ec);
+    if (ec) throw std::runtime_error(o.diffDir + ": cannot create: " + ec.message());
+  }
+  std::vector<CaseResult> results(files.size());
+  std::vector<bool> done(files.size(), false);
+  std::size_t printed = 0, finished = 0;
+  Clock::time_point lastProgress = t0;
+  std::mutex mutex;
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i; (i = next++) < files.size();) {
+      CaseResult r = RunCase(files[i], o);
+      std::lock_guard<std::mutex> lock(mutex);
+      results[i] = std::move(r);
+      done[i] = true;
+      ++finished;
+      // The lines come out in the cases' order, whatever order the jobs finish in.
+      for (; printed < files.size() && done[printed]; ++printed)
+        std::printf("%s: %s\n", results[printed].stem.c_str(), results[printed].line.c_str());
+      std::fflush(stdout);
+      if (Since(lastProgress) >= 5.0 && finished < files.size()) {
+        std::fprintf(stderr, "check: %zu/%zu cases done, %.0f s\n", finished, files.size(),
+                     Since(t0));
+        lastProgress = Clock::now();
+      }
+    }
+  };
+  const int jobs = std::clamp(o.jobs, 1, static_cast<int>(files.size()));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+
+  int same = 0, differ = 0, errors = 0, updated = 0;
+  std::vector<JunitCase> junit;
+  for (const CaseResult& r : results) {
+    same += r.outcome == Outcome::kSame;
+    differ += r.outcome == Outcome::kDiffers;
+    errors += r.outcome == Outcome::kError;
+    updated += r.outcome == Outcome::kUpdated;
+    JunitCase j{r.stem, r.file, r.seconds, JunitCase::Status::kPassed, r.line, r.details};
+    if (r.outcome == Outcome::kDiffers) j.status = JunitCase::Status::kFailed;
+    if (r.outcome == Outcome::kError) j.status = JunitCase::Status::kError;
+    junit.push_back(std::move(j));
+  }
+  std::printf("check: %zu cases: %d same, %d differ, %d errors, %d updated (%.1f s)\n",
+              files.size(), same, differ, errors, updated, Since(t0));
+  if (!o.junit.empty()) WriteJunitXml(o.junit, o.dir, junit);
+  return errors > 0 ? 2 : differ > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+Runner AddCheckCommand(CLI::App& app) {
+  auto o = std::make_shared<CheckOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "check", "Render a folder of cases (STEM.check.toml) and compare them with their goldens");
+  sub->add_option("dir", o->dir, "The folder of cases")->required();
+  sub->add_flag("--update", o->update, "Write the goldens of the cases that differ or lack one");
+  sub->add_flag("--update-all", o->updateAll, "Rewrite every golden");
+  sub->add_option("--junit", o->junit, "Write a JUnit XML report here");
+  sub->add_option("--diff-dir", o->diffDir, "Write each failing case's STEM.diff.png here");
+  sub->add_option("--jobs", o->jobs, "Cases rendered at once")->check(CLI::Range(1, 256));
+  return [o] {
+    try {
+      return Check(*o);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    }
+  };
+}
+
+}  // namespace msd::app

@@ -6,12 +6,18 @@ endif()
 add_executable(test_cli
   test_simulate.cpp
   test_examples.cpp
+  test_compare.cpp
+  test_check.cpp
 )
 target_link_libraries(test_cli PRIVATE GTest::gtest_main)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_cli PRIVATE
   MSD_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  MSD_EXAMPLES="${PROJECT_SOURCE_DIR}/presets/examples")
+  MSD_EXAMPLES="${PROJECT_SOURCE_DIR}/presets/examples"
+  MSD_PRESETS="${PROJECT_SOURCE_DIR}/presets")
 add_dependencies(test_cli msdsynth)
 # The binary under test comes in through the environment (cli_util.h reads MSDSYNTH).
 gtest_discover_tests(test_cli PROPERTIES ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>")
+
+# Our own goldens are a `msdsynth check` folder (tests/golden/README.md).
+add_test(NAME golden_check COMMAND msdsynth check ${PROJECT_SOURCE_DIR}/tests/golden)

@@ -3,7 +3,6 @@
 # behaviour the report describes for it (§5.1.2, §5.1.3, §5.3.2).
 add_executable(test_instruments
   instrument_render.cpp
-  golden_spectrogram.cpp
   test_golden.cpp
   test_additive.cpp
   test_granular.cpp

@@ -1,90 +1,69 @@
 // Spectrogram regression tests: each bundled instrument, rendered from its demo gesture or
-// MIDI file, against a golden spectrogram in tests/golden/ (format: tests/golden/README.md).
-// MSD_GOLDEN=1 writes fresh goldens from the renderer instead of comparing, for review.
+// MIDI file, against its golden render in tests/golden/, a `msdsynth check` folder
+// (tests/golden/README.md). The ctest `golden_check` runs `msdsynth check tests/golden`; the
+// tests here call the same code (render/check_case.h, render/sound_compare.h), and show that
+// the check fails when the sound changes.
 //
-// Metric: CompareSpectrograms (docs/spectrogram.md) over the cells within 60 dB of the
-// loudest. Tolerance: mean |dB diff| <= 0.5 dB and worst-frame LSD <= 3 dB. The same build
-// scores 0.00x dB (the goldens' 0.005 dB quantisation); a semitone or a remapped partial
-// scores several dB (the Mutated tests below, margins in docs/figures.md).
+// Metric: CompareSounds (docs/regression.md) over the cells within 60 dB of the loudest.
+// Tolerance (the cases' tolerance_db and frame_tolerance_db): mean |dB diff| <= 0.5 dB and
+// worst-frame LSD <= 3 dB. The same build scores about 2e-5 dB (the goldens' 24-bit
+// quantisation); a semitone or a remapped partial scores several dB (margins in
+// docs/figures.md).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "render/spectrogram_compare.h"
-#include "tests/instruments/golden_spectrogram.h"
+#include "render/check_case.h"
+#include "render/sound_compare.h"
+#include "render/wav_reader.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {
 namespace {
 
-constexpr int kGoldenFft = 4096;  // 11.7 Hz bins at 48 kHz
-constexpr int kGoldenHop = 2400;  // 50 ms frames
-constexpr double kSeconds = 8.0;  // every preset's length
+const char* const kPresets[] = {"additive", "granular", "scale13", "sine"};
 
-const render::CompareTolerance kTolerance{60.0, 0.5, 3.0};
-
-struct GoldenCase {
-  const char* preset;
-  double maxHz;  // the band the golden keeps
-};
-
-const GoldenCase kCases[] = {
-    {"additive", 2000.0},  // 16 partials, 110..1760 Hz
-    {"granular", 4000.0},  // the source's 110 Hz harmonics, audible to ~3.3 kHz
-    {"scale13", 1000.0},   // degrees 261.6..523.3 Hz
-    {"sine", 1000.0},      // the same MIDI as plain sines
-};
-
-render::Spectrogram GoldenView(const SceneDef& def, std::vector<render::TimedMidiEvent> midi,
-                               double maxHz) {
-  RenderSpec spec;
-  spec.seconds = kSeconds;
-  spec.midi = std::move(midi);
-  return KeepBelow(Analyse(RenderMono(def, spec), kGoldenFft, kGoldenHop), maxHz);
+render::CheckCase GoldenCase(const std::string& preset) {
+  return render::LoadCheckCase(SourcePath("tests/golden/" + preset + ".check.toml"));
 }
 
-class GoldenSpectrogram : public ::testing::TestWithParam<GoldenCase> {};
+class GoldenRender : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(GoldenSpectrogram, MatchesTheStoredRender) {
-  const GoldenCase& c = GetParam();
-  const SceneDef def = LoadPresetDef(c.preset);
-  const render::Spectrogram now = GoldenView(def, DemoMidi(def), c.maxHz);
-  const std::string path = GoldenPath(std::string(c.preset) + ".spec");
-  if (RegenerateGoldens()) {
-    WriteGolden(path, now);
-    GTEST_SKIP() << "MSD_GOLDEN=1: wrote " << path << " for review";
-  }
-  const render::Spectrogram golden = ReadGolden(path);
+TEST_P(GoldenRender, MatchesTheStoredRender) {
+  const render::CheckCase c = GoldenCase(GetParam());
+  const render::WavData golden = render::ReadWav(c.golden);
+  const render::SoundComparison r =
+      render::CompareSounds(golden, render::RenderCheckCase(c), c.compare);
   // A golden of silence would pass a silent render: the instrument must sound.
-  EXPECT_GT(golden.db.maxCoeff(), -40.0f);
-  const render::CompareResult r = CompareSpectrograms(golden, now, kTolerance);
-  EXPECT_TRUE(r.passed) << c.preset << ": " << r.Summary(kTolerance);
-  EXPECT_GT(r.activeCells, golden.frames() * 4) << "too few active cells to judge";
-  std::cout << "[golden] " << c.preset << ": " << r.Summary(kTolerance) << "\n";
+  EXPECT_GT(r.reference.front().db.maxCoeff(), -40.0f);
+  EXPECT_TRUE(r.same) << c.stem << ": " << r.Line();
+  EXPECT_GT(r.metric.activeCells, r.reference.front().frames() * 4)
+      << "too few active cells to judge";
+  std::cout << "[golden] " << c.stem << ": " << r.Line() << "\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Instruments, GoldenSpectrogram, ::testing::ValuesIn(kCases),
-                         [](const auto& info) { return std::string(info.param.preset); });
+INSTANTIATE_TEST_SUITE_P(Instruments, GoldenRender, ::testing::ValuesIn(kPresets),
+                         [](const auto& info) { return std::string(info.param); });
 
 // The check must fail when the sound changes. Each mutation is small and musical: a
 // semitone, or one mapping pointed at another mass.
 struct Mutation {
   const char* name;
   const char* preset;
-  double maxHz;
   void (*apply)(SceneDef&, std::vector<render::TimedMidiEvent>&);
 };
 
 const double kSemitone = std::pow(2.0, 1.0 / 12.0);
 
 const Mutation kMutations[] = {
-    {"AdditivePartialsUpASemitone", "additive", 2000.0,
+    {"AdditivePartialsUpASemitone", "additive",
      [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
        for (float& f : d.voices.at(0).frequencies) f = static_cast<float>(f * kSemitone);
      }},
-    {"AdditiveMass25FeedsMass22sPartials", "additive", 2000.0,
+    {"AdditiveMass25FeedsMass22sPartials", "additive",
      [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
        // The first two chosen masses swap partials: mass 25 now sounds at 330/440 Hz.
        for (MappingDef& m : d.mappings)
@@ -93,13 +72,13 @@ const Mutation kMutations[] = {
          else if (m.mass == 22)
            m.mass = 25;
      }},
-    {"GranularPitchUpASemitone", "granular", 4000.0,
+    {"GranularPitchUpASemitone", "granular",
      [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
        d.voices.at(0).pitch = static_cast<float>(d.voices.at(0).pitch * kSemitone);
      }},
-    {"Scale13TonicUpASemitone", "scale13", 1000.0,
+    {"Scale13TonicUpASemitone", "scale13",
      [](SceneDef& d, std::vector<render::TimedMidiEvent>&) { d.voices.at(0).tonic += 1.0f; }},
-    {"SineNotesUpASemitone", "sine", 1000.0,
+    {"SineNotesUpASemitone", "sine",
      [](SceneDef&, std::vector<render::TimedMidiEvent>& midi) {
        for (auto& e : midi)
          if (e.kind() == 0x80 || e.kind() == 0x90) ++e.data1;
@@ -110,18 +89,24 @@ class MutatedSound : public ::testing::TestWithParam<Mutation> {};
 
 TEST_P(MutatedSound, FailsTheGoldenCheck) {
   const Mutation& m = GetParam();
-  if (RegenerateGoldens()) GTEST_SKIP() << "MSD_GOLDEN=1: goldens are being rewritten";
+  const render::CheckCase c = GoldenCase(m.preset);
   SceneDef def = LoadPresetDef(m.preset);
-  std::vector<render::TimedMidiEvent> midi = DemoMidi(def);
-  m.apply(def, midi);
-  const render::Spectrogram golden = ReadGolden(GoldenPath(std::string(m.preset) + ".spec"));
-  const render::CompareResult r =
-      CompareSpectrograms(golden, GoldenView(def, midi, m.maxHz), kTolerance);
-  ASSERT_TRUE(r.sameShape);
-  EXPECT_FALSE(r.passed) << m.name << " slipped through: " << r.Summary(kTolerance);
+  RenderSpec spec;
+  spec.seconds = c.seconds;
+  spec.blockFrames = c.block;
+  spec.midi = DemoMidi(def);
+  m.apply(def, spec.midi);
+  render::WavData now;
+  now.sampleRate = static_cast<int>(kRate);
+  now.channels = 1;  // the bundled presets are mono
+  now.interleaved = RenderMono(def, spec);
+  for (float& x : now.interleaved) x = std::clamp(x, -1.0f, 1.0f);
+  const render::SoundComparison r =
+      render::CompareSounds(render::ReadWav(c.golden), now, c.compare);
+  EXPECT_FALSE(r.same) << m.name << " slipped through: " << r.Line();
   // Not a near miss: the mean alone is well past its tolerance.
-  EXPECT_GT(r.meanAbsDb, 2.0 * kTolerance.meanAbsDb) << r.Summary(kTolerance);
-  std::cout << "[mutated] " << m.name << ": " << r.Summary(kTolerance) << "\n";
+  EXPECT_GT(r.metric.meanAbsDb, 2.0 * c.compare.tolerance.meanAbsDb) << r.Line();
+  std::cout << "[mutated] " << m.name << ": " << r.Line() << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Instruments, MutatedSound, ::testing::ValuesIn(kMutations),

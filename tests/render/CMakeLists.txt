@@ -4,6 +4,7 @@ add_executable(test_render
   test_spectrogram.cpp
   test_spectrogram_files.cpp
   test_spectrogram_compare.cpp
+  test_sound_compare.cpp
   test_spectral_features.cpp
 )
 target_link_libraries(test_render PRIVATE msd_render_io GTest::gtest_main)

@@ -11,7 +11,8 @@ namespace {
 
 int SfFormat(WavSampleFormat sample, SoundContainer container) {
   if (container == SoundContainer::kFlac)
-    return SF_FORMAT_FLAC | (sample == WavSampleFormat::kPcm24 ? SF_FORMAT_PCM_24 : SF_FORMAT_FLOAT);
+    return SF_FORMAT_FLAC |
+           (sample == WavSampleFormat::kPcm24 ? SF_FORMAT_PCM_24 : SF_FORMAT_FLOAT);
   switch (sample) {
     case WavSampleFormat::kFloat32:
       return SF_FORMAT_WAV | SF_FORMAT_FLOAT;

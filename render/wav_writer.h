@@ -1,7 +1,7 @@
 #pragma once
-// WAV (or 24-bit FLAC) output through libsndfile. The bytes depend only on the samples and the format: no PEAK
-// chunk (it carries a timestamp), no other metadata. Files are written to "OUT.wav.tmp" and
-// renamed onto OUT.wav when complete (render/atomic_file.h).
+// WAV (or 24-bit FLAC) output through libsndfile. The bytes depend only on the samples and the
+// format: no PEAK chunk (it carries a timestamp), no other metadata. Files are written to
+// "OUT.wav.tmp" and renamed onto OUT.wav when complete (render/atomic_file.h).
 
 #include <cstddef>
 #include <span>

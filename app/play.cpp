@@ -43,6 +43,7 @@ struct PlayOptions {
   std::string clientName = "msdsynth";
   bool quiet = false;
   bool gui = false;  // open the window (app/gui/) on this thread; audio runs as without it
+  std::string tick;  // "external": the model ticks on `bang` only (msd's clock)
   gui::WindowOptions window;
 };
 
@@ -96,6 +97,11 @@ int Play(const PlayOptions& o) {
   host::InstallStopSignals();
   const bool tty = isatty(2) && !o.quiet;
   auto scene = LoadScene(o.preset);
+  if (o.tick == "external") {  // the scene's model, clocked by `bang` (terminal, OSC)
+    SceneDef def = scene->Def();
+    def.externalClock = true;
+    scene = std::make_shared<const Scene>(std::move(def));
+  }
   if (o.gui && !gui::WindowAvailable()) {
     std::fprintf(stderr, "msdsynth: play: --gui: built without GUI support (SDL2, Dear ImGui)\n");
     return 1;
@@ -341,6 +347,8 @@ Runner AddPlayCommand(CLI::App& app) {
   cmd->add_option("--seconds", o->seconds, "Stop after this many seconds of audio")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--client-name", o->clientName, "JACK client / ALSA client name");
+  cmd->add_option("--tick", o->tick, "external: tick the model on `bang` only (msd's clock)")
+      ->check(CLI::IsMember({"external"}));
   cmd->add_flag("--quiet", o->quiet, "No status line");
   cmd->add_flag("--gui", o->gui, "Open a window: see, grab and throw the model (SDL2, Dear ImGui)");
   cmd->add_option("--screenshot", o->window.screenshot, "--gui: write the last frame to this PNG");

@@ -2,7 +2,7 @@
 //
 // Hot state (positions, previous positions, forces, link parameters) sits in contiguous
 // arrays, one row of `Dims()` values per mass; names and creation numbers sit apart
-// (STYLE.md 5). A tick is a fixed pipeline: links, masses, grab, guard (STYLE.md 6).
+// (cold data apart from hot). A tick is a fixed pipeline: links, masses, grab, guard.
 // Te = 1 at the tick (eq. 4.5).
 //
 // Threads: structural calls (AddMass, AddLink, Delete*, Reserve) may allocate and belong
@@ -303,7 +303,7 @@ class Model {
   std::vector<std::shared_ptr<const ForceTable>> sideTable_;
   std::vector<S> zeroDir_;  // Direction() of a link without a vector
   // 1 for a plain link with P = 1, no limits and no ground damping: it skips Pow, limits and
-  // projection (STYLE.md 7).
+  // projection (the common case pays for nothing it does not use).
   std::vector<std::uint8_t> isLinear_;
   // Links: cold.
   std::vector<int> linkId_;

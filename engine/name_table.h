@@ -5,6 +5,7 @@
 // need no fix-up.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -18,6 +19,22 @@ class NameTable {
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
   NameTable() { names_.emplace_back(); }  // id 0 is the empty name
+  NameTable(const NameTable&) = default;
+  NameTable(NameTable&&) = default;
+  NameTable& operator=(NameTable&&) = default;
+  // A table that already starts with all of `other`'s names (ids agree) keeps its own, with
+  // the names it has beyond them: a model reset to its state at load keeps the names met
+  // since, so nothing is freed on the audio thread and ids stay the same in every copy.
+  NameTable& operator=(const NameTable& other) {
+    if (this == &other) return *this;
+    if (other.names_.size() <= names_.size() &&
+        std::equal(other.names_.begin(), other.names_.end(), names_.begin()))
+      return *this;
+    names_ = other.names_;
+    slots_ = other.slots_;
+    last_ = other.last_;
+    return *this;
+  }
 
   // The id of `name`, added if new (may allocate).
   std::uint32_t Intern(std::string_view name) {

@@ -1,6 +1,6 @@
-// A scene: model + mapping + MIDI bindings + voices (DESIGN.md), as loaded from a scene
+// A scene: model + mapping + MIDI bindings + voices (docs/design.md), as loaded from a scene
 // file (docs/scenes.md) or an msd script. Definition structs map one to one onto the
-// scene file (STYLE.md 3); all units are converted to model units (Te = 1) at load.
+// scene file; all units are converted to model units (Te = 1) at load.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,5 @@
 // The TOML scene file (docs/scenes.md) to a SceneDef. Every value is checked here, so a
-// scene that loads can be played; units are converted to model units once (STYLE.md 4).
+// scene that loads can be played; units are converted to model units once, here.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>

@@ -1,6 +1,6 @@
 // The callback path shared by live play and `msdsynth render`: split the block at MIDI
-// events and tick boundaries (STYLE.md 10), tick the model at its control rate, map its
-// attributes to voice targets, render the voices.
+// events and tick boundaries (so every event and tick lands on its sample), tick the model at its
+// control rate, map its attributes to voice targets, render the voices.
 #include "instruments/scene_player.h"
 
 #include <algorithm>
@@ -458,7 +458,8 @@ void ScenePlayer::SetTickObserver(std::function<void(const ScenePlayer&)> observ
   impl_->observer = std::move(observer);
 }
 
-void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> out, int frames) {
+void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> out,
+                          int frames) noexcept {
   Impl& p = *impl_;
   const int ch = p.def.channels;
   frames = std::min<int>(frames, static_cast<int>(out.size()) / ch);
@@ -483,7 +484,7 @@ void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> ou
   while (next < midi.size()) p.Midi(midi[next++]);  // stamped past the block: apply now
 }
 
-void ScenePlayer::Apply(const SceneCommand& c) {
+void ScenePlayer::Apply(const SceneCommand& c) noexcept {
   Impl& p = *impl_;
   const int dims = p.def.dims;
   // The command's point on its axes; the other axes stay where the hand holds the mass.

@@ -1,5 +1,5 @@
 // A running scene: the model ticking at its control rate inside the audio callback, the
-// mapping from model attributes to voice parameters, and the voices (DESIGN.md).
+// mapping from model attributes to voice parameters, and the voices (docs/design.md).
 // The live host and `msdsynth render` both drive a scene through Process(), one code path.
 #pragma once
 
@@ -133,9 +133,9 @@ class ScenePlayer {
   double SampleRate() const;
   // Audio thread only: no allocation, lock, wait or I/O. `out` holds frames*Channels()
   // interleaved floats; `midi` is sorted by frame. Ticks span block edges exactly.
-  void Process(std::span<const MidiMessage> midi, std::span<float> out, int frames);
-  void Apply(const SceneCommand& command);  // audio thread only
-  SceneCounters Counters() const;           // audio thread, or after it stopped
+  void Process(std::span<const MidiMessage> midi, std::span<float> out, int frames) noexcept;
+  void Apply(const SceneCommand& command) noexcept;  // audio thread only
+  SceneCounters Counters() const;                    // audio thread, or after it stopped
 
   // msd messages while playing (instruments/scene_edit.h): any message of the vocabulary
   // (engine/msd_message.h), structural or not. Control thread, one thread at a time.

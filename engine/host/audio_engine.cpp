@@ -164,7 +164,7 @@ void AudioEngine::RenderScenes(float* out, int frames) {
   }
 }
 
-void AudioEngine::Process(float* out, int frames, std::int64_t nowNs, bool xrun) {
+void AudioEngine::Process(float* out, int frames, std::int64_t nowNs, bool xrun) noexcept {
   if (probe_) probe_->enter();
   EnableFlushToZero();
   lastCallbackNs_ = nowNs;

@@ -92,7 +92,7 @@ class AudioEngine {
   // Audio thread only: the callback. Never allocates, locks, waits or does I/O. `out` holds
   // frames*outputChannels interleaved floats. `nowNs` is SteadyNowNs() at the callback's entry;
   // `xrun` is the audio API's under/overflow flag for this block.
-  void Process(float* out, int frames, std::int64_t nowNs, bool xrun);
+  void Process(float* out, int frames, std::int64_t nowNs, bool xrun) noexcept;
 
   // One reader thread at a time (the display, or the control thread after the stream stopped).
   EngineStatus ReadStatus() { return status_.Read(); }

@@ -183,7 +183,7 @@ TEST(MsdScript, BadScriptsAreRefusedWithFileAndLine) {
   ExpectRefused(head + "forceX a\n", 4, "argument");
   ExpectRefused(head + "link l a b 1\n", 4, "argument");
   ExpectRefused(head + "link l a b 1 0 1 0 9 4\n", 4, "argument");  // 9: more than 8
-  ExpectRefused(head + "mass c mobile 1 0\n", 4, "argument");   // one position in 2-D
+  ExpectRefused(head + "mass c mobile 1 0\n", 4, "argument");       // one position in 2-D
   ExpectRefused(head + "forceX nobody 1\n", 4, "nobody");
   ExpectRefused(head + "forceX 7 1\n", 4, "creation number 7");
   ExpectRefused(head + "setK nolink 1\n", 4, "nolink");
@@ -211,6 +211,70 @@ TEST(MsdScript, BadScriptsAreRefusedWithFileAndLine) {
   ExpectRefused(head + "at 3 forceX ghost 1\n", 4, "ghost");       // scheduled ones are checked too
   ExpectRefused(head + "forceX a 1 ; forceY a\n", 4, "argument");  // after a ';'
   ExpectRefused(head + "deleteMass a\nforceX a 1\n", 5, "'a'");    // gone by then
+}
+
+TEST(MsdScript, LinkTailsTakeAnyPrefixOfPowLminLmax) {
+  // As msd does: `link field sun probe 0.5 0 -2` gives Pow -2 with the default limits.
+  const auto m = Build(
+      "dims 2\nmass sun fixed 1 0 0\nmass probe mobile 1 3 4\n"
+      "link field sun probe 0.5 0 -2\n"
+      "link two sun probe 0.5 0 2 0.25\n"
+      "tLink t sun probe 0.5 0 1 0 3\n"
+      "nLink n sun probe 0.5 0 0 1 1 0.5 7\n");
+  ASSERT_EQ(m.LinkCount(), 4);
+  EXPECT_EQ(m.Power(0), -2.0);
+  EXPECT_EQ(m.MinLength(0), 0.0);
+  EXPECT_EQ(m.MaxLength(0), INFINITY);
+  EXPECT_EQ(m.Power(1), 2.0);
+  EXPECT_EQ(m.MinLength(1), 0.25);
+  EXPECT_EQ(m.MaxLength(1), INFINITY);
+  EXPECT_EQ(m.Power(2), 3.0);
+  EXPECT_EQ(m.Power(3), 1.0);
+  EXPECT_EQ(m.MinLength(3), 0.5);
+  EXPECT_EQ(m.MaxLength(3), 7.0);
+}
+
+TEST(MsdScript, BangStepsTheModelAndResetRestoresIt) {
+  // bang computes the next state (§4.5.2): two bangs at load are two steps.
+  const std::string head =
+      "dims 1\nmass a fixed 1 0\nmass m mobile 1 1\nlink s a m 0.1 0\nposX m 2\n";
+  Model<double> stepped = Build(head);
+  stepped.Run(2);
+  const Model<double> banged = Build(head + "bang\nbang\n");
+  EXPECT_EQ(banged.Position(1, 0), stepped.Position(1, 0));
+  EXPECT_NE(banged.Position(1, 0), 2.0);
+  // A scheduled reset puts the model back to its state at load: structure and values.
+  const MsdScript script =
+      ParseMsdScript(head + "at 5 deleteLink s\nat 5 setM m 3\nat 10 reset\n", "t.msd");
+  Model<double> m = BuildModel<double>(script);
+  const Model<double> atLoad = m;
+  MsdSchedule schedule(script, m);
+  MsdCounters counters;
+  for (int t = 0; t < 11; ++t) {
+    schedule.RunBefore(m, t, counters, nullptr, [&] { m = atLoad; });
+    if (t == 9) {
+      EXPECT_EQ(m.LinkCount(), 0);
+      EXPECT_EQ(m.Mass(1), 3.0);
+    }
+    if (t < 10) m.Step();
+  }
+  EXPECT_EQ(m.LinkCount(), 1);
+  EXPECT_EQ(m.Mass(1), 1.0);
+  EXPECT_EQ(m.Position(1, 0), 2.0);
+  EXPECT_EQ(counters.applied, 3u);
+}
+
+TEST(MsdScript, GetAndTheVocabularysOwnMessagesAreChecked) {
+  const std::string head = "dims 2\nmass a mobile 1 0 0\nmass b fixed 1 1 0\nlink l a b 1 0\n";
+  EXPECT_NO_THROW(Build(head + "get massesPos\nget massesSpeeds 0 1\nget linksLengthsL l\n"
+                               "get massesForcesL a\nbang\nreset\nsetLinkKind l tangential 1 0\n"));
+  ExpectRefused(head + "get massesColours\n", 5, "SELECTOR");
+  ExpectRefused(head + "get massesPosL\n", 5, "NAME");
+  ExpectRefused(head + "get massesPos 1 0\n", 5, "range");
+  ExpectRefused(head + "get massesPosL nobody\n", 5, "nobody");
+  ExpectRefused(head + "bang 3\n", 5, "argument");
+  ExpectRefused(head + "setLinkKind l sideways\n", 5, "kind");
+  ExpectRefused(head + "setLinkKind l normal 0 0\n", 5, "vector is zero");
 }
 
 TEST(MsdScript, MissingFileNamesIt) {

@@ -147,7 +147,7 @@ TEST(RtProbe, CountsAllocationAndLockInsideTheCallbackOnly) {
 TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
   constexpr double kRate = 48000;
   constexpr int kFrames = 64;
-  constexpr int kBlocks = 2400;  // room for the 18 edits, one every 100 blocks
+  constexpr int kBlocks = 2400;  // room for the 22 edits, one every 100 blocks
   EngineConfig config;
   config.sampleRate = kRate;
   config.maxBlockFrames = 256;
@@ -172,7 +172,11 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
                                           "setLinkKind 5 tangential 1 0",
                                           "setLinkKind 5 normal 0 1",
                                           "setLinkKind chain tangential 1 1",
-                                          "setLinkKind chain plain"};
+                                          "setLinkKind chain plain",
+                                          "mass a_new_mass_with_a_long_name mobile 1 0.5 0.5",
+                                          "link new_link a_new_mass_with_a_long_name 0 0.1 0",
+                                          "forceX a_new_mass_with_a_long_name 0.01",
+                                          "reset"};
   std::atomic<int> block{0};
   std::atomic<bool> done{false};
   int posted = 0;

@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""No throw on the audio path: every `throw` in the code the audio callback runs through
+(engine/, synth/, instruments/, engine/host/) must sit in a function that runs only off the
+audio thread (loading, resolving, building, opening devices). Those functions are listed below,
+reviewed one by one; a throw anywhere else fails this check, so a new one must be looked at.
+
+The audio thread enters through AudioEngine::Process, ScenePlayer::Process and
+ScenePlayer::Apply; what they reach is marked noexcept where it matters (ApplyMsdOp, the
+Try* structure calls, Physics::Apply and Reset).
+
+Usage: audio_path_throws.py SOURCE_DIR [--list]"""
+import os
+import re
+import sys
+
+# (file, enclosing function): reviewed, control thread or load time only.
+CONTROL_PATH = {
+    ("engine/force_table.cpp", "ForceTable::Load"),
+    ("engine/force_table.cpp", "ForceTable::FromPoints"),
+    ("engine/model.cpp", "Model<S>::Model"),
+    ("engine/model.cpp", "Model<S>::SetIntegrator"),
+    ("engine/model.cpp", "Model<S>::AddMass"),
+    ("engine/model.cpp", "Model<S>::AddLink"),
+    ("engine/model.cpp", "Model<S>::SetLinkKind"),
+    ("engine/msd_message.cpp", "Fail"),
+    ("engine/msd_program.cpp", "Fail"),
+    ("instruments/msd_script.cpp", "Fail"),
+    ("instruments/msd_script.cpp", "LoadMsdScript"),
+    ("instruments/presets.cpp", "LoadScene"),
+    ("instruments/scene_loader.cpp", "ForEachTable"),
+    ("instruments/scene_loader.cpp", "Sub"),
+    ("instruments/scene_loader.cpp", "ReadSceneAndModel"),
+    ("instruments/scene_loader.cpp", "ReadScript"),
+    ("instruments/scene_loader.cpp", "LoadSceneFile"),
+    ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),
+    ("instruments/toml_fields.cpp", "TomlFields::Fail"),
+    ("engine/host/audio_engine.cpp", "AudioEngine::AudioEngine"),
+    ("engine/host/audio_engine.cpp", "AudioEngine::AddMidiSource"),
+    ("engine/host/audio_stream.cpp", "AudioStream::AudioStream"),
+    ("engine/host/audio_stream.cpp", "AudioStream::Start"),
+    ("engine/host/audio_stream.cpp", "ApiByName"),
+    ("engine/host/midi_input.cpp", "MidiApiByName"),
+    ("engine/host/midi_input.cpp", "ListMidiInputs"),
+    ("engine/host/midi_input.cpp", "MidiInputs::MidiInputs"),
+    ("engine/host/recorder.cpp", "Recorder::Stop"),
+    ("engine/host/terminal_command.cpp", "Number"),
+    ("engine/host/terminal_command.cpp", "Arity"),
+    ("engine/host/terminal_command.cpp", "ParseTerminalCommand"),
+}
+AREAS = ["engine", "synth", "instruments", os.path.join("engine", "host")]
+DEFINITION = re.compile(r"^(?:[\w:<>,*&~\[\] ]+?\s)?([\w:<>~]+)\s*\(")
+
+
+def strip(line, in_block):
+    """The code of a line without comments and string literals; and whether a /* */ is open."""
+    out, i = [], 0
+    while i < len(line):
+        if in_block:
+            end = line.find("*/", i)
+            if end < 0:
+                return "".join(out), True
+            i, in_block = end + 2, False
+        elif line.startswith("//", i):
+            break
+        elif line.startswith("/*", i):
+            in_block, i = True, i + 2
+        elif line[i] in "\"'":
+            q, i = line[i], i + 1
+            while i < len(line) and line[i] != q:
+                i += 2 if line[i] == "\\" else 1
+            i += 1
+        else:
+            out.append(line[i])
+            i += 1
+    return "".join(out), in_block
+
+
+def throws(path):
+    """(line number, enclosing function) of each throw statement in a file."""
+    found, function, in_block = [], "?", False
+    for n, raw in enumerate(open(path, encoding="utf-8"), 1):
+        code, in_block = strip(raw.rstrip("\n"), in_block)
+        # A definition starts at column 0 (or at 2 inside a class body in a header) and is
+        # not a control statement.
+        head = code[2:] if code.startswith("  ") and not code.startswith("   ") else code
+        if head and not head[0].isspace() and not re.match(r"(if|for|while|switch|return)\b", head):
+            m = DEFINITION.match(head)
+            if m and not head.rstrip().endswith(";"):
+                function = m.group(1)
+        if re.search(r"\bthrow\b", code) and not re.search(r"\bthrow\s*\(\s*\)", code):
+            found.append((n, function))
+    return found
+
+
+def main():
+    root = sys.argv[1]
+    listing = "--list" in sys.argv
+    bad = 0
+    for area in AREAS:
+        folder = os.path.join(root, area)
+        for name in sorted(os.listdir(folder)):
+            if not name.endswith((".cpp", ".h")):
+                continue
+            rel = os.path.join(area, name)
+            for line, function in throws(os.path.join(folder, name)):
+                ok = (rel, function) in CONTROL_PATH
+                if listing or not ok:
+                    print(f"{rel}:{line}: {function}: {'control path' if ok else 'NOT REVIEWED'}")
+                bad += not ok
+    if bad:
+        print(f"{bad} throw statement(s) outside the reviewed control-path functions")
+        return 1
+    print("no throw outside the reviewed control-path functions")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -35,9 +35,10 @@ pkg_check_modules(JACK IMPORTED_TARGET jack)
 pkg_check_modules(ALSA IMPORTED_TARGET alsa)  # librtaudio-dev brings it
 find_package(Threads REQUIRED)
 
-# Dependencies point one way: engine <- synth <- instruments <- render, engine/host <- app.
+# Dependencies point one way (docs/design.md, "Layers"; tests/lint checks it):
+# engine, synth, fileformats <- instruments <- render, host <- app.
 # MSD_AREAS builds a subset (handy while an area is under construction).
-set(MSD_AREAS "engine;synth;instruments;render;engine/host;app" CACHE STRING "Areas to build")
+set(MSD_AREAS "engine;synth;fileformats;instruments;render;host;app" CACHE STRING "Areas to build")
 foreach(dir ${MSD_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

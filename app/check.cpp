@@ -15,9 +15,9 @@
 #include "app/commands.h"
 #include "app/junit_report.h"
 #include "render/check_case.h"
-#include "render/compare_png.h"
-#include "render/sound_compare.h"
-#include "render/wav_reader.h"
+#include "fileformats/compare_png.h"
+#include "fileformats/sound_compare.h"
+#include "fileformats/wav_reader.h"
 
 namespace msd::app {
 

@@ -8,9 +8,9 @@
 
 #include "app/commands.h"
 #include "app/comparison_json.h"
-#include "render/compare_png.h"
-#include "render/sound_compare.h"
-#include "render/wav_reader.h"
+#include "fileformats/compare_png.h"
+#include "fileformats/sound_compare.h"
+#include "fileformats/wav_reader.h"
 
 namespace msd::app {
 

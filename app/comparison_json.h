@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "render/sound_compare.h"
+#include "fileformats/sound_compare.h"
 
 namespace msd::app {
 

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "app/commands.h"
-#include "engine/host/audio_stream.h"
-#include "engine/host/midi_input.h"
+#include "host/audio_stream.h"
+#include "host/midi_input.h"
 
 namespace msd::app {
 

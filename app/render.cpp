@@ -8,9 +8,9 @@
 #include "app/gui/video.h"
 #include "app/output_file.h"
 #include "instruments/scene.h"
-#include "render/midi_file.h"
+#include "fileformats/midi_file.h"
 #include "render/offline_render.h"
-#include "render/wav_writer.h"
+#include "fileformats/wav_writer.h"
 
 namespace msd::app {
 

@@ -3,10 +3,10 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "render/spectrogram.h"
-#include "render/spectrogram_csv.h"
-#include "render/spectrogram_png.h"
-#include "render/wav_reader.h"
+#include "fileformats/spectrogram.h"
+#include "fileformats/spectrogram_csv.h"
+#include "fileformats/spectrogram_png.h"
+#include "fileformats/wav_reader.h"
 
 namespace msd::app {
 

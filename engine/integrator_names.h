@@ -1,4 +1,5 @@
-// The integrators' names, as scene files and `simulate --integrator` spell them.
+// The integrators' names, as scene files and `simulate --integrator` spell them, and their
+// labels for people (the window's menu): the one table of both.
 #pragma once
 
 #include <array>
@@ -16,6 +17,15 @@ inline constexpr std::array<std::pair<std::string_view, IntegratorKind>, 5> kInt
     {"verlet", IntegratorKind::kVelocityVerlet},
     {"rk4", IntegratorKind::kRk4},
 }};
+// In the order of kIntegratorNames (and of IntegratorKind).
+inline constexpr std::array<const char*, 5> kIntegratorLabels{
+    "msd (eq. 4.5)", "centred damping", "symplectic Euler", "velocity Verlet", "RK4"};
+
+inline const char* IntegratorLabel(IntegratorKind kind) {
+  for (std::size_t i = 0; i < kIntegratorNames.size(); ++i)
+    if (kIntegratorNames[i].second == kind) return kIntegratorLabels[i];
+  return "?";
+}
 
 inline const char* IntegratorName(IntegratorKind kind) {
   for (const auto& [name, k] : kIntegratorNames)

@@ -9,9 +9,9 @@
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 #include "instruments/toml_fields.h"
-#include "render/midi_file.h"
+#include "fileformats/midi_file.h"
 #include "render/offline_render.h"
-#include "render/wav_writer.h"
+#include "fileformats/wav_writer.h"
 
 namespace msd::render {
 

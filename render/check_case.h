@@ -13,8 +13,8 @@
 
 #include <string>
 
-#include "render/sound_compare.h"
-#include "render/wav_reader.h"
+#include "fileformats/sound_compare.h"
+#include "fileformats/wav_reader.h"
 
 namespace msd::render {
 

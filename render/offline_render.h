@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "instruments/scene_player.h"
-#include "render/midi_event.h"
+#include "fileformats/midi_event.h"
 
 namespace msd::render {
 

@@ -3,7 +3,7 @@
 # `play --gui` needs SDL2, OpenGL and Dear ImGui, and without them `--gui` says so.
 add_library(msd_gui_core STATIC model_view.cpp raster.cpp video.cpp scene_info.cpp)
 target_include_directories(msd_gui_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(msd_gui_core PUBLIC msd_instruments msd_render_io)
+target_link_libraries(msd_gui_core PUBLIC msd_instruments msd_fileformats)
 
 pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)

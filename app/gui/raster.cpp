@@ -6,7 +6,7 @@
 #include <numeric>
 #include <vector>
 
-#include "render/bitmap_font.h"
+#include "fileformats/bitmap_font.h"
 
 namespace msd::gui {
 

@@ -4,7 +4,7 @@
 
 #include "app/gui/model_view.h"
 #include "instruments/scene_snapshot.h"
-#include "render/rgb_image.h"
+#include "fileformats/rgb_image.h"
 
 namespace msd::gui {
 

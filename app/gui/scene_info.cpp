@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "app/gui/window.h"
+#include "engine/integrator_names.h"
 #include "instruments/scene.h"
 
 namespace msd::gui {
@@ -23,22 +24,6 @@ const char* ParamLabel(CcParam p) {
 }
 
 }  // namespace
-
-const char* IntegratorLabel(IntegratorKind k) {
-  switch (k) {
-    case IntegratorKind::kMsd:
-      return "msd (eq. 4.5)";
-    case IntegratorKind::kCentredDamping:
-      return "centred damping";
-    case IntegratorKind::kSymplecticEuler:
-      return "symplectic Euler";
-    case IntegratorKind::kVelocityVerlet:
-      return "velocity Verlet";
-    case IntegratorKind::kRk4:
-      return "RK4";
-  }
-  return "?";
-}
 
 WindowScene DescribeScene(const ScenePlayer& player, const Scene& scene, const std::string& name) {
   const SceneDef& def = scene.Def();

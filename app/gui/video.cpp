@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "app/gui/raster.h"
-#include "render/png_io.h"
-#include "render/render_error.h"
+#include "fileformats/png_io.h"
+#include "fileformats/render_error.h"
 
 namespace msd::gui {
 

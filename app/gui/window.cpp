@@ -16,8 +16,9 @@
 #include "app/gui/model_view.h"
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
+#include "engine/integrator_names.h"
+#include "fileformats/png_io.h"
 #include "instruments/scene.h"
-#include "render/png_io.h"
 
 namespace msd::gui {
 
@@ -242,11 +243,8 @@ struct Window::Impl {
                            ImGuiSliderFlags_Logarithmic)) {
       Post(SceneCommand::SetTickRate{tickRate});
     }
-    static const std::array<const char*, 5> kIntegrators = {
-        IntegratorLabel(IntegratorKind::kMsd), IntegratorLabel(IntegratorKind::kCentredDamping),
-        IntegratorLabel(IntegratorKind::kSymplecticEuler),
-        IntegratorLabel(IntegratorKind::kVelocityVerlet), IntegratorLabel(IntegratorKind::kRk4)};
-    if (!scene.canSwitchIntegrator) {  // too large to switch without allocating
+    const auto& kIntegrators = kIntegratorLabels;  // in IntegratorKind order
+    if (!scene.canSwitchIntegrator) {              // too large to switch without allocating
       ImGui::Text("integrator %s", scene.integrator.c_str());
       return;
     }

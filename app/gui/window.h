@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/host/audio_engine.h"
-#include "engine/host/snapshot_feed.h"
+#include "host/audio_engine.h"
+#include "host/snapshot_feed.h"
 #include "instruments/scene_player.h"
 
 namespace msd::gui {
@@ -44,8 +44,6 @@ struct WindowScene {
   float tonic = 60;
 };
 WindowScene DescribeScene(const ScenePlayer& player, const Scene& scene, const std::string& name);
-// The panel's name of an integrator, e.g. "msd (eq. 4.5)".
-const char* IntegratorLabel(IntegratorKind kind);
 
 class Window {
  public:

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bench/engine/scenes.h"
+#include "engine/integrator_names.h"
 
 namespace msd::bench {
 namespace {
@@ -35,7 +36,8 @@ void Register(const char* prefix, bool specialised, Topology t, bool isDouble, i
               IntegratorKind integrator, int elements) {
   const std::string name = std::string(prefix) + "/" + std::string(TopologyName(t)) + "/" +
                            (isDouble ? "f64" : "f32") + "/d" + std::to_string(dims) + "/" +
-                           std::string(IntegratorName(integrator)) + "/" + std::to_string(elements);
+                           std::string(msd::IntegratorName(integrator)) + "/" +
+                           std::to_string(elements);
   benchmark::internal::Benchmark* b =
       isDouble ? benchmark::RegisterBenchmark(name.c_str(), StepScene<double>, t, dims, elements,
                                               integrator, specialised)

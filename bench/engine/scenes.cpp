@@ -18,21 +18,6 @@ std::string_view TopologyName(Topology t) {
   }
 }
 
-std::string_view IntegratorName(IntegratorKind k) {
-  switch (k) {
-    case IntegratorKind::kMsd:
-      return "msd";
-    case IntegratorKind::kCentredDamping:
-      return "centred";
-    case IntegratorKind::kSymplecticEuler:
-      return "symplectic";
-    case IntegratorKind::kVelocityVerlet:
-      return "verlet";
-    default:
-      return "rk4";
-  }
-}
-
 namespace {
 MassDef Mass(bool mobile, std::vector<double> position) {
   MassDef m;

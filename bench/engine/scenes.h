@@ -11,7 +11,6 @@ namespace msd::bench {
 enum class Topology { kChain, kGrid, kRandom };
 
 std::string_view TopologyName(Topology t);
-std::string_view IntegratorName(IntegratorKind k);
 
 // A chain of mobile masses between two fixed ends, links between consecutive masses
 // (created in order, so they form one stride-1 run), K = 0.3, D = 0.002 as the Faust string.

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/host/audio_engine.h"
-#include "engine/host/recorder.h"
-#include "engine/host/snapshot_feed.h"
+#include "host/audio_engine.h"
+#include "host/recorder.h"
+#include "host/snapshot_feed.h"
 
 namespace {
 
@@ -28,7 +28,7 @@ double ThreadCpuSeconds() {
 }
 
 // withDisplay: the GUI's side of the audio thread's work, the snapshot published after each
-// tick into the triple buffer (engine/host/snapshot_feed.h), as `play --gui` sets it up.
+// tick into the triple buffer (host/snapshot_feed.h), as `play --gui` sets it up.
 void BM_Callback(benchmark::State& state, const std::string& preset, bool withDisplay = false) {
   msd::host::EngineConfig config;
   config.sampleRate = kRate;

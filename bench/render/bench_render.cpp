@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "instruments/scene.h"
-#include "render/midi_file.h"
+#include "fileformats/midi_file.h"
 #include "render/offline_render.h"
 
 namespace {

@@ -10,7 +10,7 @@ endif()
 add_executable(jack_test_client jack_test_client.cpp)
 target_link_libraries(jack_test_client PRIVATE PkgConfig::JACK Threads::Threads)
 add_executable(check_recording check_recording.cpp)
-target_link_libraries(check_recording PRIVATE msd_render_io)
+target_link_libraries(check_recording PRIVATE msd_fileformats)
 # The allocation/lock interposer of tests/host, preloaded into msdsynth on the JACK thread.
 add_library(msd_rt_probe_preload MODULE ../host/rt_interpose.cpp)
 target_include_directories(msd_rt_probe_preload PRIVATE ${PROJECT_SOURCE_DIR})

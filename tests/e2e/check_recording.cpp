@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "render/spectral_features.h"
-#include "render/spectrogram.h"
-#include "render/wav_reader.h"
+#include "fileformats/spectral_features.h"
+#include "fileformats/spectrogram.h"
+#include "fileformats/wav_reader.h"
 
 namespace {
 

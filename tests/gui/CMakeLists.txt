@@ -7,7 +7,7 @@ target_link_libraries(test_gui_raster PRIVATE msd_gui_core msd_render GTest::gte
 gtest_discover_tests(test_gui_raster)
 
 add_executable(check_gui check_gui.cpp)
-target_link_libraries(check_gui PRIVATE msd_render_io)
+target_link_libraries(check_gui PRIVATE msd_fileformats)
 add_test(NAME gui_play_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_gui.sh)
 set_tests_properties(gui_play_xvfb PROPERTIES
   ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>;CHECK_GUI=$<TARGET_FILE:check_gui>"

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "render/png_io.h"
-#include "render/spectral_features.h"
-#include "render/spectrogram.h"
-#include "render/wav_reader.h"
+#include "fileformats/png_io.h"
+#include "fileformats/spectral_features.h"
+#include "fileformats/spectrogram.h"
+#include "fileformats/wav_reader.h"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "app/gui/video.h"
 #include "instruments/scene_player.h"
 #include "render/offline_render.h"
-#include "render/png_io.h"
+#include "fileformats/png_io.h"
 
 namespace msd::gui {
 namespace {

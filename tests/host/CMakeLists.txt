@@ -6,11 +6,12 @@ endif()
 add_executable(host_tests
   test_spsc_queue.cpp
   test_triple_buffer.cpp
+  test_snapshot_feed.cpp
   test_recorder.cpp
   test_terminal_command.cpp
   test_audio_engine.cpp
 )
-target_link_libraries(host_tests PRIVATE msd_host msd_render_io GTest::gtest_main)
+target_link_libraries(host_tests PRIVATE msd_host msd_fileformats GTest::gtest_main)
 target_compile_definitions(host_tests PRIVATE MSD_HOST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(host_tests DISCOVERY_TIMEOUT 30)
 

@@ -1,6 +1,6 @@
 // Real-time safety probe: interposes the allocator, operator new/delete and
 // pthread_mutex_lock, and counts the calls made on a thread while it is inside the audio
-// callback (between msd_rt_probe.enter and .leave, see engine/host/rt_probe.h). Linked into
+// callback (between msd_rt_probe.enter and .leave, see host/rt_probe.h). Linked into
 // the offline test executable, and built as a preload library for the end-to-end run.
 #include <dlfcn.h>
 #include <pthread.h>
@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "engine/host/rt_probe.h"
+#include "host/rt_probe.h"
 #include "tests/host/rt_interpose.h"
 
 extern "C" {

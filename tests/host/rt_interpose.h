@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "engine/host/rt_probe.h"
+#include "host/rt_probe.h"
 
 extern "C" {
 struct RtProbeCounts {

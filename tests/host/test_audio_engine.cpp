@@ -1,6 +1,6 @@
 // The callback offline: MIDI at its sample offset, the --seconds frame limit, and the
 // crossfaded preset hand-over, with a real ScenePlayer on a small test scene.
-#include "engine/host/audio_engine.h"
+#include "host/audio_engine.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "render/wav_reader.h"
+#include "fileformats/wav_reader.h"
 
 namespace msd::host {
 namespace {

@@ -1,4 +1,4 @@
-#include "engine/host/recorder.h"
+#include "host/recorder.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-#include "render/wav_reader.h"
+#include "fileformats/wav_reader.h"
 
 namespace msd::host {
 namespace {

@@ -11,8 +11,8 @@
 #include <thread>
 #include <vector>
 
-#include "engine/host/audio_engine.h"
-#include "engine/host/recorder.h"
+#include "host/audio_engine.h"
+#include "host/recorder.h"
 #include "instruments/scene_player.h"
 #include "tests/host/rt_interpose.h"
 

@@ -1,4 +1,4 @@
-#include "engine/host/spsc_queue.h"
+#include "host/spsc_queue.h"
 
 #include <gtest/gtest.h>
 

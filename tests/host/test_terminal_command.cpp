@@ -1,4 +1,4 @@
-#include "engine/host/terminal_command.h"
+#include "host/terminal_command.h"
 
 #include <gtest/gtest.h>
 

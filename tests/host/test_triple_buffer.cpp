@@ -1,4 +1,4 @@
-#include "engine/host/triple_buffer.h"
+#include "host/triple_buffer.h"
 
 #include <gtest/gtest.h>
 

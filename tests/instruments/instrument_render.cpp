@@ -4,7 +4,7 @@
 #include <cmath>
 #include <memory>
 
-#include "render/midi_file.h"
+#include "fileformats/midi_file.h"
 #include "render/offline_render.h"
 
 namespace msd::test {

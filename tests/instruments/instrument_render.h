@@ -8,8 +8,8 @@
 
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
-#include "render/midi_event.h"
-#include "render/spectrogram.h"
+#include "fileformats/midi_event.h"
+#include "fileformats/spectrogram.h"
 
 namespace msd::test {
 

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/spectral_features.h"
+#include "fileformats/spectral_features.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

@@ -1,7 +1,7 @@
 // Spectrogram regression tests: each bundled instrument, rendered from its demo gesture or
 // MIDI file, against its golden render in tests/golden/, a `msdsynth check` folder
 // (tests/golden/README.md). The ctest `golden_check` runs `msdsynth check tests/golden`; the
-// tests here call the same code (render/check_case.h, render/sound_compare.h), and show that
+// tests here call the same code (render/check_case.h, fileformats/sound_compare.h), and show that
 // the check fails when the sound changes.
 //
 // Metric: CompareSounds (docs/regression.md) over the cells within 60 dB of the loudest.
@@ -17,8 +17,8 @@
 #include <gtest/gtest.h>
 
 #include "render/check_case.h"
-#include "render/sound_compare.h"
-#include "render/wav_reader.h"
+#include "fileformats/sound_compare.h"
+#include "fileformats/wav_reader.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "render/midi_file.h"
-#include "render/midi_writer.h"
-#include "render/spectral_features.h"
+#include "fileformats/midi_file.h"
+#include "fileformats/midi_writer.h"
+#include "fileformats/spectral_features.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

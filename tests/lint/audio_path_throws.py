@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """No throw on the audio path: every `throw` in the code the audio callback runs through
-(engine/, synth/, instruments/, engine/host/) must sit in a function that runs only off the
+(engine/, synth/, instruments/, host/) must sit in a function that runs only off the
 audio thread (loading, resolving, building, opening devices). Those functions are listed below,
 reviewed one by one; a throw anywhere else fails this check, so a new one must be looked at.
 
@@ -34,20 +34,22 @@ CONTROL_PATH = {
     ("instruments/scene_loader.cpp", "LoadSceneFile"),
     ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),
     ("instruments/toml_fields.cpp", "TomlFields::Fail"),
-    ("engine/host/audio_engine.cpp", "AudioEngine::AudioEngine"),
-    ("engine/host/audio_engine.cpp", "AudioEngine::AddMidiSource"),
-    ("engine/host/audio_stream.cpp", "AudioStream::AudioStream"),
-    ("engine/host/audio_stream.cpp", "AudioStream::Start"),
-    ("engine/host/audio_stream.cpp", "ApiByName"),
-    ("engine/host/midi_input.cpp", "MidiApiByName"),
-    ("engine/host/midi_input.cpp", "ListMidiInputs"),
-    ("engine/host/midi_input.cpp", "MidiInputs::MidiInputs"),
-    ("engine/host/recorder.cpp", "Recorder::Stop"),
-    ("engine/host/terminal_command.cpp", "Number"),
-    ("engine/host/terminal_command.cpp", "Arity"),
-    ("engine/host/terminal_command.cpp", "ParseTerminalCommand"),
+    ("host/audio_engine.cpp", "AudioEngine::AudioEngine"),
+    ("host/audio_engine.cpp", "AudioEngine::AddMidiSource"),
+    ("host/audio_stream.cpp", "AudioStream::AudioStream"),
+    ("host/audio_stream.cpp", "AudioStream::Start"),
+    ("host/audio_stream.cpp", "ApiByName"),
+    ("host/midi_input.cpp", "MidiApiByName"),
+    ("host/midi_input.cpp", "ListMidiInputs"),
+    ("host/midi_input.cpp", "MidiInputs::MidiInputs"),
+    ("host/recorder.cpp", "Recorder::Stop"),
+    ("host/terminal_command.cpp", "Number"),
+    ("host/terminal_command.cpp", "Arity"),
+    ("host/terminal_command.cpp", "ParseTerminalCommand"),
 }
-AREAS = ["engine", "synth", "instruments", os.path.join("engine", "host")]
+# fileformats/ and render/ are not listed: the audio thread never runs their code (the
+# recorder hands its ring to a writer thread; render is offline).
+AREAS = ["engine", "synth", "instruments", "host"]
 DEFINITION = re.compile(r"^(?:[\w:<>,*&~\[\] ]+?\s)?([\w:<>~]+)\s*\(")
 
 

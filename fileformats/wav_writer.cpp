@@ -1,0 +1,101 @@
+#include "fileformats/wav_writer.h"
+
+#include <sndfile.h>
+
+#include "fileformats/atomic_file.h"
+#include "fileformats/render_error.h"
+
+namespace msd::render {
+
+namespace {
+
+int SfFormat(WavSampleFormat sample, SoundContainer container) {
+  if (container == SoundContainer::kFlac)
+    return SF_FORMAT_FLAC |
+           (sample == WavSampleFormat::kPcm24 ? SF_FORMAT_PCM_24 : SF_FORMAT_FLOAT);
+  switch (sample) {
+    case WavSampleFormat::kFloat32:
+      return SF_FORMAT_WAV | SF_FORMAT_FLOAT;
+    case WavSampleFormat::kPcm24:
+      break;
+  }
+  return SF_FORMAT_WAV | SF_FORMAT_PCM_24;
+}
+
+}  // namespace
+
+WavStreamWriter::~WavStreamWriter() {
+  Abandon();
+}
+
+void WavStreamWriter::Open(const std::string& path, const WavFormat& format) {
+  if (file_ != nullptr) throw RenderError(path, "WAV writer is already open on " + path_);
+  if (format.sampleRate <= 0) throw RenderError(path, "sample rate must be positive");
+  if (format.channels <= 0) throw RenderError(path, "channel count must be positive");
+  SF_INFO info{};
+  info.samplerate = format.sampleRate;
+  info.channels = format.channels;
+  info.format = SfFormat(format.sample, format.container);
+  if (!sf_format_check(&info)) throw RenderError(path, "libsndfile refuses this sound format");
+  const std::string tmp = TempPathFor(path);
+  SNDFILE* file = sf_open(tmp.c_str(), SFM_WRITE, &info);
+  if (file == nullptr) {
+    const std::string why = sf_strerror(nullptr);
+    DiscardTempFile(path);
+    throw RenderError(path, "cannot create the sound file: " + why);
+  }
+  // The PEAK chunk holds a timestamp: without it the bytes depend only on the samples.
+  sf_command(file, SFC_SET_ADD_PEAK_CHUNK, nullptr, SF_FALSE);
+  // Out-of-range floats saturate instead of wrapping around in integer PCM.
+  sf_command(file, SFC_SET_CLIPPING, nullptr, SF_TRUE);
+  file_ = file;
+  path_ = path;
+  channels_ = format.channels;
+  frames_ = 0;
+}
+
+void WavStreamWriter::Append(std::span<const float> interleaved) {
+  if (file_ == nullptr) throw RenderError(path_, "WAV writer is not open");
+  if (interleaved.size() % static_cast<std::size_t>(channels_) != 0) {
+    throw RenderError(path_, "sample count is not a multiple of the channel count");
+  }
+  const auto frames = static_cast<sf_count_t>(interleaved.size() / channels_);
+  if (frames == 0) return;
+  if (sf_writef_float(file_, interleaved.data(), frames) != frames) {
+    const std::string why = sf_strerror(file_);
+    Abandon();
+    throw RenderError(path_, "write failed: " + why);
+  }
+  frames_ += static_cast<std::size_t>(frames);
+}
+
+void WavStreamWriter::Finalize() {
+  if (file_ == nullptr) throw RenderError(path_, "WAV writer is not open");
+  const int rc = sf_close(file_);
+  file_ = nullptr;
+  if (rc != 0) {
+    DiscardTempFile(path_);
+    throw RenderError(path_, std::string("closing failed: ") + sf_error_number(rc));
+  }
+  CommitTempFile(path_);
+}
+
+void WavStreamWriter::Abandon() noexcept {
+  if (file_ == nullptr) return;
+  sf_close(file_);
+  file_ = nullptr;
+  DiscardTempFile(path_);
+}
+
+void WriteWav(const std::string& path, const WavFormat& format,
+              std::span<const float> interleaved) {
+  if (format.channels > 0 && interleaved.size() % static_cast<std::size_t>(format.channels) != 0) {
+    throw RenderError(path, "sample count is not a multiple of the channel count");
+  }
+  WavStreamWriter writer;
+  writer.Open(path, format);
+  writer.Append(interleaved);
+  writer.Finalize();
+}
+
+}  // namespace msd::render

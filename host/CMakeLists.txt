@@ -1,0 +1,19 @@
+# host: the real-time runtime, above instruments (RtAudio stream, RtMidi input, lock-free queues, recorder).
+add_library(msd_host STATIC
+  audio_engine.cpp
+  audio_stream.cpp
+  midi_input.cpp
+  recorder.cpp
+  rt_probe.cpp
+  stop_signal.cpp
+  terminal_command.cpp
+  live_session.cpp
+)
+target_include_directories(msd_host PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(msd_host
+  PUBLIC msd_instruments msd_fileformats Threads::Threads
+  PRIVATE PkgConfig::RTAUDIO PkgConfig::RTMIDI ${CMAKE_DL_LIBS})
+if(TARGET PkgConfig::ALSA)
+  target_link_libraries(msd_host PRIVATE PkgConfig::ALSA)
+  target_compile_definitions(msd_host PRIVATE MSD_HAVE_ALSA)
+endif()

@@ -1,0 +1,53 @@
+// A live session (`msdsynth play`): an audio stream, MIDI inputs, a scene in the callback,
+// and the control loop on the calling thread: terminal commands, preset switches, edits, the
+// status line, an optional front end (the window), and the end-of-run summary. Hosts above
+// this one (OSC, the plugin's standalone test host) reuse it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace msd {
+class ScenePlayer;
+class Scene;
+}  // namespace msd
+
+namespace msd::host {
+
+class AudioEngine;
+class SnapshotFeed;
+struct EngineStatus;
+
+struct LiveOptions {
+  std::string preset;
+  std::string audioApi = "jack";
+  int device = -1;
+  std::string midiIn = "all";
+  std::string midiApi;  // default: jack with the jack audio API, else alsa
+  int buffer = 256;
+  int rate = 0;
+  std::string record;
+  double seconds = 0;
+  std::string clientName = "msdsynth";
+  bool quiet = false;
+  std::string tick;  // "external": the model ticks on `bang` only (msd's clock)
+};
+
+// What the session needs of a window (app/gui implements it). All on the session's thread.
+class LiveFrontEnd {
+ public:
+  virtual ~LiveFrontEnd() = default;
+  // Before `player` goes live (the first, then each preset switch): what to show next.
+  virtual void Describe(const ScenePlayer& player, const Scene& scene, const std::string& name) = 0;
+  // Once the stream runs. Throws std::exception when it cannot open.
+  virtual void Open(AudioEngine& engine, SnapshotFeed& feed) = 0;
+  virtual bool Frame(const EngineStatus& status) = 0;  // false: the window was closed
+  virtual void Finish(const EngineStatus& status) = 0;
+  virtual std::uint64_t Frames() const = 0;
+};
+
+// Runs until Ctrl-C, SIGTERM, `quit`, --seconds, a closed window or a lost stream. Returns the
+// exit status; errors are one line on stderr. `frontEnd` may be null.
+int RunLiveSession(const LiveOptions& options, LiveFrontEnd* frontEnd);
+
+}  // namespace msd::host

@@ -1,0 +1,11 @@
+add_executable(test_render
+  test_wav.cpp
+  test_midi.cpp
+  test_spectrogram.cpp
+  test_spectrogram_files.cpp
+  test_spectrogram_compare.cpp
+  test_sound_compare.cpp
+  test_spectral_features.cpp
+)
+target_link_libraries(test_render PRIVATE msd_fileformats GTest::gtest_main)
+gtest_discover_tests(test_render)

@@ -9,6 +9,9 @@ add_library(msd_instruments STATIC
   physics.cpp
   voices.cpp
   scene_player.cpp
+  edit_mailbox.cpp
+  grab_control.cpp
+  mapping.cpp
 )
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_instruments PUBLIC msd_engine msd_synth msd_synth_io PRIVATE PkgConfig::TOMLPP)

@@ -140,8 +140,8 @@ class PhysicsOf final : public Physics {
   }
   const MsdCounters& MessageCounters() const override { return counters_; }
 
-  void Resolve(const std::string& message, MsdProgram& program) override {
-    ResolveMsdMessage(model_, ParseMsdText(message, model_.Dims()), program);
+  void Resolve(const MsdMessage& message, MsdProgram& program) override {
+    ResolveMsdMessage(model_, message, program);
   }
   void CatchUp(std::int64_t tick) override {
     schedule_->RunOnCopy(model_, cursor_, tick, [this] { Reset(); });

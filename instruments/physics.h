@@ -49,7 +49,7 @@ class Physics {
   // CatchUp runs the schedule's ops of the ticks before `tick` on the copy.
   virtual std::unique_ptr<Physics> Clone() const = 0;
   virtual std::unique_ptr<Physics> CloneAtLoad() const = 0;  // the state at load, same room
-  virtual void Resolve(const std::string& message, MsdProgram& program) = 0;
+  virtual void Resolve(const MsdMessage& message, MsdProgram& program) = 0;
   virtual void CatchUp(std::int64_t tick) = 0;
   virtual bool ScheduleChangesStructure(std::int64_t from, std::int64_t to) const = 0;
   virtual void CompilePlan(TickPlan& plan, std::size_t linkCapacity,

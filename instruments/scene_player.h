@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/defs.h"
+#include "engine/msd_message.h"
 
 #include "instruments/scene_snapshot.h"
 
@@ -146,6 +147,8 @@ class ScenePlayer {
   // message (the copy does not change), or when kMaxEditsInFlight edits wait.
   static constexpr int kMaxEditsInFlight = 16;
   SceneEdit* PrepareEdit(const std::string& message);
+  // The same for a message already parsed (engine/msd_message.h: the OSC door's way in).
+  SceneEdit* PrepareMessage(const MsdMessage& message);
   void CancelEdit(SceneEdit* edit);
   // PrepareEdit, then post(command); CancelEdit when post returns false. Returns post's answer.
   bool SubmitEdit(const std::string& message, const std::function<bool(const SceneCommand&)>& post);

@@ -33,6 +33,7 @@ CONTROL_PATH = {
     ("instruments/scene_loader.cpp", "ReadScript"),
     ("instruments/scene_loader.cpp", "LoadSceneFile"),
     ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),
+    ("instruments/edit_mailbox.cpp", "EditMailbox::Prepare"),
     ("instruments/toml_fields.cpp", "TomlFields::Fail"),
     ("host/audio_engine.cpp", "AudioEngine::AudioEngine"),
     ("host/audio_engine.cpp", "AudioEngine::AddMidiSource"),

@@ -1,0 +1,112 @@
+#include "instruments/edit_mailbox.h"
+
+#include <algorithm>
+#include <string>
+
+namespace msd {
+
+EditMailbox::EditMailbox(const Physics& live)
+    : copy_(live.Clone()), linkCapacity_(live.LinkCapacity()), massCapacity_(live.MassCapacity()) {}
+
+EditMailbox::~EditMailbox() {
+  // The audio thread has let go of the player, and ran every packet posted to it before it
+  // did (commands and player swaps share one queue), so every packet can be freed.
+  for (const Pending& p : inFlight_) delete p.edit;
+}
+
+void EditMailbox::ApplyCopyOf(const MsdProgram& ops) {
+  MsdProgram copy = ops;  // the copy of the model may take (move) its new names
+  copy_->Apply(copy);
+}
+
+void EditMailbox::Resync() {
+  copy_ = copy_->CloneAtLoad();
+  for (const Logged& l : log_) {
+    copy_->CatchUp(l.at);
+    ApplyCopyOf(l.ops);
+  }
+  for (const Pending& p : inFlight_) {
+    copy_->CatchUp(p.edit->preparedAt);
+    ApplyCopyOf(p.ops);
+  }
+  copy_->CatchUp(copyTick_);
+  ++resyncs_;
+}
+
+void EditMailbox::Sync() {
+  bool diverged = false;
+  std::size_t done = 0;
+  for (; done < inFlight_.size(); ++done) {
+    SceneEdit* e = inFlight_[done].edit;
+    const std::int64_t at = e->appliedAt.load(std::memory_order_acquire);
+    if (at == -1) break;  // not run yet; nor are the ones posted after it
+    if (at >= 0) {
+      diverged |= copy_->ScheduleChangesStructure(e->preparedAt, at);
+      log_.push_back({std::move(inFlight_[done].ops), at});
+    } else {
+      diverged = true;  // not run on this player: the copy must forget it
+    }
+    delete e;
+  }
+  inFlight_.erase(inFlight_.begin(), inFlight_.begin() + static_cast<std::ptrdiff_t>(done));
+  copyTick_ = std::max(copyTick_, publishedTicks_.load(std::memory_order_acquire));
+  if (diverged) Resync();
+  copy_->CatchUp(copyTick_);
+}
+
+SceneEdit* EditMailbox::Prepare(const MsdMessage& message, const void* owner) {
+  Sync();
+  if (inFlight_.size() >= static_cast<std::size_t>(kMaxInFlight))
+    throw ScriptError("edit: queue: " + std::to_string(kMaxInFlight) +
+                      " edits wait for the audio thread");
+  auto e = std::make_unique<SceneEdit>();
+  e->owner = owner;
+  try {
+    copy_->Resolve(message, e->program);  // throws before the copy changes
+  } catch (const ScriptError& err) {
+    throw ScriptError(std::string("edit: ") + err.what());
+  }
+  MsdProgram logged = e->program;
+  const MsdCounters before = copy_->MessageCounters();
+  copy_->Apply(e->program);
+  const MsdCounters after = copy_->MessageCounters();
+  if (after.noRoom != before.noRoom || after.missing != before.missing) {
+    Resync();  // the copy forgets what it did of it
+    throw ScriptError(
+        "edit: room: the scene's reserved room is used up (raise [model] reserve_masses or "
+        "reserve_links)");
+  }
+  copy_->CompilePlan(e->plan, linkCapacity_, massCapacity_);
+  e->preparedAt = copyTick_;
+  inFlight_.push_back({e.get(), std::move(logged)});
+  return e.release();
+}
+
+void EditMailbox::Cancel(SceneEdit* edit) {
+  auto it = std::find_if(inFlight_.begin(), inFlight_.end(),
+                         [edit](const Pending& q) { return q.edit == edit; });
+  if (it == inFlight_.end()) return;
+  inFlight_.erase(it);
+  delete edit;
+  Resync();
+}
+
+int EditMailbox::Collect() {
+  const std::size_t before = inFlight_.size();
+  Sync();
+  return static_cast<int>(before - inFlight_.size());
+}
+
+void EditMailbox::Receive(SceneEdit* e, const void* owner, Physics& live,
+                          std::int64_t ticks) noexcept {
+  if (e->owner != owner) {
+    e->appliedAt.store(kNotRun, std::memory_order_release);
+    return;
+  }
+  live.Apply(e->program);
+  e->installed = live.InstallPlan(e->plan);
+  ++(e->installed ? installed_ : rebuilt_);
+  e->appliedAt.store(ticks, std::memory_order_release);  // the last touch: its owner frees it
+}
+
+}  // namespace msd

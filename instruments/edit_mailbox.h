@@ -1,0 +1,73 @@
+// msd messages for a running scene (instruments/scene_edit.h), both ends. The control thread
+// prepares each message on its copy of the model; the audio thread runs it on the live model
+// and stamps it; the control thread then frees it.
+//
+// The copy follows every structural change of the live model in the live order: the
+// schedule's ops up to the tick the audio thread published, and each edit at the tick the
+// audio thread stamped on it. An edit that the copy ran before a scheduled structural op which
+// the live model ran first (it was posted just before that tick and arrived after it) makes
+// the copy rebuild from the state at load, in the live order (Resync).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "engine/msd_message.h"
+#include "instruments/physics.h"
+#include "instruments/scene_edit.h"
+
+namespace msd {
+
+class EditMailbox {
+ public:
+  static constexpr int kMaxInFlight = 16;
+
+  // Off the audio thread: the copy of `live`, made before the audio thread runs it.
+  explicit EditMailbox(const Physics& live);
+  ~EditMailbox();  // frees every packet still held (the audio thread is done with them)
+  EditMailbox(const EditMailbox&) = delete;
+  EditMailbox& operator=(const EditMailbox&) = delete;
+
+  // ---- Control thread ----
+  // Resolves `message` on the copy (ScriptError "edit: FIELD: problem"; the copy does not
+  // change), applies it there and compiles the tick plan for the live model's room.
+  SceneEdit* Prepare(const MsdMessage& message, const void* owner);
+  void Cancel(SceneEdit* edit);  // a post that failed: the copy forgets it
+  int Collect();                 // frees the packets the audio thread stamped; how many
+  std::uint64_t Resyncs() const { return resyncs_; }
+
+  // ---- Audio thread ----
+  // Runs a packet on the live model and stamps it (its owner frees it); a packet prepared for
+  // another player is stamped as not run. No allocation.
+  void Receive(SceneEdit* edit, const void* owner, Physics& live, std::int64_t ticks) noexcept;
+  void PublishTicks(std::int64_t ticks) { publishedTicks_.store(ticks, std::memory_order_release); }
+  std::uint64_t Installed() const { return installed_; }
+  std::uint64_t Rebuilt() const { return rebuilt_; }
+
+ private:
+  static constexpr std::int64_t kNotRun = -2;  // SceneEdit::appliedAt of a foreign packet
+  struct Pending {
+    SceneEdit* edit;  // owned here until the audio thread has stamped it
+    MsdProgram ops;   // a copy, for rebuilding the copy of the model
+  };
+  struct Logged {
+    MsdProgram ops;
+    std::int64_t at;  // ticks done when the live model ran it
+  };
+  void ApplyCopyOf(const MsdProgram& ops);
+  void Resync();
+  void Sync();
+
+  std::unique_ptr<Physics> copy_;
+  const std::size_t linkCapacity_, massCapacity_;
+  std::vector<Pending> inFlight_;
+  std::vector<Logged> log_;
+  std::int64_t copyTick_ = 0;
+  std::uint64_t resyncs_ = 0;
+  std::atomic<std::int64_t> publishedTicks_{0};
+  std::uint64_t installed_ = 0, rebuilt_ = 0;  // audio thread
+};
+
+}  // namespace msd

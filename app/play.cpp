@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/gui/window.h"
+#include "app/gui/window_capture.h"
 #include "host/live_session.h"
 #include "host/snapshot_feed.h"
 
@@ -19,12 +20,14 @@ struct PlayOptions {
   host::LiveOptions live;
   bool gui = false;  // open the window (app/gui/) on this thread; audio runs as without it
   gui::WindowOptions window;
+  gui::CaptureOptions capture;  // screenshots and the layout file, for tests and docs
 };
 
 // The window as the session's front end.
 class GuiFrontEnd : public host::LiveFrontEnd {
  public:
-  explicit GuiFrontEnd(gui::WindowOptions options) : options_(std::move(options)) {}
+  GuiFrontEnd(gui::WindowOptions options, gui::CaptureOptions capture)
+      : options_(std::move(options)), capture_(std::move(capture)) {}
   void Describe(const ScenePlayer& player, const Scene& scene, const std::string& name) override {
     scene_ = gui::DescribeScene(player, scene, name);
     if (window_) window_->SetScene(scene_);
@@ -32,6 +35,7 @@ class GuiFrontEnd : public host::LiveFrontEnd {
   void Open(host::AudioEngine& engine, host::SnapshotFeed& feed) override {
     window_ = std::make_unique<gui::Window>(options_, engine, feed);
     window_->SetScene(scene_);
+    if (capture_.Any()) window_->SetFrameHook(&capture_);
   }
   bool Frame(const host::EngineStatus& status) override { return window_->Frame(status); }
   void Finish(const host::EngineStatus& status) override { window_->Finish(status); }
@@ -39,6 +43,7 @@ class GuiFrontEnd : public host::LiveFrontEnd {
 
  private:
   gui::WindowOptions options_;
+  gui::WindowCapture capture_;
   gui::WindowScene scene_;
   std::unique_ptr<gui::Window> window_;
 };
@@ -49,7 +54,7 @@ int Play(const PlayOptions& o) {
     std::fprintf(stderr, "msdsynth: play: --gui: built without GUI support (SDL2, Dear ImGui)\n");
     return 1;
   }
-  GuiFrontEnd window(o.window);
+  GuiFrontEnd window(o.window, o.capture);
   return host::RunLiveSession(o.live, &window);
 }
 
@@ -79,10 +84,10 @@ Runner AddPlayCommand(CLI::App& app) {
       ->check(CLI::IsMember({"external"}));
   cmd->add_flag("--quiet", o->live.quiet, "No status line");
   cmd->add_flag("--gui", o->gui, "Open a window: see, grab and throw the model (SDL2, Dear ImGui)");
-  cmd->add_option("--screenshot", o->window.screenshot, "--gui: write the last frame to this PNG");
-  cmd->add_option("--screenshot-start", o->window.screenshotStart,
+  cmd->add_option("--screenshot", o->capture.screenshot, "--gui: write the last frame to this PNG");
+  cmd->add_option("--screenshot-start", o->capture.screenshotStart,
                   "--gui: write a frame 0.5 s after the model appears to this PNG");
-  cmd->add_option("--gui-layout", o->window.layoutFile,
+  cmd->add_option("--gui-layout", o->capture.layoutFile,
                   "--gui: write each mass's window position to this file (for tests)");
   return [o] { return Play(*o); };
 }

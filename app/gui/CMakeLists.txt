@@ -1,7 +1,7 @@
 # app/gui: the model on screen. msd_gui_core (the layout shared by the window and the software
 # rasteriser of `render --video`, which needs no SDL) always builds; the window of
 # `play --gui` needs SDL2, OpenGL and Dear ImGui, and without them `--gui` says so.
-add_library(msd_gui_core STATIC model_view.cpp raster.cpp video.cpp scene_info.cpp)
+add_library(msd_gui_core STATIC model_view.cpp raster.cpp video.cpp scene_info.cpp window_capture.cpp)
 target_include_directories(msd_gui_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_gui_core PUBLIC msd_instruments msd_fileformats)
 
@@ -9,7 +9,7 @@ pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 find_package(OpenGL)
 if(SDL2_FOUND AND IMGUI_FOUND AND OpenGL_FOUND)
-  add_library(msd_gui STATIC window.cpp)
+  add_library(msd_gui STATIC window.cpp sdl_surface.cpp model_drawing.cpp hand.cpp panel.cpp)
   target_link_libraries(msd_gui PUBLIC msd_gui_core msd_host
                         PRIVATE PkgConfig::IMGUI PkgConfig::SDL2 OpenGL::GL ${CMAKE_DL_LIBS})
   set(MSD_GUI_WINDOW ON PARENT_SCOPE)

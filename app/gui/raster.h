@@ -3,8 +3,8 @@
 #pragma once
 
 #include "app/gui/model_view.h"
-#include "instruments/scene_snapshot.h"
 #include "fileformats/rgb_image.h"
+#include "instruments/scene_snapshot.h"
 
 namespace msd::gui {
 

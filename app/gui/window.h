@@ -5,10 +5,12 @@
 // queue, and it only reads the feed, so the audio callback never waits for it.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "fileformats/rgb_image.h"
 #include "host/audio_engine.h"
 #include "host/snapshot_feed.h"
 #include "instruments/scene_player.h"
@@ -21,9 +23,25 @@ bool WindowAvailable();
 struct WindowOptions {
   int width = 1000, height = 620;
   std::string title = "msdsynth";
-  std::string screenshot;       // written from the framebuffer when the window closes
-  std::string screenshotStart;  // written once the model has been shown for 0.5 s
-  std::string layoutFile;       // "mass ID X Y" per mass, window pixels, once, with screenshotStart
+};
+
+class ModelView;
+
+// A frame once drawn, before it is shown, for a FrameHook.
+struct FrameView {
+  std::function<render::RgbImage()> readBackBuffer;  // the frame's pixels, top row first
+  int width, height;                                 // the window, in pixels
+  const SceneSnapshot& snapshot;
+  const ModelView& view;
+  bool fitted;         // the model is on screen
+  double openSeconds;  // since the window opened
+  bool last;           // the window is closing: the last frame
+};
+// Looks at each frame (the captures of tests and docs: window_capture.h). Main thread.
+class FrameHook {
+ public:
+  virtual ~FrameHook() = default;
+  virtual void OnFrame(const FrameView& frame) = 0;
 };
 
 // What the panel shows of the scene; built on the control thread from the player.
@@ -56,10 +74,12 @@ class Window {
 
   // Main thread: a new scene is playing (preset switch); the view refits.
   void SetScene(const WindowScene& scene);
+  // Main thread: `hook` sees every frame from now on (not owned; may be null).
+  void SetFrameHook(FrameHook* hook);
   // Main thread: handles events and draws one frame, paced to about 60 frames a second.
   // Returns false once the window was closed.
   bool Frame(const host::EngineStatus& status);
-  // Main thread: draws a last frame and writes WindowOptions::screenshot, if not done yet.
+  // Main thread: draws a last frame (FrameView::last), if the window did not close itself.
   void Finish(const host::EngineStatus& status);
   // Frames drawn and their measured rate over the last second.
   std::uint64_t Frames() const;

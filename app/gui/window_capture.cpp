@@ -1,0 +1,42 @@
+#include "app/gui/window_capture.h"
+
+#include <cstdio>
+
+#include "app/gui/model_view.h"
+#include "fileformats/png_io.h"
+
+namespace msd::gui {
+
+void WindowCapture::WriteLayout(const FrameView& f) const {
+  const std::string tmp = options_.layoutFile + ".tmp";
+  std::FILE* out = std::fopen(tmp.c_str(), "w");
+  if (!out) return;
+  std::fprintf(out, "window %d %d\n", f.width, f.height);
+  for (int m = 0; m < f.snapshot.massCount; ++m) {
+    const ScreenPoint p = f.view.Project(f.snapshot, m);
+    std::fprintf(out, "mass %d %.1f %.1f\n", f.snapshot.massId[m], p.x, p.y);
+  }
+  std::fclose(out);
+  std::rename(tmp.c_str(), options_.layoutFile.c_str());
+}
+
+void WindowCapture::OnFrame(const FrameView& f) {
+  const auto now = std::chrono::steady_clock::now();
+  if (f.fitted && !startShot_ && f.openSeconds > 0.5) {
+    startShot_ = true;
+    if (!options_.screenshotStart.empty())
+      render::WritePng(options_.screenshotStart, f.readBackBuffer());
+  }
+  // The layout follows the view (it recentres on a drifting model).
+  if (startShot_ && !options_.layoutFile.empty() &&
+      now - lastLayout_ > std::chrono::milliseconds(100)) {
+    lastLayout_ = now;
+    WriteLayout(f);
+  }
+  if (f.last && !lastShot_ && !options_.screenshot.empty()) {
+    render::WritePng(options_.screenshot, f.readBackBuffer());
+    lastShot_ = true;
+  }
+}
+
+}  // namespace msd::gui

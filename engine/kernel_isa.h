@@ -12,7 +12,7 @@
 namespace msd {
 
 template <typename S>
-class Model;
+struct TickRows;  // engine/tick_rows.h
 
 enum class KernelIsa { kBaseline, kAvx2 };
 
@@ -28,12 +28,12 @@ enum class VelocityStage {
 template <typename S>
 struct KernelTable {
   // Adds every link's force to the masses' force rows (eq. 4.11-4.26).
-  void (*evalLinks)(Model<S>&, const S* pos, const S* prev, const S* vel, S invH,
+  void (*evalLinks)(const TickRows<S>&, const S* pos, const S* prev, const S* vel, S invH,
                     bool updatePrevLength);
   // The report's mass stage (eq. 4.5-4.7) into `next`; true when the guard must look.
-  bool (*msdMasses)(Model<S>&, S h2, const S* prev, S* next);
+  bool (*msdMasses)(const TickRows<S>&, S h2, const S* prev, S* next);
   // A velocity scheme's mass stage, at the scene's width.
-  void (*velocityMasses)(Model<S>&, VelocityStage stage, int rk4Stage, S h);
+  void (*velocityMasses)(const TickRows<S>&, VelocityStage stage, int rk4Stage, S h);
 };
 
 // Whether this build has kernels for `isa` and this CPU can run them.

@@ -20,6 +20,7 @@
 #include "engine/force_table.h"
 #include "engine/kernel_isa.h"
 #include "engine/name_table.h"
+#include "engine/tick_rows.h"
 
 namespace msd {
 
@@ -225,8 +226,6 @@ class Model {
   bool InstallPlan(TickPlan& plan);
 
  private:
-  template <typename Isa>
-  friend struct ModelKernels;
   size_t Row(int mass) const { return static_cast<size_t>(mass) * dims_; }
   bool Finite(S v);  // counts a refusal when v is not finite
   void Classify(int link);
@@ -322,31 +321,19 @@ class Model {
   std::vector<S> grabTarget_;
   std::vector<S> grabFrom_;  // where the held mass was put at the last tick
 
-  // The tick compiled to its cheapest kernels (plan.cpp, issue 6): link segments in link
-  // order, mobile runs and fixed masses. Rebuilt at the next Step after a structural change
-  // or a change of a link's group; within reserved capacity it does not allocate.
-  enum class SegmentKind : std::uint8_t {
-    kRun,     // linear links l, l+1, ... joining masses b+j and b+j+offset: stride 1
-    kGather,  // linear links with arbitrary ends
-    kGeneral  // kinds, P, limits, ground damping, tables
-  };
-  struct LinkSegment {
-    int first, count;  // link indices [first, first + count)
-    int base, offset;  // kRun: mass 1 of link first + j is base + j, mass 2 is that + offset
-    SegmentKind kind;
-  };
-  // Stored packed, 4 bytes per segment: first | kind << 30; a segment ends where the next
-  // begins, and a run's base and offset are read from its first link.
-  static constexpr int kSegmentShift = 30;
+  // The tick compiled to its cheapest kernels (plan.cpp): link segments in link order
+  // (engine/tick_rows.h), mobile runs and fixed masses. Rebuilt at the next Step after a
+  // structural change or a change of a link's group; within reserved capacity it does not
+  // allocate.
   std::vector<std::uint32_t> linkPlan_;
   LinkSegment Segment(size_t s) const {
-    constexpr std::uint32_t kFirstMask = (1u << kSegmentShift) - 1;
-    const int first = static_cast<int>(linkPlan_[s] & kFirstMask);
-    const int end =
-        s + 1 < linkPlan_.size() ? static_cast<int>(linkPlan_[s + 1] & kFirstMask) : LinkCount();
-    const auto kind = static_cast<SegmentKind>(linkPlan_[s] >> kSegmentShift);
-    return LinkSegment{first, end - first, m1_[first], m2_[first] - m1_[first], kind};
+    return DecodeSegment(linkPlan_.data(), linkPlan_.size(), s, LinkCount(), m1_.data(),
+                         m2_.data());
   }
+  // What the kernels see (engine/tick_rows.h): the hot rows as they are now. Step fills
+  // rows_ once a tick, after any rebuild of the plan; nothing outside a Step reads it.
+  TickRows<S> Rows();
+  TickRows<S> rows_{};
   std::vector<int> mobileRuns_;  // [begin, end) pairs of mass indices
   std::vector<int> fixedMasses_;
   bool planDirty_ = true;

@@ -26,6 +26,52 @@ template const KernelTable<float>* BaselineKernels<float>();
 template const KernelTable<double>* BaselineKernels<double>();
 
 template <typename S>
+TickRows<S> Model<S>::Rows() {
+  TickRows<S> r;
+  r.dims = dims_;
+  r.masses = MassCount();
+  r.links = LinkCount();
+  r.pos = pos_.data();
+  r.prev = prev_.data();
+  r.vel = vel_.data();
+  r.acc = acc_.data();
+  r.force = force_.data();
+  r.x0 = x0_.data();
+  r.v0 = v0_.data();
+  r.kx = kx_.data();
+  r.kv = kv_.data();
+  r.invMass = invMass_.data();
+  r.mobile = mobile_.data();
+  r.wallMin = wallMin_.data();
+  r.wallMax = wallMax_.data();
+  r.guardLimit = guardLimit_;
+  r.m1 = m1_.data();
+  r.m2 = m2_.data();
+  r.kind = kind_.data();
+  r.k = k_.data();
+  r.d = d_.data();
+  r.d2 = d2_.data();
+  r.p = p_.data();
+  r.l0 = l0_.data();
+  r.lMin = lMin_.data();
+  r.lMax = lMax_.data();
+  r.prevL = prevL_.data();
+  r.sideLink = sideLink_.data();
+  r.sideCount = sideLink_.size();
+  r.sideDir = sideDir_.data();
+  r.sideTable = sideTable_.data();
+  r.linkPlan = linkPlan_.data();
+  r.segments = linkPlan_.size();
+  r.mobileRuns = mobileRuns_.data();
+  r.mobileRunValues = mobileRuns_.size();
+  r.fixedMasses = fixedMasses_.data();
+  r.fixedCount = fixedMasses_.size();
+  r.freshRuns = freshRuns_;
+  r.specialised = specialised_;
+  return r;
+}
+
+template <typename S>
 void Model<S>::EvalForces(const S* pos, const S* prev, const S* vel, S invH,
                           bool updatePrevLength) {
   // Messages add to the tick's forces; without any, the forces start from zero. The plan's
@@ -48,7 +94,8 @@ void Model<S>::EvalForces(const S* pos, const S* prev, const S* vel, S invH,
     }
     std::fill(force_.begin() + Row(cursor), force_.end(), S(0));
   }
-  kernels_->evalLinks(*this, pos, prev, vel, invH, updatePrevLength);
+  rows_.freshRuns = freshRuns_;
+  kernels_->evalLinks(rows_, pos, prev, vel, invH, updatePrevLength);
 }
 
 template <typename S>
@@ -66,8 +113,9 @@ template <typename S>
 void Model<S>::StepMsd(S h) {
   EvalForces(pos_.data(), prev_.data(), nullptr, S(1) / h, true);
   // x[n+1] is written over x[n-1], which it no longer needs; then the two rows swap roles.
-  guardSuspect_ = kernels_->msdMasses(*this, h * h, prev_.data(), prev_.data());
+  guardSuspect_ = kernels_->msdMasses(rows_, h * h, prev_.data(), prev_.data());
   pos_.swap(prev_);
+  std::swap(rows_.pos, rows_.prev);
 }
 
 template <typename S>
@@ -77,26 +125,27 @@ void Model<S>::StepCentredDamping(S h) {
   // the backward difference of eq. 4.10.
   const S invH = S(1) / h;
   EvalForces(pos_.data(), prev_.data(), nullptr, invH, false);
-  kernels_->msdMasses(*this, h * h, prev_.data(), x0_.data());
+  kernels_->msdMasses(rows_, h * h, prev_.data(), x0_.data());
   for (size_t r = 0; r < pos_.size(); ++r) v0_[r] = (x0_[r] - prev_[r]) * (S(0.5) * invH);
   EvalForces(pos_.data(), prev_.data(), v0_.data(), invH, true);
-  guardSuspect_ = kernels_->msdMasses(*this, h * h, prev_.data(), prev_.data());
+  guardSuspect_ = kernels_->msdMasses(rows_, h * h, prev_.data(), prev_.data());
   pos_.swap(prev_);
+  std::swap(rows_.pos, rows_.prev);
 }
 
 template <typename S>
 void Model<S>::StepSymplecticEuler(S h) {
   EvalForces(pos_.data(), prev_.data(), vel_.data(), S(1) / h, true);
-  kernels_->velocityMasses(*this, VelocityStage::kSymplecticEuler, 0, h);
+  kernels_->velocityMasses(rows_, VelocityStage::kSymplecticEuler, 0, h);
 }
 
 template <typename S>
 void Model<S>::StepVelocityVerlet(S h) {
   const S invH = S(1) / h;
   EvalForces(pos_.data(), prev_.data(), vel_.data(), invH, false);
-  kernels_->velocityMasses(*this, VelocityStage::kVerletPredict, 0, h);
+  kernels_->velocityMasses(rows_, VelocityStage::kVerletPredict, 0, h);
   EvalForces(pos_.data(), prev_.data(), vel_.data(), invH, true);
-  kernels_->velocityMasses(*this, VelocityStage::kVerletCorrect, 0, h);
+  kernels_->velocityMasses(rows_, VelocityStage::kVerletCorrect, 0, h);
 }
 
 template <typename S>
@@ -109,7 +158,7 @@ void Model<S>::StepRk4(S h) {
   std::fill(kv_.begin(), kv_.end(), S(0));
   for (int stage = 0; stage < 4; ++stage) {
     EvalForces(pos_.data(), x0_.data(), vel_.data(), invH, stage == 3);
-    kernels_->velocityMasses(*this, VelocityStage::kRk4, stage, h);
+    kernels_->velocityMasses(rows_, VelocityStage::kRk4, stage, h);
   }
   for (size_t r = 0; r < n; ++r) {
     prev_[r] = x0_[r];
@@ -165,6 +214,7 @@ void Model<S>::Step() {
   const ScopedFlushDenormals flush;
   const S h = S(1) / static_cast<S>(substeps_);
   if (planDirty_) BuildPlan();
+  rows_ = Rows();  // the kernels' view for this tick (the mass stages swap pos and prev in it)
   guardSuspect_ = true;  // the mass stages of the report's scheme clear it
   for (int s = 0; s < substeps_; ++s) {
     switch (integrator_) {
@@ -200,6 +250,7 @@ void Model<S>::Step() {
 }
 
 #define MSD_INSTANTIATE_STEP(S)                                              \
+  template TickRows<S> Model<S>::Rows();                                     \
   template void Model<S>::EvalForces(const S*, const S*, const S*, S, bool); \
   template void Model<S>::ApplyWalls(S*) const;                              \
   template void Model<S>::StepMsd(S);                                        \

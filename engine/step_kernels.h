@@ -15,6 +15,7 @@
 #include "engine/kernel_isa.h"
 #include "engine/model.h"
 #include "engine/sum_squares.h"
+#include "engine/tick_rows.h"
 
 namespace msd {
 
@@ -116,10 +117,9 @@ struct ModelKernels {
   template <int kDim, bool kVelocity, bool kUpdatePrev, typename S>
   // fresh: the run is the tick's first writer of its force rows (Model::EvalForces left them
   // unset), so it writes them instead of adding to them: 0 + F·d, the same bits.
-  static void RunLinks(Model<S>& m, const typename Model<S>::LinkSegment& seg,
-                       const S* __restrict pos, const S* __restrict vel, S* force, S invH,
-                       bool fresh) {
-    const int dims = kDim > 0 ? kDim : m.dims_;
+  static void RunLinks(const TickRows<S>& m, const LinkSegment& seg, const S* __restrict pos,
+                       const S* __restrict vel, S* force, S invH, bool fresh) {
+    const int dims = kDim > 0 ? kDim : m.dims;
     constexpr int kTile = kDim > 0 && kDim <= 4 ? 256 : 32;
     S fd[kTile * (kDim > 0 ? kDim : kMaxDims)];
     const size_t shift = static_cast<size_t>(seg.offset) * dims;
@@ -129,10 +129,10 @@ struct ModelKernels {
       const S* __restrict a = pos + row;
       const S* __restrict b = pos + row + shift;
       const int l = seg.first + t0;
-      const S* __restrict k = m.k_.data() + l;
-      const S* __restrict dmp = m.d_.data() + l;
-      const S* __restrict l0 = m.l0_.data() + l;
-      S* __restrict prevL = m.prevL_.data() + l;
+      const S* __restrict k = m.k + l;
+      const S* __restrict dmp = m.d + l;
+      const S* __restrict l0 = m.l0 + l;
+      S* __restrict prevL = m.prevL + l;
       if constexpr (kDim == 0 || kDim > 3) {
         // Wide rows (13-D): in passes, so each pass vectorises: differences over the
         // tile's components, then lengths and F across links, then F·d.
@@ -203,15 +203,15 @@ struct ModelKernels {
 
   // Plain links with P = 1, no limits and no ground damping, any ends: eqs. 4.11-4.17.
   template <int kDim, bool kVelocity, typename S>
-  static void LinearLinks(Model<S>& m, int first, int last, const S* pos, const S* vel, S* force,
-                          S invH, bool updatePrevLength) {
-    const int dims = kDim > 0 ? kDim : m.dims_;
-    const int* m1 = m.m1_.data();
-    const int* m2 = m.m2_.data();
-    const S* k = m.k_.data();
-    const S* dmp = m.d_.data();
-    const S* l0 = m.l0_.data();
-    S* prevL = m.prevL_.data();
+  static void LinearLinks(const TickRows<S>& m, int first, int last, const S* pos, const S* vel,
+                          S* force, S invH, bool updatePrevLength) {
+    const int dims = kDim > 0 ? kDim : m.dims;
+    const int* m1 = m.m1;
+    const int* m2 = m.m2;
+    const S* k = m.k;
+    const S* dmp = m.d;
+    const S* l0 = m.l0;
+    S* prevL = m.prevL;
     S d[kDim > 0 ? kDim : kMaxDims];
     for (int l = first; l < last; ++l) {
       const S* a = pos + static_cast<size_t>(m1[l]) * dims;
@@ -244,24 +244,24 @@ struct ModelKernels {
 
   // Every other link: kinds, power P, limits, ground damping, tables.
   template <int kDim, bool kVelocity, typename S>
-  static void GeneralLinks(Model<S>& m, int first, int last, const S* pos, const S* prev,
+  static void GeneralLinks(const TickRows<S>& m, int first, int last, const S* pos, const S* prev,
                            const S* vel, S* force, S invH, bool updatePrevLength) {
-    const int dims = kDim > 0 ? kDim : m.dims_;
+    const int dims = kDim > 0 ? kDim : m.dims;
     S d[kDim > 0 ? kDim : kMaxDims];
     // The side table (vectors, force tables) in link order: a cursor follows l.
     size_t side = static_cast<size_t>(
-        std::lower_bound(m.sideLink_.begin(), m.sideLink_.end(), first) - m.sideLink_.begin());
+        std::lower_bound(m.sideLink, m.sideLink + m.sideCount, first) - m.sideLink);
     for (int l = first; l < last; ++l) {
-      const int i1 = m.m1_[l], i2 = m.m2_[l];
+      const int i1 = m.m1[l], i2 = m.m2[l];
       const size_t r1 = static_cast<size_t>(i1) * dims, r2 = static_cast<size_t>(i2) * dims;
       const S* a = pos + r1;
       const S* b = pos + r2;
-      const LinkKind kind = m.kind_[l];
+      const LinkKind kind = m.kind[l];
       for (int c = 0; c < dims; ++c) d[c] = a[c] - b[c];
       const ForceTable* table = nullptr;
       if (kind != LinkKind::kPlain) {
-        const S* u = m.sideDir_.data() + side * dims;
-        table = m.sideTable_[side].get();
+        const S* u = m.sideDir + side * dims;
+        table = m.sideTable[side].get();
         ++side;
         S s = 0;  // component of the difference along the link's vector
         for (int c = 0; c < dims; ++c) s += d[c] * u[c];
@@ -276,35 +276,35 @@ struct ModelKernels {
 
       S* fa = force + r1;
       S* fb = force + r2;
-      if (L > m.lMin_[l] && L < m.lMax_[l] && L > S(0)) {  // eq. 4.18: no force outside
+      if (L > m.lMin[l] && L < m.lMax[l] && L > S(0)) {  // eq. 4.18: no force outside
         S dL;
         if constexpr (kVelocity) {
           S dot = 0;
           for (int c = 0; c < dims; ++c) dot += d[c] * (vel[r1 + c] - vel[r2 + c]);
           dL = dot / L;
         } else {
-          dL = (L - m.prevL_[l]) * invH;
+          dL = (L - m.prevL[l]) * invH;
         }
-        const S e = L - m.l0_[l];
+        const S e = L - m.l0[l];
         S spring;
         if (kind == LinkKind::kTable) {
           spring = static_cast<S>((*table)(static_cast<double>(e)));
-        } else if (m.p_[l] == S(1)) {
-          spring = m.k_[l] * e;
+        } else if (m.p[l] == S(1)) {
+          spring = m.k[l] * e;
         } else if (e == S(0)) {
           spring = 0;  // sgn(0) = 0, also for P < 0
         } else {
           // eq. 4.19: sgn(L - L0) K |L - L0|^P
           // (K may be negative, as in the Cooper & Maddock pair of eq. 4.20.)
-          spring = m.k_[l] * std::copysign(std::pow(std::abs(e), m.p_[l]), e);
+          spring = m.k[l] * std::copysign(std::pow(std::abs(e), m.p[l]), e);
         }
-        const S F = (spring + m.d_[l] * dL) / L;
+        const S F = (spring + m.d[l] * dL) / L;
         for (int c = 0; c < dims; ++c) {
           fa[c] -= F * d[c];
           fb[c] += F * d[c];
         }
       }
-      const S d2 = m.d2_[l];
+      const S d2 = m.d2[l];
       if (d2 != S(0)) {  // ground damping: -D2 v on each of the two masses
         for (int c = 0; c < dims; ++c) {
           const S v1 = kVelocity ? vel[r1 + c] : (a[c] - prev[r1 + c]) * invH;
@@ -313,25 +313,24 @@ struct ModelKernels {
           fb[c] -= d2 * v2;
         }
       }
-      if (updatePrevLength) m.prevL_[l] = L;
+      if (updatePrevLength) m.prevL[l] = L;
     }
   }
 
   // The plan's segments in link order, each with its kernel.
   template <int kDim, bool kVelocity, typename S>
-  static void Links(Model<S>& m, const S* pos, const S* prev, const S* vel, S invH,
+  static void Links(const TickRows<S>& m, const S* pos, const S* prev, const S* vel, S invH,
                     bool updatePrevLength) {
-    S* force = m.force_.data();
-    if (!m.specialised_) {  // debug switch: everything through the general kernel
-      GeneralLinks<kDim, kVelocity>(m, 0, m.LinkCount(), pos, prev, vel, force, invH,
-                                    updatePrevLength);
+    S* force = m.force;
+    if (!m.specialised) {  // debug switch: everything through the general kernel
+      GeneralLinks<kDim, kVelocity>(m, 0, m.links, pos, prev, vel, force, invH, updatePrevLength);
       return;
     }
-    using Kind = typename Model<S>::SegmentKind;
-    const size_t segments = m.linkPlan_.size();
+    using Kind = SegmentKind;
+    const size_t segments = m.segments;
     for (size_t s = 0; s < segments; ++s) {
       const auto seg = m.Segment(s);
-      const bool fresh = s < static_cast<size_t>(m.freshRuns_);
+      const bool fresh = s < static_cast<size_t>(m.freshRuns);
       switch (seg.kind) {
         case Kind::kRun:
           if (updatePrevLength)
@@ -352,9 +351,9 @@ struct ModelKernels {
   }
 
   template <bool kVelocity, typename S>
-  static void DispatchLinks(Model<S>& m, const S* pos, const S* prev, const S* vel, S invH,
+  static void DispatchLinks(const TickRows<S>& m, const S* pos, const S* prev, const S* vel, S invH,
                             bool updatePrevLength) {
-    WithWidth(m.dims_, [&](auto width) {
+    WithWidth(m.dims, [&](auto width) {
       Links<decltype(width)::value, kVelocity>(m, pos, prev, vel, invH, updatePrevLength);
     });
   }
@@ -362,20 +361,20 @@ struct ModelKernels {
   // eq. 4.5-4.7 with Te = h: x[n+1] = h^2 F/M + 2 x[n] - x[n-1], then the walls. The general
   // path: one mass at a time.
   template <int kDim, typename S>
-  static void MsdMasses(Model<S>& m, S h2, const S* prev, S* next) {
-    const int dims = kDim > 0 ? kDim : m.dims_;
-    const S* pos = m.pos_.data();
-    const S* force = m.force_.data();
-    const S* lo = m.wallMin_.data();
-    const S* hi = m.wallMax_.data();
-    const int n = m.MassCount();
+  static void MsdMasses(const TickRows<S>& m, S h2, const S* prev, S* next) {
+    const int dims = kDim > 0 ? kDim : m.dims;
+    const S* pos = m.pos;
+    const S* force = m.force;
+    const S* lo = m.wallMin;
+    const S* hi = m.wallMax;
+    const int n = m.masses;
     for (int i = 0; i < n; ++i) {
       const size_t r = static_cast<size_t>(i) * dims;
-      if (!m.mobile_[i]) {
+      if (!m.mobile[i]) {
         for (int c = 0; c < dims; ++c) next[r + c] = pos[r + c];
         continue;
       }
-      const S w = m.invMass_[i] * h2;
+      const S w = m.invMass[i] * h2;
       for (int c = 0; c < dims; ++c) {
         const S x = force[r + c] * w + S(2) * pos[r + c] - prev[r + c];
         next[r + c] = std::min(std::max(x, lo[c]), hi[c]);
@@ -389,23 +388,24 @@ struct ModelKernels {
   // kUniformWalls: every axis has the same walls (the default ±1e10), so the clamp takes two
   // constants instead of two spread-out rows (two loads fewer per component).
   template <int kDim, bool kInPlace, bool kUniformWalls, typename S>
-  static bool MsdMassRunsImpl(Model<S>& m, S h2, const S* __restrict prevIn, S* __restrict out) {
-    const int dims = kDim > 0 ? kDim : m.dims_;
-    const S* __restrict pos = m.pos_.data();
-    const S* __restrict force = m.force_.data();
-    const S* __restrict invMass = m.invMass_.data();
+  static bool MsdMassRunsImpl(const TickRows<S>& m, S h2, const S* __restrict prevIn,
+                              S* __restrict out) {
+    const int dims = kDim > 0 ? kDim : m.dims;
+    const S* __restrict pos = m.pos;
+    const S* __restrict force = m.force;
+    const S* __restrict invMass = m.invMass;
     const S* prev = kInPlace ? out : prevIn;
     S lo[kDim > 0 ? kDim : kMaxDims], hi[kDim > 0 ? kDim : kMaxDims];
-    for (int c = 0; c < dims; ++c) lo[c] = m.wallMin_[c], hi[c] = m.wallMax_[c];
-    const S limit = m.guardLimit_;
+    for (int c = 0; c < dims; ++c) lo[c] = m.wallMin[c], hi[c] = m.wallMax[c];
+    const S limit = m.guardLimit;
     // The flag (0 or 1 in S) is OR-ed as the bits of S: a count in S would be a sequential
     // floating-point reduction (two dependent adds per vector), and a bool turned into an
     // integer does not vectorise for double on SSE2. Bits of 1.0 are non-zero, of 0.0 zero.
     using Mask = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
     auto flag = [limit](S x) { return std::bit_cast<Mask>(std::abs(x) <= limit ? S(0) : S(1)); };
     Mask bad = 0;
-    const int* runs = m.mobileRuns_.data();
-    const size_t runCount = m.mobileRuns_.size();
+    const int* runs = m.mobileRuns;
+    const size_t runCount = m.mobileRunValues;
     if constexpr (kDim == 1) {
       for (size_t r = 0; r < runCount; r += 2) {
         const int end = runs[r + 1];
@@ -446,7 +446,8 @@ struct ModelKernels {
         }
       }
     }
-    for (int i : m.fixedMasses_) {  // a fixed mass never moves
+    for (size_t f = 0; f < m.fixedCount; ++f) {  // a fixed mass never moves
+      const int i = m.fixedMasses[f];
       const size_t row = static_cast<size_t>(i) * dims;
       for (int c = 0; c < dims; ++c) {
         out[row + c] = pos[row + c];
@@ -457,10 +458,10 @@ struct ModelKernels {
   }
 
   template <int kDim, typename S>
-  static bool MsdMassRuns(Model<S>& m, S h2, const S* prev, S* next) {
+  static bool MsdMassRuns(const TickRows<S>& m, S h2, const S* prev, S* next) {
     bool uniform = kDim != 1;  // 1-D has one wall pair anyway
-    for (int c = 1; c < m.dims_; ++c)
-      uniform &= m.wallMin_[c] == m.wallMin_[0] && m.wallMax_[c] == m.wallMax_[0];
+    for (int c = 1; c < m.dims; ++c)
+      uniform &= m.wallMin[c] == m.wallMin[0] && m.wallMax[c] == m.wallMax[0];
     if (prev == next) {
       if (uniform)
         return MsdMassRunsImpl<kDim, true, true>(m, h2, static_cast<const S*>(nullptr), next);
@@ -472,32 +473,31 @@ struct ModelKernels {
 
   // Returns true when the guard must look (always on the general path).
   template <typename S>
-  static bool DispatchMsdMasses(Model<S>& m, S h2, const S* prev, S* next) {
-    if (!m.specialised_) {
-      WithWidth(m.dims_, [&](auto width) { MsdMasses<decltype(width)::value>(m, h2, prev, next); });
+  static bool DispatchMsdMasses(const TickRows<S>& m, S h2, const S* prev, S* next) {
+    if (!m.specialised) {
+      WithWidth(m.dims, [&](auto width) { MsdMasses<decltype(width)::value>(m, h2, prev, next); });
       return true;
     }
-    return WithWidth(m.dims_, [&](auto width) {
-      return MsdMassRuns<decltype(width)::value>(m, h2, prev, next);
-    });
+    return WithWidth(
+        m.dims, [&](auto width) { return MsdMassRuns<decltype(width)::value>(m, h2, prev, next); });
   }
 
   // The velocity schemes' mass stages, one mass at a time at the scene's width (its weight
   // 1/M in a register); the expressions are the schemes' as step.cpp wrote them per element.
   template <int kDim, VelocityStage kStage, typename S>
-  static void VelocityMassesImpl(Model<S>& m, int rk4Stage, S h) {
-    const int dims = kDim > 0 ? kDim : m.dims_;
-    const int n = m.MassCount();
-    S* __restrict pos = m.pos_.data();
-    S* __restrict prev = m.prev_.data();
-    S* __restrict vel = m.vel_.data();
-    S* __restrict acc = m.acc_.data();
-    const S* __restrict force = m.force_.data();
-    const S* __restrict invMass = m.invMass_.data();
-    S* __restrict x0 = m.x0_.data();
-    S* __restrict v0 = m.v0_.data();
-    S* __restrict kx = m.kx_.data();
-    S* __restrict kv = m.kv_.data();
+  static void VelocityMassesImpl(const TickRows<S>& m, int rk4Stage, S h) {
+    const int dims = kDim > 0 ? kDim : m.dims;
+    const int n = m.masses;
+    S* __restrict pos = m.pos;
+    S* __restrict prev = m.prev;
+    S* __restrict vel = m.vel;
+    S* __restrict acc = m.acc;
+    const S* __restrict force = m.force;
+    const S* __restrict invMass = m.invMass;
+    S* __restrict x0 = m.x0;
+    S* __restrict v0 = m.v0;
+    S* __restrict kx = m.kx;
+    S* __restrict kv = m.kv;
     static constexpr S kWeight[4] = {1, 2, 2, 1};
     static constexpr S kAdvance[3] = {0.5, 0.5, 1};
     for (int i = 0; i < n; ++i) {
@@ -533,7 +533,7 @@ struct ModelKernels {
   }
 
   template <int kDim, typename S>
-  static void VelocityMassesOf(Model<S>& m, VelocityStage stage, int rk4Stage, S h) {
+  static void VelocityMassesOf(const TickRows<S>& m, VelocityStage stage, int rk4Stage, S h) {
     switch (stage) {
       case VelocityStage::kSymplecticEuler:
         return VelocityMassesImpl<kDim, VelocityStage::kSymplecticEuler>(m, rk4Stage, h);
@@ -547,14 +547,14 @@ struct ModelKernels {
   }
 
   template <typename S>
-  static void VelocityMasses(Model<S>& m, VelocityStage stage, int rk4Stage, S h) {
-    WithWidth(m.dims_,
+  static void VelocityMasses(const TickRows<S>& m, VelocityStage stage, int rk4Stage, S h) {
+    WithWidth(m.dims,
               [&](auto width) { VelocityMassesOf<decltype(width)::value>(m, stage, rk4Stage, h); });
   }
 
   // The entry points of a tick that the table below exposes.
   template <typename S>
-  static void EvalLinks(Model<S>& m, const S* pos, const S* prev, const S* vel, S invH,
+  static void EvalLinks(const TickRows<S>& m, const S* pos, const S* prev, const S* vel, S invH,
                         bool updatePrevLength) {
     if (vel)
       DispatchLinks<true>(m, pos, prev, vel, invH, updatePrevLength);

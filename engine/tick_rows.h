@@ -1,0 +1,73 @@
+// What a tick's kernels see of a model (engine/step_kernels.h), as a solver context: the hot
+// rows as plain pointers and counts, and the compiled plan. No ids, names or editing: the
+// kernels cannot reach them. Model::Rows() fills one before each kernel call, so the pointers
+// are those of the arrays as they are at that moment.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+#include "engine/defs.h"
+#include "engine/force_table.h"
+
+namespace msd {
+
+// The tick plan's segments (plan.cpp): links cut, in link order, into runs of one kernel.
+enum class SegmentKind : std::uint8_t {
+  kRun,     // linear links l, l+1, ... joining masses b+j and b+j+offset: stride 1
+  kGather,  // linear links with arbitrary ends
+  kGeneral  // kinds, P, limits, ground damping, tables
+};
+struct LinkSegment {
+  int first, count;  // link indices [first, first + count)
+  int base, offset;  // kRun: mass 1 of link first + j is base + j, mass 2 is that + offset
+  SegmentKind kind;
+};
+// Stored packed, 4 bytes per segment: first | kind << 30; a segment ends where the next begins,
+// and a run's base and offset are read from its first link.
+inline constexpr int kSegmentShift = 30;
+inline LinkSegment DecodeSegment(const std::uint32_t* plan, std::size_t segments, std::size_t s,
+                                 int links, const int* m1, const int* m2) {
+  constexpr std::uint32_t kFirstMask = (1u << kSegmentShift) - 1;
+  const int first = static_cast<int>(plan[s] & kFirstMask);
+  const int end = s + 1 < segments ? static_cast<int>(plan[s + 1] & kFirstMask) : links;
+  const auto kind = static_cast<SegmentKind>(plan[s] >> kSegmentShift);
+  return LinkSegment{first, end - first, m1[first], m2[first] - m1[first], kind};
+}
+
+template <typename S>
+struct TickRows {
+  int dims = 0, masses = 0, links = 0;
+  // Masses: rows of `dims` values. The scratch rows (vel .. kv) are those of the scheme.
+  S *pos, *prev, *vel, *acc, *force, *x0, *v0, *kx, *kv;
+  const S* invMass;  // 0 for a fixed mass
+  const std::uint8_t* mobile;
+  const S *wallMin, *wallMax;  // per axis
+  S guardLimit;
+  // Links.
+  const int *m1, *m2;
+  const LinkKind* kind;
+  const S *k, *d, *d2, *p, *l0, *lMin, *lMax;
+  S* prevL;  // L[n-1]
+  // The side rows of the links that are not plain, in link order.
+  const int* sideLink;
+  std::size_t sideCount;
+  const S* sideDir;
+  const std::shared_ptr<const ForceTable>* sideTable;
+  // The compiled plan.
+  const std::uint32_t* linkPlan;
+  std::size_t segments;
+  const int* mobileRuns;  // [begin, end) pairs
+  std::size_t mobileRunValues;
+  const int* fixedMasses;
+  std::size_t fixedCount;
+  int freshRuns;     // the leading runs that write their force rows fresh (Model::EvalForces)
+  bool specialised;  // false: the general kernels only (a debug switch)
+
+  LinkSegment Segment(std::size_t s) const {
+    return DecodeSegment(linkPlan, segments, s, links, m1, m2);
+  }
+};
+
+}  // namespace msd

@@ -1,5 +1,6 @@
-// `msdsynth play PRESET [--audio-api jack|alsa|pulse] [--device N] [--midi-in NAME|all]
-//  [--buffer FRAMES] [--rate HZ] [--record OUT.wav] [--seconds S]`
+// `msdsynth play PRESET [--audio-api jack|alsa|pulse|none] [--device N] [--midi-in NAME|all]
+//  [--buffer FRAMES] [--rate HZ] [--record OUT.wav] [--seconds S]
+//  [--osc-in PORT [--osc-out HOST:PORT] [--osc-every K] [--osc-bind ADDR]]`
 // Parses the command line; the session itself is host::RunLiveSession (host/live_session.h).
 #include <cstdio>
 #include <memory>
@@ -61,8 +62,9 @@ Runner AddPlayCommand(CLI::App& app) {
   cmd->add_option("preset", o->live.preset,
                   "Bundled preset (additive, granular, scale13) or scene file")
       ->required();
-  cmd->add_option("--audio-api", o->live.audioApi, "jack, alsa or pulse")
-      ->check(CLI::IsMember({"jack", "alsa", "pulse"}));
+  cmd->add_option("--audio-api", o->live.audioApi,
+                  "jack, alsa, pulse, or none (no device: a timer thread ticks the model)")
+      ->check(CLI::IsMember({"jack", "alsa", "pulse", "none"}));
   cmd->add_option("--device", o->live.device, "Output device number (see `msdsynth devices`)");
   cmd->add_option("--midi-in", o->live.midiIn,
                   "MIDI inputs to connect: all, none (only msdsynth's own port) or part of a name");
@@ -77,6 +79,13 @@ Runner AddPlayCommand(CLI::App& app) {
   cmd->add_option("--client-name", o->live.clientName, "JACK client / ALSA client name");
   cmd->add_option("--tick", o->live.tick, "external: tick the model on `bang` only (msd's clock)")
       ->check(CLI::IsMember({"external"}));
+  cmd->add_option("--osc-in", o->live.oscIn, "Listen for OSC on this UDP port (docs/osc.md)")
+      ->check(CLI::Range(1, 65535));
+  cmd->add_option("--osc-out", o->live.oscOut,
+                  "Send the OSC stream and answers to HOST:PORT (default: answers to the sender)");
+  cmd->add_option("--osc-every", o->live.oscEvery, "Send the model's state every K ticks")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--osc-bind", o->live.oscBind, "Address to listen on (default 127.0.0.1)");
   cmd->add_flag("--quiet", o->live.quiet, "No status line");
   cmd->add_flag("--gui", o->gui, "Open a window: see, grab and throw the model (SDL2, Dear ImGui)");
   cmd->add_option("--screenshot", o->window.screenshot, "--gui: write the last frame to this PNG");

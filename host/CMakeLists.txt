@@ -8,11 +8,16 @@ add_library(msd_host STATIC
   stop_signal.cpp
   terminal_command.cpp
   live_session.cpp
+  headless_stream.cpp
+  osc_request.cpp
+  osc_stream.cpp
+  osc_receiver.cpp
+  osc_sender.cpp
 )
 target_include_directories(msd_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_host
   PUBLIC msd_instruments msd_fileformats Threads::Threads
-  PRIVATE PkgConfig::RTAUDIO PkgConfig::RTMIDI ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::RTAUDIO PkgConfig::RTMIDI PkgConfig::LIBLO ${CMAKE_DL_LIBS})
 if(TARGET PkgConfig::ALSA)
   target_link_libraries(msd_host PRIVATE PkgConfig::ALSA)
   target_compile_definitions(msd_host PRIVATE MSD_HAVE_ALSA)

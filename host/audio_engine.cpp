@@ -198,6 +198,7 @@ void AudioEngine::Process(float* out, int frames, std::int64_t nowNs, bool xrun)
     }
   }
 
+  if (hook_ != nullptr) hook_->AfterBlock(*current_);
   const SceneCounters sc = current_->Counters();
   std::uint64_t guard = retiredGuardEvents_ + sc.guardEvents;
   std::uint64_t sanitised = retiredSanitised_ + sc.samplesSanitised + hostSanitised_;

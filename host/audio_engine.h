@@ -58,6 +58,14 @@ struct HostCommand {
   ScenePlayer* player = nullptr;  // kSwapPlayer: ownership passes to the audio thread
 };
 
+// Called by the audio thread after each block with the scene now playing (the OSC stream
+// answers queries there). Must be real-time safe: no allocation, lock, wait or I/O.
+class BlockHook {
+ public:
+  virtual ~BlockHook() = default;
+  virtual void AfterBlock(const ScenePlayer& player) noexcept = 0;
+};
+
 class AudioEngine {
  public:
   static constexpr int kMaxMidiSources = 16;
@@ -79,6 +87,8 @@ class AudioEngine {
   void SetFrameLimit(std::uint64_t frames) { frameLimit_ = frames; }
   // Control thread, before start. Overrides the probe found with FindRtProbe().
   void SetRtProbe(const MsdRtProbe* probe) { probe_ = probe; }
+  // Control thread, before start.
+  void SetBlockHook(BlockHook* hook) { hook_ = hook; }
 
   // Control thread only. Wait-free; false when the command queue is full.
   bool PostCommand(const SceneCommand& command);
@@ -120,6 +130,7 @@ class AudioEngine {
   EngineConfig config_;
   const MsdRtProbe* probe_ = nullptr;
   Recorder* recorder_ = nullptr;
+  BlockHook* hook_ = nullptr;
   std::uint64_t frameLimit_ = 0;
 
   std::array<std::unique_ptr<SpscQueue<HostMidiEvent>>, kMaxMidiSources> midiSources_;

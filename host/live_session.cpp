@@ -19,7 +19,12 @@
 
 #include "host/audio_engine.h"
 #include "host/audio_stream.h"
+#include "host/headless_stream.h"
 #include "host/midi_input.h"
+#include "host/osc_receiver.h"
+#include "host/osc_request.h"
+#include "host/osc_sender.h"
+#include "host/osc_stream.h"
 #include "host/recorder.h"
 #include "host/snapshot_feed.h"
 #include "host/stop_signal.h"
@@ -75,7 +80,46 @@ class LineReader {
   }
   std::string pending_;
   bool eof_ = false;
+
+ public:
+  bool Eof() const { return eof_; }
 };
+
+// Waits up to timeoutMs for stdin (unless it ended) or the OSC socket to be readable.
+void WaitForInput(bool stdinOpen, int oscFd, int timeoutMs) {
+  pollfd p[2];
+  int n = 0;
+  if (stdinOpen) p[n++] = {0, POLLIN, 0};
+  if (oscFd >= 0) p[n++] = {oscFd, POLLIN, 0};
+  poll(p, static_cast<nfds_t>(n), timeoutMs);
+}
+
+// The OSC side of a session: the input socket, the stream ring and the sender thread.
+struct OscSide {
+  std::unique_ptr<OscReceiver> receiver;
+  std::unique_ptr<OscStream> stream;
+  std::unique_ptr<OscSender> sender;
+  std::uint64_t accepted = 0, refused = 0;
+};
+
+std::string OscStatus(const OscSide& osc) {
+  const OscStreamCounters c = osc.stream->Counters();
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "osc in %llu accepted %llu refused; out %llu bundles, %llu frames dropped, "
+                "%llu truncated",
+                (unsigned long long)osc.accepted, (unsigned long long)osc.refused,
+                (unsigned long long)osc.sender->BundlesSent(),
+                (unsigned long long)(c.framesDropped + c.queriesDropped),
+                (unsigned long long)c.framesTruncated);
+  return buf;
+}
+
+void SendOscError(const OscSender& sender, const OscReply& from, const std::string& text) {
+  const bool out = !sender.OutHost().empty();
+  SendOscErrorTo(out ? sender.OutHost().c_str() : from.host,
+                 out ? sender.OutPort().c_str() : from.port, text);
+}
 
 }  // namespace
 
@@ -95,14 +139,22 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   ao.sampleRate = o.rate;
   ao.bufferFrames = o.buffer;
   ao.clientName = o.clientName;
+  const bool headless = o.audioApi == "none";
   std::unique_ptr<AudioStream> stream;
+  std::unique_ptr<HeadlessStream> timer;  // --audio-api none
+  OscSide osc;
   try {
-    stream = std::make_unique<AudioStream>(ao);
+    if (headless)
+      timer = std::make_unique<HeadlessStream>(o.rate > 0 ? o.rate : 48000, o.buffer, 2);
+    else
+      stream = std::make_unique<AudioStream>(ao);
+    if (o.oscIn > 0) osc.receiver = std::make_unique<OscReceiver>(o.oscBind, o.oscIn);
   } catch (const HostError& e) {
     std::fprintf(stderr, "msdsynth: play: %s\n", e.what());
     return 1;
   }
-  const int rate = stream->SampleRate();
+  const int rate = headless ? timer->SampleRate() : stream->SampleRate();
+  const int bufferFrames = headless ? timer->BufferFrames() : stream->BufferFrames();
   if (rate < 22050 || rate > 192000) {  // the voices' range (synth/sample_rate.h)
     std::fprintf(stderr,
                  "msdsynth: play: the device runs at %d Hz; msdsynth plays at 22050 to 192000 Hz\n",
@@ -111,18 +163,39 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   }
   EngineConfig config;
   config.sampleRate = rate;
-  config.maxBlockFrames = std::max(4096, stream->BufferFrames());
+  config.maxBlockFrames = std::max(4096, bufferFrames);
   config.outputChannels = 2;
   config.crossfadeFrames = rate / 100;
   // The window's snapshots: room for large scenes, fixed before the audio thread starts.
   std::unique_ptr<SnapshotFeed> feed;
   if (frontEnd) feed = std::make_unique<SnapshotFeed>(4096, 8192, kMaxDims);
+  if (osc.receiver) {
+    // Room for large scenes: 64 frames of 8192 answers, fixed before the audio thread starts.
+    const int dims = std::max(1, scene->Def().dims);
+    osc.stream = std::make_unique<OscStream>(
+        64, 8192, 8192 * dims, std::vector<OscSelection>{{MsdSelector::kMassesPos, false}},
+        o.oscEvery);
+    try {
+      osc.sender = std::make_unique<OscSender>(*osc.stream, o.oscOut);
+    } catch (const HostError& e) {
+      std::fprintf(stderr, "msdsynth: play: %s\n", e.what());
+      return 1;
+    }
+  }
   auto makePlayer = [&](std::shared_ptr<const Scene> s) {
     const std::string file = s->Def().file;
     auto p = std::make_unique<ScenePlayer>(std::move(s), rate, config.maxBlockFrames);
     for (const auto& w : p->Warnings())
       std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), w.c_str());
-    if (feed) p->SetTickObserver(feed->Observer());  // real-time safe (snapshot_feed.h)
+    // Real-time safe (snapshot_feed.h, osc_stream.h).
+    std::function<void(const ScenePlayer&)> window = feed ? feed->Observer() : nullptr;
+    OscStream* stream = osc.stream.get();
+    if (window || stream)
+      p->SetTickObserver([window, stream](const ScenePlayer& player) {
+        if (window) window(player);
+        if (stream) stream->OnTick(player);
+      });
+    if (stream) stream->SetActive(p.get());
     return p;
   };
   auto firstPlayer = makePlayer(scene);
@@ -138,6 +211,8 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   if (o.seconds > 0)
     engine.SetFrameLimit(static_cast<std::uint64_t>(std::llround(o.seconds * rate)));
   auto& terminalMidi = engine.AddMidiSource();  // `note`/`off` typed at the terminal
+  auto& oscMidi = engine.AddMidiSource();       // /note
+  if (osc.stream) engine.SetBlockHook(osc.stream.get());
 
   MidiInputOptions mo;
   mo.api = !o.midiApi.empty() ? o.midiApi : (o.audioApi == "jack" ? "jack" : "alsa");
@@ -147,8 +222,11 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   std::string stopReason;
   int exitCode = 0;
   try {
-    midi = std::make_unique<MidiInputs>(mo, engine);
-    stream->Start(engine);
+    if (!headless) midi = std::make_unique<MidiInputs>(mo, engine);
+    if (headless)
+      timer->Start(engine);
+    else
+      stream->Start(engine);
   } catch (const HostError& e) {
     std::fprintf(stderr, "msdsynth: play: %s\n", e.what());
     midi.reset();
@@ -163,15 +241,20 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       window = frontEnd;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "msdsynth: play: --gui: %s\n", e.what());
-      stream->Stop();
+      if (stream) stream->Stop();
+      if (timer) timer->Stop();
       midi.reset();
       if (recorder) recorder->Stop();
       return 1;
     }
   }
   std::fprintf(stderr, "msdsynth: play: %s on %s, %d Hz, %d frames", o.preset.c_str(),
-               o.audioApi.c_str(), rate, stream->BufferFrames());
-  for (const auto& d : midi->Describe()) std::fprintf(stderr, "; MIDI %s", d.c_str());
+               o.audioApi.c_str(), rate, bufferFrames);
+  if (midi)
+    for (const auto& d : midi->Describe()) std::fprintf(stderr, "; MIDI %s", d.c_str());
+  if (osc.receiver)
+    std::fprintf(stderr, "; OSC in %s:%d%s%s", o.oscBind.c_str(), o.oscIn,
+                 o.oscOut.empty() ? "" : ", out ", o.oscOut.c_str());
   std::fprintf(stderr, "\n");
 
   const auto start = std::chrono::steady_clock::now();
@@ -180,12 +263,62 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   std::uint64_t lastCallbacks = 0;
   LineReader stdinLines;
   std::unique_ptr<ScenePlayer> pendingPlayer;
+  auto switchPreset = [&](const std::string& name) {
+    // Built here, off the audio thread; handed over at the top of the next loop.
+    auto next = LoadScene(name);
+    pendingPlayer = makePlayer(next);
+    if (window) {
+      feed->SetActive(pendingPlayer.get());
+      window->Describe(*pendingPlayer, *next, name);
+    }
+    std::fprintf(stderr, "%smsdsynth: play: preset %s\n", tty ? "\n" : "", name.c_str());
+  };
+  // One OSC message: parsed, resolved on the player's copy and posted, all on this thread (the
+  // one producer of the command queue and of the edits).
+  auto handleOsc = [&](const OscIncoming& in) {
+    try {
+      OscRequest r = ParseOscRequest(in.path, in.args, livePlayer->Dims());
+      using K = OscRequest::Kind;
+      if (r.kind == K::kMsd) {
+        SceneEdit* e = livePlayer->PrepareMessage(r.msd);
+        if (!engine.PostCommand(SceneCommand::Edit{e})) {
+          livePlayer->CancelEdit(e);
+          throw OscError(std::string(in.path) + ": command queue full");
+        }
+      } else if (r.kind == K::kScene) {
+        if (!engine.PostCommand(r.scene))
+          throw OscError(std::string(in.path) + ": command queue full");
+      } else if (r.kind == K::kNote) {
+        HostMidiEvent e;
+        e.arrivalNs = SteadyNowNs();
+        e.status = r.velocity > 0 ? 0x90 : 0x80;
+        e.data1 = static_cast<std::uint8_t>(r.note);
+        e.data2 = static_cast<std::uint8_t>(r.velocity);
+        if (!oscMidi.TryPush(e)) throw OscError("/note: MIDI queue full");
+      } else if (r.kind == K::kPreset) {
+        switchPreset(r.preset);
+      } else if (r.kind == K::kGet) {
+        OscQuery q;
+        q.what = {r.msd.selector, r.byName};
+        q.reply = in.from;
+        if (!osc.stream->PostQuery(q)) throw OscError("/msd/get: query queue full");
+      }
+      ++osc.accepted;
+    } catch (const std::exception& e) {
+      ++osc.refused;
+      SendOscError(*osc.sender, in.from, e.what());
+    }
+  };
+  auto badOsc = [&](const OscReply& from, const std::string& why) {
+    ++osc.refused;
+    SendOscError(*osc.sender, from, why);
+  };
   while (stopReason.empty()) {
     if (StopRequested())
       stopReason = StopSignal() == SIGTERM ? "SIGTERM" : "SIGINT";
     else if (engine.Finished())
       stopReason = "end of --seconds";
-    else if (AudioStream::Failed() || !stream->Running()) {
+    else if (AudioStream::Failed() || (stream ? !stream->Running() : !timer->Running())) {
       stopReason = "audio stream lost";
       const std::string why =
           AudioStream::Failed() ? AudioStream::FailureText() : "the audio server closed the stream";
@@ -215,7 +348,11 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       livePlayer = next;  // the retired one is freed only by CollectRetired, on this thread
     }
     if (window && !window->Frame(engine.ReadStatus())) stopReason = "window closed";
-    if (auto line = stdinLines.Poll(window ? 0 : 20)) {
+    if (osc.receiver) {
+      WaitForInput(!stdinLines.Eof(), osc.receiver->Fd(), window ? 0 : 20);
+      osc.receiver->Drain(handleOsc, badOsc);
+    }
+    if (auto line = stdinLines.Poll(window || osc.receiver ? 0 : 20)) {
       try {
         const TerminalCommand c = ParseTerminalCommand(*line);
         using K = TerminalCommand::Kind;
@@ -229,14 +366,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
           e.data2 = c.kind == K::kNoteOn ? c.velocity : 0;
           terminalMidi.TryPush(e);
         } else if (c.kind == K::kPreset) {
-          // Built here, off the audio thread; handed over at the top of the next loop.
-          auto next = LoadScene(c.preset);
-          pendingPlayer = makePlayer(next);
-          if (window) {
-            feed->SetActive(pendingPlayer.get());
-            window->Describe(*pendingPlayer, *next, c.preset);
-          }
-          std::fprintf(stderr, "%smsdsynth: play: preset %s\n", tty ? "\n" : "", c.preset.c_str());
+          switchPreset(c.preset);
         } else if (c.kind == K::kEdit) {
           // Resolved and compiled here, on the player's copy of the model; the callback only
           // runs the ops and swaps the plan in (ScenePlayer::PrepareEdit).
@@ -246,6 +376,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         } else if (c.kind == K::kStatus) {
           std::fprintf(stderr, "%s\n",
                        StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str());
+          if (osc.receiver) std::fprintf(stderr, "%s\n", OscStatus(osc).c_str());
         } else if (c.kind == K::kQuit) {
           stopReason = "quit";
         }
@@ -256,7 +387,8 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     const auto now = std::chrono::steady_clock::now();
     if (tty && now - lastStatus > std::chrono::milliseconds(250)) {
       lastStatus = now;
-      std::fprintf(stderr, "\r%s ", StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str());
+      std::fprintf(stderr, "\r%s%s ", StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str(),
+                   osc.receiver ? ("  " + OscStatus(osc)).c_str() : "");
     }
   }
   const double wall =
@@ -267,8 +399,9 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
                  (unsigned long long)window->Frames(), window->Frames() / std::max(wall, 1e-3),
                  (unsigned long long)feed->Published());
   }
-  stream->Stop();
-  const std::uint64_t midiErrors = midi->Errors();  // RtMidi's own errors and overflows
+  if (stream) stream->Stop();
+  if (timer) timer->Stop();
+  const std::uint64_t midiErrors = midi ? midi->Errors() : 0;  // RtMidi's own errors and overflows
   midi.reset();
   std::string recordText;
   if (recorder) {
@@ -304,6 +437,10 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
                "refused %llu (no room reserved)\n",
                (unsigned long long)sc.messagesApplied, (unsigned long long)sc.messagesMissing,
                (unsigned long long)sc.messagesNoRoom);
+  if (osc.receiver) {
+    osc.sender.reset();  // sends what is left in the ring, then stops
+    std::fprintf(stderr, "msdsynth: play: %s\n", OscStatus(osc).c_str());
+  }
   return exitCode;
 }
 

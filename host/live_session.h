@@ -31,6 +31,12 @@ struct LiveOptions {
   std::string clientName = "msdsynth";
   bool quiet = false;
   std::string tick;  // "external": the model ticks on `bang` only (msd's clock)
+  // OSC (docs/osc.md): listen on UDP oscIn (0: no OSC) at oscBind; send the stream and the
+  // answers to oscOut (HOST:PORT; empty: answers go back to their sender, no stream).
+  int oscIn = 0;
+  std::string oscOut;
+  int oscEvery = 0;  // a stream bundle every K ticks (0: none)
+  std::string oscBind = "127.0.0.1";
 };
 
 // What the session needs of a window (app/gui implements it). All on the session's thread.

@@ -139,6 +139,11 @@ class PhysicsOf final : public Physics {
     model_ = *initial_;
   }
   const MsdCounters& MessageCounters() const override { return counters_; }
+  void Answer(const MsdOp& op, MsdAnswerSink& sink) noexcept override {
+    if (op.verb != MsdVerb::kGet) return;
+    std::vector<std::string> none;  // a get adopts no names (an empty vector allocates nothing)
+    ApplyMsdOp(model_, op, none, &sink);
+  }
 
   void Resolve(const MsdMessage& message, MsdProgram& program) override {
     ResolveMsdMessage(model_, message, program);

@@ -42,6 +42,8 @@ class Physics {
   virtual void Apply(MsdProgram& program) noexcept = 0;
   virtual void Reset() noexcept = 0;
   virtual const MsdCounters& MessageCounters() const = 0;
+  // A `get` op's answers, element by element; reads only (audio thread: no allocation).
+  virtual void Answer(const MsdOp& op, MsdAnswerSink& sink) noexcept = 0;
 
   // The control thread's copy (off the audio thread). Clone copies this model with its room,
   // so ops refused here for want of room are refused live too. Resolve parses and resolves

@@ -253,6 +253,9 @@ const std::vector<std::string>& ScenePlayer::Warnings() const {
 double ScenePlayer::MassValue(int massId, int axis, int what) const {
   return impl_->physics->MassValue(massId, axis, what);
 }
+void ScenePlayer::Answer(const MsdOp& op, MsdAnswerSink& sink) const noexcept {
+  impl_->physics->Answer(op, sink);
+}
 void ScenePlayer::SetTickObserver(std::function<void(const ScenePlayer&)> observer) {
   impl_->observer = std::move(observer);
 }

@@ -13,6 +13,7 @@
 
 #include "engine/defs.h"
 #include "engine/msd_message.h"
+#include "engine/msd_program.h"
 
 #include "instruments/scene_snapshot.h"
 
@@ -168,6 +169,9 @@ class ScenePlayer {
   // 1 speed, 2 force. Audio thread, or from the thread that calls Process offline.
   double MassValue(int massId, int axis, int what) const;
   int Dims() const;
+  // Runs a `get` op (verb kGet, engine/msd_program.h) on the live model: the answers of
+  // `simulate --answers`, element by element. Audio thread (no allocation), or offline.
+  void Answer(const MsdOp& op, MsdAnswerSink& sink) const noexcept;
   double TickRate() const;  // Hz, as it is now (kSetTickRate changes it)
   IntegratorKind Integrator() const;
   int Substeps() const;

@@ -1,0 +1,148 @@
+#include "host/osc_sender.h"
+
+#include <lo/lo.h>
+
+#include <chrono>
+#include <cstring>
+
+#include "host/audio_stream.h"
+
+namespace msd::host {
+
+namespace {
+
+constexpr std::size_t kMaxBundleBytes = 60000;
+
+const char* SelectorAddress(MsdSelector s) {
+  switch (s) {
+    case MsdSelector::kMassesPos:
+      return "/msd/massesPos";
+    case MsdSelector::kMassesSpeeds:
+      return "/msd/massesSpeeds";
+    case MsdSelector::kMassesForces:
+      return "/msd/massesForces";
+    case MsdSelector::kLinksLengths:
+      return "/msd/linksLengths";
+  }
+  return "/msd/massesPos";
+}
+
+const char* SelectorAddressL(MsdSelector s) {
+  switch (s) {
+    case MsdSelector::kMassesPos:
+      return "/msd/massesPosL";
+    case MsdSelector::kMassesSpeeds:
+      return "/msd/massesSpeedsL";
+    case MsdSelector::kMassesForces:
+      return "/msd/massesForcesL";
+    case MsdSelector::kLinksLengths:
+      return "/msd/linksLengthsL";
+  }
+  return "/msd/massesPosL";
+}
+
+}  // namespace
+
+void SplitHostPort(const std::string& text, std::string& host, std::string& port) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size() ||
+      text.find_first_not_of("0123456789", colon + 1) != std::string::npos)
+    throw HostError("--osc-out: '" + text + "' is not HOST:PORT");
+  host = text.substr(0, colon);
+  port = text.substr(colon + 1);
+}
+
+OscSender::OscSender(OscStream& stream, const std::string& out) : stream_(stream) {
+  if (!out.empty()) SplitHostPort(out, host_, port_);
+  thread_ = std::thread([this] { Run(); });
+}
+
+OscSender::~OscSender() {
+  stop_.store(true, std::memory_order_release);
+  if (thread_.joinable()) thread_.join();
+  if (out_ != nullptr) lo_address_free(static_cast<lo_address>(out_));
+}
+
+void OscSender::Run() {
+  while (!stop_.load(std::memory_order_acquire)) {
+    bool any = false;
+    while (const OscFrame* f = stream_.Front()) {
+      Send(*f);
+      stream_.Pop();
+      any = true;
+    }
+    if (!any) std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  while (const OscFrame* f = stream_.Front()) {  // what the last ticks wrote
+    Send(*f);
+    stream_.Pop();
+  }
+}
+
+void SendOscErrorTo(const char* host, const char* port, const std::string& text) {
+  if (host == nullptr || host[0] == '\0') return;
+  lo_address to = lo_address_new(host, port);
+  if (to == nullptr) return;
+  lo_send(to, "/msd/error", "s", text.c_str());
+  lo_address_free(to);
+}
+
+void OscSender::Send(const OscFrame& f) {
+  // A query without --osc-out answers its sender; the stream needs --osc-out.
+  const char* host = host_.c_str();
+  const char* port = port_.c_str();
+  if (host_.empty()) {
+    if (!f.isQuery || f.reply.host[0] == '\0') return;
+    host = f.reply.host;
+    port = f.reply.port;
+  }
+  if (!host_.empty() && out_ == nullptr) out_ = lo_address_new(host, port);
+  lo_address to = host_.empty() ? lo_address_new(host, port) : static_cast<lo_address>(out_);
+  if (to == nullptr) {
+    errors_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  const auto tick = static_cast<std::int32_t>(f.tick);
+  auto newBundle = [&](std::size_t& bytes) {
+    lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
+    lo_message t = lo_message_new();
+    lo_message_add_int32(t, tick);
+    lo_bundle_add_message(b, "/msd/tick", t);
+    bytes = 16 + 4 + lo_message_length(t, "/msd/tick");
+    return b;
+  };
+  auto flush = [&](lo_bundle b) {
+    if (lo_send_bundle(to, b) < 0)
+      errors_.fetch_add(1, std::memory_order_relaxed);
+    else
+      sent_.fetch_add(1, std::memory_order_relaxed);
+    lo_bundle_free_recursive(b);
+  };
+  std::size_t bytes = 0;
+  lo_bundle b = newBundle(bytes);
+  std::size_t inBundle = 0;
+  for (std::uint32_t i = 0; i < f.itemCount; ++i) {
+    const OscItem& it = f.items[i];
+    lo_message m = lo_message_new();
+    if (it.what.byName)
+      lo_message_add_string(m, it.name);
+    else
+      lo_message_add_int32(m, it.id);
+    for (int k = 0; k < it.count; ++k) lo_message_add_float(m, f.values[it.offset + k]);
+    const char* path =
+        it.what.byName ? SelectorAddressL(it.what.selector) : SelectorAddress(it.what.selector);
+    const std::size_t len = 4 + lo_message_length(m, path);
+    if (inBundle > 0 && bytes + len > kMaxBundleBytes) {
+      flush(b);
+      b = newBundle(bytes);
+      inBundle = 0;
+    }
+    lo_bundle_add_message(b, path, m);
+    bytes += len;
+    ++inBundle;
+  }
+  flush(b);
+  if (to != out_) lo_address_free(to);
+}
+
+}  // namespace msd::host

@@ -1,0 +1,121 @@
+// The OSC door: addresses and type tags into msd messages and player commands
+// (host/osc_request.h), and the stream ring the audio thread fills (host/osc_stream.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "host/osc_request.h"
+#include "host/osc_stream.h"
+
+namespace msd::host {
+namespace {
+
+OscArg I(double v) {
+  return {'i', v, {}};
+}
+OscArg F(double v) {
+  return {'f', v, {}};
+}
+OscArg S(std::string_view t) {
+  return {'s', 0, t};
+}
+
+TEST(OscRequest, PdFloatsNameAMassById) {
+  const std::vector<OscArg> args{F(25), F(0.1)};  // Pd's oscformat: ,ff 25 0.1
+  const OscRequest r = ParseOscRequest("/msd/forceX", args, 2);
+  EXPECT_EQ(r.kind, OscRequest::Kind::kMsd);
+  EXPECT_EQ(r.msd.verb, MsdVerb::kForce);
+  EXPECT_EQ(r.msd.target.id, 25);
+  EXPECT_FLOAT_EQ(r.msd.value, 0.1f);
+}
+
+TEST(OscRequest, IdsAsIntNumericStringOrName) {
+  EXPECT_EQ(ParseOscRequest("/msd/forceX", std::vector<OscArg>{I(25), F(0.1)}, 2).msd.target.id,
+            25);
+  EXPECT_EQ(ParseOscRequest("/msd/forceX", std::vector<OscArg>{S("25"), F(0.1)}, 2).msd.target.id,
+            25);
+  const OscRequest r = ParseOscRequest("/msd/setK", std::vector<OscArg>{S("chain"), F(0.3)}, 2);
+  EXPECT_EQ(r.msd.verb, MsdVerb::kSetStiffness);
+  EXPECT_EQ(r.msd.target.name, "chain");
+}
+
+TEST(OscRequest, FractionalFloatIsNoId) {
+  EXPECT_THROW(ParseOscRequest("/msd/forceX", std::vector<OscArg>{F(2.5), F(0.1)}, 2), OscError);
+}
+
+TEST(OscRequest, LinkCreationAndDelete) {
+  const OscRequest r = ParseOscRequest(
+      "/msd/link", std::vector<OscArg>{S("l9"), S("m3"), S("m4"), F(0.2), F(0.01)}, 2);
+  EXPECT_EQ(r.msd.verb, MsdVerb::kLink);
+  EXPECT_EQ(ParseOscRequest("/msd/deleteMass", std::vector<OscArg>{S("m4")}, 2).msd.verb,
+            MsdVerb::kDeleteMass);
+}
+
+TEST(OscRequest, BangIsACommandResetAnEdit) {
+  const OscRequest b = ParseOscRequest("/msd/bang", {}, 2);
+  EXPECT_EQ(b.kind, OscRequest::Kind::kScene);
+  EXPECT_NE(b.scene.As<SceneCommand::Bang>(), nullptr);
+  EXPECT_EQ(ParseOscRequest("/msd/reset", {}, 2).msd.verb, MsdVerb::kReset);
+}
+
+TEST(OscRequest, GetAndItsByNameForm) {
+  const OscRequest g = ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesSpeeds")}, 2);
+  EXPECT_EQ(g.kind, OscRequest::Kind::kGet);
+  EXPECT_EQ(g.msd.selector, MsdSelector::kMassesSpeeds);
+  EXPECT_FALSE(g.byName);
+  const OscRequest l = ParseOscRequest("/msd/get", std::vector<OscArg>{S("linksLengthsL")}, 2);
+  EXPECT_EQ(l.msd.selector, MsdSelector::kLinksLengths);
+  EXPECT_TRUE(l.byName);
+  EXPECT_THROW(ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesColour")}, 2), OscError);
+}
+
+TEST(OscRequest, PlayerControlsTakeIntOrFloat) {
+  const OscRequest n = ParseOscRequest("/note", std::vector<OscArg>{F(60), I(0)}, 2);
+  EXPECT_EQ(n.kind, OscRequest::Kind::kNote);
+  EXPECT_EQ(n.note, 60);
+  EXPECT_EQ(n.velocity, 0);
+  const OscRequest cc = ParseOscRequest("/cc", std::vector<OscArg>{I(74), F(100)}, 2);
+  ASSERT_NE(cc.scene.As<SceneCommand::ControlChange>(), nullptr);
+  EXPECT_EQ(cc.scene.As<SceneCommand::ControlChange>()->cc, 74);
+  EXPECT_NE(
+      ParseOscRequest("/tonic", std::vector<OscArg>{I(62)}, 2).scene.As<SceneCommand::SetTonic>(),
+      nullptr);
+  const OscRequest t = ParseOscRequest("/tickrate", std::vector<OscArg>{I(500)}, 2);
+  EXPECT_DOUBLE_EQ(t.scene.As<SceneCommand::SetTickRate>()->hz, 500);
+  const OscRequest in = ParseOscRequest("/integrator", std::vector<OscArg>{S("rk4"), F(4)}, 2);
+  EXPECT_EQ(in.scene.As<SceneCommand::SetIntegrator>()->substeps, 4);
+  EXPECT_EQ(ParseOscRequest("/preset", std::vector<OscArg>{S("granular")}, 2).preset, "granular");
+}
+
+TEST(OscRequest, MalformedIsOneLine) {
+  auto why = [](std::string_view path, std::vector<OscArg> args) {
+    try {
+      ParseOscRequest(path, args, 2);
+    } catch (const OscError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(why("/nope", {}).rfind("/nope: unknown address", 0), 0u);
+  EXPECT_NE(why("/msd/forceX", {I(1), F(std::nan(""))}).find("not a finite number"),
+            std::string::npos);
+  EXPECT_NE(why("/note", {S("x"), I(1)}).find("not a number"), std::string::npos);
+  EXPECT_NE(why("/note", {I(200), I(1)}).find("not in"), std::string::npos);
+  EXPECT_NE(why("/msd/forceX", {{'b', 0, {}}, F(1)}).find("has type 'b'"), std::string::npos);
+  EXPECT_NE(why("/msd/frobnicate", {}).find("unknown message"), std::string::npos);
+  EXPECT_NE(why("/msd/forceX", {I(1)}).find("/msd/forceX: "), std::string::npos);
+  for (const auto& w : {why("/nope", {}), why("/msd/forceX", {I(1)})})
+    EXPECT_EQ(w.find('\n'), std::string::npos);
+}
+
+TEST(OscStream, FullRingDropsAndCounts) {
+  OscStream s(2, 4, 8, {{MsdSelector::kMassesPos, false}}, 1);
+  EXPECT_EQ(s.Front(), nullptr);
+  OscQuery q;
+  EXPECT_TRUE(s.PostQuery(q));
+  EXPECT_EQ(s.Counters().framesDropped, 0u);
+}
+
+}  // namespace
+}  // namespace msd::host

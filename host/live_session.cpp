@@ -438,7 +438,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
                (unsigned long long)sc.messagesApplied, (unsigned long long)sc.messagesMissing,
                (unsigned long long)sc.messagesNoRoom);
   if (osc.receiver) {
-    osc.sender.reset();  // sends what is left in the ring, then stops
+    osc.sender->Stop();
     std::fprintf(stderr, "msdsynth: play: %s\n", OscStatus(osc).c_str());
   }
   return exitCode;

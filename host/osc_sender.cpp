@@ -57,9 +57,13 @@ OscSender::OscSender(OscStream& stream, const std::string& out) : stream_(stream
   thread_ = std::thread([this] { Run(); });
 }
 
-OscSender::~OscSender() {
+void OscSender::Stop() {
   stop_.store(true, std::memory_order_release);
   if (thread_.joinable()) thread_.join();
+}
+
+OscSender::~OscSender() {
+  Stop();
   if (out_ != nullptr) lo_address_free(static_cast<lo_address>(out_));
 }
 

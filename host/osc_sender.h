@@ -18,6 +18,7 @@ class OscSender {
   // Control thread. `out` is HOST:PORT or empty. Throws HostError for a bad address.
   OscSender(OscStream& stream, const std::string& out);
   ~OscSender();  // stops the thread
+  void Stop();   // sends what is left in the ring, then joins the thread
   OscSender(const OscSender&) = delete;
   OscSender& operator=(const OscSender&) = delete;
 

@@ -3,6 +3,9 @@
 if(NOT TARGET msdsynth OR NOT TARGET msd_host)
   return()  # MSD_AREAS left out app or engine/host
 endif()
+# OSC with real clients (oscsend, oscdump), headless: no JACK server needed.
+add_test(NAME e2e_osc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_osc.sh $<TARGET_FILE:msdsynth>)
+set_tests_properties(e2e_osc PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 if(NOT TARGET PkgConfig::JACK)
   message(STATUS "e2e: libjack not found, the JACK end-to-end tests are not built")
   return()

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# OSC against real clients (liblo-tools): `play --audio-api none --osc-in`, driven by oscsend
+# and read back with oscdump. Checks: /msd/get is one bundle (tick first, one message a mass);
+# forceX + bang moves mass 0 on an external clock; malformed input is answered on /msd/error
+# and counted; the stream sends one bundle every K ticks with none lost.
+# Usage: run_osc.sh MSDSYNTH
+set -euo pipefail
+MSDSYNTH=$1
+for t in oscsend oscdump; do
+  command -v $t >/dev/null || { echo "SKIP: $t not installed (liblo-tools)"; exit 77; }
+done
+work=$(mktemp -d)
+pids=()
+trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; rm -rf "$work"' EXIT
+in=$((20000 + RANDOM % 20000)); out=$((in + 1))
+fail() { echo "FAIL: $*"; exit 1; }
+
+# 1. external clock: get, push, bang x5, get, malformed.
+oscdump -L $out >"$work/dump1.txt" 2>/dev/null & pids+=($!)
+"$MSDSYNTH" play additive --audio-api none --tick external --osc-in $in \
+  --osc-out 127.0.0.1:$out --quiet --seconds 2.5 2>"$work/play1.log" & pids+=($!)
+play=$!
+sleep 0.6
+oscsend localhost $in /msd/get s massesPos
+sleep 0.1
+oscsend localhost $in /msd/forceX ff 0 2.0   # Pd's ,ff: the id as a whole-number float
+for _ in 1 2 3 4 5; do oscsend localhost $in /msd/bang; done
+sleep 0.1
+oscsend localhost $in /msd/get s massesPos
+oscsend localhost $in /no/such
+oscsend localhost $in /msd/forceX ff 2.5 1
+oscsend localhost $in /msd/setK sf nosuchname 0.3
+wait $play || fail "play exited with $?"
+sleep 0.2
+kill "${pids[0]}" 2>/dev/null || true
+masses=$(grep -c '/msd/massesPos ' "$work/dump1.txt" || true)
+ticks=$(grep '/msd/tick' "$work/dump1.txt" | awk '{print $NF}' | tr '\n' ' ')
+[ "$ticks" = "0 5 " ] || fail "expected ticks '0 5 ', got '$ticks'"
+first=$(grep -m1 '/msd/massesPos iff 0 ' "$work/dump1.txt" | awk '{print $5}')
+second=$(grep '/msd/massesPos iff 0 ' "$work/dump1.txt" | sed -n 2p | awk '{print $5}')
+[ -n "$first" ] && [ "$first" != "$second" ] || fail "mass 0 did not move ($first -> $second)"
+# One bundle: every message of a query shares the bundle's time tag.
+[ "$(grep '/msd/massesPos iff' "$work/dump1.txt" | awk '{print $1}' | sort -u | wc -l)" = 2 ] ||
+  fail "a query's answers were not one bundle each"
+errors=$(grep -c '/msd/error' "$work/dump1.txt" || true)
+[ "$errors" = 3 ] || fail "expected 3 /msd/error answers, got $errors"
+grep -q 'osc in 8 accepted 3 refused' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
+echo "ok: get, forceX+bang moved mass 0 ($first -> $second), $masses answers, 3 errors"
+
+# 2. the stream: every 10 ticks, nothing lost.
+oscdump -L $out >"$work/dump2.txt" 2>/dev/null & pids+=($!)
+dump=$!
+"$MSDSYNTH" play additive --audio-api none --osc-in $in --osc-out 127.0.0.1:$out \
+  --osc-every 10 --quiet --seconds 2 2>"$work/play2.log" || fail "play exited with $?"
+sleep 0.2
+kill $dump 2>/dev/null || true
+grep '/msd/tick' "$work/dump2.txt" | awk '{print $NF}' >"$work/ticks.txt"
+n=$(wc -l <"$work/ticks.txt")
+[ "$n" -ge 10 ] || fail "only $n stream bundles"
+awk 'NR>1 && $1-prev!=10 {bad=1} {prev=$1} END {exit bad}' "$work/ticks.txt" ||
+  fail "stream ticks not every 10: $(head -c 200 "$work/ticks.txt" | tr '\n' ' ')"
+echo "ok: stream $n bundles, one every 10 ticks, none lost"

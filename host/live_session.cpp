@@ -278,32 +278,37 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   auto handleOsc = [&](const OscIncoming& in) {
     try {
       OscRequest r = ParseOscRequest(in.path, in.args, livePlayer->Dims());
+      const char* full = nullptr;  // a queue that had no room
       using K = OscRequest::Kind;
       if (r.kind == K::kMsd) {
         SceneEdit* e = livePlayer->PrepareMessage(r.msd);
         if (!engine.PostCommand(SceneCommand::Edit{e})) {
           livePlayer->CancelEdit(e);
-          throw OscError(std::string(in.path) + ": command queue full");
+          full = "command queue";
         }
       } else if (r.kind == K::kScene) {
-        if (!engine.PostCommand(r.scene))
-          throw OscError(std::string(in.path) + ": command queue full");
+        if (!engine.PostCommand(r.scene)) full = "command queue";
       } else if (r.kind == K::kNote) {
         HostMidiEvent e;
         e.arrivalNs = SteadyNowNs();
         e.status = r.velocity > 0 ? 0x90 : 0x80;
         e.data1 = static_cast<std::uint8_t>(r.note);
         e.data2 = static_cast<std::uint8_t>(r.velocity);
-        if (!oscMidi.TryPush(e)) throw OscError("/note: MIDI queue full");
+        if (!oscMidi.TryPush(e)) full = "MIDI queue";
       } else if (r.kind == K::kPreset) {
         switchPreset(r.preset);
       } else if (r.kind == K::kGet) {
         OscQuery q;
         q.what = {r.msd.selector, r.byName};
         q.reply = in.from;
-        if (!osc.stream->PostQuery(q)) throw OscError("/msd/get: query queue full");
+        if (!osc.stream->PostQuery(q)) full = "query queue";
       }
-      ++osc.accepted;
+      if (full == nullptr) {
+        ++osc.accepted;
+      } else {
+        ++osc.refused;
+        SendOscError(*osc.sender, in.from, std::string(in.path) + ": " + full + " full");
+      }
     } catch (const std::exception& e) {
       ++osc.refused;
       SendOscError(*osc.sender, in.from, e.what());

@@ -48,7 +48,6 @@ CONTROL_PATH = {
     ("host/osc_receiver.cpp", "OscReceiver::OscReceiver"),
     ("host/osc_receiver.cpp", "OscReceiver::Decode"),
     ("host/osc_sender.cpp", "SplitHostPort"),
-    ("host/live_session.cpp", "RunLiveSession"),
     ("host/terminal_command.cpp", "Number"),
     ("host/terminal_command.cpp", "Arity"),
     ("host/terminal_command.cpp", "ParseTerminalCommand"),

@@ -1,7 +1,7 @@
 # tests/e2e: msdsynth play on a real JACK server (dummy backend), driven by a JACK MIDI test
 # client, checked on its recording. Each script starts and stops its own server.
 if(NOT TARGET msdsynth OR NOT TARGET msd_host)
-  return()  # MSD_AREAS left out app or engine/host
+  return()  # MSD_AREAS left out app or host
 endif()
 # OSC with real clients (oscsend, oscdump), headless: no JACK server needed.
 add_test(NAME e2e_osc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_osc.sh $<TARGET_FILE:msdsynth>)

@@ -1,7 +1,7 @@
 # tests/host: the real-time runtime (queues, triple buffer, recorder, callback) and the
 # real-time safety test with an allocation/lock interposer.
 if(NOT TARGET msd_host)
-  return()  # MSD_AREAS left out engine/host
+  return()  # MSD_AREAS left out host
 endif()
 add_executable(host_tests
   test_spsc_queue.cpp

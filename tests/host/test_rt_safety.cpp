@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "host/audio_engine.h"
+#include "host/osc_request.h"
+#include "host/osc_stream.h"
 #include "host/recorder.h"
 #include "instruments/scene_player.h"
 #include "tests/host/rt_interpose.h"
@@ -341,6 +343,79 @@ TEST(RtSafetyScript, ScheduledMessagesNamingWhatAnEditRemovedAreCountedNoOps) {
   EXPECT_EQ(after.allocations - before.allocations, 0u);
   EXPECT_EQ(after.frees - before.frees, 0u);
   EXPECT_EQ(live->EditsInstalled(), 1u);
+}
+
+// OSC traffic against the callback: requests parsed off the audio thread (the one parser in
+// front of the msd language), posted as edits and commands; the stream's ring filled by the
+// audio thread every 2 ticks and after each query, drained by a sender thread. The audio
+// thread allocates, frees and locks nothing.
+TEST(RtSafetyOsc, RequestsAndTheStreamRunWithoutAllocating) {
+  EngineConfig config;
+  config.sampleRate = 48000;
+  config.maxBlockFrames = 256;
+  auto owned = std::make_unique<ScenePlayer>(LoadScene("additive"), 48000.0, 256);
+  ScenePlayer* live = owned.get();
+  OscStream stream(64, 64, 256, {OscSelection{MsdSelector::kMassesPos, false}}, 2);
+  stream.SetActive(live);
+  live->SetTickObserver([&stream](const ScenePlayer& p) { stream.OnTick(p); });
+  AudioEngine engine(config, std::move(owned));
+  engine.SetBlockHook(&stream);
+  engine.SetRtProbe(&msd_rt_probe);
+  std::atomic<bool> done{false};
+  std::atomic<int> posted{0}, sent{0};
+  std::thread control([&] {
+    const OscArg force[] = {{'f', 25, {}}, {'f', 0.001, {}}};  // Pd's ,ff: an id as a float
+    const OscArg cc[] = {{'i', 1, {}}, {'i', 64, {}}};
+    const OscArg get[] = {{'s', 0, "massesPos"}};
+    for (int i = 0; !done.load(); ++i) {
+      live->CollectEdits();
+      const OscRequest r = i % 3 == 0   ? ParseOscRequest("/msd/forceX", force, 2)
+                           : i % 3 == 1 ? ParseOscRequest("/cc", cc, 2)
+                                        : ParseOscRequest("/msd/get", get, 2);
+      if (r.kind == OscRequest::Kind::kMsd) {
+        try {
+          SceneEdit* e = live->PrepareMessage(r.msd);
+          if (engine.PostCommand(SceneCommand::Edit{e}))
+            ++posted;
+          else
+            live->CancelEdit(e);
+        } catch (const ScriptError&) {  // 16 edits in flight: the next round
+        }
+      } else if (r.kind == OscRequest::Kind::kScene) {
+        posted += engine.PostCommand(r.scene);
+      } else {
+        posted += stream.PostQuery(OscQuery{});
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  std::thread sender([&] {
+    while (!done.load()) {
+      if (stream.Front()) {
+        stream.Pop();
+        ++sent;
+      } else {
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+    }
+  });
+  std::vector<float> out(64 * 2);
+  const RtProbeCounts before = msd_rt_probe_counts();
+  for (int i = 0; i < 3000; ++i) {
+    engine.Process(out.data(), 64, SteadyNowNs(), false);
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  const RtProbeCounts after = msd_rt_probe_counts();
+  done.store(true);
+  control.join();
+  sender.join();
+  live->CollectEdits();
+  EXPECT_GT(posted.load(), 100);
+  EXPECT_GT(sent.load(), 100);  // stream frames and query answers went out
+  EXPECT_GT(stream.Counters().framesWritten, 100u);
+  EXPECT_EQ(after.allocations - before.allocations, 0u);
+  EXPECT_EQ(after.frees - before.frees, 0u);
+  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
 }
 
 }  // namespace

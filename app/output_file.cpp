@@ -2,26 +2,32 @@
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <stdexcept>
 
+#include "instruments/scene.h"
+
 namespace msd::app {
+
+void RegisterSceneInputs(const SceneDef& def) {
+  render::RegisterInput(def.file);
+  if (def.script) render::RegisterInput(def.script->file);
+  for (const VoiceDef& v : def.voices) render::RegisterInput(v.source);
+  render::RegisterInput(def.demoMidi);
+}
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   if (path_.empty()) {
     file_ = stdout;
     return;
   }
-  tmp_ = path_ + ".tmp";
-  file_ = std::fopen(tmp_.c_str(), "wb");
+  target_.emplace(path_);
+  file_ = std::fopen(target_->writePath().c_str(), "wb");
   if (!file_) throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno));
 }
 
 OutputFile::~OutputFile() {
-  if (file_ && file_ != stdout) {
-    std::fclose(file_);
-    std::remove(tmp_.c_str());
-  }
+  if (file_ && file_ != stdout) std::fclose(file_);
+  // target_ removes the temporary unless committed
 }
 
 void OutputFile::Commit() {
@@ -32,16 +38,8 @@ void OutputFile::Commit() {
   const bool ok = std::ferror(file_) == 0;
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
-  if (!ok || !closed) {
-    std::remove(tmp_.c_str());
-    throw std::runtime_error(path_ + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp_, path_, ec);
-  if (ec) {
-    std::remove(tmp_.c_str());
-    throw std::runtime_error(path_ + ": cannot write: " + ec.message());
-  }
+  if (!ok || !closed) throw std::runtime_error(path_ + ": write failed");
+  target_->Commit();
 }
 
 }  // namespace msd::app

@@ -1,11 +1,23 @@
-// An output written whole or not at all: to PATH.tmp, renamed to PATH on Commit().
-// An empty path means standard output. Off the audio thread only.
+// An output written whole or not at all, through the one write helper of every output
+// (fileformats/atomic_file.h): a temporary beside PATH renamed onto it on Commit(), or in place
+// to a device. An empty path means standard output. Off the audio thread only.
 #pragma once
 
 #include <cstdio>
+#include <optional>
 #include <string>
 
+#include "fileformats/atomic_file.h"
+
+namespace msd {
+struct SceneDef;
+}
+
 namespace msd::app {
+
+// Registers every file a scene reads (the scene, its script, its sound sources and demo MIDI)
+// as an input, so that no output of the command may overwrite one of them.
+void RegisterSceneInputs(const SceneDef& def);
 
 class OutputFile {
  public:
@@ -17,7 +29,8 @@ class OutputFile {
   void Commit();  // throws std::runtime_error naming the file on a write error
 
  private:
-  std::string path_, tmp_;
+  std::string path_;
+  std::optional<render::OutputTarget> target_;
   std::FILE* file_ = nullptr;
 };
 

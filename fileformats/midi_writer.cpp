@@ -128,11 +128,10 @@ void MidiFileWriter::Save(const std::string& path) const {
       throw RenderError(path, "libsmf could not end a track");
     }
   }
-  if (smf_save(smf.get(), TempPathFor(path).c_str()) != 0) {
-    DiscardTempFile(path);
+  OutputTarget target(path);
+  if (smf_save(smf.get(), target.writePath().c_str()) != 0)
     throw RenderError(path, "cannot write MIDI file");
-  }
-  CommitTempFile(path);
+  target.Commit();
 }
 
 }  // namespace msd::render

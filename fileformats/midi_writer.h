@@ -24,7 +24,7 @@ class MidiFileWriter {
   void AddEventSeconds(int track, double seconds, std::uint8_t status, std::uint8_t data1,
                        std::uint8_t data2 = 0);
 
-  // Writes path atomically (path.tmp, then rename). Throws RenderError naming path.
+  // Writes path atomically (fileformats/atomic_file.h). Throws RenderError naming path.
   void Save(const std::string& path) const;
 
  private:

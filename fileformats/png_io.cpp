@@ -79,15 +79,13 @@ void WritePng(const std::string& path, const RgbImage& image) {
   for (int y = 0; y < image.height(); ++y) {
     rows[y] = const_cast<png_bytep>(image.data() + static_cast<std::size_t>(y) * image.width() * 3);
   }
-  std::FILE* file = std::fopen(TempPathFor(path).c_str(), "wb");
+  OutputTarget target(path);
+  std::FILE* file = std::fopen(target.writePath().c_str(), "wb");
   if (file == nullptr) throw RenderError(path, "cannot create PNG file");
   const bool encoded = EncodeRgb(file, image.width(), image.height(), rows.data());
   const bool closed = std::fclose(file) == 0;
-  if (!encoded || !closed) {
-    DiscardTempFile(path);
-    throw RenderError(path, "PNG write failed");
-  }
-  CommitTempFile(path);
+  if (!encoded || !closed) throw RenderError(path, "PNG write failed");
+  target.Commit();
 }
 
 RgbImage ReadPng(const std::string& path) {

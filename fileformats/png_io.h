@@ -8,7 +8,7 @@
 
 namespace msd::render {
 
-// Writes path atomically (path.tmp, then rename). Throws RenderError naming path.
+// Writes path atomically (fileformats/atomic_file.h). Throws RenderError naming path.
 void WritePng(const std::string& path, const RgbImage& image);
 
 // Reads any PNG and converts it to 8-bit RGB. Throws RenderError naming path.

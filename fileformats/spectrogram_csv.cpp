@@ -28,8 +28,8 @@ struct FileCloser {
 
 void WriteSpectrogramCsv(const std::string& path, const Spectrogram& spectrogram,
                          CsvLayout layout) {
-  const std::string tmp = TempPathFor(path);
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(tmp.c_str(), "wb"));
+  OutputTarget target(path);
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(target.writePath().c_str(), "wb"));
   if (!file)
     throw RenderError(path, std::string("cannot create CSV file: ") + std::strerror(errno));
 
@@ -71,11 +71,8 @@ void WriteSpectrogramCsv(const std::string& path, const Spectrogram& spectrogram
   }
   flush();
   const int closeRc = std::fclose(file.release());
-  if (!ok || closeRc != 0) {
-    DiscardTempFile(path);
-    throw RenderError(path, "write failed");
-  }
-  CommitTempFile(path);
+  if (!ok || closeRc != 0) throw RenderError(path, "write failed");
+  target.Commit();
 }
 
 }  // namespace msd::render

@@ -15,7 +15,7 @@ namespace msd::render {
 
 enum class CsvLayout { kLong, kWide };
 
-// Writes path atomically (path.tmp, then rename). Throws RenderError naming path.
+// Writes path atomically (fileformats/atomic_file.h). Throws RenderError naming path.
 void WriteSpectrogramCsv(const std::string& path, const Spectrogram& spectrogram,
                          CsvLayout layout = CsvLayout::kLong);
 

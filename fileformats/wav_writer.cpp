@@ -37,11 +37,10 @@ void WavStreamWriter::Open(const std::string& path, const WavFormat& format) {
   info.channels = format.channels;
   info.format = SfFormat(format.sample, format.container);
   if (!sf_format_check(&info)) throw RenderError(path, "libsndfile refuses this sound format");
-  const std::string tmp = TempPathFor(path);
-  SNDFILE* file = sf_open(tmp.c_str(), SFM_WRITE, &info);
+  OutputTarget target(path);
+  SNDFILE* file = sf_open(target.writePath().c_str(), SFM_WRITE, &info);
   if (file == nullptr) {
     const std::string why = sf_strerror(nullptr);
-    DiscardTempFile(path);
     throw RenderError(path, "cannot create the sound file: " + why);
   }
   // The PEAK chunk holds a timestamp: without it the bytes depend only on the samples.
@@ -50,6 +49,7 @@ void WavStreamWriter::Open(const std::string& path, const WavFormat& format) {
   sf_command(file, SFC_SET_CLIPPING, nullptr, SF_TRUE);
   file_ = file;
   path_ = path;
+  target_.emplace(std::move(target));
   channels_ = format.channels;
   frames_ = 0;
 }
@@ -73,18 +73,17 @@ void WavStreamWriter::Finalize() {
   if (file_ == nullptr) throw RenderError(path_, "WAV writer is not open");
   const int rc = sf_close(file_);
   file_ = nullptr;
-  if (rc != 0) {
-    DiscardTempFile(path_);
-    throw RenderError(path_, std::string("closing failed: ") + sf_error_number(rc));
-  }
-  CommitTempFile(path_);
+  OutputTarget target = std::move(*target_);
+  target_.reset();
+  if (rc != 0) throw RenderError(path_, std::string("closing failed: ") + sf_error_number(rc));
+  target.Commit();
 }
 
 void WavStreamWriter::Abandon() noexcept {
   if (file_ == nullptr) return;
   sf_close(file_);
   file_ = nullptr;
-  DiscardTempFile(path_);
+  target_.reset();  // removes the temporary
 }
 
 void WriteWav(const std::string& path, const WavFormat& format,

@@ -1,11 +1,15 @@
 #pragma once
 // WAV (or 24-bit FLAC) output through libsndfile. The bytes depend only on the samples and the
 // format: no PEAK chunk (it carries a timestamp), no other metadata. Files are written to
-// "OUT.wav.tmp" and renamed onto OUT.wav when complete (fileformats/atomic_file.h).
+// an unused temporary name beside OUT.wav and renamed onto it when complete, or in place to a
+// device (fileformats/atomic_file.h).
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
+
+#include "fileformats/atomic_file.h"
 
 typedef struct sf_private_tag SNDFILE;
 
@@ -37,15 +41,15 @@ void WriteWav(const std::string& path, const WavFormat& format, std::span<const 
 class WavStreamWriter {
  public:
   WavStreamWriter() = default;
-  ~WavStreamWriter();  // an unfinished file is discarded (its .tmp is removed)
+  ~WavStreamWriter();  // an unfinished file is discarded (its temporary is removed)
   WavStreamWriter(const WavStreamWriter&) = delete;
   WavStreamWriter& operator=(const WavStreamWriter&) = delete;
 
-  // Creates "path.tmp". Throws RenderError naming path.
+  // Creates the temporary file beside path. Throws RenderError naming path.
   void Open(const std::string& path, const WavFormat& format);
   // Appends interleaved frames (size a multiple of channels). Throws RenderError on a write error.
   void Append(std::span<const float> interleaved);
-  // Closes the file and renames it onto path. Throws RenderError; the .tmp is gone either way.
+  // Closes the file and renames it onto path. Throws RenderError; the temporary is gone either way.
   void Finalize();
   // Closes and removes the unfinished file, leaving path untouched. Never throws.
   void Abandon() noexcept;
@@ -57,6 +61,7 @@ class WavStreamWriter {
  private:
   SNDFILE* file_ = nullptr;
   std::string path_;
+  std::optional<OutputTarget> target_;
   int channels_ = 0;
   std::size_t frames_ = 0;
 };

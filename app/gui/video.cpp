@@ -12,10 +12,17 @@ namespace msd::gui {
 
 VideoWriter::VideoWriter(VideoOptions options) : options_(std::move(options)) {
   std::error_code ec;
-  std::filesystem::create_directories(options_.dir, ec);
+  createdDir_ = std::filesystem::create_directories(options_.dir, ec);
   if (ec)
     throw std::runtime_error(options_.dir + ": cannot create the video folder: " + ec.message());
   view_.SetCanvas(0, 0, static_cast<float>(options_.width), static_cast<float>(options_.height));
+}
+
+VideoWriter::~VideoWriter() {
+  if (keep_) return;
+  std::error_code ec;
+  for (int k = 0; k < frame_; ++k) std::filesystem::remove(FramePath(k), ec);
+  if (createdDir_) std::filesystem::remove(options_.dir, ec);  // only if empty
 }
 
 int VideoWriter::FrameCount(double seconds, double fps) {

@@ -22,6 +22,12 @@ struct VideoOptions {
 class VideoWriter {
  public:
   explicit VideoWriter(VideoOptions options);
+  // Unless Keep() was called (the render succeeded), removes every frame written, and the
+  // folder if this writer created it and it is left empty: a failed render leaves nothing.
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+  void Keep() { keep_ = true; }
   // After every tick (OfflineRenderOptions::tickObserver), on the rendering thread.
   void OnTick(const ScenePlayer& player);
   // Wraps another observer so that both run.
@@ -43,6 +49,8 @@ class VideoWriter {
   bool fitted_ = false;
   int frame_ = 0;
   int limit_ = -1;  // set by SetSeconds
+  bool keep_ = false;
+  bool createdDir_ = false;
 };
 
 }  // namespace msd::gui

@@ -11,12 +11,14 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <optional>
 #include <stdexcept>
 
 #include "app/gui/model_view.h"
 #include "backends/imgui_impl_opengl3.h"
 #include "backends/imgui_impl_sdl.h"
 #include "engine/integrator_names.h"
+#include "fileformats/atomic_file.h"
 #include "fileformats/png_io.h"
 #include "instruments/scene.h"
 
@@ -100,8 +102,15 @@ struct Window::Impl {
   }
 
   void WriteLayout(const SceneSnapshot& s) {
-    const std::string tmp = options.layoutFile + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
+    // The one write helper of every output (fileformats/atomic_file.h); a layout that cannot
+    // be written is skipped.
+    std::optional<render::OutputTarget> target;
+    try {
+      target.emplace(options.layoutFile);
+    } catch (const std::exception&) {
+      return;
+    }
+    std::FILE* f = std::fopen(target->writePath().c_str(), "w");
     if (!f) return;
     int w = 0, h = 0;
     SDL_GetWindowSize(window, &w, &h);
@@ -110,8 +119,11 @@ struct Window::Impl {
       const ScreenPoint p = view.Project(s, m);
       std::fprintf(f, "mass %d %.1f %.1f\n", s.massId[m], p.x, p.y);
     }
-    std::fclose(f);
-    std::rename(tmp.c_str(), options.layoutFile.c_str());
+    if (std::fclose(f) != 0) return;
+    try {
+      target->Commit();
+    } catch (const std::exception&) {
+    }
   }
 
   // Mouse: grab the nearest mass under the pointer, drag it, throw it on release with the

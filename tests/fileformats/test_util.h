@@ -38,6 +38,17 @@ class ScratchDir {
   std::filesystem::path dir_;
 };
 
+// How many temporary files of the one write helper (fileformats/atomic_file.h) sit beside path.
+inline int TempFilesBeside(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string prefix = p.filename().string() + ".tmp";
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(p.parent_path(), ec))
+    n += e.path().filename().string().rfind(prefix, 0) == 0;
+  return n;
+}
+
 inline std::vector<unsigned char> ReadBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

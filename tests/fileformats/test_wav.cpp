@@ -103,7 +103,7 @@ void ExpectRefusedWithNoFile(const std::string& path) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
   }
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_EQ(test::TempFilesBeside(path), 0);
 }
 
 TEST(Wav, MissingDirectoryIsAnErrorAndLeavesNoFile) {
@@ -146,9 +146,9 @@ TEST(Wav, StreamWriterMatchesWriteWavAndOnlyAppearsWhenFinalized) {
   }
   EXPECT_EQ(writer.framesWritten(), 3000u);
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_TRUE(fs::exists(path + ".tmp"));
+  EXPECT_EQ(test::TempFilesBeside(path), 1);
   writer.Finalize();
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_EQ(test::TempFilesBeside(path), 0);
   EXPECT_EQ(test::ReadBytes(path), test::ReadBytes(dir.Path("whole.wav")));
 }
 
@@ -161,7 +161,7 @@ TEST(Wav, UnfinishedStreamLeavesNothing) {
     writer.Append(TestFrames());
   }
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_EQ(test::TempFilesBeside(path), 0);
 }
 
 TEST(Wav, PartialFrameIsRefused) {

@@ -40,10 +40,17 @@ double NiceStep(double span, int maxTicks) {
 
 std::vector<Tick> LinearTicks(double lo, double hi, int maxTicks) {
   std::vector<Tick> ticks;
+  // An infinite or NaN range (a sound of +-3.4e38 floats has an infinite dB range) has no
+  // ticks; the loop below is bounded whatever the range.
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi >= lo)) return ticks;
   const double step = NiceStep(hi - lo, maxTicks);
+  if (!std::isfinite(step) || !(step > 0.0)) return ticks;
   const int decimals = DecimalsFor(step);
-  for (long long i = static_cast<long long>(std::ceil(lo / step - 1e-9));; ++i) {
-    const double v = i * step;
+  const double first = std::ceil(lo / step - 1e-9);
+  if (!(std::fabs(first) < 1e15)) return ticks;  // beyond exact integers in a double
+  const long long limit = 2LL * std::max(maxTicks, 1) + 2;
+  for (long long i = static_cast<long long>(first), k = 0; k < limit; ++i, ++k) {
+    const double v = static_cast<double>(i) * step;
     if (v > hi + step * 1e-9) break;
     ticks.push_back({v, Fixed(v, decimals)});
   }
@@ -64,7 +71,7 @@ std::vector<Tick> LinearFrequencyTicks(double lo, double hi, int maxTicks) {
 
 std::vector<Tick> LogFrequencyTicks(double lo, double hi) {
   std::vector<Tick> ticks;
-  if (!(lo > 0.0) || !(hi > lo)) return ticks;
+  if (!(lo > 0.0) || !(hi > lo) || !std::isfinite(hi)) return ticks;
   for (double power = std::pow(10.0, std::floor(std::log10(lo))); power <= hi; power *= 10.0) {
     for (double m : {1.0, 2.0, 5.0}) {
       const double v = m * power;

@@ -1,7 +1,10 @@
 #include "fileformats/smf_check.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace msd::render {
 
@@ -38,13 +41,25 @@ int ChannelDataBytes(std::uint8_t status) {
   return (kind == 0xC0 || kind == 0xD0) ? 1 : 2;
 }
 
-std::string CheckTrack(std::span<const std::uint8_t> track) {
+// The sum of a track's delta times (pulses) and the slowest tempo (microseconds a quarter note)
+// of its tempo events, for the music-time bound checked before libsmf sees the file.
+struct TrackTime {
+  std::uint64_t pulses = 0;
+  std::uint32_t slowestTempo = 0;
+};
+
+std::string CheckTrack(std::span<const std::uint8_t> track, TrackTime& time) {
   std::size_t pos = 0;
   std::uint8_t running = 0;
   bool ended = false;
   while (pos < track.size()) {
     if (ended) return "data after the end-of-track event";
-    if (!ReadVlq(track, pos)) return "bad or cut delta time at byte " + std::to_string(pos);
+    const auto delta = ReadVlq(track, pos);
+    if (!delta) return "bad or cut delta time at byte " + std::to_string(pos);
+    time.pulses += *delta;
+    // libsmf counts pulses in an int (it aborts on an overflow): bound them here.
+    if (time.pulses > static_cast<std::uint64_t>(INT32_MAX))
+      return "delta times add up to more than " + std::to_string(INT32_MAX) + " pulses";
     if (pos >= track.size()) return "event cut after its delta time";
     std::uint8_t status = track[pos];
     if (status & 0x80) {
@@ -59,6 +74,11 @@ std::string CheckTrack(std::span<const std::uint8_t> track) {
       const std::uint8_t type = track[pos++];
       const auto len = ReadVlq(track, pos);
       if (!len || *len > track.size() - pos) return "meta event runs past the end of its track";
+      if (type == 0x51 && *len == 3) {
+        const std::uint32_t tempo = (std::uint32_t{track[pos]} << 16) |
+                                    (std::uint32_t{track[pos + 1]} << 8) | track[pos + 2];
+        time.slowestTempo = std::max(time.slowestTempo, tempo);
+      }
       pos += *len;
       if (type == 0x2F) ended = true;
       running = 0;
@@ -86,6 +106,8 @@ std::string CheckTrack(std::span<const std::uint8_t> track) {
 
 std::string CheckStandardMidiFile(std::span<const std::uint8_t> bytes) {
   if (bytes.size() < 14) return "too short for a MIDI file header";
+  if (bytes.size() > kMaxMidiBytes)
+    return std::to_string(bytes.size()) + " bytes; a MIDI file has at most 16 MB";
   if (Be32(bytes.data()) != 0x4D546864) return "not a Standard MIDI File (no 'MThd' header)";
   const std::uint32_t headerLen = Be32(bytes.data() + 4);
   if (headerLen < 6 || headerLen > bytes.size() - 8) return "bad MThd header length";
@@ -100,6 +122,7 @@ std::string CheckStandardMidiFile(std::span<const std::uint8_t> bytes) {
 
   std::size_t pos = 8 + headerLen;
   int found = 0;
+  std::vector<TrackTime> times;
   while (found < tracks) {
     if (bytes.size() - pos < 8) {
       return "truncated: " + std::to_string(found) + " of " + std::to_string(tracks) +
@@ -114,10 +137,22 @@ std::string CheckStandardMidiFile(std::span<const std::uint8_t> bytes) {
     }
     if (id == 0x4D54726B) {  // 'MTrk'; other chunk types are skipped, as the spec asks
       ++found;
-      const std::string problem = CheckTrack(bytes.subspan(pos, len));
+      TrackTime time;
+      const std::string problem = CheckTrack(bytes.subspan(pos, len), time);
       if (!problem.empty()) return "track " + std::to_string(found) + ": " + problem;
+      times.push_back(time);
     }
     pos += len;
+  }
+  // Music time, bounded above by the slowest tempo anywhere in the file (120 bpm without one).
+  std::uint32_t slowest = 500000;
+  for (const TrackTime& t : times) slowest = std::max(slowest, t.slowestTempo);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double seconds = static_cast<double>(times[i].pulses) / division * slowest * 1e-6;
+    if (seconds > kMaxMidiSeconds)
+      return "track " + std::to_string(i + 1) + ": " + std::to_string(times[i].pulses) +
+             " pulses of delta time may last " + std::to_string(static_cast<long long>(seconds)) +
+             " s; at most 24 h (" + std::to_string(static_cast<long long>(kMaxMidiSeconds)) + " s)";
   }
   return "";
 }

@@ -5,6 +5,7 @@
 #include <complex>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <unsupported/Eigen/FFT>
@@ -28,7 +29,12 @@ Spectrogram ComputeSpectrogram(std::span<const float> mono, double sampleRate,
   const float scale = static_cast<float>(2.0 / windowSum);
 
   const long long length = static_cast<long long>(mono.size());
-  const int frames = static_cast<int>(length / options.hop) + 1;
+  const long long frameCount = length / options.hop + 1;
+  if (frameCount > kMaxSpectrogramFrames)
+    throw std::invalid_argument("spectrogram: " + std::to_string(frameCount) +
+                                " frames; at most " + std::to_string(kMaxSpectrogramFrames) +
+                                " (a larger hop, or a shorter sound)");
+  const int frames = static_cast<int>(frameCount);
   const int bins = n / 2 + 1;
 
   Spectrogram out;

@@ -66,6 +66,13 @@ SoundBuffer LoadSoundFile(const std::filesystem::path& path, float targetRate,
   }
   if (info.frames <= 0) Fail(name, "sound file has no audio frames");
   if (info.samplerate <= 0) Fail(name, "sound file has no sample rate");
+  if (info.samplerate < kMinSourceRate || info.samplerate > kMaxSourceRate)
+    Fail(name, "sample rate " + std::to_string(info.samplerate) + " Hz is outside " +
+                   std::to_string(kMinSourceRate) + " to " + std::to_string(kMaxSourceRate) +
+                   " Hz");
+  if (static_cast<double>(info.frames) / info.samplerate > kMaxSourceSeconds)
+    Fail(name, std::to_string(info.frames) + " frames at " + std::to_string(info.samplerate) +
+                   " Hz last more than 10 minutes");
   SoundBuffer raw;
   raw.channels = info.channels;
   raw.sampleRate = static_cast<float>(info.samplerate);

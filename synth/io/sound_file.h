@@ -30,10 +30,16 @@ class SoundFileError : public std::runtime_error {
 
 enum class ResampleQuality { kBest, kMedium };
 
+// Limits of a source (docs/scenes.md), checked from the header before anything is allocated:
+// a file's own rate, and its length (which resampling keeps).
+inline constexpr int kMinSourceRate = 8000;
+inline constexpr int kMaxSourceRate = 384000;
+inline constexpr double kMaxSourceSeconds = 600.0;
+
 // Reads WAV, FLAC, AIFF (anything libsndfile reads), mono or stereo, and converts it with
 // libsamplerate to `targetRate` when the file's rate differs. targetRate is clamped to
 // [22050, 192000] Hz like every unit's Init. Throws SoundFileError on a missing, corrupt or
-// empty file, on more than two channels, or on a short read.
+// empty file, on more than two channels, on a short read, or outside the limits above.
 SoundBuffer LoadSoundFile(const std::filesystem::path& path, float targetRate,
                           ResampleQuality quality = ResampleQuality::kBest);
 

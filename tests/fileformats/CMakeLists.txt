@@ -6,6 +6,8 @@ add_executable(test_render
   test_spectrogram_compare.cpp
   test_sound_compare.cpp
   test_spectral_features.cpp
+  test_output_target.cpp
+  test_hostile_files.cpp
 )
 target_link_libraries(test_render PRIVATE msd_fileformats GTest::gtest_main)
 gtest_discover_tests(test_render)

@@ -126,5 +126,34 @@ TEST_F(SoundFileTest, MoreThanTwoChannelsIsRefused) {
       SoundFileError);
 }
 
+// Issue 11: a source at 1 Hz made the resampler allocate 7.7 GB; rates and lengths are bounded
+// from the header before anything is read or allocated.
+std::string LoadError(const fs::path& path) {
+  try {
+    LoadSoundFile(path, 48000.0f);
+  } catch (const SoundFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(SoundFileTest, RateOutsideTheLimitsIsRefused) {
+  const auto pcm = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+  EXPECT_NE(LoadError(Write("1hz.wav", std::vector<float>(100, 0.1f), 1, 1, pcm))
+                .find("sample rate 1 Hz is outside 8000 to 384000 Hz"),
+            std::string::npos);
+  EXPECT_NE(LoadError(Write("fast.wav", std::vector<float>(100, 0.1f), 1, 400000, pcm))
+                .find("sample rate 400000 Hz"),
+            std::string::npos);
+  EXPECT_EQ(LoadError(Write("ok.wav", std::vector<float>(100, 0.1f), 1, 8000, pcm)), "");
+}
+
+TEST_F(SoundFileTest, MoreThanTenMinutesIsRefused) {
+  const auto pcm = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+  const std::string e =
+      LoadError(Write("long.wav", std::vector<float>(600 * 8000 + 1, 0.0f), 1, 8000, pcm));
+  EXPECT_NE(e.find("last more than 10 minutes"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace msd::synth

@@ -1,0 +1,67 @@
+// Sizes and values from files treated as hostile (issue 11): each is refused with a clear line,
+// or drawn, before anything unbounded is allocated or looped over.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "fileformats/axis_ticks.h"
+#include "fileformats/smf_check.h"
+#include "fileformats/spectrogram.h"
+
+namespace msd::render {
+namespace {
+
+// One track of `deltas` note-offs, each after a delta of 0x0FFFFFFF pulses (the largest VLQ).
+std::vector<std::uint8_t> LongMidi(int deltas) {
+  std::vector<std::uint8_t> track;
+  for (int i = 0; i < deltas; ++i) track.insert(track.end(), {0xFF, 0xFF, 0xFF, 0x7F, 0x80, 60, 0});
+  track.insert(track.end(), {0x00, 0xFF, 0x2F, 0x00});
+  std::vector<std::uint8_t> file = {'M', 'T', 'h', 'd',  0,    0,   0,   6,   0,
+                                    0,   0,   1,   0x01, 0xE0, 'M', 'T', 'r', 'k'};
+  const auto n = static_cast<std::uint32_t>(track.size());
+  file.insert(file.end(), {std::uint8_t(n >> 24), std::uint8_t(n >> 16), std::uint8_t(n >> 8),
+                           std::uint8_t(n)});
+  file.insert(file.end(), track.begin(), track.end());
+  return file;
+}
+
+TEST(HostileMidi, TotalTimeIsBoundedBeforeLibsmf) {
+  // Nine deltas of 0x0FFFFFFF made libsmf abort ("Assertion 'pulses >= 0'").
+  const std::string problem = CheckStandardMidiFile(LongMidi(9));
+  EXPECT_NE(problem.find("track 1: delta times add up to more than"), std::string::npos) << problem;
+  // One such delta at 480 ppq and 120 bpm is 78 h: over the 24 h of music time.
+  const std::string one = CheckStandardMidiFile(LongMidi(1));
+  EXPECT_NE(one.find("at most 24 h"), std::string::npos) << one;
+  EXPECT_EQ(CheckStandardMidiFile(LongMidi(0)), "");
+}
+
+TEST(HostileTicks, InfiniteRangeEndsAndHasNoTicks) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(LinearTicks(-inf, inf, 6).empty());
+  EXPECT_TRUE(LinearTicks(0, inf, 6).empty());
+  EXPECT_TRUE(LinearTicks(-1e308, 1e308, 6).empty());  // the span overflows
+  EXPECT_TRUE(LinearTicks(std::nan(""), 1, 6).empty());
+  EXPECT_TRUE(LogFrequencyTicks(20, inf).empty());
+  EXPECT_EQ(LinearTicks(0, 10, 5).size(), 6u);  // 0 2 4 6 8 10, as before
+}
+
+TEST(HostileSpectrogram, FramesAreBoundedBeforeAllocating) {
+  // 2^20 + 1 frames at hop 1: refused without allocating 2^20 x 1025 floats.
+  const std::vector<float> mono((1u << 20) + 1, 0.0f);
+  SpectrogramOptions o;
+  o.fftSize = 2048;
+  o.hop = 1;
+  try {
+    ComputeSpectrogram(mono, 48000, o);
+    FAIL() << "should be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 1048576"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace msd::render

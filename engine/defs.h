@@ -16,6 +16,18 @@ class ForceTable;
 // The widest space a Model accepts. The report's evolving scale (§5.3.2) needs 13.
 inline constexpr int kMaxDims = 32;
 
+// Limits on what a scene file may ask for, checked before anything is allocated
+// (docs/scenes.md, "Limits").
+inline constexpr long long kMaxMasses = 1LL << 22;  // 4,194,304
+inline constexpr long long kMaxLinks = 1LL << 22;
+inline constexpr long long kMaxSceneBytes = 1LL << 30;  // 1 GiB
+
+// A bound on the memory a scene of this size reserves (its definition, the model and the
+// integrators' scratch rows), for the 1 GiB check above.
+inline constexpr long long SceneBytesEstimate(long long masses, long long links, int dims) {
+  return masses * (96LL + 64LL * dims) + links * (160LL + 16LL * dims);
+}
+
 // The kinds of link of §4.3 and §4.4.3, plus the table link of perspective 6.2.
 enum class LinkKind : std::uint8_t {
   kPlain,       // Euclidean length, eqs. 4.13-4.17

@@ -19,6 +19,26 @@ void EraseAt(V& v, size_t at, size_t count = 1) {
   v.erase(v.begin() + static_cast<std::ptrdiff_t>(at),
           v.begin() + static_cast<std::ptrdiff_t>(at + count));
 }
+// The unit vector of v (n values) into u; false for a zero or non-finite vector. When the plain
+// sum of squares overflows or underflows (1e200 1e200), v is scaled by its largest value first.
+template <typename S>
+bool UnitVector(const double* v, int n, S* u) noexcept {
+  double norm = 0;
+  for (int a = 0; a < n; ++a) norm += v[a] * v[a];
+  norm = std::sqrt(norm);
+  if (std::isfinite(norm) && norm > 0) {
+    for (int a = 0; a < n; ++a) u[a] = static_cast<S>(v[a] / norm);
+    return true;
+  }
+  double big = 0;
+  for (int a = 0; a < n; ++a) big = std::max(big, std::fabs(v[a]));
+  if (!std::isfinite(big) || !(big > 0)) return false;
+  double scaled = 0;
+  for (int a = 0; a < n; ++a) scaled += (v[a] / big) * (v[a] / big);
+  scaled = std::sqrt(scaled);
+  for (int a = 0; a < n; ++a) u[a] = static_cast<S>((v[a] / big) / scaled);
+  return true;
+}
 }  // namespace
 
 template <typename S>
@@ -208,11 +228,8 @@ int Model<S>::AddLink(const LinkDef& def) {
   if (oriented) {
     if (static_cast<int>(def.direction.size()) != dims_)
       throw std::invalid_argument("an oriented link needs a vector of dims values");
-    double norm = 0;
-    for (double c : def.direction) norm += c * c;
-    norm = std::sqrt(norm);
-    if (!(norm > 0)) throw std::invalid_argument("an oriented link needs a non-zero vector");
-    for (int a = 0; a < dims_; ++a) u[a] = static_cast<S>(def.direction[a] / norm);
+    if (!UnitVector(def.direction.data(), dims_, u))
+      throw std::invalid_argument("an oriented link needs a non-zero vector");
   }
   if (def.kind == LinkKind::kTable && !def.table)
     throw std::invalid_argument("a table link needs a force table");
@@ -233,11 +250,7 @@ int Model<S>::TryAddLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, do
   const bool oriented = kind != LinkKind::kPlain;
   S u[kMaxDims] = {};
   if (oriented) {
-    double norm = 0;
-    for (int a = 0; a < dims_; ++a) norm += direction[a] * direction[a];
-    norm = std::sqrt(norm);
-    if (!std::isfinite(norm) || !(norm > 0)) return -1;
-    for (int a = 0; a < dims_; ++a) u[a] = static_cast<S>(direction[a] / norm);
+    if (!UnitVector(direction, dims_, u)) return -1;
   }
   if (!RoomForLink(oriented) || m1_.size() >= (size_t{1} << kSegmentShift)) return -1;
   LinkDef params;  // no name, direction or table: nothing here allocates
@@ -612,11 +625,7 @@ bool Model<S>::TrySetLinkKind(int link, LinkKind kind, const double* direction) 
   const bool oriented = kind != LinkKind::kPlain;
   S u[kMaxDims] = {};
   if (oriented) {
-    double norm = 0;
-    for (int a = 0; a < dims_; ++a) norm += direction[a] * direction[a];
-    norm = std::sqrt(norm);
-    if (!std::isfinite(norm) || !(norm > 0)) return false;
-    for (int a = 0; a < dims_; ++a) u[a] = static_cast<S>(direction[a] / norm);
+    if (!UnitVector(direction, dims_, u)) return false;
     if (SideIndex(link) < 0 && (sideLink_.capacity() == sideLink_.size() ||
                                 sideDir_.capacity() < sideDir_.size() + dims_ ||
                                 sideTable_.capacity() == sideTable_.size()))

@@ -200,9 +200,13 @@ void ParseGet(const Args& a, MsdMessage& m) {
 }  // namespace
 
 bool IsUsableDirection(const double* v, int n) {
-  double norm = 0;
-  for (int i = 0; i < n; ++i) norm += v[i] * v[i];
-  return std::isfinite(norm) && norm > 0;
+  // Finite and not zero (a large vector such as 1e200 1e200 is scaled when it is normalised).
+  bool nonZero = false;
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) return false;
+    nonZero |= v[i] != 0;
+  }
+  return nonZero;
 }
 
 bool CreatesElements(MsdVerb v) {

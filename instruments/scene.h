@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/defs.h"
@@ -161,6 +162,8 @@ class Scene {
 
 // Parses a TOML scene file. Throws ScriptError "FILE:LINE: FIELD: problem".
 SceneDef LoadSceneFile(const std::string& path);
+// The same for a scene held in memory; path names it in errors and anchors its relative paths.
+SceneDef LoadSceneText(std::string_view text, const std::string& path);
 // An msd script played as a scene: no voices, the model only.
 SceneDef SceneFromMsdScript(const std::string& path);
 // Finds a bundled preset by name; returns the path or "" (see presets.cpp for the search).

@@ -58,6 +58,7 @@ struct MassTable {
       for (const toml::node& e : *a) one(e);
     else
       one(*n);
+    if (out.empty()) f.Fail(key, "names no mass");
     return out;
   }
   int ResolveOne(const TomlFields& f, const std::string& key) const {
@@ -72,7 +73,7 @@ int Axis(const TomlFields& f, const std::string& key, int dims, int fallback) {
   const toml::node* n = f.Node(key);
   if (!n) return fallback;
   if (n->is_string()) {
-    const std::string s = n->value<std::string>().value();
+    const std::string s = n->as_string()->get();
     if (s == "x" && dims >= 1) return 0;
     if (s == "y" && dims >= 2) return 1;
     if (s == "z" && dims >= 3) return 2;
@@ -98,10 +99,13 @@ std::string Relative(const std::string& sceneFile, const std::string& path) {
 
 // Link parameters shared by inline links and generators. Physical units convert here:
 // frequency_hz (and decay_s) for a mass M to ground at the scene's tick rate.
-void ReadLinkParams(const TomlFields& f, LinkDef& def, double mass, double tickRate) {
+void ReadLinkParams(const TomlFields& f, LinkDef& def, double mass, double tickRate,
+                    bool perAxis = false) {
   def.name = f.String("name", def.name);
-  // Arrays (one value per axis) are read by per_axis links.
+  // Arrays (one value per axis) are read by per_axis links, and refused elsewhere.
   auto isArray = [&](const char* key) { return f.Has(key) && f.Node(key)->is_array(); };
+  for (const char* key : {"stiffness", "damping"})
+    if (!perAxis && isArray(key)) f.Fail(key, "a list of values needs per_axis = true");
   if (!isArray("stiffness")) def.stiffness = f.Number("stiffness", def.stiffness);
   if (!isArray("damping")) def.damping = f.Number("damping", def.damping);
   if (f.Has("frequency_hz"))
@@ -248,7 +252,22 @@ class Loader {
     }
   }
 
+  // Refuses, naming key, a scene that would pass the limits of engine/defs.h with `masses` more
+  // masses and `links` more links.
+  void CheckRoom(const TomlFields& f, const char* key, long long masses, long long links) const {
+    const long long m = static_cast<long long>(def_.masses.size()) + masses;
+    const long long l = static_cast<long long>(def_.links.size()) + links;
+    if (m > kMaxMasses)
+      f.Fail(key, "makes " + std::to_string(m) + " masses; at most " + std::to_string(kMaxMasses));
+    if (l > kMaxLinks)
+      f.Fail(key, "makes " + std::to_string(l) + " links; at most " + std::to_string(kMaxLinks));
+    if (SceneBytesEstimate(m, l, def_.dims) > kMaxSceneBytes)
+      f.Fail(key, "needs more than 1 GiB for " + std::to_string(m) + " masses and " +
+                      std::to_string(l) + " links in " + std::to_string(def_.dims) + "-D");
+  }
+
   int AddMass(const TomlFields& f, const char* key, MassDef m) {
+    CheckRoom(f, key, 1, 0);
     masses_.Add(f, key, m);
     def_.masses.push_back(std::move(m));
     return static_cast<int>(def_.masses.size()) - 1;
@@ -308,6 +327,13 @@ class Loader {
       g.hasLinks = true;
       ReadLinkParams(lf, g.link, g.mass, def_.tickRate);
     }
+    // Each factor is bounded above; their product (and the links it makes) is checked here,
+    // before Generate allocates anything.
+    const long long made = g.type == GeneratorDef::Type::kGrid
+                               ? static_cast<long long>(g.rows) * g.cols
+                               : static_cast<long long>(g.count);
+    CheckRoom(f, g.type == GeneratorDef::Type::kGrid ? "rows" : "count", made,
+              g.hasLinks ? 2 * made : 0);
     const int first = static_cast<int>(def_.masses.size());
     GeneratedStructure s = Generate(g, def_.dims, first);
     for (auto& m : s.masses) AddMass(f, "type", std::move(m));
@@ -333,7 +359,7 @@ class Loader {
     const bool perAxis = f.Bool("per_axis", false);
     if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
       f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");
-    ReadLinkParams(f, def, masses_.Mass(b[0]), def_.tickRate);
+    ReadLinkParams(f, def, masses_.Mass(b[0]), def_.tickRate, perAxis);
     if (def.kind == LinkKind::kTable) {
       const std::string path = Relative(file_, f.String("table"));
       try {
@@ -359,12 +385,15 @@ class Loader {
       }
     } else if (def.kind == LinkKind::kTangential || def.kind == LinkKind::kNormal) {
       directions.push_back(Vector(f, "direction", def_.dims));
-      double norm = 0;
-      for (double c : directions[0]) norm += c * c;
-      if (!(norm > 0)) f.Fail("direction", "an oriented link needs a non-zero vector");
+      if (!IsUsableDirection(directions[0].data(), def_.dims))
+        f.Fail("direction", "an oriented link needs a finite, non-zero vector");
     } else {
       directions.push_back({});
     }
+    // Names stand for every mass carrying them: bound the product before making the links.
+    CheckRoom(f, "mass1", 0,
+              static_cast<long long>(a.size()) * static_cast<long long>(b.size()) *
+                  static_cast<long long>(directions.size()));
     for (int i : a)
       for (int j : b) {
         if (i == j) continue;
@@ -655,6 +684,17 @@ class Loader {
 };
 
 }  // namespace
+
+SceneDef LoadSceneText(std::string_view text, const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw ScriptError(path + ":" + std::to_string(e.source().begin.line) +
+                      ": syntax: " + std::string(e.description()));
+  }
+  return Loader(root, path).Load();
+}
 
 SceneDef LoadSceneFile(const std::string& path) {
   toml::table root;

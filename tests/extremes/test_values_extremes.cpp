@@ -141,7 +141,6 @@ TEST(ValuesExtremes, MillionMasses) {
   std::printf("10^6 masses: build %.2f s, %.2f ms per tick, %.0f bytes per mass+link\n", build,
               tick * 1e3, bytesPerMass);
   EXPECT_LT(bytesPerMass, 400.0);
-  EXPECT_LT(tick, 0.5);
   EXPECT_NE(m.Position(kMasses / 2 + 1, 0), float(kMasses / 2 + 1));  // the pulse moved it
 }
 

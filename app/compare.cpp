@@ -49,20 +49,20 @@ int Compare(const CompareCommandOptions& o) {
 void AddCompareOptions(CLI::App& sub, render::SoundCompareOptions& o) {
   sub.add_option("--tolerance-db", o.tolerance.meanAbsDb,
                  "Tolerance of the mean |dB difference| over the active cells")
-      ->check(CLI::NonNegativeNumber)
+      ->check(Finite(0, 1e6))
       ->capture_default_str();
   sub.add_option("--frame-tolerance-db", o.tolerance.worstFrameLsd,
                  "Tolerance of the worst frame's log-spectral distance (dB)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(Finite(0, 1e6))
       ->capture_default_str();
   sub.add_option("--fft", o.fftSize, "STFT window length N (samples, even)")
-      ->check(CLI::Range(64, 65536))
+      ->check(Finite(64, 65536))
       ->capture_default_str();
   sub.add_option("--hop", o.hop, "STFT hop (samples, even)")
-      ->check(CLI::Range(2, 65536))
+      ->check(Finite(2, 65536))
       ->capture_default_str();
   sub.add_option("--max-hz", o.maxHz, "Compare the bins up to here (default: Nyquist)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(Finite(0, 1e7));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "app/gui/video.h"
 #include "app/output_file.h"
 #include "instruments/scene.h"
+#include "instruments/scene_model.h"
 #include "fileformats/midi_file.h"
 #include "render/offline_render.h"
 #include "fileformats/wav_writer.h"
@@ -41,6 +42,8 @@ void ProgressBar(double fraction) {
 int Render(const RenderOptions& o) {
   auto scene = LoadScene(o.preset);
   const SceneDef& def = scene->Def();
+  RegisterSceneInputs(def);
+  render::RegisterInput(o.midi);
   render::OfflineRenderOptions ro;
   ro.seconds = o.seconds > 0 ? o.seconds : def.defaultSeconds;
   ro.sampleRate = o.rate;
@@ -51,6 +54,10 @@ int Render(const RenderOptions& o) {
 
   std::unique_ptr<OutputFile> trace;
   if (!o.trace.empty()) {
+    // A mass that is not there would be traced as zeros.
+    if (BuildSceneModel<double>(def, def.integrator, def.substeps).MassIndexOfId(o.traceMass) < 0)
+      throw std::runtime_error("--trace-mass: no mass has creation number " +
+                               std::to_string(o.traceMass) + " in " + def.file);
     // One row a tick: the traced mass's position and speed on every axis (fig. 5.4, bottom).
     trace = std::make_unique<OutputFile>(o.trace);
     std::fprintf(trace->get(), "tick,seconds");
@@ -89,6 +96,7 @@ int Render(const RenderOptions& o) {
   format.sample = o.floatWav ? render::WavSampleFormat::kFloat32 : render::WavSampleFormat::kPcm24;
   render::WriteWav(o.out, format, result.interleaved);
   if (trace) trace->Commit();
+  if (video) video->Keep();
   if (video)
     std::fprintf(stderr, "msdsynth: render: %d frames at %g fps in %s\n", video->FramesWritten(),
                  o.fps, o.video.c_str());
@@ -106,15 +114,15 @@ Runner AddRenderCommand(CLI::App& app) {
   sub->add_option("--midi", o->midi, "Standard MIDI file (default: the preset's demo)")
       ->check(CLI::ExistingFile);
   sub->add_option("--seconds", o->seconds, "Length (default: the preset's)")
-      ->check(CLI::Range(0.001, 3600.0));
-  sub->add_option("--rate", o->rate, "Sample rate in Hz")->check(CLI::Range(22050.0, 192000.0));
-  sub->add_option("--block", o->block, "Callback block size in frames")->check(CLI::Range(1, 8192));
+      ->check(Finite(0.001, 3600.0));
+  sub->add_option("--rate", o->rate, "Sample rate in Hz")->check(Finite(22050.0, 192000.0));
+  sub->add_option("--block", o->block, "Callback block size in frames")->check(Finite(1, 8192));
   sub->add_option("--trace", o->trace, "Write a CSV of one mass per tick (with --trace-mass)");
   sub->add_option("--trace-mass", o->traceMass, "Creation number of the traced mass");
   sub->add_flag("--float", o->floatWav, "Write 32-bit float WAV (default 24-bit PCM)");
   sub->add_option("-o,--output", o->out, "Output WAV")->required();
   sub->add_option("--video", o->video, "Also write the model's animation here as PNG frames");
-  sub->add_option("--fps", o->fps, "Frames per second of --video")->check(CLI::Range(1.0, 240.0));
+  sub->add_option("--fps", o->fps, "Frames per second of --video")->check(Finite(1.0, 240.0));
   return [o] {
     if (!o->trace.empty() && o->traceMass < 0)
       throw std::runtime_error("render: --trace needs --trace-mass ID");

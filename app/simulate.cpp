@@ -125,16 +125,16 @@ Runner AddSimulateCommand(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* sub = app.add_subcommand("simulate", "Run a scene or msd script and write CSV");
   sub->add_option("scene", o->scene, "Scene file or msd script")->required();
-  sub->add_option("--ticks", o->ticks, "Number of steps")
+  sub->add_option("--ticks", o->ticks, "Number of steps (at most 1e10)")
       ->required()
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--every", o->every, "Emit every K ticks")->check(CLI::PositiveNumber);
+      ->check(Finite(0, 1e10));
+  sub->add_option("--every", o->every, "Emit every K ticks")->check(Finite(1, 1e10));
   sub->add_option("--what", o->what, "pos, speed or force")
       ->check(CLI::IsMember({"pos", "speed", "force"}));
   std::vector<std::string> names;
   for (const auto& [name, kind] : kIntegratorNames) names.emplace_back(name);
   sub->add_option("--integrator", o->integrator, "Integration scheme")->check(CLI::IsMember(names));
-  sub->add_option("--substeps", o->substeps, "Substeps per tick")->check(CLI::Range(1, 1024));
+  sub->add_option("--substeps", o->substeps, "Substeps per tick")->check(Finite(1, 1024));
   sub->add_option("--precision", o->precision, "float or double")
       ->check(CLI::IsMember({"float", "double"}));
   sub->add_option("-o,--output", o->out, "Output CSV (default: standard output)");
@@ -145,6 +145,7 @@ Runner AddSimulateCommand(CLI::App& app) {
     // its gestures and MIDI belong to render and play).
     const bool isScene = std::filesystem::path(o->scene).extension() == ".toml";
     const SceneDef scene = isScene ? LoadSceneFile(o->scene) : SceneFromMsdScript(o->scene);
+    RegisterSceneInputs(scene);
     const bool useFloat = o->precision.empty() ? !scene.doublePrecision : o->precision == "float";
     return useFloat ? Simulate<float>(*o, scene) : Simulate<double>(*o, scene);
   };

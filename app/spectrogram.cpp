@@ -1,8 +1,13 @@
 // `msdsynth spectrogram IN.wav -o OUT.png [--csv OUT.csv]`: an STFT with a periodic Hann
 // window (default N = 2048, hop 512), in dB, drawn with labelled axes.
+#include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "app/commands.h"
+#include "fileformats/atomic_file.h"
 #include "fileformats/spectrogram.h"
 #include "fileformats/spectrogram_csv.h"
 #include "fileformats/spectrogram_png.h"
@@ -25,15 +30,20 @@ Runner AddSpectrogramCommand(CLI::App& app) {
   sub->add_option("input", o->in, "Input sound file")->required()->check(CLI::ExistingFile);
   sub->add_option("-o,--output", o->png, "Output PNG")->required();
   sub->add_option("--csv", o->csv, "Also write the spectrogram as CSV (time_s,freq_hz,db)");
-  sub->add_option("--fft", o->fft, "Window length N (samples)")->check(CLI::Range(64, 65536));
-  sub->add_option("--hop", o->hop, "Hop (samples)")->check(CLI::Range(1, 65536));
+  sub->add_option("--fft", o->fft, "Window length N (samples)")->check(Finite(64, 65536));
+  sub->add_option("--hop", o->hop, "Hop (samples)")->check(Finite(1, 65536));
   sub->add_flag("--log-freq", o->logFreq, "Logarithmic frequency axis");
   sub->add_option("--range-db", o->rangeDb, "Colour range below the peak (dB)")
-      ->check(CLI::Range(10.0, 200.0));
+      ->check(Finite(10.0, 200.0));
   sub->add_option("--max-hz", o->maxHz, "Top of the frequency axis (default Nyquist)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--min-hz", o->minHz, "Bottom of a log axis")->check(CLI::PositiveNumber);
+      ->check(Finite(0, 1e7));
+  sub->add_option("--min-hz", o->minHz, "Bottom of a log axis")->check(Finite(1e-3, 1e7));
   return [o] {
+    if (o->hop < o->fft / 64)
+      throw std::runtime_error("--hop: " + std::to_string(o->hop) + " is below N/64 = " +
+                               std::to_string(o->fft / 64) + " for --fft " +
+                               std::to_string(o->fft));
+    render::RegisterInput(o->in);
     const render::WavData wav = render::ReadWav(o->in);
     render::SpectrogramOptions so;
     so.fftSize = o->fft;
@@ -50,7 +60,9 @@ Runner AddSpectrogramCommand(CLI::App& app) {
     try {
       render::WriteSpectrogramPng(o->png, s, po);
     } catch (...) {
-      if (!o->csv.empty()) std::remove(o->csv.c_str());
+      // Only a file this command made: never a device such as /dev/null.
+      if (!o->csv.empty() && std::filesystem::is_regular_file(o->csv))
+        std::remove(o->csv.c_str());
       throw;
     }
     return 0;

@@ -21,6 +21,21 @@ endif()
 if(MSD_NATIVE)
   add_compile_options(-march=native)
 endif()
+# Sanitizer builds (scripts/sanitize.sh): e.g. -DMSD_SANITIZE=address,undefined or =thread.
+set(MSD_SANITIZE "" CACHE STRING "Build everything with -fsanitize=MSD_SANITIZE")
+if(MSD_SANITIZE)
+  add_compile_options(-fsanitize=${MSD_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${MSD_SANITIZE})
+endif()
+# The libFuzzer harnesses of tests/fuzz (clang only: CXX=clang++-14). The default build stays
+# g++ and replays the harnesses' corpora as ctest tests.
+option(MSD_FUZZ "Build the libFuzzer harnesses fuzz_* (needs clang)" OFF)
+if(MSD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -192,7 +192,7 @@ Runner AddCheckCommand(CLI::App& app) {
   sub->add_flag("--update-all", o->updateAll, "Rewrite every golden");
   sub->add_option("--junit", o->junit, "Write a JUnit XML report here");
   sub->add_option("--diff-dir", o->diffDir, "Write each failing case's STEM.diff.png here");
-  sub->add_option("--jobs", o->jobs, "Cases rendered at once")->check(Finite(1, 256));
+  sub->add_option("--jobs", o->jobs, "Cases rendered at once")->transform(Finite(1, 256));
   return [o] {
     try {
       return Check(*o);

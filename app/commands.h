@@ -12,7 +12,8 @@ namespace msd::app {
 
 // A number in [lo, hi] written in decimal. Refuses NaN, infinities (CLI::Range lets NaN through),
 // hexadecimal, and anything out of range, before CLI11 converts it; strips the leading zeros of
-// an integer part, which CLI11 would read as octal ("010" is ten). CLI11 names the flag.
+// an integer part, which CLI11 would read as octal ("010" is ten): add it with ->transform(),
+// which may change the text (->check() may not). CLI11 names the flag.
 inline CLI::Validator Finite(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) -> std::string {

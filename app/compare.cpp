@@ -49,20 +49,20 @@ int Compare(const CompareCommandOptions& o) {
 void AddCompareOptions(CLI::App& sub, render::SoundCompareOptions& o) {
   sub.add_option("--tolerance-db", o.tolerance.meanAbsDb,
                  "Tolerance of the mean |dB difference| over the active cells")
-      ->check(Finite(0, 1e6))
+      ->transform(Finite(0, 1e6))
       ->capture_default_str();
   sub.add_option("--frame-tolerance-db", o.tolerance.worstFrameLsd,
                  "Tolerance of the worst frame's log-spectral distance (dB)")
-      ->check(Finite(0, 1e6))
+      ->transform(Finite(0, 1e6))
       ->capture_default_str();
   sub.add_option("--fft", o.fftSize, "STFT window length N (samples, even)")
-      ->check(Finite(64, 65536))
+      ->transform(Finite(64, 65536))
       ->capture_default_str();
   sub.add_option("--hop", o.hop, "STFT hop (samples, even)")
-      ->check(Finite(2, 65536))
+      ->transform(Finite(2, 65536))
       ->capture_default_str();
   sub.add_option("--max-hz", o.maxHz, "Compare the bins up to here (default: Nyquist)")
-      ->check(Finite(0, 1e7));
+      ->transform(Finite(0, 1e7));
 }
 
 }  // namespace

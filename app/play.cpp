@@ -68,12 +68,12 @@ Runner AddPlayCommand(CLI::App& app) {
                   "MIDI inputs to connect: all, none (only msdsynth's own port) or part of a name");
   cmd->add_option("--midi-api", o->live.midiApi, "alsa or jack (default: jack on JACK, else alsa)")
       ->check(CLI::IsMember({"jack", "alsa"}));
-  cmd->add_option("--buffer", o->live.buffer, "Buffer size in frames")->check(Finite(16, 8192));
+  cmd->add_option("--buffer", o->live.buffer, "Buffer size in frames")->transform(Finite(16, 8192));
   cmd->add_option("--rate", o->live.rate, "Sample rate (default: the device's)")
-      ->check(Finite(22050, 192000));
+      ->transform(Finite(22050, 192000));
   cmd->add_option("--record", o->live.record, "Also record the output to this WAV file");
   cmd->add_option("--seconds", o->live.seconds, "Stop after this many seconds of audio")
-      ->check(Finite(1e-3, 1e7));
+      ->transform(Finite(1e-3, 1e7));
   cmd->add_option("--client-name", o->live.clientName, "JACK client / ALSA client name");
   cmd->add_option("--tick", o->live.tick, "external: tick the model on `bang` only (msd's clock)")
       ->check(CLI::IsMember({"external"}));

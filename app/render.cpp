@@ -114,15 +114,15 @@ Runner AddRenderCommand(CLI::App& app) {
   sub->add_option("--midi", o->midi, "Standard MIDI file (default: the preset's demo)")
       ->check(CLI::ExistingFile);
   sub->add_option("--seconds", o->seconds, "Length (default: the preset's)")
-      ->check(Finite(0.001, 3600.0));
-  sub->add_option("--rate", o->rate, "Sample rate in Hz")->check(Finite(22050.0, 192000.0));
-  sub->add_option("--block", o->block, "Callback block size in frames")->check(Finite(1, 8192));
+      ->transform(Finite(0.001, 3600.0));
+  sub->add_option("--rate", o->rate, "Sample rate in Hz")->transform(Finite(22050.0, 192000.0));
+  sub->add_option("--block", o->block, "Callback block size in frames")->transform(Finite(1, 8192));
   sub->add_option("--trace", o->trace, "Write a CSV of one mass per tick (with --trace-mass)");
   sub->add_option("--trace-mass", o->traceMass, "Creation number of the traced mass");
   sub->add_flag("--float", o->floatWav, "Write 32-bit float WAV (default 24-bit PCM)");
   sub->add_option("-o,--output", o->out, "Output WAV")->required();
   sub->add_option("--video", o->video, "Also write the model's animation here as PNG frames");
-  sub->add_option("--fps", o->fps, "Frames per second of --video")->check(Finite(1.0, 240.0));
+  sub->add_option("--fps", o->fps, "Frames per second of --video")->transform(Finite(1.0, 240.0));
   return [o] {
     if (!o->trace.empty() && o->traceMass < 0)
       throw std::runtime_error("render: --trace needs --trace-mass ID");

@@ -127,14 +127,14 @@ Runner AddSimulateCommand(CLI::App& app) {
   sub->add_option("scene", o->scene, "Scene file or msd script")->required();
   sub->add_option("--ticks", o->ticks, "Number of steps (at most 1e10)")
       ->required()
-      ->check(Finite(0, 1e10));
-  sub->add_option("--every", o->every, "Emit every K ticks")->check(Finite(1, 1e10));
+      ->transform(Finite(0, 1e10));
+  sub->add_option("--every", o->every, "Emit every K ticks")->transform(Finite(1, 1e10));
   sub->add_option("--what", o->what, "pos, speed or force")
       ->check(CLI::IsMember({"pos", "speed", "force"}));
   std::vector<std::string> names;
   for (const auto& [name, kind] : kIntegratorNames) names.emplace_back(name);
   sub->add_option("--integrator", o->integrator, "Integration scheme")->check(CLI::IsMember(names));
-  sub->add_option("--substeps", o->substeps, "Substeps per tick")->check(Finite(1, 1024));
+  sub->add_option("--substeps", o->substeps, "Substeps per tick")->transform(Finite(1, 1024));
   sub->add_option("--precision", o->precision, "float or double")
       ->check(CLI::IsMember({"float", "double"}));
   sub->add_option("-o,--output", o->out, "Output CSV (default: standard output)");

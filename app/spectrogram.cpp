@@ -30,14 +30,14 @@ Runner AddSpectrogramCommand(CLI::App& app) {
   sub->add_option("input", o->in, "Input sound file")->required()->check(CLI::ExistingFile);
   sub->add_option("-o,--output", o->png, "Output PNG")->required();
   sub->add_option("--csv", o->csv, "Also write the spectrogram as CSV (time_s,freq_hz,db)");
-  sub->add_option("--fft", o->fft, "Window length N (samples)")->check(Finite(64, 65536));
-  sub->add_option("--hop", o->hop, "Hop (samples)")->check(Finite(1, 65536));
+  sub->add_option("--fft", o->fft, "Window length N (samples)")->transform(Finite(64, 65536));
+  sub->add_option("--hop", o->hop, "Hop (samples)")->transform(Finite(1, 65536));
   sub->add_flag("--log-freq", o->logFreq, "Logarithmic frequency axis");
   sub->add_option("--range-db", o->rangeDb, "Colour range below the peak (dB)")
-      ->check(Finite(10.0, 200.0));
+      ->transform(Finite(10.0, 200.0));
   sub->add_option("--max-hz", o->maxHz, "Top of the frequency axis (default Nyquist)")
-      ->check(Finite(0, 1e7));
-  sub->add_option("--min-hz", o->minHz, "Bottom of a log axis")->check(Finite(1e-3, 1e7));
+      ->transform(Finite(0, 1e7));
+  sub->add_option("--min-hz", o->minHz, "Bottom of a log axis")->transform(Finite(1e-3, 1e7));
   return [o] {
     if (o->hop < o->fft / 64)
       throw std::runtime_error("--hop: " + std::to_string(o->hop) + " is below N/64 = " +

@@ -19,8 +19,9 @@ void EraseAt(V& v, size_t at, size_t count = 1) {
   v.erase(v.begin() + static_cast<std::ptrdiff_t>(at),
           v.begin() + static_cast<std::ptrdiff_t>(at + count));
 }
-// The unit vector of v (n values) into u; false for a zero or non-finite vector. When the plain
-// sum of squares overflows or underflows (1e200 1e200), v is scaled by its largest value first.
+// The unit vector of v (n values) into u; false for a zero (or underflowing) or non-finite
+// vector. When the plain sum of squares overflows (1e200 1e200), v is scaled by its largest
+// value first.
 template <typename S>
 bool UnitVector(const double* v, int n, S* u) noexcept {
   double norm = 0;
@@ -30,6 +31,7 @@ bool UnitVector(const double* v, int n, S* u) noexcept {
     for (int a = 0; a < n; ++a) u[a] = static_cast<S>(v[a] / norm);
     return true;
   }
+  if (!(norm > 0)) return false;  // zero, NaN, or so small that its square underflows
   double big = 0;
   for (int a = 0; a < n; ++a) big = std::max(big, std::fabs(v[a]));
   if (!std::isfinite(big) || !(big > 0)) return false;

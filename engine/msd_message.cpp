@@ -200,13 +200,14 @@ void ParseGet(const Args& a, MsdMessage& m) {
 }  // namespace
 
 bool IsUsableDirection(const double* v, int n) {
-  // Finite and not zero (a large vector such as 1e200 1e200 is scaled when it is normalised).
-  bool nonZero = false;
+  // Finite values whose sum of squares is not zero; it may overflow (1e200 1e200): the model
+  // scales such a vector when it normalises it.
+  double norm = 0;
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(v[i])) return false;
-    nonZero |= v[i] != 0;
+    norm += v[i] * v[i];
   }
-  return nonZero;
+  return norm > 0;
 }
 
 bool CreatesElements(MsdVerb v) {

@@ -136,6 +136,7 @@ void RenderVideo(const std::string& dir, double seconds) {
   ro.tickObserver = video.Observer({});
   render::RenderOffline(LoadScene("additive"), ro);
   EXPECT_EQ(video.FramesWritten(), VideoWriter::FrameCount(seconds, 25));
+  video.Keep();  // the render succeeded: the frames stay
 }
 
 TEST(Video, OneFrameEvery25thOfASecondInSyncAndDeterministic) {

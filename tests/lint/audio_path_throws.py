@@ -32,6 +32,7 @@ CONTROL_PATH = {
     ("instruments/scene_loader.cpp", "ReadSceneAndModel"),
     ("instruments/scene_loader.cpp", "ReadScript"),
     ("instruments/scene_loader.cpp", "LoadSceneFile"),
+    ("instruments/scene_loader.cpp", "LoadSceneText"),
     ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),
     ("instruments/edit_mailbox.cpp", "EditMailbox::Prepare"),
     ("instruments/toml_fields.cpp", "TomlFields::Fail"),

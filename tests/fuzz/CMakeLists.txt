@@ -1,0 +1,23 @@
+# Fuzz harnesses (issue 11, tests/fuzz/README.md). Each harness is one LLVMFuzzerTestOneInput.
+# In every build its corpus (corpus/NAME/) replays as an ordinary ctest test through
+# replay_main.cpp; with -DMSD_FUZZ=ON (clang) each also links as a libFuzzer binary fuzz_NAME.
+set(_harnesses msd_script scene_toml midi_file sound_file terminal_command live_edits)
+foreach(h ${_harnesses})
+  foreach(kind replay fuzz)
+    if(kind STREQUAL "fuzz" AND NOT MSD_FUZZ)
+      continue()
+    endif()
+    set(t ${kind}_${h})
+    if(kind STREQUAL "replay")
+      add_executable(${t} fuzz_${h}.cpp replay_main.cpp)
+    else()
+      add_executable(${t} fuzz_${h}.cpp)
+      target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+    endif()
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_compile_definitions(${t} PRIVATE MSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(${t} PRIVATE msd_host msd_instruments msd_fileformats msd_synth_io)
+  endforeach()
+  add_test(NAME fuzz_corpus_${h}
+           COMMAND replay_${h} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h})
+endforeach()

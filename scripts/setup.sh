@@ -12,4 +12,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev \
   jackd2 libjack-jackd2-dev sox \
   libsdl2-dev libimgui-dev libgl-dev xvfb xdotool \
-  python3-matplotlib
+  python3-matplotlib \
+  clang-14

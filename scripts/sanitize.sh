@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The sanitizer step of CI (issue 11), after scripts/test.sh:
+#  1. the unit and integration tests under ASan+UBSan (-fno-sanitize-recover), in build-asan/;
+#     the allocation-counting tests stay out (host_rt_safety interposes malloc as ASan does;
+#     test_synth's NoAlloc tests count operator new), and so do the tests that need a sound
+#     server or a display (e2e_*, gui_*), which scripts/test.sh runs;
+#  2. the queue, triple-buffer, snapshot-feed and host tests under TSan, in build-tsan/.
+# The fuzz corpora replay in step 1 (fuzz_corpus_*), so a fuzz regression is caught here too.
+# Usage: scripts/sanitize.sh [asan|tsan]   (both by default). Soak tests are never run here.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="$(nproc)"
+which="${1:-all}"
+start=$(date +%s)
+
+if [ "$which" = all ] || [ "$which" = asan ]; then
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSD_SANITIZE=address,undefined \
+    -DMSD_BENCH=OFF >/dev/null
+  cmake --build build-asan -j"$jobs" --target test_engine test_render test_synth \
+    test_instruments test_extremes host_tests test_cli msdsynth replay_msd_script \
+    replay_scene_toml replay_midi_file replay_sound_file replay_terminal_command replay_live_edits
+  ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1" \
+  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE soak \
+    -E '^(host_rt_safety|e2e_|gui_|lint_)|NoAlloc|RtSafety'
+  echo "sanitize: ASan+UBSan passed after $(( $(date +%s) - start )) s"
+fi
+
+if [ "$which" = all ] || [ "$which" = tsan ]; then
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSD_SANITIZE=thread \
+    -DMSD_BENCH=OFF >/dev/null
+  cmake --build build-tsan -j"$jobs" --target host_tests
+  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
+    ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
+    -R '^(SpscQueue|TripleBuffer|SnapshotFeed|Recorder|TerminalCommand|AudioEngine|RtProbe)'
+  echo "sanitize: TSan passed after $(( $(date +%s) - start )) s"
+fi

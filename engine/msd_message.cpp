@@ -45,9 +45,9 @@ class Args {
   double Number(size_t i, const std::string& field, bool limit = false) const {
     double v = args_[i].number;
     if (!args_[i].isNumber && !ParseDouble(args_[i].text, v))
-      Fail(field, "'" + Text(i) + "' is not a number");
+      Fail(field, "\'" + EchoToken(Text(i)) + "' is not a number");
     if (std::isnan(v) || (!limit && !std::isfinite(v)))
-      Fail(field, "'" + Text(i) + "' is not finite");
+      Fail(field, "\'" + EchoToken(Text(i)) + "' is not finite");
     return v;
   }
   MsdRef Ref(size_t i, const std::string& field) const {
@@ -57,7 +57,7 @@ class Args {
     if (args_[i].isNumber) {
       const double v = args_[i].number;
       whole = std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15;
-      if (!whole) Fail(field, "'" + Text(i) + "' is not a creation number or a name");
+      if (!whole) Fail(field, "\'" + EchoToken(Text(i)) + "' is not a creation number or a name");
       id = static_cast<long long>(v);
     } else {
       whole = ParseInt(args_[i].text, id);
@@ -75,7 +75,7 @@ class Args {
   int Dim(size_t i, int dims) const {
     const double v = Number(i, "DIM");
     if (v != std::floor(v) || v < 1 || v > dims)
-      Fail("DIM", "'" + Text(i) + "' is not a dimension from 1 to " + std::to_string(dims));
+      Fail("DIM", "\'" + EchoToken(Text(i)) + "' is not a dimension from 1 to " + std::to_string(dims));
     return static_cast<int>(v) - 1;
   }
   // "X", "Y", "Z" of a verb's name, checked against the space.
@@ -127,7 +127,7 @@ void ParseMass(const Args& a, int dims, MsdMessage& m) {
   else if (kind == "fixed" || kind == "0")
     m.mobile = false;
   else
-    Fail("mobile", "'" + kind + "' is not mobile, fixed, 1 or 0");
+    Fail("mobile", "\'" + EchoToken(kind) + "' is not mobile, fixed, 1 or 0");
   m.value = a.Number(2, "M");
   if (!(m.value > 0)) Fail("M", "mass must be > 0, got " + a.Text(2));
   m.vectorSize = dims;
@@ -145,7 +145,7 @@ void ParseSetLinkKind(const Args& a, int dims, MsdMessage& m) {
   else if (kind == "normal")
     m.kind = LinkKind::kNormal;
   else
-    Fail("kind", "'" + kind + "' is not plain, tangential or normal");
+    Fail("kind", "\'" + EchoToken(kind) + "' is not plain, tangential or normal");
   const size_t values = m.kind == LinkKind::kPlain ? 0 : static_cast<size_t>(dims);
   if (a.Count() != 2 + values)
     Fail("setLinkKind", kind + " takes " + std::to_string(values) + " vector values (dims " +
@@ -160,7 +160,7 @@ void ParseGrab(const Args& a, int dims, MsdMessage& m) {
   m.vectorSize = dims;
   for (int i = 0; i < dims; ++i) m.vector[i] = a.Number(i, "x" + std::to_string(i + 1));
   const std::string grab = a.Text(dims);
-  if (grab != "0" && grab != "1") Fail("grab", "'" + grab + "' is not 1 or 0");
+  if (grab != "0" && grab != "1") Fail("grab", "\'" + EchoToken(grab) + "' is not 1 or 0");
   m.mobile = grab == "1";
 }
 
@@ -179,7 +179,7 @@ void ParseGet(const Args& a, MsdMessage& m) {
   else if (sel == "linksLengths")
     m.selector = MsdSelector::kLinksLengths;
   else
-    Fail("SELECTOR", "'" + a.Text(0) +
+    Fail("SELECTOR", "\'" + EchoToken(a.Text(0)) +
                          "' is not massesPos, massesSpeeds, massesForces or linksLengths "
                          "(or their L forms)");
   const std::string field = m.selector == MsdSelector::kLinksLengths ? "l" : "m";
@@ -188,7 +188,7 @@ void ParseGet(const Args& a, MsdMessage& m) {
     return;  // every element
   }
   m.target = a.Ref(1, field);
-  if (byName && m.target.id >= 0) Fail(field, "'" + a.Text(1) + "' is not a name");
+  if (byName && m.target.id >= 0) Fail(field, "\'" + EchoToken(a.Text(1)) + "' is not a name");
   if (a.Count() == 3) {
     const MsdRef last = a.Ref(2, field);
     if (m.target.id < 0 || last.id < m.target.id)
@@ -198,6 +198,14 @@ void ParseGet(const Args& a, MsdMessage& m) {
 }
 
 }  // namespace
+
+std::string EchoToken(std::string_view token) {
+  constexpr std::size_t kMax = 80;
+  if (token.size() <= kMax) return std::string(token);
+  std::size_t cut = kMax;
+  while (cut > 0 && (static_cast<unsigned char>(token[cut]) & 0xC0) == 0x80) --cut;  // UTF-8
+  return std::string(token.substr(0, cut)) + "\u2026";
+}
 
 bool IsUsableDirection(const double* v, int n) {
   // Finite values whose sum of squares is not zero; it may overflow (1e200 1e200): the model
@@ -284,7 +292,7 @@ MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, 
     const char letter = verb.back();
     if ((stem != "force" && stem != "pos" && stem != "speed") ||
         (letter != 'X' && letter != 'Y' && letter != 'Z' && letter != 'N'))
-      Fail(std::string(verb), "unknown message");
+      Fail(EchoToken(verb), "unknown message");
     m.verb = stem == "force" ? MsdVerb::kForce
              : stem == "pos" ? MsdVerb::kPosition
                              : MsdVerb::kSpeed;
@@ -313,7 +321,7 @@ MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, 
     m.verb = MsdVerb::kGet;
     ParseGet(a, m);
   } else {
-    Fail(std::string(verb), "unknown message");
+    Fail(EchoToken(verb), "unknown message");
   }
   return m;
 }

@@ -101,6 +101,10 @@ void SplitWords(std::string_view text, std::vector<std::string_view>& out);
 bool IsStructural(MsdVerb verb);
 bool CreatesElements(MsdVerb verb);
 
+// A token as echoed in an error line: its first 80 characters, then "…" when it was longer
+// (a 10 MB token is not repeated whole).
+std::string EchoToken(std::string_view token);
+
 // A vector of `n` values that is finite and not zero: an oriented link's direction.
 bool IsUsableDirection(const double* v, int n);
 

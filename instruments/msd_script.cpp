@@ -59,7 +59,7 @@ MsdScript ParseMsdScript(const std::string& text, const std::string& file) {
       const bool isFirst = script.dims == 0;
       if (isFirst != (verb == "dims"))
         Fail(file, line,
-             std::string(verb) + ": " +
+             EchoToken(verb) + ": " +
                  (isFirst ? "the first message must be 'dims N'"
                           : "'dims' may only be the first message"));
       if (verb == "dims") {

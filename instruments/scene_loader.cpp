@@ -77,7 +77,7 @@ int Axis(const TomlFields& f, const std::string& key, int dims, int fallback) {
     if (s == "x" && dims >= 1) return 0;
     if (s == "y" && dims >= 2) return 1;
     if (s == "z" && dims >= 3) return 2;
-    f.Fail(key, "'" + s + "' is not an axis of this " + std::to_string(dims) + "-D space");
+    f.Fail(key, "\'" + EchoToken(s) + "\' is not an axis of this " + std::to_string(dims) + "-D space");
   }
   // Axes count from 1, as msd's DIM does.
   return static_cast<int>(f.Integer(key, 1, 1, dims)) - 1;
@@ -223,7 +223,7 @@ class Loader {
     // "external": the model ticks on `bang` only (msd's clock, §4.5.2).
     if (f.Has("tick_rate") && f.Node("tick_rate")->is_string()) {
       if (f.String("tick_rate") != "external")
-        f.Fail("tick_rate", "'" + f.String("tick_rate") + "' is not a number of Hz or \"external\"");
+        f.Fail("tick_rate", "\'" + EchoToken(f.String("tick_rate")) + "\' is not a number of Hz or \"external\"");
       def_.externalClock = true;
     } else {
       def_.tickRate = f.Number("tick_rate", 200.0, 1.0, 192000.0);
@@ -235,12 +235,12 @@ class Loader {
     const std::string integ = f.String("integrator", "msd");
     const auto kind = ParseIntegrator(integ);
     if (!kind)
-      f.Fail("integrator", "'" + integ + "' is not msd, centred, symplectic-euler, verlet or rk4");
+      f.Fail("integrator", "\'" + EchoToken(integ) + "\' is not msd, centred, symplectic-euler, verlet or rk4");
     def_.integrator = *kind;
     def_.substeps = static_cast<int>(f.Integer("substeps", 1, 1, 1024));
     const std::string precision = f.String("precision", "double");
     if (precision != "double" && precision != "float")
-      f.Fail("precision", "'" + precision + "' is not float or double");
+      f.Fail("precision", "\'" + EchoToken(precision) + "\' is not float or double");
     def_.doublePrecision = precision == "double";
     scriptPath_ = Relative(file_, f.String("script", ""));
     scriptLine_ = f.Line("script");
@@ -295,7 +295,7 @@ class Loader {
     else if (type == "grid")
       g.type = GeneratorDef::Type::kGrid;
     else
-      f.Fail("type", "'" + type + "' is not chain or grid");
+      f.Fail("type", "\'" + EchoToken(type) + "\' is not chain or grid");
     g.name = f.String("name", "");
     g.count = static_cast<int>(f.Integer("count", 10, 1, 10'000'000));
     g.rows = static_cast<int>(f.Integer("rows", 5, 1, 100000));
@@ -304,7 +304,7 @@ class Loader {
     if (!(g.mass > 0)) f.Fail("mass", "must be > 0");
     const std::string layout = f.String("layout", "line");
     if (layout != "line" && layout != "random")
-      f.Fail("layout", "'" + layout + "' is not line or random");
+      f.Fail("layout", "\'" + EchoToken(layout) + "\' is not line or random");
     g.random = layout == "random";
     g.boxMin = Vector(f, "box_min", def_.dims);
     g.boxMax =
@@ -355,7 +355,7 @@ class Loader {
     else if (kind == "table")
       def.kind = LinkKind::kTable;
     else
-      f.Fail("kind", "'" + kind + "' is not plain, tangential, normal or table");
+      f.Fail("kind", "\'" + EchoToken(kind) + "\' is not plain, tangential, normal or table");
     const bool perAxis = f.Bool("per_axis", false);
     if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
       f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");
@@ -458,7 +458,7 @@ class Loader {
     } else if (type == "granular") {
       v.kind = VoiceKind::kGranular;
       v.source = Relative(file_, f.String("source"));
-      if (!fs::exists(v.source)) f.Fail("source", "'" + v.source + "': no such sound file");
+      if (!fs::exists(v.source)) f.Fail("source", "\'" + EchoToken(v.source) + "\': no such sound file");
       v.heads = static_cast<int>(f.Integer("heads", 8, 1, 64));
       v.grainSeconds = static_cast<float>(f.Number("grain_ms", 80, 1, 2000) / 1000.0);
       v.density = static_cast<float>(f.Number("density", 40, 0.1, 2000));
@@ -476,7 +476,7 @@ class Loader {
       v.release = static_cast<float>(f.Number("release", 0.3, 0, 30));
       v.playsNotes = f.Bool("notes", true);
     } else {
-      f.Fail("type", "'" + type + "' is not additive, granular, scale or sine");
+      f.Fail("type", "\'" + EchoToken(type) + "\' is not additive, granular, scale or sine");
     }
     def_.voices.push_back(std::move(v));
   }
@@ -518,11 +518,11 @@ class Loader {
     m.line = f.Line();
     const std::string from = f.String("from");
     auto s = kSources.find(from);
-    if (s == kSources.end()) f.Fail("from", "'" + from + "' is not a model attribute");
+    if (s == kSources.end()) f.Fail("from", "\'" + EchoToken(from) + "\' is not a model attribute");
     m.source = s->second;
     const std::string to = f.String("to");
     auto t = kTargets.find(to);
-    if (t == kTargets.end()) f.Fail("to", "'" + to + "' is not a voice parameter");
+    if (t == kTargets.end()) f.Fail("to", "\'" + EchoToken(to) + "\' is not a voice parameter");
     m.target = t->second;
     m.voice = VoiceIndex(f, "voice");
     const VoiceDef& v = def_.voices[m.voice];
@@ -533,7 +533,7 @@ class Loader {
     if ((wantsAdditive && v.kind != VoiceKind::kAdditive) ||
         (wantsGranular && v.kind != VoiceKind::kGranular) ||
         (m.target == TargetKind::kScaleAmplitude && v.kind != VoiceKind::kScale))
-      f.Fail("to", "'" + to + "' is not a parameter of voice '" + v.name + "'");
+      f.Fail("to", "\'" + EchoToken(to) + "\' is not a parameter of voice '" + v.name + "'");
     // axis may be an array too (1-based numbers), paired like index.
     std::vector<int> axes;
     if (!f.Has("axis") || !f.Node("axis")->is_array()) {
@@ -613,7 +613,7 @@ class Loader {
       else if (which == "aftertouch")
         b.cc = kAftertouchCc;
       else
-        f.Fail("cc", "'" + which + "' is not a CC number, \"bend\" or \"aftertouch\"");
+        f.Fail("cc", "\'" + EchoToken(which) + "\' is not a CC number, \"bend\" or \"aftertouch\"");
     } else {
       b.cc = static_cast<int>(f.Integer("cc", 1, 0, 127));
     }
@@ -627,7 +627,7 @@ class Loader {
     else if (p == "tonic")
       b.param = CcParam::kTonic;
     else
-      f.Fail("param", "'" + p + "' is not K, D, L0 or tonic");
+      f.Fail("param", "\'" + EchoToken(p) + "\' is not K, D, L0 or tonic");
     const std::vector<double> out = f.Numbers("out");
     if (out.size() != 2) f.Fail("out", "must be [min, max]");
     b.outMin = out[0], b.outMax = out[1];
@@ -670,7 +670,7 @@ class Loader {
       g.number = static_cast<int>(f.Integer("note", 60, 0, 127));
       g.value = f.Number("velocity", 100, 0, 127);
     } else {
-      f.Fail("type", "'" + type + "' is not grab, force, cc or note");
+      f.Fail("type", "\'" + EchoToken(type) + "\' is not grab, force, cc or note");
     }
     def_.gestures.push_back(std::move(g));
   }

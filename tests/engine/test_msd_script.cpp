@@ -286,5 +286,23 @@ TEST(MsdScript, MissingFileNamesIt) {
   }
 }
 
+// Issue 11: a 10 MB token was echoed whole in the error line; it is cut at 80 characters.
+TEST(MsdScript, LongTokensAreCutInErrorLines) {
+  const std::string big(200000, '9'), verb(200000, 'z');
+  for (const std::string& text :
+       {"dims 1\nmass a mobile 1 " + big + "x\n", "dims 1\nfoo" + verb + "\n"}) {
+    try {
+      ParseMsdScript(text, "bad.msd");
+      ADD_FAILURE() << "accepted";
+    } catch (const ScriptError& e) {
+      const std::string what = e.what();
+      EXPECT_LT(what.size(), 200u) << what.substr(0, 300);
+      EXPECT_NE(what.find("\u2026"), std::string::npos) << what.substr(0, 300);
+    }
+  }
+  EXPECT_EQ(EchoToken(std::string(80, 'a')), std::string(80, 'a'));
+  EXPECT_EQ(EchoToken(std::string(81, 'a')), std::string(80, 'a') + "\u2026");
+}
+
 }  // namespace
 }  // namespace msd::test

@@ -233,10 +233,15 @@ double ScenePlayer::TickRate() const {
 }
 SceneSnapshot ScenePlayer::MakeSnapshot() const {
   SceneSnapshot s;
-  // Room for twice the masses and links at load: an included script may add some.
+  // Room for twice the masses and links at load, and at least the model's own room: an msd
+  // script's masses are not in d.masses (a 100-mass script was drawn as 32).
   const auto& d = impl_->def;
-  s.Reserve(2 * std::max<int>(static_cast<int>(d.masses.size()), 16),
-            2 * std::max<int>(static_cast<int>(d.links.size()), 16), d.dims);
+  const auto& physics = *impl_->physics;
+  s.Reserve(std::max<int>(2 * std::max<int>(static_cast<int>(d.masses.size()), 16),
+                          static_cast<int>(physics.MassCapacity())),
+            std::max<int>(2 * std::max<int>(static_cast<int>(d.links.size()), 16),
+                          static_cast<int>(physics.LinkCapacity())),
+            d.dims);
   Snapshot(s);
   return s;
 }

@@ -4,10 +4,12 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "engine/msd_program.h"
 #include "instruments/scene.h"
+#include "instruments/scene_player.h"
 
 namespace msd {
 namespace {
@@ -78,6 +80,20 @@ TEST(HostileScene, HugeDirectionIsNormalisedNotZeroed) {
   EXPECT_NEAR(m.Direction(0)[0], std::sqrt(0.5), 1e-12);  // was 0: the norm overflowed
   EXPECT_NEAR(m.Direction(0)[1], std::sqrt(0.5), 1e-12);
   EXPECT_TRUE(IsUsableDirection(std::array<double, 2>{1e200, 1e200}.data(), 2));
+}
+
+// `render --video` of a 100-mass script drew 32 masses: the snapshot's room came from the
+// scene file's own masses, and a script's are not among them.
+TEST(HostileScene, SnapshotOfAScriptHoldsEveryMass) {
+  SceneDef def;
+  std::string text = "dims 1\n";
+  for (int i = 0; i < 100; ++i)
+    text += "mass m" + std::to_string(i) + " mobile 1 " + std::to_string(i) + "\n";
+  def.file = "hundred.msd";
+  def.script = ParseMsdScript(text, def.file);
+  def.dims = 1;
+  ScenePlayer player(std::make_shared<const Scene>(std::move(def)), 48000, 64);
+  EXPECT_EQ(player.MakeSnapshot().massCount, 100);
 }
 
 }  // namespace

@@ -58,6 +58,7 @@ struct MassTable {
       for (const toml::node& e : *a) one(e);
     else
       one(*n);
+    if (out.empty()) f.Fail(key, "names no mass");
     return out;
   }
   int ResolveOne(const TomlFields& f, const std::string& key) const {
@@ -72,11 +73,11 @@ int Axis(const TomlFields& f, const std::string& key, int dims, int fallback) {
   const toml::node* n = f.Node(key);
   if (!n) return fallback;
   if (n->is_string()) {
-    const std::string s = n->value<std::string>().value();
+    const std::string s = n->as_string()->get();
     if (s == "x" && dims >= 1) return 0;
     if (s == "y" && dims >= 2) return 1;
     if (s == "z" && dims >= 3) return 2;
-    f.Fail(key, "'" + s + "' is not an axis of this " + std::to_string(dims) + "-D space");
+    f.Fail(key, "\'" + EchoToken(s) + "\' is not an axis of this " + std::to_string(dims) + "-D space");
   }
   // Axes count from 1, as msd's DIM does.
   return static_cast<int>(f.Integer(key, 1, 1, dims)) - 1;
@@ -98,10 +99,13 @@ std::string Relative(const std::string& sceneFile, const std::string& path) {
 
 // Link parameters shared by inline links and generators. Physical units convert here:
 // frequency_hz (and decay_s) for a mass M to ground at the scene's tick rate.
-void ReadLinkParams(const TomlFields& f, LinkDef& def, double mass, double tickRate) {
+void ReadLinkParams(const TomlFields& f, LinkDef& def, double mass, double tickRate,
+                    bool perAxis = false) {
   def.name = f.String("name", def.name);
-  // Arrays (one value per axis) are read by per_axis links.
+  // Arrays (one value per axis) are read by per_axis links, and refused elsewhere.
   auto isArray = [&](const char* key) { return f.Has(key) && f.Node(key)->is_array(); };
+  for (const char* key : {"stiffness", "damping"})
+    if (!perAxis && isArray(key)) f.Fail(key, "a list of values needs per_axis = true");
   if (!isArray("stiffness")) def.stiffness = f.Number("stiffness", def.stiffness);
   if (!isArray("damping")) def.damping = f.Number("damping", def.damping);
   if (f.Has("frequency_hz"))
@@ -219,7 +223,7 @@ class Loader {
     // "external": the model ticks on `bang` only (msd's clock, §4.5.2).
     if (f.Has("tick_rate") && f.Node("tick_rate")->is_string()) {
       if (f.String("tick_rate") != "external")
-        f.Fail("tick_rate", "'" + f.String("tick_rate") + "' is not a number of Hz or \"external\"");
+        f.Fail("tick_rate", "\'" + EchoToken(f.String("tick_rate")) + "\' is not a number of Hz or \"external\"");
       def_.externalClock = true;
     } else {
       def_.tickRate = f.Number("tick_rate", 200.0, 1.0, 192000.0);
@@ -231,12 +235,12 @@ class Loader {
     const std::string integ = f.String("integrator", "msd");
     const auto kind = ParseIntegrator(integ);
     if (!kind)
-      f.Fail("integrator", "'" + integ + "' is not msd, centred, symplectic-euler, verlet or rk4");
+      f.Fail("integrator", "\'" + EchoToken(integ) + "\' is not msd, centred, symplectic-euler, verlet or rk4");
     def_.integrator = *kind;
     def_.substeps = static_cast<int>(f.Integer("substeps", 1, 1, 1024));
     const std::string precision = f.String("precision", "double");
     if (precision != "double" && precision != "float")
-      f.Fail("precision", "'" + precision + "' is not float or double");
+      f.Fail("precision", "\'" + EchoToken(precision) + "\' is not float or double");
     def_.doublePrecision = precision == "double";
     scriptPath_ = Relative(file_, f.String("script", ""));
     scriptLine_ = f.Line("script");
@@ -248,7 +252,22 @@ class Loader {
     }
   }
 
+  // Refuses, naming key, a scene that would pass the limits of engine/defs.h with `masses` more
+  // masses and `links` more links.
+  void CheckRoom(const TomlFields& f, const char* key, long long masses, long long links) const {
+    const long long m = static_cast<long long>(def_.masses.size()) + masses;
+    const long long l = static_cast<long long>(def_.links.size()) + links;
+    if (m > kMaxMasses)
+      f.Fail(key, "makes " + std::to_string(m) + " masses; at most " + std::to_string(kMaxMasses));
+    if (l > kMaxLinks)
+      f.Fail(key, "makes " + std::to_string(l) + " links; at most " + std::to_string(kMaxLinks));
+    if (SceneBytesEstimate(m, l, def_.dims) > kMaxSceneBytes)
+      f.Fail(key, "needs more than 1 GiB for " + std::to_string(m) + " masses and " +
+                      std::to_string(l) + " links in " + std::to_string(def_.dims) + "-D");
+  }
+
   int AddMass(const TomlFields& f, const char* key, MassDef m) {
+    CheckRoom(f, key, 1, 0);
     masses_.Add(f, key, m);
     def_.masses.push_back(std::move(m));
     return static_cast<int>(def_.masses.size()) - 1;
@@ -276,7 +295,7 @@ class Loader {
     else if (type == "grid")
       g.type = GeneratorDef::Type::kGrid;
     else
-      f.Fail("type", "'" + type + "' is not chain or grid");
+      f.Fail("type", "\'" + EchoToken(type) + "\' is not chain or grid");
     g.name = f.String("name", "");
     g.count = static_cast<int>(f.Integer("count", 10, 1, 10'000'000));
     g.rows = static_cast<int>(f.Integer("rows", 5, 1, 100000));
@@ -285,7 +304,7 @@ class Loader {
     if (!(g.mass > 0)) f.Fail("mass", "must be > 0");
     const std::string layout = f.String("layout", "line");
     if (layout != "line" && layout != "random")
-      f.Fail("layout", "'" + layout + "' is not line or random");
+      f.Fail("layout", "\'" + EchoToken(layout) + "\' is not line or random");
     g.random = layout == "random";
     g.boxMin = Vector(f, "box_min", def_.dims);
     g.boxMax =
@@ -308,6 +327,13 @@ class Loader {
       g.hasLinks = true;
       ReadLinkParams(lf, g.link, g.mass, def_.tickRate);
     }
+    // Each factor is bounded above; their product (and the links it makes) is checked here,
+    // before Generate allocates anything.
+    const long long made = g.type == GeneratorDef::Type::kGrid
+                               ? static_cast<long long>(g.rows) * g.cols
+                               : static_cast<long long>(g.count);
+    CheckRoom(f, g.type == GeneratorDef::Type::kGrid ? "rows" : "count", made,
+              g.hasLinks ? 2 * made : 0);
     const int first = static_cast<int>(def_.masses.size());
     GeneratedStructure s = Generate(g, def_.dims, first);
     for (auto& m : s.masses) AddMass(f, "type", std::move(m));
@@ -329,11 +355,11 @@ class Loader {
     else if (kind == "table")
       def.kind = LinkKind::kTable;
     else
-      f.Fail("kind", "'" + kind + "' is not plain, tangential, normal or table");
+      f.Fail("kind", "\'" + EchoToken(kind) + "\' is not plain, tangential, normal or table");
     const bool perAxis = f.Bool("per_axis", false);
     if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
       f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");
-    ReadLinkParams(f, def, masses_.Mass(b[0]), def_.tickRate);
+    ReadLinkParams(f, def, masses_.Mass(b[0]), def_.tickRate, perAxis);
     if (def.kind == LinkKind::kTable) {
       const std::string path = Relative(file_, f.String("table"));
       try {
@@ -359,12 +385,15 @@ class Loader {
       }
     } else if (def.kind == LinkKind::kTangential || def.kind == LinkKind::kNormal) {
       directions.push_back(Vector(f, "direction", def_.dims));
-      double norm = 0;
-      for (double c : directions[0]) norm += c * c;
-      if (!(norm > 0)) f.Fail("direction", "an oriented link needs a non-zero vector");
+      if (!IsUsableDirection(directions[0].data(), def_.dims))
+        f.Fail("direction", "an oriented link needs a finite, non-zero vector");
     } else {
       directions.push_back({});
     }
+    // Names stand for every mass carrying them: bound the product before making the links.
+    CheckRoom(f, "mass1", 0,
+              static_cast<long long>(a.size()) * static_cast<long long>(b.size()) *
+                  static_cast<long long>(directions.size()));
     for (int i : a)
       for (int j : b) {
         if (i == j) continue;
@@ -429,7 +458,7 @@ class Loader {
     } else if (type == "granular") {
       v.kind = VoiceKind::kGranular;
       v.source = Relative(file_, f.String("source"));
-      if (!fs::exists(v.source)) f.Fail("source", "'" + v.source + "': no such sound file");
+      if (!fs::exists(v.source)) f.Fail("source", "\'" + EchoToken(v.source) + "\': no such sound file");
       v.heads = static_cast<int>(f.Integer("heads", 8, 1, 64));
       v.grainSeconds = static_cast<float>(f.Number("grain_ms", 80, 1, 2000) / 1000.0);
       v.density = static_cast<float>(f.Number("density", 40, 0.1, 2000));
@@ -447,7 +476,7 @@ class Loader {
       v.release = static_cast<float>(f.Number("release", 0.3, 0, 30));
       v.playsNotes = f.Bool("notes", true);
     } else {
-      f.Fail("type", "'" + type + "' is not additive, granular, scale or sine");
+      f.Fail("type", "\'" + EchoToken(type) + "\' is not additive, granular, scale or sine");
     }
     def_.voices.push_back(std::move(v));
   }
@@ -489,11 +518,11 @@ class Loader {
     m.line = f.Line();
     const std::string from = f.String("from");
     auto s = kSources.find(from);
-    if (s == kSources.end()) f.Fail("from", "'" + from + "' is not a model attribute");
+    if (s == kSources.end()) f.Fail("from", "\'" + EchoToken(from) + "\' is not a model attribute");
     m.source = s->second;
     const std::string to = f.String("to");
     auto t = kTargets.find(to);
-    if (t == kTargets.end()) f.Fail("to", "'" + to + "' is not a voice parameter");
+    if (t == kTargets.end()) f.Fail("to", "\'" + EchoToken(to) + "\' is not a voice parameter");
     m.target = t->second;
     m.voice = VoiceIndex(f, "voice");
     const VoiceDef& v = def_.voices[m.voice];
@@ -504,7 +533,7 @@ class Loader {
     if ((wantsAdditive && v.kind != VoiceKind::kAdditive) ||
         (wantsGranular && v.kind != VoiceKind::kGranular) ||
         (m.target == TargetKind::kScaleAmplitude && v.kind != VoiceKind::kScale))
-      f.Fail("to", "'" + to + "' is not a parameter of voice '" + v.name + "'");
+      f.Fail("to", "\'" + EchoToken(to) + "\' is not a parameter of voice '" + v.name + "'");
     // axis may be an array too (1-based numbers), paired like index.
     std::vector<int> axes;
     if (!f.Has("axis") || !f.Node("axis")->is_array()) {
@@ -584,7 +613,7 @@ class Loader {
       else if (which == "aftertouch")
         b.cc = kAftertouchCc;
       else
-        f.Fail("cc", "'" + which + "' is not a CC number, \"bend\" or \"aftertouch\"");
+        f.Fail("cc", "\'" + EchoToken(which) + "\' is not a CC number, \"bend\" or \"aftertouch\"");
     } else {
       b.cc = static_cast<int>(f.Integer("cc", 1, 0, 127));
     }
@@ -598,7 +627,7 @@ class Loader {
     else if (p == "tonic")
       b.param = CcParam::kTonic;
     else
-      f.Fail("param", "'" + p + "' is not K, D, L0 or tonic");
+      f.Fail("param", "\'" + EchoToken(p) + "\' is not K, D, L0 or tonic");
     const std::vector<double> out = f.Numbers("out");
     if (out.size() != 2) f.Fail("out", "must be [min, max]");
     b.outMin = out[0], b.outMax = out[1];
@@ -641,7 +670,7 @@ class Loader {
       g.number = static_cast<int>(f.Integer("note", 60, 0, 127));
       g.value = f.Number("velocity", 100, 0, 127);
     } else {
-      f.Fail("type", "'" + type + "' is not grab, force, cc or note");
+      f.Fail("type", "\'" + EchoToken(type) + "\' is not grab, force, cc or note");
     }
     def_.gestures.push_back(std::move(g));
   }
@@ -655,6 +684,17 @@ class Loader {
 };
 
 }  // namespace
+
+SceneDef LoadSceneText(std::string_view text, const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw ScriptError(path + ":" + std::to_string(e.source().begin.line) +
+                      ": syntax: " + std::string(e.description()));
+  }
+  return Loader(root, path).Load();
+}
 
 SceneDef LoadSceneFile(const std::string& path) {
   toml::table root;

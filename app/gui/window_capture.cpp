@@ -1,23 +1,35 @@
 #include "app/gui/window_capture.h"
 
 #include <cstdio>
+#include <optional>
 
 #include "app/gui/model_view.h"
+#include "fileformats/atomic_file.h"
 #include "fileformats/png_io.h"
 
 namespace msd::gui {
 
 void WindowCapture::WriteLayout(const FrameView& f) const {
-  const std::string tmp = options_.layoutFile + ".tmp";
-  std::FILE* out = std::fopen(tmp.c_str(), "w");
+  // The one write helper of every output (fileformats/atomic_file.h); a layout that cannot be
+  // written is skipped.
+  std::optional<render::OutputTarget> target;
+  try {
+    target.emplace(options_.layoutFile);
+  } catch (const std::exception&) {
+    return;
+  }
+  std::FILE* out = std::fopen(target->writePath().c_str(), "w");
   if (!out) return;
   std::fprintf(out, "window %d %d\n", f.width, f.height);
   for (int m = 0; m < f.snapshot.massCount; ++m) {
     const ScreenPoint p = f.view.Project(f.snapshot, m);
     std::fprintf(out, "mass %d %.1f %.1f\n", f.snapshot.massId[m], p.x, p.y);
   }
-  std::fclose(out);
-  std::rename(tmp.c_str(), options_.layoutFile.c_str());
+  if (std::fclose(out) != 0) return;
+  try {
+    target->Commit();
+  } catch (const std::exception&) {
+  }
 }
 
 void WindowCapture::OnFrame(const FrameView& f) {

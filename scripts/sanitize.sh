@@ -17,7 +17,7 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSD_SANITIZE=address,undefined \
     -DMSD_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs" --target test_engine test_render test_synth \
-    test_instruments test_extremes host_tests test_cli msdsynth replay_msd_script \
+    test_instruments test_extremes test_gui_raster host_tests test_cli msdsynth replay_msd_script \
     replay_scene_toml replay_midi_file replay_sound_file replay_terminal_command replay_live_edits
   ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \

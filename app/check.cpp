@@ -14,10 +14,10 @@
 
 #include "app/commands.h"
 #include "app/junit_report.h"
-#include "render/check_case.h"
 #include "fileformats/compare_png.h"
 #include "fileformats/sound_compare.h"
 #include "fileformats/wav_reader.h"
+#include "render/check_case.h"
 
 namespace msd::app {
 

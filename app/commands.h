@@ -31,8 +31,8 @@ inline CLI::Validator Finite(double lo, double hi) {
         if (end != text.c_str() + text.size() || !std::isfinite(v))
           return "'" + text.substr(0, 80) + "' is not a finite decimal number";
         if (!(v >= lo && v <= hi))
-          return "'" + text.substr(0, 80) + "' is outside " + CLI::detail::to_string(lo) +
-                 " to " + CLI::detail::to_string(hi);
+          return "'" + text.substr(0, 80) + "' is outside " + CLI::detail::to_string(lo) + " to " +
+                 CLI::detail::to_string(hi);
         while (i + 1 < j && text[i] == '0') text.erase(i, 1), --j;  // "010" is ten, not octal
         return "";
       },

@@ -7,11 +7,11 @@
 #include "app/commands.h"
 #include "app/gui/video.h"
 #include "app/output_file.h"
+#include "fileformats/midi_file.h"
+#include "fileformats/wav_writer.h"
 #include "instruments/scene.h"
 #include "instruments/scene_model.h"
-#include "fileformats/midi_file.h"
 #include "render/offline_render.h"
-#include "fileformats/wav_writer.h"
 
 namespace msd::app {
 

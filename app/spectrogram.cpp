@@ -40,8 +40,8 @@ Runner AddSpectrogramCommand(CLI::App& app) {
   sub->add_option("--min-hz", o->minHz, "Bottom of a log axis")->transform(Finite(1e-3, 1e7));
   return [o] {
     if (o->hop < o->fft / 64)
-      throw std::runtime_error("--hop: " + std::to_string(o->hop) + " is below N/64 = " +
-                               std::to_string(o->fft / 64) + " for --fft " +
+      throw std::runtime_error("--hop: " + std::to_string(o->hop) +
+                               " is below N/64 = " + std::to_string(o->fft / 64) + " for --fft " +
                                std::to_string(o->fft));
     render::RegisterInput(o->in);
     const render::WavData wav = render::ReadWav(o->in);
@@ -61,8 +61,7 @@ Runner AddSpectrogramCommand(CLI::App& app) {
       render::WriteSpectrogramPng(o->png, s, po);
     } catch (...) {
       // Only a file this command made: never a device such as /dev/null.
-      if (!o->csv.empty() && std::filesystem::is_regular_file(o->csv))
-        std::remove(o->csv.c_str());
+      if (!o->csv.empty() && std::filesystem::is_regular_file(o->csv)) std::remove(o->csv.c_str());
       throw;
     }
     return 0;

@@ -646,8 +646,8 @@ template <typename S>
 void Model<S>::SetSideRow(int link, bool oriented, const S* u) {
   // Rows are kept in link order; within capacity, insert and erase move rows in place.
   const int side = SideIndex(link);
-  const auto pos = static_cast<size_t>(
-      std::lower_bound(sideLink_.begin(), sideLink_.end(), link) - sideLink_.begin());
+  const auto pos = static_cast<size_t>(std::lower_bound(sideLink_.begin(), sideLink_.end(), link) -
+                                       sideLink_.begin());
   const auto at = static_cast<std::ptrdiff_t>(pos);
   const auto row = static_cast<std::ptrdiff_t>(pos * dims_);
   if (side >= 0 && !oriented) {  // oriented (or table) -> plain: its row goes

@@ -75,7 +75,8 @@ class Args {
   int Dim(size_t i, int dims) const {
     const double v = Number(i, "DIM");
     if (v != std::floor(v) || v < 1 || v > dims)
-      Fail("DIM", "\'" + EchoToken(Text(i)) + "' is not a dimension from 1 to " + std::to_string(dims));
+      Fail("DIM",
+           "\'" + EchoToken(Text(i)) + "' is not a dimension from 1 to " + std::to_string(dims));
     return static_cast<int>(v) - 1;
   }
   // "X", "Y", "Z" of a verb's name, checked against the space.

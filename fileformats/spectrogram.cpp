@@ -31,8 +31,8 @@ Spectrogram ComputeSpectrogram(std::span<const float> mono, double sampleRate,
   const long long length = static_cast<long long>(mono.size());
   const long long frameCount = length / options.hop + 1;
   if (frameCount > kMaxSpectrogramFrames)
-    throw std::invalid_argument("spectrogram: " + std::to_string(frameCount) +
-                                " frames; at most " + std::to_string(kMaxSpectrogramFrames) +
+    throw std::invalid_argument("spectrogram: " + std::to_string(frameCount) + " frames; at most " +
+                                std::to_string(kMaxSpectrogramFrames) +
                                 " (a larger hop, or a shorter sound)");
   const int frames = static_cast<int>(frameCount);
   const int bins = n / 2 + 1;

@@ -16,7 +16,6 @@ namespace msd::render {
 // The most frames one spectrogram holds (2^20), checked before anything is allocated.
 inline constexpr long long kMaxSpectrogramFrames = 1LL << 20;
 
-
 struct SpectrogramOptions {
   int fftSize = 2048;  // N: a power of two is fastest but any even size works
   int hop = 512;

@@ -10,8 +10,8 @@
 #include <thread>
 #include <vector>
 
-#include "host/spsc_queue.h"
 #include "fileformats/wav_writer.h"
+#include "host/spsc_queue.h"
 
 namespace msd::host {
 

@@ -3,8 +3,8 @@
 // Loading the scene and its sound file is left out of the timing.
 #include <benchmark/benchmark.h>
 
-#include "instruments/scene.h"
 #include "fileformats/midi_file.h"
+#include "instruments/scene.h"
 #include "render/offline_render.h"
 
 namespace {

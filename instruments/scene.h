@@ -127,9 +127,9 @@ struct SceneDef {
   std::string description;
   std::string file;  // where it came from
   int dims = 2;
-  double tickRate = 200.0;  // ticks per second
+  double tickRate = 200.0;     // ticks per second
   bool externalClock = false;  // tick_rate = "external": a tick per `bang` only
-  int ticksEvery = 0;       // if > 0: a tick every N samples instead of tickRate
+  int ticksEvery = 0;          // if > 0: a tick every N samples instead of tickRate
   IntegratorKind integrator = IntegratorKind::kMsd;
   int substeps = 1;
   bool doublePrecision = true;

@@ -6,9 +6,9 @@
 #include <map>
 
 #include "engine/integrator_names.h"
+#include "engine/msd_program.h"
 #include "engine/tuning.h"
 #include "instruments/generators.h"
-#include "engine/msd_program.h"
 #include "instruments/scene.h"
 #include "instruments/toml_fields.h"
 
@@ -41,7 +41,8 @@ struct MassTable {
       MsdRef ref;
       if (e.is_integer()) {
         const long long id = e.value<long long>().value();
-        if (id < 0 || id > INT32_MAX) f.Fail(key, "no mass has creation number " + std::to_string(id));
+        if (id < 0 || id > INT32_MAX)
+          f.Fail(key, "no mass has creation number " + std::to_string(id));
         ref.id = static_cast<int>(id);
       } else if (e.is_string()) {
         ref.name = e.value<std::string>().value();
@@ -77,7 +78,8 @@ int Axis(const TomlFields& f, const std::string& key, int dims, int fallback) {
     if (s == "x" && dims >= 1) return 0;
     if (s == "y" && dims >= 2) return 1;
     if (s == "z" && dims >= 3) return 2;
-    f.Fail(key, "\'" + EchoToken(s) + "\' is not an axis of this " + std::to_string(dims) + "-D space");
+    f.Fail(key,
+           "\'" + EchoToken(s) + "\' is not an axis of this " + std::to_string(dims) + "-D space");
   }
   // Axes count from 1, as msd's DIM does.
   return static_cast<int>(f.Integer(key, 1, 1, dims)) - 1;
@@ -223,19 +225,22 @@ class Loader {
     // "external": the model ticks on `bang` only (msd's clock, §4.5.2).
     if (f.Has("tick_rate") && f.Node("tick_rate")->is_string()) {
       if (f.String("tick_rate") != "external")
-        f.Fail("tick_rate", "\'" + EchoToken(f.String("tick_rate")) + "\' is not a number of Hz or \"external\"");
+        f.Fail("tick_rate", "\'" + EchoToken(f.String("tick_rate")) +
+                                "\' is not a number of Hz or \"external\"");
       def_.externalClock = true;
     } else {
       def_.tickRate = f.Number("tick_rate", 200.0, 1.0, 192000.0);
     }
     // Room for live creations (edit, OSC) beyond what the scene and its schedule need.
-    def_.reserveMasses = static_cast<int>(f.Integer("reserve_masses", def_.reserveMasses, 0, 1 << 24));
+    def_.reserveMasses =
+        static_cast<int>(f.Integer("reserve_masses", def_.reserveMasses, 0, 1 << 24));
     def_.reserveLinks = static_cast<int>(f.Integer("reserve_links", def_.reserveLinks, 0, 1 << 24));
     def_.ticksEvery = static_cast<int>(f.Integer("ticks_every", 0, 0, 1 << 20));
     const std::string integ = f.String("integrator", "msd");
     const auto kind = ParseIntegrator(integ);
     if (!kind)
-      f.Fail("integrator", "\'" + EchoToken(integ) + "\' is not msd, centred, symplectic-euler, verlet or rk4");
+      f.Fail("integrator",
+             "\'" + EchoToken(integ) + "\' is not msd, centred, symplectic-euler, verlet or rk4");
     def_.integrator = *kind;
     def_.substeps = static_cast<int>(f.Integer("substeps", 1, 1, 1024));
     const std::string precision = f.String("precision", "double");
@@ -458,7 +463,8 @@ class Loader {
     } else if (type == "granular") {
       v.kind = VoiceKind::kGranular;
       v.source = Relative(file_, f.String("source"));
-      if (!fs::exists(v.source)) f.Fail("source", "\'" + EchoToken(v.source) + "\': no such sound file");
+      if (!fs::exists(v.source))
+        f.Fail("source", "\'" + EchoToken(v.source) + "\': no such sound file");
       v.heads = static_cast<int>(f.Integer("heads", 8, 1, 64));
       v.grainSeconds = static_cast<float>(f.Number("grain_ms", 80, 1, 2000) / 1000.0);
       v.density = static_cast<float>(f.Number("density", 40, 0.1, 2000));
@@ -686,25 +692,12 @@ class Loader {
 }  // namespace
 
 SceneDef LoadSceneText(std::string_view text, const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw ScriptError(path + ":" + std::to_string(e.source().begin.line) +
-                      ": syntax: " + std::string(e.description()));
-  }
+  const toml::table root = ParseTomlText(text, path);
   return Loader(root, path).Load();
 }
 
 SceneDef LoadSceneFile(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    if (!fs::exists(path)) throw ScriptError(path + ":0: file: cannot open");
-    throw ScriptError(path + ":" + std::to_string(e.source().begin.line) +
-                      ": syntax: " + std::string(e.description()));
-  }
+  const toml::table root = ParseTomlFile(path);
   return Loader(root, path).Load();
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace msd {
 
@@ -98,6 +99,30 @@ void TomlFields::Only(std::initializer_list<const char*> known) const {
     const std::string key(k.str());
     if (std::none_of(known.begin(), known.end(), [&](const char* s) { return key == s; }))
       Fail(key, "unknown field");
+  }
+}
+
+namespace {
+[[noreturn]] void SyntaxError(const std::string& path, const toml::parse_error& e) {
+  throw ScriptError(path + ":" + std::to_string(e.source().begin.line) +
+                    ": syntax: " + std::string(e.description()));
+}
+}  // namespace
+
+toml::table ParseTomlFile(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    if (!std::filesystem::exists(path)) throw ScriptError(path + ":0: file: cannot open");
+    SyntaxError(path, e);
+  }
+}
+
+toml::table ParseTomlText(std::string_view text, const std::string& path) {
+  try {
+    return toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    SyntaxError(path, e);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "instruments/msd_script.h"
@@ -41,5 +42,10 @@ class TomlFields {
   std::string file_;
   std::string path_;
 };
+
+// Parses a TOML file (or its text), refusing it with one line "FILE:LINE: syntax: ..." or
+// "FILE:0: file: cannot open". The one parse of every TOML input (scenes, check cases).
+toml::table ParseTomlFile(const std::string& path);
+toml::table ParseTomlText(std::string_view text, const std::string& path);
 
 }  // namespace msd

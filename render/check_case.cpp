@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <string_view>
 
+#include "fileformats/midi_file.h"
+#include "fileformats/wav_writer.h"
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 #include "instruments/toml_fields.h"
-#include "fileformats/midi_file.h"
 #include "render/offline_render.h"
-#include "fileformats/wav_writer.h"
 
 namespace msd::render {
 
@@ -32,14 +32,7 @@ std::string StemOf(const fs::path& path) {
 }  // namespace
 
 CheckCase LoadCheckCase(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    if (!fs::exists(path)) throw ScriptError(path + ":0: file: cannot open");
-    throw ScriptError(path + ":" + std::to_string(e.source().begin.line) +
-                      ": syntax: " + std::string(e.description()));
-  }
+  const toml::table root = ParseTomlFile(path);
   const TomlFields t(root, path, "");
   t.Only({"scene", "midi", "seconds", "rate", "block", "tolerance_db", "frame_tolerance_db",
           "max_hz"});

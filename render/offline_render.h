@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "instruments/scene_player.h"
 #include "fileformats/midi_event.h"
+#include "instruments/scene_player.h"
 
 namespace msd::render {
 

@@ -10,9 +10,9 @@
 #include "app/gui/model_view.h"
 #include "app/gui/raster.h"
 #include "app/gui/video.h"
+#include "fileformats/png_io.h"
 #include "instruments/scene_player.h"
 #include "render/offline_render.h"
-#include "fileformats/png_io.h"
 
 namespace msd::gui {
 namespace {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "instruments/scene.h"
-#include "instruments/scene_player.h"
 #include "fileformats/midi_event.h"
 #include "fileformats/spectrogram.h"
+#include "instruments/scene.h"
+#include "instruments/scene_player.h"
 
 namespace msd::test {
 

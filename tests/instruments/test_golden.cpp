@@ -16,9 +16,9 @@
 
 #include <gtest/gtest.h>
 
-#include "render/check_case.h"
 #include "fileformats/sound_compare.h"
 #include "fileformats/wav_reader.h"
+#include "render/check_case.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

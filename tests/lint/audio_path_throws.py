@@ -36,6 +36,8 @@ CONTROL_PATH = {
     ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),
     ("instruments/edit_mailbox.cpp", "EditMailbox::Prepare"),
     ("instruments/toml_fields.cpp", "TomlFields::Fail"),
+    ("instruments/toml_fields.cpp", "SyntaxError"),
+    ("instruments/toml_fields.cpp", "ParseTomlFile"),
     ("host/audio_engine.cpp", "AudioEngine::AudioEngine"),
     ("host/audio_engine.cpp", "AudioEngine::AddMidiSource"),
     ("host/audio_stream.cpp", "AudioStream::AudioStream"),
@@ -91,8 +93,8 @@ def throws(path):
         # A definition starts at column 0 (or at 2 inside a class body in a header) and is
         # not a control statement.
         head = code[2:] if code.startswith("  ") and not code.startswith("   ") else code
-        if head and not head[0].isspace() and not re.match(r"(if|for|while|switch|return)\b", head):
-            m = DEFINITION.match(head)
+        if head and not head[0].isspace() and not re.match(r"(if|for|while|switch|return|throw)\b", head):
+            m = DEFINITION.match(re.sub(r"^\[\[\w+\]\]\s*", "", head))
             if m and not head.rstrip().endswith(";"):
                 function = m.group(1)
         if re.search(r"\bthrow\b", code) and not re.search(r"\bthrow\s*\(\s*\)", code):

@@ -29,6 +29,7 @@ struct SimulateOptions {
   std::string precision;   // empty: the scene's (double for an msd script)
   std::string out;
   std::string answers;  // the answers of `get` messages, as CSV
+  double rate = 0;      // tick_rate = "audio" scenes: the sample rate they tick at (0: 48 kHz)
 };
 
 // `get` answers as CSV rows: tick,selector,id,name,v1,...,vN.
@@ -138,13 +139,21 @@ Runner AddSimulateCommand(CLI::App& app) {
   sub->add_option("--precision", o->precision, "float or double")
       ->check(CLI::IsMember({"float", "double"}));
   sub->add_option("-o,--output", o->out, "Output CSV (default: standard output)");
+  sub->add_option("--rate", o->rate,
+                  "tick_rate = \"audio\" scenes: the sample rate to tick at (default 48000)")
+      ->transform(Finite(1.0, 192000.0));
   sub->add_option("--answers", o->answers,
                   "Write the answers of the script's `get` messages to this CSV");
   return [o] {
     // An msd script, or a scene file's model (its masses, links, walls and included script;
     // its gestures and MIDI belong to render and play).
     const bool isScene = std::filesystem::path(o->scene).extension() == ".toml";
-    const SceneDef scene = isScene ? LoadSceneFile(o->scene) : SceneFromMsdScript(o->scene);
+    const double rate = o->rate > 0 ? o->rate : 48000.0;
+    const SceneDef scene =
+        isScene ? LoadSceneFile(o->scene, rate) : SceneFromMsdScript(o->scene);
+    if (o->rate > 0 && !scene.audioRate)
+      throw std::runtime_error("--rate: " + o->scene +
+                               " does not tick at the audio rate (tick_rate = \"audio\")");
     RegisterSceneInputs(scene);
     const bool useFloat = o->precision.empty() ? !scene.doublePrecision : o->precision == "float";
     return useFloat ? Simulate<float>(*o, scene) : Simulate<double>(*o, scene);

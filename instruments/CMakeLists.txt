@@ -7,6 +7,8 @@ add_library(msd_instruments STATIC
   scene_loader.cpp
   presets.cpp
   physics.cpp
+  listen.cpp
+  exciters.cpp
   voices.cpp
   scene_player.cpp
   edit_mailbox.cpp

@@ -87,6 +87,15 @@ class PhysicsOf final : public Physics {
     if (m >= 0 && axis < model_.Dims()) model_.AddForce(m, axis, static_cast<S>(f));
   }
 
+  void SetPosition(int massId, int axis, double x) override {
+    const int m = model_.MassIndexOfId(massId);
+    if (m >= 0 && axis >= 0 && axis < model_.Dims()) model_.SetPosition(m, axis, static_cast<S>(x));
+  }
+  void SetSpeed(int massId, int axis, double v) override {
+    const int m = model_.MassIndexOfId(massId);
+    if (m >= 0 && axis >= 0 && axis < model_.Dims()) model_.SetSpeed(m, axis, static_cast<S>(v));
+  }
+
   void SetLinkParam(CcParam param, int linkId, double value) override {
     const int l = model_.LinkIndexOfId(linkId);
     if (l < 0) return;

@@ -28,6 +28,9 @@ class Physics {
   virtual double Read(SourceKind source, int massId, int linkId, int axis) const = 0;
   virtual double MassValue(int massId, int axis, int what) const = 0;
   virtual void AddForce(int massId, int axis, double f) = 0;
+  // Moves a mass (its speed zeroed, as msd's setPos) or sets its speed, model units per tick.
+  virtual void SetPosition(int massId, int axis, double x) = 0;
+  virtual void SetSpeed(int massId, int axis, double v) = 0;
   virtual void SetLinkParam(CcParam param, int linkId, double value) = 0;
   virtual void Grab(int massId) = 0;
   virtual bool GrabAt(const double* point) = 0;

@@ -44,6 +44,15 @@ std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath) {
   return std::make_shared<Scene>(LoadSceneFile(found));
 }
 
+std::shared_ptr<const Scene> SceneAtRate(std::shared_ptr<const Scene> scene, double sampleRate) {
+  const SceneDef& d = scene->Def();
+  if (!d.audioRate || d.tickRate == sampleRate) return scene;
+  // Hz and seconds convert for the rate at load (engine/tuning.h): the file is read again.
+  return std::make_shared<Scene>(d.sourceText.empty()
+                                     ? LoadSceneFile(d.file, sampleRate)
+                                     : LoadSceneText(d.sourceText, d.file, sampleRate));
+}
+
 std::vector<std::shared_ptr<const synth::SoundBuffer>> Scene::LoadSounds(double sampleRate) const {
   std::vector<std::shared_ptr<const synth::SoundBuffer>> out;
   for (const VoiceDef& v : def_.voices) {

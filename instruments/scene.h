@@ -81,13 +81,40 @@ struct VoiceDef {
   bool playsNotes = false;  // sine voice: MIDI notes start and stop it
 };
 
-// A MIDI note becomes a force impulse on masses, scaled by velocity.
+// What a note does to its masses (docs/scenes.md, "Exciters"): push (a force impulse), strike
+// (a hammer mass thrown at the mass) or pluck (displace the mass and let it go).
+enum class ExciterKind : std::uint8_t { kForce, kStrike, kPluck };
+
+// A MIDI note excites masses, scaled by velocity.
 struct NoteBinding {
+  ExciterKind type = ExciterKind::kForce;
   int low = 0, high = 127;
   std::vector<int> masses;    // creation numbers
   int axis = 0;               // used unless axisFromNote
   bool axisFromNote = false;  // axis = note - low (the 13-D scale: one axis per degree)
   double force = 1.0;         // at velocity 127
+  // strike: one hammer mass per target (creation numbers, in SceneDef::hammerMasses), thrown
+  // from the contact distance at `speed` model units per tick at velocity 127.
+  std::vector<int> hammers;
+  double hammerSpeed = 0.0;
+  double contact = 1.0;  // the contact link's rest length = its Lmax
+  // pluck: the displacement at velocity 127, on `axis`.
+  double amount = 0.0;
+  int line = 0;
+};
+
+// A microphone on one mass (docs/scenes.md, [[listen]]): its position (displacement from
+// load), speed or force on one axis, times gain, into one channel or all, after an optional
+// one-pole DC block.
+enum class ListenWhat : std::uint8_t { kPosition, kSpeed, kForce };
+
+struct ListenDef {
+  int mass = -1;  // creation number
+  int axis = 0;
+  ListenWhat what = ListenWhat::kPosition;
+  double gain = 1.0;
+  int channel = -1;       // -1: every channel
+  double dcBlockHz = 0;   // 0: none
   int line = 0;
 };
 
@@ -129,6 +156,10 @@ struct SceneDef {
   int dims = 2;
   double tickRate = 200.0;     // ticks per second
   bool externalClock = false;  // tick_rate = "external": a tick per `bang` only
+  // tick_rate = "audio": one tick per output sample. tickRate is the rate the scene was
+  // loaded for (its Hz and seconds converted for it); SceneAtRate loads it again for another.
+  bool audioRate = false;
+  std::string sourceText;  // audio-rate scenes: the file's text, to load again at a rate
   int ticksEvery = 0;          // if > 0: a tick every N samples instead of tickRate
   IntegratorKind integrator = IntegratorKind::kMsd;
   int substeps = 1;
@@ -145,6 +176,10 @@ struct SceneDef {
   std::vector<VoiceDef> voices;
   std::vector<NoteBinding> notes;
   std::vector<CcBinding> ccs;
+  std::vector<ListenDef> listens;
+  // strike hammers: masses and their contact links, added after the script's masses.
+  std::vector<MassDef> hammerMasses;
+  std::vector<LinkDef> hammerLinks;
   std::vector<GestureDef> gestures;  // sorted by tick
   std::string demoMidi;              // a bundled MIDI file for `render` without --midi
 };
@@ -161,9 +196,14 @@ class Scene {
 };
 
 // Parses a TOML scene file. Throws ScriptError "FILE:LINE: FIELD: problem".
-SceneDef LoadSceneFile(const std::string& path);
+// `audioRate`: as for LoadSceneText.
+SceneDef LoadSceneFile(const std::string& path, double audioRate = 48000.0);
 // The same for a scene held in memory; path names it in errors and anchors its relative paths.
-SceneDef LoadSceneText(std::string_view text, const std::string& path);
+// `audioRate` is the rate a tick_rate = "audio" scene is loaded for (ignored by others).
+SceneDef LoadSceneText(std::string_view text, const std::string& path, double audioRate = 48000.0);
+// An audio-rate scene loaded again for `sampleRate` when it was loaded for another; any other
+// scene as it is. Off the audio thread. Throws ScriptError.
+std::shared_ptr<const Scene> SceneAtRate(std::shared_ptr<const Scene> scene, double sampleRate);
 // An msd script played as a scene: no voices, the model only.
 SceneDef SceneFromMsdScript(const std::string& path);
 // Finds a bundled preset by name; returns the path or "" (see presets.cpp for the search).

@@ -166,12 +166,13 @@ void ForEachTable(const toml::table& root, const std::string& file, const char* 
 
 class Loader {
  public:
-  Loader(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
+  Loader(const toml::table& root, std::string file, double audioRate)
+      : root_(root), file_(std::move(file)), audioRate_(audioRate) {}
 
   SceneDef Load() {
     TomlFields top(root_, file_, "");
     top.Only({"scene", "model", "mass", "link", "generate", "walls", "voice", "map", "note", "cc",
-              "gesture", "render"});
+              "gesture", "render", "listen"});
     def_.file = file_;
     ReadSceneAndModel();
     masses_.mirror.emplace(def_.dims);
@@ -190,6 +191,8 @@ class Loader {
     ForEachTable(root_, file_, "note",
                  [&](const TomlFields& f, const toml::table&) { ReadNote(f); });
     ForEachTable(root_, file_, "cc", [&](const TomlFields& f, const toml::table&) { ReadCc(f); });
+    ForEachTable(root_, file_, "listen",
+                 [&](const TomlFields& f, const toml::table&) { ReadListen(f); });
     ForEachTable(root_, file_, "gesture",
                  [&](const TomlFields& f, const toml::table&) { ReadGesture(f); });
     std::stable_sort(def_.gestures.begin(), def_.gestures.end(),
@@ -222,12 +225,19 @@ class Loader {
     f.Only({"dims", "tick_rate", "ticks_every", "integrator", "substeps", "precision", "script",
             "reserve_masses", "reserve_links"});
     def_.dims = static_cast<int>(f.Integer("dims", 2, 1, kMaxDims));
-    // "external": the model ticks on `bang` only (msd's clock, §4.5.2).
+    // "external": the model ticks on `bang` only (msd's clock, §4.5.2); "audio": once a
+    // sample, at the rate the scene is loaded for (SceneAtRate loads it again for another).
     if (f.Has("tick_rate") && f.Node("tick_rate")->is_string()) {
-      if (f.String("tick_rate") != "external")
-        f.Fail("tick_rate", "\'" + EchoToken(f.String("tick_rate")) +
-                                "\' is not a number of Hz or \"external\"");
-      def_.externalClock = true;
+      const std::string rate = f.String("tick_rate");
+      if (rate == "audio") {
+        def_.audioRate = true;
+        def_.tickRate = audioRate_;
+      } else if (rate == "external") {
+        def_.externalClock = true;
+      } else {
+        f.Fail("tick_rate",
+               "\'" + EchoToken(rate) + "\' is not a number of Hz, \"audio\" or \"external\"");
+      }
     } else {
       def_.tickRate = f.Number("tick_rate", 200.0, 1.0, 192000.0);
     }
@@ -589,8 +599,26 @@ class Loader {
   }
 
   void ReadNote(const TomlFields& f) {
-    f.Only({"low", "high", "mass", "axis", "force"});
+    f.Only({"low", "high", "mass", "axis", "force", "type", "hammer_mass", "stiffness", "speed",
+            "contact", "amount"});
     NoteBinding b;
+    const std::string type = f.String("type", "force");
+    if (type == "force")
+      b.type = ExciterKind::kForce;
+    else if (type == "strike")
+      b.type = ExciterKind::kStrike;
+    else if (type == "pluck")
+      b.type = ExciterKind::kPluck;
+    else
+      f.Fail("type", "\'" + EchoToken(type) + "\' is not force, strike or pluck");
+    auto onlyFor = [&](ExciterKind kind, std::initializer_list<const char*> keys, const char* t) {
+      for (const char* k : keys)
+        if (b.type != kind && f.Has(k)) f.Fail(k, std::string("belongs to type = \"") + t + "\"");
+    };
+    onlyFor(ExciterKind::kStrike, {"hammer_mass", "stiffness", "speed", "contact"}, "strike");
+    onlyFor(ExciterKind::kPluck, {"amount"}, "pluck");
+    if (b.type != ExciterKind::kForce && f.Has("force"))
+      f.Fail("force", "belongs to type = \"force\"");
     b.line = f.Line();
     b.low = static_cast<int>(f.Integer("low", 0, 0, 127));
     b.high = static_cast<int>(f.Integer("high", 127, b.low, 127));
@@ -604,7 +632,68 @@ class Loader {
       b.axis = Axis(f, "axis", def_.dims, 0);
     }
     b.force = f.Number("force", 1.0);
+    if (b.type != ExciterKind::kForce && b.axisFromNote)
+      f.Fail("axis", "'note' needs type = \"force\"");
+    if (b.type == ExciterKind::kPluck) b.amount = f.Number("amount", 0.1, -1e6, 1e6);
+    if (b.type == ExciterKind::kStrike) AddHammers(f, b);
     def_.notes.push_back(std::move(b));
+  }
+
+  // A hammer per target: a mass `hammer_mass` resting beyond the contact distance on the
+  // negative side of `axis`, and a contact link to the target whose rest length equals its
+  // Lmax (eq. 4.18), so it pushes while closer than `contact` and never pulls. `speed` is in
+  // model units per second at velocity 127, per tick here.
+  void AddHammers(const TomlFields& f, NoteBinding& b) {
+    const double hammerMass = f.Number("hammer_mass", 1.0, 1e-12, 1e12);
+    const double k = f.Number("stiffness", 0.1, 0.0, 1e12);
+    b.hammerSpeed = f.Number("speed", 100.0, 0.0, 1e9) / def_.tickRate;
+    b.contact = f.Number("contact", 1.0, 1e-9, 1e9);
+    CheckRoom(f, "mass", static_cast<long long>(b.masses.size()),
+              static_cast<long long>(b.masses.size()));
+    for (int target : b.masses) {
+      const Model<double>& mirror = *masses_.mirror;
+      const int t = mirror.MassIndexOfId(target);
+      MassDef h;
+      h.name = "hammer";
+      h.mass = hammerMass;
+      h.position.assign(mirror.Position(t), mirror.Position(t) + def_.dims);
+      h.position[b.axis] -= 2.0 * b.contact;  // at rest, out of contact
+      masses_.Add(f, "mass", h);
+      const int id = mirror.MassId(mirror.MassCount() - 1);
+      LinkDef l;
+      l.name = "hammer_contact";
+      l.mass1 = id;
+      l.mass2 = target;
+      l.stiffness = k;
+      l.hasRestLength = true;
+      l.restLength = b.contact;
+      l.maxLength = b.contact;
+      def_.hammerMasses.push_back(std::move(h));
+      def_.hammerLinks.push_back(std::move(l));
+      b.hammers.push_back(id);
+    }
+  }
+
+  void ReadListen(const TomlFields& f) {
+    f.Only({"mass", "axis", "what", "gain", "channel", "dc_block"});
+    ListenDef l;
+    l.line = f.Line();
+    l.mass = masses_.ResolveOne(f, "mass");
+    l.axis = Axis(f, "axis", def_.dims, 0);
+    const std::string what = f.String("what", "position");
+    if (what == "position")
+      l.what = ListenWhat::kPosition;
+    else if (what == "speed")
+      l.what = ListenWhat::kSpeed;
+    else if (what == "force")
+      l.what = ListenWhat::kForce;
+    else
+      f.Fail("what", "\'" + EchoToken(what) + "\' is not position, speed or force");
+    l.gain = f.Number("gain", 1.0, -1e12, 1e12);
+    l.channel = static_cast<int>(f.Integer("channel", -1, 0, def_.channels - 1));
+    if (f.Has("dc_block"))
+      l.dcBlockHz = f.Number("dc_block", 0.0, 1e-3, std::min(20000.0, def_.tickRate / 4));
+    def_.listens.push_back(l);
   }
 
   void ReadCc(const TomlFields& f) {
@@ -683,6 +772,7 @@ class Loader {
 
   const toml::table& root_;
   std::string file_;
+  double audioRate_;
   SceneDef def_;
   MassTable masses_;
   std::string scriptPath_;
@@ -691,14 +781,16 @@ class Loader {
 
 }  // namespace
 
-SceneDef LoadSceneText(std::string_view text, const std::string& path) {
+SceneDef LoadSceneText(std::string_view text, const std::string& path, double audioRate) {
   const toml::table root = ParseTomlText(text, path);
-  return Loader(root, path).Load();
+  SceneDef def = Loader(root, path, audioRate).Load();
+  if (def.audioRate) def.sourceText = text;
+  return def;
 }
 
-SceneDef LoadSceneFile(const std::string& path) {
+SceneDef LoadSceneFile(const std::string& path, double audioRate) {
   const toml::table root = ParseTomlFile(path);
-  return Loader(root, path).Load();
+  return Loader(root, path, audioRate).Load();
 }
 
 SceneDef SceneFromMsdScript(const std::string& path) {

@@ -19,6 +19,8 @@ Model<S> BuildSceneModel(const SceneDef& def, IntegratorKind integrator, int sub
     model.SetWallMax(a, static_cast<S>(def.wallMax[a]));
   }
   if (def.script) ApplyAtLoad(model, *def.script);
+  for (const auto& m : def.hammerMasses) model.AddMass(m);  // strike hammers come last
+  for (const auto& l : def.hammerLinks) model.AddLink(l);
   return model;
 }
 

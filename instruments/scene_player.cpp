@@ -9,7 +9,9 @@
 #include <cmath>
 
 #include "instruments/edit_mailbox.h"
+#include "instruments/exciters.h"
 #include "instruments/grab_control.h"
+#include "instruments/listen.h"
 #include "instruments/mapping.h"
 #include "instruments/physics.h"
 #include "instruments/scene.h"
@@ -23,14 +25,18 @@ namespace msd {
 // edit mailbox, each a unit of its own; this ties them to the samples of a block.
 struct ScenePlayer::Impl {
   Impl(std::shared_ptr<const Scene> s, double rate, int maxBlock)
-      : scene(std::move(s)),
+      : scene(SceneAtRate(std::move(s), rate)),
         def(scene->Def()),
         sampleRate(rate),
         maxBlockFrames(maxBlock),
         physics(MakePhysics(def)),
-        clock(rate, def.tickRate, def.ticksEvery, def.externalClock),
+        // tick_rate = "audio": a tick every sample, at this rate (SceneAtRate loaded it for it)
+        clock(rate, def.tickRate, def.audioRate ? 1 : def.ticksEvery, def.externalClock),
         grab(def.dims),
         voices(def, rate, maxBlock, scene->LoadSounds(rate)),
+        mics(def.listens, *physics, rate),
+        // An audio-rate scene heard through its mics only takes Process's per-sample path.
+        micsOnly(def.audioRate && def.voices.empty() && def.mappings.empty()),
         warnings(physics->StabilityWarnings()),
         colourById(ColourKeys(def)),
         linkGroups(LinkGroupsOf(def)) {
@@ -45,6 +51,7 @@ struct ScenePlayer::Impl {
   // SceneCommand::SetTickRate: from the next tick on (TickClock::SetRate).
   void SetTickRate(double hz) {
     if (!std::isfinite(hz)) return;
+    micsOnly = false;  // the clock decides from here on
     voices.SetGlide(static_cast<float>(1.0 / clock.SetRate(hz, ticks, sampleClock)));
   }
 
@@ -97,8 +104,14 @@ struct ScenePlayer::Impl {
     for (const NoteBinding& b : def.notes) {
       if (note < b.low || note > b.high) continue;
       const int axis = b.axisFromNote ? note - b.low : b.axis;
-      const double f = b.force * velocity / 127.0;
-      for (int id : b.masses) physics->AddForce(id, axis, f);  // lands on the coming tick
+      if (b.type == ExciterKind::kStrike) {
+        Strike(b, velocity, *physics);
+      } else if (b.type == ExciterKind::kPluck) {
+        Pluck(b, velocity, *physics);
+      } else {
+        const double f = b.force * velocity / 127.0;
+        for (int id : b.masses) physics->AddForce(id, axis, f);  // lands on the coming tick
+      }
     }
     voices.NoteOn(note, velocity);
   }
@@ -135,6 +148,8 @@ struct ScenePlayer::Impl {
     const int ch = def.channels;
     std::fill(out, out + static_cast<size_t>(frames) * ch, 0.0f);
     voices.Render(out, frames, ch);
+    if (!mics.Empty())  // the model as it is now, held over the frames until the next tick
+      for (int i = 0; i < frames; ++i) mics.AddFrame(*physics, out + static_cast<size_t>(i) * ch, ch);
     const float gain = def.gain;
     for (int i = 0; i < frames * ch; ++i) {
       float v = out[i] * gain;
@@ -154,6 +169,8 @@ struct ScenePlayer::Impl {
   TickClock clock;
   GrabControl grab;
   Voices voices;
+  Microphones mics;
+  bool micsOnly;
   std::vector<std::string> warnings;
   std::vector<float> colourById;
   std::vector<LinkGroup> linkGroups;
@@ -271,6 +288,23 @@ void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> ou
   const int ch = p.def.channels;
   frames = std::min<int>(frames, static_cast<int>(out.size()) / ch);
   size_t next = 0;
+  if (p.micsOnly) {  // tick_rate = "audio", mics only: each sample, its MIDI, a tick, the mics
+    const float gain = p.def.gain;
+    for (int i = 0; i < frames; ++i) {
+      while (next < midi.size() && static_cast<int>(midi[next].frame) <= i) p.Midi(midi[next++]);
+      p.Tick();
+      float* frame = out.data() + static_cast<size_t>(i) * ch;
+      for (int c = 0; c < ch; ++c) frame[c] = 0.0f;
+      p.mics.AddFrame(*p.physics, frame, ch);
+      for (int c = 0; c < ch; ++c) {
+        const float v = frame[c] * gain;
+        frame[c] = std::isfinite(v) ? v : (++p.sanitised, 0.0f);
+      }
+      ++p.sampleClock;
+    }
+    while (next < midi.size()) p.Midi(midi[next++]);
+    return;
+  }
   int pos = 0;
   while (pos < frames) {
     while (next < midi.size() && static_cast<int>(midi[next].frame) <= pos) p.Midi(midi[next++]);

@@ -1,0 +1,15 @@
+// Strike and pluck exciters of [[note]] bindings (docs/scenes.md, "Exciters"). A strike
+// throws the binding's hammer masses at their targets from the contact distance, at a speed
+// set by the velocity; a pluck displaces its masses by an amount set by the velocity and lets
+// them go from rest. Audio thread: no allocation.
+#pragma once
+
+#include "instruments/physics.h"
+#include "instruments/scene.h"
+
+namespace msd {
+
+void Strike(const NoteBinding& b, int velocity, Physics& physics) noexcept;
+void Pluck(const NoteBinding& b, int velocity, Physics& physics) noexcept;
+
+}  // namespace msd

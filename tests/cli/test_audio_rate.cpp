@@ -1,0 +1,106 @@
+// tick_rate = "audio" through the command line: the 100-mass string against Faust mi.lib's
+// output for the same string (tests/cli/data/faust-string100-m2.txt, written by
+// scripts/make_faust_reference.sh), in double through `simulate --rate` and in the float WAV
+// of `render --float` through a [[listen]] mic; `--rate` refused for other scenes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+
+#include "tests/cli/cli_util.h"
+
+namespace msd::cli::test {
+namespace {
+
+std::vector<double> FaustReference() {
+  std::vector<double> ref;
+  std::istringstream in(ReadFile(std::string(MSD_CLI_DATA) + "/faust-string100-m2.txt"));
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') ref.push_back(std::stod(line));
+  return ref;
+}
+
+// The samples of a mono 32-bit float WAV (render --float).
+std::vector<float> ReadFloatWav(const std::string& path) {
+  const std::string d = ReadFile(path);
+  auto u32 = [&](size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, d.data() + at, 4);
+    return v;
+  };
+  for (size_t i = 12; i + 8 <= d.size(); i += 8 + u32(i + 4)) {
+    if (d.compare(i, 4, "data") != 0) continue;
+    std::vector<float> x(u32(i + 4) / 4);
+    std::memcpy(x.data(), d.data() + i + 8, x.size() * 4);
+    return x;
+  }
+  return {};
+}
+
+double Peak(const std::vector<double>& v) {
+  double p = 0;
+  for (double x : v) p = std::max(p, std::abs(x));
+  return p;
+}
+
+// Faust's sample n is the string after n + 1 ticks: the tick that falls on sample n comes
+// before the mic hears it, as in the player. simulate's row t is the state after t ticks.
+TEST(AudioRate, SimulateEqualsFaustMiLibInDouble) {
+  ScratchDir dir;
+  const std::vector<double> ref = FaustReference();
+  ASSERT_EQ(ref.size(), 4800u);
+  const Result r = RunMsdsynth(dir, "simulate " + std::string(MSD_CLI_DATA) +
+                                        "/faust-string100.toml --rate 48000 --ticks 4800 -o " +
+                                        dir.Path("s.csv"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Csv csv = ParseCsv(ReadFile(dir.Path("s.csv")));
+  std::vector<double> m2;
+  for (const auto& row : csv.rows)
+    if (row[2] == "m2") m2.push_back(std::stod(row[3]) - 3);
+  ASSERT_EQ(m2.size(), ref.size() + 1);
+  const double peak = Peak(ref);
+  ASSERT_GT(peak, 1e-3);  // the push reached m2
+  double worst = 0;
+  for (size_t n = 0; n < ref.size(); ++n) worst = std::max(worst, std::abs(m2[n + 1] - ref[n]));
+  EXPECT_LT(worst, 1e-9 * peak);
+  // One tick off is far off: the comparison sees the alignment.
+  double shifted = 0;
+  for (size_t n = 0; n < ref.size(); ++n) shifted = std::max(shifted, std::abs(m2[n] - ref[n]));
+  EXPECT_GT(shifted, 1e-3 * peak);
+}
+
+TEST(AudioRate, FloatWavOfTheMicEqualsFaustToFloatPrecision) {
+  ScratchDir dir;
+  const std::vector<double> ref = FaustReference();
+  const Result r = RunMsdsynth(dir, "render " + std::string(MSD_CLI_DATA) +
+                                        "/faust-string100.toml --rate 48000 --seconds 0.1 "
+                                        "--float -o " + dir.Path("s.wav"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<float> wav = ReadFloatWav(dir.Path("s.wav"));
+  ASSERT_EQ(wav.size(), ref.size());
+  const double peak = Peak(ref);
+  double worst = 0;
+  int beyondUlp = 0;
+  for (size_t n = 0; n < ref.size(); ++n) {
+    const double err = std::abs(double(wav[n]) - ref[n]);
+    worst = std::max(worst, err);
+    // A float neighbour of the reference: within one ulp of it (our double differs from
+    // Faust's by ~1e-15, so a value near a rounding midpoint may round the other way).
+    beyondUlp += err > std::ldexp(std::abs(ref[n]), -23) + 1e-9 * peak;
+  }
+  EXPECT_LE(worst, std::ldexp(peak, -24));  // half a float ulp of the peak
+  EXPECT_EQ(beyondUlp, 0);
+}
+
+TEST(AudioRate, RateRefusedForAControlRateScene) {
+  ScratchDir dir;
+  const Result r = RunMsdsynth(dir, "simulate " + std::string(MSD_CLI_DATA) +
+                                        "/faust-string60.msd --rate 48000 --ticks 10");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("--rate"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace msd::cli::test

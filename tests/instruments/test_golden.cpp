@@ -24,7 +24,7 @@
 namespace msd::test {
 namespace {
 
-const char* const kPresets[] = {"additive", "granular", "scale13", "sine"};
+const char* const kPresets[] = {"additive", "granular", "scale13", "sine", "string", "membrane"};
 
 render::CheckCase GoldenCase(const std::string& preset) {
   return render::LoadCheckCase(SourcePath("tests/golden/" + preset + ".check.toml"));
@@ -83,6 +83,12 @@ const Mutation kMutations[] = {
        for (auto& e : midi)
          if (e.kind() == 0x80 || e.kind() == 0x90) ++e.data1;
      }},
+    {"StringUpASemitone", "string",
+     [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
+       for (LinkDef& l : d.links) l.stiffness *= kSemitone * kSemitone;  // f ~ sqrt(K) here
+     }},
+    {"MembraneHeardAtAnotherMass", "membrane",
+     [](SceneDef& d, std::vector<render::TimedMidiEvent>&) { d.listens.at(0).mass = 66; }},
 };
 
 class MutatedSound : public ::testing::TestWithParam<Mutation> {};

@@ -149,8 +149,7 @@ Runner AddSimulateCommand(CLI::App& app) {
     // its gestures and MIDI belong to render and play).
     const bool isScene = std::filesystem::path(o->scene).extension() == ".toml";
     const double rate = o->rate > 0 ? o->rate : 48000.0;
-    const SceneDef scene =
-        isScene ? LoadSceneFile(o->scene, rate) : SceneFromMsdScript(o->scene);
+    const SceneDef scene = isScene ? LoadSceneFile(o->scene, rate) : SceneFromMsdScript(o->scene);
     if (o->rate > 0 && !scene.audioRate)
       throw std::runtime_error("--rate: " + o->scene +
                                " does not tick at the audio rate (tick_rate = \"audio\")");

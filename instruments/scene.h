@@ -113,8 +113,8 @@ struct ListenDef {
   int axis = 0;
   ListenWhat what = ListenWhat::kPosition;
   double gain = 1.0;
-  int channel = -1;       // -1: every channel
-  double dcBlockHz = 0;   // 0: none
+  int channel = -1;      // -1: every channel
+  double dcBlockHz = 0;  // 0: none
   int line = 0;
 };
 
@@ -160,7 +160,7 @@ struct SceneDef {
   // loaded for (its Hz and seconds converted for it); SceneAtRate loads it again for another.
   bool audioRate = false;
   std::string sourceText;  // audio-rate scenes: the file's text, to load again at a rate
-  int ticksEvery = 0;          // if > 0: a tick every N samples instead of tickRate
+  int ticksEvery = 0;      // if > 0: a tick every N samples instead of tickRate
   IntegratorKind integrator = IntegratorKind::kMsd;
   int substeps = 1;
   bool doublePrecision = true;

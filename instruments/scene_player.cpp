@@ -149,7 +149,8 @@ struct ScenePlayer::Impl {
     std::fill(out, out + static_cast<size_t>(frames) * ch, 0.0f);
     voices.Render(out, frames, ch);
     if (!mics.Empty())  // the model as it is now, held over the frames until the next tick
-      for (int i = 0; i < frames; ++i) mics.AddFrame(*physics, out + static_cast<size_t>(i) * ch, ch);
+      for (int i = 0; i < frames; ++i)
+        mics.AddFrame(*physics, out + static_cast<size_t>(i) * ch, ch);
     const float gain = def.gain;
     for (int i = 0; i < frames * ch; ++i) {
       float v = out[i] * gain;

@@ -76,7 +76,8 @@ TEST(AudioRate, FloatWavOfTheMicEqualsFaustToFloatPrecision) {
   const std::vector<double> ref = FaustReference();
   const Result r = RunMsdsynth(dir, "render " + std::string(MSD_CLI_DATA) +
                                         "/faust-string100.toml --rate 48000 --seconds 0.1 "
-                                        "--float -o " + dir.Path("s.wav"));
+                                        "--float -o " +
+                                        dir.Path("s.wav"));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<float> wav = ReadFloatWav(dir.Path("s.wav"));
   ASSERT_EQ(wav.size(), ref.size());
@@ -96,8 +97,8 @@ TEST(AudioRate, FloatWavOfTheMicEqualsFaustToFloatPrecision) {
 
 TEST(AudioRate, RateRefusedForAControlRateScene) {
   ScratchDir dir;
-  const Result r = RunMsdsynth(dir, "simulate " + std::string(MSD_CLI_DATA) +
-                                        "/faust-string60.msd --rate 48000 --ticks 10");
+  const Result r = RunMsdsynth(
+      dir, "simulate " + std::string(MSD_CLI_DATA) + "/faust-string60.msd --rate 48000 --ticks 10");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("--rate"), std::string::npos) << r.err;
 }

@@ -1,9 +1,12 @@
-// Real-time safety probe: interposes the allocator, operator new/delete and
-// pthread_mutex_lock, and counts the calls made on a thread while it is inside the audio
-// callback (between msd_rt_probe.enter and .leave, see host/rt_probe.h). Linked into
-// the offline test executable, and built as a preload library for the end-to-end run.
+// Real-time safety probe: interposes the allocator, operator new/delete,
+// pthread_mutex_lock and the waits (sleeps, semaphores, condition variables), and counts the calls
+// made on a thread while it is inside the audio callback (between msd_rt_probe.enter and .leave,
+// see host/rt_probe.h). Linked into the offline test executable, and built as a preload library for
+// the end-to-end run.
 #include <dlfcn.h>
 #include <pthread.h>
+#include <semaphore.h>
+#include <time.h>
 
 #include <atomic>
 #include <cstdint>
@@ -26,7 +29,7 @@ namespace {
 
 // initial-exec: no lazy TLS allocation, even in a preloaded library.
 thread_local bool tInCallback __attribute__((tls_model("initial-exec"))) = false;
-std::atomic<std::uint64_t> gCallbacks{0}, gAllocations{0}, gFrees{0}, gLocks{0};
+std::atomic<std::uint64_t> gCallbacks{0}, gAllocations{0}, gFrees{0}, gLocks{0}, gWaits{0};
 
 using LockFn = int (*)(pthread_mutex_t*);
 std::atomic<LockFn> gRealLock{nullptr}, gRealTryLock{nullptr};
@@ -42,6 +45,30 @@ void Enter() {
 void Leave() {
   tInCallback = false;
 }
+
+// The real function behind an interposed one (a versioned symbol when `version` is given:
+// glibc's plain dlsym of pthread_cond_wait finds the old ABI's).
+template <typename Fn>
+Fn Real(std::atomic<Fn>& slot, const char* name, const char* version = nullptr) {
+  Fn f = slot.load(std::memory_order_acquire);
+  if (!f) {
+    f = reinterpret_cast<Fn>(version ? dlvsym(RTLD_NEXT, name, version) : dlsym(RTLD_NEXT, name));
+    slot.store(f, std::memory_order_release);
+  }
+  return f;
+}
+using NanosleepFn = int (*)(const timespec*, timespec*);
+using ClockNanosleepFn = int (*)(clockid_t, int, const timespec*, timespec*);
+using SemWaitFn = int (*)(sem_t*);
+using SemTimedWaitFn = int (*)(sem_t*, const timespec*);
+using CondWaitFn = int (*)(pthread_cond_t*, pthread_mutex_t*);
+using CondTimedWaitFn = int (*)(pthread_cond_t*, pthread_mutex_t*, const timespec*);
+std::atomic<NanosleepFn> gRealNanosleep{nullptr};
+std::atomic<ClockNanosleepFn> gRealClockNanosleep{nullptr};
+std::atomic<SemWaitFn> gRealSemWait{nullptr};
+std::atomic<SemTimedWaitFn> gRealSemTimedWait{nullptr};
+std::atomic<CondWaitFn> gRealCondWait{nullptr};
+std::atomic<CondTimedWaitFn> gRealCondTimedWait{nullptr};
 
 LockFn Resolve(std::atomic<LockFn>& slot, const char* name) {
   LockFn f = slot.load(std::memory_order_acquire);
@@ -118,6 +145,34 @@ int pthread_mutex_lock(pthread_mutex_t* m) {
 int pthread_mutex_trylock(pthread_mutex_t* m) {
   Count(gLocks);
   return Resolve(gRealTryLock, "pthread_mutex_trylock")(m);
+}
+
+std::uint64_t msd_rt_probe_waits() {
+  return gWaits.load();
+}
+int nanosleep(const timespec* t, timespec* rem) {
+  Count(gWaits);
+  return Real(gRealNanosleep, "nanosleep")(t, rem);
+}
+int clock_nanosleep(clockid_t c, int flags, const timespec* t, timespec* rem) {
+  Count(gWaits);
+  return Real(gRealClockNanosleep, "clock_nanosleep")(c, flags, t, rem);
+}
+int sem_wait(sem_t* s) {
+  Count(gWaits);
+  return Real(gRealSemWait, "sem_wait")(s);
+}
+int sem_timedwait(sem_t* s, const timespec* t) {
+  Count(gWaits);
+  return Real(gRealSemTimedWait, "sem_timedwait")(s, t);
+}
+int pthread_cond_wait(pthread_cond_t* c, pthread_mutex_t* m) {
+  Count(gWaits);
+  return Real(gRealCondWait, "pthread_cond_wait", "GLIBC_2.3.2")(c, m);
+}
+int pthread_cond_timedwait(pthread_cond_t* c, pthread_mutex_t* m, const timespec* t) {
+  Count(gWaits);
+  return Real(gRealCondTimedWait, "pthread_cond_timedwait", "GLIBC_2.3.2")(c, m, t);
 }
 
 }  // extern "C"

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -143,6 +145,68 @@ TEST(RtProbe, CountsAllocationAndLockInsideTheCallbackOnly) {
   EXPECT_EQ(c.callbacks - b.callbacks, 1u);
 }
 
+TEST(RtProbe, CountsWaitsInsideTheCallbackOnly) {
+  const std::uint64_t a = msd_rt_probe_waits();
+  std::this_thread::sleep_for(std::chrono::microseconds(10));
+  EXPECT_EQ(msd_rt_probe_waits(), a);
+  msd_rt_probe.enter();
+  std::this_thread::sleep_for(std::chrono::microseconds(10));
+  msd_rt_probe.leave();
+  EXPECT_EQ(msd_rt_probe_waits() - a, 1u);
+}
+
+// Audio-rate scenes (tick_rate = "audio") under a note flood: every block brings several
+// notes, each a pluck (string) or a hammer strike (membrane), from a MIDI thread that pushes
+// as fast as the queue takes them. 0 allocations, frees, locks and waits in the callback.
+class RtSafetyExciters : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RtSafetyExciters, NoteFloodNeitherAllocatesLocksNorWaits) {
+  constexpr double kRate = 48000;
+  constexpr int kFrames = 64;
+  constexpr int kBlocks = 1500;  // 2 s of audio
+  EngineConfig config;
+  config.sampleRate = kRate;
+  config.maxBlockFrames = 256;
+  AudioEngine engine(config, std::make_unique<ScenePlayer>(LoadScene(GetParam()), kRate, 256));
+  engine.SetRtProbe(&msd_rt_probe);
+  SpscQueue<HostMidiEvent>& keys = engine.AddMidiSource();
+  std::atomic<bool> done{false};
+  std::atomic<int> sent{0};
+  std::thread midi([&] {
+    for (int n = 0; !done.load(); ++n) {
+      const std::uint8_t note = static_cast<std::uint8_t>(36 + n % 48);
+      const std::uint8_t vel = static_cast<std::uint8_t>(1 + n % 127);
+      if (keys.TryPush({SteadyNowNs(), static_cast<std::uint8_t>(n % 3 ? 0x90 : 0x80), note, vel}))
+        sent.fetch_add(1);
+      if (n % 8 == 7) std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+  });
+  std::vector<float> out(kFrames * 2);
+  const RtProbeCounts before = msd_rt_probe_counts();
+  const std::uint64_t waitsBefore = msd_rt_probe_waits();
+  for (int i = 0; i < kBlocks; ++i) {
+    engine.Process(out.data(), kFrames, SteadyNowNs(), false);
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  const RtProbeCounts after = msd_rt_probe_counts();
+  const std::uint64_t waitsAfter = msd_rt_probe_waits();
+  done.store(true);
+  midi.join();
+  const EngineStatus s = engine.ReadStatus();
+  EXPECT_EQ(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks));
+  EXPECT_EQ(after.allocations - before.allocations, 0u);
+  EXPECT_EQ(after.frees - before.frees, 0u);
+  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  EXPECT_EQ(waitsAfter - waitsBefore, 0u);
+  EXPECT_GT(s.midiReceived, 5u * kBlocks);  // a flood: several notes every block
+  bool finite = true;
+  for (float v : out) finite &= std::isfinite(v);
+  EXPECT_TRUE(finite);
+}
+
+INSTANTIATE_TEST_SUITE_P(AudioRate, RtSafetyExciters, ::testing::Values("string", "membrane"),
+                         [](const auto& info) { return info.param; });
+
 // Structural edits while playing (issue 6): each one is resolved and its tick plan compiled
 // on the control thread; the callback only applies a few index operations and swaps the plan
 // in. Under the interposer, with the callback running: 0 allocations, 0 frees, 0 locks.
@@ -214,7 +278,8 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RtSafety,
-                         ::testing::Values("sine", "additive", "granular", "scale13"),
+                         ::testing::Values("sine", "additive", "granular", "scale13", "string",
+                                           "membrane"),
                          [](const auto& info) { return info.param; });
 
 // A scene's msd script with scheduled `at` messages (a Pd patch ported over), played by the

@@ -14,8 +14,9 @@ add_executable(test_instruments
   test_message_order.cpp
   test_hostile_scenes.cpp
   test_audio_rate.cpp
+  test_membrane_modes.cpp
 )
-target_link_libraries(test_instruments PRIVATE msd_render GTest::gtest GTest::gtest_main)
+target_link_libraries(test_instruments PRIVATE msd_render msd_analysis GTest::gtest GTest::gtest_main)
 # Presets and goldens are read from the source tree, never from the environment.
 target_compile_definitions(test_instruments PRIVATE MSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_instruments DISCOVERY_TIMEOUT 30)

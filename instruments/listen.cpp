@@ -22,7 +22,7 @@ Microphones::Microphones(const std::vector<ListenDef>& defs, const Physics& phys
 
 void Microphones::AddFrame(const Physics& physics, float* frame, int channels) noexcept {
   for (Mic& m : mics_) {
-    double v = physics.MassValue(m.mass, m.axis, m.what) - m.rest;
+    double v = physics.MassValueAt(m.index, m.mass, m.axis, m.what) - m.rest;
     if (m.pole != 0) {  // y[n] = a (y[n-1] + x[n] - x[n-1]): a one-pole high-pass
       const double y = m.pole * (m.lastOut + v - m.lastIn);
       m.lastIn = v;

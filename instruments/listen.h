@@ -22,6 +22,7 @@ class Microphones {
  private:
   struct Mic {
     int mass, axis, what, channel;
+    int index = -1;  // the mass's index in the model, a hint (Physics::MassValueAt)
     double gain, rest;
     double pole = 0;  // the DC block's e^{-2π fc / rate}; 0: none
     double lastIn = 0, lastOut = 0;

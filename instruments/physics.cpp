@@ -81,6 +81,14 @@ class PhysicsOf final : public Physics {
   double MassValue(int massId, int axis, int what) const override {
     return Mass(massId, axis, what);
   }
+  double MassValueAt(int& index, int massId, int axis, int what) const override {
+    if (index < 0 || index >= model_.MassCount() || model_.MassId(index) != massId)
+      index = model_.MassIndexOfId(massId);
+    if (index < 0 || axis < 0 || axis >= model_.Dims()) return 0.0;
+    return what == 0   ? model_.Position(index, axis)
+           : what == 1 ? model_.Speed(index, axis)
+                       : model_.Force(index, axis);
+  }
 
   void AddForce(int massId, int axis, double f) override {
     const int m = model_.MassIndexOfId(massId);

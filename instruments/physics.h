@@ -27,6 +27,9 @@ class Physics {
   virtual int Substeps() const = 0;
   virtual double Read(SourceKind source, int massId, int linkId, int axis) const = 0;
   virtual double MassValue(int massId, int axis, int what) const = 0;
+  // The same, `index` a hint of the mass's index kept by the caller (any value at first;
+  // looked up again only when edits moved the mass). For per-sample readers (mics).
+  virtual double MassValueAt(int& index, int massId, int axis, int what) const = 0;
   virtual void AddForce(int massId, int axis, double f) = 0;
   // Moves a mass (its speed zeroed, as msd's setPos) or sets its speed, model units per tick.
   virtual void SetPosition(int massId, int axis, double x) = 0;

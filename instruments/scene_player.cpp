@@ -79,6 +79,19 @@ struct ScenePlayer::Impl {
     if (observer) observer(*owner);
   }
 
+  // Tick() for Process's per-sample path (micsOnly): no mappings to run, and the clock is
+  // not consulted (a tick every sample) until a SetTickRate hands the timing back to it.
+  void TickAudio() {
+    if (nextGesture < def.gestures.size()) ApplyGestures();
+    grab.BeforeStep(*physics, ticks);
+    physics->BeforeTick(ticks);
+    physics->Step();
+    grab.AfterStep(*physics);
+    ++ticks;
+    mailbox->PublishTicks(ticks);
+    if (observer) observer(*owner);
+  }
+
   void ApplyGestures() {
     const auto& g = def.gestures;
     while (nextGesture < g.size() && g[nextGesture].tick <= ticks) {
@@ -293,7 +306,7 @@ void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> ou
     const float gain = p.def.gain;
     for (int i = 0; i < frames; ++i) {
       while (next < midi.size() && static_cast<int>(midi[next].frame) <= i) p.Midi(midi[next++]);
-      p.Tick();
+      p.TickAudio();
       float* frame = out.data() + static_cast<size_t>(i) * ch;
       for (int c = 0; c < ch; ++c) frame[c] = 0.0f;
       p.mics.AddFrame(*p.physics, frame, ch);

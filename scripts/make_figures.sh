@@ -3,6 +3,7 @@
 #   fig5_4_spectrogram.png, fig5_4_speed.png   additive, mass 25 thrown at t = 1 s
 #   fig5_6_spectrogram.png                     granular, L0 / K / L0 gestures at 2, 4, 6 s
 #   fig5_7_top.png, fig5_7_bottom.png          scale13 and plain sines, the same MIDI file
+#   audio_string.png, audio_membrane.png       the audio-rate presets from their demo gestures
 # Usage: scripts/make_figures.sh [path/to/msdsynth]   (default: $MSD_BIN, then build-inst/msdsynth)
 # The speed plot needs python3-matplotlib (scripts/setup.sh).
 set -euo pipefail
@@ -35,4 +36,10 @@ spec "$tmp/scale13.wav" "$out/fig5_7_top.png" 800
 "$bin" render sine --rate 48000 -o "$tmp/sine.wav"
 spec "$tmp/sine.wav" "$out/fig5_7_bottom.png" 800
 
-ls -l "$out"/fig5_*.png
+# The audio-rate presets (tick_rate = "audio"), heard through their mics.
+"$bin" render string --rate 48000 -o "$tmp/string.wav"
+spec "$tmp/string.wav" "$out/audio_string.png" 4000 1024 80
+"$bin" render membrane --rate 48000 -o "$tmp/membrane.wav"
+spec "$tmp/membrane.wav" "$out/audio_membrane.png" 4000 1024 80
+
+ls -l "$out"/fig5_*.png "$out"/audio_*.png

@@ -29,11 +29,13 @@ inline void EnableFlushToZero() {
 class ScopedFlushDenormals {
  public:
 #if defined(__SSE__) || defined(__x86_64__)
+  // FTZ | DAZ. An MXCSR write costs more than the read: skipped when the thread already
+  // flushes (the audio thread, EnableFlushToZero), which matters at one tick a sample.
   ScopedFlushDenormals() : saved_(_mm_getcsr()) {
-    _mm_setcsr(saved_ | 0x8040);
-  }  // FTZ | DAZ
+    if ((saved_ & 0x8040) != 0x8040) _mm_setcsr(saved_ | 0x8040);
+  }
   ~ScopedFlushDenormals() {
-    _mm_setcsr(saved_);
+    if ((saved_ & 0x8040) != 0x8040) _mm_setcsr(saved_);
   }
 
  private:

@@ -13,5 +13,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   jackd2 libjack-jackd2-dev sox \
   liblo-dev liblo-tools python3-liblo puredata-core \
   libsdl2-dev libimgui-dev libgl-dev xvfb xdotool \
-  python3-matplotlib \
+  python3-matplotlib faust \
   clang-14

@@ -2,7 +2,9 @@
 // ScenePlayer::Process (the path of render, play and a plugin: MIDI split, the tick, the mic,
 // the scene gain and the output sanitising) at 48 kHz in 64-frame blocks, beside the same
 // string compiled from Faust mi.lib (bench/engine/faust_string.py, faust -double) in the same
-// binary and run. ns_per_tick is the time a sample; core_pct the share of one core.
+// binary and run. ns_per_tick is the time a sample; core_pct the share of one core. Every
+// benchmark flushes denormals on its thread, as the live callback and Faust's architectures do
+// (the decaying mi.lib string otherwise slows 3x into the subnormal range).
 #define FAUSTFLOAT double  // faust -double
 #include <benchmark/benchmark.h>
 
@@ -14,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/denormals.h"
 #include "engine/model.h"
 #include "instruments/scene.h"
 #include "instruments/scene_model.h"
@@ -35,6 +38,7 @@ void SetCounters(benchmark::State& state) {
 }
 
 void BM_FaustMiString100(benchmark::State& state) {
+  msd::EnableFlushToZero();  // as a Faust architecture (AVOIDDENORMALS) and our host do
   FaustString dsp;
   dsp.init(static_cast<int>(kRate));
   std::vector<double> out(kFrames);
@@ -48,6 +52,7 @@ void BM_FaustMiString100(benchmark::State& state) {
 }
 
 void BM_Player(benchmark::State& state, const std::string& scene) {
+  msd::EnableFlushToZero();  // as host/audio_engine.cpp's callback does
   msd::ScenePlayer player(msd::LoadScene(scene), kRate, kFrames);
   std::vector<float> out(static_cast<size_t>(kFrames) * player.Channels());
   for (auto _ : state) {
@@ -60,6 +65,7 @@ void BM_Player(benchmark::State& state, const std::string& scene) {
 
 // The floor under the player: the same string's model alone, a Step and a read a sample.
 void BM_ModelString100(benchmark::State& state) {
+  msd::EnableFlushToZero();
   const msd::SceneDef def =
       msd::LoadSceneFile(std::string(MSD_CLI_DATA) + "/faust-string100.toml", kRate);
   msd::Model<double> m = msd::BuildSceneModel<double>(def, def.integrator, def.substeps);
@@ -83,6 +89,7 @@ void BM_PlayerString100(benchmark::State& state) {
 
 // The presets, with a note every 32 blocks (a pluck or a strike).
 void BM_PlayerPreset(benchmark::State& state, const std::string& preset) {
+  msd::EnableFlushToZero();
   msd::ScenePlayer player(msd::LoadScene(preset), kRate, kFrames);
   std::vector<float> out(static_cast<size_t>(kFrames) * player.Channels());
   std::uint64_t block = 0;

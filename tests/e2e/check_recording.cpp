@@ -7,6 +7,9 @@
 //       T seconds after the first onset (the first sample above -60 dBFS), the dominant peak
 //       is within 2 % of HZ for the middle of DUR seconds, and the band around HZ is at
 //       least 30 dB louder there than 0.6 s after the note's end
+//   check_recording peak FILE.wav "T0:T1:HZ"
+//       from T0 to T1 seconds after the first onset, the median dominant peak is within 1 %
+//       of HZ (a ringing sound: no decay asked)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,7 +39,7 @@ double Median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: check_recording frames|notes FILE.wav ARG\n");
+    std::fprintf(stderr, "usage: check_recording frames|notes|peak FILE.wav ARG\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -63,6 +66,18 @@ int main(int argc, char** argv) {
     return std::clamp(static_cast<int>(std::lround(t / (opt.hop / double(wav.sampleRate)))), 0,
                       spec.frames() - 1);
   };
+  if (mode == "peak") {
+    double a = 0, b = 0, hz = 0;
+    std::sscanf(argv[3], "%lf:%lf:%lf", &a, &b, &hz);
+    std::vector<double> peaks;
+    for (int f = frameAt(t0 + a); f <= frameAt(t0 + b); ++f) peaks.push_back(peak[f]);
+    const double got = Median(peaks);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%.2f-%.2f s after the onset: peak %.1f Hz, expected %.1f Hz", a,
+                  b, got, hz);
+    Check(std::fabs(got - hz) < 0.01 * hz, buf);
+    return failures ? 1 : 0;
+  }
   const std::string list = argv[3];
   std::size_t pos = 0;
   while (pos < list.size()) {

@@ -12,6 +12,9 @@
 #                       clear line, a non-zero exit, and a finalised recording
 #   run_e2e.sh latency  MIDI-in -> sound-out latency at 64 and 256 frames (medians printed;
 #                       MSD_LATENCY_OUT=FILE also writes them there)
+#   run_e2e.sh audio    the audio-rate `string` preset on a 44.1 kHz server: plucked by JACK
+#                       MIDI, its pitch that of 48 kHz (tuned in Hz, loaded for the rate: a
+#                       scene left at 48 kHz would sound 8.8 % flat); allocation/lock probe
 #
 # Needs MSDSYNTH, JACK_TEST_CLIENT, CHECK_RECORDING and RT_PROBE (set by ctest).
 set -euo pipefail
@@ -23,6 +26,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/msd-e2e-$mode.XXXXXX")
 export MSD_PRESETS="$(cd "$(dirname "$0")/../.." && pwd)/presets"
 msd_pid=""
 rate=48000
+[ "$mode" = audio ] && rate=44100
 # shellcheck source=../lib/jack_dummy.sh
 . "$(dirname "$0")/../lib/jack_dummy.sh"
 
@@ -211,6 +215,20 @@ errors)
   [ "${frames:-0}" -gt 48000 ] || fail "the recording has ${frames:-no} frames"
   "$CHECK_RECORDING" frames "$work/out.wav" "$frames"
   ok "server lost: exit $rc, '$(grep '^msdsynth: play: audio stream lost' "$work/msd.log")', recording finalised"
+  ;;
+audio)
+  start_jack 128
+  start_msd string 4 128
+  "$JACK_TEST_CLIENT" --to msdsynth-midi:midi_in --notes "0.3:60:100:0.5,2.0:62:90:0.5" \
+    >"$work/client.log"
+  cat "$work/client.log"
+  wait_msd
+  [ "$(field 'midi received' "$summary")" = 4 ] || fail "msdsynth did not receive the 4 events"
+  "$CHECK_RECORDING" frames "$work/out.wav" $((4 * rate))
+  # The string's fundamental, 2 asin(sqrt(K) sin(π/78)) per tick with K = 2 (1 - cos(2π
+  # 2740/rate)): 219.27 Hz at 44.1 kHz, 219.48 Hz at 48 kHz; a scene left at 48 kHz: 201.6 Hz.
+  "$CHECK_RECORDING" peak "$work/out.wav" "0.1:1.2:219.3"
+  check_probe
   ;;
 *) fail "unknown mode $mode" ;;
 esac

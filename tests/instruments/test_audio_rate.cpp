@@ -157,6 +157,28 @@ gain = 1
   EXPECT_NEAR(out[1], 2 * 0.1, 0.02);
 }
 
+// Bad input: one line naming the file, line and field.
+TEST(AudioRate, BadFieldsAreOneLineNamingTheField) {
+  const std::string head = "[model]\ndims = 1\ntick_rate = \"audio\"\n[[mass]]\nposition = [0]\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"[model]\ntick_rate = \"audioo\"\n", "audio.toml:2: model.tick_rate: 'audioo' is not"},
+      {head + "[[listen]]\nmass = 0\nwhat = \"speeed\"\n", "audio.toml:8: listen[0].what:"},
+      {head + "[[listen]]\nmass = 5\n", "audio.toml:7: listen[0].mass: no mass"},
+      {head + "[[listen]]\nmass = 0\nchannel = 1\n", "audio.toml:8: listen[0].channel:"},
+      {head + "[[note]]\ntype = \"strike\"\nmass = 0\namount = 1\n",
+       "audio.toml:9: note[0].amount: belongs to type = \"pluck\""},
+      {head + "[[note]]\ntype = \"hit\"\nmass = 0\n", "audio.toml:7: note[0].type:"},
+  };
+  for (const auto& [text, want] : cases) {
+    try {
+      LoadSceneText(text, "audio.toml");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ScriptError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(want, 0), 0u) << e.what();
+    }
+  }
+}
+
 // The audio-rate presets, with notes on odd frames: bit-exact over block sizes.
 TEST(AudioRate, PresetsAreBlockSizeInvariant) {
   for (const char* preset : {"string", "membrane"}) {

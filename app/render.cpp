@@ -65,7 +65,9 @@ int Render(const RenderOptions& o) {
     for (int a = 1; a <= def.dims; ++a) std::fprintf(trace->get(), ",v%d", a);
     std::fputc('\n', trace->get());
     auto tick = std::make_shared<long long>(0);
-    const double tickRate = def.ticksEvery > 0 ? o.rate / def.ticksEvery : def.tickRate;
+    const double tickRate = def.audioRate        ? o.rate  // a tick per sample
+                            : def.ticksEvery > 0 ? o.rate / def.ticksEvery
+                                                 : def.tickRate;
     ro.tickObserver = [&, tick, tickRate](const ScenePlayer& p) {
       std::fprintf(trace->get(), "%lld,%.6f", *tick, static_cast<double>(*tick) / tickRate);
       for (int a = 0; a < p.Dims(); ++a)

@@ -34,6 +34,7 @@ enum class LinkKind : std::uint8_t {
   kTangential,  // length along a unit vector, eqs. 4.21-4.23
   kNormal,      // length in the hyperplane orthogonal to a vector, eqs. 4.24-4.26
   kTable,       // Euclidean length, spring force read from a table (perspective 6.2)
+  kSeries,      // Euclidean length, spring and damper in series (perspective 6.2: Maxwell)
 };
 
 // How a tick advances the model. kMsd is the report's scheme (eq. 4.5) and the reference.
@@ -58,7 +59,7 @@ struct LinkDef {
   int mass2 = 0;
   LinkKind kind = LinkKind::kPlain;
   double stiffness = 0.0;      // K
-  double damping = 0.0;        // D, on the change of length (eq. 4.10)
+  double damping = 0.0;        // D, on the change of length (eq. 4.10); series links: the damper
   double groundDamping = 0.0;  // D2: adds -D2 v to each of the two masses
   double power = 1.0;          // P of eq. 4.19, any real
   double minLength = 0.0;      // Lmin of eq. 4.18

@@ -249,12 +249,13 @@ int Model<S>::TryAddLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, do
   for (double v : values)
     if (!std::isfinite(v)) return -1;
   if (std::isnan(maxLength) || kind == LinkKind::kTable) return -1;
-  const bool oriented = kind != LinkKind::kPlain;
+  const bool oriented = kind == LinkKind::kTangential || kind == LinkKind::kNormal;
   S u[kMaxDims] = {};
   if (oriented) {
     if (!UnitVector(direction, dims_, u)) return -1;
   }
-  if (!RoomForLink(oriented) || m1_.size() >= (size_t{1} << kSegmentShift)) return -1;
+  if (!RoomForLink(kind != LinkKind::kPlain) || m1_.size() >= (size_t{1} << kSegmentShift))
+    return -1;
   LinkDef params;  // no name, direction or table: nothing here allocates
   params.stiffness = stiffness;
   params.damping = damping;
@@ -276,7 +277,8 @@ bool Model<S>::RoomForLink(bool sideRow) const {
     return false;
   if (sideRow && (sideLink_.capacity() < sideLink_.size() + 1 ||
                   sideDir_.capacity() < sideDir_.size() + dims_ ||
-                  sideTable_.capacity() < sideTable_.size() + 1))
+                  sideTable_.capacity() < sideTable_.size() + 1 ||
+                  sideState_.capacity() < sideState_.size() + 1))
     return false;
   return true;
 }
@@ -298,6 +300,7 @@ int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, co
     sideLink_.push_back(static_cast<int>(at));
     sideDir_.insert(sideDir_.end(), u, u + dims_);
     sideTable_.push_back(kind == LinkKind::kTable ? std::move(table) : nullptr);
+    sideState_.push_back(S(0));  // a series link's damper starts relaxed: e = 0
   }
   linkId_.push_back(nextLinkId_);
   linkName_.push_back(nameId);
@@ -326,6 +329,7 @@ void Model<S>::ReserveCapacity(const Capacity& room) {
   sideLink_.reserve(room.sideRows);
   sideDir_.reserve(room.sideRows * dims_);
   sideTable_.reserve(room.sideRows);
+  sideState_.reserve(room.sideRows);
   names_.Reserve(room.names);
   if (scratchReserved_) {
     ReserveIntegratorScratch();
@@ -357,6 +361,7 @@ void Model<S>::DeleteLink(int index) {
     EraseAt(sideLink_, static_cast<size_t>(side));
     EraseAt(sideDir_, static_cast<size_t>(side) * dims_, dims_);
     EraseAt(sideTable_, static_cast<size_t>(side));
+    EraseAt(sideState_, static_cast<size_t>(side));
   }
   for (int& l : sideLink_) l -= (l > index);
   MarkStructureChanged(StructureChange::kDeleteLink, static_cast<std::uint64_t>(index));
@@ -418,6 +423,12 @@ int Model<S>::SideIndex(int link) const {
   if (kind_[link] == LinkKind::kPlain) return -1;
   auto it = std::lower_bound(sideLink_.begin(), sideLink_.end(), link);
   return static_cast<int>(it - sideLink_.begin());
+}
+
+template <typename S>
+S Model<S>::SeriesElongation(int link) const {
+  const int side = SideIndex(link);
+  return side < 0 ? S(0) : sideState_[static_cast<size_t>(side)];
 }
 
 template <typename S>
@@ -607,8 +618,8 @@ void Model<S>::Classify(int link) {
 
 template <typename S>
 void Model<S>::SetLinkKind(int link, LinkKind kind, std::span<const double> direction) {
-  if (kind == LinkKind::kTable)
-    throw std::invalid_argument("a link cannot become a table link while running");
+  if (kind == LinkKind::kTable || kind == LinkKind::kSeries)
+    throw std::invalid_argument("a link cannot become a table or series link while running");
   const bool oriented = kind != LinkKind::kPlain;
   if (oriented && static_cast<int>(direction.size()) != dims_)
     throw std::invalid_argument("an oriented link needs a vector of dims values");
@@ -616,6 +627,7 @@ void Model<S>::SetLinkKind(int link, LinkKind kind, std::span<const double> dire
     sideLink_.reserve(sideLink_.size() + 1);
     sideDir_.reserve(sideDir_.size() + dims_);
     sideTable_.reserve(sideTable_.size() + 1);
+    sideState_.reserve(sideState_.size() + 1);
   }
   if (!TrySetLinkKind(link, kind, direction.data()))
     throw std::invalid_argument("an oriented link needs a finite, non-zero vector");
@@ -623,14 +635,16 @@ void Model<S>::SetLinkKind(int link, LinkKind kind, std::span<const double> dire
 
 template <typename S>
 bool Model<S>::TrySetLinkKind(int link, LinkKind kind, const double* direction) noexcept {
-  if (link < 0 || link >= LinkCount() || kind == LinkKind::kTable) return false;
+  if (link < 0 || link >= LinkCount() || kind == LinkKind::kTable || kind == LinkKind::kSeries)
+    return false;
   const bool oriented = kind != LinkKind::kPlain;
   S u[kMaxDims] = {};
   if (oriented) {
     if (!UnitVector(direction, dims_, u)) return false;
-    if (SideIndex(link) < 0 && (sideLink_.capacity() == sideLink_.size() ||
-                                sideDir_.capacity() < sideDir_.size() + dims_ ||
-                                sideTable_.capacity() == sideTable_.size()))
+    if (SideIndex(link) < 0 &&
+        (sideLink_.capacity() == sideLink_.size() ||
+         sideDir_.capacity() < sideDir_.size() + dims_ ||
+         sideTable_.capacity() == sideTable_.size() || sideState_.capacity() == sideState_.size()))
       return false;  // no room for its row
   }
   SetSideRow(link, oriented, u);
@@ -654,13 +668,16 @@ void Model<S>::SetSideRow(int link, bool oriented, const S* u) {
     EraseAt(sideLink_, pos);
     EraseAt(sideDir_, pos * dims_, dims_);
     EraseAt(sideTable_, pos);
-  } else if (side >= 0) {  // a new vector in its row; a table is dropped
+    EraseAt(sideState_, pos);
+  } else if (side >= 0) {  // a new vector in its row; a table or a damper state is dropped
     std::copy(u, u + dims_, sideDir_.begin() + row);
     sideTable_[pos] = nullptr;
+    sideState_[pos] = S(0);
   } else if (oriented) {  // plain -> oriented: a row is inserted in link order
     sideLink_.insert(sideLink_.begin() + at, link);
     sideDir_.insert(sideDir_.begin() + row, u, u + dims_);
     sideTable_.insert(sideTable_.begin() + at, nullptr);
+    sideState_.insert(sideState_.begin() + at, S(0));
   }
 }
 

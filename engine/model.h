@@ -64,9 +64,9 @@ class Model {
   void DeleteLink(int index);
 
   // Changes a link's kind (§4.4; an extension, msd has no message for it): plain,
-  // tangential or normal, the oriented kinds along the unit vector of `direction` (dims
-  // values). L0 is kept; L[n-1] restarts at the new kind's length. May allocate (the side
-  // table). Throws std::invalid_argument for a table kind or a zero or missing vector.
+  // tangential or normal (not table or series), the oriented kinds along the unit vector of
+  // `direction` (dims values). L0 is kept; L[n-1] restarts at the new kind's length. May allocate
+  // (the side table). Throws std::invalid_argument for a table kind or a zero or missing vector.
   void SetLinkKind(int link, LinkKind kind, std::span<const double> direction);
 
   // ---- Structure within reserved room (audio thread: never allocates or throws) --------
@@ -175,6 +175,9 @@ class Model {
   S MinLength(int link) const { return lMin_[link]; }
   S MaxLength(int link) const { return lMax_[link]; }
   S Power(int link) const { return p_[link]; }
+  // A series link's damper elongation e (engine/series_link.h), after the last tick; 0 for
+  // the other kinds. A reset (the model at load assigned back) clears it.
+  S SeriesElongation(int link) const;
   // The unit vector of a tangential or normal link; zeros for the other kinds.
   const S* Direction(int link) const;
   // L[n] of the link for its kind, from the current positions.
@@ -300,7 +303,8 @@ class Model {
   std::vector<int> sideLink_;
   std::vector<S> sideDir_;
   std::vector<std::shared_ptr<const ForceTable>> sideTable_;
-  std::vector<S> zeroDir_;  // Direction() of a link without a vector
+  std::vector<S> sideState_;  // series links: the damper's elongation e; 0 for the others
+  std::vector<S> zeroDir_;    // Direction() of a link without a vector
   // 1 for a plain link with P = 1, no limits and no ground damping: it skips Pow, limits and
   // projection (the common case pays for nothing it does not use).
   std::vector<std::uint8_t> isLinear_;

@@ -19,7 +19,8 @@ size_t Model<S>::MemoryBytes() const {
     bytes += Bytes(*v);
   bytes += Bytes(mobile_) + Bytes(massId_) + Bytes(massName_);
   bytes += Bytes(m1_) + Bytes(m2_) + Bytes(kind_);
-  for (const auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_, &sideDir_, &zeroDir_})
+  for (const auto* v :
+       {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_, &sideDir_, &sideState_, &zeroDir_})
     bytes += Bytes(*v);
   bytes += Bytes(sideLink_) + Bytes(sideTable_) + Bytes(isLinear_);
   bytes += Bytes(linkPlan_) + Bytes(mobileRuns_) + Bytes(fixedMasses_);

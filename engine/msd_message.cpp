@@ -98,8 +98,9 @@ std::string Form(const char* head, int dims) {
 }
 
 // NAME m1 m2 K D [v1..vN] [Pow [Lmin [Lmax]]]: the tail is optional, value by value.
+// sLink (series, engine/series_link.h) has the plain form: no vector.
 void ParseLink(const Args& a, int dims, MsdMessage& m) {
-  const bool oriented = m.kind != LinkKind::kPlain;
+  const bool oriented = m.kind == LinkKind::kTangential || m.kind == LinkKind::kNormal;
   const size_t base = 5 + (oriented ? static_cast<size_t>(dims) : 0);
   a.Expect(base, base + 3,
            std::string("NAME m1 m2 K D") + (oriented ? " v1..v" + std::to_string(dims) : "") +
@@ -279,13 +280,15 @@ MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, 
   if (verb == "mass") {
     m.verb = MsdVerb::kMass;
     ParseMass(a, dims, m);
-  } else if (verb == "link" || verb == "tLink" || verb == "nLink") {
-    m.verb = verb == "link"    ? MsdVerb::kLink
-             : verb == "tLink" ? MsdVerb::kTangentialLink
-                               : MsdVerb::kNormalLink;
+  } else if (verb == "link" || verb == "tLink" || verb == "nLink" || verb == "sLink") {
+    // sLink is a link of kind series: the verb of `link`, with its own kind.
+    m.verb = verb == "tLink"   ? MsdVerb::kTangentialLink
+             : verb == "nLink" ? MsdVerb::kNormalLink
+                               : MsdVerb::kLink;
     m.kind = verb == "link"    ? LinkKind::kPlain
              : verb == "tLink" ? LinkKind::kTangential
-                               : LinkKind::kNormal;
+             : verb == "nLink" ? LinkKind::kNormal
+                               : LinkKind::kSeries;
     ParseLink(a, dims, m);
   } else if (verb.size() >= 4 &&
              (verb.starts_with("force") || verb.starts_with("pos") || verb.starts_with("speed"))) {

@@ -60,6 +60,7 @@ TickRows<S> Model<S>::Rows() {
   r.sideCount = sideLink_.size();
   r.sideDir = sideDir_.data();
   r.sideTable = sideTable_.data();
+  r.sideState = sideState_.data();
   r.linkPlan = linkPlan_.data();
   r.segments = linkPlan_.size();
   r.mobileRuns = mobileRuns_.data();

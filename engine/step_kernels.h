@@ -14,6 +14,7 @@
 
 #include "engine/kernel_isa.h"
 #include "engine/model.h"
+#include "engine/series_link.h"
 #include "engine/sum_squares.h"
 #include "engine/tick_rows.h"
 
@@ -259,9 +260,11 @@ struct ModelKernels {
       const LinkKind kind = m.kind[l];
       for (int c = 0; c < dims; ++c) d[c] = a[c] - b[c];
       const ForceTable* table = nullptr;
+      S* damper = nullptr;  // a series link's e
       if (kind != LinkKind::kPlain) {
-        const S* u = m.sideDir + side * dims;
+        const S* u = m.sideDir + side * dims;  // zeros for table and series links
         table = m.sideTable[side].get();
+        damper = m.sideState + side;
         ++side;
         S s = 0;  // component of the difference along the link's vector
         for (int c = 0; c < dims; ++c) s += d[c] * u[c];
@@ -287,7 +290,17 @@ struct ModelKernels {
         }
         const S e = L - m.l0[l];
         S spring;
-        if (kind == LinkKind::kTable) {
+        if (kind == LinkKind::kSeries) {
+          // The Maxwell element (engine/series_link.h): the stretch through P (eq. 4.19),
+          // the damper stepped implicitly, F = K (x - e); D is the damper's, not eq. 4.10's.
+          const S x = m.p[l] == S(1) ? e
+                      : e == S(0)    ? S(0)
+                                     : std::copysign(std::pow(std::abs(e), m.p[l]), e);
+          const S eNow = SeriesDamperStep(*damper, x, m.k[l], m.d[l], invH);
+          if (updatePrevLength) *damper = eNow;
+          spring = m.k[l] * (x - eNow);
+          dL = 0;
+        } else if (kind == LinkKind::kTable) {
           spring = static_cast<S>((*table)(static_cast<double>(e)));
         } else if (m.p[l] == S(1)) {
           spring = m.k[l] * e;

@@ -55,6 +55,7 @@ struct TickRows {
   std::size_t sideCount;
   const S* sideDir;
   const std::shared_ptr<const ForceTable>* sideTable;
+  S* sideState;  // series links: the damper's elongation e (engine/series_link.h); else 0
   // The compiled plan.
   const std::uint32_t* linkPlan;
   std::size_t segments;

@@ -346,7 +346,8 @@ class Loader {
   }
 
   void ReadLink(const TomlFields& f, const toml::table& t) {
-    OnlyLinkKeysAnd(f, t, {"mass1", "mass2", "kind", "direction", "per_axis", "table"});
+    OnlyLinkKeysAnd(f, t,
+                    {"mass1", "mass2", "kind", "direction", "per_axis", "table", "relaxation_s"});
     LinkDef def;
     const std::vector<int> a = masses_.Resolve(f, "mass1");
     const std::vector<int> b = masses_.Resolve(f, "mass2");
@@ -359,12 +360,19 @@ class Loader {
       def.kind = LinkKind::kNormal;
     else if (kind == "table")
       def.kind = LinkKind::kTable;
+    else if (kind == "series")
+      def.kind = LinkKind::kSeries;
     else
-      f.Fail("kind", "\'" + EchoToken(kind) + "\' is not plain, tangential, normal or table");
+      f.Fail("kind",
+             "\'" + EchoToken(kind) + "\' is not plain, tangential, normal, table or series");
     const bool perAxis = f.Bool("per_axis", false);
     if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
       f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");
     ReadLinkParams(f, def, masses_.Mass(b[0]), def_.tickRate, perAxis);
+    if (f.Has("relaxation_s")) {  // a series link's tau = D / K, in seconds
+      if (def.kind != LinkKind::kSeries) f.Fail("relaxation_s", "needs kind = \"series\"");
+      def.damping = def.stiffness * f.Number("relaxation_s", 1, 0, 1e9) * def_.tickRate;
+    }
     if (def.kind == LinkKind::kTable) {
       const std::string path = Relative(file_, f.String("table"));
       try {

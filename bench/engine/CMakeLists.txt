@@ -3,7 +3,7 @@
 add_library(msd_bench_scenes STATIC EXCLUDE_FROM_ALL scenes.cpp)
 target_link_libraries(msd_bench_scenes PUBLIC msd_engine)
 
-add_executable(bench_engine EXCLUDE_FROM_ALL bench_engine.cpp)
+add_executable(bench_engine EXCLUDE_FROM_ALL bench_engine.cpp bench_series.cpp)
 target_link_libraries(bench_engine PRIVATE msd_bench_scenes benchmark::benchmark)
 add_dependencies(bench bench_engine)
 

@@ -2,7 +2,8 @@
 // and a random graph; sizes 10 to 10^6 elements; dims 1, 2, 3, 13; float and double; each
 // integrator. Names: step/TOPOLOGY/PRECISION/dDIMS/INTEGRATOR/ELEMENTS, and
 // general/... for the same scenes forced through the general kernels (SetSpecialisedKernels).
-// The counter ns_per_elem is the figure to read. docs/performance-engine.md has the filters.
+// series/... (bench_series.cpp): a chain of series links. The counter ns_per_elem is the
+// figure to read. docs/performance-engine.md has the filters.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -73,8 +74,13 @@ void RegisterAll() {
 }  // namespace
 }  // namespace msd::bench
 
+namespace msd::bench {
+void RegisterSeries();  // bench_series.cpp
+}  // namespace msd::bench
+
 int main(int argc, char** argv) {
   msd::bench::RegisterAll();
+  msd::bench::RegisterSeries();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -185,6 +185,27 @@ TEST(SeriesLink, ScriptFormAndResetClearsTheDamper) {
   EXPECT_THROW(m.SetLinkKind(0, LinkKind::kSeries, {}), std::invalid_argument);
 }
 
+TEST(SeriesLink, ScheduledSLinkIsMadeInTheRoomReservedAtLoad) {
+  // `at 5 sLink ...` runs on the audio thread: the load reserves its side row (the damper's
+  // state), so it is applied, not refused for want of room, and then pulls.
+  const MsdScript script = ParseMsdScript(
+      "dims 1\nmass a fixed 1 0\nmass b mobile 1 1\nat 5 sLink s a b 0.5 2\nat 6 posX b 2\n",
+      "s.msd");
+  Model<double> m = BuildModel<double>(script);
+  ASSERT_EQ(m.LinkCount(), 0);
+  MsdSchedule schedule(script, m);
+  MsdCounters counters;
+  for (int t = 0; t < 8; ++t) {
+    schedule.RunBefore(m, t, counters, nullptr, [] {});
+    m.Step();
+  }
+  EXPECT_EQ(counters.applied, 2u);
+  EXPECT_EQ(counters.noRoom, 0u);
+  ASSERT_EQ(m.LinkCount(), 1);
+  EXPECT_EQ(m.Kind(0), LinkKind::kSeries);
+  EXPECT_GT(m.SeriesElongation(0), 0.0);
+}
+
 TEST(SeriesLink, SceneKindSeriesWithRelaxationTime) {
   const SceneDef def = LoadSceneText(
       "[model]\ndims = 1\ntick_rate = 1000\n[[mass]]\nname = \"a\"\nmobile = false\n"

@@ -237,7 +237,8 @@ std::string ScheduledScript(bool withCreation) {
       "at 34 Xmin -5\nat 36 Nmax 2 5\nat 38 grabMass 2 0.2 1\nat 40 grabMass 2.1 0.3 1\n"
       "at 42 grabMass 2.1 0.3 0\nat 44 setFixed 3\nat 46 setMobile 3\nat 48 deleteLink 3\n"
       "at 50 deleteMass 3\n";
-  if (withCreation) text += "at 60 mass late mobile 1 9 9\n";
+  // (and a series link, whose damper state takes a side row reserved at load)
+  if (withCreation) text += "at 60 mass late mobile 1 9 9\nat 62 sLink slow 0 1 0.05 2\n";
   return text;
 }
 
@@ -288,7 +289,8 @@ TEST(RtSafetyScript, AScheduledCreationRunsInTheRoomReservedAtLoad) {
   // their names are interned at load: `at 60 mass late ...` runs with 0 allocations.
   const ScheduledRun run = RunScheduled("msd_rt_scheduled_creation.msd", true);
   EXPECT_GT(run.player->Counters().ticks, 60u);
-  EXPECT_EQ(run.player->MassValue(5, 0, 0), 9.0);  // it exists (creation number 5)
+  EXPECT_EQ(run.player->MassValue(5, 0, 0), 9.0);        // it exists (creation number 5)
+  EXPECT_EQ(run.player->Counters().messagesNoRoom, 0u);  // the sLink found its room
   EXPECT_EQ(run.counts.allocations, 0u);
   EXPECT_EQ(run.counts.frees, 0u);
 }

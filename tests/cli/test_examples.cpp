@@ -111,5 +111,23 @@ TEST(Examples, CylinderTurnsAndSlidesAtItsRadius) {
   EXPECT_LE(zHi, 3.0);
 }
 
+TEST(Examples, MaxwellSolidRingsDiesAwayAndRestsAtThePlainSpringsLength) {
+  // The plain spring alone (no damping) would ring at +-0.5 forever; the series link's
+  // damper is the only loss, and at rest the series link holds no force.
+  ScratchDir dir;
+  const Csv csv = Simulate(dir, "maxwell.msd", "--ticks 1200 --every 1");
+  auto t = Table(csv);
+  double lo = 2, hiLate = 0;
+  for (const auto& [tick, masses] : t) {
+    EXPECT_EQ(masses.at("g")[0], 0.0);
+    const double x = masses.at("m")[0];
+    if (tick < 40) lo = std::min(lo, x);
+    if (tick >= 1000) hiLate = std::max(hiLate, std::abs(x - 1.0));
+  }
+  EXPECT_EQ(t.at(0).at("m")[0], 1.5);
+  EXPECT_LT(lo, 0.8);       // it swings through its rest
+  EXPECT_LT(hiLate, 1e-9);  // and rests at 1
+}
+
 }  // namespace
 }  // namespace msd::cli::test

@@ -3,6 +3,8 @@
 #   fig5_4_spectrogram.png, fig5_4_speed.png   additive, mass 25 thrown at t = 1 s
 #   fig5_6_spectrogram.png                     granular, L0 / K / L0 gestures at 2, 4, 6 s
 #   fig5_7_top.png, fig5_7_bottom.png          scale13 and plain sines, the same MIDI file
+#   series_link.png                            presets/examples/maxwell.msd, and with the
+#                                              series link made plain and undamped
 # Usage: scripts/make_figures.sh [path/to/msdsynth]   (default: $MSD_BIN, then build-inst/msdsynth)
 # The speed plot needs python3-matplotlib (scripts/setup.sh).
 set -euo pipefail
@@ -35,4 +37,17 @@ spec "$tmp/scale13.wav" "$out/fig5_7_top.png" 800
 "$bin" render sine --rate 48000 -o "$tmp/sine.wav"
 spec "$tmp/sine.wav" "$out/fig5_7_bottom.png" 800
 
-ls -l "$out"/fig5_*.png
+# The series link (perspective 6.2): maxwell.msd's mass m, and the same with `sLink` made an
+# undamped plain link. The CSVs' tick column stands in for plot_trace.py's seconds.
+sim() { "$bin" simulate "$1" --ticks 300 | awk -F, '$3 == "m" { print $1 "," $4 }'; }
+sed 's/^sLink maxwell g m 0.04 0.28/link maxwell g m 0.04 0/' presets/examples/maxwell.msd \
+  >"$tmp/plain.msd"
+{
+  echo "seconds,series,plain"
+  paste -d, <(sim presets/examples/maxwell.msd) <(sim "$tmp/plain.msd" | cut -d, -f2)
+} >"$tmp/maxwell.csv"
+/usr/bin/python3 scripts/plot_trace.py "$tmp/maxwell.csv" "$out/series_link.png" \
+  --columns series,plain --labels "sLink K 0.04 D 0.28 (tau 7 ticks),link K 0.04 D 0" \
+  --title "mass m of maxwell.msd" --xlabel "tick" --ylabel "position"
+
+ls -l "$out"/fig5_*.png "$out"/series_link.png

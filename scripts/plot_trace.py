@@ -2,7 +2,7 @@
 """Plots columns of a `msdsynth render --trace` CSV against time as a PNG (fig. 5.4, bottom).
 
     plot_trace.py TRACE.csv OUT.png [--columns v1,v2] [--labels "x speed,y speed"]
-                  [--title TEXT] [--ylabel TEXT] [--mark SECONDS]...
+                  [--title TEXT] [--ylabel TEXT] [--xlabel TEXT] [--mark SECONDS]...
 
 Drawn with matplotlib (Debian's python3-matplotlib, which scripts/setup.sh installs): one
 curve per column, in the order given, with a legend; each --mark adds a dashed vertical line.
@@ -35,6 +35,7 @@ def main():
     ap.add_argument("--labels", default="")
     ap.add_argument("--title", default="")
     ap.add_argument("--ylabel", default="speed (units/tick)")
+    ap.add_argument("--xlabel", default="time (s)")
     ap.add_argument("--mark", type=float, action="append", default=[],
                     help="draw a dashed vertical line at this time")
     a = ap.parse_args()
@@ -52,7 +53,7 @@ def main():
                    label="t = %g s" % m)
     ax.axhline(0, color="0.6", linewidth=0.8)
     ax.set_xlim(t[0], t[-1])
-    ax.set_xlabel("time (s)")
+    ax.set_xlabel(a.xlabel)
     ax.set_ylabel(a.ylabel)
     if a.title:
         ax.set_title(a.title)

@@ -66,7 +66,8 @@ class Model {
   // Changes a link's kind (§4.4; an extension, msd has no message for it): plain,
   // tangential or normal (not table or series), the oriented kinds along the unit vector of
   // `direction` (dims values). L0 is kept; L[n-1] restarts at the new kind's length. May allocate
-  // (the side table). Throws std::invalid_argument for a table kind or a zero or missing vector.
+  // (the side table). Throws std::invalid_argument for a table or series kind, or a zero or
+  // missing vector.
   void SetLinkKind(int link, LinkKind kind, std::span<const double> direction);
 
   // ---- Structure within reserved room (audio thread: never allocates or throws) --------

@@ -26,6 +26,8 @@ Runner AddAccuracyCommand(CLI::App& app) {
   sub->add_option("--prewarp", o->prewarp, "Also write the pre-warping CSV here");
   sub->add_option("--divergence", o->divergence, "Also write the float-vs-double CSV here");
   return [o]() {
+    // No input files: the outputs are checked against each other before the sweep runs.
+    CheckOutputs({o->out, o->prewarp, o->divergence});
     const auto start = std::chrono::steady_clock::now();
     const analysis::SweepOptions options =
         o->quick ? analysis::SweepOptions::Quick() : analysis::SweepOptions{};

@@ -14,6 +14,7 @@
 
 #include "app/commands.h"
 #include "app/junit_report.h"
+#include "app/output_file.h"
 #include "fileformats/compare_png.h"
 #include "fileformats/sound_compare.h"
 #include "fileformats/wav_reader.h"
@@ -125,9 +126,27 @@ CaseResult RunCase(const std::string& file, const CheckOptions& o) {
   return r;
 }
 
+// Every file the cases read is an input: the case files, their scenes and MIDI, and their
+// goldens unless they are to be rewritten. No output (--junit, a diff picture) may be one.
+void RegisterCaseInputs(const std::vector<std::string>& files, const CheckOptions& o) {
+  for (const std::string& file : files) {
+    render::RegisterInput(file);
+    try {
+      const render::CheckCase c = render::LoadCheckCase(file);
+      render::RegisterInput(c.scene);
+      render::RegisterInput(c.midi);
+      if (!o.update && !o.updateAll) render::RegisterInput(c.golden);
+    } catch (const std::exception&) {
+      // a malformed case is reported as its own error line by RunCase
+    }
+  }
+  CheckOutputs({o.junit});
+}
+
 int Check(const CheckOptions& o) {
   const Clock::time_point t0 = Clock::now();
   const std::vector<std::string> files = FindCases(o.dir);
+  RegisterCaseInputs(files, o);
   if (!o.diffDir.empty()) {
     std::error_code ec;
     fs::create_directories(o.diffDir, ec);

@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/comparison_json.h"
+#include "app/output_file.h"
 #include "fileformats/compare_png.h"
 #include "fileformats/sound_compare.h"
 #include "fileformats/wav_reader.h"
@@ -22,6 +23,9 @@ struct CompareCommandOptions {
 };
 
 int Compare(const CompareCommandOptions& o) {
+  render::RegisterInput(o.reference);
+  render::RegisterInput(o.candidate);
+  CheckOutputs({o.json, o.png});
   const render::WavData ref = render::ReadWav(o.reference);
   const render::WavData cand = render::ReadWav(o.candidate);
   render::SoundComparison c;

@@ -2,7 +2,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include "instruments/scene.h"
 
@@ -13,6 +15,31 @@ void RegisterSceneInputs(const SceneDef& def) {
   if (def.script) render::RegisterInput(def.script->file);
   for (const VoiceDef& v : def.voices) render::RegisterInput(v.source);
   render::RegisterInput(def.demoMidi);
+}
+
+namespace {
+
+bool SameFile(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::equivalent(a, b, ec) && !ec) return true;
+  // Not both there yet: the same name once made absolute and normal.
+  return fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal();
+}
+
+}  // namespace
+
+void CheckOutputs(std::initializer_list<std::string> outputs) {
+  std::vector<std::string> seen;
+  for (const std::string& path : outputs) {
+    if (path.empty()) continue;
+    render::CheckNotAnInput(path);
+    for (const std::string& other : seen)
+      if (SameFile(path, other))
+        throw std::runtime_error(path + ": is written twice by this command (also as " + other +
+                                 "); give each output its own file");
+    seen.push_back(path);
+  }
 }
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdio>
+#include <initializer_list>
 #include <optional>
 #include <string>
 
@@ -18,6 +19,10 @@ namespace msd::app {
 // Registers every file a scene reads (the scene, its script, its sound sources and demo MIDI)
 // as an input, so that no output of the command may overwrite one of them.
 void RegisterSceneInputs(const SceneDef& def);
+
+// Before any work: refuses (std::runtime_error, RenderError) an output that is, or resolves to,
+// a registered input or another of the command's outputs. Empty paths (stdout) are skipped.
+void CheckOutputs(std::initializer_list<std::string> outputs);
 
 class OutputFile {
  public:

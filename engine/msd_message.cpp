@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "engine/limits.h"
+
 namespace msd {
 
 namespace {
@@ -22,6 +24,12 @@ bool ParseInt(std::string_view s, long long& out) {
 
 [[noreturn]] void Fail(const std::string& field, const std::string& what) {
   throw ScriptError(field + ": " + what);
+}
+
+void CheckNameLength(std::string_view name, const std::string& field) {
+  if (name.size() > kMaxNameBytes)
+    Fail(field, "a name of " + std::to_string(name.size()) + " bytes ('" + EchoToken(name) +
+                    "'); at most " + std::to_string(kMaxNameBytes));
 }
 
 // The arguments of one message, read by position with the field names of annex .1.
@@ -64,6 +72,7 @@ class Args {
     }
     if (!whole) {
       if (args_[i].text.empty()) Fail(field, "an empty name");
+      CheckNameLength(args_[i].text, field);
       r.name = std::string(args_[i].text);
       return r;
     }
@@ -71,6 +80,12 @@ class Args {
       Fail(field, "no element has creation number " + Text(i));
     r.id = static_cast<int>(id);
     return r;
+  }
+  // The name a creation gives its element (NAME), at most kMaxNameBytes.
+  std::string Name(size_t i) const {
+    std::string n = Text(i);
+    CheckNameLength(n, "NAME");
+    return n;
   }
   int Dim(size_t i, int dims) const {
     const double v = Number(i, "DIM");
@@ -104,7 +119,7 @@ void ParseLink(const Args& a, int dims, MsdMessage& m) {
   a.Expect(base, base + 3,
            std::string("NAME m1 m2 K D") + (oriented ? " v1..v" + std::to_string(dims) : "") +
                " [Pow [Lmin [Lmax]]]");
-  m.name = a.Text(0);
+  m.name = a.Name(0);
   m.target = a.Ref(1, "m1");
   m.second = a.Ref(2, "m2");
   m.stiffness = a.Number(3, "K");
@@ -121,7 +136,7 @@ void ParseLink(const Args& a, int dims, MsdMessage& m) {
 
 void ParseMass(const Args& a, int dims, MsdMessage& m) {
   a.Expect(3 + dims, 3 + dims, Form("NAME mobile|fixed M x1..", dims));
-  m.name = a.Text(0);
+  m.name = a.Name(0);
   const std::string kind = a.Text(1);
   if (kind == "mobile" || kind == "1")
     m.mobile = true;

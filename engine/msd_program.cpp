@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/limits.h"
+
 namespace msd {
 
 namespace {
@@ -147,6 +149,21 @@ void Answer(const Model<S>& model, const MsdOp& op, int i, MsdAnswerSink& sink) 
   sink.Answer(op, model.MassId(i), model.MassName(i), v, dims);
 }
 
+// Names stand for every mass carrying them, and every pair is linked: a product bounded
+// here, before any link is made (docs/scenes.md, "Limits").
+template <typename S>
+void CheckLinkProduct(const Model<S>& model, const MsdOp& op) {
+  long long a = 0, b = 0;
+  ForEach(model, op.target, false, false, [&](int) { ++a; });
+  ForEach(model, op.second, false, false, [&](int) { ++b; });
+  if (a * b > kMaxLinksByName)
+    Fail("m1", "names " + std::to_string(a) + " x " + std::to_string(b) +
+                   " masses: " + std::to_string(a * b) + " links; one link message makes at most " +
+                   std::to_string(kMaxLinksByName));
+  if (model.LinkCount() + a * b > kMaxLinks)
+    Fail("m1", "makes more than " + std::to_string(kMaxLinks) + " links");
+}
+
 }  // namespace
 
 template <typename S>
@@ -181,6 +198,7 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
     case MsdVerb::kNormalLink:
       op.target = Resolve(model, m.target, false, "m1");
       op.second = Resolve(model, m.second, false, "m2");
+      CheckLinkProduct(model, op);
       ResolveNewName(model, m.name, op, program);
       break;
     case MsdVerb::kWallMin:
@@ -312,10 +330,10 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, std::vector<std::string>&
 
 template <typename S>
 void GrowFor(Model<S>& model, const MsdOp& op) {
-  int pairs = 0;
+  long long pairs = 0;
   if (op.verb == MsdVerb::kLink || op.verb == MsdVerb::kTangentialLink ||
       op.verb == MsdVerb::kNormalLink) {
-    int a = 0, b = 0;
+    long long a = 0, b = 0;
     ForEach(model, op.target, false, false, [&](int) { ++a; });
     ForEach(model, op.second, false, false, [&](int) { ++b; });
     pairs = a * b;

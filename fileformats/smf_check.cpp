@@ -46,6 +46,7 @@ int ChannelDataBytes(std::uint8_t status) {
 struct TrackTime {
   std::uint64_t pulses = 0;
   std::uint32_t slowestTempo = 0;
+  std::uint64_t events = 0;
 };
 
 std::string CheckTrack(std::span<const std::uint8_t> track, TrackTime& time) {
@@ -54,6 +55,7 @@ std::string CheckTrack(std::span<const std::uint8_t> track, TrackTime& time) {
   bool ended = false;
   while (pos < track.size()) {
     if (ended) return "data after the end-of-track event";
+    ++time.events;
     const auto delta = ReadVlq(track, pos);
     if (!delta) return "bad or cut delta time at byte " + std::to_string(pos);
     time.pulses += *delta;
@@ -144,6 +146,15 @@ std::string CheckStandardMidiFile(std::span<const std::uint8_t> bytes) {
     }
     pos += len;
   }
+  // libsmf merges the tracks by scanning every track for each event it returns: bound the
+  // merge's steps (65,535 one-event tracks took 171 s).
+  std::uint64_t events = 0;
+  for (const TrackTime& t : times) events += t.events;
+  const std::uint64_t steps = events * times.size();
+  if (steps > kMaxMidiMergeSteps)
+    return "MThd tracks: " + std::to_string(times.size()) + " tracks of " + std::to_string(events) +
+           " events in all need " + std::to_string(steps) + " merge steps; at most " +
+           std::to_string(kMaxMidiMergeSteps) + " (tracks x events): merge the tracks into fewer";
   // Music time, bounded above by the slowest tempo anywhere in the file (120 bpm without one).
   std::uint32_t slowest = 500000;
   for (const TrackTime& t : times) slowest = std::max(slowest, t.slowestTempo);

@@ -11,6 +11,7 @@ add_library(msd_host STATIC
   headless_stream.cpp
   osc_request.cpp
   osc_stream.cpp
+  osc_decoder.cpp
   osc_receiver.cpp
   osc_sender.cpp
 )

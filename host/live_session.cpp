@@ -31,6 +31,7 @@
 #include "host/terminal_command.h"
 #include "instruments/scene.h"
 #include "instruments/scene_edit.h"
+#include "instruments/tick_budget.h"
 
 namespace msd::host {
 
@@ -200,9 +201,18 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   };
   auto firstPlayer = makePlayer(scene);
   ScenePlayer* livePlayer = firstPlayer.get();  // the player edits are prepared on
+  // What a tick of this model costs here, so that a live clock it cannot afford is refused.
+  TickBudget budget = TickBudget::Of(*firstPlayer, MeasureTickCost(scene, rate));
   if (feed) feed->SetActive(firstPlayer.get());
   if (frontEnd) frontEnd->Describe(*firstPlayer, *scene, o.preset);  // before it goes live
   AudioEngine engine(config, std::move(firstPlayer));
+  // Posts a scene command, or refuses a clock setting over the budget (throws its line).
+  auto postScene = [&](const SceneCommand& c) {
+    if (const std::string why = budget.Refusal(c); !why.empty()) throw HostError(why);
+    if (!engine.PostCommand(c)) return false;
+    budget.Accept(c);
+    return true;
+  };
   std::unique_ptr<Recorder> recorder;
   if (!o.record.empty()) {
     recorder = std::make_unique<Recorder>(o.record, rate, config.outputChannels);
@@ -267,6 +277,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     // Built here, off the audio thread; handed over at the top of the next loop.
     auto next = LoadScene(name);
     pendingPlayer = makePlayer(next);
+    budget = TickBudget::Of(*pendingPlayer, MeasureTickCost(next, rate));
     if (window) {
       feed->SetActive(pendingPlayer.get());
       window->Describe(*pendingPlayer, *next, name);
@@ -287,7 +298,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
           full = "command queue";
         }
       } else if (r.kind == K::kScene) {
-        if (!engine.PostCommand(r.scene)) full = "command queue";
+        if (!postScene(r.scene)) full = "command queue";
       } else if (r.kind == K::kNote) {
         HostMidiEvent e;
         e.arrivalNs = SteadyNowNs();
@@ -362,7 +373,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         const TerminalCommand c = ParseTerminalCommand(*line);
         using K = TerminalCommand::Kind;
         if (c.kind == K::kScene) {
-          if (!engine.PostCommand(c.scene)) std::fprintf(stderr, "command queue full\n");
+          if (!postScene(c.scene)) std::fprintf(stderr, "command queue full\n");
         } else if (c.kind == K::kNoteOn || c.kind == K::kNoteOff) {
           HostMidiEvent e;
           e.arrivalNs = SteadyNowNs();

@@ -12,17 +12,9 @@
 #include <string_view>
 #include <vector>
 
-#include "host/osc_request.h"
-#include "host/osc_stream.h"
+#include "host/osc_decoder.h"
 
 namespace msd::host {
-
-struct OscIncoming {
-  std::string_view path;
-  std::span<const OscArg> args;
-  OscReply from;
-  std::uint64_t timetag = 1;  // OSC time of the enclosing bundle (1: immediately)
-};
 
 class OscReceiver {
  public:
@@ -40,18 +32,14 @@ class OscReceiver {
             const std::function<void(const OscReply& from, const std::string& why)>& bad);
 
   std::uint64_t Datagrams() const { return datagrams_; }
-  std::uint64_t Messages() const { return messages_; }
+  std::uint64_t Messages() const { return decoder_.Messages(); }
 
  private:
-  bool Decode(const char* data, std::size_t size, std::uint64_t timetag, int depth,
-              const OscReply& from, const std::function<void(const OscIncoming&)>& handle,
-              std::string& why);
-
   int fd_ = -1;
   int port_ = 0;
   std::vector<char> buffer_;
-  std::vector<OscArg> args_;
-  std::uint64_t datagrams_ = 0, messages_ = 0;
+  OscDecoder decoder_;
+  std::uint64_t datagrams_ = 0;
 };
 
 }  // namespace msd::host

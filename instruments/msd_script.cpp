@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/limits.h"
+
 namespace msd {
 
 namespace {
@@ -83,11 +85,21 @@ MsdScript ParseMsdScript(const std::string& text, const std::string& file) {
   std::stable_sort(script.scheduled.begin(), script.scheduled.end(),
                    [](const MsdLine& a, const MsdLine& b) { return a.atTick < b.atTick; });
   // Dry run: every message, in the order it will run, on a scratch model (no steps).
+  // Links made through names are bounded in all (docs/scenes.md, "Limits"); one message's
+  // product is bounded before it is made (ResolveMsdMessage).
   Model<double> scratch(script.dims);
+  long long linkedByName = 0;
   for (const auto* list : {&script.atLoad, &script.scheduled})
-    for (const MsdLine& m : *list)
-      if (m.message.verb != MsdVerb::kBang)
-        At(file, m.line, [&] { return RunMsdMessage(scratch, m.message); });
+    for (const MsdLine& m : *list) {
+      if (m.message.verb == MsdVerb::kBang) continue;
+      const long long before = scratch.LinkCount();
+      At(file, m.line, [&] { return RunMsdMessage(scratch, m.message); });
+      if (const long long made = scratch.LinkCount() - before; made > 1) linkedByName += made;
+      if (linkedByName > kMaxLinksByName)
+        Fail(file, m.line,
+             "m1: the links made through names add up to " + std::to_string(linkedByName) +
+                 "; at most " + std::to_string(kMaxLinksByName) + " in one script");
+    }
   return script;
 }
 

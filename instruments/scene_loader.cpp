@@ -6,6 +6,7 @@
 #include <map>
 
 #include "engine/integrator_names.h"
+#include "engine/limits.h"
 #include "engine/msd_program.h"
 #include "engine/tuning.h"
 #include "instruments/generators.h"
@@ -46,6 +47,7 @@ struct MassTable {
         ref.id = static_cast<int>(id);
       } else if (e.is_string()) {
         ref.name = e.value<std::string>().value();
+        f.CheckName(key, ref.name);
       } else {
         f.Fail(key, "must be a creation number or a name");
       }
@@ -103,7 +105,7 @@ std::string Relative(const std::string& sceneFile, const std::string& path) {
 // frequency_hz (and decay_s) for a mass M to ground at the scene's tick rate.
 void ReadLinkParams(const TomlFields& f, LinkDef& def, double mass, double tickRate,
                     bool perAxis = false) {
-  def.name = f.String("name", def.name);
+  def.name = f.Name("name", def.name);
   // Arrays (one value per axis) are read by per_axis links, and refused elsewhere.
   auto isArray = [&](const char* key) { return f.Has(key) && f.Node(key)->is_array(); };
   for (const char* key : {"stiffness", "damping"})
@@ -281,7 +283,7 @@ class Loader {
   void ReadMass(const TomlFields& f) {
     f.Only({"name", "mass", "mobile", "position"});
     MassDef m;
-    m.name = f.String("name", "");
+    m.name = f.Name("name", "");
     m.mass = f.Number("mass", 1.0);
     if (!(m.mass > 0)) f.Fail("mass", "must be > 0");
     m.mobile = f.Bool("mobile", true);
@@ -301,7 +303,7 @@ class Loader {
       g.type = GeneratorDef::Type::kGrid;
     else
       f.Fail("type", "\'" + EchoToken(type) + "\' is not chain or grid");
-    g.name = f.String("name", "");
+    g.name = f.Name("name", "");
     g.count = static_cast<int>(f.Integer("count", 10, 1, 10'000'000));
     g.rows = static_cast<int>(f.Integer("rows", 5, 1, 100000));
     g.cols = static_cast<int>(f.Integer("cols", 5, 1, 100000));
@@ -396,9 +398,16 @@ class Loader {
       directions.push_back({});
     }
     // Names stand for every mass carrying them: bound the product before making the links.
-    CheckRoom(f, "mass1", 0,
-              static_cast<long long>(a.size()) * static_cast<long long>(b.size()) *
-                  static_cast<long long>(directions.size()));
+    const long long pairs = static_cast<long long>(a.size()) * static_cast<long long>(b.size());
+    CheckRoom(f, "mass1", 0, pairs * static_cast<long long>(directions.size()));
+    if (pairs > 1) {
+      linkedByName_ += pairs * static_cast<long long>(directions.size());
+      if (linkedByName_ > kMaxLinksByName)
+        f.Fail("mass1", "names " + std::to_string(a.size()) + " x " + std::to_string(b.size()) +
+                            " masses: the links made through names add up to " +
+                            std::to_string(linkedByName_) + "; at most " +
+                            std::to_string(kMaxLinksByName));
+    }
     for (int i : a)
       for (int j : b) {
         if (i == j) continue;
@@ -687,6 +696,7 @@ class Loader {
   MassTable masses_;
   std::string scriptPath_;
   int scriptLine_ = 0;
+  long long linkedByName_ = 0;  // links made by [[link]] tables that name several masses
 };
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "engine/limits.h"
+
 namespace msd {
 
 namespace {
@@ -76,6 +78,18 @@ std::string TomlFields::String(const std::string& key, const std::string& fallba
   if (!n) return fallback;
   if (!n->is_string()) Fail(key, "must be a string");
   return n->value<std::string>().value();
+}
+
+std::string TomlFields::Name(const std::string& key, const std::string& fallback) const {
+  std::string name = String(key, fallback);
+  CheckName(key, name);
+  return name;
+}
+
+void TomlFields::CheckName(const std::string& key, std::string_view name) const {
+  if (name.size() > kMaxNameBytes)
+    Fail(key, "a name of " + std::to_string(name.size()) + " bytes ('" + EchoToken(name) +
+                  "'); at most " + std::to_string(kMaxNameBytes));
 }
 
 std::vector<double> TomlFields::Numbers(const std::string& key) const {

@@ -32,7 +32,10 @@ class TomlFields {
   long long Integer(const std::string& key, long long fallback, long long lo, long long hi) const;
   bool Bool(const std::string& key, bool fallback) const;
   std::string String(const std::string& key, const std::string& fallback) const;
-  std::string String(const std::string& key) const;           // required
+  std::string String(const std::string& key) const;  // required
+  // An element's name: a string of at most kMaxNameBytes (engine/defs.h).
+  std::string Name(const std::string& key, const std::string& fallback) const;
+  void CheckName(const std::string& key, std::string_view name) const;
   std::vector<double> Numbers(const std::string& key) const;  // a number or an array of numbers
   // Rejects any key not in `known`, so a typo is an error, not a silent default.
   void Only(std::initializer_list<const char*> known) const;

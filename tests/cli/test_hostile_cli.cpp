@@ -70,6 +70,43 @@ TEST(HostileCli, AnOutputThatIsTheInputIsRefusedAndTheInputKept) {
   }
 }
 
+// compare, check and accuracy register their inputs too: an output that is, or resolves to,
+// one of them (or to another output of the same command) is refused before anything is
+// written, and the input is kept.
+TEST(HostileCli, CompareCheckAndAccuracyRefuseAnOutputThatIsAnInput) {
+  ScratchDir dir;
+  const std::string script = dir.Write("s.msd", kScript);
+  const std::string wav = dir.Path("a.wav");
+  ASSERT_EQ(RunMsdsynth(dir, "render " + script + " --seconds 0.05 -o " + wav).status, 0);
+  const std::string sound = ReadFile(wav);
+  std::filesystem::create_symlink(wav, dir.Path("alias.wav"));
+  for (const std::string& cmd :
+       {"compare " + wav + " " + wav + " --json " + wav,
+        "compare " + wav + " " + wav + " --png " + dir.Path("alias.wav")}) {
+    const Result r = RunMsdsynth(dir, cmd);
+    EXPECT_NE(r.status, 0) << cmd;
+    EXPECT_NE(r.err.find("is an input of this command"), std::string::npos) << r.err;
+    EXPECT_EQ(ReadFile(wav), sound) << cmd;
+  }
+  std::filesystem::create_directories(dir.Path("cases"));
+  const std::string kase = dir.Write("cases/one.check.toml", "scene = \"" + script + "\"\n");
+  Result r = RunMsdsynth(dir, "check " + dir.Path("cases") + " --update --junit " + kase);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("is an input of this command"), std::string::npos) << r.err;
+  EXPECT_EQ(ReadFile(kase), "scene = \"" + script + "\"\n");
+  r = RunMsdsynth(dir, "check " + dir.Path("cases") + " --update --junit " + script);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("is an input of this command"), std::string::npos) << r.err;
+  EXPECT_EQ(ReadFile(script), kScript);
+  EXPECT_FALSE(std::filesystem::exists(dir.Path("cases/one.golden.flac")));  // refused first
+  // accuracy reads no file: its outputs must differ from each other (checked before the sweep).
+  r = RunMsdsynth(dir,
+                  "accuracy --quick -o " + dir.Path("t.csv") + " --prewarp " + dir.Path("./t.csv"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("is written twice by this command"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.Path("t.csv")));
+}
+
 TEST(HostileCli, DevNullStaysADeviceAndOutTmpIsKept) {
   ScratchDir dir;
   const std::string script = dir.Write("s.msd", kScript);

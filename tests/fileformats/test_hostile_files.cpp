@@ -39,6 +39,40 @@ TEST(HostileMidi, TotalTimeIsBoundedBeforeLibsmf) {
   EXPECT_EQ(CheckStandardMidiFile(LongMidi(0)), "");
 }
 
+// A type 1 file of `tracks` tracks, each of `notes` note-on/off pairs (running status) and its
+// end-of-track event.
+std::vector<std::uint8_t> ManyTracks(int tracks, int notes) {
+  std::vector<std::uint8_t> file = {'M', 'T', 'h', 'd', 0, 0, 0, 6, 0, 1};
+  file.insert(file.end(), {std::uint8_t(tracks >> 8), std::uint8_t(tracks), 0x01, 0xE0});
+  std::vector<std::uint8_t> track;
+  for (int i = 0; i < notes; ++i) track.insert(track.end(), {0x00, 0x90, 60, 100, 0x10, 60, 0});
+  track.insert(track.end(), {0x00, 0xFF, 0x2F, 0x00});
+  const auto n = static_cast<std::uint32_t>(track.size());
+  for (int t = 0; t < tracks; ++t) {
+    file.insert(file.end(), {'M', 'T', 'r', 'k', std::uint8_t(n >> 24), std::uint8_t(n >> 16),
+                             std::uint8_t(n >> 8), std::uint8_t(n)});
+    file.insert(file.end(), track.begin(), track.end());
+  }
+  return file;
+}
+
+TEST(HostileMidi, TracksTimesEventsIsBoundedBeforeLibsmf) {
+  // 65,535 one-event tracks took 171 s in libsmf's merge (it scans every track per event).
+  const std::string all = CheckStandardMidiFile(ManyTracks(65535, 0));
+  EXPECT_NE(all.find("MThd tracks: 65535 tracks of 65535 events in all need 4294836225 merge "
+                     "steps; at most 16777216"),
+            std::string::npos)
+      << all;
+  // Under 64 KB: 5,000 one-event tracks (60 KB) are refused too.
+  const std::vector<std::uint8_t> small = ManyTracks(5000, 0);
+  ASSERT_LT(small.size(), 64u * 1024);
+  EXPECT_NE(CheckStandardMidiFile(small).find("merge steps"), std::string::npos);
+  // At the bound: 4,096 tracks of one event each (4096 x 4096 = 2^24) still pass, as does a
+  // long 16-track file of 32,000 events a track.
+  EXPECT_EQ(CheckStandardMidiFile(ManyTracks(4096, 0)), "");
+  EXPECT_EQ(CheckStandardMidiFile(ManyTracks(16, 16000)), "");
+}
+
 TEST(HostileTicks, InfiniteRangeEndsAndHasNoTicks) {
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(LinearTicks(-inf, inf, 6).empty());

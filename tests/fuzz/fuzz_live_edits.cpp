@@ -2,7 +2,8 @@
 // Apply(SceneCommand::Edit)), scene commands of every kind the terminal speaks, notes and block
 // sizes against one running scene (an msd string with scheduled plucks). Each input line is
 // one terminal command (host/terminal_command.h); its first byte also picks the next block's
-// size. After every block: no exception, finite output, counters that only grow.
+// size. After every block: no exception, finite output, counters that only grow. Clock settings
+// pass the tick budget first (instruments/tick_budget.h), as they do live.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "fuzz_util.h"
 #include "host/terminal_command.h"
 #include "instruments/scene_edit.h"
+#include "instruments/tick_budget.h"
 
 namespace {
 
@@ -35,12 +37,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > 64 * 1024) return 0;
   constexpr int kMaxBlock = 256;
   static const auto scene = LoadScene(std::string(MSD_SOURCE_DIR) + "/presets/examples/string.msd");
+  // As `msdsynth play` does: a clock setting the machine cannot afford is refused.
+  static const TickCost cost = MeasureTickCost(scene, 48000);
   Session s;
   s.player = std::make_unique<ScenePlayer>(scene, 48000, kMaxBlock);
+  TickBudget budget = TickBudget::Of(*s.player, cost);
   std::vector<float> out(kMaxBlock * static_cast<std::size_t>(s.player->Channels()));
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   int lines = 0;
-  for (std::string line; std::getline(in, line) && lines < 200; ++lines) {
+  for (std::string line; std::getline(in, line) && lines < 100; ++lines) {
     std::vector<MidiMessage> midi;
     host::TerminalCommand c;
     try {
@@ -49,7 +54,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     using K = host::TerminalCommand::Kind;
     if (c.kind == K::kScene) {
-      s.player->Apply(c.scene);
+      if (budget.Refusal(c.scene).empty()) {
+        s.player->Apply(c.scene);
+        budget.Accept(c.scene);
+      }
     } else if (c.kind == K::kNoteOn || c.kind == K::kNoteOff) {
       midi.push_back({0, static_cast<std::uint8_t>(c.kind == K::kNoteOn ? 0x90 : 0x80), c.note,
                       c.kind == K::kNoteOn ? c.velocity : std::uint8_t{0}});

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "host/osc_request.h"
@@ -28,6 +29,25 @@ TEST(OscRequest, PdFloatsNameAMassById) {
   EXPECT_EQ(r.msd.verb, MsdVerb::kForce);
   EXPECT_EQ(r.msd.target.id, 25);
   EXPECT_FLOAT_EQ(r.msd.value, 0.1f);
+}
+
+TEST(OscRequest, NamesOfMoreThan256BytesAreRefused) {
+  const std::string ok(256, 'm'), longer(257, 'm');
+  EXPECT_EQ(ParseOscRequest("/msd/setK", std::vector<OscArg>{S(ok), F(0.3)}, 2).msd.target.name,
+            ok);
+  try {
+    ParseOscRequest("/msd/setK", std::vector<OscArg>{S(longer), F(0.3)}, 2);
+    ADD_FAILURE() << "a 257-byte name was accepted";
+  } catch (const OscError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/msd/setK: l: a name of 257 bytes", 0), 0u) << e.what();
+  }
+  try {
+    ParseOscRequest("/msd/mass", std::vector<OscArg>{S(longer), S("mobile"), F(1), F(0), F(0)}, 2);
+    ADD_FAILURE() << "a 257-byte mass name was accepted";
+  } catch (const OscError& e) {
+    EXPECT_NE(std::string(e.what()).find("NAME: a name of 257 bytes"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(OscRequest, IdsAsIntNumericStringOrName) {

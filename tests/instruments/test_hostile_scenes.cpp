@@ -68,6 +68,93 @@ TEST(HostileScene, NameLinkedProductIsBounded) {
   EXPECT_NE(e.find("mass1: makes 4410000 links; at most 4194304"), std::string::npos) << e;
 }
 
+// `count` masses named "n" (a chain generator), then `links` [[link]] tables n-n.
+std::string NameLinked(int count, int links) {
+  std::string t = "[model]\ndims = 1\n[[generate]]\ntype = \"chain\"\nname = \"n\"\ncount = " +
+                  std::to_string(count) + "\n";
+  for (int i = 0; i < links; ++i) t += "[[link]]\nmass1 = \"n\"\nmass2 = \"n\"\n";
+  return t;
+}
+
+TEST(HostileScene, LinksMadeThroughNamesAreBoundedInAll) {
+  // 1,050 masses of one name linked by name: 1.1 M links took 3.4 s to load and build.
+  std::string e = LoadError(NameLinked(1050, 1));
+  EXPECT_NE(
+      e.find("hostile.toml:8: link[0].mass1: names 1050 x 1050 masses: the links made through "
+             "names add up to 1102500; at most 65536"),
+      std::string::npos)
+      << e;
+  // Each table within the bound, their sum over it: refused at the table that passes it.
+  e = LoadError(NameLinked(200, 2));
+  EXPECT_NE(e.find("hostile.toml:11: link[1].mass1: names 200 x 200 masses: the links made through "
+                   "names add up to 80000; at most 65536"),
+            std::string::npos)
+      << e;
+  // Within the bound: a full mesh of 200 masses (every ordered pair but a mass with itself).
+  const SceneDef def = LoadSceneText(NameLinked(200, 1), "mesh.toml");
+  EXPECT_EQ(def.links.size(), 200u * 199u);
+}
+
+TEST(HostileScript, OneLinkMessageAndAllOfThemAreBounded) {
+  std::string masses = "dims 1\n";
+  for (int i = 0; i < 300; ++i) masses += "mass n mobile 1 " + std::to_string(i) + "\n";
+  try {
+    ParseMsdScript(masses + "link l n n 0.1 0\n", "names.msd");
+    ADD_FAILURE() << "300 x 300 links by name were accepted";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("names.msd:302: m1: names 300 x 300 masses: 90000 "
+                                         "links; one link message makes at most 65536"),
+              std::string::npos)
+        << e.what();
+  }
+  // 200 x 200 is within one message's bound; two such messages are not, in all.
+  std::string two = "dims 1\n";
+  for (int i = 0; i < 200; ++i) two += "mass n mobile 1 " + std::to_string(i) + "\n";
+  EXPECT_NO_THROW(ParseMsdScript(two + "link l n n 0.1 0\n", "one.msd"));
+  try {
+    ParseMsdScript(two + "link l n n 0.1 0\nlink k n n 0.1 0\n", "two.msd");
+    ADD_FAILURE() << "2 x 39,800 links by name were accepted";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("two.msd:203: m1: the links made through names add up "
+                                         "to 79600; at most 65536 in one script"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(HostileScene, NamesOfMoreThan256BytesAreRefused) {
+  const std::string ok(256, 'x'), longer(257, 'x');
+  // A scene's mass, link and generator names.
+  EXPECT_EQ(LoadError("[model]\ndims = 1\n[[mass]]\nname = \"" + ok + "\"\n"), "");
+  std::string e = LoadError("[model]\ndims = 1\n[[mass]]\nname = \"" + longer + "\"\n");
+  EXPECT_NE(e.find("hostile.toml:4: mass[0].name: a name of 257 bytes ('xxxx"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("'); at most 256"), std::string::npos) << e;
+  EXPECT_LT(e.size(), 200u) << e;  // the name is echoed cut, not whole
+  e = LoadError(std::string(kTwoMasses) + "[[link]]\nname = \"" + longer +
+                "\"\nmass1 = \"a\"\nmass2 = \"b\"\n");
+  EXPECT_NE(e.find("link[0].name: a name of 257 bytes"), std::string::npos) << e;
+  e = LoadError("[model]\ndims = 1\n[[generate]]\ntype = \"chain\"\nname = \"" + longer + "\"\n");
+  EXPECT_NE(e.find("generate[0].name: a name of 257 bytes"), std::string::npos) << e;
+  e = LoadError(std::string(kTwoMasses) + "[[link]]\nmass1 = \"" + longer + "\"\nmass2 = \"b\"\n");
+  EXPECT_NE(e.find("link[0].mass1: a name of 257 bytes"), std::string::npos) << e;
+  // A script's creations and references (the same parser reads edits and OSC's /msd/...).
+  EXPECT_NO_THROW(ParseMsdScript("dims 1\nmass " + ok + " mobile 1 0\n", "ok.msd"));
+  for (const std::string& line :
+       {"mass " + longer + " mobile 1 0\n",
+        "mass a mobile 1 0\nmass b mobile 1 1\nlink " + longer + " a b 1 0\n",
+        "mass a mobile 1 0\nforceX " + longer + " 1\n"}) {
+    try {
+      ParseMsdScript("dims 1\n" + line, "long.msd");
+      ADD_FAILURE() << "accepted a 257-byte name";
+    } catch (const ScriptError& err) {
+      EXPECT_NE(std::string(err.what()).find("a name of 257 bytes"), std::string::npos)
+          << err.what();
+      EXPECT_EQ(std::string(err.what()).rfind("long.msd:", 0), 0u) << err.what();
+    }
+  }
+}
+
 TEST(HostileScene, HugeDirectionIsNormalisedNotZeroed) {
   const SceneDef def = LoadSceneText(std::string(kTwoMasses) +
                                          "[[link]]\nmass1 = \"a\"\nmass2 = \"b\"\nkind = "

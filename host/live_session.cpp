@@ -206,12 +206,13 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   if (feed) feed->SetActive(firstPlayer.get());
   if (frontEnd) frontEnd->Describe(*firstPlayer, *scene, o.preset);  // before it goes live
   AudioEngine engine(config, std::move(firstPlayer));
-  // Posts a scene command, or refuses a clock setting over the budget (throws its line).
-  auto postScene = [&](const SceneCommand& c) {
-    if (const std::string why = budget.Refusal(c); !why.empty()) throw HostError(why);
-    if (!engine.PostCommand(c)) return false;
+  // Posts a scene command; returns "" or why not: a clock setting over the budget (its line),
+  // or a full queue.
+  auto postScene = [&](const SceneCommand& c) -> std::string {
+    if (std::string why = budget.Refusal(c); !why.empty()) return why;
+    if (!engine.PostCommand(c)) return "command queue full";
     budget.Accept(c);
-    return true;
+    return "";
   };
   std::unique_ptr<Recorder> recorder;
   if (!o.record.empty()) {
@@ -298,7 +299,11 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
           full = "command queue";
         }
       } else if (r.kind == K::kScene) {
-        if (!postScene(r.scene)) full = "command queue";
+        if (const std::string why = postScene(r.scene); !why.empty()) {
+          ++osc.refused;
+          SendOscError(*osc.sender, in.from, std::string(in.path) + ": " + why);
+          return;
+        }
       } else if (r.kind == K::kNote) {
         HostMidiEvent e;
         e.arrivalNs = SteadyNowNs();
@@ -373,7 +378,8 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         const TerminalCommand c = ParseTerminalCommand(*line);
         using K = TerminalCommand::Kind;
         if (c.kind == K::kScene) {
-          if (!postScene(c.scene)) std::fprintf(stderr, "command queue full\n");
+          if (const std::string why = postScene(c.scene); !why.empty())
+            std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", why.c_str());
         } else if (c.kind == K::kNoteOn || c.kind == K::kNoteOff) {
           HostMidiEvent e;
           e.arrivalNs = SteadyNowNs();

@@ -49,7 +49,7 @@ CONTROL_PATH = {
     ("host/recorder.cpp", "Recorder::Stop"),
     ("host/osc_request.cpp", "Refuse"),
     ("host/osc_receiver.cpp", "OscReceiver::OscReceiver"),
-    ("host/osc_receiver.cpp", "OscReceiver::Decode"),
+    ("host/osc_decoder.cpp", "OscDecoder::Decode"),
     ("host/osc_sender.cpp", "SplitHostPort"),
     ("host/terminal_command.cpp", "Number"),
     ("host/terminal_command.cpp", "Arity"),

@@ -45,58 +45,50 @@ TickCost MeasureTickCost(const std::shared_ptr<const Scene>& scene, double sampl
 
 TickBudget::TickBudget(TickCost cost, double sampleRate, double tickRate, IntegratorKind kind,
                        int substeps)
-    : cost_(cost), sampleRate_(sampleRate), tickRate_(tickRate), kind_(kind), substeps_(substeps) {}
+    : cost_(cost), sampleRate_(sampleRate), clock_{tickRate, kind, substeps} {}
 
 TickBudget TickBudget::Of(const ScenePlayer& player, TickCost cost) {
   return TickBudget(cost, player.SampleRate(), player.TickRate(), player.Integrator(),
                     player.Substeps());
 }
 
-double TickBudget::Load(const SceneCommand& command) const {
-  double hz = tickRate_;
-  IntegratorKind kind = kind_;
-  int substeps = substeps_;
-  if (const auto* r = command.As<SceneCommand::SetTickRate>()) hz = r->hz;
+TickBudget::Clock TickBudget::After(const SceneCommand& command) const {
+  Clock c = clock_;
+  if (const auto* r = command.As<SceneCommand::SetTickRate>()) c.hz = r->hz;
   if (const auto* in = command.As<SceneCommand::SetIntegrator>()) {
-    kind = in->kind;
-    substeps = in->substeps;
+    c.kind = in->kind;
+    c.substeps = in->substeps;
   }
-  hz = std::clamp(hz, 1.0, sampleRate_);  // as the player clamps it
-  return hz * cost_.secondsPerEvaluation * ForceEvaluations(kind) * substeps;
+  c.hz = std::clamp(c.hz, 1.0, sampleRate_);  // as the player clamps it
+  return c;
+}
+
+double TickBudget::Load(const SceneCommand& command) const {
+  const Clock c = After(command);
+  return c.hz * cost_.secondsPerEvaluation * ForceEvaluations(c.kind) * c.substeps;
 }
 
 std::string TickBudget::Refusal(const SceneCommand& command) const {
-  const bool clock = command.As<SceneCommand::SetTickRate>() != nullptr ||
-                     command.As<SceneCommand::SetIntegrator>() != nullptr;
-  if (!clock || cost_.secondsPerEvaluation <= 0) return "";
+  const bool rate = command.As<SceneCommand::SetTickRate>() != nullptr;
+  if ((!rate && command.As<SceneCommand::SetIntegrator>() == nullptr) ||
+      cost_.secondsPerEvaluation <= 0)
+    return "";
   const double load = Load(command);
   // A setting that lowers the load is never refused (a scene may start over the budget).
   if (load <= kTickBudget || load < Load(SceneCommand{})) return "";
-  double hz = tickRate_;
-  IntegratorKind kind = kind_;
-  int substeps = substeps_;
-  if (const auto* r = command.As<SceneCommand::SetTickRate>()) hz = r->hz;
-  if (const auto* in = command.As<SceneCommand::SetIntegrator>()) {
-    kind = in->kind;
-    substeps = in->substeps;
-  }
+  const Clock c = After(command);
   char line[256];
   std::snprintf(line, sizeof line,
                 "%s: %s at %g Hz x %d substep%s would take %.0f %% of the audio thread (a force "
                 "evaluation of this model takes %.3g us here); at most %.0f %%: refused",
-                command.As<SceneCommand::SetTickRate>() ? "tickrate" : "integrator",
-                IntegratorName(kind), std::clamp(hz, 1.0, sampleRate_), substeps,
-                substeps == 1 ? "" : "s", 100 * load, cost_.secondsPerEvaluation * 1e6,
+                rate ? "tickrate" : "integrator", IntegratorName(c.kind), c.hz, c.substeps,
+                c.substeps == 1 ? "" : "s", 100 * load, cost_.secondsPerEvaluation * 1e6,
                 100 * kTickBudget);
   return line;
 }
 
 void TickBudget::Accept(const SceneCommand& command) {
-  if (const auto* r = command.As<SceneCommand::SetTickRate>()) tickRate_ = r->hz;
-  if (const auto* in = command.As<SceneCommand::SetIntegrator>()) {
-    kind_ = in->kind;
-    substeps_ = in->substeps;
-  }
+  clock_ = After(command);
 }
 
 }  // namespace msd

@@ -48,11 +48,16 @@ class TickBudget {
   void Accept(const SceneCommand& command);
 
  private:
+  struct Clock {
+    double hz;
+    IntegratorKind kind;
+    int substeps;
+  };
+  Clock After(const SceneCommand& command) const;  // the clock with `command` applied
+
   TickCost cost_;
   double sampleRate_;
-  double tickRate_;
-  IntegratorKind kind_;
-  int substeps_;
+  Clock clock_;
 };
 
 }  // namespace msd

@@ -52,11 +52,16 @@ pkg_check_modules(ALSA IMPORTED_TARGET alsa)  # librtaudio-dev brings it
 find_package(Threads REQUIRED)
 
 # Dependencies point one way (docs/design.md, "Layers"; tests/lint checks it):
-# engine, synth, fileformats <- instruments <- render, host <- app.
+# engine, synth, fileformats <- instruments <- render, host, lv2 <- app.
 # MSD_AREAS builds a subset (handy while an area is under construction).
-set(MSD_AREAS "engine;synth;fileformats;instruments;render;host;app" CACHE STRING "Areas to build")
+# The LV2 plugin (lv2/) is a shared object: every static library it links is built as PIC.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(MSD_AREAS "engine;synth;fileformats;instruments;render;host;lv2;app" CACHE STRING "Areas to build")
 foreach(dir ${MSD_AREAS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(dir STREQUAL "lv2")
+    # Its build files go beside build/lv2, which holds the bundle alone (LV2_PATH=build/lv2).
+    add_subdirectory(lv2 ${CMAKE_BINARY_DIR}/lv2-plugin)
+  elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()

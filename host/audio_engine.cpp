@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/denormals.h"
+#include "instruments/output_guard.h"
 
 namespace msd::host {
 
@@ -178,13 +179,7 @@ void AudioEngine::Process(float* out, int frames, std::int64_t nowNs, bool xrun)
   } else {
     TakeCommands();
     RenderScenes(out, frames);
-    // NaN and Inf never reach the device.
-    for (std::size_t i = 0; i < samples; ++i) {
-      if (!std::isfinite(out[i])) {
-        out[i] = 0.0f;
-        ++hostSanitised_;
-      }
-    }
+    hostSanitised_ += SanitiseOutput(std::span<float>(out, samples));  // none reach the device
     std::uint64_t keep = static_cast<std::uint64_t>(frames);
     if (frameLimit_ > 0) keep = std::min<std::uint64_t>(keep, frameLimit_ - running_.frames);
     if (recorder_ != nullptr && keep > 0 &&

@@ -20,6 +20,7 @@ ALLOWED = {
     "instruments": {"engine", "synth", "synth/io"},
     "render": {"instruments", "engine", "synth", "synth/io", "fileformats"},
     "host": {"instruments", "engine", "synth", "synth/io", "fileformats"},
+    "lv2": {"instruments", "engine", "synth", "synth/io", "fileformats"},
     "app/gui": {"host", "instruments", "engine", "synth", "synth/io", "fileformats"},
     "app": {"app/gui", "host", "render", "instruments", "engine", "engine/analysis", "synth",
             "synth/io", "fileformats"},

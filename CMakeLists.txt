@@ -49,6 +49,8 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)  # OSC (host/osc_*)
 pkg_check_modules(JACK IMPORTED_TARGET jack)
 pkg_check_modules(ALSA IMPORTED_TARGET alsa)  # librtaudio-dev brings it
+pkg_check_modules(LV2 IMPORTED_TARGET lv2)       # lv2/ (the plugin)
+pkg_check_modules(LILV IMPORTED_TARGET lilv-0)   # tests/lv2, bench/lv2 (its test host)
 find_package(Threads REQUIRED)
 
 # Dependencies point one way (docs/design.md, "Layers"; tests/lint checks it):

@@ -1,8 +1,7 @@
 # lv2: msdsynth as an LV2 instrument plugin (docs/plugin.md), a host beside host/ and render/.
 # The bundle is build/lv2/msdsynth.lv2/: the shared object, the TTL, the presets and the
 # bundled scenes' files; `cmake --install` puts it in lib/lv2.
-pkg_check_modules(LV2 IMPORTED_TARGET lv2)
-if(NOT LV2_FOUND)
+if(NOT TARGET PkgConfig::LV2)
   message(STATUS "lv2: lv2-dev not found, the plugin is not built")
   return()
 endif()

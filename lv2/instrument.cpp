@@ -83,9 +83,9 @@ Instrument::~Instrument() {
     std::snprintf(
         line, sizeof line,
         "msdsynth.lv2: stats: %llu runs, mean block %.1f us, longest run() %.1f us (thread "
-        "CPU), MIDI dropped %llu, jobs dropped %llu\n",
+        "CPU), scene swaps %llu, MIDI dropped %llu, jobs dropped %llu\n",
         static_cast<unsigned long long>(runs_), periodUs, runNsMax_ / 1e3,
-        static_cast<unsigned long long>(midiDropped_),
+        static_cast<unsigned long long>(swaps_), static_cast<unsigned long long>(midiDropped_),
         static_cast<unsigned long long>(jobsDropped_));
     if (hasLog_)
       lv2_log_note(&logger_, "%s", line);

@@ -136,7 +136,7 @@ class Instrument {
   float gainNow_ = 1.0f;  // linear, ramped per block
   std::uint64_t midiDropped_ = 0, jobsDropped_ = 0;
   std::int64_t runNsMax_ = 0;
-  std::uint64_t runs_ = 0, frames_ = 0;
+  std::uint64_t runs_ = 0, frames_ = 0, swaps_ = 0;
 
   // Written by the audio thread (and by a restore's swap), read by Save and Build: the macro
   // values set so far (NaN: never set) and the tick scale.

@@ -17,8 +17,13 @@ std::unique_ptr<LoadedScene> Instrument::Build(const SessionRecord& record) cons
     throw std::runtime_error(record.path +
                              ":0: scene: not a scene file (.toml) or msd script (.msd)");
   auto loaded = std::make_unique<LoadedScene>();
-  loaded->record.path = record.path;
-  loaded->player = std::make_unique<ScenePlayer>(LoadScene(record.path), sampleRate_, maxBlock_);
+  // The file itself, not a host's link to it (lilv links a session's files into its folder):
+  // a scene's relative paths (source.wav) are relative to where it really is.
+  std::error_code ec;
+  const std::filesystem::path real = std::filesystem::canonical(record.path, ec);
+  loaded->record.path = ec ? record.path : real.string();
+  loaded->player =
+      std::make_unique<ScenePlayer>(LoadScene(loaded->record.path), sampleRate_, maxBlock_);
   ScenePlayer& player = *loaded->player;
   for (const std::string& w : player.Warnings()) {
     if (hasLog_)
@@ -119,6 +124,9 @@ LV2_Worker_Status Instrument::Work(LV2_Worker_Respond_Function respond,
     return LV2_WORKER_ERR_NO_SPACE;
   }
   newest_ = reply.loaded;
+  if (stats_ && hasLog_)
+    lv2_log_note(const_cast<LV2_Log_Logger*>(&logger_), "msdsynth.lv2: loaded %s\n",
+                 record.path.c_str());
   return LV2_WORKER_SUCCESS;
 }
 
@@ -136,6 +144,7 @@ LV2_Worker_Status Instrument::WorkResponse(std::uint32_t size, const void* data)
   current_ = reply.loaded;
   replayHeld_ = true;
   notifyScene_ = true;
+  ++swaps_;
   Job job;
   job.kind = kJobFree;
   job.retired = old;

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# The plugin in jalv (console), headless on a JACK dummy server at 48 kHz / 64 frames:
+# MIDI notes from jack_midiseq, the output recorded by jack_rec.
+#  1. With the scale13 preset: silence before the notes, sound after.
+#  2. While the notes play, the sine preset (a scene change through the worker: restore,
+#     load, swap between blocks) leaves no gap longer than one block in the recording, and
+#     the plugin's run() stays under half the period ($MSD_LV2_STATS: its longest run()).
+# Usage: run_jalv.sh BUNDLE_DIR GAP_CHECK (ctest passes both).
+set -euo pipefail
+bundle=${1:?usage: run_jalv.sh BUNDLE_DIR GAP_CHECK}
+gap_check=${2:?}
+for tool in jackd jalv jack_midiseq jack_rec jack_connect jack_lsp; do
+  command -v $tool >/dev/null || { echo "jalv e2e: $tool not installed (Debian: jalv, jackd2)"; exit 1; }
+done
+work=$(mktemp -d "${TMPDIR:-/tmp}/msd-lv2-jalv.XXXXXX")
+rate=48000
+period=64
+uri=https://msdsynth.org/lv2/instrument
+jalv_pid="" seq_pid="" rec_pid=""
+# shellcheck source=../lib/jack_dummy.sh
+. "$(dirname "$0")/../lib/jack_dummy.sh"
+fail() { echo "FAIL: $*"; exit 1; }
+ok() { echo "ok: $*"; }
+cleanup() {
+  local rc=$?
+  exec 3>&- 2>/dev/null || true
+  for p in $rec_pid $seq_pid $jalv_pid; do kill "$p" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  stop_jack
+  finish_work $rc "lv2 jalv e2e"
+}
+trap cleanup EXIT INT TERM
+use_jack_server msd-lv2-jalv
+start_jack $period
+
+export LV2_PATH=$(dirname "$bundle")
+mkfifo "$work/cmd"
+MSD_LV2_STATS=1 jalv -n msd-jalv "$uri" <"$work/cmd" >"$work/jalv.log" 2>&1 &
+jalv_pid=$!
+exec 3>"$work/cmd"
+for _ in $(seq 100); do
+  jack_lsp 2>/dev/null | grep -q '^msd-jalv:out_r$' && break
+  kill -0 "$jalv_pid" 2>/dev/null || fail "jalv exited: $(cat "$work/jalv.log")"
+  sleep 0.1
+done
+jack_lsp | grep -q '^msd-jalv:midi_in$' || fail "jalv's ports did not appear: $(jack_lsp | tr '\n' ' ')"
+echo "preset $uri#preset-scale13" >&3
+for _ in $(seq 50); do
+  grep -q 'loaded .*scale13.toml' "$work/jalv.log" && break
+  sleep 0.1
+done
+grep -q 'loaded .*scale13.toml' "$work/jalv.log" || fail "the scale13 preset did not load: $(cat "$work/jalv.log")"
+
+# Held notes that overlap, looping each second: C4 [0, 0.75 s), E4 [0.5 s, 0.98 s).
+jack_midiseq msd-seq 48000 0 60 36000 24000 64 23000 >"$work/seq.log" 2>&1 &
+seq_pid=$!
+for _ in $(seq 50); do jack_lsp 2>/dev/null | grep -q '^msd-seq:out$' && break; sleep 0.1; done
+jack_rec -f "$work/out.wav" -d 4 -b 32 msd-jalv:out_l msd-jalv:out_r >"$work/rec.log" 2>&1 &
+rec_pid=$!
+sleep 1.0  # recorded: silence, no notes yet
+jack_connect msd-seq:out msd-jalv:midi_in
+sleep 1.5  # notes in scale13
+echo "preset $uri#preset-sine" >&3
+wait "$rec_pid" || true
+rec_pid=""
+grep -q 'loaded .*sine.toml' "$work/jalv.log" || fail "the sine preset did not load: $(cat "$work/jalv.log")"
+kill -INT "$jalv_pid"
+for _ in $(seq 50); do kill -0 "$jalv_pid" 2>/dev/null || break; sleep 0.1; done
+wait "$jalv_pid" 2>/dev/null || true
+jalv_pid=""
+
+"$gap_check" "$work/out.wav" 0.6 $period || fail "the recording (above)"
+stats=$(grep -o 'longest run() [0-9.]* us' "$work/jalv.log" | tail -1)
+[ -n "$stats" ] || fail "no stats from the plugin: $(cat "$work/jalv.log")"
+longest=$(echo "$stats" | awk '{print $3}')
+half=$(awk -v p=$period -v r=$rate 'BEGIN{printf "%.1f", 0.5e6 * p / r}')
+awk -v l="$longest" -v h="$half" 'BEGIN{exit !(l < h)}' ||
+  fail "the plugin's longest run() took $longest us, over half the period ($half us)"
+grep -q 'scene swaps [2-9]' "$work/jalv.log" || fail "fewer than two scene swaps: $(grep stats "$work/jalv.log")"
+ok "run(): longest $longest us of a $period-frame period ($half us is half); $(grep -o 'scene swaps [0-9]*' "$work/jalv.log" | tail -1)"

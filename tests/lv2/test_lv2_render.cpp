@@ -1,0 +1,124 @@
+// The plugin against `msdsynth render`: per bundled preset, loaded through the preset's state
+// (lilv, the worker), driven with the preset's demo input (its MIDI file where it has one,
+// else the scene's own gestures), the output equals `msdsynth render PRESET --float` to float
+// precision at block sizes 1, 64 and 512, and run() allocates and locks nothing (the
+// interposer of tests/host/rt_interpose.cpp counts around run() and the worker's responses).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "fileformats/midi_file.h"
+#include "fileformats/wav_reader.h"
+#include "instruments/scene.h"
+#include "tests/host/rt_interpose.h"
+#include "tests/lv2/lilv_test_host.h"
+
+namespace msd::lv2test {
+namespace {
+
+constexpr double kRate = 48000;
+constexpr double kSeconds = 4;
+// Float precision: the same computation gives the same samples; allow one float ulp of the
+// signal's scale for a compiler's contraction differing between the two binaries.
+constexpr float kTolerance = 1e-6f;
+
+std::string Bundle() {
+  return MSD_LV2_BUNDLE_DIR;
+}
+
+render::WavData RenderWithMsdsynth(const std::string& preset) {
+  const auto dir = std::filesystem::temp_directory_path() / "msd_lv2_render";
+  std::filesystem::create_directories(dir);
+  const std::string wav = (dir / (preset + ".wav")).string();
+  const std::string cmd = std::string(MSDSYNTH) + " render " + preset + " --float --seconds " +
+                          std::to_string(kSeconds) + " -o " + wav + " 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
+  return render::ReadWav(wav);
+}
+
+std::vector<render::TimedMidiEvent> DemoMidi(const std::string& preset) {
+  const SceneDef def = LoadSceneFile(Bundle() + "/scenes/" + preset + "/" + preset + ".toml");
+  if (def.demoMidi.empty()) return {};  // the scene's built-in gestures
+  return render::ReadMidiFile(def.demoMidi);
+}
+
+struct Difference {
+  float worst = 0, peak = 0;
+};
+
+Difference Compare(const render::WavData& ref, const std::vector<float>& out, int channel) {
+  Difference d;
+  const std::size_t frames = ref.frames();
+  EXPECT_EQ(out.size(), frames);
+  for (std::size_t f = 0; f < std::min(frames, out.size()); ++f) {
+    const float r = ref.interleaved[f * ref.channels + std::min(channel, ref.channels - 1)];
+    d.worst = std::max(d.worst, std::fabs(r - out[f]));
+    d.peak = std::max(d.peak, std::fabs(r));
+  }
+  return d;
+}
+
+class Lv2Render : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Lv2Render, EqualsMsdsynthRenderAtEveryBlockSizeWithoutAllocating) {
+  const std::string preset = GetParam();
+  const render::WavData ref = RenderWithMsdsynth(preset);
+  ASSERT_EQ(ref.sampleRate, static_cast<int>(kRate));
+  const auto midi = DemoMidi(preset);
+  PluginWorld world(Bundle());
+  for (int block : {1, 64, 512}) {
+    SCOPED_TRACE("block " + std::to_string(block));
+    TestInstance plugin(world, kRate, 512);
+    plugin.Activate();
+    plugin.RestorePreset(std::string(kNs) + "preset-" + preset);
+    plugin.Settle();  // the preset's scene is loaded and swapped in
+    plugin.SetHooks({msd_rt_probe.enter, msd_rt_probe.leave});
+    const RtProbeCounts before = msd_rt_probe_counts();
+    std::vector<float> left, right;
+    plugin.Render(kSeconds, block, midi, left, right);
+    const RtProbeCounts after = msd_rt_probe_counts();
+    EXPECT_GT(after.callbacks - before.callbacks, 0u);
+    EXPECT_EQ(after.allocations - before.allocations, 0u) << "allocations in run()";
+    EXPECT_EQ(after.frees - before.frees, 0u) << "frees in run()";
+    EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u) << "locks in run()";
+    // The plugin told the host (notify, patch:Set #scene) which scene it now plays.
+    EXPECT_NE(plugin.NotifyText().find("/scenes/" + preset + "/"), std::string::npos);
+    const Difference l = Compare(ref, left, 0), r = Compare(ref, right, 1);
+    EXPECT_GT(l.peak, 1e-3f) << "the render is silent: nothing to compare";
+    EXPECT_LE(l.worst, kTolerance * std::max(1.0f, l.peak)) << "left";
+    EXPECT_LE(r.worst, kTolerance * std::max(1.0f, r.peak)) << "right";
+    std::printf("%s block %d: worst |plugin - render| %.3g (peak %.3g)\n", preset.c_str(), block,
+                std::max(l.worst, r.worst), l.peak);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, Lv2Render,
+                         ::testing::Values("additive", "granular", "scale13", "sine"));
+
+// The comparison sees a change: the same run at -6 dB on the plugin's gain port differs
+// from the render by far more than the tolerance, and by the gain.
+TEST(Lv2Render, GainPortChangesTheSoundByItsFactor) {
+  const render::WavData ref = RenderWithMsdsynth("sine");
+  PluginWorld world(Bundle());
+  TestInstance plugin(world, kRate, 512);
+  plugin.Activate();
+  plugin.RestorePreset(std::string(kNs) + "preset-sine");
+  plugin.Settle();
+  plugin.SetControl("gain", -6.0f);
+  std::vector<float> left, right;
+  plugin.Render(kSeconds, 64, DemoMidi("sine"), left, right);
+  const Difference d = Compare(ref, left, 0);
+  EXPECT_GT(d.worst, 100 * kTolerance * std::max(1.0f, d.peak));
+  // After the first block's ramp, every sample is the render's times 10^(-6/20).
+  const float g = std::pow(10.0f, -6.0f / 20.0f);
+  float worst = 0;
+  for (std::size_t f = 64; f < left.size(); ++f)
+    worst = std::max(worst, std::fabs(left[f] - g * ref.interleaved[f * ref.channels]));
+  EXPECT_LE(worst, 1e-6f);
+}
+
+}  // namespace
+}  // namespace msd::lv2test

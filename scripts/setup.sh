@@ -12,6 +12,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev \
   jackd2 libjack-jackd2-dev sox \
   liblo-dev liblo-tools python3-liblo puredata-core \
+  lv2-dev liblilv-dev lilv-utils jalv sordi \
   libsdl2-dev libimgui-dev libgl-dev xvfb xdotool \
   python3-matplotlib \
   clang-14

@@ -23,8 +23,9 @@ fail() { echo "FAIL: $*"; exit 1; }
 ok() { echo "ok: $*"; }
 cleanup() {
   local rc=$?
-  exec 3>&- 2>/dev/null || true
-  for p in $rec_pid $seq_pid $jalv_pid; do kill "$p" 2>/dev/null || true; done
+  local tail_pid
+  tail_pid=$(cat "$work/tail.pid" 2>/dev/null || true)
+  for p in $rec_pid $seq_pid $jalv_pid $tail_pid $jack_pid; do kill "$p" 2>/dev/null || true; done
   wait 2>/dev/null || true
   stop_jack
   finish_work $rc "lv2 jalv e2e"
@@ -34,17 +35,19 @@ use_jack_server msd-lv2-jalv
 start_jack $period
 
 export LV2_PATH=$(dirname "$bundle")
-mkfifo "$work/cmd"
-MSD_LV2_STATS=1 jalv -n msd-jalv "$uri" <"$work/cmd" >"$work/jalv.log" 2>&1 &
+: >"$work/cmd"  # jalv's console reads its commands from here
+(echo $BASHPID >"$work/tail.pid"; exec tail -f "$work/cmd") |
+  MSD_LV2_STATS=1 jalv -n msd-jalv "$uri" >"$work/jalv.log" 2>&1 &
 jalv_pid=$!
-exec 3>"$work/cmd"
+send() { echo "$1" >>"$work/cmd"; }
 for _ in $(seq 100); do
   jack_lsp 2>/dev/null | grep -q '^msd-jalv:out_r$' && break
   kill -0 "$jalv_pid" 2>/dev/null || fail "jalv exited: $(cat "$work/jalv.log")"
   sleep 0.1
 done
 jack_lsp | grep -q '^msd-jalv:midi_in$' || fail "jalv's ports did not appear: $(jack_lsp | tr '\n' ' ')"
-echo "preset $uri#preset-scale13" >&3
+send "presets"  # jalv reads the presets' states in (as its menu does), then applies one
+send "preset $uri#preset-scale13"
 for _ in $(seq 50); do
   grep -q 'loaded .*scale13.toml' "$work/jalv.log" && break
   sleep 0.1
@@ -60,7 +63,7 @@ rec_pid=$!
 sleep 1.0  # recorded: silence, no notes yet
 jack_connect msd-seq:out msd-jalv:midi_in
 sleep 1.5  # notes in scale13
-echo "preset $uri#preset-sine" >&3
+send "preset $uri#preset-sine"
 wait "$rec_pid" || true
 rec_pid=""
 grep -q 'loaded .*sine.toml' "$work/jalv.log" || fail "the sine preset did not load: $(cat "$work/jalv.log")"

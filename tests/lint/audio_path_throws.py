@@ -27,6 +27,9 @@ CONTROL_PATH = {
     ("instruments/msd_script.cpp", "Fail"),
     ("instruments/msd_script.cpp", "LoadMsdScript"),
     ("instruments/presets.cpp", "LoadScene"),
+    # The LV2 plugin: instantiate and the worker's scene build (run() only swaps pointers).
+    ("lv2/instrument.cpp", "Instrument::Instrument"),
+    ("lv2/instrument_worker.cpp", "Instrument::Build"),
     ("instruments/scene_loader.cpp", "ForEachTable"),
     ("instruments/scene_loader.cpp", "Sub"),
     ("instruments/scene_loader.cpp", "ReadSceneAndModel"),
@@ -57,7 +60,7 @@ CONTROL_PATH = {
 }
 # fileformats/ and render/ are not listed: the audio thread never runs their code (the
 # recorder hands its ring to a writer thread; render is offline).
-AREAS = ["engine", "synth", "instruments", "host"]
+AREAS = ["engine", "synth", "instruments", "host", "lv2"]
 DEFINITION = re.compile(r"^(?:[\w:<>,*&~\[\] ]+?\s)?([\w:<>~]+)\s*\(")
 
 

@@ -56,8 +56,6 @@ find_package(Threads REQUIRED)
 # Dependencies point one way (docs/design.md, "Layers"; tests/lint checks it):
 # engine, synth, fileformats <- instruments <- render, host, lv2 <- app.
 # MSD_AREAS builds a subset (handy while an area is under construction).
-# The LV2 plugin (lv2/) is a shared object: every static library it links is built as PIC.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(MSD_AREAS "engine;synth;fileformats;instruments;render;host;lv2;app" CACHE STRING "Areas to build")
 foreach(dir ${MSD_AREAS})
   if(dir STREQUAL "lv2")

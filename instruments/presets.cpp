@@ -40,8 +40,17 @@ std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath) {
   if (found.empty())
     throw ScriptError(presetOrPath +
                       ":0: preset: no bundled preset of that name and no .toml or .msd file "
-                      "(presets: additive, granular, scale13, sine)");
+                      "(presets: additive, granular, scale13, sine, string, membrane)");
   return std::make_shared<Scene>(LoadSceneFile(found));
+}
+
+std::shared_ptr<const Scene> SceneAtRate(std::shared_ptr<const Scene> scene, double sampleRate) {
+  const SceneDef& d = scene->Def();
+  if (!d.audioRate || d.tickRate == sampleRate) return scene;
+  // Hz and seconds convert for the rate at load (engine/tuning.h): the file is read again.
+  return std::make_shared<Scene>(d.sourceText.empty()
+                                     ? LoadSceneFile(d.file, sampleRate)
+                                     : LoadSceneText(d.sourceText, d.file, sampleRate));
 }
 
 std::vector<std::shared_ptr<const synth::SoundBuffer>> Scene::LoadSounds(double sampleRate) const {

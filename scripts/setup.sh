@@ -14,5 +14,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   liblo-dev liblo-tools python3-liblo puredata-core \
   lv2-dev liblilv-dev lilv-utils jalv sordi \
   libsdl2-dev libimgui-dev libgl-dev xvfb xdotool \
-  python3-matplotlib \
+  python3-matplotlib faust \
   clang-14

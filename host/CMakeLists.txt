@@ -11,6 +11,8 @@ add_library(msd_host STATIC
   headless_stream.cpp
   osc_request.cpp
   osc_stream.cpp
+  osc_clock.cpp
+  osc_timed_pool.cpp
   osc_receiver.cpp
   osc_sender.cpp
 )

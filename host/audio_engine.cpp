@@ -53,6 +53,14 @@ bool AudioEngine::PostCommand(const SceneCommand& command) {
   return commands_.TryPush(c);
 }
 
+bool AudioEngine::PostCommandAt(const SceneCommand& command, std::int64_t atSample) {
+  HostCommand c;
+  c.kind = HostCommand::Kind::kScene;
+  c.scene = command;
+  c.atSample = std::max<std::int64_t>(0, atSample);
+  return commands_.TryPush(c);
+}
+
 bool AudioEngine::PostPlayer(std::unique_ptr<ScenePlayer>& player) {
   if (!player || playersInFlight_ >= kMaxPlayersInFlight) return false;
   HostCommand c;
@@ -87,7 +95,10 @@ void AudioEngine::TakeCommands() {
   HostCommand c;
   while (commands_.TryPop(c)) {
     if (c.kind == HostCommand::Kind::kScene) {
-      current_->Apply(c.scene);
+      if (c.atSample >= 0)
+        current_->ApplyAt(c.scene, c.atSample);
+      else
+        current_->Apply(c.scene);
       continue;
     }
     // A switch during a crossfade cuts the older fade short: the oldest player goes.
@@ -177,6 +188,7 @@ void AudioEngine::Process(float* out, int frames, std::int64_t nowNs, bool xrun)
     std::fill_n(out, samples, 0.0f);
   } else {
     TakeCommands();
+    if (hook_ != nullptr) hook_->BeforeBlock(*current_, nowNs, frames);
     RenderScenes(out, frames);
     // NaN and Inf never reach the device.
     for (std::size_t i = 0; i < samples; ++i) {

@@ -56,6 +56,7 @@ struct HostCommand {
   Kind kind = Kind::kScene;
   SceneCommand scene;
   ScenePlayer* player = nullptr;  // kSwapPlayer: ownership passes to the audio thread
+  std::int64_t atSample = -1;     // kScene: >= 0, ScenePlayer::ApplyAt that sample
 };
 
 // Called by the audio thread after each block with the scene now playing (the OSC stream
@@ -64,6 +65,11 @@ class BlockHook {
  public:
   virtual ~BlockHook() = default;
   virtual void AfterBlock(const ScenePlayer& player) noexcept = 0;
+  // After the block's commands, before its samples: the callback entered at `nowNs` (SteadyNowNs)
+  // renders `frames` from the player's SampleClock() on. Real-time safe too.
+  virtual void BeforeBlock(const ScenePlayer& player, std::int64_t nowNs, int frames) noexcept {
+    (void)player, (void)nowNs, (void)frames;
+  }
 };
 
 class AudioEngine {
@@ -92,6 +98,9 @@ class AudioEngine {
 
   // Control thread only. Wait-free; false when the command queue is full.
   bool PostCommand(const SceneCommand& command);
+  // The same, applied on the first tick at or after sample `atSample` of the player then
+  // playing (ScenePlayer::ApplyAt): timed OSC bundles.
+  bool PostCommandAt(const SceneCommand& command, std::int64_t atSample);
   // Control thread only. Hands a new scene to the audio thread, which crossfades to it. False
   // (and the player is given back, through `player`) when the queue is full or too many old
   // players wait to be freed: call CollectRetired() and try again.

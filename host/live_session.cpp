@@ -25,6 +25,7 @@
 #include "host/osc_request.h"
 #include "host/osc_sender.h"
 #include "host/osc_stream.h"
+#include "host/osc_timed_pool.h"
 #include "host/recorder.h"
 #include "host/snapshot_feed.h"
 #include "host/stop_signal.h"
@@ -99,19 +100,27 @@ struct OscSide {
   std::unique_ptr<OscReceiver> receiver;
   std::unique_ptr<OscStream> stream;
   std::unique_ptr<OscSender> sender;
+  std::unique_ptr<OscTimedPool> pool;  // future bundles' messages
   std::uint64_t accepted = 0, refused = 0;
 };
+
+// How long before its time a timed msd message leaves the pool, beyond two blocks: room for
+// this loop's wake-up, so that the audio thread has it before the block of its sample.
+constexpr std::int64_t kOscPoolLeadNs = 30'000'000;
+constexpr int kOscPoolSlots = 1024;
 
 std::string OscStatus(const OscSide& osc) {
   const OscStreamCounters c = osc.stream->Counters();
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "osc in %llu accepted %llu refused; out %llu bundles, %llu frames dropped, "
-                "%llu truncated",
+                "%llu truncated; timed %llu held %llu overflow; clock anchored %llu",
                 (unsigned long long)osc.accepted, (unsigned long long)osc.refused,
                 (unsigned long long)osc.sender->BundlesSent(),
                 (unsigned long long)(c.framesDropped + c.queriesDropped),
-                (unsigned long long)c.framesTruncated);
+                (unsigned long long)c.framesTruncated, (unsigned long long)osc.pool->HeldTotal(),
+                (unsigned long long)osc.pool->Overflow(),
+                (unsigned long long)osc.stream->Clock().Reanchors());
   return buf;
 }
 
@@ -175,6 +184,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     osc.stream = std::make_unique<OscStream>(
         64, 8192, 8192 * dims, std::vector<OscSelection>{{MsdSelector::kMassesPos, false}},
         o.oscEvery);
+    osc.pool = std::make_unique<OscTimedPool>(kOscPoolSlots);
     try {
       osc.sender = std::make_unique<OscSender>(*osc.stream, o.oscOut);
     } catch (const HostError& e) {
@@ -274,23 +284,31 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     std::fprintf(stderr, "%smsdsynth: play: preset %s\n", tty ? "\n" : "", name.c_str());
   };
   // One OSC message: parsed, resolved on the player's copy and posted, all on this thread (the
-  // one producer of the command queue and of the edits).
-  auto handleOsc = [&](const OscIncoming& in) {
+  // one producer of the command queue and of the edits). `dueNs` >= 0: a timed bundle's
+  // message whose time has come (or nearly): msd messages and scene commands are stamped with
+  // the sample its time names (the audio thread applies them on the first tick at or after
+  // it), a note carries that time as its arrival.
+  auto applyOsc = [&](const OscIncoming& in, std::int64_t dueNs) {
     try {
       OscRequest r = ParseOscRequest(in.path, in.args, livePlayer->Dims());
       const char* full = nullptr;  // a queue that had no room
+      const bool timed = dueNs >= 0 && osc.stream->Clock().Anchored();
+      const std::int64_t atSample = timed ? osc.stream->Clock().SampleAt(dueNs) : -1;
+      auto post = [&](const SceneCommand& c) {
+        return atSample >= 0 ? engine.PostCommandAt(c, atSample) : engine.PostCommand(c);
+      };
       using K = OscRequest::Kind;
       if (r.kind == K::kMsd) {
         SceneEdit* e = livePlayer->PrepareMessage(r.msd);
-        if (!engine.PostCommand(SceneCommand::Edit{e})) {
+        if (!post(SceneCommand::Edit{e})) {
           livePlayer->CancelEdit(e);
           full = "command queue";
         }
       } else if (r.kind == K::kScene) {
-        if (!engine.PostCommand(r.scene)) full = "command queue";
+        if (!post(r.scene)) full = "command queue";
       } else if (r.kind == K::kNote) {
         HostMidiEvent e;
-        e.arrivalNs = SteadyNowNs();
+        e.arrivalNs = dueNs >= 0 ? dueNs : SteadyNowNs();
         e.status = r.velocity > 0 ? 0x90 : 0x80;
         e.data1 = static_cast<std::uint8_t>(r.note);
         e.data2 = static_cast<std::uint8_t>(r.velocity);
@@ -308,6 +326,27 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       } else {
         ++osc.refused;
         SendOscError(*osc.sender, in.from, std::string(in.path) + ": " + full + " full");
+      }
+    } catch (const std::exception& e) {
+      ++osc.refused;
+      SendOscError(*osc.sender, in.from, e.what());
+    }
+  };
+  // A message as it arrives: at once, or held in the pool when its bundle's time lies ahead
+  // (checked now, so a bad message is answered now; resolved when it leaves the pool).
+  const std::int64_t leadNs = static_cast<std::int64_t>(2e9 * bufferFrames / rate) + kOscPoolLeadNs;
+  auto handleOsc = [&](const OscIncoming& in) {
+    if (in.timetag <= OscClock::kImmediately) return applyOsc(in, -1);
+    const std::int64_t dueNs = osc.stream->Clock().SteadyNsOf(in.timetag);
+    if (dueNs <= SteadyNowNs()) return applyOsc(in, dueNs);  // late: at once
+    try {
+      const OscRequest r = ParseOscRequest(in.path, in.args, livePlayer->Dims());
+      const bool exact = r.kind == OscRequest::Kind::kMsd || r.kind == OscRequest::Kind::kScene;
+      if (!osc.pool->Hold(in, dueNs, exact ? dueNs - leadNs : dueNs)) {
+        ++osc.refused;
+        SendOscError(*osc.sender, in.from,
+                     std::string(in.path) + ": timed pool full (" +
+                         std::to_string(osc.pool->Capacity()) + " messages held)");
       }
     } catch (const std::exception& e) {
       ++osc.refused;
@@ -354,8 +393,14 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     }
     if (window && !window->Frame(engine.ReadStatus())) stopReason = "window closed";
     if (osc.receiver) {
-      WaitForInput(!stdinLines.Eof(), osc.receiver->Fd(), window ? 0 : 20);
+      int waitMs = window ? 0 : 20;
+      const std::int64_t next = osc.pool->NextReleaseNs();
+      if (next != OscTimedPool::kEmpty)
+        waitMs =
+            static_cast<int>(std::clamp<std::int64_t>((next - SteadyNowNs()) / 1000000, 0, waitMs));
+      WaitForInput(!stdinLines.Eof(), osc.receiver->Fd(), waitMs);
       osc.receiver->Drain(handleOsc, badOsc);
+      osc.pool->Release(SteadyNowNs(), applyOsc);
     }
     if (auto line = stdinLines.Poll(window || osc.receiver ? 0 : 20)) {
       try {
@@ -439,9 +484,9 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   const SceneCounters sc = livePlayer->Counters();  // the audio thread has stopped
   std::fprintf(stderr,
                "msdsynth: play: msd messages applied %llu, skipped %llu (target gone), "
-               "refused %llu (no room reserved)\n",
+               "refused %llu (no room reserved); timed commands applied early %llu (no slot)\n",
                (unsigned long long)sc.messagesApplied, (unsigned long long)sc.messagesMissing,
-               (unsigned long long)sc.messagesNoRoom);
+               (unsigned long long)sc.messagesNoRoom, (unsigned long long)sc.timedOverflow);
   if (osc.receiver) {
     osc.sender->Stop();
     std::fprintf(stderr, "msdsynth: play: %s\n", OscStatus(osc).c_str());

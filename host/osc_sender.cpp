@@ -107,8 +107,16 @@ void OscSender::Send(const OscFrame& f) {
     return;
   }
   const auto tick = static_cast<std::int32_t>(f.tick);
+  // The bundle's time tag: when the tick's sample sounds, on the clock time tags in use
+  // (osc_clock.h); a frame written before any block anchored the clock goes out as "now".
+  lo_timetag when = LO_TT_IMMEDIATE;
+  if (stream_.Clock().Anchored()) {
+    const std::uint64_t tt = stream_.Clock().TimetagOf(stream_.Clock().NsOf(f.sample));
+    when.sec = static_cast<std::uint32_t>(tt >> 32);
+    when.frac = static_cast<std::uint32_t>(tt & 0xffffffffu);
+  }
   auto newBundle = [&](std::size_t& bytes) {
-    lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
+    lo_bundle b = lo_bundle_new(when);
     lo_message t = lo_message_new();
     lo_message_add_int32(t, tick);
     lo_bundle_add_message(b, "/msd/tick", t);

@@ -75,6 +75,10 @@ void OscStream::AfterBlock(const ScenePlayer& player) noexcept {
     Write(player, std::span<const OscSelection>(&q.what, 1), true, &q.reply);
 }
 
+void OscStream::BeforeBlock(const ScenePlayer& player, std::int64_t nowNs, int frames) noexcept {
+  clock_.Anchor(&player, player.SampleClock(), nowNs, frames, player.SampleRate());
+}
+
 void OscStream::Write(const ScenePlayer& player, std::span<const OscSelection> what, bool isQuery,
                       const OscReply* reply) noexcept {
   const std::size_t tail = tail_.load(std::memory_order_relaxed);
@@ -94,6 +98,7 @@ void OscStream::Write(const ScenePlayer& player, std::span<const OscSelection> w
   }
   OscFrame& f = frames_[slot];
   f.tick = static_cast<std::int64_t>(player.Counters().ticks);
+  f.sample = player.SampleClock();
   f.isQuery = isQuery;
   f.truncated = sink.truncated_;
   if (reply != nullptr) f.reply = *reply;

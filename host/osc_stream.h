@@ -12,6 +12,7 @@
 
 #include "engine/msd_message.h"
 #include "host/audio_engine.h"
+#include "host/osc_clock.h"
 #include "host/spsc_queue.h"
 #include "instruments/scene_player.h"
 
@@ -44,7 +45,8 @@ struct OscItem {
 };
 
 struct OscFrame {
-  std::int64_t tick = 0;  // the state after this many ticks
+  std::int64_t tick = 0;    // the state after this many ticks
+  std::int64_t sample = 0;  // the player's SampleClock() then (the bundle's time tag)
   bool isQuery = false;
   bool truncated = false;  // the model did not fit in the frame
   OscReply reply;          // queries
@@ -75,6 +77,10 @@ class OscStream : public BlockHook {
   void OnTick(const ScenePlayer& player) noexcept;
   // Audio thread, after each block: answers the queries waiting.
   void AfterBlock(const ScenePlayer& player) noexcept override;
+  // Audio thread, before each block's samples: anchors the clock (osc_clock.h).
+  void BeforeBlock(const ScenePlayer& player, std::int64_t nowNs, int frames) noexcept override;
+  // Time tags both ways (any thread; the audio thread anchors it).
+  const OscClock& Clock() const { return clock_; }
 
   // Sender thread only: the oldest frame, or null; Pop() frees it.
   const OscFrame* Front();
@@ -97,6 +103,7 @@ class OscStream : public BlockHook {
   SpscQueue<OscQuery> queries_{64};
   std::atomic<std::size_t> head_{0}, tail_{0};
   std::atomic<const ScenePlayer*> active_{nullptr};
+  OscClock clock_;
   std::atomic<std::uint64_t> written_{0}, dropped_{0}, truncated_{0}, queriesDropped_{0};
 };
 

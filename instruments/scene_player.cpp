@@ -60,6 +60,7 @@ struct ScenePlayer::Impl {
   }
 
   void Tick() {
+    ApplyTimed();
     ApplyGestures();
     grab.BeforeStep(*physics, ticks);
     physics->BeforeTick(ticks);
@@ -70,6 +71,22 @@ struct ScenePlayer::Impl {
     mailbox->PublishTicks(ticks);
     clock.AfterTick(ticks, sampleClock);
     if (observer) observer(*owner);
+  }
+
+  // Timed commands due on this tick's sample, in arrival order (ScenePlayer::ApplyAt). A
+  // held bang ticks from here; that tick does not re-enter.
+  void ApplyTimed() {
+    if (timedCount == 0 || applyingTimed) return;
+    applyingTimed = true;
+    int kept = 0;
+    for (int i = 0; i < timedCount; ++i) {
+      if (timed[i].atSample <= sampleClock)
+        self->Apply(timed[i].command);
+      else
+        timed[kept++] = timed[i];
+    }
+    timedCount = kept;
+    applyingTimed = false;
   }
 
   void ApplyGestures() {
@@ -159,6 +176,15 @@ struct ScenePlayer::Impl {
   std::vector<LinkGroup> linkGroups;
   std::unique_ptr<EditMailbox> mailbox;
   const ScenePlayer* owner = nullptr;
+  ScenePlayer* self = nullptr;
+  struct Timed {
+    SceneCommand command;
+    std::int64_t atSample = 0;
+  };
+  std::array<Timed, kMaxTimed> timed{};
+  int timedCount = 0;
+  bool applyingTimed = false;
+  std::uint64_t timedOverflow = 0;
   std::function<void(const ScenePlayer&)> observer;
 
   static constexpr std::size_t kSwitchableRows = std::size_t{1} << 16;
@@ -173,6 +199,7 @@ struct ScenePlayer::Impl {
 ScenePlayer::ScenePlayer(std::shared_ptr<const Scene> scene, double sampleRate, int maxBlockFrames)
     : impl_(std::make_unique<Impl>(std::move(scene), sampleRate, maxBlockFrames)) {
   impl_->owner = this;
+  impl_->self = this;
 }
 
 ScenePlayer::~ScenePlayer() = default;
@@ -324,6 +351,22 @@ void ScenePlayer::Apply(const SceneCommand& c) noexcept {
   }
 }
 
+void ScenePlayer::ApplyAt(const SceneCommand& c, std::int64_t atSample) noexcept {
+  Impl& p = *impl_;
+  if (atSample <= p.sampleClock) {
+    Apply(c);  // late: at once
+  } else if (p.timedCount < kMaxTimed) {
+    p.timed[p.timedCount++] = Impl::Timed{c, atSample};
+  } else {
+    ++p.timedOverflow;
+    Apply(c);
+  }
+}
+
+std::int64_t ScenePlayer::SampleClock() const {
+  return impl_->sampleClock;
+}
+
 SceneCounters ScenePlayer::Counters() const {
   const Impl& p = *impl_;
   const MsdCounters& m = p.physics->MessageCounters();
@@ -332,6 +375,7 @@ SceneCounters ScenePlayer::Counters() const {
   c.messagesApplied = m.applied;
   c.messagesMissing = m.missing;
   c.messagesNoRoom = m.noRoom;
+  c.timedOverflow = p.timedOverflow;
   return c;
 }
 

@@ -119,6 +119,8 @@ struct SceneCounters {
   // msd messages (scheduled, edited, commanded): applied, and counted no-ops whose mass or
   // link no longer existed, or whose creation found no room reserved.
   std::uint64_t messagesApplied = 0, messagesMissing = 0, messagesNoRoom = 0;
+  // Timed commands (ApplyAt) applied at once because every held slot was taken.
+  std::uint64_t timedOverflow = 0;
 };
 
 class Scene;  // the loaded definition (scene file or msd script)
@@ -137,7 +139,16 @@ class ScenePlayer {
   // interleaved floats; `midi` is sorted by frame. Ticks span block edges exactly.
   void Process(std::span<const MidiMessage> midi, std::span<float> out, int frames) noexcept;
   void Apply(const SceneCommand& command) noexcept;  // audio thread only
-  SceneCounters Counters() const;                    // audio thread, or after it stopped
+  // Audio thread only: `command` applies just before the first tick that falls on a sample at
+  // or after `atSample` (SampleClock's count), so a timed OSC bundle lands on its tick exactly;
+  // at once when that sample has passed. Held in kMaxTimed preallocated slots, in arrival
+  // order; when they are all taken it applies at once and counts timedOverflow.
+  static constexpr int kMaxTimed = 256;
+  void ApplyAt(const SceneCommand& command, std::int64_t atSample) noexcept;
+  // Samples rendered since this player started (the tick clock's count). Audio thread, or
+  // from a tick observer.
+  std::int64_t SampleClock() const;
+  SceneCounters Counters() const;  // audio thread, or after it stopped
 
   // msd messages while playing (instruments/scene_edit.h): any message of the vocabulary
   // (engine/msd_message.h), structural or not. Control thread, one thread at a time.

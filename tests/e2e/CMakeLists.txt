@@ -30,3 +30,8 @@ foreach(name notes flood latency errors)
   set_tests_properties(e2e_jack_${name} PROPERTIES ENVIRONMENT "${_e2e_env}" RUN_SERIAL TRUE
                        TIMEOUT 120)
 endforeach()
+# OSC time tags with python3-liblo: a future bundle on its tick, a late one at once, the
+# pool's overflow counted.
+add_test(NAME e2e_osc_timetag COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_timetag.py
+                                      $<TARGET_FILE:msdsynth>)
+set_tests_properties(e2e_osc_timetag PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)

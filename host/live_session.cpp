@@ -182,7 +182,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     // Room for large scenes: 64 frames of 8192 answers, fixed before the audio thread starts.
     const int dims = std::max(1, scene->Def().dims);
     osc.stream = std::make_unique<OscStream>(
-        64, 8192, 8192 * dims, std::vector<OscSelection>{{MsdSelector::kMassesPos, false}},
+        64, 8192, 8192 * dims, std::vector<OscSelection>{{MsdSelector::kMassesPos, false, {}}},
         o.oscEvery);
     osc.pool = std::make_unique<OscTimedPool>(kOscPoolSlots);
     try {
@@ -317,7 +317,10 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         switchPreset(r.preset);
       } else if (r.kind == K::kGet) {
         OscQuery q;
-        q.what = {r.msd.selector, r.byName};
+        q.what = {r.msd.selector, r.byName, {}};
+        const MsdMessage& g = r.msd;
+        if (g.target.id >= 0 || !g.target.name.empty() || g.rangeLast >= 0)
+          q.what.target = livePlayer->ResolveGet(g).target;  // throws for a name not held
         q.reply = in.from;
         if (!osc.stream->PostQuery(q)) full = "query queue";
       }

@@ -59,14 +59,16 @@ OscRequest ParseMsd(std::string_view path, std::string_view verb, std::span<cons
     }
   }
   OscRequest r;
-  // `get SELECTORL` over OSC asks for every element with its name (msd's L form takes a
-  // NAME; here the name goes first in each answer).
+  // `get SELECTORL` over OSC with no NAME asks for every element with its name (msd's L
+  // form takes a NAME); the L forms put the name first in each answer.
   std::string selector;
-  if (verb == "get" && words.size() == 1 && !words[0].isNumber && words[0].text.size() > 1 &&
+  if (verb == "get" && !words.empty() && !words[0].isNumber && words[0].text.size() > 1 &&
       words[0].text.back() == 'L') {
-    selector = std::string(words[0].text.substr(0, words[0].text.size() - 1));
-    words[0].text = selector;
     r.byName = true;
+    if (words.size() == 1) {
+      selector = std::string(words[0].text.substr(0, words[0].text.size() - 1));
+      words[0].text = selector;
+    }
   }
   try {
     r.msd = ParseMsdMessage(verb, words, dims);
@@ -74,10 +76,6 @@ OscRequest ParseMsd(std::string_view path, std::string_view verb, std::span<cons
     Refuse(path, e.what());
   }
   if (r.msd.verb == MsdVerb::kGet) {
-    if (words.size() > 1)
-      Refuse(path,
-             "takes one SELECTOR over OSC (massesPos, massesSpeeds, massesForces, "
-             "linksLengths or their L forms)");
     r.kind = OscRequest::Kind::kGet;
   } else if (r.msd.verb == MsdVerb::kBang) {
     r.kind = OscRequest::Kind::kScene;

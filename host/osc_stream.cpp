@@ -93,6 +93,7 @@ void OscStream::Write(const ScenePlayer& player, std::span<const OscSelection> w
     MsdOp op;
     op.verb = MsdVerb::kGet;
     op.selector = s.selector;
+    op.target = s.target;
     sink.what_ = s;
     player.Answer(op, sink);
   }

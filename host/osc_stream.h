@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/msd_message.h"
+#include "engine/msd_program.h"
 #include "host/audio_engine.h"
 #include "host/osc_clock.h"
 #include "host/spsc_queue.h"
@@ -28,6 +29,7 @@ struct OscReply {
 struct OscSelection {
   MsdSelector selector = MsdSelector::kMassesPos;
   bool byName = false;
+  MsdTarget target;  // every element, or a range, an id or a name (ScenePlayer::ResolveGet)
 };
 
 struct OscQuery {

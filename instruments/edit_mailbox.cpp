@@ -54,6 +54,20 @@ void EditMailbox::Sync() {
   copy_->CatchUp(copyTick_);
 }
 
+MsdOp EditMailbox::ResolveGet(const MsdMessage& message) {
+  Sync();
+  MsdProgram program;
+  try {
+    copy_->Resolve(message, program);
+  } catch (const ScriptError& err) {
+    throw ScriptError(std::string("get: ") + err.what());
+  }
+  if (program.ops.size() != 1 || program.ops[0].verb != MsdVerb::kGet || !program.names.empty())
+    throw ScriptError("get: " + std::string(message.target.name.empty() ? "m" : "NAME") +
+                      ": '" + message.target.name + "' is no mass or link of the model");
+  return program.ops[0];
+}
+
 SceneEdit* EditMailbox::Prepare(const MsdMessage& message, const void* owner) {
   Sync();
   if (inFlight_.size() >= static_cast<std::size_t>(kMaxInFlight))

@@ -35,6 +35,9 @@ class EditMailbox {
   // change), applies it there and compiles the tick plan for the live model's room.
   SceneEdit* Prepare(const MsdMessage& message, const void* owner);
   void Cancel(SceneEdit* edit);  // a post that failed: the copy forgets it
+  // A `get` resolved on the copy, for the audio thread to answer (names as the live model
+  // holds them). ScriptError "get: FIELD: problem" for a name the model does not hold.
+  MsdOp ResolveGet(const MsdMessage& message);
   int Collect();                 // frees the packets the audio thread stamped; how many
   std::uint64_t Resyncs() const { return resyncs_; }
 

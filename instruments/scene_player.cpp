@@ -218,6 +218,10 @@ SceneEdit* ScenePlayer::PrepareMessage(const MsdMessage& message) {
   return impl_->mailbox->Prepare(message, this);
 }
 
+MsdOp ScenePlayer::ResolveGet(const MsdMessage& message) {
+  return impl_->mailbox->ResolveGet(message);
+}
+
 void ScenePlayer::CancelEdit(SceneEdit* edit) {
   impl_->mailbox->Cancel(edit);
 }

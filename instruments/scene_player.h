@@ -162,6 +162,9 @@ class ScenePlayer {
   // The same for a message already parsed (engine/msd_message.h: the OSC door's way in).
   SceneEdit* PrepareMessage(const MsdMessage& message);
   void CancelEdit(SceneEdit* edit);
+  // A `get` message (a range, an id or a name) resolved on the copy, for Answer on the audio
+  // thread. Control thread; throws ScriptError "get: FIELD: problem".
+  MsdOp ResolveGet(const MsdMessage& message);
   // PrepareEdit, then post(command); CancelEdit when post returns false. Returns post's answer.
   bool SubmitEdit(const std::string& message, const std::function<bool(const SceneCommand&)>& post);
   // Control thread: frees the edits the audio thread is done with; returns how many.

@@ -11,7 +11,7 @@ for t in oscsend oscdump; do
 done
 work=$(mktemp -d)
 pids=()
-trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; rm -rf "$work"' EXIT
+trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; [ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
 in=$((20000 + RANDOM % 20000)); out=$((in + 1))
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -27,6 +27,8 @@ oscsend localhost $in /msd/forceX ff 0 2.0   # Pd's ,ff: the id as a whole-numbe
 for _ in 1 2 3 4 5; do oscsend localhost $in /msd/bang; done
 sleep 0.1
 oscsend localhost $in /msd/get s massesPos
+oscsend localhost $in /msd/get sff massesPos 3 5   # a range
+oscsend localhost $in /msd/get ss massesSpeedsL m   # by name: the chain's masses
 oscsend localhost $in /no/such
 oscsend localhost $in /msd/forceX ff 2.5 1
 oscsend localhost $in /msd/setK sf nosuchname 0.3
@@ -35,17 +37,22 @@ sleep 0.2
 kill "${pids[0]}" 2>/dev/null || true
 masses=$(grep -c '/msd/massesPos ' "$work/dump1.txt" || true)
 ticks=$(grep '/msd/tick' "$work/dump1.txt" | awk '{print $NF}' | tr '\n' ' ')
-[ "$ticks" = "0 5 " ] || fail "expected ticks '0 5 ', got '$ticks'"
+[ "$ticks" = "0 5 5 5 " ] || fail "expected ticks '0 5 5 5 ', got '$ticks'"
 first=$(grep -m1 '/msd/massesPos iff 0 ' "$work/dump1.txt" | awk '{print $5}')
 second=$(grep '/msd/massesPos iff 0 ' "$work/dump1.txt" | sed -n 2p | awk '{print $5}')
 [ -n "$first" ] && [ "$first" != "$second" ] || fail "mass 0 did not move ($first -> $second)"
 # One bundle: every message of a query shares the bundle's time tag.
-[ "$(grep '/msd/massesPos iff' "$work/dump1.txt" | awk '{print $1}' | sort -u | wc -l)" = 2 ] ||
+[ "$(grep '/msd/massesPos iff' "$work/dump1.txt" | awk '{print $1}' | sort -u | wc -l)" = 3 ] ||
   fail "a query's answers were not one bundle each"
 errors=$(grep -c '/msd/error' "$work/dump1.txt" || true)
 [ "$errors" = 3 ] || fail "expected 3 /msd/error answers, got $errors"
-grep -q 'osc in 8 accepted 3 refused' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
-echo "ok: get, forceX+bang moved mass 0 ($first -> $second), $masses answers, 3 errors"
+# The range's bundle: masses 3, 4 and 5 only; the name's: the 30 masses named m, name first.
+range=$(awk '/\/msd\/tick/ {b++} b==3 && /\/msd\/massesPos / {print $4}' "$work/dump1.txt" | tr '\n' ' ')
+[ "$range" = "3 4 5 " ] || fail "get massesPos 3 5 answered masses '$range'"
+named=$(grep -c '/msd/massesSpeedsL sff "m" ' "$work/dump1.txt" || true)
+[ "$named" = 30 ] || fail "get massesSpeedsL m gave $named answers, not 30"
+grep -q 'osc in 10 accepted 3 refused' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
+echo "ok: get (all, a range, a name), forceX+bang moved mass 0 ($first -> $second), $masses answers, 3 errors"
 
 # 2. the stream: every 10 ticks, nothing lost.
 oscdump -L $out >"$work/dump2.txt" 2>/dev/null & pids+=($!)

@@ -70,6 +70,24 @@ TEST(OscRequest, GetAndItsByNameForm) {
   EXPECT_THROW(ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesColour")}, 2), OscError);
 }
 
+TEST(OscRequest, GetTakesARangeAnIdOrAName) {
+  // Pd's floats for the range, as msd's `get massesPos 3 7`.
+  const OscRequest r =
+      ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesPos"), F(3), F(7)}, 2);
+  EXPECT_EQ(r.kind, OscRequest::Kind::kGet);
+  EXPECT_EQ(r.msd.target.id, 3);
+  EXPECT_EQ(r.msd.rangeLast, 7);
+  const OscRequest n =
+      ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesSpeedsL"), S("m")}, 2);
+  EXPECT_EQ(n.msd.selector, MsdSelector::kMassesSpeeds);
+  EXPECT_TRUE(n.byName);
+  EXPECT_EQ(n.msd.target.name, "m");
+  EXPECT_THROW(ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesPos"), I(7), I(3)}, 2),
+               OscError);  // a range runs upwards
+  EXPECT_THROW(ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesPosL"), I(3)}, 2),
+               OscError);  // the L form takes a name
+}
+
 TEST(OscRequest, PlayerControlsTakeIntOrFloat) {
   const OscRequest n = ParseOscRequest("/note", std::vector<OscArg>{F(60), I(0)}, 2);
   EXPECT_EQ(n.kind, OscRequest::Kind::kNote);

@@ -112,15 +112,16 @@ constexpr int kOscPoolSlots = 1024;
 std::string OscStatus(const OscSide& osc) {
   const OscStreamCounters c = osc.stream->Counters();
   char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "osc in %llu accepted %llu refused; out %llu bundles, %llu frames dropped, "
-                "%llu truncated; timed %llu held %llu overflow; clock anchored %llu",
-                (unsigned long long)osc.accepted, (unsigned long long)osc.refused,
-                (unsigned long long)osc.sender->BundlesSent(),
-                (unsigned long long)(c.framesDropped + c.queriesDropped),
-                (unsigned long long)c.framesTruncated, (unsigned long long)osc.pool->HeldTotal(),
-                (unsigned long long)osc.pool->Overflow(),
-                (unsigned long long)osc.stream->Clock().Reanchors());
+  std::snprintf(
+      buf, sizeof buf,
+      "osc in %llu accepted %llu refused (%llu datagrams); out %llu bundles, %llu frames dropped, "
+      "%llu truncated; timed %llu held %llu overflow; clock anchored %llu",
+      (unsigned long long)osc.accepted, (unsigned long long)osc.refused,
+      (unsigned long long)osc.receiver->Datagrams(), (unsigned long long)osc.sender->BundlesSent(),
+      (unsigned long long)(c.framesDropped + c.queriesDropped),
+      (unsigned long long)c.framesTruncated, (unsigned long long)osc.pool->HeldTotal(),
+      (unsigned long long)osc.pool->Overflow(),
+      (unsigned long long)osc.stream->Clock().Reanchors());
   return buf;
 }
 

@@ -63,8 +63,8 @@ MsdOp EditMailbox::ResolveGet(const MsdMessage& message) {
     throw ScriptError(std::string("get: ") + err.what());
   }
   if (program.ops.size() != 1 || program.ops[0].verb != MsdVerb::kGet || !program.names.empty())
-    throw ScriptError("get: " + std::string(message.target.name.empty() ? "m" : "NAME") +
-                      ": '" + message.target.name + "' is no mass or link of the model");
+    throw ScriptError("get: " + std::string(message.target.name.empty() ? "m" : "NAME") + ": '" +
+                      message.target.name + "' is no mass or link of the model");
   return program.ops[0];
 }
 

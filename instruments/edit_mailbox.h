@@ -38,7 +38,7 @@ class EditMailbox {
   // A `get` resolved on the copy, for the audio thread to answer (names as the live model
   // holds them). ScriptError "get: FIELD: problem" for a name the model does not hold.
   MsdOp ResolveGet(const MsdMessage& message);
-  int Collect();                 // frees the packets the audio thread stamped; how many
+  int Collect();  // frees the packets the audio thread stamped; how many
   std::uint64_t Resyncs() const { return resyncs_; }
 
   // ---- Audio thread ----

@@ -35,3 +35,11 @@ endforeach()
 add_test(NAME e2e_osc_timetag COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_timetag.py
                                       $<TARGET_FILE:msdsynth>)
 set_tests_properties(e2e_osc_timetag PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+# 10,000 random and malformed OSC packets: no crash, every one refused and counted.
+add_test(NAME e2e_osc_malformed COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_malformed.py
+                                        $<TARGET_FILE:msdsynth>)
+set_tests_properties(e2e_osc_malformed PROPERTIES TIMEOUT 60)
+# The flood (10,000 messages a second for 10 s): long, so soak.
+add_test(NAME soak_osc_flood COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_flood.py
+                                     $<TARGET_FILE:msdsynth>)
+set_tests_properties(soak_osc_flood PROPERTIES LABELS soak TIMEOUT 120)

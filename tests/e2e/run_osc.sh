@@ -51,7 +51,7 @@ range=$(awk '/\/msd\/tick/ {b++} b==3 && /\/msd\/massesPos / {print $4}' "$work/
 [ "$range" = "3 4 5 " ] || fail "get massesPos 3 5 answered masses '$range'"
 named=$(grep -c '/msd/massesSpeedsL sff "m" ' "$work/dump1.txt" || true)
 [ "$named" = 30 ] || fail "get massesSpeedsL m gave $named answers, not 30"
-grep -q 'osc in 10 accepted 3 refused' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
+grep -q 'osc in 10 accepted 3 refused (13 datagrams)' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
 echo "ok: get (all, a range, a name), forceX+bang moved mass 0 ($first -> $second), $masses answers, 3 errors"
 
 # 2. the stream: every 10 ticks, nothing lost.

@@ -182,9 +182,30 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   if (osc.receiver) {
     // Room for large scenes: 64 frames of 8192 answers, fixed before the audio thread starts.
     const int dims = std::max(1, scene->Def().dims);
-    osc.stream = std::make_unique<OscStream>(
-        64, 8192, 8192 * dims, std::vector<OscSelection>{{MsdSelector::kMassesPos, false, {}}},
-        o.oscEvery);
+    // What the stream holds: the scene's [osc]/[[osc]] entries, or massesPos of every mass.
+    std::vector<OscSelection> entries;
+    std::vector<std::string> addresses;
+    for (const OscEntryDef& e : scene->Def().osc) {
+      OscSelection sel;
+      sel.entry = static_cast<std::int16_t>(addresses.size());
+      addresses.push_back(e.address);
+      sel.descriptor = e.descriptor;
+      sel.source = e.source;
+      sel.selector = e.selector;
+      sel.byName = e.byName;
+      if (e.ids.empty()) {
+        entries.push_back(sel);
+        continue;
+      }
+      for (int id : e.ids) {
+        sel.target = {MsdTarget::Kind::kId, id, -1, 0};
+        entries.push_back(sel);
+      }
+    }
+    if (entries.empty()) entries.push_back(OscSelection{});
+    const int every = o.oscEvery > 0 ? o.oscEvery : scene->Def().oscEvery;  // the flag wins
+    osc.stream = std::make_unique<OscStream>(64, 8192, 8192 * dims, std::move(entries), every,
+                                             std::move(addresses));
     osc.pool = std::make_unique<OscTimedPool>(kOscPoolSlots);
     try {
       osc.sender = std::make_unique<OscSender>(*osc.stream, o.oscOut);
@@ -318,7 +339,9 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         switchPreset(r.preset);
       } else if (r.kind == K::kGet) {
         OscQuery q;
-        q.what = {r.msd.selector, r.byName, {}};
+        q.what = OscSelection{};
+        q.what.selector = r.msd.selector;
+        q.what.byName = r.byName;
         const MsdMessage& g = r.msd;
         if (g.target.id >= 0 || !g.target.name.empty() || g.rangeLast >= 0)
           q.what.target = livePlayer->ResolveGet(g).target;  // throws for a name not held

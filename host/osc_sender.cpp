@@ -41,6 +41,28 @@ const char* SelectorAddressL(MsdSelector s) {
   return "/msd/massesPosL";
 }
 
+// A §5.2 descriptor's address: /msd/<its name in [[map]] and [[osc]]>.
+const char* DescriptorAddress(SourceKind k) {
+  switch (k) {
+    case SourceKind::kStdPosition:
+      return "/msd/std_position";
+    case SourceKind::kMeanSpeed:
+      return "/msd/mean_speed";
+    case SourceKind::kStdSpeed:
+      return "/msd/std_speed";
+    case SourceKind::kMeanForce:
+      return "/msd/mean_force";
+    case SourceKind::kStdForce:
+      return "/msd/std_force";
+    case SourceKind::kMeanLength:
+      return "/msd/mean_length";
+    case SourceKind::kStdLength:
+      return "/msd/std_length";
+    default:
+      return "/msd/mean_position";
+  }
+}
+
 }  // namespace
 
 void SplitHostPort(const std::string& text, std::string& host, std::string& port) {
@@ -136,13 +158,18 @@ void OscSender::Send(const OscFrame& f) {
   for (std::uint32_t i = 0; i < f.itemCount; ++i) {
     const OscItem& it = f.items[i];
     lo_message m = lo_message_new();
-    if (it.what.byName)
+    if (it.what.descriptor)
+      ;  // the values alone
+    else if (it.what.byName)
       lo_message_add_string(m, it.name);
     else
       lo_message_add_int32(m, it.id);
     for (int k = 0; k < it.count; ++k) lo_message_add_float(m, f.values[it.offset + k]);
-    const char* path =
-        it.what.byName ? SelectorAddressL(it.what.selector) : SelectorAddress(it.what.selector);
+    const std::string& own = stream_.Address(it.what.entry);
+    const char* path = !own.empty()            ? own.c_str()
+                       : it.what.descriptor    ? DescriptorAddress(it.what.source)
+                       : it.what.byName        ? SelectorAddressL(it.what.selector)
+                                               : SelectorAddress(it.what.selector);
     const std::size_t len = 4 + lo_message_length(m, path);
     if (inBundle > 0 && bytes + len > kMaxBundleBytes) {
       flush(b);

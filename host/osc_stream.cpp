@@ -9,6 +9,8 @@ namespace msd::host {
 
 namespace {
 
+const std::string kNoName;  // a descriptor's item has no id or name
+
 // Copies a get op's answers into one frame's storage; real-time safe.
 class FrameSink : public MsdAnswerSink {
  public:
@@ -43,11 +45,12 @@ class FrameSink : public MsdAnswerSink {
 }  // namespace
 
 OscStream::OscStream(int frames, int items, int values, std::vector<OscSelection> entries,
-                     int every)
+                     int every, std::vector<std::string> addresses)
     : itemsPerFrame_(std::max(1, items)),
       valuesPerFrame_(std::max(1, values)),
       entries_(std::move(entries)),
       every_(std::max(0, every)),
+      addresses_(std::move(addresses)),
       frames_(static_cast<std::size_t>(std::max(2, frames))),
       items_(frames_.size() * static_cast<std::size_t>(itemsPerFrame_)),
       values_(frames_.size() * static_cast<std::size_t>(valuesPerFrame_)) {
@@ -55,6 +58,10 @@ OscStream::OscStream(int frames, int items, int values, std::vector<OscSelection
     frames_[f].items = items_.data() + f * itemsPerFrame_;
     frames_[f].values = values_.data() + f * valuesPerFrame_;
   }
+}
+
+const std::string& OscStream::Address(int entry) const {
+  return entry >= 0 && entry < static_cast<int>(addresses_.size()) ? addresses_[entry] : kNoName;
 }
 
 bool OscStream::PostQuery(const OscQuery& query) {
@@ -90,6 +97,15 @@ void OscStream::Write(const ScenePlayer& player, std::span<const OscSelection> w
   OscItem* items = items_.data() + slot * itemsPerFrame_;
   FrameSink sink(items, itemsPerFrame_, values_.data() + slot * valuesPerFrame_, valuesPerFrame_);
   for (const OscSelection& s : what) {
+    if (s.descriptor) {  // §5.2: one value an axis, or one for the links' lengths
+      const bool lengths = s.source == SourceKind::kMeanLength || s.source == SourceKind::kStdLength;
+      const int n = lengths ? 1 : std::min(player.Dims(), 3);
+      double v[3] = {0, 0, 0};
+      for (int a = 0; a < n; ++a) v[a] = player.Descriptor(s.source, a);
+      sink.what_ = s;
+      sink.Answer(MsdOp{}, -1, kNoName, v, n);
+      continue;
+    }
     MsdOp op;
     op.verb = MsdVerb::kGet;
     op.selector = s.selector;

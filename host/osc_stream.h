@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "engine/msd_message.h"
@@ -15,6 +16,7 @@
 #include "host/audio_engine.h"
 #include "host/osc_clock.h"
 #include "host/spsc_queue.h"
+#include "instruments/scene.h"
 #include "instruments/scene_player.h"
 
 namespace msd::host {
@@ -30,6 +32,9 @@ struct OscSelection {
   MsdSelector selector = MsdSelector::kMassesPos;
   bool byName = false;
   MsdTarget target;  // every element, or a range, an id or a name (ScenePlayer::ResolveGet)
+  bool descriptor = false;                        // a §5.2 descriptor instead of a selector
+  SourceKind source = SourceKind::kMeanPosition;  // which one
+  std::int16_t entry = -1;  // the stream entry ([[osc]]) it comes from: its address
 };
 
 struct OscQuery {
@@ -67,8 +72,12 @@ struct OscStreamCounters {
 class OscStream : public BlockHook {
  public:
   // Control thread: `frames` slots of `items` answers and `values` floats each; the stream
-  // sends `entries` every `every` ticks (0: no stream).
-  OscStream(int frames, int items, int values, std::vector<OscSelection> entries, int every);
+  // sends `entries` every `every` ticks (0: no stream). `addresses[e]` (when not empty)
+  // replaces the address of what entry e sends.
+  OscStream(int frames, int items, int values, std::vector<OscSelection> entries, int every,
+            std::vector<std::string> addresses = {});
+  // Any thread: the address of stream entry `entry`, or empty.
+  const std::string& Address(int entry) const;
 
   // Control thread: the player whose ticks stream (the others, fading out, are quiet).
   void SetActive(const ScenePlayer* player) { active_.store(player, std::memory_order_release); }
@@ -99,6 +108,7 @@ class OscStream : public BlockHook {
   int itemsPerFrame_, valuesPerFrame_;
   std::vector<OscSelection> entries_;
   int every_;
+  std::vector<std::string> addresses_;
   std::vector<OscFrame> frames_;
   std::vector<OscItem> items_;
   std::vector<float> values_;

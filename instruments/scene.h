@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/defs.h"
+#include "engine/msd_message.h"
 #include "instruments/msd_script.h"
 #include "synth/io/sound_file.h"
 
@@ -122,6 +123,18 @@ struct GestureDef {
   int line = 0;
 };
 
+// One entry of what the OSC stream sends every K ticks (docs/osc.md; [osc] or [[osc]]):
+// a `get` selector over some masses or links, or a §5.2 descriptor of the whole object.
+struct OscEntryDef {
+  bool descriptor = false;
+  MsdSelector selector = MsdSelector::kMassesPos;  // a selector
+  bool byName = false;                             // its L form: the name first
+  SourceKind source = SourceKind::kMeanPosition;   // a descriptor (kMeanPosition..kStdLength)
+  std::vector<int> ids;                            // creation numbers; empty: every element
+  std::string address;                             // empty: /msd/<what>
+  std::string what;                                // as written (mean_position, massesPos, ...)
+};
+
 struct SceneDef {
   std::string name;
   std::string description;
@@ -147,6 +160,8 @@ struct SceneDef {
   std::vector<CcBinding> ccs;
   std::vector<GestureDef> gestures;  // sorted by tick
   std::string demoMidi;              // a bundled MIDI file for `render` without --midi
+  int oscEvery = 0;                  // [osc] every: a stream bundle every K ticks (0: none)
+  std::vector<OscEntryDef> osc;      // what it holds; empty: massesPos of every mass
 };
 
 class Scene {

@@ -171,7 +171,7 @@ class Loader {
   SceneDef Load() {
     TomlFields top(root_, file_, "");
     top.Only({"scene", "model", "mass", "link", "generate", "walls", "voice", "map", "note", "cc",
-              "gesture", "render"});
+              "gesture", "render", "osc"});
     def_.file = file_;
     ReadSceneAndModel();
     masses_.mirror.emplace(def_.dims);
@@ -192,6 +192,7 @@ class Loader {
     ForEachTable(root_, file_, "cc", [&](const TomlFields& f, const toml::table&) { ReadCc(f); });
     ForEachTable(root_, file_, "gesture",
                  [&](const TomlFields& f, const toml::table&) { ReadGesture(f); });
+    ReadOsc();
     std::stable_sort(def_.gestures.begin(), def_.gestures.end(),
                      [](const GestureDef& a, const GestureDef& b) { return a.tick < b.tick; });
     return std::move(def_);
@@ -586,6 +587,91 @@ class Loader {
       }
       def_.mappings.push_back(e);
     }
+  }
+
+  // [osc] (one table: every, and optionally one entry) or [[osc]] (entries, each of which may
+  // give every; those that do must agree). TOML cannot hold both in one file.
+  void ReadOsc() {
+    const toml::node* n = root_.get("osc");
+    if (!n) return;
+    if (const toml::table* t = n->as_table()) {
+      TomlFields f(*t, file_, "osc");
+      ReadOscEntry(f, true);
+      return;
+    }
+    ForEachTable(root_, file_, "osc",
+                 [&](const TomlFields& f, const toml::table&) { ReadOscEntry(f, false); });
+  }
+
+  void ReadOscEntry(const TomlFields& f, bool single) {
+    f.Only({"every", "what", "mass", "link", "address"});
+    if (f.Has("every")) {
+      const int every = static_cast<int>(f.Integer("every", 0, 1, 1 << 30));
+      if (def_.oscEvery != 0 && def_.oscEvery != every)
+        f.Fail("every", "is " + std::to_string(def_.oscEvery) + " in an earlier [[osc]] entry");
+      def_.oscEvery = every;
+    }
+    if (single && !f.Has("what")) {
+      if (f.Has("mass") || f.Has("link") || f.Has("address")) f.Fail("what", "is required");
+      return;  // the default entry: massesPos of every mass
+    }
+    static const std::map<std::string, SourceKind> kDescriptors = {
+        {"mean_position", SourceKind::kMeanPosition}, {"std_position", SourceKind::kStdPosition},
+        {"mean_speed", SourceKind::kMeanSpeed},       {"std_speed", SourceKind::kStdSpeed},
+        {"mean_force", SourceKind::kMeanForce},       {"std_force", SourceKind::kStdForce},
+        {"mean_length", SourceKind::kMeanLength},     {"std_length", SourceKind::kStdLength}};
+    static const std::map<std::string, MsdSelector> kSelectors = {
+        {"massesPos", MsdSelector::kMassesPos},
+        {"massesSpeeds", MsdSelector::kMassesSpeeds},
+        {"massesForces", MsdSelector::kMassesForces},
+        {"linksLengths", MsdSelector::kLinksLengths}};
+    OscEntryDef e;
+    e.what = f.String("what");
+    std::string sel = e.what;
+    if (sel.size() > 1 && sel.back() == 'L' && kSelectors.count(sel.substr(0, sel.size() - 1))) {
+      e.byName = true;
+      sel.pop_back();
+    }
+    if (auto d = kDescriptors.find(e.what); d != kDescriptors.end()) {
+      e.descriptor = true;
+      e.source = d->second;
+      if (f.Has("mass") || f.Has("link"))
+        f.Fail(f.Has("mass") ? "mass" : "link",
+               "a descriptor is of the whole object (as in [[map]]): no selection");
+    } else if (auto k = kSelectors.find(sel); k != kSelectors.end()) {
+      e.selector = k->second;
+      const bool links = e.selector == MsdSelector::kLinksLengths;
+      if (f.Has(links ? "mass" : "link"))
+        f.Fail(links ? "mass" : "link",
+               std::string("'") + e.what + "' selects " + (links ? "links (link)" : "masses (mass)"));
+      if (!links && f.Has("mass")) e.ids = masses_.Resolve(f, "mass");
+      if (links && f.Has("link")) {
+        const toml::node* l = f.Node("link");
+        auto one = [&](const toml::node& x) {
+          const auto v = x.value<long long>();
+          if (!x.is_integer() || !v || *v < 0 || *v >= static_cast<long long>(def_.links.size()))
+            f.Fail("link", "must be creation numbers of the scene's links (0 to " +
+                               std::to_string(static_cast<long long>(def_.links.size()) - 1) + ")");
+          e.ids.push_back(static_cast<int>(*v));
+        };
+        if (const toml::array* a = l->as_array())
+          for (const toml::node& x : *a) one(x);
+        else
+          one(*l);
+      }
+    } else {
+      f.Fail("what", "'" + EchoToken(e.what) +
+                         "' is not a get selector (massesPos, massesSpeeds, massesForces, "
+                         "linksLengths, or an L form) or a descriptor (mean_position, "
+                         "std_position, mean_speed, std_speed, mean_force, std_force, "
+                         "mean_length, std_length)");
+    }
+    e.address = f.String("address", "");
+    if (!e.address.empty() && (e.address[0] != '/' || e.address.size() > 120 ||
+                               e.address.find_first_of(" #*,?[]{}") != std::string::npos))
+      f.Fail("address", "must be an OSC address: '/' then up to 119 characters, no spaces or "
+                        "# * , ? [ ] { }");
+    def_.osc.push_back(std::move(e));
   }
 
   void ReadNote(const TomlFields& f) {

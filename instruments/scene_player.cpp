@@ -367,6 +367,10 @@ void ScenePlayer::ApplyAt(const SceneCommand& c, std::int64_t atSample) noexcept
   }
 }
 
+double ScenePlayer::Descriptor(SourceKind source, int axis) const {
+  return impl_->physics->Read(source, -1, -1, axis);
+}
+
 std::int64_t ScenePlayer::SampleClock() const {
   return impl_->sampleClock;
 }

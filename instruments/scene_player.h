@@ -27,7 +27,8 @@ struct MidiMessage {
 
 struct SceneEdit;  // instruments/scene_edit.h
 
-enum class CcParam : std::uint8_t;  // instruments/scene.h
+enum class CcParam : std::uint8_t;     // instruments/scene.h
+enum class SourceKind : std::uint8_t;  // instruments/scene.h
 
 // A change from another thread (terminal, GUI, OSC): plain data, copied through an SPSC
 // queue. Each kind carries its own payload (namespace scene_command, aliased in SceneCommand).
@@ -183,6 +184,9 @@ class ScenePlayer {
   // 1 speed, 2 force. Audio thread, or from the thread that calls Process offline.
   double MassValue(int massId, int axis, int what) const;
   int Dims() const;
+  // A §5.2 descriptor of the whole object (SourceKind kMeanPosition..kStdLength) on `axis`,
+  // as [[map]] reads it. Audio thread (no allocation), or offline.
+  double Descriptor(SourceKind source, int axis) const;
   // Runs a `get` op (verb kGet, engine/msd_program.h) on the live model: the answers of
   // `simulate --answers`, element by element. Audio thread (no allocation), or offline.
   void Answer(const MsdOp& op, MsdAnswerSink& sink) const noexcept;

@@ -6,6 +6,19 @@ endif()
 # OSC with real clients (oscsend, oscdump), headless: no JACK server needed.
 add_test(NAME e2e_osc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_osc.sh $<TARGET_FILE:msdsynth>)
 set_tests_properties(e2e_osc PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+# OSC time tags with python3-liblo: a future bundle on its tick, a late one at once, the
+# pool's overflow counted.
+add_test(NAME e2e_osc_timetag COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_timetag.py
+                                      $<TARGET_FILE:msdsynth>)
+set_tests_properties(e2e_osc_timetag PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+# 10,000 random and malformed OSC packets: no crash, every one refused and counted.
+add_test(NAME e2e_osc_malformed COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_malformed.py
+                                        $<TARGET_FILE:msdsynth>)
+set_tests_properties(e2e_osc_malformed PROPERTIES TIMEOUT 60)
+# The flood (10,000 messages a second for 10 s): long, so soak.
+add_test(NAME soak_osc_flood COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_flood.py
+                                     $<TARGET_FILE:msdsynth>)
+set_tests_properties(soak_osc_flood PROPERTIES LABELS soak TIMEOUT 120)
 if(NOT TARGET PkgConfig::JACK)
   message(STATUS "e2e: libjack not found, the JACK end-to-end tests are not built")
   return()
@@ -24,22 +37,9 @@ set(_e2e_env
   "JACK_TEST_CLIENT=$<TARGET_FILE:jack_test_client>"
   "CHECK_RECORDING=$<TARGET_FILE:check_recording>"
   "RT_PROBE=$<TARGET_FILE:msd_rt_probe_preload>")
-foreach(name notes flood latency errors)
+foreach(name notes flood latency errors osc)
   add_test(NAME e2e_jack_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_e2e.sh ${name})
   # One JACK test at a time: they measure timing (xruns, latency) on shared cores.
   set_tests_properties(e2e_jack_${name} PROPERTIES ENVIRONMENT "${_e2e_env}" RUN_SERIAL TRUE
                        TIMEOUT 120)
 endforeach()
-# OSC time tags with python3-liblo: a future bundle on its tick, a late one at once, the
-# pool's overflow counted.
-add_test(NAME e2e_osc_timetag COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_timetag.py
-                                      $<TARGET_FILE:msdsynth>)
-set_tests_properties(e2e_osc_timetag PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
-# 10,000 random and malformed OSC packets: no crash, every one refused and counted.
-add_test(NAME e2e_osc_malformed COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_malformed.py
-                                        $<TARGET_FILE:msdsynth>)
-set_tests_properties(e2e_osc_malformed PROPERTIES TIMEOUT 60)
-# The flood (10,000 messages a second for 10 s): long, so soak.
-add_test(NAME soak_osc_flood COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_flood.py
-                                     $<TARGET_FILE:msdsynth>)
-set_tests_properties(soak_osc_flood PROPERTIES LABELS soak TIMEOUT 120)

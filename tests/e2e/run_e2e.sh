@@ -10,6 +10,9 @@
 #                       a recording as long as the run
 #   run_e2e.sh errors   no JACK server, a missing device, and the server dying mid-run: one
 #                       clear line, a non-zero exit, and a finalised recording
+#   run_e2e.sh osc      oscsend into a live play: /msd/get shows the model moved and the
+#                       recording shows the sound changed; allocation/lock probe on the JACK
+#                       thread while OSC requests arrive and the stream runs
 #   run_e2e.sh latency  MIDI-in -> sound-out latency at 64 and 256 frames (medians printed;
 #                       MSD_LATENCY_OUT=FILE also writes them there)
 #
@@ -85,6 +88,38 @@ check_probe() {
 }
 
 case "$mode" in
+osc)
+  command -v oscsend >/dev/null || { echo "SKIP: oscsend not installed (liblo-tools)"; exit 77; }
+  start_jack 256
+  in=$((20000 + RANDOM % 20000)); out=$((in + 1))
+  oscdump -L $out >"$work/dump.txt" 2>/dev/null &
+  dump_pid=$!
+  start_msd "$(dirname "$0")/data/osc_additive.toml" 4 256 --osc-in $in \
+    --osc-out 127.0.0.1:$out --osc-every 5
+  sleep 1.2
+  oscsend localhost $in /msd/get s massesPos
+  oscsend localhost $in /msd/forceX if 25 0.05   # one tick's push on mass 25
+  oscsend localhost $in /msd/forceY ff 22 0.05   # Pd's floats
+  sleep 0.6
+  oscsend localhost $in /msd/get ss massesPosL m
+  wait_msd
+  kill $dump_pid 2>/dev/null || true
+  grep 'osc in' "$work/msd.log" | tail -1
+  grep -q 'osc in 4 accepted 0 refused' "$work/msd.log" || fail "OSC counts"
+  before=$(grep '/msd/massesPos iff 25 ' "$work/dump.txt" | head -1 | awk '{print $5}')
+  after=$(grep '/msd/massesPosL sff "m"' "$work/dump.txt" | sed -n 26p | awk '{print $5}')
+  stream=$(grep -c '/msd/tick' "$work/dump.txt" || true)
+  [ -n "$before" ] && [ -n "$after" ] && [ "$before" != "$after" ] ||
+    fail "/msd/get: mass 25 did not move ($before -> $after)"
+  ok "/msd/get: mass 25 x $before -> $after; $stream bundles in all"
+  quiet=$(python3 "$(dirname "$0")/wav_rms.py" "$work/out.wav" 0.1 1.0)
+  loud=$(python3 "$(dirname "$0")/wav_rms.py" "$work/out.wav" 2.2 3.8)
+  echo "recording rms: before the OSC push $quiet, after $loud"
+  awk -v q="$quiet" -v l="$loud" 'BEGIN { exit !(l > 1e-3 && l > 100 * q) }' ||
+    fail "the sound did not change with OSC (rms $quiet -> $loud)"
+  ok "the sound changed: rms $quiet -> $loud"
+  check_probe
+  ;;
 notes)
   start_jack 128
   start_msd sine 8 128

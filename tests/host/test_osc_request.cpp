@@ -128,7 +128,7 @@ TEST(OscRequest, MalformedIsOneLine) {
 }
 
 TEST(OscStream, FullRingDropsAndCounts) {
-  OscStream s(2, 4, 8, {{MsdSelector::kMassesPos, false}}, 1);
+  OscStream s(2, 4, 8, {OscSelection{}}, 1);
   EXPECT_EQ(s.Front(), nullptr);
   OscQuery q;
   EXPECT_TRUE(s.PostQuery(q));

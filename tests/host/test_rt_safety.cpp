@@ -355,7 +355,7 @@ TEST(RtSafetyOsc, RequestsAndTheStreamRunWithoutAllocating) {
   config.maxBlockFrames = 256;
   auto owned = std::make_unique<ScenePlayer>(LoadScene("additive"), 48000.0, 256);
   ScenePlayer* live = owned.get();
-  OscStream stream(64, 64, 256, {OscSelection{MsdSelector::kMassesPos, false, {}}}, 2);
+  OscStream stream(64, 64, 256, {OscSelection{}}, 2);
   stream.SetActive(live);
   live->SetTickObserver([&stream](const ScenePlayer& p) { stream.OnTick(p); });
   AudioEngine engine(config, std::move(owned));

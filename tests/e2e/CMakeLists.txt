@@ -15,6 +15,11 @@ set_tests_properties(e2e_osc_timetag PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 add_test(NAME e2e_osc_malformed COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_malformed.py
                                         $<TARGET_FILE:msdsynth>)
 set_tests_properties(e2e_osc_malformed PROPERTIES TIMEOUT 60)
+# The stream (oscdump -L) against simulate --answers: 30 masses at 100 Hz, every 2 ticks.
+add_test(NAME e2e_osc_vs_simulate COMMAND /usr/bin/python3
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/osc_vs_simulate.py
+                                          $<TARGET_FILE:msdsynth> 2)
+set_tests_properties(e2e_osc_vs_simulate PROPERTIES TIMEOUT 60)
 # The flood (10,000 messages a second for 10 s): long, so soak.
 add_test(NAME soak_osc_flood COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_flood.py
                                      $<TARGET_FILE:msdsynth>)

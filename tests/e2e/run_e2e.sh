@@ -94,7 +94,7 @@ osc)
   in=$((20000 + RANDOM % 20000)); out=$((in + 1))
   oscdump -L $out >"$work/dump.txt" 2>/dev/null &
   dump_pid=$!
-  start_msd "$(dirname "$0")/data/osc_additive.toml" 4 256 --osc-in $in \
+  start_msd "$(dirname "$0")/data/osc_additive.toml" 6 256 --osc-in $in \
     --osc-out 127.0.0.1:$out --osc-every 5
   sleep 1.2
   oscsend localhost $in /msd/get s massesPos
@@ -106,8 +106,8 @@ osc)
   kill $dump_pid 2>/dev/null || true
   grep 'osc in' "$work/msd.log" | tail -1
   grep -q 'osc in 4 accepted 0 refused' "$work/msd.log" || fail "OSC counts"
-  before=$(grep '/msd/massesPos iff 25 ' "$work/dump.txt" | head -1 | awk '{print $5}')
-  after=$(grep '/msd/massesPosL sff "m"' "$work/dump.txt" | sed -n 26p | awk '{print $5}')
+  before=$(awk '/\/msd\/massesPos iff 25 / {print $5; exit}' "$work/dump.txt")
+  after=$(awk '/\/msd\/massesPosL sff "m"/ && ++n == 26 {print $5; exit}' "$work/dump.txt")
   stream=$(grep -c '/msd/tick' "$work/dump.txt" || true)
   [ -n "$before" ] && [ -n "$after" ] && [ "$before" != "$after" ] ||
     fail "/msd/get: mass 25 did not move ($before -> $after)"

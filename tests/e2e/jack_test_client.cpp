@@ -6,13 +6,18 @@
 //   jack_test_client --to PORT --notes "T:NOTE:VEL:DUR,..."     (T, DUR in seconds)
 //   jack_test_client --to PORT --flood RATE --seconds S
 //   jack_test_client --to PORT --latency N --capture PORT [--period S] [--note N]
+//                    [--osc-to UDP_PORT]   (the notes as OSC /note messages instead of MIDI)
 //   jack_test_client --to loopback ...   sends to its own MIDI input (a control run without
 //                                        msdsynth: are there xruns on this machine anyway?)
 //
 // Prints "sent N", "write_failures N", "xruns N" (server xruns while it ran), and in latency
 // mode one "latency_frames N" per note and "latency_median_frames" / "latency_median_ms".
+#include <arpa/inet.h>
 #include <jack/jack.h>
 #include <jack/midiport.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -51,7 +56,23 @@ struct State {
   std::size_t nextOnset = 0;
   jack_nframes_t quietSince = 0;  // frame of the last sample above the threshold, + 1
   float threshold = 1e-4f;        // -80 dBFS
+  // --osc-to PORT: notes go out as OSC /note ,ii NOTE VELOCITY datagrams to 127.0.0.1:PORT,
+  // sent from this callback when their frame's cycle comes; the onset is the JACK frame
+  // (jack_frame_time) just after the send. A test client: a syscall here is acceptable.
+  int oscFd = -1;
+  sockaddr_in oscTo{};
+  std::size_t oscOnset = 0;
 };
+
+// One /note ,ii datagram: the address, the type tags and two big-endian int32.
+std::size_t OscNote(unsigned char note, unsigned char velocity, char* out) {
+  std::memset(out, 0, 20);
+  std::memcpy(out, "/note", 5);       // 8 bytes with its padding
+  std::memcpy(out + 8, ",ii", 3);     // 4 bytes
+  out[15] = static_cast<char>(note);  // bytes 12..15: int32 NOTE, big-endian
+  out[19] = static_cast<char>(velocity);
+  return 20;
+}
 
 int Process(jack_nframes_t n, void* arg) {
   State& s = *static_cast<State*>(arg);
@@ -71,6 +92,18 @@ int Process(jack_nframes_t n, void* arg) {
   jack_midi_clear_buffer(buf);
   while (s.next < s.events.size() && s.events[s.next].frame < cycle + n) {
     const Event& e = s.events[s.next++];
+    if (s.oscFd >= 0) {
+      char d[20];
+      const std::size_t len = OscNote(e.bytes[1], (e.bytes[0] & 0xF0) == 0x90 ? e.bytes[2] : 0, d);
+      if (sendto(s.oscFd, d, len, 0, reinterpret_cast<const sockaddr*>(&s.oscTo), sizeof s.oscTo) ==
+          static_cast<ssize_t>(len))
+        s.sent.fetch_add(1, std::memory_order_relaxed);
+      else
+        s.failures.fetch_add(1, std::memory_order_relaxed);
+      if ((e.bytes[0] & 0xF0) == 0x90 && s.oscOnset < s.onsets.size())
+        s.onsets[s.oscOnset++] = jack_frame_time(s.client);
+      continue;
+    }
     const jack_nframes_t offset = e.frame >= cycle ? e.frame - cycle : 0;
     if (jack_midi_event_write(buf, offset, e.bytes, 3) == 0)
       s.sent.fetch_add(1, std::memory_order_relaxed);
@@ -119,7 +152,7 @@ int Fail(const std::string& what) {
 int main(int argc, char** argv) {
   std::string to, notes, capture;
   double flood = 0, seconds = 10, period = 0.5;
-  int latencyCount = 0, note = 69;
+  int latencyCount = 0, note = 69, oscPort = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--to")
@@ -138,12 +171,21 @@ int main(int argc, char** argv) {
       period = std::atof(v.c_str());
     else if (k == "--note")
       note = std::atoi(v.c_str());
+    else if (k == "--osc-to")
+      oscPort = std::atoi(v.c_str());
     else
       return Fail("unknown option " + k);
   }
   if (to.empty()) return Fail("--to PORT is required");
 
   State s;
+  if (oscPort > 0) {
+    s.oscFd = socket(AF_INET, SOCK_DGRAM, 0);
+    s.oscTo.sin_family = AF_INET;
+    s.oscTo.sin_port = htons(static_cast<std::uint16_t>(oscPort));
+    inet_pton(AF_INET, "127.0.0.1", &s.oscTo.sin_addr);
+    if (s.oscFd < 0) return Fail("--osc-to: no socket");
+  }
   jack_status_t status;
   s.client = jack_client_open("msd_test_client", JackNoStartServer, &status);
   if (!s.client) return Fail("cannot connect to the JACK server");

@@ -107,7 +107,11 @@ play = subprocess.Popen([msdsynth, "play", "additive", "--audio-api", "none", "-
                          "1", "--quiet", "--seconds", "3.5"], stderr=subprocess.PIPE, text=True)
 try:
     target = liblo.Address("127.0.0.1", port_in, liblo.UDP)
-    time.sleep(1.0)
+    for _ in range(200):  # until the stream runs (a loaded machine starts slowly)
+        if bundles:
+            break
+        time.sleep(0.05)
+    time.sleep(0.5)
     # 1. a future bundle.
     T = liblo.time() + 0.4
     liblo.send(target, liblo.Bundle(T, liblo.Message("/msd/posY", 5, 50.0)))

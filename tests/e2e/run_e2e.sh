@@ -13,6 +13,7 @@
 #   run_e2e.sh osc      oscsend into a live play: /msd/get shows the model moved and the
 #                       recording shows the sound changed; allocation/lock probe on the JACK
 #                       thread while OSC requests arrive and the stream runs
+#   run_e2e.sh osclatency  the same, OSC-in (/note) to sound-out
 #   run_e2e.sh latency  MIDI-in -> sound-out latency at 64 and 256 frames (medians printed;
 #                       MSD_LATENCY_OUT=FILE also writes them there)
 #
@@ -208,6 +209,33 @@ latency)
     med=$(field latency_median_frames "$log")
     valid=$(field latency_valid "$log")
     echo "latency at $period frames: median $med frames ($(field latency_median_ms "$log") ms)," \
+      "min $(field latency_min_frames "$log"), max $(field latency_max_frames "$log")," \
+      "$valid of 16 notes; JACK playback latency $(field playback_latency_frames "$log") frames"
+    echo "$period $med $(field latency_median_ms "$log") $(field latency_min_frames "$log") $(field latency_max_frames "$log") $valid $(field playback_latency_frames "$log")" >>"$out"
+    [ "$valid" -ge 12 ] || fail "only $valid of 16 onsets measured at $period frames"
+    awk -v m="$med" -v p="$period" 'BEGIN { exit !(m >= 0 && m <= 3 * p) }' ||
+      fail "median latency $med frames is over 3 periods of $period"
+  done
+  ;;
+osclatency)
+  # As `latency`, with each note sent as OSC (/note ,ii 69 100, then velocity 0) by the JACK
+  # test client from its process callback, to play --osc-in: OSC-in to sound-out.
+  out=${MSD_LATENCY_OUT:-/dev/null}
+  : >"$out"
+  for period in 64 256; do
+    start_jack "$period"
+    port=$((20000 + RANDOM % 20000))
+    start_msd sine 10 "$period" --osc-in $port
+    "$JACK_TEST_CLIENT" --to msdsynth-midi:midi_in --capture "msdsynth:outport 0" \
+      --latency 16 --period 0.5 --osc-to $port >"$work/client-$period.log"
+    wait_msd
+    stop_jack
+    grep 'osc in' "$work/msd.log" | tail -1
+    grep -q 'osc in 32 accepted 0 refused' "$work/msd.log" || fail "not every /note arrived"
+    log=$(cat "$work/client-$period.log")
+    med=$(field latency_median_frames "$log")
+    valid=$(field latency_valid "$log")
+    echo "OSC latency at $period frames: median $med frames ($(field latency_median_ms "$log") ms)," \
       "min $(field latency_min_frames "$log"), max $(field latency_max_frames "$log")," \
       "$valid of 16 notes; JACK playback latency $(field playback_latency_frames "$log") frames"
     echo "$period $med $(field latency_median_ms "$log") $(field latency_min_frames "$log") $(field latency_max_frames "$log") $valid $(field playback_latency_frames "$log")" >>"$out"

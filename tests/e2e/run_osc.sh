@@ -2,7 +2,8 @@
 # OSC against real clients (liblo-tools): `play --audio-api none --osc-in`, driven by oscsend
 # and read back with oscdump. Checks: /msd/get is one bundle (tick first, one message a mass);
 # forceX + bang moves mass 0 on an external clock; malformed input is answered on /msd/error
-# and counted; the stream sends one bundle every K ticks with none lost.
+# and counted; the stream sends one bundle every K ticks with none lost; [[osc]] entries of a
+# scene choose what it sends.
 # Usage: run_osc.sh MSDSYNTH
 set -euo pipefail
 MSDSYNTH=$1
@@ -20,7 +21,9 @@ oscdump -L $out >"$work/dump1.txt" 2>/dev/null & pids+=($!)
 "$MSDSYNTH" play additive --audio-api none --tick external --osc-in $in \
   --osc-out 127.0.0.1:$out --quiet --seconds 2.5 2>"$work/play1.log" & pids+=($!)
 play=$!
-sleep 0.6
+# Once the session runs (its first line), so that the get below comes before the bangs.
+for _ in $(seq 100); do grep -q ' on none, ' "$work/play1.log" && break; sleep 0.05; done
+sleep 0.2
 oscsend localhost $in /msd/get s massesPos
 sleep 0.1
 oscsend localhost $in /msd/forceX ff 0 2.0   # Pd's ,ff: the id as a whole-number float
@@ -67,3 +70,43 @@ n=$(wc -l <"$work/ticks.txt")
 awk 'NR>1 && $1-prev!=10 {bad=1} {prev=$1} END {exit bad}' "$work/ticks.txt" ||
   fail "stream ticks not every 10: $(head -c 200 "$work/ticks.txt" | tr '\n' ' ')"
 echo "ok: stream $n bundles, one every 10 ticks, none lost"
+
+# 3. the stream from the scene: [[osc]] entries (every from the scene, a descriptor with its
+# own address, a selection by creation number in the L form), then the flag winning.
+sed '/^\[\[gesture\]\]/,$d' "$(dirname "$0")/../../presets/additive/additive.toml" >"$work/s.toml"
+cat >>"$work/s.toml" <<'TOML'
+[[osc]]
+every = 5
+what = "mean_position"
+address = "/chain/centre"
+
+[[osc]]
+what = "massesPosL"
+mass = [3, 4]
+TOML
+oscdump -L $out >"$work/dump3.txt" 2>/dev/null & pids+=($!)
+dump=$!
+"$MSDSYNTH" play "$work/s.toml" --audio-api none --osc-in $in --osc-out 127.0.0.1:$out \
+  --quiet --seconds 1 2>"$work/play3.log" || { cat "$work/play3.log"; fail "play exited with $?"; }
+sleep 0.2
+kill $dump 2>/dev/null || true
+grep '/msd/tick' "$work/dump3.txt" | awk '{print $NF}' >"$work/ticks3.txt"
+n=$(wc -l <"$work/ticks3.txt")
+[ "$n" -ge 10 ] || fail "only $n stream bundles from [[osc]] every = 5"
+awk 'NR>1 && $1-prev!=5 {bad=1} {prev=$1} END {exit bad}' "$work/ticks3.txt" ||
+  fail "[[osc]] every = 5: ticks $(head -c 200 "$work/ticks3.txt" | tr '\n' ' ')"
+[ "$(grep -c '/chain/centre ff ' "$work/dump3.txt")" = "$n" ] || fail "no /chain/centre ff in each bundle"
+[ "$(grep -c '/msd/massesPosL sff "m" ' "$work/dump3.txt")" = $((2 * n)) ] ||
+  fail "massesPosL of masses 3 and 4 not in each bundle"
+[ "$(grep -c '/msd/massesPos ' "$work/dump3.txt" || true)" = 0 ] || fail "the default entry was sent too"
+oscdump -L $out >"$work/dump4.txt" 2>/dev/null & pids+=($!)
+dump=$!
+"$MSDSYNTH" play "$work/s.toml" --audio-api none --osc-in $in --osc-out 127.0.0.1:$out \
+  --osc-every 20 --quiet --seconds 1 2>"$work/play4.log" || fail "play exited with $?"
+sleep 0.2
+kill $dump 2>/dev/null || true
+awk '/\/msd\/tick/ {print $NF}' "$work/dump4.txt" |
+  awk 'NR>1 && $1-prev!=20 {bad=1} {prev=$1; n++} END {exit bad || n < 3}' ||
+  fail "--osc-every 20 did not win over the scene's every = 5"
+echo "ok: [[osc]] stream: $n bundles every 5 ticks, /chain/centre (mean_position) and" \
+  "massesPosL of masses 3, 4 in each; --osc-every 20 wins"

@@ -20,6 +20,10 @@ add_test(NAME e2e_osc_vs_simulate COMMAND /usr/bin/python3
                                           ${CMAKE_CURRENT_SOURCE_DIR}/osc_vs_simulate.py
                                           $<TARGET_FILE:msdsynth> 2)
 set_tests_properties(e2e_osc_vs_simulate PROPERTIES TIMEOUT 60)
+# The Pd vanilla patch docs/pd/msd_mapping.pd, headless, against play --tick external.
+add_test(NAME e2e_osc_pd COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_pd.py
+                                 $<TARGET_FILE:msdsynth> ${PROJECT_SOURCE_DIR}/docs/pd/msd_mapping.pd)
+set_tests_properties(e2e_osc_pd PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 # The flood (10,000 messages a second for 10 s): long, so soak.
 add_test(NAME soak_osc_flood COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_flood.py
                                      $<TARGET_FILE:msdsynth>)

@@ -166,10 +166,10 @@ void OscSender::Send(const OscFrame& f) {
       lo_message_add_int32(m, it.id);
     for (int k = 0; k < it.count; ++k) lo_message_add_float(m, f.values[it.offset + k]);
     const std::string& own = stream_.Address(it.what.entry);
-    const char* path = !own.empty()            ? own.c_str()
-                       : it.what.descriptor    ? DescriptorAddress(it.what.source)
-                       : it.what.byName        ? SelectorAddressL(it.what.selector)
-                                               : SelectorAddress(it.what.selector);
+    const char* path = !own.empty()         ? own.c_str()
+                       : it.what.descriptor ? DescriptorAddress(it.what.source)
+                       : it.what.byName     ? SelectorAddressL(it.what.selector)
+                                            : SelectorAddress(it.what.selector);
     const std::size_t len = 4 + lo_message_length(m, path);
     if (inBundle > 0 && bytes + len > kMaxBundleBytes) {
       flush(b);

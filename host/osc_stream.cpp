@@ -98,7 +98,8 @@ void OscStream::Write(const ScenePlayer& player, std::span<const OscSelection> w
   FrameSink sink(items, itemsPerFrame_, values_.data() + slot * valuesPerFrame_, valuesPerFrame_);
   for (const OscSelection& s : what) {
     if (s.descriptor) {  // §5.2: one value an axis, or one for the links' lengths
-      const bool lengths = s.source == SourceKind::kMeanLength || s.source == SourceKind::kStdLength;
+      const bool lengths =
+          s.source == SourceKind::kMeanLength || s.source == SourceKind::kStdLength;
       const int n = lengths ? 1 : std::min(player.Dims(), 3);
       double v[3] = {0, 0, 0};
       for (int a = 0; a < n; ++a) v[a] = player.Descriptor(s.source, a);

@@ -31,8 +31,8 @@ struct OscReply {
 struct OscSelection {
   MsdSelector selector = MsdSelector::kMassesPos;
   bool byName = false;
-  MsdTarget target;  // every element, or a range, an id or a name (ScenePlayer::ResolveGet)
-  bool descriptor = false;                        // a §5.2 descriptor instead of a selector
+  MsdTarget target;         // every element, or a range, an id or a name (ScenePlayer::ResolveGet)
+  bool descriptor = false;  // a §5.2 descriptor instead of a selector
   SourceKind source = SourceKind::kMeanPosition;  // which one
   std::int16_t entry = -1;  // the stream entry ([[osc]]) it comes from: its address
 };

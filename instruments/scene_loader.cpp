@@ -642,8 +642,8 @@ class Loader {
       e.selector = k->second;
       const bool links = e.selector == MsdSelector::kLinksLengths;
       if (f.Has(links ? "mass" : "link"))
-        f.Fail(links ? "mass" : "link",
-               std::string("'") + e.what + "' selects " + (links ? "links (link)" : "masses (mass)"));
+        f.Fail(links ? "mass" : "link", std::string("'") + e.what + "' selects " +
+                                            (links ? "links (link)" : "masses (mass)"));
       if (!links && f.Has("mass")) e.ids = masses_.Resolve(f, "mass");
       if (links && f.Has("link")) {
         const toml::node* l = f.Node("link");
@@ -669,8 +669,9 @@ class Loader {
     e.address = f.String("address", "");
     if (!e.address.empty() && (e.address[0] != '/' || e.address.size() > 120 ||
                                e.address.find_first_of(" #*,?[]{}") != std::string::npos))
-      f.Fail("address", "must be an OSC address: '/' then up to 119 characters, no spaces or "
-                        "# * , ? [ ] { }");
+      f.Fail("address",
+             "must be an OSC address: '/' then up to 119 characters, no spaces or "
+             "# * , ? [ ] { }");
     def_.osc.push_back(std::move(e));
   }
 

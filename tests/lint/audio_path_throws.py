@@ -35,6 +35,7 @@ CONTROL_PATH = {
     ("instruments/scene_loader.cpp", "LoadSceneText"),
     ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),
     ("instruments/edit_mailbox.cpp", "EditMailbox::Prepare"),
+    ("instruments/edit_mailbox.cpp", "EditMailbox::ResolveGet"),  # control thread: OSC get
     ("instruments/toml_fields.cpp", "TomlFields::Fail"),
     ("instruments/toml_fields.cpp", "SyntaxError"),
     ("instruments/toml_fields.cpp", "ParseTomlFile"),

@@ -22,7 +22,9 @@ namespace msd {
 
 class EditMailbox {
  public:
-  static constexpr int kMaxInFlight = 16;
+  // Edits prepared and not yet stamped: room for a flood of OSC messages between two blocks
+  // (10,000 a second is 53 a 256-frame block), under the command queue's 256.
+  static constexpr int kMaxInFlight = 192;
 
   // Off the audio thread: the copy of `live`, made before the audio thread runs it.
   explicit EditMailbox(const Physics& live);

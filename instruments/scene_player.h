@@ -158,7 +158,7 @@ class ScenePlayer {
   // the result in a SceneCommand{Edit}. If the command cannot be posted, CancelEdit takes it
   // back and the copy forgets it. Throws ScriptError "edit: FIELD: problem" for a bad
   // message (the copy does not change), or when kMaxEditsInFlight edits wait.
-  static constexpr int kMaxEditsInFlight = 16;
+  static constexpr int kMaxEditsInFlight = 192;  // EditMailbox::kMaxInFlight
   SceneEdit* PrepareEdit(const std::string& message);
   // The same for a message already parsed (engine/msd_message.h: the OSC door's way in).
   SceneEdit* PrepareMessage(const MsdMessage& message);

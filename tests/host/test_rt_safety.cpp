@@ -379,7 +379,7 @@ TEST(RtSafetyOsc, RequestsAndTheStreamRunWithoutAllocating) {
             ++posted;
           else
             live->CancelEdit(e);
-        } catch (const ScriptError&) {  // 16 edits in flight: the next round
+        } catch (const ScriptError&) {  // edits in flight: the next round
         }
       } else if (r.kind == OscRequest::Kind::kScene) {
         posted += engine.PostCommand(r.scene);

@@ -52,3 +52,5 @@ foreach(name notes flood latency errors osc osclatency)
   set_tests_properties(e2e_jack_${name} PROPERTIES ENVIRONMENT "${_e2e_env}" RUN_SERIAL TRUE
                        TIMEOUT 120)
 endforeach()
+# OSC-in latency: two JACK runs of 10 s, soak (the default suite keeps MIDI's).
+set_tests_properties(e2e_jack_osclatency PROPERTIES LABELS soak)

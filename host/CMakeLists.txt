@@ -12,6 +12,8 @@ add_library(msd_host STATIC
   osc_request.cpp
   osc_stream.cpp
   osc_decoder.cpp
+  osc_clock.cpp
+  osc_timed_pool.cpp
   osc_receiver.cpp
   osc_sender.cpp
 )

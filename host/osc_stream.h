@@ -8,11 +8,15 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "engine/msd_message.h"
+#include "engine/msd_program.h"
 #include "host/audio_engine.h"
+#include "host/osc_clock.h"
 #include "host/spsc_queue.h"
+#include "instruments/scene.h"
 #include "instruments/scene_player.h"
 
 namespace msd::host {
@@ -27,6 +31,10 @@ struct OscReply {
 struct OscSelection {
   MsdSelector selector = MsdSelector::kMassesPos;
   bool byName = false;
+  MsdTarget target;         // every element, or a range, an id or a name (ScenePlayer::ResolveGet)
+  bool descriptor = false;  // a §5.2 descriptor instead of a selector
+  SourceKind source = SourceKind::kMeanPosition;  // which one
+  std::int16_t entry = -1;  // the stream entry ([[osc]]) it comes from: its address
 };
 
 struct OscQuery {
@@ -44,7 +52,8 @@ struct OscItem {
 };
 
 struct OscFrame {
-  std::int64_t tick = 0;  // the state after this many ticks
+  std::int64_t tick = 0;    // the state after this many ticks
+  std::int64_t sample = 0;  // the player's SampleClock() then (the bundle's time tag)
   bool isQuery = false;
   bool truncated = false;  // the model did not fit in the frame
   OscReply reply;          // queries
@@ -63,8 +72,12 @@ struct OscStreamCounters {
 class OscStream : public BlockHook {
  public:
   // Control thread: `frames` slots of `items` answers and `values` floats each; the stream
-  // sends `entries` every `every` ticks (0: no stream).
-  OscStream(int frames, int items, int values, std::vector<OscSelection> entries, int every);
+  // sends `entries` every `every` ticks (0: no stream). `addresses[e]` (when not empty)
+  // replaces the address of what entry e sends.
+  OscStream(int frames, int items, int values, std::vector<OscSelection> entries, int every,
+            std::vector<std::string> addresses = {});
+  // Any thread: the address of stream entry `entry`, or empty.
+  const std::string& Address(int entry) const;
 
   // Control thread: the player whose ticks stream (the others, fading out, are quiet).
   void SetActive(const ScenePlayer* player) { active_.store(player, std::memory_order_release); }
@@ -75,6 +88,10 @@ class OscStream : public BlockHook {
   void OnTick(const ScenePlayer& player) noexcept;
   // Audio thread, after each block: answers the queries waiting.
   void AfterBlock(const ScenePlayer& player) noexcept override;
+  // Audio thread, before each block's samples: anchors the clock (osc_clock.h).
+  void BeforeBlock(const ScenePlayer& player, std::int64_t nowNs, int frames) noexcept override;
+  // Time tags both ways (any thread; the audio thread anchors it).
+  const OscClock& Clock() const { return clock_; }
 
   // Sender thread only: the oldest frame, or null; Pop() frees it.
   const OscFrame* Front();
@@ -91,12 +108,14 @@ class OscStream : public BlockHook {
   int itemsPerFrame_, valuesPerFrame_;
   std::vector<OscSelection> entries_;
   int every_;
+  std::vector<std::string> addresses_;
   std::vector<OscFrame> frames_;
   std::vector<OscItem> items_;
   std::vector<float> values_;
   SpscQueue<OscQuery> queries_{64};
   std::atomic<std::size_t> head_{0}, tail_{0};
   std::atomic<const ScenePlayer*> active_{nullptr};
+  OscClock clock_;
   std::atomic<std::uint64_t> written_{0}, dropped_{0}, truncated_{0}, queriesDropped_{0};
 };
 

@@ -22,7 +22,9 @@ namespace msd {
 
 class EditMailbox {
  public:
-  static constexpr int kMaxInFlight = 16;
+  // Edits prepared and not yet stamped: room for a flood of OSC messages between two blocks
+  // (10,000 a second is 53 a 256-frame block), under the command queue's 256.
+  static constexpr int kMaxInFlight = 192;
 
   // Off the audio thread: the copy of `live`, made before the audio thread runs it.
   explicit EditMailbox(const Physics& live);
@@ -35,7 +37,10 @@ class EditMailbox {
   // change), applies it there and compiles the tick plan for the live model's room.
   SceneEdit* Prepare(const MsdMessage& message, const void* owner);
   void Cancel(SceneEdit* edit);  // a post that failed: the copy forgets it
-  int Collect();                 // frees the packets the audio thread stamped; how many
+  // A `get` resolved on the copy, for the audio thread to answer (names as the live model
+  // holds them). ScriptError "get: FIELD: problem" for a name the model does not hold.
+  MsdOp ResolveGet(const MsdMessage& message);
+  int Collect();  // frees the packets the audio thread stamped; how many
   std::uint64_t Resyncs() const { return resyncs_; }
 
   // ---- Audio thread ----

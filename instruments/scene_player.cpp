@@ -67,6 +67,7 @@ struct ScenePlayer::Impl {
   }
 
   void Tick() {
+    ApplyTimed();
     ApplyGestures();
     grab.BeforeStep(*physics, ticks);
     physics->BeforeTick(ticks);
@@ -79,9 +80,26 @@ struct ScenePlayer::Impl {
     if (observer) observer(*owner);
   }
 
+  // Timed commands due on this tick's sample, in arrival order (ScenePlayer::ApplyAt). A
+  // held bang ticks from here; that tick does not re-enter.
+  void ApplyTimed() {
+    if (timedCount == 0 || applyingTimed) return;
+    applyingTimed = true;
+    int kept = 0;
+    for (int i = 0; i < timedCount; ++i) {
+      if (timed[i].atSample <= sampleClock)
+        self->Apply(timed[i].command);
+      else
+        timed[kept++] = timed[i];
+    }
+    timedCount = kept;
+    applyingTimed = false;
+  }
+
   // Tick() for Process's per-sample path (micsOnly): no mappings to run, and the clock is
   // not consulted (a tick every sample) until a SetTickRate hands the timing back to it.
   void TickAudio() {
+    ApplyTimed();
     if (nextGesture < def.gestures.size()) ApplyGestures();
     grab.BeforeStep(*physics, ticks);
     physics->BeforeTick(ticks);
@@ -190,6 +208,15 @@ struct ScenePlayer::Impl {
   std::vector<LinkGroup> linkGroups;
   std::unique_ptr<EditMailbox> mailbox;
   const ScenePlayer* owner = nullptr;
+  ScenePlayer* self = nullptr;
+  struct Timed {
+    SceneCommand command;
+    std::int64_t atSample = 0;
+  };
+  std::array<Timed, kMaxTimed> timed{};
+  int timedCount = 0;
+  bool applyingTimed = false;
+  std::uint64_t timedOverflow = 0;
   std::function<void(const ScenePlayer&)> observer;
 
   static constexpr std::size_t kSwitchableRows = std::size_t{1} << 16;
@@ -204,6 +231,7 @@ struct ScenePlayer::Impl {
 ScenePlayer::ScenePlayer(std::shared_ptr<const Scene> scene, double sampleRate, int maxBlockFrames)
     : impl_(std::make_unique<Impl>(std::move(scene), sampleRate, maxBlockFrames)) {
   impl_->owner = this;
+  impl_->self = this;
 }
 
 ScenePlayer::~ScenePlayer() = default;
@@ -220,6 +248,10 @@ SceneEdit* ScenePlayer::PrepareEdit(const std::string& message) {
 
 SceneEdit* ScenePlayer::PrepareMessage(const MsdMessage& message) {
   return impl_->mailbox->Prepare(message, this);
+}
+
+MsdOp ScenePlayer::ResolveGet(const MsdMessage& message) {
+  return impl_->mailbox->ResolveGet(message);
 }
 
 void ScenePlayer::CancelEdit(SceneEdit* edit) {
@@ -372,6 +404,26 @@ void ScenePlayer::Apply(const SceneCommand& c) noexcept {
   }
 }
 
+void ScenePlayer::ApplyAt(const SceneCommand& c, std::int64_t atSample) noexcept {
+  Impl& p = *impl_;
+  if (atSample <= p.sampleClock) {
+    Apply(c);  // late: at once
+  } else if (p.timedCount < kMaxTimed) {
+    p.timed[p.timedCount++] = Impl::Timed{c, atSample};
+  } else {
+    ++p.timedOverflow;
+    Apply(c);
+  }
+}
+
+double ScenePlayer::Descriptor(SourceKind source, int axis) const {
+  return impl_->physics->Read(source, -1, -1, axis);
+}
+
+std::int64_t ScenePlayer::SampleClock() const {
+  return impl_->sampleClock;
+}
+
 SceneCounters ScenePlayer::Counters() const {
   const Impl& p = *impl_;
   const MsdCounters& m = p.physics->MessageCounters();
@@ -380,6 +432,7 @@ SceneCounters ScenePlayer::Counters() const {
   c.messagesApplied = m.applied;
   c.messagesMissing = m.missing;
   c.messagesNoRoom = m.noRoom;
+  c.timedOverflow = p.timedOverflow;
   return c;
 }
 

@@ -27,7 +27,8 @@ struct MidiMessage {
 
 struct SceneEdit;  // instruments/scene_edit.h
 
-enum class CcParam : std::uint8_t;  // instruments/scene.h
+enum class CcParam : std::uint8_t;     // instruments/scene.h
+enum class SourceKind : std::uint8_t;  // instruments/scene.h
 
 // A change from another thread (terminal, GUI, OSC): plain data, copied through an SPSC
 // queue. Each kind carries its own payload (namespace scene_command, aliased in SceneCommand).
@@ -119,6 +120,8 @@ struct SceneCounters {
   // msd messages (scheduled, edited, commanded): applied, and counted no-ops whose mass or
   // link no longer existed, or whose creation found no room reserved.
   std::uint64_t messagesApplied = 0, messagesMissing = 0, messagesNoRoom = 0;
+  // Timed commands (ApplyAt) applied at once because every held slot was taken.
+  std::uint64_t timedOverflow = 0;
 };
 
 class Scene;  // the loaded definition (scene file or msd script)
@@ -137,7 +140,16 @@ class ScenePlayer {
   // interleaved floats; `midi` is sorted by frame. Ticks span block edges exactly.
   void Process(std::span<const MidiMessage> midi, std::span<float> out, int frames) noexcept;
   void Apply(const SceneCommand& command) noexcept;  // audio thread only
-  SceneCounters Counters() const;                    // audio thread, or after it stopped
+  // Audio thread only: `command` applies just before the first tick that falls on a sample at
+  // or after `atSample` (SampleClock's count), so a timed OSC bundle lands on its tick exactly;
+  // at once when that sample has passed. Held in kMaxTimed preallocated slots, in arrival
+  // order; when they are all taken it applies at once and counts timedOverflow.
+  static constexpr int kMaxTimed = 256;
+  void ApplyAt(const SceneCommand& command, std::int64_t atSample) noexcept;
+  // Samples rendered since this player started (the tick clock's count). Audio thread, or
+  // from a tick observer.
+  std::int64_t SampleClock() const;
+  SceneCounters Counters() const;  // audio thread, or after it stopped
 
   // msd messages while playing (instruments/scene_edit.h): any message of the vocabulary
   // (engine/msd_message.h), structural or not. Control thread, one thread at a time.
@@ -146,11 +158,14 @@ class ScenePlayer {
   // the result in a SceneCommand{Edit}. If the command cannot be posted, CancelEdit takes it
   // back and the copy forgets it. Throws ScriptError "edit: FIELD: problem" for a bad
   // message (the copy does not change), or when kMaxEditsInFlight edits wait.
-  static constexpr int kMaxEditsInFlight = 16;
+  static constexpr int kMaxEditsInFlight = 192;  // EditMailbox::kMaxInFlight
   SceneEdit* PrepareEdit(const std::string& message);
   // The same for a message already parsed (engine/msd_message.h: the OSC door's way in).
   SceneEdit* PrepareMessage(const MsdMessage& message);
   void CancelEdit(SceneEdit* edit);
+  // A `get` message (a range, an id or a name) resolved on the copy, for Answer on the audio
+  // thread. Control thread; throws ScriptError "get: FIELD: problem".
+  MsdOp ResolveGet(const MsdMessage& message);
   // PrepareEdit, then post(command); CancelEdit when post returns false. Returns post's answer.
   bool SubmitEdit(const std::string& message, const std::function<bool(const SceneCommand&)>& post);
   // Control thread: frees the edits the audio thread is done with; returns how many.
@@ -169,6 +184,9 @@ class ScenePlayer {
   // 1 speed, 2 force. Audio thread, or from the thread that calls Process offline.
   double MassValue(int massId, int axis, int what) const;
   int Dims() const;
+  // A §5.2 descriptor of the whole object (SourceKind kMeanPosition..kStdLength) on `axis`,
+  // as [[map]] reads it. Audio thread (no allocation), or offline.
+  double Descriptor(SourceKind source, int axis) const;
   // Runs a `get` op (verb kGet, engine/msd_program.h) on the live model: the answers of
   // `simulate --answers`, element by element. Audio thread (no allocation), or offline.
   void Answer(const MsdOp& op, MsdAnswerSink& sink) const noexcept;

@@ -2,7 +2,8 @@
 # OSC against real clients (liblo-tools): `play --audio-api none --osc-in`, driven by oscsend
 # and read back with oscdump. Checks: /msd/get is one bundle (tick first, one message a mass);
 # forceX + bang moves mass 0 on an external clock; malformed input is answered on /msd/error
-# and counted; the stream sends one bundle every K ticks with none lost.
+# and counted; the stream sends one bundle every K ticks with none lost; [[osc]] entries of a
+# scene choose what it sends.
 # Usage: run_osc.sh MSDSYNTH
 set -euo pipefail
 MSDSYNTH=$1
@@ -11,7 +12,7 @@ for t in oscsend oscdump; do
 done
 work=$(mktemp -d)
 pids=()
-trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; rm -rf "$work"' EXIT
+trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; [ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
 in=$((20000 + RANDOM % 20000)); out=$((in + 1))
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -20,13 +21,17 @@ oscdump -L $out >"$work/dump1.txt" 2>/dev/null & pids+=($!)
 "$MSDSYNTH" play additive --audio-api none --tick external --osc-in $in \
   --osc-out 127.0.0.1:$out --quiet --seconds 2.5 2>"$work/play1.log" & pids+=($!)
 play=$!
-sleep 0.6
+# Once the session runs (its first line), so that the get below comes before the bangs.
+for _ in $(seq 100); do grep -q ' on none, ' "$work/play1.log" && break; sleep 0.05; done
+sleep 0.2
 oscsend localhost $in /msd/get s massesPos
 sleep 0.1
 oscsend localhost $in /msd/forceX ff 0 2.0   # Pd's ,ff: the id as a whole-number float
 for _ in 1 2 3 4 5; do oscsend localhost $in /msd/bang; done
 sleep 0.1
 oscsend localhost $in /msd/get s massesPos
+oscsend localhost $in /msd/get sff massesPos 3 5   # a range
+oscsend localhost $in /msd/get ss massesSpeedsL m   # by name: the chain's masses
 oscsend localhost $in /no/such
 oscsend localhost $in /msd/forceX ff 2.5 1
 oscsend localhost $in /msd/setK sf nosuchname 0.3
@@ -35,17 +40,22 @@ sleep 0.2
 kill "${pids[0]}" 2>/dev/null || true
 masses=$(grep -c '/msd/massesPos ' "$work/dump1.txt" || true)
 ticks=$(grep '/msd/tick' "$work/dump1.txt" | awk '{print $NF}' | tr '\n' ' ')
-[ "$ticks" = "0 5 " ] || fail "expected ticks '0 5 ', got '$ticks'"
+[ "$ticks" = "0 5 5 5 " ] || fail "expected ticks '0 5 5 5 ', got '$ticks'"
 first=$(grep -m1 '/msd/massesPos iff 0 ' "$work/dump1.txt" | awk '{print $5}')
 second=$(grep '/msd/massesPos iff 0 ' "$work/dump1.txt" | sed -n 2p | awk '{print $5}')
 [ -n "$first" ] && [ "$first" != "$second" ] || fail "mass 0 did not move ($first -> $second)"
 # One bundle: every message of a query shares the bundle's time tag.
-[ "$(grep '/msd/massesPos iff' "$work/dump1.txt" | awk '{print $1}' | sort -u | wc -l)" = 2 ] ||
+[ "$(grep '/msd/massesPos iff' "$work/dump1.txt" | awk '{print $1}' | sort -u | wc -l)" = 3 ] ||
   fail "a query's answers were not one bundle each"
 errors=$(grep -c '/msd/error' "$work/dump1.txt" || true)
 [ "$errors" = 3 ] || fail "expected 3 /msd/error answers, got $errors"
-grep -q 'osc in 8 accepted 3 refused' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
-echo "ok: get, forceX+bang moved mass 0 ($first -> $second), $masses answers, 3 errors"
+# The range's bundle: masses 3, 4 and 5 only; the name's: the 30 masses named m, name first.
+range=$(awk '/\/msd\/tick/ {b++} b==3 && /\/msd\/massesPos / {print $4}' "$work/dump1.txt" | tr '\n' ' ')
+[ "$range" = "3 4 5 " ] || fail "get massesPos 3 5 answered masses '$range'"
+named=$(grep -c '/msd/massesSpeedsL sff "m" ' "$work/dump1.txt" || true)
+[ "$named" = 30 ] || fail "get massesSpeedsL m gave $named answers, not 30"
+grep -q 'osc in 10 accepted 3 refused (13 datagrams)' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
+echo "ok: get (all, a range, a name), forceX+bang moved mass 0 ($first -> $second), $masses answers, 3 errors"
 
 # 2. the stream: every 10 ticks, nothing lost.
 oscdump -L $out >"$work/dump2.txt" 2>/dev/null & pids+=($!)
@@ -60,3 +70,43 @@ n=$(wc -l <"$work/ticks.txt")
 awk 'NR>1 && $1-prev!=10 {bad=1} {prev=$1} END {exit bad}' "$work/ticks.txt" ||
   fail "stream ticks not every 10: $(head -c 200 "$work/ticks.txt" | tr '\n' ' ')"
 echo "ok: stream $n bundles, one every 10 ticks, none lost"
+
+# 3. the stream from the scene: [[osc]] entries (every from the scene, a descriptor with its
+# own address, a selection by creation number in the L form), then the flag winning.
+sed '/^\[\[gesture\]\]/,$d' "$(dirname "$0")/../../presets/additive/additive.toml" >"$work/s.toml"
+cat >>"$work/s.toml" <<'TOML'
+[[osc]]
+every = 5
+what = "mean_position"
+address = "/chain/centre"
+
+[[osc]]
+what = "massesPosL"
+mass = [3, 4]
+TOML
+oscdump -L $out >"$work/dump3.txt" 2>/dev/null & pids+=($!)
+dump=$!
+"$MSDSYNTH" play "$work/s.toml" --audio-api none --osc-in $in --osc-out 127.0.0.1:$out \
+  --quiet --seconds 1 2>"$work/play3.log" || { cat "$work/play3.log"; fail "play exited with $?"; }
+sleep 0.2
+kill $dump 2>/dev/null || true
+grep '/msd/tick' "$work/dump3.txt" | awk '{print $NF}' >"$work/ticks3.txt"
+n=$(wc -l <"$work/ticks3.txt")
+[ "$n" -ge 10 ] || fail "only $n stream bundles from [[osc]] every = 5"
+awk 'NR>1 && $1-prev!=5 {bad=1} {prev=$1} END {exit bad}' "$work/ticks3.txt" ||
+  fail "[[osc]] every = 5: ticks $(head -c 200 "$work/ticks3.txt" | tr '\n' ' ')"
+[ "$(grep -c '/chain/centre ff ' "$work/dump3.txt")" = "$n" ] || fail "no /chain/centre ff in each bundle"
+[ "$(grep -c '/msd/massesPosL sff "m" ' "$work/dump3.txt")" = $((2 * n)) ] ||
+  fail "massesPosL of masses 3 and 4 not in each bundle"
+[ "$(grep -c '/msd/massesPos ' "$work/dump3.txt" || true)" = 0 ] || fail "the default entry was sent too"
+oscdump -L $out >"$work/dump4.txt" 2>/dev/null & pids+=($!)
+dump=$!
+"$MSDSYNTH" play "$work/s.toml" --audio-api none --osc-in $in --osc-out 127.0.0.1:$out \
+  --osc-every 20 --quiet --seconds 1 2>"$work/play4.log" || fail "play exited with $?"
+sleep 0.2
+kill $dump 2>/dev/null || true
+awk '/\/msd\/tick/ {print $NF}' "$work/dump4.txt" |
+  awk 'NR>1 && $1-prev!=20 {bad=1} {prev=$1; n++} END {exit bad || n < 3}' ||
+  fail "--osc-every 20 did not win over the scene's every = 5"
+echo "ok: [[osc]] stream: $n bundles every 5 ticks, /chain/centre (mean_position) and" \
+  "massesPosL of masses 3, 4 in each; --osc-every 20 wins"

@@ -422,7 +422,7 @@ TEST(RtSafetyOsc, RequestsAndTheStreamRunWithoutAllocating) {
   config.maxBlockFrames = 256;
   auto owned = std::make_unique<ScenePlayer>(LoadScene("additive"), 48000.0, 256);
   ScenePlayer* live = owned.get();
-  OscStream stream(64, 64, 256, {OscSelection{MsdSelector::kMassesPos, false}}, 2);
+  OscStream stream(64, 64, 256, {OscSelection{}}, 2);
   stream.SetActive(live);
   live->SetTickObserver([&stream](const ScenePlayer& p) { stream.OnTick(p); });
   AudioEngine engine(config, std::move(owned));
@@ -446,7 +446,7 @@ TEST(RtSafetyOsc, RequestsAndTheStreamRunWithoutAllocating) {
             ++posted;
           else
             live->CancelEdit(e);
-        } catch (const ScriptError&) {  // 16 edits in flight: the next round
+        } catch (const ScriptError&) {  // edits in flight: the next round
         }
       } else if (r.kind == OscRequest::Kind::kScene) {
         posted += engine.PostCommand(r.scene);

@@ -12,6 +12,8 @@ add_library(msd_instruments STATIC
   edit_mailbox.cpp
   grab_control.cpp
   mapping.cpp
+  model_editor.cpp
+  scene_writer.cpp
 )
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_instruments PUBLIC msd_engine msd_synth msd_synth_io PRIVATE PkgConfig::TOMLPP)

@@ -32,7 +32,21 @@ std::string FindPreset(const std::string& name) {
   return "";
 }
 
+SceneDef EmptyScene(int dims) {
+  if (dims < 1 || dims > kMaxDims)
+    throw ScriptError("new: dims: must be from 1 to " + std::to_string(kMaxDims));
+  SceneDef def;
+  def.dims = dims;
+  def.name = "new " + std::to_string(dims) + "-D scene";
+  MsdScript script;
+  script.dims = dims;
+  def.script = std::move(script);
+  return def;
+}
+
 std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath) {
+  if (presetOrPath == "new:1" || presetOrPath == "new:2" || presetOrPath == "new:3")
+    return std::make_shared<Scene>(EmptyScene(presetOrPath.back() - '0'));
   const fs::path p(presetOrPath);
   if (p.extension() == ".msd") return std::make_shared<Scene>(SceneFromMsdScript(presetOrPath));
   if (p.extension() == ".toml") return std::make_shared<Scene>(LoadSceneFile(presetOrPath));

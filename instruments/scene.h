@@ -166,6 +166,9 @@ SceneDef LoadSceneFile(const std::string& path);
 SceneDef LoadSceneText(std::string_view text, const std::string& path);
 // An msd script played as a scene: no voices, the model only.
 SceneDef SceneFromMsdScript(const std::string& path);
+// An empty scene of `dims` axes (`play --new D`): no masses, no voices, msd's defaults. LoadScene
+// gives it for the names "new:1", "new:2" and "new:3".
+SceneDef EmptyScene(int dims);
 // Finds a bundled preset by name; returns the path or "" (see presets.cpp for the search).
 std::string FindPreset(const std::string& name);
 

@@ -1,0 +1,94 @@
+// The editor's model (the window's `--gui` editing, docs/editor.md): a document copy of the
+// scene's model that every mouse edit changes through the typed msd vocabulary
+// (engine/msd_message.h), the same messages as `edit` and OSC, with an undo stack of typed
+// steps and their inverses, unlimited for the session. Each edit returns the messages it ran
+// on the document, in order, for the caller to run on the live model (ScenePlayer::
+// PrepareMessage). Off the audio thread; edits that are refused throw ScriptError and leave
+// the document as it was.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "engine/model.h"
+#include "engine/msd_message.h"
+
+namespace msd {
+
+// The link kinds the editor creates, each an msd creation verb. Issue 18's `series` kind is
+// one more line here once its verb exists. Table links have no msd creation message (their
+// force table is a file), so the editor does not create them; it edits and keeps loaded ones.
+struct LinkKindChoice {
+  const char* label;
+  MsdVerb verb;
+  LinkKind kind;
+};
+inline constexpr LinkKindChoice kEditorLinkKinds[] = {
+    {"plain", MsdVerb::kLink, LinkKind::kPlain},
+    {"tangential", MsdVerb::kTangentialLink, LinkKind::kTangential},
+    {"normal", MsdVerb::kNormalLink, LinkKind::kNormal},
+};
+
+// What the panel sets on the selection: M on masses, the rest on links.
+enum class EditParam { kM, kK, kD, kL0, kPow, kLmin, kLmax };
+inline constexpr const char* kEditParamLabels[] = {"M", "K", "D", "L0", "Pow", "Lmin", "Lmax"};
+
+// Masses and links by creation number in the document (the live model's numbers too).
+struct EditSelection {
+  std::vector<int> masses, links;
+  bool Empty() const { return masses.empty() && links.empty(); }
+};
+
+class ModelEditor {
+ public:
+  using Messages = std::vector<MsdMessage>;
+  explicit ModelEditor(Model<double> document);
+
+  const Model<double>& Document() const { return doc_; }
+
+  // A mass at `position` (dims values). Returns its messages; NewMass() is its number.
+  Messages AddMass(std::span<const double> position, double mass, bool mobile);
+  // A link from mass1 to mass2 (creation numbers) of `kind`; oriented kinds take the vector
+  // from mass1 to mass2. L0 is set to the document's length at creation (setL), so the live
+  // model agrees with the document even if its masses have moved.
+  Messages AddLink(int mass1, int mass2, const LinkKindChoice& kind, double stiffness,
+                   double damping);
+  // Deletes the selected links and masses with every link on them. Throws for a table link.
+  Messages Delete(const EditSelection& selection);
+  // Sets `param` on the selection's masses (M) or links (the others). Throws for a bad value.
+  Messages Set(const EditSelection& selection, EditParam param, double value);
+  Messages SetFixed(const EditSelection& selection, bool fixed);
+  Messages Undo();  // empty when there is nothing to undo
+  Messages Redo();
+  std::size_t UndoSteps() const { return done_.size(); }
+  std::size_t RedoSteps() const { return undone_.size(); }
+  int NewMass() const { return newMass_; }  // the creation number of the last mass made
+
+ private:
+  // One message; its elements named by editor handles, which survive deletion and re-creation
+  // (a re-created element gets a new creation number).
+  struct Action {
+    MsdMessage message;
+    int target = -1, second = -1;  // handles: masses, or a link (targetIsLink)
+    bool targetIsLink = false;
+    int creates = -1;  // the handle of the mass or link it creates
+  };
+  struct Step {
+    std::vector<Action> forward, backward;
+  };
+  Messages Run(const std::vector<Action>& actions);
+  Messages Record(Step step);
+  int MassHandle(int id);
+  int LinkHandle(int id);
+  // The actions that make link index `l` again as it is now (creation, setL, setD2).
+  void Recreate(int linkIndex, std::vector<Action>& out);
+  Action SetAction(MsdVerb verb, int handle, bool link, double value) const;
+
+  Model<double> doc_;
+  std::vector<int> massId_, linkId_;  // handle -> creation number (-1 while deleted)
+  std::vector<Step> done_, undone_;
+  int newMass_ = -1;
+};
+
+}  // namespace msd

@@ -22,6 +22,8 @@ struct PlayOptions {
   bool gui = false;  // open the window (app/gui/) on this thread; audio runs as without it
   gui::WindowOptions window;
   gui::CaptureOptions capture;  // screenshots and the layout file, for tests and docs
+  int newDims = 0;              // --new D: an empty scene of D axes
+  std::string save;             // --save PATH: the editor's Save writes the scene there
 };
 
 // The window as the session's front end.
@@ -29,13 +31,26 @@ class GuiFrontEnd : public host::LiveFrontEnd {
  public:
   GuiFrontEnd(gui::WindowOptions options, gui::CaptureOptions capture)
       : options_(std::move(options)), capture_(std::move(capture)) {}
-  void Describe(const ScenePlayer& player, const Scene& scene, const std::string& name) override {
-    scene_ = gui::DescribeScene(player, scene, name);
-    if (window_) window_->SetScene(scene_);
+  GuiFrontEnd(gui::WindowOptions options, gui::CaptureOptions capture, std::string savePath,
+              bool startEditing)
+      : GuiFrontEnd(std::move(options), std::move(capture)) {
+    editor_.savePath = std::move(savePath);
+    editor_.startEditing = startEditing;
+  }
+  void Describe(ScenePlayer& player, const std::shared_ptr<const Scene>& scene,
+                const std::string& name) override {
+    scene_ = gui::DescribeScene(player, *scene, name);
+    editor_.player = &player;
+    editor_.scene = scene;
+    if (window_) {
+      window_->SetScene(scene_);
+      window_->SetEditor(editor_);
+    }
   }
   void Open(host::AudioEngine& engine, host::SnapshotFeed& feed) override {
     window_ = std::make_unique<gui::Window>(options_, engine, feed);
     window_->SetScene(scene_);
+    window_->SetEditor(editor_);
     if (capture_.Any()) window_->SetFrameHook(&capture_);
   }
   bool Frame(const host::EngineStatus& status) override { return window_->Frame(status); }
@@ -46,16 +61,31 @@ class GuiFrontEnd : public host::LiveFrontEnd {
   gui::WindowOptions options_;
   gui::WindowCapture capture_;
   gui::WindowScene scene_;
+  gui::EditorSetup editor_;
   std::unique_ptr<gui::Window> window_;
 };
 
-int Play(const PlayOptions& o) {
+int Play(PlayOptions o) {
+  if (o.newDims > 0 && !o.live.preset.empty()) {
+    std::fprintf(stderr, "msdsynth: play: --new: give a scene or --new, not both\n");
+    return 2;
+  }
+  if (o.newDims == 0 && o.live.preset.empty()) {
+    std::fprintf(stderr,
+                 "msdsynth: play: a scene (preset, .toml or .msd) or --new 2|3 is needed\n");
+    return 2;
+  }
+  if (!o.save.empty() && !o.gui) {
+    std::fprintf(stderr, "msdsynth: play: --save: needs --gui (the editor saves)\n");
+    return 2;
+  }
+  if (o.newDims > 0) o.live.preset = "new:" + std::to_string(o.newDims);  // LoadScene's name
   if (!o.gui) return host::RunLiveSession(o.live, nullptr);
   if (!gui::WindowAvailable()) {
     std::fprintf(stderr, "msdsynth: play: --gui: built without GUI support (SDL2, Dear ImGui)\n");
     return 1;
   }
-  GuiFrontEnd window(o.window, o.capture);
+  GuiFrontEnd window(o.window, o.capture, o.save, o.newDims > 0 || !o.save.empty());
   return host::RunLiveSession(o.live, &window);
 }
 
@@ -65,8 +95,12 @@ Runner AddPlayCommand(CLI::App& app) {
   auto o = std::make_shared<PlayOptions>();
   CLI::App* cmd = app.add_subcommand("play", "Play a preset live with a MIDI keyboard");
   cmd->add_option("preset", o->live.preset,
-                  "Bundled preset (additive, granular, scale13) or scene file")
-      ->required();
+                  "Bundled preset (additive, granular, scale13) or scene file");
+  cmd->add_option("--new", o->newDims,
+                  "Start from an empty scene of 2 or 3 axes (edit it with --gui)")
+      ->check(CLI::IsMember({2, 3}));
+  cmd->add_option("--save", o->save,
+                  "--gui: the editor's Save (Ctrl-S) writes the scene here (.msd or .toml)");
   cmd->add_option("--audio-api", o->live.audioApi,
                   "jack, alsa, pulse, or none (no device: a timer thread ticks the model)")
       ->check(CLI::IsMember({"jack", "alsa", "pulse", "none"}));
@@ -98,7 +132,7 @@ Runner AddPlayCommand(CLI::App& app) {
                   "--gui: write a frame 0.5 s after the model appears to this PNG");
   cmd->add_option("--gui-layout", o->capture.layoutFile,
                   "--gui: write each mass's window position to this file (for tests)");
-  return [o] { return Play(*o); };
+  return [o] { return Play(*o); };  // a copy: --new names the scene
 }
 
 }  // namespace msd::app

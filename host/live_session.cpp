@@ -201,7 +201,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   auto firstPlayer = makePlayer(scene);
   ScenePlayer* livePlayer = firstPlayer.get();  // the player edits are prepared on
   if (feed) feed->SetActive(firstPlayer.get());
-  if (frontEnd) frontEnd->Describe(*firstPlayer, *scene, o.preset);  // before it goes live
+  if (frontEnd) frontEnd->Describe(*firstPlayer, scene, o.preset);  // before it goes live
   AudioEngine engine(config, std::move(firstPlayer));
   std::unique_ptr<Recorder> recorder;
   if (!o.record.empty()) {
@@ -269,7 +269,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     pendingPlayer = makePlayer(next);
     if (window) {
       feed->SetActive(pendingPlayer.get());
-      window->Describe(*pendingPlayer, *next, name);
+      window->Describe(*pendingPlayer, next, name);
     }
     std::fprintf(stderr, "%smsdsynth: play: preset %s\n", tty ? "\n" : "", name.c_str());
   };

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 namespace msd {
@@ -44,7 +45,9 @@ class LiveFrontEnd {
  public:
   virtual ~LiveFrontEnd() = default;
   // Before `player` goes live (the first, then each preset switch): what to show next.
-  virtual void Describe(const ScenePlayer& player, const Scene& scene, const std::string& name) = 0;
+  // The window's editor prepares its msd messages on `player` (ScenePlayer::PrepareMessage).
+  virtual void Describe(ScenePlayer& player, const std::shared_ptr<const Scene>& scene,
+                        const std::string& name) = 0;
   // Once the stream runs. Throws std::exception when it cannot open.
   virtual void Open(AudioEngine& engine, SnapshotFeed& feed) = 0;
   virtual bool Frame(const EngineStatus& status) = 0;  // false: the window was closed

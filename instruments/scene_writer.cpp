@@ -74,7 +74,7 @@ std::string MsdScriptText(const Model<double>& m, const std::string& scheduled) 
   std::ostringstream o;
   const int dims = m.Dims();
   o << "# msdsynth: saved by the editor (" << dims << "-D, " << m.MassCount() << " masses, "
-    << m.LinkCount() << " links)\n";
+    << m.LinkCount() << " links)\ndims " << dims << "\n";
   const Model<double> fresh(dims);
   static const char* kAxis = "XYZ";
   for (int a = 0; a < dims; ++a) {

@@ -9,7 +9,7 @@ pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 find_package(OpenGL)
 if(SDL2_FOUND AND IMGUI_FOUND AND OpenGL_FOUND)
-  add_library(msd_gui STATIC window.cpp sdl_surface.cpp model_drawing.cpp hand.cpp panel.cpp)
+  add_library(msd_gui STATIC window.cpp sdl_surface.cpp model_drawing.cpp hand.cpp panel.cpp editor.cpp)
   target_link_libraries(msd_gui PUBLIC msd_gui_core msd_host
                         PRIVATE PkgConfig::IMGUI PkgConfig::SDL2 OpenGL::GL ${CMAKE_DL_LIBS})
   set(MSD_GUI_WINDOW ON PARENT_SCOPE)

@@ -36,6 +36,7 @@ void ModelView::Fit(const SceneSnapshot& s) {
     for (int a = 0; a < 3; ++a) r2 += 0.25f * (hi[a] - lo[a]) * (hi[a] - lo[a]);
     half = std::sqrt(r2);
   }
+  if (s.massCount == 0) half = 1.0f;  // an empty scene (the editor's --new): a unit box
   // A margin for the motion: masses at rest in a small box still move by about their spacing.
   extent_ = std::max(half * 1.35f, 0.25f);
   barRange_ = std::max(half * 2.0f, 0.1f);

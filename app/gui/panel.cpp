@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "app/gui/editor.h"
 #include "engine/integrator_names.h"
 #include "instruments/scene.h"
 
@@ -44,13 +45,15 @@ void Panel::TickControls(const Post& post) {
 }
 
 void Panel::Draw(const SceneSnapshot& s, const host::EngineStatus& st, ModelView& view, int w,
-                 int h, double fps, std::uint64_t droppedCommands, const Post& post) {
+                 int h, double fps, std::uint64_t droppedCommands, const Post& post,
+                 Editor* editor) {
   ImGui::SetNextWindowPos({static_cast<float>(w) - kPanelWidth, 0});
   ImGui::SetNextWindowSize({kPanelWidth, static_cast<float>(h)});
   ImGui::Begin("msdsynth", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::Text("%s: %d-D, %d masses, %d links", scene_.name.c_str(), s.dims, s.massCount,
               s.linkCount);
+  if (editor) editor->DrawPanel();
   TickControls(post);
   ImGui::Text("t = %.2f s   display %.0f fps", s.Seconds(), fps);
   ImGui::Text("cpu %.1f%% (max %.1f%%)  xruns %llu", 100 * st.cpuLoadAvg, 100 * st.cpuLoadMax,
@@ -100,8 +103,13 @@ void Panel::Draw(const SceneSnapshot& s, const host::EngineStatus& st, ModelView
                   s.meanSpeed[a], s.stdSpeed[a]);
     ImGui::Text("links: mean L %.3f, std L %.3f", s.meanLength, s.stdLength);
   }
-  ImGui::TextWrapped("Left: grab, drag, throw a mass. Wheel: zoom.%s",
-                     view.Dims() == 3 ? " Right drag: turn." : "");
+  if (editor && editor->Active())
+    ImGui::TextWrapped(
+        "Edit: click empty space for a mass, drag mass to mass for a link, click "
+        "or box to select; Delete, Ctrl-Z, Ctrl-Y, Ctrl-S.");
+  else
+    ImGui::TextWrapped("Left: grab, drag, throw a mass. Wheel: zoom.%s",
+                       view.Dims() == 3 ? " Right drag: turn." : "");
   ImGui::End();
 }
 

@@ -17,13 +17,15 @@ namespace msd::gui {
 
 inline constexpr float kPanelWidth = 320;
 
+class Editor;
+
 class Panel {
  public:
   using Post = std::function<void(const SceneCommand&)>;
   void SetScene(const WindowScene& scene);  // the sliders start at the scene's values
   // One frame of the panel at the right edge of a w x h window.
   void Draw(const SceneSnapshot& s, const host::EngineStatus& status, ModelView& view, int w, int h,
-            double fps, std::uint64_t droppedCommands, const Post& post);
+            double fps, std::uint64_t droppedCommands, const Post& post, Editor* editor);
 
  private:
   void TickControls(const Post& post);

@@ -65,6 +65,15 @@ bool SdlSurface::PollEvents(PointerState& p) {
       if (e.type == SDL_MOUSEBUTTONUP) p.leftDown = false;
     }
     if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) closed = true;
+    if (e.type == SDL_KEYDOWN) {
+      const SDL_Keycode k = e.key.keysym.sym;
+      const bool ctrl = (e.key.keysym.mod & KMOD_CTRL) != 0;
+      const bool shift = (e.key.keysym.mod & KMOD_SHIFT) != 0;
+      if (k == SDLK_DELETE || k == SDLK_BACKSPACE) p.keyDelete = true;
+      if (ctrl && k == SDLK_z) (shift ? p.keyRedo : p.keyUndo) = true;
+      if (ctrl && k == SDLK_y) p.keyRedo = true;
+      if (ctrl && k == SDLK_s) p.keySave = true;
+    }
   }
   return closed;
 }

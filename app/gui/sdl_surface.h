@@ -16,6 +16,8 @@ struct PointerState {
   ImVec2 at{-1, -1};
   bool pressed = false;  // the left button went down since the last frame
   bool leftDown = false;
+  // Editor keys since the last frame: Delete/Backspace, Ctrl-Z, Ctrl-Y or Ctrl-Shift-Z, Ctrl-S.
+  bool keyDelete = false, keyUndo = false, keyRedo = false, keySave = false;
 };
 
 class SdlSurface {

@@ -2,6 +2,7 @@
 // the panel, the hook's look at it, then the pace. Each part is a unit of its own.
 #include "app/gui/window.h"
 
+#include "app/gui/editor.h"
 #include "app/gui/frame_pacer.h"
 #include "app/gui/hand.h"
 #include "app/gui/model_drawing.h"
@@ -35,18 +36,25 @@ struct Window::Impl {
     view.SetCanvas(0, 0, std::max(10.0f, w - kPanelWidth), static_cast<float>(h));
     const auto post = [this](const SceneCommand& c) { Post(c); };
     surface.BeginFrame();
-    if (fitted && !hand.Holding()) view.Follow(s, 0.05f);
+    // Editing, the view stays put: the pointer's place in the model must not drift.
+    if (fitted && !hand.Holding() && !editor.Active()) view.Follow(s, 0.05f);
     if (fitted) {
-      hand.Update(s, view, pointer, pacer.Seconds(), post);
+      if (editor.Active())
+        hand.Drop();
+      else
+        hand.Update(s, view, pointer, pacer.Seconds(), post);
+      editor.Update(s, view, pointer,
+                    [this](const SceneCommand& c) { return engine.PostCommand(c); });
       drawing.Draw(s, view);
+      editor.Draw(s, view);
     }
-    panel.Draw(s, status, view, w, h, pacer.Fps(), droppedCommands, post);
+    panel.Draw(s, status, view, w, h, pacer.Fps(), droppedCommands, post, &editor);
     const float background[3] = {kBackground.r / 255.0f, kBackground.g / 255.0f,
                                  kBackground.b / 255.0f};
     surface.RenderFrame(background);
     if (hook)
       hook->OnFrame({[this] { return surface.ReadBackBuffer(); }, w, h, s, view, fitted,
-                     pacer.Seconds(), closed});
+                     pacer.Seconds(), closed, editor.Spots()});
     lastDrawn = closed;
     surface.Swap();
     pacer.FrameDone();
@@ -60,6 +68,7 @@ struct Window::Impl {
   ModelDrawing drawing;
   Panel panel;
   Hand hand;
+  Editor editor;
   FramePacer pacer;
   PointerState pointer;
   FrameHook* hook = nullptr;
@@ -74,6 +83,9 @@ void Window::SetScene(const WindowScene& scene) {
   impl_->panel.SetScene(scene);
   impl_->fitted = false;
   impl_->hand.Drop();
+}
+void Window::SetEditor(const EditorSetup& setup) {
+  impl_->editor.Setup(setup);
 }
 void Window::SetFrameHook(FrameHook* hook) {
   impl_->hook = hook;

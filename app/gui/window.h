@@ -13,6 +13,7 @@
 #include "fileformats/rgb_image.h"
 #include "host/audio_engine.h"
 #include "host/snapshot_feed.h"
+#include "instruments/scene.h"
 #include "instruments/scene_player.h"
 
 namespace msd::gui {
@@ -27,15 +28,29 @@ struct WindowOptions {
 
 class ModelView;
 
+// A panel widget's centre in window pixels, for the layout file of tests.
+struct WidgetSpot {
+  std::string name;
+  float x = 0, y = 0;
+};
+
+struct EditorSetup {
+  ScenePlayer* player = nullptr;  // the live player (its copy resolves the messages)
+  std::shared_ptr<const Scene> scene;
+  std::string savePath;  // empty: Save is off
+  bool startEditing = false;
+};
+
 // A frame once drawn, before it is shown, for a FrameHook.
 struct FrameView {
   std::function<render::RgbImage()> readBackBuffer;  // the frame's pixels, top row first
   int width, height;                                 // the window, in pixels
   const SceneSnapshot& snapshot;
   const ModelView& view;
-  bool fitted;         // the model is on screen
-  double openSeconds;  // since the window opened
-  bool last;           // the window is closing: the last frame
+  bool fitted;                           // the model is on screen
+  double openSeconds;                    // since the window opened
+  bool last;                             // the window is closing: the last frame
+  const std::vector<WidgetSpot>& spots;  // the editor's panel widgets
 };
 // Looks at each frame (the captures of tests and docs: window_capture.h). Main thread.
 class FrameHook {
@@ -74,6 +89,8 @@ class Window {
 
   // Main thread: a new scene is playing (preset switch); the view refits.
   void SetScene(const WindowScene& scene);
+  // Main thread: the scene to edit (app/gui/editor.h), after SetScene: a new document.
+  void SetEditor(const EditorSetup& setup);
   // Main thread: `hook` sees every frame from now on (not owned; may be null).
   void SetFrameHook(FrameHook* hook);
   // Main thread: handles events and draws one frame, paced to about 60 frames a second.

@@ -21,6 +21,14 @@ void WindowCapture::WriteLayout(const FrameView& f) const {
   std::FILE* out = std::fopen(target->writePath().c_str(), "w");
   if (!out) return;
   std::fprintf(out, "window %d %d\n", f.width, f.height);
+  // The view: the model point under pixels (0, 0) and (100, 100), for a test to aim at a point.
+  float a[3] = {}, b[3] = {};
+  std::int8_t axes[3];
+  f.view.Unproject(0, 0, 0, a, axes);
+  f.view.Unproject(100, 100, 0, b, axes);
+  std::fprintf(out, "view %.6f %.6f %.6f %.6f\n", a[0], a[1], b[0], b[1]);
+  for (const WidgetSpot& w : f.spots)
+    std::fprintf(out, "widget %s %.1f %.1f\n", w.name.c_str(), w.x, w.y);
   for (int m = 0; m < f.snapshot.massCount; ++m) {
     const ScreenPoint p = f.view.Project(f.snapshot, m);
     std::fprintf(out, "mass %d %.1f %.1f\n", f.snapshot.massId[m], p.x, p.y);

@@ -16,6 +16,7 @@ Window::Window(const WindowOptions&, host::AudioEngine&, host::SnapshotFeed&) {
 }
 Window::~Window() = default;
 void Window::SetScene(const WindowScene&) {}
+void Window::SetEditor(const EditorSetup&) {}
 void Window::SetFrameHook(FrameHook*) {}
 bool Window::Frame(const host::EngineStatus&) {
   return false;

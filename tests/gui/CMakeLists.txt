@@ -12,3 +12,9 @@ add_test(NAME gui_play_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_gui.sh)
 set_tests_properties(gui_play_xvfb PROPERTIES
   ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>;CHECK_GUI=$<TARGET_FILE:check_gui>"
   RUN_SERIAL TRUE TIMEOUT 90)
+
+# The editor (docs/editor.md) under Xvfb with xdotool, with no audio device: a 4-mass net by
+# mouse, saved and compared through `simulate`. Skips (77) only when Xvfb or xdotool is absent.
+add_test(NAME gui_editor_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_editor.sh)
+set_tests_properties(gui_editor_xvfb PROPERTIES
+  ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 60)

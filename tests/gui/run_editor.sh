@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# The editor under Xvfb, driven by xdotool (docs/editor.md): `play --new 2 --gui --audio-api
+# none --save` builds a 4-mass square by mouse (four clicks on empty space, four drags mass to
+# mass), selects link 0 by a click and raises its K and L0 with the panel's + buttons, adds a
+# fifth mass, undoes that one step with the panel's Undo, saves with the panel's Save, and the
+# saved script, reloaded by `simulate`, must give the same CSV as `simulate` of the script we
+# expect (written here from the clicks). Exit 77 (ctest SKIP_RETURN_CODE) only when Xvfb or
+# xdotool is not installed; CI installs them (scripts/setup.sh).
+#
+# Needs MSDSYNTH (set by ctest).
+set -euo pipefail
+: "${MSDSYNTH:?}"
+for tool in Xvfb xdotool; do
+  command -v "$tool" >/dev/null || { echo "SKIP: editor test: $tool not installed"; exit 77; }
+done
+work=$(mktemp -d "${TMPDIR:-/tmp}/msd-editor.XXXXXX")
+xvfb_pid="" msd_pid=""
+cleanup() {
+  local rc=$?
+  [ -n "$msd_pid" ] && kill "$msd_pid" 2>/dev/null || true
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+  wait 2>/dev/null || true
+  if [ $rc -eq 0 ]; then rm -rf "$work"; else echo "kept $work"; fi
+}
+trap cleanup EXIT INT TERM
+fail() { echo "FAIL: $*"; [ -f "$work/msd.log" ] && tail -5 "$work/msd.log"; exit 1; }
+
+display=""
+for n in $(seq 141 190); do
+  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
+done
+[ -n "$display" ] || fail "no free X display"
+Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+export DISPLAY=$display
+for _ in $(seq 50); do
+  xdotool getmouselocation >/dev/null 2>&1 && break
+  kill -0 "$xvfb_pid" 2>/dev/null || fail "Xvfb exited: $(tail -3 "$work/xvfb.log")"
+  sleep 0.1
+done
+
+layout="$work/layout.txt"
+"$MSDSYNTH" play --new 2 --gui --audio-api none --midi-in none --quiet --seconds 25 \
+  --save "$work/saved.msd" --gui-layout "$layout" ${SHOT:+--screenshot "$SHOT"} \
+  </dev/null 2>"$work/msd.log" &
+msd_pid=$!
+for _ in $(seq 100); do
+  grep -q '^widget save' "$layout" 2>/dev/null && break
+  kill -0 "$msd_pid" 2>/dev/null || fail "msdsynth exited: $(cat "$work/msd.log")"
+  sleep 0.1
+done
+grep -q '^widget save' "$layout" 2>/dev/null || fail "the window did not show the editor"
+win=$(xdotool search --sync --name '^msdsynth$' | head -1)
+[ -n "$win" ] || fail "no msdsynth window"
+
+# Pixels of a model point, from the layout's view line (the points under pixels 0,0 and 100,100).
+pixel() {
+  awk -v x="$1" -v y="$2" '$1 == "view" {
+    printf "%d %d\n", (x - $2) / ($4 - $2) * 100 + 0.5, (y - $3) / ($5 - $3) * 100 + 0.5 }' "$layout"
+}
+widget() { awk -v n="$1" '$1 == "widget" && $2 == n { printf "%d %d\n", $3, $4 }' "$layout"; }
+mass_at() { awk -v id="$1" '$1 == "mass" && $2 == id { printf "%d %d\n", $3, $4 }' "$layout"; }
+masses() { grep -c '^mass ' "$layout" || true; }
+click() {
+  xdotool mousemove --window "$win" "$1" "$2"
+  sleep 0.05
+  xdotool click 1
+  sleep 0.08
+}
+drag() {  # from pixel $1 $2 to $3 $4 in ten moves
+  xdotool mousemove --window "$win" "$1" "$2"
+  sleep 0.05
+  xdotool mousedown 1
+  for i in $(seq 1 10); do
+    xdotool mousemove --window "$win" $(($1 + ($3 - $1) * i / 10)) $(($2 + ($4 - $2) * i / 10))
+    sleep 0.02
+  done
+  sleep 0.05
+  xdotool mouseup 1
+  sleep 0.08
+}
+wait_layout() {  # until the layout (rewritten ten times a second) satisfies "$@"
+  for _ in $(seq 40); do "$@" && return 0; sleep 0.05; done
+  return 1
+}
+
+# Four masses on the corners of a 0.5 square (the editor snaps to 0.05).
+xs=(0 0.5 0.5 0) ys=(0 0 0.5 0.5)
+for i in 0 1 2 3; do
+  read -r px py < <(pixel "${xs[$i]}" "${ys[$i]}")
+  click "$px" "$py"
+done
+wait_layout test "$(masses)" = 4 || fail "4 masses wanted, the layout has $(masses)"
+# Four links by drags: 0-1, 1-2, 2-3, 3-0.
+for pair in "0 1" "1 2" "2 3" "3 0"; do
+  read -r a b <<<"$pair"
+  read -r ax ay < <(mass_at "$a")
+  read -r bx by < <(mass_at "$b")
+  drag "$ax" "$ay" "$bx" "$by"
+done
+# Select link 0 by a click on its middle; the K and L0 fields appear.
+read -r ax ay < <(mass_at 0)
+read -r bx by < <(mass_at 1)
+click $(((ax + bx) / 2)) $(((ay + by) / 2))
+wait_layout grep -q '^widget K.plus' "$layout" || fail "no K field: link 0 not selected"
+read -r kx ky < <(widget K.plus)
+for _ in 1 2 3 4 5; do click "$kx" "$ky"; done  # K: 0.01 + 5 steps of 0.01
+read -r lx ly < <(widget L0.plus)
+for _ in 1 2 3; do click "$lx" "$ly"; done      # L0: 0.5 + 3 steps of 0.01
+# A fifth mass, then undo it: one step.
+read -r px py < <(pixel 1 1)
+click "$px" "$py"
+wait_layout test "$(masses)" = 5 || fail "the fifth mass did not appear"
+read -r ux uy < <(widget undo)
+click "$ux" "$uy"
+wait_layout test "$(masses)" = 4 || fail "undo did not take the fifth mass away"
+read -r sx sy < <(widget save)
+click "$sx" "$sy"
+for _ in $(seq 40); do [ -s "$work/saved.msd" ] && break; sleep 0.05; done
+[ -s "$work/saved.msd" ] || fail "Save wrote nothing"
+kill "$msd_pid"
+wait "$msd_pid" 2>/dev/null || true
+msd_pid=""
+grep -q "^msdsynth: gui: saved .*(4 masses, 4 links)" "$work/msd.log" || fail "no save logged"
+cat "$work/saved.msd"
+
+# The script the clicks should have made: ImGui's + adds the step each click, as awk does.
+awk 'BEGIN {
+  k = 0.01; for (i = 0; i < 5; ++i) k += 0.01
+  l = 0.5; for (i = 0; i < 3; ++i) l += 0.01
+  print "dims 2"
+  print "mass mass mobile 1 0 0"
+  print "mass mass mobile 1 0.5 0"
+  print "mass mass mobile 1 0.5 0.5"
+  print "mass mass mobile 1 0 0.5"
+  printf "link link 0 1 %.17g 0.001\n", k
+  print "link link 1 2 0.01 0.001"
+  print "link link 2 3 0.01 0.001"
+  print "link link 3 0 0.01 0.001"
+  printf "setL 0 %.17g\n", l
+}' >"$work/expected.msd"
+"$MSDSYNTH" simulate "$work/saved.msd" --ticks 400 -o "$work/saved.csv"
+"$MSDSYNTH" simulate "$work/expected.msd" --ticks 400 -o "$work/expected.csv"
+cmp -s "$work/saved.csv" "$work/expected.csv" ||
+  fail "simulate of the saved script differs from the expected one: $(diff "$work/saved.csv" "$work/expected.csv" | head -4)"
+# The model moves (L0 was raised): the comparison is of a motion, not of masses at rest.
+[ "$(sort -u <(cut -d, -f2- "$work/saved.csv" | tail -n +2) | wc -l)" -gt 10 ] ||
+  fail "the saved model does not move"
+echo "ok: editor end-to-end"

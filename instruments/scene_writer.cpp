@@ -52,8 +52,10 @@ const char* KindName(LinkKind k) {
   return "table";
 }
 // The length a link gets at creation from the saved positions.
+// Oriented links are always given L0: their saved vector is normalised again at load, which may
+// move the length at creation by an ulp.
 bool RestIsCreationLength(const Model<double>& m, int l) {
-  return m.RestLength(l) == m.Length(l);
+  return m.Kind(l) == LinkKind::kPlain && m.RestLength(l) == m.Length(l);
 }
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

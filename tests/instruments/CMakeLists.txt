@@ -13,6 +13,7 @@ add_executable(test_instruments
   test_live_controls.cpp
   test_message_order.cpp
   test_hostile_scenes.cpp
+  test_model_editor.cpp
 )
 target_link_libraries(test_instruments PRIVATE msd_render GTest::gtest GTest::gtest_main)
 # Presets and goldens are read from the source tree, never from the environment.

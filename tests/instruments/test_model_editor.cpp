@@ -1,0 +1,226 @@
+// The editor's model without a display (instruments/model_editor.h, scene_writer.h): undo and
+// redo return the document to each earlier state exactly, and a saved scene reloads to the
+// edited model, masses, links and motion alike, as an msd script and as a TOML scene that
+// keeps its voices and mappings.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "instruments/model_editor.h"
+#include "instruments/scene_model.h"
+#include "instruments/scene_player.h"
+#include "instruments/scene_writer.h"
+
+namespace msd {
+namespace {
+
+// Every attribute the editor can change, and the state after 300 ticks.
+std::string Describe(Model<double> m) {
+  std::string out;
+  char buf[200];
+  for (int i = 0; i < m.MassCount(); ++i) {
+    std::snprintf(buf, sizeof buf, "m %d %.17g %d %.17g %.17g\n", m.MassId(i), m.Mass(i),
+                  m.IsMobile(i), m.Position(i, 0), m.Position(i, 1));
+    out += buf;
+  }
+  for (int l = 0; l < m.LinkCount(); ++l) {
+    std::snprintf(buf, sizeof buf, "l %d %d %d %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                  static_cast<int>(m.Kind(l)), m.LinkMass1(l), m.LinkMass2(l), m.Stiffness(l),
+                  m.Damping(l), m.RestLength(l), m.Power(l), m.MinLength(l), m.MaxLength(l));
+    out += buf;
+  }
+  for (int t = 0; t < 300; ++t) m.Step();
+  for (int i = 0; i < m.MassCount(); ++i) {
+    std::snprintf(buf, sizeof buf, "x %.17g %.17g\n", m.Position(i, 0), m.Position(i, 1));
+    out += buf;
+  }
+  return out;
+}
+
+// The same, numbered from 0 in order (a saved file renumbers what deletions left).
+std::string Shape(const Model<double>& m) {
+  std::string s = Describe(m), out;
+  // Drop the creation numbers of the mass lines: the saved file numbers 0, 1, 2...
+  std::size_t at = 0;
+  while (at < s.size()) {
+    std::size_t end = s.find('\n', at);
+    std::string line = s.substr(at, end - at);
+    if (line.rfind("m ", 0) == 0) line = "m" + line.substr(line.find(' ', 2));
+    out += line + "\n";
+    at = end + 1;
+  }
+  return out;
+}
+
+// The model as a set, independent of order: an undone deletion makes its masses and links
+// again at the end (msd creates in order only), so the restored model equals the old one as a
+// set of masses and links between the same places, not line by line.
+std::string Canonical(const Model<double>& m) {
+  std::vector<std::string> lines;
+  char buf[300];
+  for (int i = 0; i < m.MassCount(); ++i) {
+    std::snprintf(buf, sizeof buf, "m %.17g %d %.17g %.17g", m.Mass(i), m.IsMobile(i),
+                  m.Position(i, 0), m.Position(i, 1));
+    lines.push_back(buf);
+  }
+  for (int l = 0; l < m.LinkCount(); ++l) {
+    const int a = m.LinkMass1(l), b = m.LinkMass2(l);
+    std::snprintf(buf, sizeof buf,
+                  "l %d (%.17g %.17g)-(%.17g %.17g) %.17g %.17g %.17g %.17g %.17g %.17g",
+                  static_cast<int>(m.Kind(l)), m.Position(a, 0), m.Position(a, 1), m.Position(b, 0),
+                  m.Position(b, 1), m.Stiffness(l), m.Damping(l), m.RestLength(l), m.Power(l),
+                  m.MinLength(l), m.MaxLength(l));
+    lines.push_back(buf);
+  }
+  std::sort(lines.begin(), lines.end());
+  std::string out;
+  for (const auto& line : lines) out += line + "\n";
+  return out;
+}
+
+// The largest position gap over 300 ticks of two models with the same masses in order.
+double MotionGap(Model<double> a, Model<double> b) {
+  double gap = 0;
+  for (int t = 0; t < 300; ++t) {
+    a.Step();
+    b.Step();
+    for (int i = 0; i < a.MassCount(); ++i)
+      for (int k = 0; k < a.Dims(); ++k)
+        gap = std::max(gap, std::abs(a.Position(i, k) - b.Position(i, k)));
+  }
+  return gap;
+}
+
+ModelEditor Square(int dims = 2) {
+  ModelEditor e{Model<double>(dims)};
+  const double corners[4][2] = {{0, 0}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
+  for (const auto& c : corners) e.AddMass(std::vector<double>{c[0], c[1]}, 1, true);
+  for (int i = 0; i < 4; ++i) e.AddLink(i, (i + 1) % 4, kEditorLinkKinds[0], 0.01, 0.001);
+  return e;
+}
+
+TEST(ModelEditor, UndoRedoWalkBackAndForthThroughEveryState) {
+  ModelEditor e = Square();
+  std::vector<std::string> states = {Describe(e.Document())};
+  EditSelection link0{{}, {0}};
+  e.Set(link0, EditParam::kK, 0.06);
+  states.push_back(Describe(e.Document()));
+  e.Set(link0, EditParam::kL0, 0.53);
+  states.push_back(Describe(e.Document()));
+  e.SetFixed({{2}, {}}, true);
+  states.push_back(Describe(e.Document()));
+  e.AddLink(0, 2, kEditorLinkKinds[1], 0.02, 0);  // tangential, along 0 -> 2
+  states.push_back(Describe(e.Document()));
+  e.Delete({{1}, {}});  // mass 1 and its two links
+  states.push_back(Describe(e.Document()));
+  EXPECT_EQ(e.Document().MassCount(), 3);
+  EXPECT_EQ(e.Document().LinkCount(), 3);
+  ASSERT_EQ(e.UndoSteps(), 13u);  // 4 masses, 4 links, then five edits
+  for (std::size_t i = states.size() - 1; i > 0; --i) ASSERT_NE(states[i], states[i - 1]);
+  // Each state again, as a set of masses and links, on the way back and forward again.
+  ModelEditor f = Square();
+  std::vector<std::string> shapes = {Canonical(f.Document())};
+  f.Set(link0, EditParam::kK, 0.06);
+  shapes.push_back(Canonical(f.Document()));
+  f.Set(link0, EditParam::kL0, 0.53);
+  shapes.push_back(Canonical(f.Document()));
+  f.SetFixed({{2}, {}}, true);
+  shapes.push_back(Canonical(f.Document()));
+  f.AddLink(0, 2, kEditorLinkKinds[1], 0.02, 0);
+  shapes.push_back(Canonical(f.Document()));
+  f.Delete({{1}, {}});
+  shapes.push_back(Canonical(f.Document()));
+  for (int round = 0; round < 3; ++round) {  // unlimited: back and forth, again and again
+    for (std::size_t i = shapes.size() - 1; i > 0; --i) {
+      f.Undo();
+      EXPECT_EQ(Canonical(f.Document()), shapes[i - 1]) << "undo to state " << i - 1;
+    }
+    for (std::size_t i = 1; i < shapes.size(); ++i) {
+      f.Redo();
+      EXPECT_EQ(Canonical(f.Document()), shapes[i]) << "redo to state " << i;
+    }
+  }
+  // A new edit after an undo drops the redo steps.
+  f.Undo();
+  f.Set({{0}, {}}, EditParam::kM, 2);
+  EXPECT_EQ(f.RedoSteps(), 0u);
+  EXPECT_TRUE(f.Redo().empty());
+}
+
+TEST(ModelEditor, EditsAreTypedMsdMessagesAndBadValuesChangeNothing) {
+  ModelEditor e = Square();
+  const auto msgs = e.Set({{}, {0, 1}}, EditParam::kK, 0.5);
+  ASSERT_EQ(msgs.size(), 2u);
+  EXPECT_EQ(msgs[0].verb, MsdVerb::kSetStiffness);
+  EXPECT_EQ(msgs[1].target.id, 1);
+  const std::string before = Describe(e.Document());
+  EXPECT_THROW(e.Set({{0}, {}}, EditParam::kM, 0), ScriptError);
+  EXPECT_THROW(e.AddLink(0, 0, kEditorLinkKinds[0], 1, 0), ScriptError);
+  EXPECT_EQ(Describe(e.Document()), before);
+}
+
+std::filesystem::path Temp(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("msd-editor-" + std::to_string(::getpid()) + "-" + name);
+}
+
+TEST(SceneWriter, SavedScriptReloadsToTheEditedModel) {
+  ModelEditor e = Square();
+  e.Set({{}, {0}}, EditParam::kL0, 0.53);
+  e.Set({{}, {1}}, EditParam::kPow, 1.5);
+  e.Set({{}, {2}}, EditParam::kLmax, 0.8);
+  e.AddLink(0, 2, kEditorLinkKinds[1], 0.02, 0.001);  // tangential
+  e.Delete({{3}, {}});                                // leaves a gap in the numbers
+  e.SetFixed({{0}, {}}, true);
+  SceneDef def = EmptyScene(2);
+  const auto path = Temp("saved.msd");
+  SaveEditedScene(def, e.Document(), path.string());
+  const auto reloaded = LoadScene(path.string());
+  const Model<double> m = BuildSceneModel<double>(reloaded->Def(), IntegratorKind::kMsd, 1);
+  // The structure exactly; the motion to rounding: the tangential link's unit vector is
+  // normalised again at load, an ulp away (plain-link models match bit for bit: the Xvfb test).
+  EXPECT_EQ(Canonical(m), Canonical(e.Document()));
+  EXPECT_LT(MotionGap(m, e.Document()), 1e-11);
+  // And it fails when the model differs: one K off.
+  e.Set({{}, {0}}, EditParam::kK, 0.011);
+  EXPECT_NE(Canonical(m), Canonical(e.Document()));
+  EXPECT_GT(MotionGap(m, e.Document()), 1e-6);
+  std::filesystem::remove(path);
+}
+
+TEST(SceneWriter, SavedTomlKeepsVoicesAndMappingsAndReloadsToTheEditedModel) {
+  const std::string preset = FindPreset("additive");
+  ASSERT_FALSE(preset.empty());
+  const auto scene = LoadScene(preset);
+  const SceneDef& def = scene->Def();
+  ModelEditor e{BuildSceneModel<double>(def, def.integrator, def.substeps)};
+  e.Set({{}, {0, 1}}, EditParam::kK, 0.123);
+  const int n = e.Document().MassCount();
+  e.AddMass(std::vector<double>(static_cast<std::size_t>(def.dims), 0.25), 2, true);
+  e.AddLink(e.Document().MassId(0), e.NewMass(), kEditorLinkKinds[0], 0.05, 0.001);
+  const auto path = Temp("saved.toml");
+  SaveEditedScene(def, e.Document(), path.string());
+  const auto reloaded = LoadScene(path.string());
+  const SceneDef& r = reloaded->Def();
+  const Model<double> m = BuildSceneModel<double>(r, r.integrator, r.substeps);
+  EXPECT_EQ(m.MassCount(), n + 1);
+  ASSERT_EQ(m.Dims(), 2);  // Shape reads two axes
+  EXPECT_EQ(Shape(m), Shape(e.Document()));
+  EXPECT_EQ(r.voices.size(), def.voices.size());
+  EXPECT_EQ(r.mappings.size(), def.mappings.size());
+  EXPECT_EQ(r.ccs.size(), def.ccs.size());
+  EXPECT_EQ(r.notes.size(), def.notes.size());
+  EXPECT_EQ(r.gestures.size(), def.gestures.size());
+  EXPECT_EQ(r.tickRate, def.tickRate);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace msd

@@ -25,6 +25,13 @@ CONTROL_PATH = {
     ("engine/msd_message.cpp", "Fail"),
     ("engine/msd_program.cpp", "Fail"),
     ("instruments/msd_script.cpp", "Fail"),
+    # The editor (app/gui/editor.cpp, control thread): refused edits and saves.
+    ("instruments/model_editor.cpp", "Refuse"),
+    ("instruments/presets.cpp", "EmptyScene"),
+    ("instruments/scene_writer.cpp", "MsdScriptText"),
+    ("instruments/scene_writer.cpp", "ReadFile"),
+    ("instruments/scene_writer.cpp", "SaveEditedScene"),
+    ("instruments/scene_writer.cpp", "TomlSceneText"),
     ("instruments/msd_script.cpp", "LoadMsdScript"),
     ("instruments/presets.cpp", "LoadScene"),
     ("instruments/scene_loader.cpp", "ForEachTable"),

@@ -188,7 +188,7 @@ void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState&
               v = std::round(v * per) / per;
             else if (snap_ > 0)
               v = std::round(v / snap_) * snap_;
-            x[axes[i]] = v;
+            x[axes[i]] = v + 0.0;  // -0 as 0
           }
           selection_ = {};
           Try([&] { return model_->AddMass(x, newM_, true); });

@@ -18,3 +18,6 @@ set_tests_properties(gui_play_xvfb PROPERTIES
 add_test(NAME gui_editor_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_editor.sh)
 set_tests_properties(gui_editor_xvfb PROPERTIES
   ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 60)
+add_test(NAME gui_editor_3d_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_editor.sh 3d)
+set_tests_properties(gui_editor_3d_xvfb PROPERTIES
+  ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 60)

@@ -7,9 +7,15 @@
 # expect (written here from the clicks). Exit 77 (ctest SKIP_RETURN_CODE) only when Xvfb or
 # xdotool is not installed; CI installs them (scripts/setup.sh).
 #
+# `run_editor.sh 3d`: the same window on `--new 3`: two clicks make masses on the projection's
+# plane through the view's centre (yaw 0.6, pitch 0.35: all three axes move), a drag links them,
+# and Ctrl-S saves; the saved script must hold them where that plane puts them.
+#
 # Needs MSDSYNTH (set by ctest).
 set -euo pipefail
 : "${MSDSYNTH:?}"
+dims=2
+[ "${1:-}" = 3d ] && dims=3
 for tool in Xvfb xdotool; do
   command -v "$tool" >/dev/null || { echo "SKIP: editor test: $tool not installed"; exit 77; }
 done
@@ -40,7 +46,7 @@ for _ in $(seq 50); do
 done
 
 layout="$work/layout.txt"
-"$MSDSYNTH" play --new 2 --gui --audio-api none --midi-in none --quiet --seconds 25 \
+"$MSDSYNTH" play --new "$dims" --gui --audio-api none --midi-in none --quiet --seconds 25 \
   --save "$work/saved.msd" --gui-layout "$layout" ${SHOT:+--screenshot "$SHOT"} \
   </dev/null 2>"$work/msd.log" &
 msd_pid=$!
@@ -83,6 +89,35 @@ wait_layout() {  # until the layout (rewritten ten times a second) satisfies "$@
   for _ in $(seq 40); do "$@" && return 0; sleep 0.05; done
   return 1
 }
+
+if [ "$dims" = 3 ]; then
+  # The centre of the plot is the view's centre, the model's origin; 115 px right of it is
+  # about 0.5 along the screen's x, which yaw turns into model x and z (snapped to 0.05).
+  cx=340 cy=310  # the plot is the 680 x 620 px left of the 1000 x 620 window
+  click "$cx" "$cy"
+  click $((cx + 115)) "$cy"
+  wait_layout test "$(masses)" = 2 || fail "2 masses wanted, the layout has $(masses)"
+  read -r ax ay < <(mass_at 0)
+  read -r bx by < <(mass_at 1)
+  drag "$ax" "$ay" "$bx" "$by"
+  xdotool key --window "$win" ctrl+s
+  for _ in $(seq 40); do [ -s "$work/saved.msd" ] && break; sleep 0.05; done
+  [ -s "$work/saved.msd" ] || fail "Ctrl-S wrote nothing"
+  kill "$msd_pid"
+  wait "$msd_pid" 2>/dev/null || true
+  msd_pid=""
+  cat "$work/saved.msd"
+  grep -qx 'dims 3' "$work/saved.msd" || fail "not a 3-D script"
+  grep -qx 'mass mass mobile 1 0 0 0' "$work/saved.msd" || fail "mass 0 is not at the origin"
+  # Mass 1 on the plane through the origin whose screen x is (cos yaw, 0, sin yaw): x and z
+  # both off zero, y zero (pitch tilts the plane's other axis only).
+  awk '$1 == "mass" { n++; if (n == 2) { ok = ($5 > 0.2 && $6 == 0 && $7 > 0.1) } }
+       END { exit !ok }' "$work/saved.msd" || fail "mass 1 is not on the projection's plane"
+  grep -q '^link link 0 1 0.01 0.001' "$work/saved.msd" || fail "no link 0-1"
+  "$MSDSYNTH" simulate "$work/saved.msd" --ticks 10 -o "$work/saved.csv"
+  echo "ok: editor end-to-end (3-D)"
+  exit 0
+fi
 
 # Four masses on the corners of a 0.5 square (the editor snaps to 0.05).
 xs=(0 0.5 0.5 0) ys=(0 0 0.5 0.5)

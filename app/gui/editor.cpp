@@ -147,10 +147,10 @@ void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState&
   if (editing_) {
     const ModelView::Rect plot = view.Plot();
     const ImVec2 at = p.at;
-    const bool overPanel = at.x >= plot.x + plot.w || io.WantCaptureMouse;
-    if (p.pressed && !overPanel) {
-      dragFrom_ = at;
-      dragMass_ = MassAt(s, view, at);
+    const bool pressOverPanel = p.pressedAt.x >= plot.x + plot.w || io.WantCaptureMouse;
+    if (p.pressed && !pressOverPanel) {
+      dragFrom_ = p.pressedAt;
+      dragMass_ = MassAt(s, view, p.pressedAt);
       drag_ = dragMass_ >= 0 ? Drag::kFromMass : Drag::kBox;
     }
     p.pressed = false;

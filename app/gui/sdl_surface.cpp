@@ -61,7 +61,10 @@ bool SdlSurface::PollEvents(PointerState& p) {
     if ((e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEBUTTONUP) &&
         e.button.button == SDL_BUTTON_LEFT) {
       p.at = {float(e.button.x), float(e.button.y)};
-      if (e.type == SDL_MOUSEBUTTONDOWN) p.pressed = p.leftDown = true;
+      if (e.type == SDL_MOUSEBUTTONDOWN) {
+        p.pressed = p.leftDown = true;
+        p.pressedAt = p.at;
+      }
       if (e.type == SDL_MOUSEBUTTONUP) p.leftDown = false;
     }
     if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) closed = true;

@@ -14,7 +14,8 @@ namespace msd::gui {
 
 struct PointerState {
   ImVec2 at{-1, -1};
-  bool pressed = false;  // the left button went down since the last frame
+  bool pressed = false;      // the left button went down since the last frame
+  ImVec2 pressedAt{-1, -1};  // where it went down (the pointer may have moved on since)
   bool leftDown = false;
   // Editor keys since the last frame: Delete/Backspace, Ctrl-Z, Ctrl-Y or Ctrl-Shift-Z, Ctrl-S.
   bool keyDelete = false, keyUndo = false, keyRedo = false, keySave = false;

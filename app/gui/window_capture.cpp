@@ -27,6 +27,7 @@ void WindowCapture::WriteLayout(const FrameView& f) const {
   f.view.Unproject(0, 0, 0, a, axes);
   f.view.Unproject(100, 100, 0, b, axes);
   std::fprintf(out, "view %.6f %.6f %.6f %.6f\n", a[0], a[1], b[0], b[1]);
+  std::fprintf(out, "links %d\n", f.snapshot.linkCount);
   for (const WidgetSpot& w : f.spots)
     std::fprintf(out, "widget %s %.1f %.1f\n", w.name.c_str(), w.x, w.y);
   for (int m = 0; m < f.snapshot.massCount; ++m) {

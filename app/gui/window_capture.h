@@ -14,7 +14,9 @@ namespace msd::gui {
 struct CaptureOptions {
   std::string screenshot;       // the last frame, when the window closes
   std::string screenshotStart;  // a frame once the model has been shown for 0.5 s
-  std::string layoutFile;       // "window W H", then "mass ID X Y" per mass, window pixels
+  // "window W H", "view" (the model points under pixels 0,0 and 100,100), "links N", "widget
+  // NAME X Y" per editor widget, then "mass ID X Y" per mass, window pixels.
+  std::string layoutFile;
   bool Any() const {
     return !screenshot.empty() || !screenshotStart.empty() || !layoutFile.empty();
   }

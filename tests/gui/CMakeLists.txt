@@ -17,7 +17,7 @@ set_tests_properties(gui_play_xvfb PROPERTIES
 # mouse, saved and compared through `simulate`. Skips (77) only when Xvfb or xdotool is absent.
 add_test(NAME gui_editor_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_editor.sh)
 set_tests_properties(gui_editor_xvfb PROPERTIES
-  ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 60)
+  ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 90)
 add_test(NAME gui_editor_3d_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_editor.sh 3d)
 set_tests_properties(gui_editor_3d_xvfb PROPERTIES
-  ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 60)
+  ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 90)

@@ -46,7 +46,7 @@ for _ in $(seq 50); do
 done
 
 layout="$work/layout.txt"
-"$MSDSYNTH" play --new "$dims" --gui --audio-api none --midi-in none --quiet --seconds 25 \
+"$MSDSYNTH" play --new "$dims" --gui --audio-api none --midi-in none --quiet --seconds 60 \
   --save "$work/saved.msd" --gui-layout "$layout" ${SHOT:+--screenshot "$SHOT"} \
   </dev/null 2>"$work/msd.log" &
 msd_pid=$!
@@ -67,26 +67,18 @@ pixel() {
 widget() { awk -v n="$1" '$1 == "widget" && $2 == n { printf "%d %d\n", $3, $4 }' "$layout"; }
 mass_at() { awk -v id="$1" '$1 == "mass" && $2 == id { printf "%d %d\n", $3, $4 }' "$layout"; }
 masses() { grep -c '^mass ' "$layout" || true; }
-click() {
-  xdotool mousemove --window "$win" "$1" "$2"
-  sleep 0.05
-  xdotool click 1
-  sleep 0.08
-}
-drag() {  # from pixel $1 $2 to $3 $4 in ten moves
-  xdotool mousemove --window "$win" "$1" "$2"
-  sleep 0.05
-  xdotool mousedown 1
-  for i in $(seq 1 10); do
-    xdotool mousemove --window "$win" $(($1 + ($3 - $1) * i / 10)) $(($2 + ($4 - $2) * i / 10))
-    sleep 0.02
+# One xdotool process per gesture (each spawn is slow on a loaded machine).
+click() { xdotool mousemove --window "$win" "$1" "$2" sleep 0.05 click 1 sleep 0.08; }
+drag() {  # from pixel $1 $2 to $3 $4 in five moves
+  local moves=() i
+  for i in 1 2 3 4 5; do
+    moves+=(mousemove --window "$win" $(($1 + ($3 - $1) * i / 5)) $(($2 + ($4 - $2) * i / 5)) sleep 0.03)
   done
-  sleep 0.05
-  xdotool mouseup 1
-  sleep 0.08
+  xdotool mousemove --window "$win" "$1" "$2" sleep 0.05 mousedown 1 "${moves[@]}" sleep 0.05 \
+    mouseup 1 sleep 0.08
 }
 wait_layout() {  # until the layout (rewritten ten times a second) satisfies "$@"
-  for _ in $(seq 40); do "$@" && return 0; sleep 0.05; done
+  for _ in $(seq 200); do "$@" && return 0; sleep 0.05; done
   return 1
 }
 
@@ -100,6 +92,7 @@ if [ "$dims" = 3 ]; then
   read -r ax ay < <(mass_at 0)
   read -r bx by < <(mass_at 1)
   drag "$ax" "$ay" "$bx" "$by"
+  wait_layout test "$(awk '$1 == "links" { print $2 }' "$layout")" = 1 || fail "no link"
   xdotool key --window "$win" ctrl+s
   for _ in $(seq 40); do [ -s "$work/saved.msd" ] && break; sleep 0.05; done
   [ -s "$work/saved.msd" ] || fail "Ctrl-S wrote nothing"
@@ -133,6 +126,8 @@ for pair in "0 1" "1 2" "2 3" "3 0"; do
   read -r bx by < <(mass_at "$b")
   drag "$ax" "$ay" "$bx" "$by"
 done
+links() { awk '$1 == "links" { print $2 }' "$layout"; }
+wait_layout test "$(links)" = 4 || fail "4 links wanted, the layout has $(links)"
 # Select link 0 by a click on its middle; the K and L0 fields appear.
 read -r ax ay < <(mass_at 0)
 read -r bx by < <(mass_at 1)
@@ -157,6 +152,11 @@ kill "$msd_pid"
 wait "$msd_pid" 2>/dev/null || true
 msd_pid=""
 grep -q "^msdsynth: gui: saved .*(4 masses, 4 links)" "$work/msd.log" || fail "no save logged"
+# The live model ran every edit's messages: 4 masses, 4 links with their setL, 5 setK, 3 setL,
+# the fifth mass and its undo (deleteMass).
+grep "msd messages applied" "$work/msd.log"
+grep -q "msd messages applied 22, skipped 0 (target gone), refused 0" "$work/msd.log" ||
+  fail "the live model did not run the 22 edits' messages"
 cat "$work/saved.msd"
 
 # The script the clicks should have made: ImGui's + adds the step each click, as awk does.

@@ -252,7 +252,10 @@ void Editor::Spot(const char* name, float x, float y) {
 }
 
 void Editor::DrawPanel() {
-  if (!model_ || !ImGui::CollapsingHeader("Editor", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  // Open from the start when editing was asked for (--new, --save); else folded, one line.
+  if (!model_ ||
+      !ImGui::CollapsingHeader("Editor", setup_.startEditing ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+    return;
   const auto spot = [this](const char* name) {
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     Spot(name, 0.5f * (a.x + b.x), 0.5f * (a.y + b.y));

@@ -236,7 +236,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   // What a tick of this model costs here, so that a live clock it cannot afford is refused.
   TickBudget budget = TickBudget::Of(*firstPlayer, MeasureTickCost(scene, rate));
   if (feed) feed->SetActive(firstPlayer.get());
-  if (frontEnd) frontEnd->Describe(*firstPlayer, *scene, o.preset);  // before it goes live
+  if (frontEnd) frontEnd->Describe(*firstPlayer, scene, o.preset);  // before it goes live
   AudioEngine engine(config, std::move(firstPlayer));
   // Posts a scene command, at once or (atSample >= 0) stamped for that sample; returns "" or
   // why not: a clock setting over the budget (its line), or a full queue.
@@ -315,7 +315,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     budget = TickBudget::Of(*pendingPlayer, MeasureTickCost(next, rate));
     if (window) {
       feed->SetActive(pendingPlayer.get());
-      window->Describe(*pendingPlayer, *next, name);
+      window->Describe(*pendingPlayer, next, name);
     }
     std::fprintf(stderr, "%smsdsynth: play: preset %s\n", tty ? "\n" : "", name.c_str());
   };

@@ -15,6 +15,8 @@ add_library(msd_instruments STATIC
   grab_control.cpp
   mapping.cpp
   tick_budget.cpp
+  model_editor.cpp
+  scene_writer.cpp
 )
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_instruments PUBLIC msd_engine msd_synth msd_synth_io PRIVATE PkgConfig::TOMLPP)

@@ -61,10 +61,22 @@ bool SdlSurface::PollEvents(PointerState& p) {
     if ((e.type == SDL_MOUSEBUTTONDOWN || e.type == SDL_MOUSEBUTTONUP) &&
         e.button.button == SDL_BUTTON_LEFT) {
       p.at = {float(e.button.x), float(e.button.y)};
-      if (e.type == SDL_MOUSEBUTTONDOWN) p.pressed = p.leftDown = true;
+      if (e.type == SDL_MOUSEBUTTONDOWN) {
+        p.pressed = p.leftDown = true;
+        p.pressedAt = p.at;
+      }
       if (e.type == SDL_MOUSEBUTTONUP) p.leftDown = false;
     }
     if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) closed = true;
+    if (e.type == SDL_KEYDOWN) {
+      const SDL_Keycode k = e.key.keysym.sym;
+      const bool ctrl = (e.key.keysym.mod & KMOD_CTRL) != 0;
+      const bool shift = (e.key.keysym.mod & KMOD_SHIFT) != 0;
+      if (k == SDLK_DELETE || k == SDLK_BACKSPACE) p.keyDelete = true;
+      if (ctrl && k == SDLK_z) (shift ? p.keyRedo : p.keyUndo) = true;
+      if (ctrl && k == SDLK_y) p.keyRedo = true;
+      if (ctrl && k == SDLK_s) p.keySave = true;
+    }
   }
   return closed;
 }

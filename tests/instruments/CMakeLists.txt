@@ -14,6 +14,7 @@ add_executable(test_instruments
   test_message_order.cpp
   test_hostile_scenes.cpp
   test_osc_entries.cpp
+  test_model_editor.cpp
   test_audio_rate.cpp
   test_membrane_modes.cpp
   test_tick_budget.cpp

@@ -14,6 +14,11 @@ namespace {
   throw ScriptError("edit: " + field + ": " + why);
 }
 
+// Tangential and normal links carry a vector (§4.4.3); plain and series links do not.
+bool Oriented(LinkKind k) {
+  return k == LinkKind::kTangential || k == LinkKind::kNormal;
+}
+
 bool OnLinks(EditParam p) {
   return p != EditParam::kM;
 }
@@ -177,7 +182,7 @@ ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindC
     length2 += d * d;
     a.message.vector[i] = d;
   }
-  if (kind.kind != LinkKind::kPlain) {
+  if (Oriented(kind.kind)) {
     if (!(length2 > 0)) Refuse("v1", "an oriented link needs two masses apart");
     a.message.vectorSize = doc_.Dims();
   }
@@ -206,9 +211,10 @@ void ModelEditor::Recreate(int l, std::vector<Action>& out) {
   const LinkKind kind = doc_.Kind(l);
   if (kind == LinkKind::kTable)
     Refuse("deleteLink", "a table link cannot be made again by an msd message (undo)");
-  a.message.verb = kind == LinkKind::kPlain        ? MsdVerb::kLink
-                   : kind == LinkKind::kTangential ? MsdVerb::kTangentialLink
-                                                   : MsdVerb::kNormalLink;
+  // Plain and series links are both made by the verb of `link`, told apart by the kind.
+  a.message.verb = kind == LinkKind::kTangential ? MsdVerb::kTangentialLink
+                   : kind == LinkKind::kNormal   ? MsdVerb::kNormalLink
+                                                 : MsdVerb::kLink;
   a.message.kind = kind;
   a.message.name = doc_.LinkName(l);
   a.message.stiffness = doc_.Stiffness(l);
@@ -216,7 +222,7 @@ void ModelEditor::Recreate(int l, std::vector<Action>& out) {
   a.message.power = doc_.Power(l);
   a.message.minLength = doc_.MinLength(l);
   a.message.maxLength = doc_.MaxLength(l);
-  if (kind != LinkKind::kPlain) {
+  if (Oriented(kind)) {
     a.message.vectorSize = doc_.Dims();
     for (int i = 0; i < doc_.Dims(); ++i) a.message.vector[i] = doc_.Direction(l)[i];
   }

@@ -16,9 +16,10 @@
 
 namespace msd {
 
-// The link kinds the editor creates, each an msd creation verb. Issue 18's `series` kind is
-// one more line here once its verb exists. Table links have no msd creation message (their
-// force table is a file), so the editor does not create them; it edits and keeps loaded ones.
+// The link kinds the editor creates, each an msd creation verb and kind (`sLink` is the verb
+// of `link` with kind series, engine/msd_message.h). Table links have no msd creation message
+// (their force table is a file), so the editor does not create them; it edits and keeps
+// loaded ones.
 struct LinkKindChoice {
   const char* label;
   MsdVerb verb;
@@ -28,6 +29,7 @@ inline constexpr LinkKindChoice kEditorLinkKinds[] = {
     {"plain", MsdVerb::kLink, LinkKind::kPlain},
     {"tangential", MsdVerb::kTangentialLink, LinkKind::kTangential},
     {"normal", MsdVerb::kNormalLink, LinkKind::kNormal},
+    {"series", MsdVerb::kLink, LinkKind::kSeries},
 };
 
 // What the panel sets on the selection: M on masses, the rest on links.
@@ -49,9 +51,9 @@ class ModelEditor {
 
   // A mass at `position` (dims values). Returns its messages; NewMass() is its number.
   Messages AddMass(std::span<const double> position, double mass, bool mobile);
-  // A link from mass1 to mass2 (creation numbers) of `kind`; oriented kinds take the vector
-  // from mass1 to mass2. L0 is set to the document's length at creation (setL), so the live
-  // model agrees with the document even if its masses have moved.
+  // A link from mass1 to mass2 (creation numbers) of `kind`; oriented kinds (tangential,
+  // normal) take the vector from mass1 to mass2. L0 is set to the document's length at creation
+  // (setL), so the live model agrees with the document even if its masses have moved.
   Messages AddLink(int mass1, int mass2, const LinkKindChoice& kind, double stiffness,
                    double damping);
   // Deletes the selected links and masses with every link on them. Throws for a table link.

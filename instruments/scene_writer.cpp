@@ -46,16 +46,37 @@ const char* KindName(LinkKind k) {
       return "tangential";
     case LinkKind::kNormal:
       return "normal";
+    case LinkKind::kSeries:
+      return "series";
     case LinkKind::kTable:
       break;
   }
   return "table";
 }
-// The length a link gets at creation from the saved positions.
-// Oriented links are always given L0: their saved vector is normalised again at load, which may
-// move the length at creation by an ulp.
+// Tangential and normal links carry a vector; plain, series and table links do not.
+bool Oriented(LinkKind k) {
+  return k == LinkKind::kTangential || k == LinkKind::kNormal;
+}
+// The msd creation verb of a kind (sLink: series, engine/msd_message.cpp).
+const char* LinkVerb(LinkKind k) {
+  switch (k) {
+    case LinkKind::kTangential:
+      return "tLink";
+    case LinkKind::kNormal:
+      return "nLink";
+    case LinkKind::kSeries:
+      return "sLink";
+    case LinkKind::kPlain:
+    case LinkKind::kTable:
+      break;
+  }
+  return "link";
+}
+// The length a link gets at creation from the saved positions (plain and series links: the
+// Euclidean length). Oriented links are always given L0: their saved vector is normalised again
+// at load, which may move the length at creation by an ulp.
 bool RestIsCreationLength(const Model<double>& m, int l) {
-  return m.Kind(l) == LinkKind::kPlain && m.RestLength(l) == m.Length(l);
+  return !Oriented(m.Kind(l)) && m.RestLength(l) == m.Length(l);
 }
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -96,12 +117,9 @@ std::string MsdScriptText(const Model<double>& m, const std::string& scheduled) 
     if (k == LinkKind::kTable)
       throw ScriptError("save: link " + std::to_string(l) +
                         ": a table link has no msd message; save the scene as .toml");
-    o << (k == LinkKind::kPlain        ? "link "
-          : k == LinkKind::kTangential ? "tLink "
-                                       : "nLink ")
-      << Word(m.LinkName(l), "link") << " " << m.LinkMass1(l) << " " << m.LinkMass2(l) << " "
-      << Num(m.Stiffness(l)) << " " << Num(m.Damping(l));
-    if (k != LinkKind::kPlain)
+    o << LinkVerb(k) << " " << Word(m.LinkName(l), "link") << " " << m.LinkMass1(l) << " "
+      << m.LinkMass2(l) << " " << Num(m.Stiffness(l)) << " " << Num(m.Damping(l));
+    if (Oriented(k))
       for (int a = 0; a < dims; ++a) o << " " << Num(m.Direction(l)[a]);
     o << " " << Num(m.Power(l)) << " " << Num(m.MinLength(l)) << " " << Num(m.MaxLength(l)) << "\n";
     if (!RestIsCreationLength(m, l)) o << "setL " << l << " " << Num(m.RestLength(l)) << "\n";
@@ -162,8 +180,9 @@ std::string TomlSceneText(const std::string& source, const Model<double>& m) {
     o << "\n[[link]]\n";
     if (!m.LinkName(l).empty()) o << "name = \"" << m.LinkName(l) << "\"\n";
     o << "mass1 = " << m.LinkMass1(l) << "\nmass2 = " << m.LinkMass2(l) << "\n";
-    if (k != LinkKind::kPlain) {
-      o << "kind = \"" << KindName(k) << "\"\ndirection = [";
+    if (k != LinkKind::kPlain) o << "kind = \"" << KindName(k) << "\"\n";
+    if (Oriented(k)) {
+      o << "direction = [";
       for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.Direction(l)[a]);
       o << "]\n";
     }

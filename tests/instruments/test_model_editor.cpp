@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -169,6 +171,100 @@ TEST(ModelEditor, EditsAreTypedMsdMessagesAndBadValuesChangeNothing) {
 std::filesystem::path Temp(const std::string& name) {
   return std::filesystem::temp_directory_path() /
          ("msd-editor-" + std::to_string(::getpid()) + "-" + name);
+}
+
+const LinkKindChoice& KindChoice(const std::string& label) {
+  for (const LinkKindChoice& k : kEditorLinkKinds)
+    if (label == k.label) return k;
+  ADD_FAILURE() << "no editor link kind " << label;
+  return kEditorLinkKinds[0];
+}
+
+Model<double> Reload(const std::filesystem::path& path) {
+  const auto scene = LoadScene(path.string());
+  return BuildSceneModel<double>(scene->Def(), IntegratorKind::kMsd, 1);
+}
+
+std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Issue 18's series link (engine/series_link.h) through the editor: made, undone and redone,
+// deleted and made again by undo, saved as a script (`sLink`, no vector) and as TOML
+// (kind = "series", no direction), each reloading to the same model and the same motion.
+TEST(ModelEditor, SeriesLinkSurvivesUndoDeleteAndBothSaves) {
+  ModelEditor e = Square();
+  e.Set({{}, {0}}, EditParam::kL0, 0.53);  // the square moves
+  const std::string before = Describe(e.Document());
+  const auto made = e.AddLink(0, 2, KindChoice("series"), 0.02, 0.5);  // tau = D / K = 25 ticks
+  ASSERT_EQ(made.size(), 2u);                                          // the link, then its L0
+  EXPECT_EQ(made[0].verb, MsdVerb::kLink);
+  EXPECT_EQ(made[0].kind, LinkKind::kSeries);
+  EXPECT_EQ(made[0].vectorSize, 0);
+  const int series = e.Document().LinkCount() - 1;
+  ASSERT_EQ(e.Document().Kind(series), LinkKind::kSeries);
+  const int seriesId = e.Document().LinkId(series);
+  e.Set({{}, {seriesId}}, EditParam::kL0, 0.6);  // diagonal 0.707: the damper has work to do
+  e.Set({{}, {seriesId}}, EditParam::kPow, 1.5);
+  e.Set({{}, {seriesId}}, EditParam::kLmax, 0.9);
+  const std::string edited = Describe(e.Document());
+  ASSERT_NE(edited, before);
+  // Undo the four steps back to the square, redo them to the series link again.
+  for (int i = 0; i < 4; ++i) e.Undo();
+  EXPECT_EQ(Describe(e.Document()), before);
+  for (int i = 0; i < 4; ++i) e.Redo();
+  EXPECT_EQ(Describe(e.Document()), edited);
+  EXPECT_EQ(e.Document().Kind(e.Document().LinkCount() - 1), LinkKind::kSeries);
+  // Deleting it and undoing makes a series link again, with every parameter (it was the last
+  // link, so it comes back in its place: the same model line by line and the same motion).
+  e.Delete({{}, {e.Document().LinkId(e.Document().LinkCount() - 1)}});
+  EXPECT_EQ(e.Document().LinkCount(), 4);
+  EXPECT_NE(Describe(e.Document()), edited);
+  const auto remade = e.Undo();
+  ASSERT_FALSE(remade.empty());
+  EXPECT_EQ(remade[0].verb, MsdVerb::kLink);
+  EXPECT_EQ(remade[0].kind, LinkKind::kSeries);
+  EXPECT_EQ(Describe(e.Document()), edited);
+  // Deleting mass 2 takes the series link and two plain ones; undo makes all three again.
+  const std::string set = Canonical(e.Document());
+  e.Delete({{2}, {}});
+  EXPECT_EQ(e.Document().LinkCount(), 2);
+  e.Undo();
+  EXPECT_EQ(Canonical(e.Document()), set);
+  const Model<double>& doc = e.Document();
+  int seriesLinks = 0;
+  for (int l = 0; l < doc.LinkCount(); ++l) seriesLinks += doc.Kind(l) == LinkKind::kSeries;
+  EXPECT_EQ(seriesLinks, 1);
+
+  // Saved both ways, reloaded: kinds and parameters, and the motion tick by tick, exactly.
+  const SceneDef def = EmptyScene(2);
+  const auto msd = Temp("series.msd"), toml = Temp("series.toml");
+  SaveEditedScene(def, doc, msd.string());
+  SaveEditedScene(def, doc, toml.string());
+  const std::string script = ReadText(msd), tomlText = ReadText(toml);
+  // Mass 2 came back last (index 3): the series link joins masses 0 and 3, with no vector.
+  EXPECT_NE(script.find("sLink link 0 3 0.02 0.5 1.5 0 0.9\n"), std::string::npos) << script;
+  EXPECT_NE(tomlText.find("kind = \"series\"\nstiffness"), std::string::npos) << tomlText;
+  EXPECT_EQ(tomlText.find("direction"), std::string::npos) << tomlText;
+  for (const auto& path : {msd, toml}) {
+    const Model<double> m = Reload(path);
+    EXPECT_EQ(Shape(m), Shape(doc)) << path;
+    EXPECT_EQ(MotionGap(m, doc), 0.0) << path;
+  }
+  // The comparison sees the kind: the same script with `link` for `sLink` moves otherwise.
+  std::string plain = script;
+  const std::size_t verb = plain.find("sLink");
+  ASSERT_NE(verb, std::string::npos);
+  plain.replace(verb, 5, "link");
+  const auto plainPath = Temp("series-as-plain.msd");
+  std::ofstream(plainPath) << plain;
+  const Model<double> asPlain = Reload(plainPath);
+  EXPECT_NE(Shape(asPlain), Shape(doc));
+  EXPECT_GT(MotionGap(asPlain, doc), 1e-6);
+  for (const auto& path : {msd, toml, plainPath}) std::filesystem::remove(path);
 }
 
 TEST(SceneWriter, SavedScriptReloadsToTheEditedModel) {

@@ -46,6 +46,8 @@ const char* KindName(LinkKind k) {
       return "tangential";
     case LinkKind::kNormal:
       return "normal";
+    case LinkKind::kSeries:
+      return "series";
     case LinkKind::kTable:
       break;
   }

@@ -331,8 +331,8 @@ class Model {
                          m2_.data());
   }
   // What the kernels see (engine/tick_rows.h): the hot rows as they are now. Step fills
-  // rows_ once a tick, after any rebuild of the plan; nothing outside a Step reads it.
-  TickRows<S> Rows();
+  // rows_ (FillRows) once a tick, after any rebuild of the plan; nothing outside a Step reads it.
+  void FillRows();
   TickRows<S> rows_{};
   std::vector<int> mobileRuns_;  // [begin, end) pairs of mass indices
   std::vector<int> fixedMasses_;

@@ -25,9 +25,11 @@ const KernelTable<S>* BaselineKernels() {
 template const KernelTable<float>* BaselineKernels<float>();
 template const KernelTable<double>* BaselineKernels<double>();
 
+// Written field by field into rows_ (not built and copied: a copy of the whole struct was a
+// `rep movs` a tick, measurable at one tick a sample).
 template <typename S>
-TickRows<S> Model<S>::Rows() {
-  TickRows<S> r;
+void Model<S>::FillRows() {
+  TickRows<S>& r = rows_;
   r.dims = dims_;
   r.masses = MassCount();
   r.links = LinkCount();
@@ -68,7 +70,6 @@ TickRows<S> Model<S>::Rows() {
   r.fixedCount = fixedMasses_.size();
   r.freshRuns = freshRuns_;
   r.specialised = specialised_;
-  return r;
 }
 
 template <typename S>
@@ -214,7 +215,7 @@ void Model<S>::Step() {
   const ScopedFlushDenormals flush;
   const S h = S(1) / static_cast<S>(substeps_);
   if (planDirty_) BuildPlan();
-  rows_ = Rows();  // the kernels' view for this tick (the mass stages swap pos and prev in it)
+  FillRows();  // the kernels' view for this tick (the mass stages swap pos and prev in it)
   guardSuspect_ = true;  // the mass stages of the report's scheme clear it
   for (int s = 0; s < substeps_; ++s) {
     switch (integrator_) {
@@ -250,7 +251,7 @@ void Model<S>::Step() {
 }
 
 #define MSD_INSTANTIATE_STEP(S)                                              \
-  template TickRows<S> Model<S>::Rows();                                     \
+  template void Model<S>::FillRows();                                        \
   template void Model<S>::EvalForces(const S*, const S*, const S*, S, bool); \
   template void Model<S>::ApplyWalls(S*) const;                              \
   template void Model<S>::StepMsd(S);                                        \

@@ -1,6 +1,6 @@
 // What a tick's kernels see of a model (engine/step_kernels.h), as a solver context: the hot
 // rows as plain pointers and counts, and the compiled plan. No ids, names or editing: the
-// kernels cannot reach them. Model::Rows() fills one before each kernel call, so the pointers
+// kernels cannot reach them. Model::FillRows() fills one before each kernel call, so the pointers
 // are those of the arrays as they are at that moment.
 #pragma once
 

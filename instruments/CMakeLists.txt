@@ -9,6 +9,8 @@ add_library(msd_instruments STATIC
   physics.cpp
   listen.cpp
   exciters.cpp
+  retune.cpp
+  polyphony.cpp
   voices.cpp
   scene_player.cpp
   edit_mailbox.cpp
@@ -16,5 +18,5 @@ add_library(msd_instruments STATIC
   mapping.cpp
 )
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(msd_instruments PUBLIC msd_engine msd_synth msd_synth_io PRIVATE PkgConfig::TOMLPP)
+target_link_libraries(msd_instruments PUBLIC msd_engine msd_analysis msd_synth msd_synth_io PRIVATE PkgConfig::TOMLPP)
 target_compile_definitions(msd_instruments PRIVATE MSD_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets")

@@ -15,6 +15,10 @@ class Microphones {
   // Reads each mic's rest position from `physics` as loaded. Off the audio thread.
   Microphones(const std::vector<ListenDef>& defs, const Physics& physics, double sampleRate);
   bool Empty() const { return mics_.empty(); }
+  // Forgets the DC blocks' state (a polyphonic copy put back to rest). Audio thread.
+  void Reset() noexcept {
+    for (Mic& m : mics_) m.lastIn = m.lastOut = 0;
+  }
   // Adds every mic's sample, for the model as it is now, into one interleaved frame of
   // `channels` floats. Audio thread: no allocation.
   void AddFrame(const Physics& physics, float* frame, int channels) noexcept;

@@ -100,6 +100,10 @@ struct NoteBinding {
   double contact = 1.0;  // the contact link's rest length = its Lmax
   // pluck: the displacement at velocity 127, on `axis`.
   double amount = 0.0;
+  // [scene] polyphony (docs/scenes.md, "Polyphony"): whether a note retunes its copy, and
+  // the decay time (1/e, in ticks) the damping added at note-off gives the lowest mode.
+  bool retune = true;
+  double releaseTicks = 0.0;
   int line = 0;
 };
 
@@ -149,6 +153,8 @@ struct GestureDef {
   int line = 0;
 };
 
+inline constexpr int kMaxPolyphony = 256;
+
 struct SceneDef {
   std::string name;
   std::string description;
@@ -167,6 +173,9 @@ struct SceneDef {
   int reserveMasses = 64, reserveLinks = 256;  // room for live creations (edit, OSC)
   int channels = 1;
   float gain = 0.5f;
+  // [scene] polyphony = N: N copies of an audio-rate model, one per sounding note
+  // (instruments/polyphony.h); 0: the model alone.
+  int polyphony = 0;
   double defaultSeconds = 10.0;
   std::vector<MassDef> masses;
   std::vector<LinkDef> links;

@@ -197,10 +197,25 @@ class Loader {
                  [&](const TomlFields& f, const toml::table&) { ReadGesture(f); });
     std::stable_sort(def_.gestures.begin(), def_.gestures.end(),
                      [](const GestureDef& a, const GestureDef& b) { return a.tick < b.tick; });
+    CheckPolyphony();
     return std::move(def_);
   }
 
  private:
+  // Polyphony copies an audio-rate model heard through its mics, one copy per note.
+  void CheckPolyphony() const {
+    if (def_.polyphony == 0) return;
+    auto fail = [&](const std::string& what) {
+      throw ScriptError(file_ + ":" + std::to_string(polyphonyLine_) +
+                        ": scene.polyphony: " + what);
+    };
+    if (!def_.audioRate) fail("needs [model] tick_rate = \"audio\"");
+    if (!def_.voices.empty() || !def_.mappings.empty())
+      fail("a polyphonic scene is heard through [[listen]] only (no [[voice]] or [[map]])");
+    if (def_.listens.empty()) fail("needs at least one [[listen]]");
+    if (def_.notes.empty()) fail("needs at least one [[note]]");
+  }
+
   const toml::table* Sub(const char* key) const {
     const toml::node* n = root_.get(key);
     if (!n) return nullptr;
@@ -213,11 +228,13 @@ class Loader {
   void ReadSceneAndModel() {
     if (const toml::table* s = Sub("scene")) {
       TomlFields f(*s, file_, "scene");
-      f.Only({"name", "description", "channels", "gain"});
+      f.Only({"name", "description", "channels", "gain", "polyphony"});
       def_.name = f.String("name", "");
       def_.description = f.String("description", "");
       def_.channels = static_cast<int>(f.Integer("channels", 1, 1, 2));
       def_.gain = static_cast<float>(f.Number("gain", 0.5, 0, 10));
+      def_.polyphony = static_cast<int>(f.Integer("polyphony", 0, 1, kMaxPolyphony));
+      polyphonyLine_ = f.Line("polyphony");
     }
     const toml::table* m = Sub("model");
     if (!m) throw ScriptError(file_ + ":1: model: a scene needs a [model] table");
@@ -600,7 +617,7 @@ class Loader {
 
   void ReadNote(const TomlFields& f) {
     f.Only({"low", "high", "mass", "axis", "force", "type", "hammer_mass", "stiffness", "speed",
-            "contact", "amount"});
+            "contact", "amount", "retune", "release_s"});
     NoteBinding b;
     const std::string type = f.String("type", "force");
     if (type == "force")
@@ -636,6 +653,8 @@ class Loader {
       f.Fail("axis", "'note' needs type = \"force\"");
     if (b.type == ExciterKind::kPluck) b.amount = f.Number("amount", 0.1, -1e6, 1e6);
     if (b.type == ExciterKind::kStrike) AddHammers(f, b);
+    b.retune = f.Bool("retune", true);
+    b.releaseTicks = f.Number("release_s", 0.5, 1e-3, 1e3) * def_.tickRate;
     def_.notes.push_back(std::move(b));
   }
 
@@ -776,6 +795,7 @@ class Loader {
   SceneDef def_;
   MassTable masses_;
   std::string scriptPath_;
+  int polyphonyLine_ = 0;
   int scriptLine_ = 0;
 };
 

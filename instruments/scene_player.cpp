@@ -14,6 +14,7 @@
 #include "instruments/listen.h"
 #include "instruments/mapping.h"
 #include "instruments/physics.h"
+#include "instruments/polyphony.h"
 #include "instruments/scene.h"
 #include "instruments/scene_edit.h"
 #include "instruments/tick_clock.h"
@@ -46,6 +47,47 @@ struct ScenePlayer::Impl {
     if (static_cast<std::size_t>(def.dims) * physics->MassCapacity() <= kSwitchableRows)
       physics->ReserveIntegratorScratch();
     mailbox = std::make_unique<EditMailbox>(*physics);  // after every reservation
+    if (def.polyphony > 0) {  // [scene] polyphony: copies of the model play the notes
+      poly = std::make_unique<Polyphony>(def, rate);
+      warnings.push_back(poly->LoadNote());
+    }
+  }
+
+  // Process's path for [scene] polyphony: each sample, its MIDI and gestures, then a tick of
+  // every sounding copy heard through its own mics.
+  void ProcessPolyphonic(std::span<const MidiMessage> midi, float* out, int frames) {
+    const int ch = def.channels;
+    std::size_t next = 0;
+    for (int i = 0; i < frames; ++i) {
+      while (next < midi.size() && static_cast<int>(midi[next].frame) <= i) {
+        const MidiMessage& m = midi[next++];
+        ++midiEvents;
+        poly->Midi(m.status, m.data1, m.data2);
+      }
+      const auto& g = def.gestures;
+      while (nextGesture < g.size() && g[nextGesture].tick <= ticks) {
+        const GestureDef& e = g[nextGesture++];
+        if (e.kind == GestureDef::Kind::kNote)
+          poly->NoteOn(e.number, static_cast<int>(e.value));
+        else if (e.kind == GestureDef::Kind::kControlChange && e.number == 64)
+          poly->Sustain(e.value >= 64);
+      }
+      float* frame = out + static_cast<std::size_t>(i) * ch;
+      for (int c = 0; c < ch; ++c) frame[c] = 0.0f;
+      poly->Frame(frame, ch);
+      for (int c = 0; c < ch; ++c) {
+        const float v = frame[c] * def.gain;
+        frame[c] = std::isfinite(v) ? v : (++sanitised, 0.0f);
+      }
+      ++ticks;
+      ++sampleClock;
+      if (observer) observer(*owner);
+    }
+    while (next < midi.size()) {
+      const MidiMessage& m = midi[next++];
+      ++midiEvents;
+      poly->Midi(m.status, m.data1, m.data2);
+    }
   }
 
   // SceneCommand::SetTickRate: from the next tick on (TickClock::SetRate).
@@ -185,6 +227,7 @@ struct ScenePlayer::Impl {
   Voices voices;
   Microphones mics;
   bool micsOnly;
+  std::unique_ptr<Polyphony> poly;  // [scene] polyphony > 0
   std::vector<std::string> warnings;
   std::vector<float> colourById;
   std::vector<LinkGroup> linkGroups;
@@ -302,6 +345,7 @@ void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> ou
   const int ch = p.def.channels;
   frames = std::min<int>(frames, static_cast<int>(out.size()) / ch);
   size_t next = 0;
+  if (p.poly) return p.ProcessPolyphonic(midi, out.data(), frames);
   if (p.micsOnly) {  // tick_rate = "audio", mics only: each sample, its MIDI, a tick, the mics
     const float gain = p.def.gain;
     for (int i = 0; i < frames; ++i) {
@@ -380,6 +424,11 @@ SceneCounters ScenePlayer::Counters() const {
   c.messagesApplied = m.applied;
   c.messagesMissing = m.missing;
   c.messagesNoRoom = m.noRoom;
+  if (p.poly) {
+    c.notesStolen = p.poly->Counters().steals;
+    c.notesClamped = p.poly->Counters().clamped;
+    c.firstClampedNote = p.poly->Counters().firstClamped;
+  }
   return c;
 }
 
@@ -388,6 +437,9 @@ IntegratorKind ScenePlayer::Integrator() const {
 }
 int ScenePlayer::Substeps() const {
   return impl_->physics->Substeps();
+}
+const Polyphony* ScenePlayer::Polyphonic() const {
+  return impl_->poly.get();
 }
 bool ScenePlayer::CanSwitchIntegrator() const {
   return impl_->physics->IntegratorScratchReserved();

@@ -119,9 +119,14 @@ struct SceneCounters {
   // msd messages (scheduled, edited, commanded): applied, and counted no-ops whose mass or
   // link no longer existed, or whose creation found no room reserved.
   std::uint64_t messagesApplied = 0, messagesMissing = 0, messagesNoRoom = 0;
+  // [scene] polyphony: notes that stole a copy, and notes above the playable range clamped
+  // to it (the first of them, -1: none).
+  std::uint64_t notesStolen = 0, notesClamped = 0;
+  int firstClampedNote = -1;
 };
 
-class Scene;  // the loaded definition (scene file or msd script)
+class Scene;      // the loaded definition (scene file or msd script)
+class Polyphony;  // instruments/polyphony.h
 
 class ScenePlayer {
  public:
@@ -178,6 +183,8 @@ class ScenePlayer {
   // Whether kSetIntegrator can switch this scene's model on the audio thread (models up to
   // 65,536 position values keep every integrator's scratch). Any thread, after construction.
   bool CanSwitchIntegrator() const;
+  // The copies of a [scene] polyphony scene (instruments/polyphony.h), or null.
+  const Polyphony* Polyphonic() const;
   // Display (instruments/scene_snapshot.h). MakeSnapshot allocates one with room for this
   // scene (any thread but the audio one); Snapshot fills it within its capacity without
   // allocating (audio thread, or the thread that calls Process offline).

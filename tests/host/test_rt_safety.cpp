@@ -204,6 +204,75 @@ TEST_P(RtSafetyExciters, NoteFloodNeitherAllocatesLocksNorWaits) {
   EXPECT_TRUE(finite);
 }
 
+// [scene] polyphony under a flood of 1,000 notes a second (about 1.3 a block of 64 frames at
+// 48 kHz), from 24 to 108 so that some are clamped, note-offs and the sustain pedal between
+// them: allocation, steals (more notes than copies), retuning, release and the pedal. 0
+// allocations, frees, locks and waits in the callback.
+class RtSafetyPolyphony : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RtSafetyPolyphony, ThousandNotesASecondNeitherAllocateLockNorWait) {
+  constexpr double kRate = 48000;
+  constexpr int kFrames = 64;
+  constexpr int kBlocks = 1500;  // 2 s of audio
+  EngineConfig config;
+  config.sampleRate = kRate;
+  config.maxBlockFrames = 256;
+  auto owned = std::make_unique<ScenePlayer>(LoadScene(GetParam()), kRate, 256);
+  const ScenePlayer* player = owned.get();
+  AudioEngine engine(config, std::move(owned));
+  engine.SetRtProbe(&msd_rt_probe);
+  SpscQueue<HostMidiEvent>& keys = engine.AddMidiSource();
+  std::atomic<bool> done{false};
+  std::atomic<int> sent{0}, notes{0};
+  std::thread midi([&] {
+    const auto start = std::chrono::steady_clock::now();
+    for (int n = 0; !done.load();) {
+      // 1,000 note-ons a second: the n-th is due at n ms.
+      if (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(n)) {
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+        continue;
+      }
+      const std::uint8_t note = static_cast<std::uint8_t>(24 + (n * 7) % 85);
+      const HostMidiEvent on{SteadyNowNs(), 0x90, note, static_cast<std::uint8_t>(1 + n % 127)};
+      const HostMidiEvent off{SteadyNowNs(), 0x80,
+                              static_cast<std::uint8_t>(24 + (n * 7 + 85 - 21) % 85), 0};
+      const HostMidiEvent pedal{SteadyNowNs(), 0xB0, 64,
+                                static_cast<std::uint8_t>((n / 16) % 2 ? 127 : 0)};
+      if (keys.TryPush(on)) notes.fetch_add(1);
+      keys.TryPush(off);
+      if (n % 16 == 0) keys.TryPush(pedal);
+      sent.fetch_add(1);
+      ++n;
+    }
+  });
+  std::vector<float> out(kFrames * 2);
+  const RtProbeCounts before = msd_rt_probe_counts();
+  const std::uint64_t waitsBefore = msd_rt_probe_waits();
+  for (int i = 0; i < kBlocks; ++i) {
+    engine.Process(out.data(), kFrames, SteadyNowNs(), false);
+    std::this_thread::sleep_for(std::chrono::microseconds(1333));  // about real time
+  }
+  const RtProbeCounts after = msd_rt_probe_counts();
+  const std::uint64_t waitsAfter = msd_rt_probe_waits();
+  done.store(true);
+  midi.join();
+  EXPECT_EQ(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks));
+  EXPECT_EQ(after.allocations - before.allocations, 0u);
+  EXPECT_EQ(after.frees - before.frees, 0u);
+  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  EXPECT_EQ(waitsAfter - waitsBefore, 0u);
+  const SceneCounters c = player->Counters();
+  EXPECT_GT(notes.load(), 1500);    // about 1,000 a second for 2 s or more
+  EXPECT_GT(c.notesStolen, 1000u);  // steals
+  EXPECT_GT(c.notesClamped, 0u);    // above the playable range
+  bool finite = true;
+  for (float v : out) finite &= std::isfinite(v);
+  EXPECT_TRUE(finite);
+}
+
+INSTANTIATE_TEST_SUITE_P(Polyphony, RtSafetyPolyphony, ::testing::Values("keys", "bell"),
+                         [](const auto& info) { return info.param; });
+
 INSTANTIATE_TEST_SUITE_P(AudioRate, RtSafetyExciters, ::testing::Values("string", "membrane"),
                          [](const auto& info) { return info.param; });
 

@@ -15,6 +15,7 @@ add_executable(test_instruments
   test_hostile_scenes.cpp
   test_audio_rate.cpp
   test_membrane_modes.cpp
+  test_polyphony.cpp
 )
 target_link_libraries(test_instruments PRIVATE msd_render msd_analysis GTest::gtest GTest::gtest_main)
 # Presets and goldens are read from the source tree, never from the environment.

@@ -24,7 +24,8 @@
 namespace msd::test {
 namespace {
 
-const char* const kPresets[] = {"additive", "granular", "scale13", "sine", "string", "membrane"};
+const char* const kPresets[] = {"additive", "granular", "scale13", "sine",
+                                "string",   "membrane", "keys",    "bell"};
 
 render::CheckCase GoldenCase(const std::string& preset) {
   return render::LoadCheckCase(SourcePath("tests/golden/" + preset + ".check.toml"));
@@ -89,6 +90,18 @@ const Mutation kMutations[] = {
      }},
     {"MembraneHeardAtAnotherMass", "membrane",
      [](SceneDef& d, std::vector<render::TimedMidiEvent>&) { d.listens.at(0).mass = 66; }},
+    // Polyphonic presets retune every copy to its note, so a stiffness change is undone:
+    // the notes move instead.
+    {"KeysNotesUpASemitone", "keys",
+     [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
+       for (GestureDef& g : d.gestures)
+         if (g.kind == GestureDef::Kind::kNote) ++g.number;
+     }},
+    {"BellNotesUpASemitone", "bell",
+     [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
+       for (GestureDef& g : d.gestures)
+         if (g.kind == GestureDef::Kind::kNote) ++g.number;
+     }},
 };
 
 class MutatedSound : public ::testing::TestWithParam<Mutation> {};

@@ -1,0 +1,75 @@
+// [scene] polyphony = 32 on a 3-D model of 199 elements (an 8 x 9 grid: 72 masses, 127
+// links, border fixed, under tension), struck, at 48 kHz in 64-frame blocks through
+// ScenePlayer::Process (the path of render, play and a plugin). The argument is how many
+// copies sound (held notes); the rest are free and not ticked. The counter `core` is the
+// block's CPU time over its real time (64 / 48000 s): ≤ 0.5 is the issue's target at 32.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <vector>
+
+#include "engine/denormals.h"
+#include "instruments/scene.h"
+#include "instruments/scene_player.h"
+
+namespace {
+
+constexpr double kRate = 48000;
+constexpr int kFrames = 64;
+
+constexpr const char* kScene = R"(
+[scene]
+polyphony = 32
+[model]
+dims = 3
+tick_rate = "audio"
+[[generate]]
+type = "grid"
+name = "plate"
+rows = 8
+cols = 9
+spacing = [1, 1]
+fixed_border = true
+link = { name = "plate", frequency_hz = 1500, rest_length = 0.5, decay_s = 2 }
+[[note]]
+type = "strike"
+mass = 20
+axis = "z"
+hammer_mass = 2
+stiffness = 0.05
+speed = 300
+contact = 1
+[[listen]]
+mass = 30
+axis = "z"
+gain = 16
+)";
+
+void BM_Polyphony32(benchmark::State& state) {
+  msd::ScopedFlushDenormals flush;
+  auto scene = std::make_shared<const msd::Scene>(msd::LoadSceneText(kScene, "bench.toml", kRate));
+  msd::ScenePlayer player(scene, kRate, kFrames);
+  const int sounding = static_cast<int>(state.range(0));
+  std::vector<msd::MidiMessage> notes;
+  for (int i = 0; i < sounding; ++i)
+    notes.push_back({0, 0x90, static_cast<std::uint8_t>(36 + i), 100});
+  std::vector<float> out(kFrames);
+  player.Process(notes, out, kFrames);
+  for (int i = 0; i < 10; ++i) player.Process({}, out, kFrames);  // the hammers fly off
+  for (auto _ : state) {
+    player.Process({}, out, kFrames);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["core"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kFrames / kRate,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_copy_block"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * (sounding > 0 ? sounding : 1),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+BENCHMARK(BM_Polyphony32)->Arg(0)->Arg(1)->Arg(8)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,87 @@
+// [scene] polyphony = N (docs/scenes.md, "Polyphony"): N copies of an audio-rate model, each
+// played by one note and retuned to it (instruments/retune.h), heard through its own mics.
+// A note takes a free copy first, else steals the oldest: the stolen copy fades out over
+// 5 ms, is put back to its state at load and then starts the new note. Note-off adds the
+// binding's release damping (release_s); CC 64 holds released notes while down. Copies that
+// are free cost nothing: they are not ticked. Everything is built at load; the audio-thread
+// calls allocate nothing.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "instruments/listen.h"
+#include "instruments/physics.h"
+#include "instruments/retune.h"
+#include "instruments/scene.h"
+
+namespace msd {
+
+struct PolyphonyCounters {
+  std::uint64_t notes = 0, steals = 0, clamped = 0;
+  int firstClamped = -1;  // the first note clamped to the playable range (-1: none yet)
+};
+
+class Polyphony {
+ public:
+  static constexpr double kFadeSeconds = 0.005;
+  // Off the audio thread: builds the copies and analyses the model for retuning.
+  Polyphony(const SceneDef& def, double sampleRate);
+  ~Polyphony();
+
+  // Load-time notes: retuned or not, and the playable range.
+  const std::string& LoadNote() const { return tuning_.note; }
+  const Retuning& Tuning() const { return tuning_; }
+
+  // Audio thread: no allocation, lock or wait.
+  void NoteOn(int note, int velocity) noexcept;
+  void NoteOff(int note) noexcept;
+  void Sustain(bool down) noexcept;
+  void Midi(std::uint8_t status, std::uint8_t d1, std::uint8_t d2) noexcept;
+  // Ticks every sounding copy once and adds its mics into one interleaved frame.
+  void Frame(float* frame, int channels) noexcept;
+
+  int Copies() const { return static_cast<int>(copies_.size()); }
+  int Sounding() const;
+  // The copy playing `note` (not fading), or -1; its model (tests and traces).
+  int CopyOfNote(int note) const;
+  const Physics& CopyModel(int copy) const { return *copies_[copy].physics; }
+  const PolyphonyCounters& Counters() const { return counters_; }
+  // The note a played note sounds as (clamped to the playable range when retuned).
+  int PlayedNote(int note) const;
+
+ private:
+  enum class State : std::uint8_t { kFree, kHeld, kSustained, kReleased, kFading };
+  struct Copy {
+    std::unique_ptr<Physics> physics;
+    std::unique_ptr<Microphones> mics;
+    State state = State::kFree;
+    int note = -1, pendingNote = -1, pendingVelocity = 0;
+    std::uint64_t order = 0;  // when its note started: the oldest is stolen
+    std::int64_t ticks = 0;
+    double scale = 1;     // the stiffness scale of its note
+    double gain = 1;      // the fade, or an untuned model's release envelope
+    double gainStep = 1;  // per sample: multiplied in while released untuned
+    double fadeFrom = 1;  // the gain when the steal began
+    int fadeLeft = 0;     // samples of the steal fade still to go
+    int quiet = 0;        // samples in a row under the silence floor while released
+    double releaseTicks = 0;
+    bool retuned = false;
+  };
+  const NoteBinding* BindingOf(int note) const;
+  void Start(Copy& c, int note, int velocity) noexcept;
+  void Release(Copy& c) noexcept;
+  void Free(Copy& c) noexcept;
+
+  const SceneDef& def_;
+  Retuning tuning_;
+  std::vector<Copy> copies_;
+  std::uint64_t nextOrder_ = 0;
+  int fadeSamples_ = 240;
+  bool pedal_ = false;
+  PolyphonyCounters counters_;
+};
+
+}  // namespace msd

@@ -1,0 +1,95 @@
+#include "instruments/retune.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "engine/analysis/modal.h"
+#include "instruments/scene_model.h"
+
+namespace msd {
+
+double NoteOmega(double note, double tickRate) {
+  const double hz = 440.0 * std::pow(2.0, (note - 69.0) / 12.0);
+  return 2.0 * std::numbers::pi * hz / tickRate;
+}
+
+double StiffnessScale(const Retuning& r, double note, double tickRate) {
+  return 2.0 * (1.0 - std::cos(NoteOmega(note, tickRate))) / r.lambda1;
+}
+
+Retuning AnalyseRetuning(const SceneDef& def) {
+  Retuning r;
+  SceneDef bare = def;  // the instrument without its hammers
+  bare.hammerMasses.clear();
+  bare.hammerLinks.clear();
+  const Model<double> model = BuildSceneModel<double>(bare, IntegratorKind::kMsd, 1);
+  for (int l = 0; l < model.LinkCount(); ++l) {
+    r.links.push_back(model.LinkId(l));
+    r.stiffness.push_back(model.Stiffness(l));
+    r.damping.push_back(model.Damping(l));
+  }
+  analysis::Modes modes;
+  try {
+    modes = analysis::LinearisedModes(model);
+  } catch (const std::exception& e) {
+    r.note =
+        std::string("polyphony: played untuned (the modal analysis cannot handle this model: ") +
+        e.what() + ")";
+    return r;
+  }
+  const auto& w = modes.omega2;
+  const double top = w.size() ? w(w.size() - 1) : 0.0;
+  int first = -1;
+  for (int i = 0; i < w.size(); ++i)
+    if (w(i) > 1e-9 * top) {
+      first = i;
+      break;
+    }
+  if (first < 0) {
+    r.note = "polyphony: played untuned (the model has no oscillating mode)";
+    return r;
+  }
+  r.tuned = true;
+  r.lambda1 = w(first);
+  r.lambdaMax = top;
+  for (int i = 0; i < modes.shapes.rows(); ++i) {
+    r.modeMass.push_back(model.MassId(modes.dofMass[i]));
+    r.modeAxis.push_back(modes.dofAxis[i]);
+    r.modeWeight.push_back(modes.shapes(i, first) * modes.mass(i));
+    r.modeRest.push_back(model.Position(modes.dofMass[i], modes.dofAxis[i]));
+  }
+  // s·λ_max < 4 ⇔ 1 − cos ω* < 2 λ₁/λ_max; and ω* < π.
+  r.highestNote = -1;
+  for (int n = 0; n <= 127; ++n) {
+    const double omega = NoteOmega(n, def.tickRate);
+    if (omega < std::numbers::pi && StiffnessScale(r, n, def.tickRate) * r.lambdaMax < 4.0)
+      r.highestNote = n;
+  }
+  r.note = "polyphony: tuned by the lowest mode (" + std::to_string(std::sqrt(r.lambda1)) +
+           " rad/tick as loaded); playable up to note " + std::to_string(r.highestNote) +
+           ", higher notes are clamped to it";
+  return r;
+}
+
+void ApplyRetuning(const Retuning& r, Physics& physics, double s, double extra) noexcept {
+  for (std::size_t i = 0; i < r.links.size(); ++i) {
+    const double k = r.stiffness[i] * s;
+    physics.SetLinkParam(CcParam::kStiffness, r.links[i], k);
+    physics.SetLinkParam(CcParam::kDamping, r.links[i], r.damping[i] + extra * k);
+  }
+}
+
+double ReleaseDamping(const Retuning& r, double s, double ticks) {
+  if (!r.tuned || !(ticks > 0)) return 0.0;
+  // r² = 1 − μ with r = e^{−1/ticks} (engine/tuning.h); μ₁ = α·s·λ₁ for D = α·K·s.
+  const double mu = 1.0 - std::exp(-2.0 / ticks);
+  double alpha = mu / (s * r.lambda1);
+  // The highest mode, λ = s·λ_max, μ = α·λ: its roots stay inside while λ + 2μ < 4.
+  const double lam = s * r.lambdaMax;
+  alpha = std::min(alpha, 0.9 * (4.0 - lam) / (2.0 * lam));
+  return std::max(alpha, 0.0);
+}
+
+}  // namespace msd

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "instruments/polyphony.h"
 
 namespace msd::render {
 
@@ -46,6 +49,11 @@ OfflineRenderResult RenderOffline(ScenePlayer& player, const OfflineRenderOption
   }
   if (o.progress) o.progress(1.0);
   r.counters = player.Counters();
+  if (r.counters.notesClamped > 0 && player.Polyphonic())  // [scene] polyphony
+    r.warnings.push_back("polyphony: note " + std::to_string(r.counters.firstClampedNote) +
+                         " is above the playable range: clamped to note " +
+                         std::to_string(player.Polyphonic()->Tuning().highestNote) + " (" +
+                         std::to_string(r.counters.notesClamped) + " notes clamped)");
   return r;
 }
 

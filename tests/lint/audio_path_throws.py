@@ -28,6 +28,7 @@ CONTROL_PATH = {
     ("instruments/msd_script.cpp", "LoadMsdScript"),
     ("instruments/presets.cpp", "LoadScene"),
     ("instruments/scene_loader.cpp", "ForEachTable"),
+    ("instruments/scene_loader.cpp", "CheckPolyphony"),
     ("instruments/scene_loader.cpp", "Sub"),
     ("instruments/scene_loader.cpp", "ReadSceneAndModel"),
     ("instruments/scene_loader.cpp", "ReadScript"),

@@ -17,7 +17,8 @@ ALLOWED = {
     "synth": set(),
     "synth/io": {"synth"},
     "fileformats": set(),
-    "instruments": {"engine", "synth", "synth/io"},
+    # engine/analysis: polyphony retunes by the linearised modes (instruments/retune.cpp).
+    "instruments": {"engine", "engine/analysis", "synth", "synth/io"},
     "render": {"instruments", "engine", "synth", "synth/io", "fileformats"},
     "host": {"instruments", "engine", "synth", "synth/io", "fileformats"},
     "app/gui": {"host", "instruments", "engine", "synth", "synth/io", "fileformats"},

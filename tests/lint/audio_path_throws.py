@@ -38,6 +38,7 @@ CONTROL_PATH = {
     ("lv2/instrument.cpp", "Instrument::Instrument"),
     ("lv2/instrument_worker.cpp", "Instrument::Build"),
     ("instruments/scene_loader.cpp", "ForEachTable"),
+    ("instruments/scene_loader.cpp", "CheckPolyphony"),
     ("instruments/scene_loader.cpp", "Sub"),
     ("instruments/scene_loader.cpp", "ReadSceneAndModel"),
     ("instruments/scene_loader.cpp", "ReadScript"),

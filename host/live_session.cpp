@@ -242,8 +242,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   // why not: a clock setting over the budget (its line), or a full queue.
   auto postScene = [&](const SceneCommand& c, std::int64_t atSample = -1) -> std::string {
     if (std::string why = budget.Refusal(c); !why.empty()) return why;
-    const bool posted =
-        atSample >= 0 ? engine.PostCommandAt(c, atSample) : engine.PostCommand(c);
+    const bool posted = atSample >= 0 ? engine.PostCommandAt(c, atSample) : engine.PostCommand(c);
     if (!posted) return "command queue full";
     budget.Accept(c);
     return "";

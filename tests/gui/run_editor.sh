@@ -67,6 +67,7 @@ pixel() {
 widget() { awk -v n="$1" '$1 == "widget" && $2 == n { printf "%d %d\n", $3, $4 }' "$layout"; }
 mass_at() { awk -v id="$1" '$1 == "mass" && $2 == id { printf "%d %d\n", $3, $4 }' "$layout"; }
 masses() { grep -c '^mass ' "$layout" || true; }
+links() { awk '$1 == "links" { print $2 }' "$layout"; }
 # One xdotool process per gesture (each spawn is slow on a loaded machine).
 click() { xdotool mousemove --window "$win" "$1" "$2" sleep 0.05 click 1 sleep 0.08; }
 drag() {  # from pixel $1 $2 to $3 $4 in five moves
@@ -77,7 +78,8 @@ drag() {  # from pixel $1 $2 to $3 $4 in five moves
   xdotool mousemove --window "$win" "$1" "$2" sleep 0.05 mousedown 1 "${moves[@]}" sleep 0.05 \
     mouseup 1 sleep 0.08
 }
-wait_layout() {  # until the layout (rewritten ten times a second) satisfies "$@"
+wait_layout() {  # until the layout (rewritten ten times a second) satisfies "$@", run anew each try
+  # (give counts as `eval 'test "$(masses)" = N'`: an argument expanded once would never change)
   for _ in $(seq 200); do "$@" && return 0; sleep 0.05; done
   return 1
 }
@@ -88,11 +90,11 @@ if [ "$dims" = 3 ]; then
   cx=340 cy=310  # the plot is the 680 x 620 px left of the 1000 x 620 window
   click "$cx" "$cy"
   click $((cx + 115)) "$cy"
-  wait_layout test "$(masses)" = 2 || fail "2 masses wanted, the layout has $(masses)"
+  wait_layout eval 'test "$(masses)" = 2' || fail "2 masses wanted, the layout has $(masses)"
   read -r ax ay < <(mass_at 0)
   read -r bx by < <(mass_at 1)
   drag "$ax" "$ay" "$bx" "$by"
-  wait_layout test "$(awk '$1 == "links" { print $2 }' "$layout")" = 1 || fail "no link"
+  wait_layout eval 'test "$(links)" = 1' || fail "no link"
   xdotool key --window "$win" ctrl+s
   for _ in $(seq 40); do [ -s "$work/saved.msd" ] && break; sleep 0.05; done
   [ -s "$work/saved.msd" ] || fail "Ctrl-S wrote nothing"
@@ -118,7 +120,7 @@ for i in 0 1 2 3; do
   read -r px py < <(pixel "${xs[$i]}" "${ys[$i]}")
   click "$px" "$py"
 done
-wait_layout test "$(masses)" = 4 || fail "4 masses wanted, the layout has $(masses)"
+wait_layout eval 'test "$(masses)" = 4' || fail "4 masses wanted, the layout has $(masses)"
 # Four links by drags: 0-1, 1-2, 2-3, 3-0.
 for pair in "0 1" "1 2" "2 3" "3 0"; do
   read -r a b <<<"$pair"
@@ -126,8 +128,7 @@ for pair in "0 1" "1 2" "2 3" "3 0"; do
   read -r bx by < <(mass_at "$b")
   drag "$ax" "$ay" "$bx" "$by"
 done
-links() { awk '$1 == "links" { print $2 }' "$layout"; }
-wait_layout test "$(links)" = 4 || fail "4 links wanted, the layout has $(links)"
+wait_layout eval 'test "$(links)" = 4' || fail "4 links wanted, the layout has $(links)"
 # Select link 0 by a click on its middle; the K and L0 fields appear.
 read -r ax ay < <(mass_at 0)
 read -r bx by < <(mass_at 1)
@@ -140,10 +141,10 @@ for _ in 1 2 3; do click "$lx" "$ly"; done      # L0: 0.5 + 3 steps of 0.01
 # A fifth mass, then undo it: one step.
 read -r px py < <(pixel 1 1)
 click "$px" "$py"
-wait_layout test "$(masses)" = 5 || fail "the fifth mass did not appear"
+wait_layout eval 'test "$(masses)" = 5' || fail "the fifth mass did not appear"
 read -r ux uy < <(widget undo)
 click "$ux" "$uy"
-wait_layout test "$(masses)" = 4 || fail "undo did not take the fifth mass away"
+wait_layout eval 'test "$(masses)" = 4' || fail "undo did not take the fifth mass away"
 read -r sx sy < <(widget save)
 click "$sx" "$sy"
 for _ in $(seq 40); do [ -s "$work/saved.msd" ] && break; sleep 0.05; done

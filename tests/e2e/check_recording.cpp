@@ -9,7 +9,8 @@
 //       least 30 dB louder there than 0.6 s after the note's end
 //   check_recording peak FILE.wav "T0:T1:HZ"
 //       from T0 to T1 seconds after the first onset, the median dominant peak is within 1 %
-//       of HZ (a ringing sound: no decay asked)
+//       of HZ or of its 2nd, 3rd or 4th harmonic (a ringing sound: no decay asked)
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -72,10 +73,18 @@ int main(int argc, char** argv) {
     std::vector<double> peaks;
     for (int f = frameAt(t0 + a); f <= frameAt(t0 + b); ++f) peaks.push_back(peak[f]);
     const double got = Median(peaks);
+    // The dominant peak may be a low harmonic of the fundamental (which of them dominates
+    // depends on where the string is plucked and heard, and on the window's frames): accept
+    // the k-th harmonic of HZ for k = 1..4, each within 1 %. A wrong fundamental does not
+    // pass (219.3 Hz expected against 201.6 Hz: no k <= 4 brings one series within 1 % of
+    // the other).
+    const int k = std::clamp(static_cast<int>(std::lround(got / hz)), 1, 4);
     char buf[200];
-    std::snprintf(buf, sizeof buf, "%.2f-%.2f s after the onset: peak %.1f Hz, expected %.1f Hz", a,
-                  b, got, hz);
-    Check(std::fabs(got - hz) < 0.01 * hz, buf);
+    std::snprintf(buf, sizeof buf,
+                  "%.2f-%.2f s after the onset: peak %.1f Hz, expected %.1f Hz or a harmonic "
+                  "(k = %d)",
+                  a, b, got, hz, k);
+    Check(std::fabs(got - k * hz) < 0.01 * k * hz, buf);
     return failures ? 1 : 0;
   }
   const std::string list = argv[3];

@@ -70,17 +70,24 @@ win=$(xdotool search --sync --name '^msdsynth$' | head -1)
 # mass 3 stays at rest until we drag it at about 3 s.
 sleep 2
 xdotool windowfocus --sync "$win" 2>/dev/null || true
-# Where the mass is now (the view recentres on the drifting chain; the layout follows it).
-read -r mx my < <(awk -v id="$drag_mass" '$1 == "mass" && $2 == id { print int($3), int($4) }' "$work/layout.txt")
-[ -n "${mx:-}" ] || fail "mass $drag_mass not in the layout"
-xdotool mousemove --window "$win" "$mx" "$my"
-sleep 0.2
-xdotool mousedown 1
-for i in $(seq 1 12); do
-  xdotool mousemove --window "$win" $((mx + 6 * i)) $((my - 8 * i))
-  sleep 0.02
+# Where the mass is now (the view recentres on the drifting chain; the layout follows it). On a
+# loaded machine the layout can be a frame or two stale and the press miss the mass: then the
+# window logs no grab, and the drag is tried again from a fresh layout (at most three times).
+for attempt in 1 2 3; do
+  read -r mx my < <(awk -v id="$drag_mass" '$1 == "mass" && $2 == id { print int($3), int($4) }' "$work/layout.txt")
+  [ -n "${mx:-}" ] || fail "mass $drag_mass not in the layout"
+  xdotool mousemove --window "$win" "$mx" "$my"
+  sleep 0.2
+  xdotool mousedown 1
+  for i in $(seq 1 12); do
+    xdotool mousemove --window "$win" $((mx + 6 * i)) $((my - 8 * i))
+    sleep 0.02
+  done
+  xdotool mouseup 1
+  sleep 0.2
+  grep -q '^msdsynth: gui: grab mass' "$work/msd.log" && break
+  echo "attempt $attempt: no grab logged yet"
 done
-xdotool mouseup 1
 wait "$msd_pid" || fail "msdsynth failed: $(tail -5 "$work/msd.log")"
 msd_pid=""
 cat "$work/msd.log"

@@ -31,19 +31,8 @@ cleanup() {
 trap cleanup EXIT INT TERM
 fail() { echo "FAIL: $*"; [ -f "$work/msd.log" ] && tail -5 "$work/msd.log"; exit 1; }
 
-display=""
-for n in $(seq 141 190); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
-done
-[ -n "$display" ] || fail "no free X display"
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-export DISPLAY=$display
-for _ in $(seq 50); do
-  xdotool getmouselocation >/dev/null 2>&1 && break
-  kill -0 "$xvfb_pid" 2>/dev/null || fail "Xvfb exited: $(tail -3 "$work/xvfb.log")"
-  sleep 0.1
-done
+. "$(dirname "$0")/../lib/xvfb.sh"
+start_xvfb 141 190
 
 layout="$work/layout.txt"
 "$MSDSYNTH" play --new "$dims" --gui --audio-api none --midi-in none --quiet --seconds 60 \

@@ -37,19 +37,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 use_jack_server msd-gui
 
 # A free display number.
-display=""
-for n in $(seq 90 140); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
-done
-[ -n "$display" ] || fail "no free X display"
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-export DISPLAY=$display
-for _ in $(seq 50); do
-  xdotool getmouselocation >/dev/null 2>&1 && break
-  kill -0 "$xvfb_pid" 2>/dev/null || fail "Xvfb exited: $(tail -3 "$work/xvfb.log")"
-  sleep 0.1
-done
+. "$here/../lib/xvfb.sh"
+start_xvfb 90 140
 
 start_jack 256
 

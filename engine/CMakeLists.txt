@@ -9,6 +9,8 @@ add_library(msd_engine STATIC
   descriptors.cpp
   model_memory.cpp
   plan.cpp
+  flock.cpp
+  flock_search.cpp
   msd_message.cpp
   msd_program.cpp
 )

@@ -235,7 +235,11 @@ int Model<S>::AddLink(const LinkDef& def) {
   }
   if (def.kind == LinkKind::kTable && !def.table)
     throw std::invalid_argument("a table link needs a force table");
-  if (m1_.size() >= (size_t{1} << kSegmentShift)) throw std::invalid_argument("too many links");
+  if (m1_.size() >= (size_t{1} << kSegmentShift) || nextLinkId_ >= kFlockLinkIdBase)
+    throw std::invalid_argument("too many links");
+  if (m1_.size() + 1 + static_cast<size_t>(flockRoom_ - flockLinks_) > m1_.capacity())
+    Reserve(static_cast<int>(massId_.capacity()),
+            static_cast<int>(std::max(m1_.capacity() * 3 / 2, m1_.size() + 1 + flockRoom_)));
   return InsertLink(names_.Intern(def.name), i1, i2, def.kind, def, u, def.table);
 }
 
@@ -254,7 +258,8 @@ int Model<S>::TryAddLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, do
   if (oriented) {
     if (!UnitVector(direction, dims_, u)) return -1;
   }
-  if (!RoomForLink(kind != LinkKind::kPlain) || m1_.size() >= (size_t{1} << kSegmentShift))
+  if (!RoomForLink(kind != LinkKind::kPlain) || m1_.size() >= (size_t{1} << kSegmentShift) ||
+      nextLinkId_ >= kFlockLinkIdBase)
     return -1;
   LinkDef params;  // no name, direction or table: nothing here allocates
   params.stiffness = stiffness;
@@ -267,7 +272,8 @@ int Model<S>::TryAddLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, do
 
 template <typename S>
 bool Model<S>::RoomForLink(bool sideRow) const {
-  const size_t n = m1_.size() + 1;
+  // The flock's room is kept for its links: a new link may not take it.
+  const size_t n = m1_.size() + 1 + static_cast<size_t>(flockRoom_ - flockLinks_);
   for (auto* v : {&m1_, &m2_, &linkId_})
     if (v->capacity() < n) return false;
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_})
@@ -315,17 +321,21 @@ int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, co
   prevL_[at] = length;
   isLinear_[at] = 2;  // neither group yet: Classify places it
   Classify(link);
+  if (flockLinks_ > 0) MoveLastLinkBeforeFlock();
   return nextLinkId_++;
 }
 
 template <typename S>
 typename Model<S>::Capacity Model<S>::Capacities() const {
-  return {massId_.capacity(), m1_.capacity(), sideLink_.capacity(), names_.Capacity()};
+  // The flock's room is not the structure's: ReserveCapacity adds it back.
+  const size_t flock = static_cast<size_t>(flockRoom_);
+  return {massId_.capacity(), m1_.capacity() > flock ? m1_.capacity() - flock : 0,
+          sideLink_.capacity(), names_.Capacity()};
 }
 
 template <typename S>
 void Model<S>::ReserveCapacity(const Capacity& room) {
-  Reserve(static_cast<int>(room.masses), static_cast<int>(room.links));
+  Reserve(static_cast<int>(room.masses), static_cast<int>(room.links) + flockRoom_);
   sideLink_.reserve(room.sideRows);
   sideDir_.reserve(room.sideRows * dims_);
   sideTable_.reserve(room.sideRows);
@@ -352,6 +362,7 @@ template <typename S>
 void Model<S>::DeleteLink(int index) {
   const size_t i = static_cast<size_t>(index);
   const int side = SideIndex(index);  // before kind_ loses the link's kind
+  if (IsFlockLink(index)) --flockLinks_;
   for (auto* v : {&m1_, &m2_, &linkId_}) EraseAt(*v, i);
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) EraseAt(*v, i);
   EraseAt(kind_, i);
@@ -373,6 +384,7 @@ void Model<S>::DeleteMass(int index) {
     if (m1_[l] == index || m2_[l] == index) DeleteLink(l);
   for (int& m : m1_) m -= (m > index);
   for (int& m : m2_) m -= (m > index);
+  ForgetFlockBird(index);
   const size_t row = Row(index);
   for (auto* v : {&pos_, &prev_, &ext_, &force_, &rest_}) EraseAt(*v, row, dims_);
   if (!vel_.empty()) EraseAt(vel_, row, dims_);  // else the later masses take shifted speeds
@@ -635,8 +647,9 @@ void Model<S>::SetLinkKind(int link, LinkKind kind, std::span<const double> dire
 
 template <typename S>
 bool Model<S>::TrySetLinkKind(int link, LinkKind kind, const double* direction) noexcept {
-  if (link < 0 || link >= LinkCount() || kind == LinkKind::kTable || kind == LinkKind::kSeries)
-    return false;
+  if (link < 0 || link >= LinkCount() || kind == LinkKind::kTable || kind == LinkKind::kSeries ||
+      IsFlockLink(link))
+    return false;  // a flock link stays plain: it is remade at the next tick
   const bool oriented = kind != LinkKind::kPlain;
   S u[kMaxDims] = {};
   if (oriented) {

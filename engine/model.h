@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/defs.h"
+#include "engine/flock.h"
 #include "engine/force_table.h"
 #include "engine/kernel_isa.h"
 #include "engine/name_table.h"
@@ -88,6 +89,21 @@ class Model {
   // Grows every array to at least `room` (allocates; off the audio thread). A copy of a
   // model has only the room it uses: this gives it the original's.
   void ReserveCapacity(const Capacity& room);
+
+  // ---- The flock (perspective 6.2, "vol d'oiseaux"; engine/flock.h, engine/flock.cpp) ------
+  // Makes the masses `birds` (indices) a flock: from the next Step on, each tick first
+  // removes the flock's links and links each bird to its nearest visible birds. Structural
+  // (allocates): reserves room for birds x neighbours links and sizes the grid. One flock a
+  // model; throws std::invalid_argument for a second one or a bad definition.
+  void SetFlock(const FlockDef& def, std::span<const int> birds, std::string_view linkName);
+  bool HasFlock() const { return flock_.active; }
+  const FlockState<S>& Flock() const { return flock_; }
+  // The flock's links are the last FlockLinkCount() links; a link made before them or after
+  // (AddLink, TryAddLink) goes before them. Their creation numbers are kFlockLinkIdBase plus
+  // their place in the tick's list: a slot, not a pair (they are remade at every tick).
+  static constexpr int kFlockLinkIdBase = 1 << 30;
+  int FlockLinkCount() const { return flockLinks_; }
+  bool IsFlockLink(int link) const { return link >= LinkCount() - flockLinks_; }
 
   // ---- Names ------------------------------------------------------------------------
   // Element names are interned: a name's id stays the same for the model's life, and a
@@ -243,6 +259,7 @@ class Model {
     kDeleteLink,
     kMobility,
     kLinkGroup,
+    kFlockRelink,
   };
   void MarkStructureChanged(StructureChange kind, std::uint64_t detail) {
     planDirty_ = true;
@@ -251,6 +268,12 @@ class Model {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     structureVersion_ = z ^ (z >> 31);
   }
+  void RelinkFlock() noexcept;
+  void MoveLastLinkBeforeFlock() noexcept;  // flock.cpp: keeps the flock's links last
+  void ForgetFlockBird(int mass) noexcept;  // flock.cpp: DeleteMass's share  // flock.cpp: the
+                                            // tick's first stage when there is a flock
+  void AppendFlockLink(int bird1, int bird2, S h) noexcept;
+  void SteerFlock() noexcept;
   void BuildPlan();  // plan.cpp
   void BuildPlanInto(std::vector<std::uint32_t>& links, std::vector<int>& mobileRuns,
                      std::vector<int>& fixedMasses, std::size_t linkCapacity,
@@ -313,6 +336,10 @@ class Model {
   std::vector<int> linkId_;
   std::vector<std::uint32_t> linkName_;  // ids into names_
   int nextLinkId_ = 0;
+
+  FlockState<S> flock_;
+  int flockLinks_ = 0;  // the last links are the flock's
+  int flockRoom_ = 0;   // link room kept for them (birds x neighbours)
 
   NameTable names_;  // the distinct names of masses and links
 

@@ -42,10 +42,18 @@ MsdTarget Resolve(const Model<S>& model, const MsdRef& ref, bool links, const ch
 
 // Calls fn(index) for each element the target names now; false when there is none.
 // Descending order lets fn delete the element it is given.
+// A flock's links (engine/flock.h) are remade at every tick: an edit would last one tick, so
+// only `get` reaches them (withFlock); to any other op they do not exist (kMissing).
 template <typename S, typename F>
-bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descending, F&& fn) {
-  const int n = links ? model.LinkCount() : model.MassCount();
-  auto indexOf = [&](int id) { return links ? model.LinkIndexOfId(id) : model.MassIndexOfId(id); };
+bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descending, F&& fn,
+             bool withFlock = false) {
+  const int n = links && !withFlock ? model.LinkCount() - model.FlockLinkCount()
+                : links             ? model.LinkCount()
+                                    : model.MassCount();
+  auto indexOf = [&](int id) {
+    const int i = links ? model.LinkIndexOfId(id) : model.MassIndexOfId(id);
+    return i < n ? i : -1;
+  };
   switch (t.kind) {
     case MsdTarget::Kind::kId: {
       const int i = indexOf(t.id);
@@ -316,8 +324,8 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, std::vector<std::string>&
       return MsdResult::kReset;
     case MsdVerb::kGet:
       if (answers)
-        found =
-            ForEach(model, op.target, links, false, [&](int i) { Answer(model, op, i, *answers); });
+        found = ForEach(
+            model, op.target, links, false, [&](int i) { Answer(model, op, i, *answers); }, true);
       break;
     default:
       found = ForEach(model, op.target, true, false,

@@ -215,6 +215,7 @@ template <typename S>
 void Model<S>::Step() {
   const ScopedFlushDenormals flush;
   const S h = S(1) / static_cast<S>(substeps_);
+  if (flock_.active) RelinkFlock();  // the flock's links for this tick (engine/flock.cpp)
   if (planDirty_) BuildPlan();
   FillRows();  // the kernels' view for this tick (the mass stages swap pos and prev in it)
   guardSuspect_ = true;  // the mass stages of the report's scheme clear it

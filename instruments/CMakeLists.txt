@@ -4,6 +4,7 @@ add_library(msd_instruments STATIC
   msd_script.cpp
   toml_fields.cpp
   generators.cpp
+  flock_generator.cpp
   scene_loader.cpp
   presets.cpp
   physics.cpp

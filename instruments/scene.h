@@ -11,6 +11,7 @@
 
 #include "engine/defs.h"
 #include "engine/msd_message.h"
+#include "instruments/flock_generator.h"
 #include "instruments/msd_script.h"
 #include "synth/io/sound_file.h"
 
@@ -201,10 +202,11 @@ struct SceneDef {
   // strike hammers: masses and their contact links, added after the script's masses.
   std::vector<MassDef> hammerMasses;
   std::vector<LinkDef> hammerLinks;
-  std::vector<GestureDef> gestures;  // sorted by tick
-  std::string demoMidi;              // a bundled MIDI file for `render` without --midi
-  int oscEvery = 0;                  // [osc] every: a stream bundle every K ticks (0: none)
-  std::vector<OscEntryDef> osc;      // what it holds; empty: massesPos of every mass
+  std::vector<GestureDef> gestures;    // sorted by tick
+  std::string demoMidi;                // a bundled MIDI file for `render` without --midi
+  int oscEvery = 0;                    // [osc] every: a stream bundle every K ticks (0: none)
+  std::vector<OscEntryDef> osc;        // what it holds; empty: massesPos of every mass
+  std::optional<FlockSceneDef> flock;  // [[generate]] type = "flock": at most one
 };
 
 class Scene {

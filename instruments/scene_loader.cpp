@@ -320,6 +320,7 @@ class Loader {
   }
 
   void ReadGenerator(const TomlFields& f, const toml::table& t) {
+    if (f.String("type", "") == "flock") return ReadFlock(f);
     f.Only({"type", "name", "count", "rows", "cols", "mass", "layout", "box_min", "box_max", "seed",
             "start", "step", "spacing", "origin", "fixed_ends", "fixed_border", "fixed_corners",
             "link"});
@@ -330,7 +331,7 @@ class Loader {
     else if (type == "grid")
       g.type = GeneratorDef::Type::kGrid;
     else
-      f.Fail("type", "\'" + EchoToken(type) + "\' is not chain or grid");
+      f.Fail("type", "\'" + EchoToken(type) + "\' is not chain, grid or flock");
     g.name = f.Name("name", "");
     g.count = static_cast<int>(f.Integer("count", 10, 1, 10'000'000));
     g.rows = static_cast<int>(f.Integer("rows", 5, 1, 100000));
@@ -373,6 +374,17 @@ class Loader {
     GeneratedStructure s = Generate(g, def_.dims, first);
     for (auto& m : s.masses) AddMass(f, "type", std::move(m));
     for (auto& l : s.links) def_.links.push_back(std::move(l));
+  }
+
+  void ReadFlock(const TomlFields& f) {  // instruments/flock_generator.h
+    if (def_.flock) f.Fail("type", "a scene has at most one flock");
+    const int first = static_cast<int>(def_.masses.size());
+    CheckRoom(
+        f, "count", f.Integer("count", 100, 2, 1'000'000),
+        f.Integer("count", 100, 2, 1'000'000) * f.Integer("neighbours", 3, 1, kMaxFlockNeighbours));
+    GeneratedFlock g = ReadFlockGenerator(f, def_.dims, def_.tickRate, first);
+    for (auto& m : g.masses) AddMass(f, "count", std::move(m));
+    def_.flock = std::move(g.flock);
   }
 
   void ReadLink(const TomlFields& f, const toml::table& t) {

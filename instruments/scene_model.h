@@ -8,6 +8,18 @@
 
 namespace msd {
 
+// The scene's flock (instruments/flock_generator.h): its birds' speeds, then the rule.
+template <typename S>
+void ApplyFlock(Model<S>& model, const FlockSceneDef& flock) {
+  std::vector<int> birds;
+  for (int id : flock.birds) birds.push_back(model.MassIndexOfId(id));
+  const int dims = model.Dims();
+  for (size_t i = 0; i < birds.size(); ++i)
+    for (int a = 0; a < dims; ++a)
+      model.SetSpeed(birds[i], a, static_cast<S>(flock.speeds[i * dims + a]));
+  model.SetFlock(flock.rule, birds, flock.linkName);
+}
+
 template <typename S>
 Model<S> BuildSceneModel(const SceneDef& def, IntegratorKind integrator, int substeps) {
   Model<S> model(def.dims, integrator, substeps);
@@ -21,6 +33,7 @@ Model<S> BuildSceneModel(const SceneDef& def, IntegratorKind integrator, int sub
   if (def.script) ApplyAtLoad(model, *def.script);
   for (const auto& m : def.hammerMasses) model.AddMass(m);  // strike hammers come last
   for (const auto& l : def.hammerLinks) model.AddLink(l);
+  if (def.flock) ApplyFlock(model, *def.flock);
   return model;
 }
 

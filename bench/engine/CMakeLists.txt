@@ -14,3 +14,8 @@ add_dependencies(bench bench_engine_memory)
 add_executable(bench_engine_edit EXCLUDE_FROM_ALL bench_edit.cpp)
 target_link_libraries(bench_engine_edit PRIVATE msd_bench_scenes benchmark::benchmark)
 add_dependencies(bench bench_engine_edit)
+
+# The flock's cost per tick (docs/performance-engine.md, "The flock").
+add_executable(bench_flock EXCLUDE_FROM_ALL bench_flock.cpp)
+target_link_libraries(bench_flock PRIVATE msd_instruments benchmark::benchmark)
+add_dependencies(bench bench_flock)

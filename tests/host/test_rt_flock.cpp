@@ -1,0 +1,59 @@
+// The flock relinks inside the tick with no allocation (engine/flock.h): 10,000 ticks of a
+// flock of 1,000 birds, 2-D and 3-D, both rules, counted by the interposer of
+// rt_interpose.cpp (the same probe the audio callback uses). The probe's own test
+// (RtProbe.CountsAllocationAndLockInsideTheCallbackOnly) shows it sees an allocation.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "engine/model.h"
+#include "instruments/scene.h"
+#include "instruments/scene_model.h"
+#include "tests/host/rt_interpose.h"
+
+namespace msd::host {
+namespace {
+
+std::string FlockScene(int dims, const char* rule) {
+  return "[model]\ndims = " + std::to_string(dims) +
+         "\n[[generate]]\ntype = \"flock\"\ncount = 1000\nspeed = 1\nfield_of_view = 200\n"
+         "rule = \"" +
+         rule + "\"\n";
+}
+
+class RtSafetyFlock : public ::testing::TestWithParam<std::tuple<int, const char*>> {};
+
+TEST_P(RtSafetyFlock, TenThousandTicksAllocateNothing) {
+  const auto [dims, rule] = GetParam();
+  const SceneDef def = LoadSceneText(FlockScene(dims, rule), "flock.toml");
+  Model<double> m = BuildSceneModel<double>(def, def.integrator, def.substeps);
+  m.PreparePlan();
+  const RtProbeCounts before = msd_rt_probe_counts();
+  msd_rt_probe.enter();
+  std::uint64_t links = 0;
+  for (int t = 0; t < 10000; ++t) {
+    m.Step();
+    links += static_cast<std::uint64_t>(m.FlockLinkCount());
+  }
+  msd_rt_probe.leave();
+  const RtProbeCounts after = msd_rt_probe_counts();
+  EXPECT_EQ(after.allocations - before.allocations, 0u);
+  EXPECT_EQ(after.frees - before.frees, 0u);
+  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  // The flock did relink: links every tick, up to birds x neighbours.
+  EXPECT_GT(links, 10000u * 500u);
+  EXPECT_LE(m.FlockLinkCount(), 3000);
+  EXPECT_EQ(m.GuardEvents(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Flock, RtSafetyFlock,
+                         ::testing::Combine(::testing::Values(2, 3),
+                                            ::testing::Values("nearest", "boids")),
+                         [](const auto& info) {
+                           return "d" + std::to_string(std::get<0>(info.param)) + "_" +
+                                  std::get<1>(info.param);
+                         });
+
+}  // namespace
+}  // namespace msd::host

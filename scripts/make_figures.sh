@@ -6,6 +6,8 @@
 #   audio_string.png, audio_membrane.png       the audio-rate presets from their demo gestures
 #   series_link.png                            presets/examples/maxwell.msd, and with the
 #                                              series link made plain and undamped
+#   flock_spectrogram.png, flock_trajectories.png  the flock preset's render, and its birds'
+#                                              paths over the same 8 s (perspective 6.2)
 # Usage: scripts/make_figures.sh [path/to/msdsynth]   (default: $MSD_BIN, then build-inst/msdsynth)
 # The speed plot needs python3-matplotlib (scripts/setup.sh).
 set -euo pipefail
@@ -57,4 +59,11 @@ sed 's/^sLink maxwell g m 0.04 0.28/link maxwell g m 0.04 0/' presets/examples/m
   --columns series,plain --labels "sLink K 0.04 D 0.28 (tau 7 ticks),link K 0.04 D 0" \
   --title "mass m of maxwell.msd" --xlabel "tick" --ylabel "position"
 
-ls -l "$out"/fig5_*.png "$out"/audio_*.png "$out"/series_link.png
+# The flock (perspective 6.2): its render, and every bird's path from `simulate`.
+"$bin" render flock --rate 48000 -o "$tmp/flock.wav"
+spec "$tmp/flock.wav" "$out/flock_spectrogram.png" 4000 2048 70
+"$bin" simulate presets/flock/flock.toml --ticks 800 --every 4 --what pos -o "$tmp/flock.csv"
+/usr/bin/python3 scripts/plot_flock.py "$tmp/flock.csv" "$out/flock_trajectories.png" \
+  --title "flock.toml: 80 birds, 8 s (800 ticks)"
+
+ls -l "$out"/fig5_*.png "$out"/flock_*.png "$out"/audio_*.png "$out"/series_link.png

@@ -24,8 +24,8 @@
 namespace msd::test {
 namespace {
 
-const char* const kPresets[] = {"additive", "granular", "scale13", "sine",
-                                "string",   "membrane", "keys",    "bell"};
+const char* const kPresets[] = {"additive", "granular", "scale13", "sine", "string",
+                                "membrane", "keys",     "bell",    "flock"};
 
 render::CheckCase GoldenCase(const std::string& preset) {
   return render::LoadCheckCase(SourcePath("tests/golden/" + preset + ".check.toml"));
@@ -101,6 +101,16 @@ const Mutation kMutations[] = {
      [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
        for (GestureDef& g : d.gestures)
          if (g.kind == GestureDef::Kind::kNote) ++g.number;
+     }},
+    // The flock: the voice a semitone up, and the birds' field of view narrowed (the
+    // physics, heard only through the descriptors).
+    {"FlockPitchUpASemitone", "flock",
+     [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
+       d.voices.at(0).pitch = static_cast<float>(d.voices.at(0).pitch * kSemitone);
+     }},
+    {"FlockFieldOfViewNarrowed", "flock",
+     [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
+       d.flock->rule.fieldOfViewDegrees = 120;
      }},
 };
 

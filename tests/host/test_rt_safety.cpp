@@ -348,7 +348,7 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, RtSafety,
                          ::testing::Values("sine", "additive", "granular", "scale13", "string",
-                                           "membrane"),
+                                           "membrane", "flock"),
                          [](const auto& info) { return info.param; });
 
 // A scene's msd script with scheduled `at` messages (a Pd patch ported over), played by the

@@ -22,6 +22,8 @@ CONTROL_PATH = {
     ("engine/model.cpp", "Model<S>::AddMass"),
     ("engine/model.cpp", "Model<S>::AddLink"),
     ("engine/model.cpp", "Model<S>::SetLinkKind"),
+    # The flock's setup: structural, at load (BuildSceneModel); the tick's relink is noexcept.
+    ("engine/flock.cpp", "Model<S>::SetFlock"),
     ("engine/msd_message.cpp", "Fail"),
     ("engine/msd_program.cpp", "Fail"),
     ("instruments/msd_script.cpp", "Fail"),

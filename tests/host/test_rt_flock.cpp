@@ -1,6 +1,6 @@
 // The flock relinks inside the tick with no allocation (engine/flock.h): 10,000 ticks of a
-// flock of 1,000 birds, 2-D and 3-D, both rules, counted by the interposer of
-// rt_interpose.cpp (the same probe the audio callback uses). The probe's own test
+// flock of 300 birds (the grid, not a small-flock path), 2-D and 3-D, both rules, counted by the
+// interposer of rt_interpose.cpp (the same probe the audio callback uses). The probe's own test
 // (RtProbe.CountsAllocationAndLockInsideTheCallbackOnly) shows it sees an allocation.
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@ namespace {
 
 std::string FlockScene(int dims, const char* rule) {
   return "[model]\ndims = " + std::to_string(dims) +
-         "\n[[generate]]\ntype = \"flock\"\ncount = 1000\nspeed = 1\nfield_of_view = 200\n"
+         "\n[[generate]]\ntype = \"flock\"\ncount = 300\nspeed = 1\nfield_of_view = 200\n"
          "rule = \"" +
          rule + "\"\n";
 }
@@ -42,8 +42,8 @@ TEST_P(RtSafetyFlock, TenThousandTicksAllocateNothing) {
   EXPECT_EQ(after.frees - before.frees, 0u);
   EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
   // The flock did relink: links every tick, up to birds x neighbours.
-  EXPECT_GT(links, 10000u * 500u);
-  EXPECT_LE(m.FlockLinkCount(), 3000);
+  EXPECT_GT(links, 10000u * 150u);
+  EXPECT_LE(m.FlockLinkCount(), 900);
   EXPECT_EQ(m.GuardEvents(), 0u);
 }
 

@@ -10,6 +10,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -71,6 +72,10 @@ class BlockHook {
     (void)player, (void)nowNs, (void)frames;
   }
 };
+
+// How the control side posts a scene command to the audio thread (with whatever checks the
+// session makes first); false when it was refused or the queue was full. Main thread.
+using CommandPost = std::function<bool(const SceneCommand&)>;
 
 class AudioEngine {
  public:

@@ -247,6 +247,35 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     budget.Accept(c);
     return "";
   };
+  // Posts an edit prepared on livePlayer's copy (at once, or stamped for atSample), unless it
+  // grows the model past what the clock can afford; returns "" or why not. Either way a
+  // refused edit is taken back from the copy.
+  auto postEdit = [&](SceneEdit* e, std::int64_t atSample = -1) -> std::string {
+    const std::size_t elements = livePlayer->EditedElements();
+    std::string why = budget.SizeRefusal(elements);
+    if (why.empty()) {
+      const SceneCommand c = SceneCommand::Edit{e};
+      if (atSample >= 0 ? engine.PostCommandAt(c, atSample) : engine.PostCommand(c))
+        budget.SetElements(elements);
+      else
+        why = "command queue full";
+    }
+    if (!why.empty()) livePlayer->CancelEdit(e);
+    return why;
+  };
+  // What the window posts (its clock controls, its editor's edits): scene commands through
+  // the budget, printed when refused; edits as prepared by the editor, which builds the model
+  // the user asks for and so is not refused, only counted into the budget's size.
+  auto postFromWindow = [&](const SceneCommand& c) -> bool {
+    if (c.As<SceneCommand::Edit>() != nullptr) {
+      if (!engine.PostCommand(c)) return false;
+      budget.SetElements(livePlayer->EditedElements());
+      return true;
+    }
+    const std::string why = postScene(c);
+    if (!why.empty() && why != "command queue full") std::fprintf(stderr, "%s\n", why.c_str());
+    return why.empty();
+  };
   std::unique_ptr<Recorder> recorder;
   if (!o.record.empty()) {
     recorder = std::make_unique<Recorder>(o.record, rate, config.outputChannels);
@@ -281,7 +310,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   LiveFrontEnd* window = nullptr;  // open once the stream runs
   if (frontEnd) {
     try {
-      frontEnd->Open(engine, *feed);
+      frontEnd->Open(engine, *feed, postFromWindow);
       window = frontEnd;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "msdsynth: play: --gui: %s\n", e.what());
@@ -329,15 +358,15 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       const char* full = nullptr;  // a queue that had no room
       const bool timed = dueNs >= 0 && osc.stream->Clock().Anchored();
       const std::int64_t atSample = timed ? osc.stream->Clock().SampleAt(dueNs) : -1;
-      auto post = [&](const SceneCommand& c) {
-        return atSample >= 0 ? engine.PostCommandAt(c, atSample) : engine.PostCommand(c);
-      };
       using K = OscRequest::Kind;
       if (r.kind == K::kMsd) {
         SceneEdit* e = livePlayer->PrepareMessage(r.msd);
-        if (!post(SceneCommand::Edit{e})) {
-          livePlayer->CancelEdit(e);
+        if (const std::string why = postEdit(e, atSample); why == "command queue full") {
           full = "command queue";
+        } else if (!why.empty()) {
+          ++osc.refused;
+          SendOscError(*osc.sender, in.from, std::string(in.path) + ": " + why);
+          return;
         }
       } else if (r.kind == K::kScene) {
         if (const std::string why = postScene(r.scene, atSample); !why.empty()) {
@@ -465,9 +494,8 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         } else if (c.kind == K::kEdit) {
           // Resolved and compiled here, on the player's copy of the model; the callback only
           // runs the ops and swaps the plan in (ScenePlayer::PrepareEdit).
-          if (!livePlayer->SubmitEdit(
-                  c.edit, [&](const SceneCommand& sc) { return engine.PostCommand(sc); }))
-            std::fprintf(stderr, "command queue full\n");
+          if (const std::string why = postEdit(livePlayer->PrepareEdit(c.edit)); !why.empty())
+            std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", why.c_str());
         } else if (c.kind == K::kStatus) {
           std::fprintf(stderr, "%s\n",
                        StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str());

@@ -42,6 +42,8 @@ class EditMailbox {
   MsdOp ResolveGet(const MsdMessage& message);
   int Collect();  // frees the packets the audio thread stamped; how many
   std::uint64_t Resyncs() const { return resyncs_; }
+  // Masses + links of the copy: the model as the edits prepared so far leave it.
+  std::size_t CopyElements() const { return copy_->Elements(); }
 
   // ---- Audio thread ----
   // Runs a packet on the live model and stamps it (its owner frees it); a packet prepared for

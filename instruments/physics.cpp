@@ -177,6 +177,10 @@ class PhysicsOf final : public Physics {
   }
   std::size_t LinkCapacity() const override { return model_.LinkCapacity(); }
   std::size_t MassCapacity() const override { return model_.MassCapacity(); }
+  std::size_t Elements() const override {
+    return static_cast<std::size_t>(model_.MassCount()) +
+           static_cast<std::size_t>(model_.LinkCount());
+  }
   bool InstallPlan(TickPlan& plan) override { return model_.InstallPlan(plan); }
 
   std::vector<std::string> StabilityWarnings() const override {

@@ -64,6 +64,7 @@ class Physics {
                            std::size_t massCapacity) const = 0;
   virtual std::size_t LinkCapacity() const = 0;
   virtual std::size_t MassCapacity() const = 0;
+  virtual std::size_t Elements() const = 0;      // masses + links now
   virtual bool InstallPlan(TickPlan& plan) = 0;  // audio thread: no allocation
   // Copies the state into `out` within its capacity; `colourById` is indexed by creation
   // number. No allocation (the audio thread may call it).

@@ -317,6 +317,10 @@ std::uint64_t ScenePlayer::CopyResyncs() const {
   return impl_->mailbox->Resyncs();
 }
 
+std::size_t ScenePlayer::EditedElements() const {
+  return impl_->mailbox->CopyElements();
+}
+
 std::uint64_t ScenePlayer::EditsInstalled() const {
   return impl_->mailbox->Installed();
 }

@@ -182,6 +182,9 @@ class ScenePlayer {
   // How often the copy was rebuilt from the state at load because the live model ran a
   // scheduled structural message before an edit that the copy had run after it (control thread).
   std::uint64_t CopyResyncs() const;
+  // Masses + links of the model as the edits prepared so far leave it (control thread): the
+  // size a live clock setting is checked against (instruments/tick_budget.h).
+  std::size_t EditedElements() const;
 
   // Load-time warnings (stability of the scheme), one line each. Any thread, after construction.
   const std::vector<std::string>& Warnings() const;

@@ -37,6 +37,7 @@ TickCost MeasureTickCost(const std::shared_ptr<const Scene>& scene, double sampl
   }
   const std::uint64_t ticks = player.Counters().ticks;
   TickCost cost;
+  cost.elements = player.EditedElements();
   if (ticks > 0)
     cost.secondsPerEvaluation = elapsed / static_cast<double>(ticks) /
                                 (ForceEvaluations(player.Integrator()) * player.Substeps());
@@ -45,7 +46,10 @@ TickCost MeasureTickCost(const std::shared_ptr<const Scene>& scene, double sampl
 
 TickBudget::TickBudget(TickCost cost, double sampleRate, double tickRate, IntegratorKind kind,
                        int substeps)
-    : cost_(cost), sampleRate_(sampleRate), clock_{tickRate, kind, substeps} {}
+    : cost_(cost),
+      sampleRate_(sampleRate),
+      clock_{tickRate, kind, substeps},
+      elements_(cost.elements) {}
 
 TickBudget TickBudget::Of(const ScenePlayer& player, TickCost cost) {
   return TickBudget(cost, player.SampleRate(), player.TickRate(), player.Integrator(),
@@ -63,9 +67,37 @@ TickBudget::Clock TickBudget::After(const SceneCommand& command) const {
   return c;
 }
 
+double TickBudget::Load(const Clock& c, std::size_t elements) const {
+  // The measured evaluation, scaled to the model's size now (unknown sizes: as measured).
+  const double scale = cost_.elements > 0 && elements > 0
+                           ? static_cast<double>(elements) / static_cast<double>(cost_.elements)
+                           : 1.0;
+  return c.hz * cost_.secondsPerEvaluation * scale * ForceEvaluations(c.kind) * c.substeps;
+}
+
+double TickBudget::EvaluationSeconds() const {
+  return Load(Clock{1.0, IntegratorKind::kMsd, 1}, elements_);
+}
+
 double TickBudget::Load(const SceneCommand& command) const {
-  const Clock c = After(command);
-  return c.hz * cost_.secondsPerEvaluation * ForceEvaluations(c.kind) * c.substeps;
+  return Load(After(command), elements_);
+}
+
+double TickBudget::LoadAt(std::size_t elements) const {
+  return Load(clock_, elements);
+}
+
+std::string TickBudget::SizeRefusal(std::size_t elements) const {
+  if (cost_.secondsPerEvaluation <= 0 || elements <= elements_) return "";
+  const double load = LoadAt(elements);
+  if (load <= kTickBudget) return "";
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "edit: %zu masses + links at %g Hz (%s x %d substep%s) would take %.0f %% of the "
+                "audio thread; at most %.0f %%: refused",
+                elements, clock_.hz, IntegratorName(clock_.kind), clock_.substeps,
+                clock_.substeps == 1 ? "" : "s", 100 * load, 100 * kTickBudget);
+  return line;
 }
 
 std::string TickBudget::Refusal(const SceneCommand& command) const {
@@ -82,7 +114,7 @@ std::string TickBudget::Refusal(const SceneCommand& command) const {
                 "%s: %s at %g Hz x %d substep%s would take %.0f %% of the audio thread (a force "
                 "evaluation of this model takes %.3g us here); at most %.0f %%: refused",
                 rate ? "tickrate" : "integrator", IntegratorName(c.kind), c.hz, c.substeps,
-                c.substeps == 1 ? "" : "s", 100 * load, cost_.secondsPerEvaluation * 1e6,
+                c.substeps == 1 ? "" : "s", 100 * load, EvaluationSeconds() * 1e6,
                 100 * kTickBudget);
   return line;
 }

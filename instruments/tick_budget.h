@@ -3,11 +3,14 @@
 // A tick costs the force evaluations of its integrator (one for the report's scheme, eq. 4.5;
 // four for RK4) times its substeps, each about as dear as the others on one model. The cost
 // of one evaluation is measured once per scene, on the control thread, by timing a player of
-// the same scene; a live tick rate or integrator whose ticks would take more than a share of
-// real time is refused with one line, before it is posted to the audio thread.
+// the same scene, and scales with the model's masses + links as live edits change them (a
+// force evaluation is one pass over each, eq. 4.1-4.5). A live tick rate or integrator whose
+// ticks would take more than a share of real time is refused with one line, before it is
+// posted to the audio thread, and so is a live edit that would grow the model past it.
 // Control thread only.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -25,6 +28,7 @@ inline constexpr double kTickBudget = 0.5;
 
 struct TickCost {
   double secondsPerEvaluation = 0;  // 0: unknown (no tick was measured); nothing is refused
+  std::size_t elements = 0;         // masses + links of the model measured; 0: unknown
 };
 
 // Times a player of `scene` ticking once a frame, frame by frame, for about 20 ms (at most
@@ -47,6 +51,14 @@ class TickBudget {
   // Records an accepted command (after it was posted).
   void Accept(const SceneCommand& command);
 
+  // The model's size as the edits posted so far leave it (ScenePlayer::EditedElements).
+  void SetElements(std::size_t elements) { elements_ = elements; }
+  // The share of real time the ticks would take at `elements` masses + links, the clock as now.
+  double LoadAt(std::size_t elements) const;
+  // "" when a model of `elements` is affordable or not larger than now; else one line
+  // "edit: ...: refused".
+  std::string SizeRefusal(std::size_t elements) const;
+
  private:
   struct Clock {
     double hz;
@@ -54,10 +66,13 @@ class TickBudget {
     int substeps;
   };
   Clock After(const SceneCommand& command) const;  // the clock with `command` applied
+  double Load(const Clock& clock, std::size_t elements) const;
+  double EvaluationSeconds() const;  // one force evaluation at the model's size now
 
   TickCost cost_;
   double sampleRate_;
   Clock clock_;
+  std::size_t elements_;
 };
 
 }  // namespace msd

@@ -17,11 +17,11 @@ bool WindowAvailable() {
 }
 
 struct Window::Impl {
-  Impl(const WindowOptions& o, host::AudioEngine& e, host::SnapshotFeed& f)
-      : surface(o.title, o.width, o.height), engine(e), feed(f) {}
+  Impl(const WindowOptions& o, host::AudioEngine& e, host::SnapshotFeed& f, host::CommandPost p)
+      : surface(o.title, o.width, o.height), engine(e), feed(f), postCommand(std::move(p)) {}
 
   void Post(const SceneCommand& c) {
-    if (!engine.PostCommand(c)) ++droppedCommands;
+    if (!postCommand(c)) ++droppedCommands;
   }
 
   bool Frame(const host::EngineStatus& status) {
@@ -43,8 +43,7 @@ struct Window::Impl {
         hand.Drop();
       else
         hand.Update(s, view, pointer, pacer.Seconds(), post);
-      editor.Update(s, view, pointer,
-                    [this](const SceneCommand& c) { return engine.PostCommand(c); });
+      editor.Update(s, view, pointer, postCommand);
       drawing.Draw(s, view);
       editor.Draw(s, view);
     }
@@ -64,6 +63,7 @@ struct Window::Impl {
   SdlSurface surface;
   host::AudioEngine& engine;
   host::SnapshotFeed& feed;
+  host::CommandPost postCommand;  // the session's checks, then the queue
   ModelView view;
   ModelDrawing drawing;
   Panel panel;
@@ -76,8 +76,9 @@ struct Window::Impl {
   std::uint64_t droppedCommands = 0;
 };
 
-Window::Window(const WindowOptions& options, host::AudioEngine& engine, host::SnapshotFeed& feed)
-    : impl_(std::make_unique<Impl>(options, engine, feed)) {}
+Window::Window(const WindowOptions& options, host::AudioEngine& engine, host::SnapshotFeed& feed,
+               host::CommandPost post)
+    : impl_(std::make_unique<Impl>(options, engine, feed, std::move(post))) {}
 Window::~Window() = default;
 void Window::SetScene(const WindowScene& scene) {
   impl_->panel.SetScene(scene);

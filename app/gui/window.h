@@ -82,7 +82,9 @@ class Window {
  public:
   // Main thread. Throws std::runtime_error when the window cannot open (no display, or built
   // without GUI support).
-  Window(const WindowOptions& options, host::AudioEngine& engine, host::SnapshotFeed& feed);
+  // Every command the window makes goes through `post` (the session's checks, the queue).
+  Window(const WindowOptions& options, host::AudioEngine& engine, host::SnapshotFeed& feed,
+         host::CommandPost post);
   ~Window();
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;

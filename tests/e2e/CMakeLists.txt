@@ -3,6 +3,10 @@
 if(NOT TARGET msdsynth OR NOT TARGET msd_host)
   return()  # MSD_AREAS left out app or host
 endif()
+# The tick budget live: an edit that grows the model past what the clock affords is refused.
+add_test(NAME e2e_tick_budget COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_budget.sh
+                                      $<TARGET_FILE:msdsynth> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e_tick_budget PROPERTIES TIMEOUT 60)
 # OSC with real clients (oscsend, oscdump), headless: no JACK server needed.
 add_test(NAME e2e_osc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_osc.sh $<TARGET_FILE:msdsynth>)
 set_tests_properties(e2e_osc PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)

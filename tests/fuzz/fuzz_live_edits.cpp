@@ -64,7 +64,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else if (c.kind == K::kEdit) {
       try {
         SceneEdit* e = s.player->PrepareEdit(c.edit);
-        s.player->Apply(SceneCommand::Edit{e});
+        const std::size_t elements = s.player->EditedElements();
+        if (budget.SizeRefusal(elements).empty()) {  // as live: not past the budget
+          s.player->Apply(SceneCommand::Edit{e});
+          budget.SetElements(elements);
+        } else {
+          s.player->CancelEdit(e);
+        }
       } catch (const std::exception&) {
         // a bad message, or too many edits in flight: one error line
       }

@@ -60,6 +60,45 @@ TEST(TickBudget, ASettingThatLowersTheLoadIsKept) {
   EXPECT_NE(b.Refusal(SceneCommand::SetTickRate{48000}), "");  // not lower: over, refused
 }
 
+TEST(TickBudget, TheCostScalesWithTheModelAsEditsGrowIt) {
+  // 1 us an evaluation measured on 100 masses + links, at 48 kHz a tick a sample: 4.8 %.
+  TickBudget b(TickCost{1e-6, 100}, 48000, 48000, IntegratorKind::kMsd, 1);
+  EXPECT_NEAR(b.Load(SceneCommand{}), 0.048, 1e-12);
+  EXPECT_NEAR(b.LoadAt(1000), 0.48, 1e-12);  // ten times the elements, ten times the cost
+  EXPECT_EQ(b.SizeRefusal(1000), "");        // 48 %: within
+  const std::string why = b.SizeRefusal(1100);
+  EXPECT_EQ(why,
+            "edit: 1100 masses + links at 48000 Hz (msd x 1 substep) would take 53 % of the audio "
+            "thread; at most 50 %: refused");
+  // Once the model is that large, the clock is checked against its size: msd at 48 kHz is
+  // kept (not higher than now), but two evaluations a tick no longer fit.
+  b.SetElements(1000);
+  EXPECT_NEAR(b.Load(SceneCommand{}), 0.48, 1e-12);
+  const std::string verlet =
+      b.Refusal(SceneCommand::SetIntegrator{IntegratorKind::kVelocityVerlet, 1});
+  EXPECT_EQ(verlet.rfind("integrator: verlet at 48000 Hz x 1 substep would take 96 %", 0), 0u)
+      << verlet;
+  // A smaller model is never refused, nor any size when the cost is unknown.
+  EXPECT_EQ(b.SizeRefusal(999), "");
+  b.SetElements(2000);
+  EXPECT_EQ(b.SizeRefusal(1500), "");
+  EXPECT_EQ(TickBudget(TickCost{}, 48000, 48000, IntegratorKind::kMsd, 1).SizeRefusal(1 << 22), "");
+}
+
+TEST(TickBudget, TheEditedSizeIsTheCopysAfterEachPreparedEdit) {
+  // The size the budget is told is the control thread's copy of the model, edit by edit, and
+  // an edit taken back leaves it as it was.
+  const auto scene = LoadScene(std::string(MSD_SOURCE_DIR) + "/presets/examples/string.msd");
+  ScenePlayer player(scene, 48000, 64);
+  const std::size_t atLoad = player.EditedElements();
+  EXPECT_GT(atLoad, 0u);
+  SceneEdit* e = player.PrepareEdit("mass extra mobile 1 0.5");
+  EXPECT_EQ(player.EditedElements(), atLoad + 1);
+  player.CancelEdit(e);
+  EXPECT_EQ(player.EditedElements(), atLoad);
+  EXPECT_EQ(MeasureTickCost(scene, 48000).elements, atLoad);
+}
+
 TEST(TickBudget, TheCostOfAModelIsMeasured) {
   // The measurement itself: a real player of the string, timed. Only its sense is checked.
   const auto scene = LoadScene(std::string(MSD_SOURCE_DIR) + "/presets/examples/string.msd");

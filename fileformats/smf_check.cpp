@@ -74,8 +74,14 @@ std::string CheckTrack(std::span<const std::uint8_t> track, TrackTime& time) {
     if (status == 0xFF) {
       if (pos >= track.size()) return "meta event cut before its type";
       const std::uint8_t type = track[pos++];
+      const std::size_t at = pos;
       const auto len = ReadVlq(track, pos);
       if (!len || *len > track.size() - pos) return "meta event runs past the end of its track";
+      // libsmf reads a meta event's length as one byte (its expected_message_length): a longer
+      // one (a long track name, say) is misread and the rest of the track silently dropped.
+      if (*len > 127)
+        return "meta event " + Hex(type) + " of " + std::to_string(*len) + " bytes at byte " +
+               std::to_string(at) + ": more than 127 bytes is not read (libsmf)";
       if (type == 0x51 && *len == 3) {
         const std::uint32_t tempo = (std::uint32_t{track[pos]} << 16) |
                                     (std::uint32_t{track[pos + 1]} << 8) | track[pos + 2];
@@ -84,7 +90,12 @@ std::string CheckTrack(std::span<const std::uint8_t> track, TrackTime& time) {
       pos += *len;
       if (type == 0x2F) ended = true;
       running = 0;
-    } else if (status == 0xF0 || status == 0xF7) {
+    } else if (status == 0xF7) {
+      // libsmf aborts on an escaped event (smf_load.c asserts a 0xF0 status in
+      // expected_sysex_length), so none reaches it.
+      return "sysex escape event (0xF7) at byte " + std::to_string(pos - 1) +
+             ": not read (libsmf cannot read it)";
+    } else if (status == 0xF0) {
       const auto len = ReadVlq(track, pos);
       if (!len || *len > track.size() - pos) return "sysex event runs past the end of its track";
       pos += *len;

@@ -73,6 +73,59 @@ TEST(HostileMidi, TracksTimesEventsIsBoundedBeforeLibsmf) {
   EXPECT_EQ(CheckStandardMidiFile(ManyTracks(16, 16000)), "");
 }
 
+// One type 0 track: `events`, a note, and the end of the track.
+std::vector<std::uint8_t> OneTrack(const std::vector<std::uint8_t>& events) {
+  const std::uint8_t tail[] = {0x00, 0x90, 60,   100,  0x83, 0x60, 0x80,
+                               60,   0,    0x00, 0xFF, 0x2F, 0x00};
+  const auto n = static_cast<std::uint32_t>(events.size() + sizeof tail);
+  const std::uint8_t head[] = {'M',
+                               'T',
+                               'h',
+                               'd',
+                               0,
+                               0,
+                               0,
+                               6,
+                               0,
+                               0,
+                               0,
+                               1,
+                               0x01,
+                               0xE0,
+                               'M',
+                               'T',
+                               'r',
+                               'k',
+                               std::uint8_t(n >> 24),
+                               std::uint8_t(n >> 16),
+                               std::uint8_t(n >> 8),
+                               std::uint8_t(n)};
+  std::vector<std::uint8_t> file(std::begin(head), std::end(head));
+  file.reserve(sizeof head + n);
+  file.insert(file.end(), events.begin(), events.end());
+  file.insert(file.end(), std::begin(tail), std::end(tail));
+  return file;
+}
+
+TEST(HostileMidi, EventsLibsmfCannotReadAreRefusedBeforeIt) {
+  // Found by fuzz_midi_file: any sysex escape (0xF7) event made libsmf abort the program
+  // (`expected_sysex_length: Assertion 'status == 0xF0' failed`).
+  EXPECT_EQ(CheckStandardMidiFile(OneTrack({0x00, 0xF7, 0x02, 0x90, 0x3C})),
+            "track 1: sysex escape event (0xF7) at byte 1: not read (libsmf cannot read it)");
+  // A meta event over 127 bytes: libsmf reads its length as one byte, misparses the track and
+  // drops the rest of it, notes included, with no error to the caller.
+  std::vector<std::uint8_t> name = {0x00, 0xFF, 0x03, 0x81, 0x48};  // a 200-byte track name
+  name.insert(name.end(), 200, 'a');
+  EXPECT_EQ(CheckStandardMidiFile(OneTrack(name)),
+            "track 1: meta event 0x03 of 200 bytes at byte 3: more than 127 bytes is not read "
+            "(libsmf)");
+  // What libsmf reads stays accepted: a sysex (0xF0) and a 127-byte name.
+  EXPECT_EQ(CheckStandardMidiFile(OneTrack({0x00, 0xF0, 0x03, 0x7E, 0x7F, 0xF7})), "");
+  std::vector<std::uint8_t> shortName = {0x00, 0xFF, 0x03, 0x7F};
+  shortName.insert(shortName.end(), 127, 'a');
+  EXPECT_EQ(CheckStandardMidiFile(OneTrack(shortName)), "");
+}
+
 TEST(HostileTicks, InfiniteRangeEndsAndHasNoTicks) {
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(LinearTicks(-inf, inf, 6).empty());

@@ -245,7 +245,7 @@ void OscillatorBank::RenderStereo(float* left, float* right, std::size_t n) {
       seg = std::min<std::size_t>(seg, static_cast<std::size_t>(freqRampLeft_));
     }
     if (activeDirty_) BuildActiveChunks();
-    RenderSegment(left + done, right + done, seg);
+    RenderSegment(left + done, right ? right + done : nullptr, seg);  // mono: no right
     if (ampRampLeft_ > 0 && (ampRampLeft_ -= static_cast<int64_t>(seg)) == 0) EndAmplitudeRamp();
     if (freqRampLeft_ > 0 && (freqRampLeft_ -= static_cast<int64_t>(seg)) == 0) {
       EndFrequencyRamp();

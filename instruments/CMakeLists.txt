@@ -4,6 +4,7 @@ add_library(msd_instruments STATIC
   msd_script.cpp
   toml_fields.cpp
   generators.cpp
+  mesh_generators.cpp
   scene_loader.cpp
   presets.cpp
   physics.cpp
@@ -21,5 +22,13 @@ add_library(msd_instruments STATIC
   scene_writer.cpp
 )
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(msd_instruments PUBLIC msd_engine msd_analysis msd_synth msd_synth_io PRIVATE PkgConfig::TOMLPP)
-target_compile_definitions(msd_instruments PRIVATE MSD_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets")
+target_link_libraries(msd_instruments PUBLIC msd_engine msd_analysis msd_synth msd_synth_io
+                      PRIVATE PkgConfig::TOMLPP msd_fileformats)
+# CGAL (header-only, exact predicates on GMP/MPFR) in a library of its own, so that its flags
+# and its compile time stay with delaunay_cgal.cpp, the one file that includes it
+# (instruments/delaunay.h).
+find_package(CGAL REQUIRED)
+add_library(msd_delaunay STATIC delaunay_cgal.cpp)
+target_include_directories(msd_delaunay PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(msd_delaunay PRIVATE CGAL::CGAL)
+target_link_libraries(msd_instruments PRIVATE msd_delaunay)

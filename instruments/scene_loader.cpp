@@ -10,6 +10,7 @@
 #include "engine/msd_program.h"
 #include "engine/tuning.h"
 #include "instruments/generators.h"
+#include "instruments/mesh_generators.h"
 #include "instruments/scene.h"
 #include "instruments/toml_fields.h"
 
@@ -320,6 +321,7 @@ class Loader {
   }
 
   void ReadGenerator(const TomlFields& f, const toml::table& t) {
+    if (f.Has("type") && IsMeshGenerator(f.String("type"))) return ReadMeshGenerator(f, t);
     f.Only({"type", "name", "count", "rows", "cols", "mass", "layout", "box_min", "box_max", "seed",
             "start", "step", "spacing", "origin", "fixed_ends", "fixed_border", "fixed_corners",
             "link"});
@@ -371,6 +373,23 @@ class Loader {
               g.hasLinks ? 2 * made : 0);
     const int first = static_cast<int>(def_.masses.size());
     GeneratedStructure s = Generate(g, def_.dims, first);
+    for (auto& m : s.masses) AddMass(f, "type", std::move(m));
+    for (auto& l : s.links) def_.links.push_back(std::move(l));
+  }
+
+  // type = "delaunay" or "mesh" (instruments/mesh_generators.h).
+  void ReadMeshGenerator(const TomlFields& f, const toml::table& t) {
+    MeshGeneratorContext ctx;
+    ctx.dims = def_.dims;
+    ctx.tickRate = def_.tickRate;
+    ctx.sceneFile = file_;
+    ctx.firstId = static_cast<int>(def_.masses.size());
+    ctx.checkRoom = [&](const char* key, long long m, long long l) { CheckRoom(f, key, m, l); };
+    ctx.readLink = [&](const TomlFields& lf, LinkDef& l, double mass) {
+      OnlyLinkKeysAnd(lf, t.get("link")->ref<toml::table>(), {});
+      ReadLinkParams(lf, l, mass, def_.tickRate);
+    };
+    GeneratedStructure s = GenerateMesh(f, t, ctx);
     for (auto& m : s.masses) AddMass(f, "type", std::move(m));
     for (auto& l : s.links) def_.links.push_back(std::move(l));
   }

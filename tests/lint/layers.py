@@ -18,7 +18,8 @@ ALLOWED = {
     "synth/io": {"synth"},
     "fileformats": set(),
     # engine/analysis: polyphony retunes by the linearised modes (instruments/retune.cpp).
-    "instruments": {"engine", "engine/analysis", "synth", "synth/io"},
+    # fileformats: the mesh files of `[[generate]] type = "mesh"` (instruments/mesh_generators.cpp).
+    "instruments": {"engine", "engine/analysis", "synth", "synth/io", "fileformats"},
     "render": {"instruments", "engine", "synth", "synth/io", "fileformats"},
     "host": {"instruments", "engine", "synth", "synth/io", "fileformats"},
     "lv2": {"instruments", "engine", "synth", "synth/io", "fileformats"},

@@ -24,3 +24,12 @@ target_link_libraries(test_instruments PRIVATE msd_render msd_analysis GTest::gt
 # Presets and goldens are read from the source tree, never from the environment.
 target_compile_definitions(test_instruments PRIVATE MSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_instruments DISCOVERY_TIMEOUT 30)
+
+# Meshes from outside (issue 18): the Delaunay triangulation (CGAL, instruments/delaunay.h)
+# against Euler's counts and the empty-circumcircle property, and the delaunay and mesh
+# generators of scene files.
+add_executable(test_meshes instrument_render.cpp test_delaunay.cpp test_mesh_scenes.cpp)
+target_link_libraries(test_meshes PRIVATE msd_render msd_analysis msd_delaunay GTest::gtest
+                                          GTest::gtest_main)
+target_compile_definitions(test_meshes PRIVATE MSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_meshes DISCOVERY_TIMEOUT 30)

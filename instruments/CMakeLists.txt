@@ -24,6 +24,7 @@ add_library(msd_instruments STATIC
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_instruments PUBLIC msd_engine msd_analysis msd_synth msd_synth_io
                       PRIVATE PkgConfig::TOMLPP msd_fileformats)
+target_compile_definitions(msd_instruments PRIVATE MSD_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets")
 # CGAL (header-only, exact predicates on GMP/MPFR) in a library of its own, so that its flags
 # and its compile time stay with delaunay_cgal.cpp, the one file that includes it
 # (instruments/delaunay.h).

@@ -4,6 +4,8 @@
 #   fig5_6_spectrogram.png                     granular, L0 / K / L0 gestures at 2, 4, 6 s
 #   fig5_7_top.png, fig5_7_bottom.png          scale13 and plain sines, the same MIDI file
 #   audio_string.png, audio_membrane.png       the audio-rate presets from their demo gestures
+#   audio_delaunay.png, delaunay_mesh.png,     the delaunay preset, and its mesh as generated
+#   delaunay_settled.png                       and settled under tension (--video frames)
 #   series_link.png                            presets/examples/maxwell.msd, and with the
 #                                              series link made plain and undamped
 # Usage: scripts/make_figures.sh [path/to/msdsynth]   (default: $MSD_BIN, then build-inst/msdsynth)
@@ -44,6 +46,15 @@ spec "$tmp/string.wav" "$out/audio_string.png" 4000 1024 80
 "$bin" render membrane --rate 48000 -o "$tmp/membrane.wav"
 spec "$tmp/membrane.wav" "$out/audio_membrane.png" 4000 1024 80
 
+# The delaunay preset (issue 18): its spectrogram, and its mesh from the --video frames: as
+# generated (frame 0) and settled under its tension just before the first strike (0.6 s).
+"$bin" render delaunay --rate 48000 -o "$tmp/delaunay.wav"
+spec "$tmp/delaunay.wav" "$out/audio_delaunay.png" 4000 1024 80
+"$bin" render delaunay --rate 48000 -o "$tmp/delaunay_video.wav" --seconds 0.65 --fps 20 \
+  --video "$tmp/frames"
+cp "$tmp/frames/frame-00000.png" "$out/delaunay_mesh.png"
+cp "$tmp/frames/frame-00012.png" "$out/delaunay_settled.png"
+
 # The series link (perspective 6.2): maxwell.msd's mass m, and the same with `sLink` made an
 # undamped plain link. The CSVs' tick column stands in for plot_trace.py's seconds.
 sim() { "$bin" simulate "$1" --ticks 300 | awk -F, '$3 == "m" { print $1 "," $4 }'; }
@@ -57,4 +68,4 @@ sed 's/^sLink maxwell g m 0.04 0.28/link maxwell g m 0.04 0/' presets/examples/m
   --columns series,plain --labels "sLink K 0.04 D 0.28 (tau 7 ticks),link K 0.04 D 0" \
   --title "mass m of maxwell.msd" --xlabel "tick" --ylabel "position"
 
-ls -l "$out"/fig5_*.png "$out"/audio_*.png "$out"/series_link.png
+ls -l "$out"/fig5_*.png "$out"/audio_*.png "$out"/delaunay_*.png "$out"/series_link.png

@@ -2,7 +2,7 @@
 # In every build its corpus (corpus/NAME/) replays as an ordinary ctest test through
 # replay_main.cpp; with -DMSD_FUZZ=ON (clang) each also links as a libFuzzer binary fuzz_NAME.
 set(_harnesses msd_script scene_toml midi_file sound_file terminal_command live_edits
-               osc_packet)
+               osc_packet mesh_file)
 foreach(h ${_harnesses})
   foreach(kind replay fuzz)
     if(kind STREQUAL "fuzz" AND NOT MSD_FUZZ)

@@ -11,7 +11,9 @@
 // docs/figures.md).
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -24,8 +26,8 @@
 namespace msd::test {
 namespace {
 
-const char* const kPresets[] = {"additive", "granular", "scale13", "sine",
-                                "string",   "membrane", "keys",    "bell"};
+const char* const kPresets[] = {"additive", "granular", "scale13", "sine",    "string",
+                                "membrane", "keys",     "bell",    "delaunay"};
 
 render::CheckCase GoldenCase(const std::string& preset) {
   return render::LoadCheckCase(SourcePath("tests/golden/" + preset + ".check.toml"));
@@ -96,6 +98,19 @@ const Mutation kMutations[] = {
      [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
        for (GestureDef& g : d.gestures)
          if (g.kind == GestureDef::Kind::kNote) ++g.number;
+     }},
+    {"DelaunayUpASemitone", "delaunay",
+     [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
+       for (LinkDef& l : d.links) l.stiffness *= kSemitone * kSemitone;  // f ~ sqrt(K) here
+     }},
+    // The same preset on the mesh of another seed: the same counts of rim and inner points,
+    // the same strike and mic numbers, another triangulation.
+    {"DelaunayMeshOfAnotherSeed", "delaunay",
+     [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
+       std::ifstream in(d.file);
+       std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+       text.replace(text.find("seed = 18"), 9, "seed = 19");
+       d = LoadSceneText(text, d.file);
      }},
     {"BellNotesUpASemitone", "bell",
      [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {

@@ -151,6 +151,22 @@ link = { stiffness = 0.1 }
   EXPECT_EQ(d.links.size(), 10u);  // 4 tetrahedra around the inner point: every pair
 }
 
+TEST(DelaunayScene, ThePresetsHeadHasEulersCount) {
+  // 24 rim points in convex position around the 110 inner ones: h = 24, n = 134, so
+  // 3n - 3 - h = 375 links, and the rim (fixed_hull) is exactly the 24 given points.
+  const SceneDef d = LoadPresetDef("delaunay");
+  int rim = 0, head = 0;
+  for (std::size_t i = 0; i < d.masses.size(); ++i) {
+    if (d.masses[i].name != "head") continue;
+    ++head;
+    rim += !d.masses[i].mobile;
+    EXPECT_EQ(!d.masses[i].mobile, i < 24) << "mass " << i;
+  }
+  EXPECT_EQ(head, 134);
+  EXPECT_EQ(rim, 24);
+  EXPECT_EQ(d.links.size(), 375u);
+}
+
 TEST(MeshScene, BundledSolidsGiveTheirMassesAndEdges) {
   const SceneDef cube = Load(R"(
 [model]

@@ -54,7 +54,7 @@ std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath) {
   if (found.empty())
     throw ScriptError(presetOrPath +
                       ":0: preset: no bundled preset of that name and no .toml or .msd file "
-                      "(presets: additive, granular, scale13, sine, string, membrane)");
+                      "(presets: additive, granular, scale13, sine, string, membrane, delaunay)");
   return std::make_shared<Scene>(LoadSceneFile(found));
 }
 

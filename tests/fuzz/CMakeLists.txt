@@ -17,7 +17,11 @@ foreach(h ${_harnesses})
     endif()
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${t} PRIVATE MSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    target_link_libraries(${t} PRIVATE msd_host msd_instruments msd_fileformats msd_synth_io)
+    if(h STREQUAL "mesh_file")  # a scene and its mesh file: no host
+      target_link_libraries(${t} PRIVATE msd_instruments msd_fileformats msd_synth_io)
+    else()
+      target_link_libraries(${t} PRIVATE msd_host msd_instruments msd_fileformats msd_synth_io)
+    endif()
   endforeach()
   add_test(NAME fuzz_corpus_${h}
            COMMAND replay_${h} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h})

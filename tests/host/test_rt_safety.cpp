@@ -273,7 +273,8 @@ TEST_P(RtSafetyPolyphony, ThousandNotesASecondNeitherAllocateLockNorWait) {
 INSTANTIATE_TEST_SUITE_P(Polyphony, RtSafetyPolyphony, ::testing::Values("keys", "bell"),
                          [](const auto& info) { return info.param; });
 
-INSTANTIATE_TEST_SUITE_P(AudioRate, RtSafetyExciters, ::testing::Values("string", "membrane"),
+INSTANTIATE_TEST_SUITE_P(AudioRate, RtSafetyExciters,
+                         ::testing::Values("string", "membrane", "delaunay"),
                          [](const auto& info) { return info.param; });
 
 // Structural edits while playing (issue 6): each one is resolved and its tick plan compiled

@@ -1,20 +1,10 @@
 #include "instruments/generators.h"
 
+#include "instruments/split_mix64.h"
+
 namespace msd {
 
 namespace {
-// SplitMix64: a small, fully specified generator, so positions are the same everywhere.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t Next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
-};
-
 LinkDef Link(const GeneratorDef& def, int a, int b) {
   LinkDef l = def.link;
   l.mass1 = a;

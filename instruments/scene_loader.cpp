@@ -332,7 +332,7 @@ class Loader {
     else if (type == "grid")
       g.type = GeneratorDef::Type::kGrid;
     else
-      f.Fail("type", "\'" + EchoToken(type) + "\' is not chain or grid");
+      f.Fail("type", "\'" + EchoToken(type) + "\' is not chain, grid, delaunay or mesh");
     g.name = f.Name("name", "");
     g.count = static_cast<int>(f.Integer("count", 10, 1, 10'000'000));
     g.rows = static_cast<int>(f.Integer("rows", 5, 1, 100000));

@@ -196,6 +196,21 @@ link = { stiffness = 0.1 }
   EXPECT_EQ(ico.links.size(), 30u);
 }
 
+TEST(MeshScene, TheIcosahedronExampleSounds) {
+  const SceneDef d = LoadSceneFile(SourcePath("presets/examples/icosahedron.toml"), kRate);
+  EXPECT_EQ(d.links.size(), 30u);
+  RenderSpec spec;
+  spec.seconds = 0.5;
+  const std::vector<float> out = RenderMono(d, spec);
+  float peak = 0;
+  for (float x : out) {
+    ASSERT_TRUE(std::isfinite(x));
+    peak = std::max(peak, std::abs(x));
+  }
+  EXPECT_GT(peak, 0.01f);  // the strike at 0.05 s is heard
+  EXPECT_LT(peak, 1.0f);
+}
+
 // A scratch folder for mesh files of one test.
 struct Scratch {
   fs::path dir = fs::temp_directory_path() / ("msd_mesh_" + std::to_string(::getpid()));

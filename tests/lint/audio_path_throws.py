@@ -37,6 +37,11 @@ CONTROL_PATH = {
     # The LV2 plugin: instantiate and the worker's scene build (run() only swaps pointers).
     ("lv2/instrument.cpp", "Instrument::Instrument"),
     ("lv2/instrument_worker.cpp", "Instrument::Build"),
+    # Delaunay meshes are made at load (instruments/delaunay.h); the script's parser names the
+    # function of Triangulate3's bound on cells after the CGAL call that opens it.
+    ("instruments/delaunay_cgal.cpp", "Coincide"),
+    ("instruments/delaunay_cgal.cpp", "CGAL::spatial_sort"),
+    ("instruments/delaunay_cgal.cpp", "TriangulateDelaunay"),
     ("instruments/scene_loader.cpp", "ForEachTable"),
     ("instruments/scene_loader.cpp", "CheckPolyphony"),
     ("instruments/scene_loader.cpp", "Sub"),

@@ -2,7 +2,7 @@
 # In every build its corpus (corpus/NAME/) replays as an ordinary ctest test through
 # replay_main.cpp; with -DMSD_FUZZ=ON (clang) each also links as a libFuzzer binary fuzz_NAME.
 set(_harnesses msd_script scene_toml midi_file sound_file terminal_command live_edits
-               osc_packet)
+               osc_packet mesh_file)
 foreach(h ${_harnesses})
   foreach(kind replay fuzz)
     if(kind STREQUAL "fuzz" AND NOT MSD_FUZZ)
@@ -17,7 +17,11 @@ foreach(h ${_harnesses})
     endif()
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${t} PRIVATE MSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    target_link_libraries(${t} PRIVATE msd_host msd_instruments msd_fileformats msd_synth_io)
+    if(h STREQUAL "mesh_file")  # a scene and its mesh file: no host
+      target_link_libraries(${t} PRIVATE msd_instruments msd_fileformats msd_synth_io)
+    else()
+      target_link_libraries(${t} PRIVATE msd_host msd_instruments msd_fileformats msd_synth_io)
+    endif()
   endforeach()
   add_test(NAME fuzz_corpus_${h}
            COMMAND replay_${h} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h})

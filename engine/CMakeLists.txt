@@ -4,6 +4,7 @@ add_library(msd_engine STATIC
   model.cpp
   step.cpp
   step_avx2.cpp
+  step_avx512.cpp
   kernel_isa.cpp
   stability.cpp
   descriptors.cpp
@@ -17,3 +18,6 @@ target_link_libraries(msd_engine PUBLIC Eigen3::Eigen)
 add_subdirectory(analysis)  # msd_analysis: the accuracy sweep of issue 6
 # sqrt without errno lets the link kernels vectorise; the results do not change.
 target_compile_options(msd_engine PRIVATE -fno-math-errno)
+# AVX-512F has FMA instructions of its own: without this, GCC would contract a * b + c in the
+# AVX-512 kernels into one rounding, and they would no longer give the baseline's bits.
+set_source_files_properties(step_avx512.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -16,19 +16,38 @@ bool KernelIsaAvailable(KernelIsa isa) {
 #else
       return false;
 #endif
+    case KernelIsa::kAvx512:
+#if defined(__x86_64__) && defined(__GNUC__)
+      // The subsets step_avx512.cpp is compiled for; libgcc's check includes the OS's support
+      // for the ZMM and mask registers (XCR0).
+      return Avx512Kernels<double>() != nullptr && __builtin_cpu_supports("avx2") &&
+             __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+#else
+      return false;
+#endif
   }
   return false;
 }
 
 KernelIsa BestKernelIsa() {
-  // MSD_KERNEL_ISA=baseline forces the baseline, to compare or to rule the dispatch out.
   const char* forced = std::getenv("MSD_KERNEL_ISA");
-  if (forced && std::string_view(forced) == "baseline") return KernelIsa::kBaseline;
+  const std::string_view cap = forced ? forced : "";
+  if (cap == "baseline") return KernelIsa::kBaseline;
+  if (cap != "avx2" && KernelIsaAvailable(KernelIsa::kAvx512)) return KernelIsa::kAvx512;
   return KernelIsaAvailable(KernelIsa::kAvx2) ? KernelIsa::kAvx2 : KernelIsa::kBaseline;
 }
 
 std::string_view KernelIsaName(KernelIsa isa) {
-  return isa == KernelIsa::kAvx2 ? "avx2" : "baseline";
+  switch (isa) {
+    case KernelIsa::kAvx2:
+      return "avx2";
+    case KernelIsa::kAvx512:
+      return "avx512";
+    case KernelIsa::kBaseline:
+      break;
+  }
+  return "baseline";
 }
 
 }  // namespace msd

@@ -1,9 +1,10 @@
 // The instruction sets the tick's kernels are compiled for, and the choice between them.
 //
 // The kernels (engine/step_kernels.h) are compiled for the build's baseline (x86-64: SSE2)
-// and, on x86-64, once more for AVX2, picked at run time when the CPU has it: the default
-// build then runs the 13-D rows four doubles at a time without -march=native. Not FMA: AVX2
-// alone performs the same IEEE operations in the same order, so both give the same bits
+// and, on x86-64, once more for AVX2 and once for AVX-512 (step_avx2.cpp, step_avx512.cpp),
+// picked at run time when the CPU (and the OS, for the wider registers) has them: the default
+// build then runs four or eight doubles at a time without -march=native. Not FMA: the wider
+// sets alone perform the same IEEE operations in the same order, so all give the same bits
 // (tests/engine/test_kernels.cpp checks it).
 #pragma once
 
@@ -14,7 +15,7 @@ namespace msd {
 template <typename S>
 struct TickRows;  // engine/tick_rows.h
 
-enum class KernelIsa { kBaseline, kAvx2 };
+enum class KernelIsa { kBaseline, kAvx2, kAvx512 };
 
 // The mass stages of the velocity schemes (KernelTable::velocityMasses).
 enum class VelocityStage {
@@ -34,18 +35,25 @@ struct KernelTable {
   bool (*msdMasses)(const TickRows<S>&, S h2, const S* prev, S* next);
   // A velocity scheme's mass stage, at the scene's width.
   void (*velocityMasses)(const TickRows<S>&, VelocityStage stage, int rk4Stage, S h);
+  // A 1-D chain's whole step in the report's scheme (links, forces, masses), in place over
+  // prev; fresh: the force rows start from 0 (else from the messages in them). As msdMasses.
+  bool (*chainMsd)(const TickRows<S>&, S h2, S invH, bool fresh);
 };
 
 // Whether this build has kernels for `isa` and this CPU can run them.
 bool KernelIsaAvailable(KernelIsa isa);
-// The fastest available: AVX2 where the CPU has it (and the build's baseline lacks it).
+// The fastest available: AVX-512, else AVX2, where the CPU has it (and the build's baseline
+// lacks it). MSD_KERNEL_ISA=baseline or =avx2 caps the choice (to compare, or to rule the
+// dispatch out).
 KernelIsa BestKernelIsa();
-std::string_view KernelIsaName(KernelIsa isa);  // "baseline", "avx2"
+std::string_view KernelIsaName(KernelIsa isa);  // "baseline", "avx2", "avx512"
 
 // The tables (nullptr for one this build lacks).
 template <typename S>
 const KernelTable<S>* BaselineKernels();
 template <typename S>
 const KernelTable<S>* Avx2Kernels();
+template <typename S>
+const KernelTable<S>* Avx512Kernels();
 
 }  // namespace msd

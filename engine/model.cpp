@@ -64,7 +64,9 @@ template <typename S>
 bool Model<S>::SetKernelIsa(KernelIsa isa) {
   if (!KernelIsaAvailable(isa)) return false;
   isa_ = isa;
-  kernels_ = isa == KernelIsa::kAvx2 ? Avx2Kernels<S>() : BaselineKernels<S>();
+  kernels_ = isa == KernelIsa::kAvx512 ? Avx512Kernels<S>()
+             : isa == KernelIsa::kAvx2 ? Avx2Kernels<S>()
+                                       : BaselineKernels<S>();
   return true;
 }
 

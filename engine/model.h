@@ -204,6 +204,12 @@ class Model {
   // Same physics either way, up to rounding order. Audio thread (owner).
   void SetSpecialisedKernels(bool on) { specialised_ = on; }
   bool SpecialisedKernels() const { return specialised_; }
+  // Whether a step of the report's scheme runs the fused kernel of a 1-D chain (the plan is
+  // one run of offset 1 through every mass, specialised kernels on): for tests.
+  bool UsesChainKernel() {
+    PreparePlan();
+    return IsChain();
+  }
   // The instruction set the kernels run in (engine/kernel_isa.h): BestKernelIsa() from the
   // start. SetKernelIsa returns false, and changes nothing, when `isa` is not available.
   // Same bits either way. Audio thread (owner).
@@ -256,6 +262,8 @@ class Model {
                      std::vector<int>& fixedMasses, std::size_t linkCapacity,
                      std::size_t massCapacity) const;
   void ResizeScratch();
+  // The plan is one 1-D chain through every mass (ModelKernels::ChainMsd's case).
+  bool IsChain() const;
   void StepMsd(S h);
   void StepCentredDamping(S h);
   void StepSymplecticEuler(S h);
@@ -346,6 +354,7 @@ class Model {
   bool extPending_ = false;   // a force message waits in ext_
   bool guardSuspect_ = true;  // the tick's mass stage saw a position the guard must check
   int freshRuns_ = 0;         // EvalForces left the force rows of the plan's first runs to them
+  bool chain_ = false;        // IsChain() at this tick's start
   bool specialised_ = true;
   KernelIsa isa_ = KernelIsa::kBaseline;
   const KernelTable<S>* kernels_ = nullptr;

@@ -112,10 +112,23 @@ void Model<S>::ApplyWalls(S* pos) const {
 }
 
 template <typename S>
+bool Model<S>::IsChain() const {
+  // One run of offset 1 from mass 0 through the last: link j joins masses j and j + 1.
+  return dims_ == 1 && specialised_ && linkPlan_.size() == 1 &&
+         static_cast<SegmentKind>(linkPlan_[0] >> kSegmentShift) == SegmentKind::kRun &&
+         m1_[0] == 0 && m2_[0] == 1 && LinkCount() == MassCount() - 1;
+}
+
+template <typename S>
 void Model<S>::StepMsd(S h) {
-  EvalForces(pos_.data(), prev_.data(), nullptr, S(1) / h, true);
   // x[n+1] is written over x[n-1], which it no longer needs; then the two rows swap roles.
-  guardSuspect_ = kernels_->msdMasses(rows_, h * h, prev_.data(), prev_.data());
+  if (chain_) {  // a 1-D chain: the whole step in one kernel, the same bits
+    if (extPending_) std::copy(ext_.begin(), ext_.end(), force_.begin());
+    guardSuspect_ = kernels_->chainMsd(rows_, h * h, S(1) / h, !extPending_);
+  } else {
+    EvalForces(pos_.data(), prev_.data(), nullptr, S(1) / h, true);
+    guardSuspect_ = kernels_->msdMasses(rows_, h * h, prev_.data(), prev_.data());
+  }
   pos_.swap(prev_);
   std::swap(rows_.pos, rows_.prev);
 }
@@ -216,6 +229,7 @@ void Model<S>::Step() {
   const ScopedFlushDenormals flush;
   const S h = S(1) / static_cast<S>(substeps_);
   if (planDirty_) BuildPlan();
+  chain_ = IsChain();
   FillRows();  // the kernels' view for this tick (the mass stages swap pos and prev in it)
   guardSuspect_ = true;  // the mass stages of the report's scheme clear it
   for (int s = 0; s < substeps_; ++s) {
@@ -255,6 +269,7 @@ void Model<S>::Step() {
   template void Model<S>::FillRows();                                        \
   template void Model<S>::EvalForces(const S*, const S*, const S*, S, bool); \
   template void Model<S>::ApplyWalls(S*) const;                              \
+  template bool Model<S>::IsChain() const;                                   \
   template void Model<S>::StepMsd(S);                                        \
   template void Model<S>::StepCentredDamping(S);                             \
   template void Model<S>::StepSymplecticEuler(S);                            \

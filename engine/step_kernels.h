@@ -495,6 +495,80 @@ struct ModelKernels {
         m.dims, [&](auto width) { return MsdMassRuns<decltype(width)::value>(m, h2, prev, next); });
   }
 
+  // A 1-D chain in the report's scheme: the plan is one run of offset 1 through every mass
+  // (link j joins masses j and j + 1; Model::IsChain). Links, forces and the mass stage in one
+  // call, in place (x[n+1] over x[n-1]), with the operations of RunLinks<1>, its fresh chain
+  // accumulation and MsdMassRunsImpl<1> in the same order, so the same bits; what it saves is
+  // their separate passes and per-tick setup (at one tick a sample, most of a short chain's
+  // cost). fresh: the force rows start from 0, else from the messages' forces already in them.
+  // Returns true when the guard must look, as MsdMassRuns.
+  template <typename S>
+  static bool ChainMsd(const TickRows<S>& m, S h2, S invH, bool fresh) {
+    if (fresh) return ChainMsdImpl<true>(m, h2, invH);
+    return ChainMsdImpl<false>(m, h2, invH);
+  }
+
+  template <bool kFresh, typename S>
+  static bool ChainMsdImpl(const TickRows<S>& m, S h2, S invH) {
+    // The guard's flag as in MsdMassRunsImpl: OR-ed as the bits of S.
+    using Mask = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+    constexpr int kTile = 256;
+    const int links = m.links;  // = masses - 1
+    const S* __restrict pos = m.pos;
+    S* __restrict out = m.prev;  // x[n-1] in, x[n+1] out
+    S* __restrict force = m.force;
+    const S* __restrict invMass = m.invMass;
+    const S lo = m.wallMin[0], hi = m.wallMax[0];
+    const S limit = m.guardLimit;
+    const int* runs = m.mobileRuns;
+    const size_t runValues = m.mobileRunValues;
+    size_t r = 0;  // the mobile run the next tile starts in
+    Mask bad = 0;
+    S fd[kTile];
+    for (int t0 = 0; t0 < links; t0 += kTile) {
+      const int n = std::min(kTile, links - t0);
+      const S* __restrict x = pos + t0;
+      const S* __restrict k = m.k + t0;
+      const S* __restrict dmp = m.d + t0;
+      const S* __restrict l0 = m.l0 + t0;
+      S* __restrict prevL = m.prevL + t0;
+      for (int j = 0; j < n; ++j) {
+        const S d = x[j] - x[j + 1];
+        const S L = std::abs(d);  // eq. 4.13-4.14 in 1-D
+        const S on = static_cast<S>(L > S(0));
+        const S dL = (L - prevL[j]) * invH;                                       // eq. 4.10
+        const S F = on * (k[j] * (L - l0[j]) + dmp[j] * dL) / (L + (S(1) - on));  // eq. 4.11
+        fd[j] = F * d;
+        prevL[j] = L;
+      }
+      // eq. 4.12: mass t0 + j gets +F·d of link j - 1, then -F·d of link j. Mass t0 holds
+      // the last tile's +F·d already (or, in the first tile, its start).
+      S* __restrict f = force + t0;
+      f[0] = ((t0 == 0 && kFresh) ? S(0) : f[0]) - fd[0];
+      for (int j = 1; j < n; ++j) f[j] = ((kFresh ? S(0) : f[j]) + fd[j - 1]) - fd[j];
+      f[n] = (kFresh ? S(0) : f[n]) + fd[n - 1];
+      // eq. 4.5-4.7 for the mobile masses whose force is now complete: [t0, t0 + n), and the
+      // last mass with the last tile.
+      const int done = t0 + n == links ? links + 1 : t0 + n;
+      for (; r < runValues; r += 2) {
+        const int b = std::max(runs[r], t0), e = std::min(runs[r + 1], done);
+        for (int i = b; i < e; ++i) {
+          S next = force[i] * (invMass[i] * h2) + S(2) * pos[i] - out[i];
+          next = std::min(std::max(next, lo), hi);
+          out[i] = next;
+          bad |= std::bit_cast<Mask>(std::abs(next) <= limit ? S(0) : S(1));
+        }
+        if (runs[r + 1] > done) break;  // the run goes on in the next tile
+      }
+    }
+    for (size_t i = 0; i < m.fixedCount; ++i) {  // a fixed mass never moves
+      const int at = m.fixedMasses[i];
+      out[at] = pos[at];
+      bad |= std::bit_cast<Mask>(std::abs(pos[at]) <= limit ? S(0) : S(1));
+    }
+    return bad != 0;
+  }
+
   // The velocity schemes' mass stages, one mass at a time at the scene's width (its weight
   // 1/M in a register); the expressions are the schemes' as step.cpp wrote them per element.
   template <int kDim, VelocityStage kStage, typename S>
@@ -576,7 +650,8 @@ struct ModelKernels {
   }
 
   template <typename S>
-  static constexpr KernelTable<S> kTable{&EvalLinks<S>, &DispatchMsdMasses<S>, &VelocityMasses<S>};
+  static constexpr KernelTable<S> kTable{&EvalLinks<S>, &DispatchMsdMasses<S>, &VelocityMasses<S>,
+                                         &ChainMsd<S>};
 };
 
 }  // namespace msd

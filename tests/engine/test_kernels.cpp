@@ -4,7 +4,8 @@
 // same operations, so they agree bit for bit; a build that may contract into FMA (-march=native)
 // is held to 1e-12 of the motion's scale in double and 1e-4 in float. Over 400 ticks of scenes
 // that use every kind of segment, at every compiled width and a general one.
-// And the kernels compiled for AVX2 against the baseline's: the same bits (engine/kernel_isa.h).
+// And the kernels compiled for AVX2 and AVX-512 against the baseline's: the same bits
+// (engine/kernel_isa.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -120,30 +121,41 @@ TEST_P(KernelPaths, SpecialisedAgreesWithGeneralInFloat) {
 }
 
 template <typename S>
-void ExpectIsasGiveTheSameBits(int dims, IntegratorKind kind) {
+void ExpectIsasGiveTheSameBits(int dims, IntegratorKind kind, KernelIsa isa) {
   for (Layout layout : {Layout::kChainFirst, Layout::kRowsFirst}) {
     Model<S> baseline = MixedScene<S>(dims, kind, layout);
-    Model<S> avx2 = MixedScene<S>(dims, kind, layout);
+    Model<S> wide = MixedScene<S>(dims, kind, layout);
     ASSERT_TRUE(baseline.SetKernelIsa(KernelIsa::kBaseline));
-    ASSERT_TRUE(avx2.SetKernelIsa(KernelIsa::kAvx2));
+    ASSERT_TRUE(wide.SetKernelIsa(isa));
     for (int t = 0; t < 400; ++t) {
       baseline.Step();
-      avx2.Step();
-      ASSERT_EQ(HashPositions(baseline), HashPositions(avx2)) << dims << "-D, tick " << t;
+      wide.Step();
+      ASSERT_EQ(HashPositions(baseline), HashPositions(wide))
+          << KernelIsaName(isa) << ", " << dims << "-D, tick " << t;
     }
     EXPECT_NE(HashPositions(baseline), HashPositions(MixedScene<S>(dims, kind, layout)));
   }
 }
 
-TEST_P(KernelPaths, Avx2GivesTheBaselinesBits) {
-  if (!KernelIsaAvailable(KernelIsa::kAvx2))
-    GTEST_SKIP() << "this build or CPU has no AVX2 kernels";
+void ExpectIsaGivesTheBaselinesBits(int dims, KernelIsa isa) {
   for (IntegratorKind kind :
        {IntegratorKind::kMsd, IntegratorKind::kCentredDamping, IntegratorKind::kSymplecticEuler,
         IntegratorKind::kVelocityVerlet, IntegratorKind::kRk4})
-    ExpectIsasGiveTheSameBits<double>(GetParam(), kind);
-  ExpectIsasGiveTheSameBits<float>(GetParam(), IntegratorKind::kMsd);
-  ExpectIsasGiveTheSameBits<float>(GetParam(), IntegratorKind::kRk4);
+    ExpectIsasGiveTheSameBits<double>(dims, kind, isa);
+  ExpectIsasGiveTheSameBits<float>(dims, IntegratorKind::kMsd, isa);
+  ExpectIsasGiveTheSameBits<float>(dims, IntegratorKind::kRk4, isa);
+}
+
+TEST_P(KernelPaths, Avx2GivesTheBaselinesBits) {
+  if (!KernelIsaAvailable(KernelIsa::kAvx2))
+    GTEST_SKIP() << "this build or CPU has no AVX2 kernels";
+  ExpectIsaGivesTheBaselinesBits(GetParam(), KernelIsa::kAvx2);
+}
+
+TEST_P(KernelPaths, Avx512GivesTheBaselinesBits) {
+  if (!KernelIsaAvailable(KernelIsa::kAvx512))
+    GTEST_SKIP() << "this build or CPU has no AVX-512 kernels";
+  ExpectIsaGivesTheBaselinesBits(GetParam(), KernelIsa::kAvx512);
 }
 
 TEST(KernelIsa, ModelsStartWithTheBestAvailable) {
@@ -153,6 +165,67 @@ TEST(KernelIsa, ModelsStartWithTheBestAvailable) {
   Model<double> copy = model;
   EXPECT_TRUE(copy.SetKernelIsa(KernelIsa::kBaseline));
   EXPECT_EQ(copy.GetKernelIsa(), KernelIsa::kBaseline);
+}
+
+// A 1-D chain through every mass (ModelKernels::ChainMsd, the fused step): longer than its
+// tile of 256 links, fixed at both ends and at mass 140, walls that catch the masses pushed
+// past them, a random start, and forces (messages) on some ticks.
+template <typename S>
+Model<S> ChainScene() {
+  constexpr int kMasses = 300;
+  Model<S> model(1);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (int i = 0; i < kMasses; ++i) {
+    const bool mobile = i != 0 && i != 140 && i != kMasses - 1;
+    model.AddMass(Mass(1.0 + 0.1 * (i % 3), mobile, {i + (mobile ? jitter(rng) : 0.0)}));
+  }
+  for (int i = 0; i + 1 < kMasses; ++i)
+    model.AddLink(WithRest(Link(i, i + 1, 0.05 + 0.001 * (i % 7), 0.01), 1.0));
+  model.SetWallMin(0, S(0.2));
+  model.SetWallMax(0, S(kMasses - 1.3));
+  return model;
+}
+
+template <typename S>
+void ExpectChainKernelGivesTheGeneralBits(KernelIsa isa) {
+  Model<S> chain = ChainScene<S>();
+  Model<S> general = ChainScene<S>();
+  ASSERT_TRUE(chain.SetKernelIsa(isa));
+  general.SetSpecialisedKernels(false);
+  ASSERT_TRUE(chain.UsesChainKernel());
+  ASSERT_FALSE(general.UsesChainKernel());
+  for (int t = 0; t < 400; ++t) {
+    if (t % 50 == 3)
+      for (Model<S>* m : {&chain, &general}) m->AddForce(7 + t % 200, 0, S(0.02));
+    chain.Step();
+    general.Step();
+    ASSERT_EQ(HashPositions(chain), HashPositions(general)) << KernelIsaName(isa) << ", tick " << t;
+    for (int i = 0; i < 300; i += 37) ASSERT_EQ(chain.Force(i, 0), general.Force(i, 0)) << i;
+  }
+  EXPECT_NE(HashPositions(chain), HashPositions(ChainScene<S>()));  // it moved
+  EXPECT_EQ(chain.GuardEvents(), 0u);
+}
+
+TEST(ChainKernel, GivesTheGeneralPathsBits) {
+  if (kMayContract) GTEST_SKIP() << "this build may contract into FMA";
+  for (KernelIsa isa : {KernelIsa::kBaseline, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
+    if (!KernelIsaAvailable(isa)) continue;
+    ExpectChainKernelGivesTheGeneralBits<double>(isa);
+    ExpectChainKernelGivesTheGeneralBits<float>(isa);
+  }
+}
+
+TEST(ChainKernel, OnlyForAOneDimensionalChainThroughEveryMass) {
+  EXPECT_TRUE(ChainScene<double>().UsesChainKernel());
+  Model<double> branched = ChainScene<double>();
+  branched.AddLink(Link(3, 9, 0.01, 0.0));  // a second segment
+  EXPECT_FALSE(branched.UsesChainKernel());
+  Model<double> extra = ChainScene<double>();
+  extra.AddMass(Mass(1.0, true, {0.5}));  // a mass the chain does not reach
+  EXPECT_FALSE(extra.UsesChainKernel());
+  EXPECT_FALSE(MixedScene<double>(1, IntegratorKind::kMsd).UsesChainKernel());
+  EXPECT_FALSE(MixedScene<double>(2, IntegratorKind::kMsd).UsesChainKernel());
 }
 
 // 1, 2, 3 and 13 have compiled widths; 5 and 16 take the loop over dims.

@@ -9,6 +9,10 @@ add_library(msd_engine STATIC
   descriptors.cpp
   model_memory.cpp
   plan.cpp
+  wide_model.cpp
+  wide_step.cpp
+  wide_step_avx2.cpp
+  wide_step_avx512.cpp
   msd_message.cpp
   msd_program.cpp
 )
@@ -17,3 +21,9 @@ target_link_libraries(msd_engine PUBLIC Eigen3::Eigen)
 add_subdirectory(analysis)  # msd_analysis: the accuracy sweep of issue 6
 # sqrt without errno lets the link kernels vectorise; the results do not change.
 target_compile_options(msd_engine PRIVATE -fno-math-errno)
+# The wide tick's lane loops select a link's force (eq. 4.18) without a branch; GCC if-converts
+# them only when FP exceptions are not observed. Values do not change (no reassociation).
+# AVX-512F includes FMA: without -ffp-contract=off GCC fuses a·b + c there, which rounds once
+# and changes the bits. tests/engine/test_wide_model.cpp checks them against Model.
+set_source_files_properties(wide_step.cpp wide_step_avx2.cpp wide_step_avx512.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")

@@ -187,9 +187,18 @@ class Model {
   // ---- Stability guard ---------------------------------------------------------------
   // A position beyond this magnitude counts as diverged (default 1e9, inside the walls).
   void SetGuardLimit(S limit) { guardLimit_ = limit; }
+  S GuardLimit() const { return guardLimit_; }
   std::uint64_t GuardEvents() const { return guardEvents_; }  // masses reset to rest
   int LastGuardMass() const { return lastGuardMass_; }        // index, or -1
   std::uint64_t RejectedValues() const { return rejected_; }
+
+  // The rest of the state, for a copy laid out elsewhere (engine/wide_model.h): x[n-1], where
+  // the guard puts a mass back, L[n-1], and the force messages waiting for the next tick.
+  const S* PreviousPosition(int mass) const { return &prev_[Row(mass)]; }
+  S RestPosition(int mass, int axis) const { return rest_[Row(mass) + axis]; }
+  S PreviousLength(int link) const { return prevL_[link]; }
+  std::span<const S> PendingForces() const { return ext_; }
+  bool ForcePending() const { return extPending_; }
 
   // Raw rows for descriptors, tests and display: MassCount() x Dims() values.
   std::span<const S> Positions() const { return pos_; }

@@ -217,6 +217,9 @@ void AudioEngine::Process(float* out, int frames, std::int64_t nowNs, bool xrun)
   running_.guardEvents = guard;
   running_.samplesSanitised = sanitised;
   running_.messagesSkipped = sc.messagesMissing + sc.messagesNoRoom;  // the current scene's
+  running_.notesClamped = sc.notesClamped;
+  running_.firstClampedNote = sc.firstClampedNote;
+  running_.clampedToNote = sc.clampedToNote;
   running_.recorderOverruns = recorder_ != nullptr ? recorder_->Overruns() : 0;
   ++running_.callbacks;
   // CPU load: the time spent here over the time the block lasts (steady_clock is a vDSO read).

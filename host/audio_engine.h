@@ -48,6 +48,10 @@ struct EngineStatus {
   std::uint64_t recorderOverruns = 0;  // blocks the recorder's ring had no room for
   std::uint64_t framesRecorded = 0;    // frames pushed to the recorder
   bool finished = false;               // the --seconds limit was reached
+  // [scene] polyphony, the current scene's: notes above the playable range clamped to it
+  // (the first of them and the note it sounds as; -1: none). The control thread warns once.
+  std::uint64_t notesClamped = 0;
+  int firstClampedNote = -1, clampedToNote = -1;
 };
 
 // A request from the control thread to the audio thread.

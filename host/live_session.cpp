@@ -305,6 +305,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   auto lastStatus = start;
   auto lastProgress = start;
   std::uint64_t lastCallbacks = 0;
+  bool clampWarned = false;  // the polyphony clamp warning, written once
   LineReader stdinLines;
   std::unique_ptr<ScenePlayer> pendingPlayer;
   auto switchPreset = [&](const std::string& name) {
@@ -426,6 +427,14 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
                      tty ? "\n" : "");
         exitCode = 1;
       }
+    }
+    if (const EngineStatus st = engine.ReadStatus(); st.notesClamped > 0 && !clampWarned) {
+      // [scene] polyphony: the audio thread counts; the warning is written here, once.
+      clampWarned = true;
+      std::fprintf(stderr,
+                   "%smsdsynth: play: polyphony: note %d is above the playable range: clamped "
+                   "to note %d\n",
+                   tty ? "\n" : "", st.firstClampedNote, st.clampedToNote);
     }
     if (!stopReason.empty()) break;
     engine.CollectRetired();

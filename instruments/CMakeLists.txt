@@ -11,6 +11,7 @@ add_library(msd_instruments STATIC
   exciters.cpp
   retune.cpp
   polyphony.cpp
+  wide_physics.cpp
   voices.cpp
   scene_player.cpp
   edit_mailbox.cpp

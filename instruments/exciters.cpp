@@ -2,7 +2,7 @@
 
 namespace msd {
 
-void Strike(const NoteBinding& b, int velocity, Physics& physics) noexcept {
+void Strike(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept {
   const int dims = physics.Dims();
   const double speed = b.hammerSpeed * velocity / 127.0;
   for (size_t i = 0; i < b.masses.size() && i < b.hammers.size(); ++i) {
@@ -17,7 +17,7 @@ void Strike(const NoteBinding& b, int velocity, Physics& physics) noexcept {
   }
 }
 
-void Pluck(const NoteBinding& b, int velocity, Physics& physics) noexcept {
+void Pluck(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept {
   const double amount = b.amount * velocity / 127.0;
   for (int target : b.masses)
     physics.SetPosition(target, b.axis, physics.MassValue(target, b.axis, 0) + amount);

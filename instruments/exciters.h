@@ -4,12 +4,12 @@
 // them go from rest. Audio thread: no allocation.
 #pragma once
 
-#include "instruments/physics.h"
+#include "instruments/model_access.h"
 #include "instruments/scene.h"
 
 namespace msd {
 
-void Strike(const NoteBinding& b, int velocity, Physics& physics) noexcept;
-void Pluck(const NoteBinding& b, int velocity, Physics& physics) noexcept;
+void Strike(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept;
+void Pluck(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept;
 
 }  // namespace msd

@@ -5,7 +5,7 @@
 
 namespace msd {
 
-Microphones::Microphones(const std::vector<ListenDef>& defs, const Physics& physics,
+Microphones::Microphones(const std::vector<ListenDef>& defs, const ModelAccess& physics,
                          double sampleRate) {
   for (const ListenDef& d : defs) {
     Mic m{};
@@ -20,7 +20,7 @@ Microphones::Microphones(const std::vector<ListenDef>& defs, const Physics& phys
   }
 }
 
-void Microphones::AddFrame(const Physics& physics, float* frame, int channels) noexcept {
+void Microphones::AddFrame(const ModelAccess& physics, float* frame, int channels) noexcept {
   for (Mic& m : mics_) {
     double v = physics.MassValueAt(m.index, m.mass, m.axis, m.what) - m.rest;
     if (m.pole != 0) {  // y[n] = a (y[n-1] + x[n] - x[n-1]): a one-pole high-pass

@@ -13,7 +13,7 @@ namespace msd {
 class Microphones {
  public:
   // Reads each mic's rest position from `physics` as loaded. Off the audio thread.
-  Microphones(const std::vector<ListenDef>& defs, const Physics& physics, double sampleRate);
+  Microphones(const std::vector<ListenDef>& defs, const ModelAccess& physics, double sampleRate);
   bool Empty() const { return mics_.empty(); }
   // Forgets the DC blocks' state (a polyphonic copy put back to rest). Audio thread.
   void Reset() noexcept {
@@ -21,7 +21,7 @@ class Microphones {
   }
   // Adds every mic's sample, for the model as it is now, into one interleaved frame of
   // `channels` floats. Audio thread: no allocation.
-  void AddFrame(const Physics& physics, float* frame, int channels) noexcept;
+  void AddFrame(const ModelAccess& physics, float* frame, int channels) noexcept;
 
  private:
   struct Mic {

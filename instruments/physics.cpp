@@ -5,6 +5,7 @@
 #include "instruments/msd_script.h"
 #include "instruments/scene_model.h"
 #include "instruments/snapshot_fill.h"
+#include "instruments/wide_physics.h"
 
 namespace msd {
 
@@ -195,6 +196,14 @@ class PhysicsOf final : public Physics {
     return what == 0   ? model_.Position(m, axis)
            : what == 1 ? model_.Speed(m, axis)
                        : model_.Force(m, axis);
+  }
+
+  std::unique_ptr<WidePhysics> MakeWide(int lanes, std::string* why) const override {
+    if (!schedule_->Program().ops.empty()) {
+      if (why) *why = "the script schedules messages";
+      return nullptr;
+    }
+    return MakeWidePhysics<S>(*initial_, lanes, why);
   }
 
   Model<S> model_;

@@ -7,15 +7,19 @@
 #include <span>
 
 #include "engine/msd_program.h"
+#include "instruments/model_access.h"
 #include "instruments/scene.h"
 #include "instruments/scene_snapshot.h"
 
 namespace msd {
 
-class Physics {
+class WidePhysics;  // instruments/wide_physics.h
+
+// A ModelAccess (instruments/model_access.h): its calls are declared again below.
+class Physics : public ModelAccess {
  public:
   virtual ~Physics() = default;
-  virtual int Dims() const = 0;
+  int Dims() const override = 0;
   // The script's `at` ops due before step `tick` (counted in MessageCounters()).
   virtual void BeforeTick(std::int64_t tick) = 0;
   virtual void Step() = 0;
@@ -26,15 +30,15 @@ class Physics {
   virtual IntegratorKind Integrator() const = 0;
   virtual int Substeps() const = 0;
   virtual double Read(SourceKind source, int massId, int linkId, int axis) const = 0;
-  virtual double MassValue(int massId, int axis, int what) const = 0;
+  double MassValue(int massId, int axis, int what) const override = 0;
   // The same, `index` a hint of the mass's index kept by the caller (any value at first;
   // looked up again only when edits moved the mass). For per-sample readers (mics).
-  virtual double MassValueAt(int& index, int massId, int axis, int what) const = 0;
-  virtual void AddForce(int massId, int axis, double f) = 0;
+  double MassValueAt(int& index, int massId, int axis, int what) const override = 0;
+  void AddForce(int massId, int axis, double f) override = 0;
   // Moves a mass (its speed zeroed, as msd's setPos) or sets its speed, model units per tick.
-  virtual void SetPosition(int massId, int axis, double x) = 0;
-  virtual void SetSpeed(int massId, int axis, double v) = 0;
-  virtual void SetLinkParam(CcParam param, int linkId, double value) = 0;
+  void SetPosition(int massId, int axis, double x) override = 0;
+  void SetSpeed(int massId, int axis, double v) override = 0;
+  void SetLinkParam(CcParam param, int linkId, double value) override = 0;
   virtual void Grab(int massId) = 0;
   virtual bool GrabAt(const double* point) = 0;
   virtual void MoveGrab(const double* point) = 0;
@@ -68,6 +72,12 @@ class Physics {
   // Copies the state into `out` within its capacity; `colourById` is indexed by creation
   // number. No allocation (the audio thread may call it).
   virtual void Snapshot(SceneSnapshot& out, std::span<const float> colourById) const = 0;
+
+  // [scene] polyphony: `lanes` copies of the model as loaded, laid out wide and ticked as one
+  // (instruments/wide_physics.h); null, with the reason in `why`, when the layout does not
+  // cover this model (engine/wide_model.h) or its script schedules messages. Off the audio
+  // thread.
+  virtual std::unique_ptr<WidePhysics> MakeWide(int lanes, std::string* why) const = 0;
 };
 
 // Builds the model of the scene: masses, links, walls, then the included script.

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "instruments/exciters.h"
+#include "instruments/wide_physics.h"
 
 namespace msd {
 
@@ -14,14 +16,34 @@ constexpr double kSilence = 1e-6;
 constexpr int kQuietSamples = 2048;
 }  // namespace
 
-Polyphony::Polyphony(const SceneDef& def, double sampleRate)
+Polyphony::Polyphony(const SceneDef& def, double sampleRate, PolyphonyLayout layout)
     : def_(def),
       tuning_(AnalyseRetuning(def)),
       fadeSamples_(std::max(1, static_cast<int>(std::lround(kFadeSeconds * sampleRate)))) {
-  copies_.resize(static_cast<std::size_t>(std::max(def.polyphony, 1)));
-  for (Copy& c : copies_) {
-    c.physics = MakePhysics(def);
-    c.mics = std::make_unique<Microphones>(def.listens, *c.physics, sampleRate);
+  const int n = std::max(def.polyphony, 1);
+  copies_.resize(static_cast<std::size_t>(n));
+  restLength_.assign(tuning_.links.size(), std::numeric_limits<double>::quiet_NaN());
+  std::size_t others = 0;
+  for (const CcBinding& b : def.ccs) others += b.links.size();
+  otherLinks_.resize(others);
+  std::string why = "the layout was asked for";
+  if (layout == PolyphonyLayout::kAuto) wide_ = MakePhysics(def)->MakeWide(n, &why);
+  if (wide_) {
+    groupLanes_ = wide_->GroupLanes();
+    layoutNote_ = std::string("polyphony: ") + std::to_string(n) + " copies ticked wide (" +
+                  wide_->IsaName() + ", " + std::to_string(groupLanes_) + " to a group)";
+  } else {
+    layoutNote_ = "polyphony: copies ticked one by one (" + why + ")";
+  }
+  for (int i = 0; i < n; ++i) {
+    Copy& c = copies_[i];
+    if (wide_) {
+      c.access = &wide_->Lane(i);
+    } else {
+      c.physics = MakePhysics(def);
+      c.access = c.physics.get();
+    }
+    c.mics = std::make_unique<Microphones>(def.listens, *c.access, sampleRate);
   }
 }
 
@@ -53,14 +75,27 @@ int Polyphony::CopyOfNote(int note) const {
   return -1;
 }
 
+void Polyphony::ApplyLinks(Copy& c, double extra) noexcept {
+  ApplyRetuning(tuning_, *c.access, c.scale, extra);
+  for (std::size_t i = 0; i < restLength_.size(); ++i)
+    if (!std::isnan(restLength_[i]))
+      c.access->SetLinkParam(CcParam::kRestLength, tuning_.links[i], restLength_[i]);
+  for (std::size_t i = 0; i < otherCount_; ++i)
+    c.access->SetLinkParam(otherLinks_[i].param, otherLinks_[i].link, otherLinks_[i].value);
+}
+
 void Polyphony::Start(Copy& c, int note, int velocity) noexcept {
   const NoteBinding* first = BindingOf(note);
-  c.physics->Reset();
+  if (wide_)
+    wide_->ResetLane(static_cast<int>(&c - copies_.data()));
+  else
+    c.physics->Reset();
   c.mics->Reset();
   c.ticks = 0;
   c.retuned = first->retune && tuning_.tuned;
   c.scale = c.retuned ? StiffnessScale(tuning_, PlayedNote(note), def_.tickRate) : 1.0;
-  if (c.retuned) ApplyRetuning(tuning_, *c.physics, c.scale, 0.0);
+  c.extra = 0;
+  if (c.retuned || linksChanged_) ApplyLinks(c, 0.0);
   c.releaseTicks = first->releaseTicks;
   c.note = note;
   c.state = State::kHeld;
@@ -71,12 +106,12 @@ void Polyphony::Start(Copy& c, int note, int velocity) noexcept {
   for (const NoteBinding& b : def_.notes) {
     if (note < b.low || note > b.high) continue;
     if (b.type == ExciterKind::kStrike) {
-      Strike(b, velocity, *c.physics);
+      Strike(b, velocity, *c.access);
     } else if (b.type == ExciterKind::kPluck) {
-      Pluck(b, velocity, *c.physics);
+      Pluck(b, velocity, *c.access);
     } else {
       const int axis = b.axisFromNote ? note - b.low : b.axis;
-      for (int id : b.masses) c.physics->AddForce(id, axis, b.force * velocity / 127.0);
+      for (int id : b.masses) c.access->AddForce(id, axis, b.force * velocity / 127.0);
     }
   }
 }
@@ -115,8 +150,8 @@ void Polyphony::NoteOn(int note, int velocity) noexcept {
 void Polyphony::Release(Copy& c) noexcept {
   c.state = State::kReleased;
   if (c.retuned || tuning_.tuned) {
-    const double alpha = ReleaseDamping(tuning_, c.scale, c.releaseTicks);
-    ApplyRetuning(tuning_, *c.physics, c.scale, alpha);
+    c.extra = ReleaseDamping(tuning_, c.scale, c.releaseTicks);
+    ApplyLinks(c, c.extra);
   } else {  // untuned: no modes to damp by, so the output decays with release_s instead
     c.gainStep = std::exp(-1.0 / c.releaseTicks);
   }
@@ -140,6 +175,39 @@ void Polyphony::Sustain(bool down) noexcept {
     if (c.state == State::kSustained) Release(c);
 }
 
+void Polyphony::ControlChange(int cc, double value) noexcept {
+  bool any = false;
+  for (const CcBinding& b : def_.ccs) {
+    if (b.cc != cc || b.param == CcParam::kTonic) continue;  // a tonic needs a scale voice
+    // As ScenePlayer's ControlChange: the value scaled to the binding's range.
+    const double v = b.outMin + (std::clamp(static_cast<float>(value), 0.0f, 127.0f) / 127.0) *
+                                    (b.outMax - b.outMin);
+    for (int link : b.links) {
+      const auto at = std::find(tuning_.links.begin(), tuning_.links.end(), link);
+      if (at != tuning_.links.end()) {  // the model's link: its value before retuning
+        const std::size_t i = static_cast<std::size_t>(at - tuning_.links.begin());
+        if (b.param == CcParam::kStiffness)
+          tuning_.stiffness[i] = v;
+        else if (b.param == CcParam::kDamping)
+          tuning_.damping[i] = v;
+        else
+          restLength_[i] = v;
+      } else {  // a hammer's contact link: as given
+        std::size_t i = 0;
+        while (i < otherCount_ && (otherLinks_[i].param != b.param || otherLinks_[i].link != link))
+          ++i;
+        if (i == otherCount_ && otherCount_ < otherLinks_.size()) ++otherCount_;
+        if (i < otherCount_) otherLinks_[i] = {b.param, link, v};
+      }
+      any = true;
+    }
+  }
+  if (!any) return;
+  linksChanged_ = true;
+  for (Copy& c : copies_)
+    if (c.state != State::kFree) ApplyLinks(c, c.extra);
+}
+
 void Polyphony::Midi(std::uint8_t status, std::uint8_t d1, std::uint8_t d2) noexcept {
   const int kind = status & 0xF0;
   if (kind == 0x90 && d2 > 0)
@@ -148,6 +216,14 @@ void Polyphony::Midi(std::uint8_t status, std::uint8_t d1, std::uint8_t d2) noex
     NoteOff(d1);
   else if (kind == 0xB0 && d1 == 64)
     Sustain(d2 >= 64);
+  else if (kind == 0xB0)
+    ControlChange(d1, d2);
+  else if (kind == 0xE0)  // 14-bit pitch bend, 0..16383, to 0..127 (as ScenePlayer)
+    ControlChange(kPitchBendCc, static_cast<float>((d2 << 7 | d1) * (127.0 / 16383.0)));
+  else if (kind == 0xD0)  // channel pressure
+    ControlChange(kAftertouchCc, d1);
+  else if (kind == 0xA0)  // polyphonic pressure
+    ControlChange(kAftertouchCc, d2);
 }
 
 void Polyphony::Free(Copy& c) noexcept {
@@ -156,13 +232,21 @@ void Polyphony::Free(Copy& c) noexcept {
 }
 
 void Polyphony::Frame(float* frame, int channels) noexcept {
+  if (wide_) {  // the groups with a copy sounding, in one wide tick
+    std::uint64_t groups = 0;
+    for (std::size_t i = 0; i < copies_.size(); ++i)
+      if (copies_[i].state != State::kFree) groups |= std::uint64_t{1} << (i / groupLanes_);
+    if (groups) wide_->Step(groups);
+  }
   for (Copy& c : copies_) {
     if (c.state == State::kFree) continue;
-    c.physics->BeforeTick(c.ticks);
-    c.physics->Step();
+    if (!wide_) {
+      c.physics->BeforeTick(c.ticks);
+      c.physics->Step();
+    }
     ++c.ticks;
     float own[2] = {0.0f, 0.0f};
-    c.mics->AddFrame(*c.physics, own, channels);
+    c.mics->AddFrame(*c.access, own, channels);
     if (c.state == State::kFading)
       c.gain = c.fadeFrom * c.fadeLeft / fadeSamples_;  // linear, to 0 in 5 ms
     else

@@ -2,9 +2,16 @@
 // played by one note and retuned to it (instruments/retune.h), heard through its own mics.
 // A note takes a free copy first, else steals the oldest: the stolen copy fades out over
 // 5 ms, is put back to its state at load and then starts the new note. Note-off adds the
-// binding's release damping (release_s); CC 64 holds released notes while down. Copies that
-// are free cost nothing: they are not ticked. Everything is built at load; the audio-thread
-// calls allocate nothing.
+// binding's release damping (release_s); CC 64 holds released notes while down. The scene's
+// other CC bindings ([[cc]]) set their links' K, D or L0 on every copy, and a copy that
+// starts a note later takes them too (K and D scaled by its retuning).
+//
+// Layout: where the model allows (engine/wide_model.h), the copies' state is laid out across
+// copies and ticked as one wide model, a group of lanes at a time (instruments/wide_physics.h),
+// with the same samples as ticking them one by one; otherwise they are ticked one by one.
+// A free copy is taken lowest first, so the sounding copies gather in the low groups, and a
+// group with no copy sounding is not ticked: idle copies cost nothing. Everything is built at
+// load; the audio-thread calls allocate nothing.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +26,11 @@
 
 namespace msd {
 
+class WidePhysics;  // instruments/wide_physics.h
+
+// kAuto: wide when the model allows it; kLoop: one copy at a time (to compare).
+enum class PolyphonyLayout { kAuto, kLoop };
+
 struct PolyphonyCounters {
   std::uint64_t notes = 0, steals = 0, clamped = 0;
   int firstClamped = -1;  // the first note clamped to the playable range (-1: none yet)
@@ -28,17 +40,23 @@ class Polyphony {
  public:
   static constexpr double kFadeSeconds = 0.005;
   // Off the audio thread: builds the copies and analyses the model for retuning.
-  Polyphony(const SceneDef& def, double sampleRate);
+  Polyphony(const SceneDef& def, double sampleRate,
+            PolyphonyLayout layout = PolyphonyLayout::kAuto);
   ~Polyphony();
 
   // Load-time notes: retuned or not, and the playable range.
   const std::string& LoadNote() const { return tuning_.note; }
   const Retuning& Tuning() const { return tuning_; }
+  // How the copies are ticked: wide (with the instruction set) or one by one, and why.
+  const std::string& LayoutNote() const { return layoutNote_; }
+  bool Wide() const { return wide_ != nullptr; }
 
   // Audio thread: no allocation, lock or wait.
   void NoteOn(int note, int velocity) noexcept;
   void NoteOff(int note) noexcept;
   void Sustain(bool down) noexcept;
+  // A [[cc]] binding's controller (0..127, kPitchBendCc, kAftertouchCc) at `value` (0..127).
+  void ControlChange(int cc, double value) noexcept;
   void Midi(std::uint8_t status, std::uint8_t d1, std::uint8_t d2) noexcept;
   // Ticks every sounding copy once and adds its mics into one interleaved frame.
   void Frame(float* frame, int channels) noexcept;
@@ -47,7 +65,7 @@ class Polyphony {
   int Sounding() const;
   // The copy playing `note` (not fading), or -1; its model (tests and traces).
   int CopyOfNote(int note) const;
-  const Physics& CopyModel(int copy) const { return *copies_[copy].physics; }
+  const ModelAccess& CopyModel(int copy) const { return *copies_[copy].access; }
   const PolyphonyCounters& Counters() const { return counters_; }
   // The note a played note sounds as (clamped to the playable range when retuned).
   int PlayedNote(int note) const;
@@ -55,7 +73,8 @@ class Polyphony {
  private:
   enum class State : std::uint8_t { kFree, kHeld, kSustained, kReleased, kFading };
   struct Copy {
-    std::unique_ptr<Physics> physics;
+    std::unique_ptr<Physics> physics;  // one by one; null when wide
+    ModelAccess* access = nullptr;     // the copy's model: its Physics or its lane
     std::unique_ptr<Microphones> mics;
     State state = State::kFree;
     int note = -1, pendingNote = -1, pendingVelocity = 0;
@@ -68,15 +87,33 @@ class Polyphony {
     int fadeLeft = 0;     // samples of the steal fade still to go
     int quiet = 0;        // samples in a row under the silence floor while released
     double releaseTicks = 0;
+    double extra = 0;  // the release's stiffness-proportional damping (ReleaseDamping)
     bool retuned = false;
   };
   const NoteBinding* BindingOf(int note) const;
   void Start(Copy& c, int note, int velocity) noexcept;
   void Release(Copy& c) noexcept;
   void Free(Copy& c) noexcept;
+  // Sets the copy's links to the bindings' K and D (scaled by s, plus the release's `extra`
+  // damping) and their L0, as far as they are known: tuning_'s table, changed by CCs.
+  void ApplyLinks(Copy& c, double extra) noexcept;
 
   const SceneDef& def_;
   Retuning tuning_;
+  // L0 of tuning_.links set by a CC (NaN: as loaded), and links outside that table (the
+  // hammers') given a CC value: (param, link, value), preallocated.
+  std::vector<double> restLength_;
+  struct LinkValue {
+    CcParam param;
+    int link;
+    double value;
+  };
+  std::vector<LinkValue> otherLinks_;
+  std::size_t otherCount_ = 0;
+  bool linksChanged_ = false;  // some CC changed a link: a starting copy applies tuning_'s table
+  std::unique_ptr<WidePhysics> wide_;
+  int groupLanes_ = 1;
+  std::string layoutNote_;
   std::vector<Copy> copies_;
   std::uint64_t nextOrder_ = 0;
   int fadeSamples_ = 240;

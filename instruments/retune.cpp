@@ -73,7 +73,7 @@ Retuning AnalyseRetuning(const SceneDef& def) {
   return r;
 }
 
-void ApplyRetuning(const Retuning& r, Physics& physics, double s, double extra) noexcept {
+void ApplyRetuning(const Retuning& r, ModelAccess& physics, double s, double extra) noexcept {
   for (std::size_t i = 0; i < r.links.size(); ++i) {
     const double k = r.stiffness[i] * s;
     physics.SetLinkParam(CcParam::kStiffness, r.links[i], k);

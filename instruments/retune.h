@@ -42,7 +42,7 @@ double StiffnessScale(const Retuning& r, double note, double tickRate);
 
 // Sets every link of `physics` to K·s and D + extra·K·s (extra ≥ 0: the release's
 // stiffness-proportional damping). Audio thread: no allocation.
-void ApplyRetuning(const Retuning& r, Physics& physics, double s, double extra) noexcept;
+void ApplyRetuning(const Retuning& r, ModelAccess& physics, double s, double extra) noexcept;
 
 // The stiffness-proportional damping α (D = α·K·s) that gives the lowest mode of a copy
 // scaled by s the decay time `ticks` (1/e), capped so the highest mode stays stable.

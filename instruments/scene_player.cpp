@@ -71,6 +71,8 @@ struct ScenePlayer::Impl {
           poly->NoteOn(e.number, static_cast<int>(e.value));
         else if (e.kind == GestureDef::Kind::kControlChange && e.number == 64)
           poly->Sustain(e.value >= 64);
+        else if (e.kind == GestureDef::Kind::kControlChange)
+          poly->ControlChange(e.number, e.value);
       }
       float* frame = out + static_cast<std::size_t>(i) * ch;
       for (int c = 0; c < ch; ++c) frame[c] = 0.0f;
@@ -481,6 +483,7 @@ SceneCounters ScenePlayer::Counters() const {
     c.notesStolen = p.poly->Counters().steals;
     c.notesClamped = p.poly->Counters().clamped;
     c.firstClampedNote = p.poly->Counters().firstClamped;
+    if (c.notesClamped > 0) c.clampedToNote = p.poly->PlayedNote(c.firstClampedNote);
   }
   return c;
 }

@@ -125,7 +125,7 @@ struct SceneCounters {
   // [scene] polyphony: notes that stole a copy, and notes above the playable range clamped
   // to it (the first of them, -1: none).
   std::uint64_t notesStolen = 0, notesClamped = 0;
-  int firstClampedNote = -1;
+  int firstClampedNote = -1, clampedToNote = -1;  // and the highest playable note it sounds as
 };
 
 class Scene;      // the loaded definition (scene file or msd script)

@@ -52,7 +52,7 @@ OfflineRenderResult RenderOffline(ScenePlayer& player, const OfflineRenderOption
   if (r.counters.notesClamped > 0 && player.Polyphonic())  // [scene] polyphony
     r.warnings.push_back("polyphony: note " + std::to_string(r.counters.firstClampedNote) +
                          " is above the playable range: clamped to note " +
-                         std::to_string(player.Polyphonic()->Tuning().highestNote) + " (" +
+                         std::to_string(r.counters.clampedToNote) + " (" +
                          std::to_string(r.counters.notesClamped) + " notes clamped)");
   return r;
 }

@@ -3,12 +3,17 @@
 // ScenePlayer::Process (the path of render, play and a plugin). The argument is how many
 // copies sound (held notes); the rest are free and not ticked. The counter `core` is the
 // block's CPU time over its real time (64 / 48000 s): ≤ 0.5 is the target at 32.
+//
+// BM_Polyphony32 runs the default layout (wide where the model allows: engine/wide_model.h).
+// BM_Layout/{wide,loop}/N compare, in one run, the copies laid out wide against the loop over
+// copies (Polyphony with PolyphonyLayout::kLoop), 64 frames of Polyphony::Frame a block.
 #include <benchmark/benchmark.h>
 
 #include <memory>
 #include <vector>
 
 #include "engine/denormals.h"
+#include "instruments/polyphony.h"
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 
@@ -69,6 +74,51 @@ void BM_Polyphony32(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Polyphony32)->Arg(0)->Arg(1)->Arg(8)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+void Layout(benchmark::State& state, msd::PolyphonyLayout layout) {
+  msd::ScopedFlushDenormals flush;
+  const msd::SceneDef def = msd::LoadSceneText(kScene, "bench.toml", kRate);
+  msd::Polyphony poly(def, kRate, layout);
+  if ((layout == msd::PolyphonyLayout::kAuto) != poly.Wide()) {
+    state.SkipWithError(poly.LayoutNote().c_str());
+    return;
+  }
+  const int sounding = static_cast<int>(state.range(0));
+  for (int i = 0; i < sounding; ++i) poly.NoteOn(36 + i, 100);
+  float frame[1];
+  auto block = [&] {
+    for (int f = 0; f < kFrames; ++f) {
+      frame[0] = 0.0f;
+      poly.Frame(frame, 1);
+      benchmark::DoNotOptimize(frame[0]);
+    }
+  };
+  for (int i = 0; i < 10; ++i) block();  // the hammers fly off
+  for (auto _ : state) block();
+  state.counters["core"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kFrames / kRate,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_copy_block"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * (sounding > 0 ? sounding : 1),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+BENCHMARK_CAPTURE(Layout, wide, msd::PolyphonyLayout::kAuto)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(8)
+    ->Arg(16)
+    ->Arg(17)
+    ->Arg(32)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Layout, loop, msd::PolyphonyLayout::kLoop)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(8)
+    ->Arg(16)
+    ->Arg(17)
+    ->Arg(32)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -6,8 +6,11 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <type_traits>
 
 #include "engine/wide_model.h"
 
@@ -15,80 +18,99 @@ namespace msd {
 
 template <typename Isa>
 struct WideKernels {
+  // One link on a group's lanes: a and b the rows of its masses' positions, fa and fb their
+  // force rows (kDim rows of G lanes each; distinct masses, so nothing aliases: the pointers
+  // are parameters, so the compiler takes their __restrict and vectorises the loop).
+  template <int kDim, typename S>
+  static inline void LinkLanes(const S* __restrict a, const S* __restrict b, S* __restrict fa,
+                               S* __restrict fb, const S* __restrict k, const S* __restrict dmp,
+                               S* __restrict prevL, S l0, S lMin, S lMax) {
+    constexpr int G = WideModel<S>::kGroup;
+    for (int j = 0; j < G; ++j) {
+      S d[kDim];
+      S sq = 0;  // d·d in axis order (engine/sum_squares.h)
+      for (int c = 0; c < kDim; ++c) {
+        d[c] = a[c * G + j] - b[c * G + j];
+        sq += d[c] * d[c];
+      }
+      // eq. 4.13-4.14; in 1-D sqrt(d·d) is |d|, as the model's runs take it.
+      const S L = kDim == 1 ? std::abs(d[0]) : std::sqrt(sq);
+      // eq. 4.10 (Te = 1) and 4.11; eq. 4.18: no force outside (Lmin, Lmax), nor at L = 0.
+      const S f = (k[j] * (L - l0) + dmp[j] * (L - prevL[j])) / L;
+      const bool on = (L > lMin) & (L < lMax) & (L > S(0));  // no branch: it vectorises
+      const S F = on ? f : S(0);
+      prevL[j] = L;
+      for (int c = 0; c < kDim; ++c) {  // eq. 4.12: -F·d on mass 1, +F·d on mass 2
+        const S fd = F * d[c];
+        fa[c * G + j] -= fd;
+        fb[c * G + j] += fd;
+      }
+    }
+  }
+
+  // eq. 4.5-4.7 with Te = 1 for one mass's kDim rows of G lanes: x[n+1] = F/M + 2 x[n] -
+  // x[n-1], clamped to the walls, written over x[n-1]. Returns non-zero when a lane is beyond
+  // the guard's limit or not finite: the bits of 1.0 or 0.0 OR-ed, as Model's mass runs do (a
+  // floating-point max or a bool does not vectorise).
+  template <typename S>
+  using Mask = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+  template <typename S>
+  static Mask<S> Flag(S x, S limit) {
+    return std::bit_cast<Mask<S>>(std::abs(x) <= limit ? S(0) : S(1));
+  }
+
+  // lo and hi: the walls spread out per row and lane (WideRows::laneWallMin).
+  template <int kDim, typename S>
+  static inline Mask<S> MassLanes(const S* __restrict force, const S* __restrict pos,
+                                  S* __restrict next, S w, const S* __restrict lo,
+                                  const S* __restrict hi, S limit) {
+    constexpr int G = WideModel<S>::kGroup;
+    Mask<S> bad = 0;
+    for (int e = 0; e < kDim * G; ++e) {
+      S x = force[e] * w + S(2) * pos[e] - next[e];
+      x = std::min(std::max(x, lo[e]), hi[e]);
+      next[e] = x;
+      bad |= Flag(x, limit);
+    }
+    return bad;
+  }
+
+  template <int kDim, typename S>
+  static inline Mask<S> FixedLanes(const S* __restrict pos, S* __restrict next, S limit) {
+    constexpr int G = WideModel<S>::kGroup;
+    Mask<S> bad = 0;
+    for (int e = 0; e < kDim * G; ++e) {  // a fixed mass never moves
+      next[e] = pos[e];
+      bad |= Flag(pos[e], limit);
+    }
+    return bad;
+  }
+
   template <int kDim, typename S>
   static bool Tick(const WideRows<S>& m) {
     constexpr int G = WideModel<S>::kGroup;
     constexpr std::size_t kRow = static_cast<std::size_t>(kDim) * G;  // one mass, all lanes
     const std::size_t rows = static_cast<std::size_t>(m.masses) * kRow;
-    const S* __restrict pos = m.pos;
-    S* __restrict force = m.force;
-    // The tick's forces start from the messages' (zero without any), as in Model::EvalForces.
-    std::copy(m.ext, m.ext + rows, force);
+    // The tick's forces start from the messages' (zero without any), as in Model::EvalForces;
+    // then every link adds to them in link order, as in Model's every path.
+    std::copy(m.ext, m.ext + rows, m.force);
     for (int l = 0; l < m.links; ++l) {
-      const S* __restrict a = pos + static_cast<std::size_t>(m.m1[l]) * kRow;
-      const S* __restrict b = pos + static_cast<std::size_t>(m.m2[l]) * kRow;
-      const S* __restrict k = m.k + static_cast<std::size_t>(l) * G;
-      const S* __restrict dmp = m.d + static_cast<std::size_t>(l) * G;
-      S* __restrict prevL = m.prevL + static_cast<std::size_t>(l) * G;
-      const S l0 = m.l0[l], lMin = m.lMin[l], lMax = m.lMax[l];
-      S fd[kDim][G];
-      S F[G];
-      for (int j = 0; j < G; ++j) {
-        S sq = 0;  // d·d in axis order (engine/sum_squares.h)
-        for (int c = 0; c < kDim; ++c) {
-          const S dc = a[c * G + j] - b[c * G + j];
-          fd[c][j] = dc;
-          sq += dc * dc;
-        }
-        // eq. 4.13-4.14; in 1-D sqrt(d·d) is |d|, as the model's runs take it.
-        const S L = kDim == 1 ? std::abs(fd[0][j]) : std::sqrt(sq);
-        // eq. 4.10 (Te = 1) and 4.11; eq. 4.18: no force outside (Lmin, Lmax), nor at L = 0.
-        const S f = (k[j] * (L - l0) + dmp[j] * (L - prevL[j])) / L;
-        const bool on = (L > lMin) & (L < lMax) & (L > S(0));  // no branch: it vectorises
-        F[j] = on ? f : S(0);
-        prevL[j] = L;
-      }
-      for (int c = 0; c < kDim; ++c)
-        for (int j = 0; j < G; ++j) fd[c][j] *= F[j];
-      // eq. 4.12: -F·d on mass 1, +F·d on mass 2 (distinct masses: Supports checks it).
-      S* __restrict fa = force + static_cast<std::size_t>(m.m1[l]) * kRow;
-      for (int c = 0; c < kDim; ++c)
-        for (int j = 0; j < G; ++j) fa[c * G + j] -= fd[c][j];
-      S* __restrict fb = force + static_cast<std::size_t>(m.m2[l]) * kRow;
-      for (int c = 0; c < kDim; ++c)
-        for (int j = 0; j < G; ++j) fb[c * G + j] += fd[c][j];
+      const std::size_t r1 = static_cast<std::size_t>(m.m1[l]) * kRow;
+      const std::size_t r2 = static_cast<std::size_t>(m.m2[l]) * kRow;
+      const std::size_t lanes = static_cast<std::size_t>(l) * G;
+      LinkLanes<kDim>(m.pos + r1, m.pos + r2, m.force + r1, m.force + r2, m.k + lanes, m.d + lanes,
+                      m.prevL + lanes, m.l0[l], m.lMin[l], m.lMax[l]);
     }
-    // eq. 4.5-4.7 with Te = 1: x[n+1] = F/M + 2 x[n] - x[n-1], clamped to the walls, written
-    // over x[n-1]; the guard's test folded in (as Model's mass runs).
-    S* __restrict next = m.prev;
-    const S limit = m.guardLimit;
-    bool bad = false;
+    Mask<S> bad = 0;  // the guard's test folded in, as in Model's mass runs
     for (int i = 0; i < m.masses; ++i) {
       const std::size_t r = static_cast<std::size_t>(i) * kRow;
-      if (!m.mobile[i]) {
-        for (std::size_t c = 0; c < kRow; ++c) {
-          next[r + c] = pos[r + c];
-          bad |= !(std::abs(pos[r + c]) <= limit);
-        }
-        continue;
-      }
-      const S w = m.invMass[i] * S(1);  // 1/M · h², h = 1
-      for (int c = 0; c < kDim; ++c) {
-        const S lo = m.wallMin[c], hi = m.wallMax[c];
-        S flags[G];
-        for (int j = 0; j < G; ++j) {
-          const std::size_t e = r + static_cast<std::size_t>(c) * G + j;
-          S x = force[e] * w + S(2) * pos[e] - next[e];
-          x = std::min(std::max(x, lo), hi);
-          next[e] = x;
-          flags[j] = std::abs(x) <= limit ? S(0) : S(1);
-        }
-        S any = 0;
-        for (int j = 0; j < G; ++j) any = std::max(any, flags[j]);
-        bad |= any != S(0);
-      }
+      if (m.mobile[i])  // 1/M · h², h = 1
+        bad |= MassLanes<kDim>(m.force + r, m.pos + r, m.prev + r, m.invMass[i] * S(1),
+                               m.laneWallMin, m.laneWallMax, m.guardLimit);
+      else
+        bad |= FixedLanes<kDim>(m.pos + r, m.prev + r, m.guardLimit);
     }
-    return bad;
+    return bad != 0;
   }
 
   template <typename S>

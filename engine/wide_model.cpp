@@ -100,6 +100,10 @@ WideModel<S>::WideModel(const Model<S>& atLoad, int lanes)
   for (int c = 0; c < dims_; ++c) {
     wallMin_.push_back(atLoad.WallMin(c));
     wallMax_.push_back(atLoad.WallMax(c));
+    for (int j = 0; j < kGroup; ++j) {
+      laneWallMin_.push_back(wallMin_.back());
+      laneWallMax_.push_back(wallMax_.back());
+    }
   }
   const std::size_t stateRows = static_cast<std::size_t>(groups_) * masses_ * dims_ * kGroup;
   const std::size_t linkRows = static_cast<std::size_t>(groups_) * links_ * kGroup;
@@ -161,6 +165,8 @@ void WideModel<S>::Step(std::uint64_t groups) noexcept {
   rows.mobile = mobile_.data();
   rows.wallMin = wallMin_.data();
   rows.wallMax = wallMax_.data();
+  rows.laneWallMin = laneWallMin_.data();
+  rows.laneWallMax = laneWallMax_.data();
   rows.guardLimit = guardLimit_;
   const std::size_t block = static_cast<std::size_t>(masses_) * dims_ * kGroup;
   const std::size_t linkBlock = static_cast<std::size_t>(links_) * kGroup;

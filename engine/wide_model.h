@@ -48,6 +48,8 @@ struct WideRows {
   const std::uint8_t* mobile = nullptr;
   const S* wallMin = nullptr;
   const S* wallMax = nullptr;
+  const S* laneWallMin = nullptr;  // the same, one per row of a mass and lane (Dims() x kGroup)
+  const S* laneWallMax = nullptr;
   S guardLimit = 0;
   // The group's lanes.
   const S* pos = nullptr;
@@ -132,6 +134,7 @@ class WideModel {
   // Shared structure.
   std::vector<int> m1_, m2_;
   std::vector<S> l0_, lMin_, lMax_, invMass_, rest_, wallMin_, wallMax_;
+  std::vector<S> laneWallMin_, laneWallMax_;
   std::vector<std::uint8_t> mobile_;
   std::vector<std::vector<int>> linksOfMass_;
   S guardLimit_;

@@ -8,8 +8,11 @@
 // Every header the kernel uses comes first, so only what wide_kernels.h defines itself is
 // compiled for AVX2.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <type_traits>
 
 #pragma GCC push_options
 #pragma GCC target("avx2")

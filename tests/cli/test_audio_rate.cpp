@@ -4,6 +4,8 @@
 // of `render --float` through a [[listen]] mic; `--rate` refused for other scenes.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -101,6 +103,35 @@ TEST(AudioRate, RateRefusedForAControlRateScene) {
       dir, "simulate " + std::string(MSD_CLI_DATA) + "/faust-string60.msd --rate 48000 --ticks 10");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("--rate"), std::string::npos) << r.err;
+}
+
+// Live play of a polyphonic preset: a note above the playable range is counted on the audio
+// thread and warned about once by the control thread (as render does); none for notes in it.
+Result PlayKeys(const ScratchDir& dir, const std::string& notes) {
+  {
+    std::ofstream in(dir.Path("notes.txt"));
+    in << notes;
+  }
+  return RunMsdsynth(dir, "play keys --audio-api none --midi-in none --seconds 1 < '" +
+                              dir.Path("notes.txt") + "'");
+}
+
+std::size_t Count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(AudioRate, PlayWarnsOnceForNotesAboveThePlayableRange) {
+  ScratchDir dir;
+  const Result r = PlayKeys(dir, "note 120 100\nnote 121 100\nnote 60 100\n");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(Count(r.err, "polyphony: note 120 is above the playable range: clamped to note 91"), 1u)
+      << r.err;
+  EXPECT_EQ(Count(r.err, "above the playable range"), 1u) << r.err;
+  const Result in = PlayKeys(dir, "note 60 100\nnote 91 100\n");
+  EXPECT_EQ(in.status, 0) << in.err;
+  EXPECT_EQ(Count(in.err, "above the playable range"), 0u) << in.err;
 }
 
 }  // namespace

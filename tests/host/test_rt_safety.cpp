@@ -17,6 +17,7 @@
 #include "host/osc_request.h"
 #include "host/osc_stream.h"
 #include "host/recorder.h"
+#include "instruments/polyphony.h"
 #include "instruments/scene_player.h"
 #include "tests/host/rt_interpose.h"
 
@@ -205,10 +206,27 @@ TEST_P(RtSafetyExciters, NoteFloodNeitherAllocatesLocksNorWaits) {
 }
 
 // [scene] polyphony under a flood of 1,000 notes a second (about 1.3 a block of 64 frames at
-// 48 kHz), from 24 to 108 so that some are clamped, note-offs and the sustain pedal between
-// them: allocation, steals (more notes than copies), retuning, release and the pedal. 0
+// 48 kHz), from 24 to 108 so that some are clamped, note-offs, the sustain pedal and CCs
+// between them: allocation, steals (more notes than copies), retuning, release, the pedal and
+// CC bindings on every link's K and D (applied to every copy). The copies are ticked wide. 0
 // allocations, frees, locks and waits in the callback.
 class RtSafetyPolyphony : public ::testing::TestWithParam<std::string> {};
+
+// The preset with CC 1 on every link's K (0.8 to 1.2 of the first's) and CC 2 on their D.
+std::shared_ptr<const msd::Scene> WithCcBindings(const std::string& preset) {
+  SceneDef def = LoadScene(preset)->Def();
+  for (int cc : {1, 2}) {
+    CcBinding b;
+    b.cc = cc;
+    b.param = cc == 1 ? CcParam::kStiffness : CcParam::kDamping;
+    for (std::size_t l = 0; l < def.links.size(); ++l) b.links.push_back(static_cast<int>(l));
+    const double v = cc == 1 ? def.links.at(0).stiffness : def.links.at(0).damping;
+    b.outMin = cc == 1 ? 0.8 * v : 0.0;
+    b.outMax = cc == 1 ? 1.2 * v : 2.0 * v;
+    def.ccs.push_back(b);
+  }
+  return std::make_shared<msd::Scene>(std::move(def));
+}
 
 TEST_P(RtSafetyPolyphony, ThousandNotesASecondNeitherAllocateLockNorWait) {
   constexpr double kRate = 48000;
@@ -217,8 +235,9 @@ TEST_P(RtSafetyPolyphony, ThousandNotesASecondNeitherAllocateLockNorWait) {
   EngineConfig config;
   config.sampleRate = kRate;
   config.maxBlockFrames = 256;
-  auto owned = std::make_unique<ScenePlayer>(LoadScene(GetParam()), kRate, 256);
+  auto owned = std::make_unique<ScenePlayer>(WithCcBindings(GetParam()), kRate, 256);
   const ScenePlayer* player = owned.get();
+  ASSERT_TRUE(player->Polyphonic()->Wide()) << player->Polyphonic()->LayoutNote();
   AudioEngine engine(config, std::move(owned));
   engine.SetRtProbe(&msd_rt_probe);
   SpscQueue<HostMidiEvent>& keys = engine.AddMidiSource();
@@ -241,6 +260,9 @@ TEST_P(RtSafetyPolyphony, ThousandNotesASecondNeitherAllocateLockNorWait) {
       if (keys.TryPush(on)) notes.fetch_add(1);
       keys.TryPush(off);
       if (n % 16 == 0) keys.TryPush(pedal);
+      if (n % 4 == 0)
+        keys.TryPush(HostMidiEvent{SteadyNowNs(), 0xB0, static_cast<std::uint8_t>(1 + n / 4 % 2),
+                                   static_cast<std::uint8_t>(n % 128)});
       sent.fetch_add(1);
       ++n;
     }

@@ -18,6 +18,7 @@ CONTROL_PATH = {
     ("engine/force_table.cpp", "ForceTable::Load"),
     ("engine/force_table.cpp", "ForceTable::FromPoints"),
     ("engine/model.cpp", "Model<S>::Model"),
+    ("engine/wide_model.cpp", "WideModel<S>::WideModel"),  # built at load (Polyphony)
     ("engine/model.cpp", "Model<S>::SetIntegrator"),
     ("engine/model.cpp", "Model<S>::AddMass"),
     ("engine/model.cpp", "Model<S>::AddLink"),

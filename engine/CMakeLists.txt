@@ -12,6 +12,10 @@ add_library(msd_engine STATIC
   plan.cpp
   flock.cpp
   flock_search.cpp
+  wide_model.cpp
+  wide_step.cpp
+  wide_step_avx2.cpp
+  wide_step_avx512.cpp
   msd_message.cpp
   msd_program.cpp
 )
@@ -23,3 +27,9 @@ target_compile_options(msd_engine PRIVATE -fno-math-errno)
 # AVX-512F has FMA instructions of its own: without this, GCC would contract a * b + c in the
 # AVX-512 kernels into one rounding, and they would no longer give the baseline's bits.
 set_source_files_properties(step_avx512.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The wide tick's lane loops select a link's force (eq. 4.18) without a branch; GCC if-converts
+# them only when FP exceptions are not observed. Values do not change (no reassociation).
+# AVX-512F includes FMA: without -ffp-contract=off GCC fuses a·b + c there, which rounds once
+# and changes the bits. tests/engine/test_wide_model.cpp checks them against Model.
+set_source_files_properties(wide_step.cpp wide_step_avx2.cpp wide_step_avx512.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")

@@ -10,6 +10,7 @@ add_library(msd_engine STATIC
   model_memory.cpp
   plan.cpp
   msd_message.cpp
+  msd_message_text.cpp
   msd_program.cpp
 )
 target_include_directories(msd_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -40,7 +40,9 @@ ForceTable ForceTable::Load(const std::string& path) {
     f.push_back(b);
   }
   if (e.size() < 2) throw std::runtime_error(path + ": force table needs at least two points");
-  return FromPoints(std::move(e), std::move(f));
+  ForceTable t = FromPoints(std::move(e), std::move(f));
+  t.source_ = path;
+  return t;
 }
 
 double ForceTable::operator()(double x) const {

@@ -17,8 +17,12 @@ class ForceTable {
 
   double operator()(double elongation) const;
   const std::vector<double>& Elongations() const { return elongation_; }
+  // The file it was read from, as given to Load ("" for FromPoints): what a saved scene and
+  // the msd message `tabLink` name it by.
+  const std::string& Source() const { return source_; }
 
  private:
+  std::string source_;
   std::vector<double> elongation_;
   std::vector<double> force_;
 };

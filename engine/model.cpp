@@ -162,13 +162,15 @@ int Model<S>::AddMass(const MassDef& def) {
 }
 
 template <typename S>
-int Model<S>::TryAddMass(std::uint32_t nameId, bool mobile, double m, const double* x) noexcept {
+int Model<S>::TryAddMass(std::uint32_t nameId, bool mobile, double m, const double* x,
+                         int restoreId) noexcept {
   const S mass = static_cast<S>(m);
   if (!(mass > S(0)) || !std::isfinite(mass) || !std::isfinite(S(1) / mass)) return -1;
   for (int a = 0; a < dims_; ++a)
     if (!(std::abs(x[a]) <= static_cast<double>(guardLimit_))) return -1;
+  if (restoreId >= 0 && (restoreId >= nextMassId_ || MassIndexOfId(restoreId) >= 0)) return -1;
   if (nameId >= names_.Count() || !RoomForMass()) return -1;
-  return InsertMass(nameId, mobile, mass, x, dims_);
+  return InsertMass(nameId, mobile, mass, x, dims_, restoreId);
 }
 
 template <typename S>
@@ -196,23 +198,33 @@ bool Model<S>::RoomForMass() const {
 }
 
 template <typename S>
-int Model<S>::InsertMass(std::uint32_t nameId, bool mobile, S mass, const double* x, int values) {
-  for (int a = 0; a < dims_; ++a) {
-    const S v = a < values ? static_cast<S>(x[a]) : S(0);
-    pos_.push_back(v);
-    prev_.push_back(v);
-    rest_.push_back(v);
-    ext_.push_back(S(0));
-    force_.push_back(S(0));
+int Model<S>::InsertMass(std::uint32_t nameId, bool mobile, S mass, const double* x, int values,
+                         int restoreId) {
+  const int id = restoreId >= 0 ? restoreId : nextMassId_;
+  // Creation numbers stay in increasing order: a mass made again goes back to its place.
+  const auto at = static_cast<std::ptrdiff_t>(std::lower_bound(massId_.begin(), massId_.end(), id) -
+                                              massId_.begin());
+  const std::ptrdiff_t row = at * dims_;
+  S v[kMaxDims];
+  for (int a = 0; a < dims_; ++a) v[a] = a < values ? static_cast<S>(x[a]) : S(0);
+  for (auto* r : {&pos_, &prev_, &rest_}) r->insert(r->begin() + row, v, v + dims_);
+  for (auto* r : {&ext_, &force_}) r->insert(r->begin() + row, static_cast<size_t>(dims_), S(0));
+  if (!vel_.empty()) vel_.insert(vel_.begin() + row, static_cast<size_t>(dims_), S(0));
+  massValue_.insert(massValue_.begin() + at, mass);
+  invMass_.insert(invMass_.begin() + at, mobile ? S(1) / mass : S(0));
+  mobile_.insert(mobile_.begin() + at, std::uint8_t(mobile ? 1 : 0));
+  massId_.insert(massId_.begin() + at, id);
+  massName_.insert(massName_.begin() + at, nameId);
+  const int index = static_cast<int>(at);
+  if (index + 1 < MassCount()) {  // the masses after it move up one index
+    for (int& m : m1_) m += (m >= index);
+    for (int& m : m2_) m += (m >= index);
+    if (grabbed_ >= index) ++grabbed_;
+    if (lastGuardMass_ >= index) ++lastGuardMass_;
   }
-  massValue_.push_back(mass);
-  invMass_.push_back(mobile ? S(1) / mass : S(0));
-  mobile_.push_back(mobile ? 1 : 0);
-  massId_.push_back(nextMassId_);
-  massName_.push_back(nameId);
   ResizeScratch();
-  MarkStructureChanged(StructureChange::kAddMass, static_cast<std::uint64_t>(nextMassId_));
-  return nextMassId_++;
+  MarkStructureChanged(StructureChange::kAddMass, static_cast<std::uint64_t>(id));
+  return restoreId >= 0 ? id : nextMassId_++;
 }
 
 template <typename S>
@@ -236,19 +248,23 @@ int Model<S>::AddLink(const LinkDef& def) {
   if (def.kind == LinkKind::kTable && !def.table)
     throw std::invalid_argument("a table link needs a force table");
   if (m1_.size() >= (size_t{1} << kSegmentShift)) throw std::invalid_argument("too many links");
-  return InsertLink(names_.Intern(def.name), i1, i2, def.kind, def, u, def.table);
+  std::shared_ptr<const ForceTable> table;
+  if (def.kind == LinkKind::kTable) table = tables_.Get(tables_.Intern(def.table));
+  return InsertLink(names_.Intern(def.name), i1, i2, def.kind, def, u, std::move(table));
 }
 
 template <typename S>
 int Model<S>::TryAddLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, double stiffness,
                          double damping, double power, double minLength, double maxLength,
-                         const double* direction) noexcept {
+                         const double* direction, std::uint32_t tableId, int restoreId) noexcept {
   if (i1 < 0 || i2 < 0 || i1 >= MassCount() || i2 >= MassCount() || nameId >= names_.Count())
     return -1;
   const double values[] = {stiffness, damping, power, minLength};
   for (double v : values)
     if (!std::isfinite(v)) return -1;
-  if (std::isnan(maxLength) || kind == LinkKind::kTable) return -1;
+  if (std::isnan(maxLength)) return -1;
+  if (kind == LinkKind::kTable && tableId >= tables_.Count()) return -1;
+  if (restoreId >= 0 && (restoreId >= nextLinkId_ || LinkIndexOfId(restoreId) >= 0)) return -1;
   const bool oriented = kind == LinkKind::kTangential || kind == LinkKind::kNormal;
   S u[kMaxDims] = {};
   if (oriented) {
@@ -262,7 +278,9 @@ int Model<S>::TryAddLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, do
   params.power = power;
   params.minLength = minLength;
   params.maxLength = maxLength;
-  return InsertLink(nameId, i1, i2, kind, params, u, nullptr);
+  // A copy of a pointer the list holds: a reference count, no allocation.
+  return InsertLink(nameId, i1, i2, kind, params, u,
+                    kind == LinkKind::kTable ? tables_.Get(tableId) : nullptr, restoreId);
 }
 
 template <typename S>
@@ -285,42 +303,59 @@ bool Model<S>::RoomForLink(bool sideRow) const {
 
 template <typename S>
 int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, const LinkDef& def,
-                         const S* u, std::shared_ptr<const ForceTable> table) {
-  const size_t at = m1_.size();
-  m1_.push_back(i1);
-  m2_.push_back(i2);
-  kind_.push_back(kind);
-  k_.push_back(static_cast<S>(def.stiffness));
-  d_.push_back(static_cast<S>(def.damping));
-  d2_.push_back(static_cast<S>(def.groundDamping));
-  p_.push_back(static_cast<S>(def.power));
-  lMin_.push_back(static_cast<S>(def.minLength));
-  lMax_.push_back(static_cast<S>(def.maxLength));
-  if (kind != LinkKind::kPlain) {  // the newest link: its row goes last
-    sideLink_.push_back(static_cast<int>(at));
-    sideDir_.insert(sideDir_.end(), u, u + dims_);
-    sideTable_.push_back(kind == LinkKind::kTable ? std::move(table) : nullptr);
-    sideState_.push_back(S(0));  // a series link's damper starts relaxed: e = 0
-  }
-  linkId_.push_back(nextLinkId_);
-  linkName_.push_back(nameId);
-  l0_.push_back(S(0));
-  prevL_.push_back(S(0));
-  isLinear_.push_back(0);
+                         const S* u, std::shared_ptr<const ForceTable> table, int restoreId) {
+  const int id = restoreId >= 0 ? restoreId : nextLinkId_;
+  // Creation numbers stay in increasing order: a link made again goes back to its place.
+  const auto at = static_cast<std::ptrdiff_t>(std::lower_bound(linkId_.begin(), linkId_.end(), id) -
+                                              linkId_.begin());
   const int link = static_cast<int>(at);
+  m1_.insert(m1_.begin() + at, i1);
+  m2_.insert(m2_.begin() + at, i2);
+  kind_.insert(kind_.begin() + at, kind);
+  const S values[] = {static_cast<S>(def.stiffness),
+                      static_cast<S>(def.damping),
+                      static_cast<S>(def.groundDamping),
+                      static_cast<S>(def.power),
+                      static_cast<S>(def.minLength),
+                      static_cast<S>(def.maxLength),
+                      S(0),
+                      S(0)};
+  std::vector<S>* rows[] = {&k_, &d_, &d2_, &p_, &lMin_, &lMax_, &l0_, &prevL_};
+  for (int r = 0; r < 8; ++r) rows[r]->insert(rows[r]->begin() + at, values[r]);
+  for (int& l : sideLink_) l += (l >= link);  // the links after it move up one index
+  if (kind != LinkKind::kPlain) {             // its row goes at its place in link order
+    const auto side = static_cast<std::ptrdiff_t>(
+        std::lower_bound(sideLink_.begin(), sideLink_.end(), link) - sideLink_.begin());
+    sideLink_.insert(sideLink_.begin() + side, link);
+    sideDir_.insert(sideDir_.begin() + side * dims_, u, u + dims_);
+    sideTable_.insert(sideTable_.begin() + side,
+                      kind == LinkKind::kTable ? std::move(table) : nullptr);
+    sideState_.insert(sideState_.begin() + side, S(0));  // a series damper starts relaxed: e = 0
+  }
+  linkId_.insert(linkId_.begin() + at, id);
+  linkName_.insert(linkName_.begin() + at, nameId);
+  isLinear_.insert(isLinear_.begin() + at, std::uint8_t(2));  // neither group yet: Classify
   // L0 defaults to the length at creation, as in msd; L[n-1] starts there too, so a link
   // created at rest exerts no damping force on its first tick.
   const S length = Length(link);
   l0_[at] = def.hasRestLength ? static_cast<S>(def.restLength) : length;
   prevL_[at] = length;
-  isLinear_[at] = 2;  // neither group yet: Classify places it
   Classify(link);
-  return nextLinkId_++;
+  if (link + 1 < LinkCount())
+    MarkStructureChanged(StructureChange::kInsertLink, static_cast<std::uint64_t>(id));
+  return restoreId >= 0 ? id : nextLinkId_++;
+}
+
+template <typename S>
+const ForceTable* Model<S>::Table(int link) const {
+  if (kind_[link] != LinkKind::kTable) return nullptr;
+  return sideTable_[static_cast<size_t>(SideIndex(link))].get();
 }
 
 template <typename S>
 typename Model<S>::Capacity Model<S>::Capacities() const {
-  return {massId_.capacity(), m1_.capacity(), sideLink_.capacity(), names_.Capacity()};
+  return {massId_.capacity(), m1_.capacity(), sideLink_.capacity(), names_.Capacity(),
+          tables_.Capacity()};
 }
 
 template <typename S>
@@ -331,6 +366,7 @@ void Model<S>::ReserveCapacity(const Capacity& room) {
   sideTable_.reserve(room.sideRows);
   sideState_.reserve(room.sideRows);
   names_.Reserve(room.names);
+  tables_.Reserve(room.tables);
   if (scratchReserved_) {
     ReserveIntegratorScratch();
     return;

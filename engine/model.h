@@ -20,6 +20,7 @@
 #include "engine/force_table.h"
 #include "engine/kernel_isa.h"
 #include "engine/name_table.h"
+#include "engine/table_list.h"
 #include "engine/tick_rows.h"
 
 namespace msd {
@@ -75,14 +76,20 @@ class Model {
   // engine/msd_program.h: masses and links are given by index and names by their id in the
   // model's name table. Each returns -1 (false), and changes nothing, when a value is
   // refused or the room reserved (ReserveCapacity) is used up.
-  int TryAddMass(std::uint32_t nameId, bool mobile, double mass, const double* position) noexcept;
+  // A table link takes the id of its table in the model's list (InternTable, AdoptTable).
+  // `restoreId` >= 0 makes a deleted element again with that creation number, at the place in
+  // the model's order it had (the msd message `undelete`, the editor's undo): refused (-1) when
+  // the number was never given or is in use. It returns that number.
+  int TryAddMass(std::uint32_t nameId, bool mobile, double mass, const double* position,
+                 int restoreId = -1) noexcept;
   int TryAddLink(std::uint32_t nameId, int mass1, int mass2, LinkKind kind, double stiffness,
                  double damping, double power, double minLength, double maxLength,
-                 const double* direction) noexcept;
+                 const double* direction, std::uint32_t tableId = TableList::kNone,
+                 int restoreId = -1) noexcept;
   bool TrySetLinkKind(int link, LinkKind kind, const double* direction) noexcept;
   // The room the structure has: elements, rows of oriented links, distinct names.
   struct Capacity {
-    std::size_t masses = 0, links = 0, sideRows = 0, names = 0;
+    std::size_t masses = 0, links = 0, sideRows = 0, names = 0, tables = 0;
   };
   Capacity Capacities() const;
   // Grows every array to at least `room` (allocates; off the audio thread). A copy of a
@@ -99,6 +106,24 @@ class Model {
   // Takes `name` (moved, so no allocation) as name id `id`, which must be the next one;
   // true when the table then holds it there (also when it did already).
   bool AdoptName(std::string& name, std::uint32_t id) noexcept { return names_.Adopt(name, id); }
+  // ---- Force tables (engine/table_list.h), kept like the names ---------------------------
+  std::uint32_t FindTable(std::string_view source) const { return tables_.Find(source); }
+  std::uint32_t InternTable(std::shared_ptr<const ForceTable> t) {  // allocates
+    return tables_.Intern(std::move(t));
+  }
+  bool AdoptTable(const std::shared_ptr<const ForceTable>& t, std::uint32_t id) noexcept {
+    return tables_.Adopt(t, id);
+  }
+  std::uint32_t TableCount() const { return tables_.Count(); }
+  const std::shared_ptr<const ForceTable>& TableOfId(std::uint32_t id) const {
+    return tables_.Get(id);
+  }
+  // A table link's table (null for the other kinds).
+  const ForceTable* Table(int link) const;
+  // The creation number the next mass (link) will get: every number below it was given once.
+  int NextMassId() const { return nextMassId_; }
+  int NextLinkId() const { return nextLinkId_; }
+
   std::uint32_t MassNameId(int index) const { return massName_[index]; }
   std::uint32_t LinkNameId(int index) const { return linkName_[index]; }
 
@@ -243,6 +268,7 @@ class Model {
     kDeleteLink,
     kMobility,
     kLinkGroup,
+    kInsertLink,  // a link made again at its place (undelete), before others
   };
   void MarkStructureChanged(StructureChange kind, std::uint64_t detail) {
     planDirty_ = true;
@@ -268,9 +294,11 @@ class Model {
   void ResetLinkLengths(int mass);
   // The insertions shared by AddMass/AddLink (which may grow the arrays) and the Try forms
   // (which check the room first). Values are checked by the callers.
-  int InsertMass(std::uint32_t nameId, bool mobile, S mass, const double* position, int values);
+  // `restoreId` >= 0: at its place by creation number (an element made again), else last.
+  int InsertMass(std::uint32_t nameId, bool mobile, S mass, const double* position, int values,
+                 int restoreId = -1);
   int InsertLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, const LinkDef& params,
-                 const S* unit, std::shared_ptr<const ForceTable> table);
+                 const S* unit, std::shared_ptr<const ForceTable> table, int restoreId = -1);
   bool RoomForMass() const;
   bool RoomForLink(bool sideRow) const;
   // Inserts or removes the link's side-table row for `kind` along `unit` (dims values).
@@ -314,7 +342,8 @@ class Model {
   std::vector<std::uint32_t> linkName_;  // ids into names_
   int nextLinkId_ = 0;
 
-  NameTable names_;  // the distinct names of masses and links
+  NameTable names_;   // the distinct names of masses and links
+  TableList tables_;  // every force table a table link of this model has had
 
   std::vector<S> wallMin_, wallMax_;
 

@@ -37,6 +37,7 @@ class Args {
  public:
   Args(std::string_view verb, std::span<const MsdArg> args) : verb_(verb), args_(args) {}
   std::string Verb() const { return std::string(verb_); }
+  bool IsNumber(size_t i) const { return args_[i].isNumber; }
   size_t Count() const { return args_.size(); }
   std::string Text(size_t i) const {
     if (!args_[i].isNumber) return std::string(args_[i].text);
@@ -113,13 +114,20 @@ std::string Form(const char* head, int dims) {
 }
 
 // NAME m1 m2 K D [v1..vN] [Pow [Lmin [Lmax]]]: the tail is optional, value by value.
-// sLink (series, engine/series_link.h) has the plain form: no vector.
+// sLink (series, engine/series_link.h) has the plain form: no vector. tabLink has a TABLE
+// where the oriented kinds have their vector: the file of `elongation force` pairs.
 void ParseLink(const Args& a, int dims, MsdMessage& m) {
   const bool oriented = m.kind == LinkKind::kTangential || m.kind == LinkKind::kNormal;
-  const size_t base = 5 + (oriented ? static_cast<size_t>(dims) : 0);
+  const bool table = m.kind == LinkKind::kTable;
+  const size_t base = 5 + (oriented ? static_cast<size_t>(dims) : 0) + (table ? 1 : 0);
   a.Expect(base, base + 3,
            std::string("NAME m1 m2 K D") + (oriented ? " v1..v" + std::to_string(dims) : "") +
-               " [Pow [Lmin [Lmax]]]");
+               (table ? " TABLE" : "") + " [Pow [Lmin [Lmax]]]");
+  if (table) {
+    if (a.IsNumber(5) || a.Text(5).empty())
+      Fail("TABLE", "\'" + EchoToken(a.Text(5)) + "' is not a file name");
+    m.table = a.Text(5);
+  }
   m.name = a.Name(0);
   m.target = a.Ref(1, "m1");
   m.second = a.Ref(2, "m2");
@@ -295,16 +303,30 @@ MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, 
   if (verb == "mass") {
     m.verb = MsdVerb::kMass;
     ParseMass(a, dims, m);
-  } else if (verb == "link" || verb == "tLink" || verb == "nLink" || verb == "sLink") {
-    // sLink is a link of kind series: the verb of `link`, with its own kind.
+  } else if (verb == "link" || verb == "tLink" || verb == "nLink" || verb == "sLink" ||
+             verb == "tabLink") {
+    // sLink and tabLink are links of kind series and table: the verb of `link`, with its kind.
     m.verb = verb == "tLink"   ? MsdVerb::kTangentialLink
              : verb == "nLink" ? MsdVerb::kNormalLink
                                : MsdVerb::kLink;
     m.kind = verb == "link"    ? LinkKind::kPlain
              : verb == "tLink" ? LinkKind::kTangential
              : verb == "nLink" ? LinkKind::kNormal
-                               : LinkKind::kSeries;
+             : verb == "sLink" ? LinkKind::kSeries
+                               : LinkKind::kTable;
     ParseLink(a, dims, m);
+  } else if (verb == "undelete") {
+    // undelete ID CREATION: the creation message of a deleted mass or link, made again with
+    // its creation number ID at its place in the model's order (the editor's undo).
+    a.Expect(2, args.size() < 2 ? 2 : args.size(), "ID mass|link|tLink|nLink|sLink|tabLink ...");
+    const MsdRef id = a.Ref(0, "ID");
+    if (id.id < 0) Fail("ID", "\'" + EchoToken(a.Text(0)) + "' is not a creation number");
+    if (a.IsNumber(1)) Fail("undelete", "the second argument is a creation message");
+    m = ParseMsdMessage(args[1].text, args.subspan(2), dims);
+    if (!CreatesElements(m.verb)) Fail("undelete", "makes a mass or a link again");
+    if (m.verb != MsdVerb::kMass && (m.target.id < 0 || m.second.id < 0))
+      Fail("m1", "a link made again names its two masses by creation number");
+    m.restoreId = id.id;
   } else if (verb.size() >= 4 &&
              (verb.starts_with("force") || verb.starts_with("pos") || verb.starts_with("speed"))) {
     const std::string_view stem = verb.substr(0, verb.size() - 1);

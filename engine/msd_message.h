@@ -79,6 +79,8 @@ struct MsdMessage {
   std::array<double, kMaxDims> vector{};           // mass position, link direction, grab point
   MsdSelector selector = MsdSelector::kMassesPos;  // get
   int rangeLast = -1;  // get N1 N2: the last creation number (target.id is the first)
+  std::string table;   // tabLink: the file of its force table, as written
+  int restoreId = -1;  // undelete: the creation number a deleted mass or link is made again with
 };
 
 // One argument as it arrived: text (a script or terminal word) or a number (OSC's i and f).

@@ -102,6 +102,37 @@ void ResolveNewName(Model<S>& model, const std::string& name, MsdOp& op, MsdProg
   }
 }
 
+// A table link's force table: the model's when it holds one from that file, else read now
+// (ForceTable::Load) and listed for the other copies.
+template <typename S>
+void ResolveTable(Model<S>& model, const std::string& file, MsdOp& op, MsdProgram& program) {
+  op.tableId = model.FindTable(file);
+  if (op.tableId != TableList::kNone) return;
+  std::shared_ptr<const ForceTable> table;
+  try {
+    table = std::make_shared<const ForceTable>(ForceTable::Load(file));
+  } catch (const std::exception& e) {
+    Fail("TABLE", e.what());
+  }
+  op.tableId = model.InternTable(table);
+  op.newTable = static_cast<std::int32_t>(program.tables.size());
+  program.tables.push_back(std::move(table));
+}
+
+// undelete: the number was given once and its element is gone.
+template <typename S>
+void CheckRestore(const Model<S>& model, const MsdMessage& m) {
+  const bool link = m.verb != MsdVerb::kMass;
+  const int next = link ? model.NextLinkId() : model.NextMassId();
+  const char* what = link ? "link" : "mass";
+  if (m.restoreId >= next)
+    Fail("ID", std::string("no ") + what + " was ever given creation number " +
+                   std::to_string(m.restoreId));
+  if ((link ? model.LinkIndexOfId(m.restoreId) : model.MassIndexOfId(m.restoreId)) >= 0)
+    Fail("ID", std::string("the ") + what + " with creation number " + std::to_string(m.restoreId) +
+                   " exists");
+}
+
 template <typename S>
 bool SetLinkValue(Model<S>& model, MsdVerb verb, int l, double value) {
   const S x = static_cast<S>(value);
@@ -189,6 +220,8 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
   op.maxLength = m.maxLength;
   op.vector = m.vector;
   op.selector = m.selector;
+  op.restoreId = m.restoreId;
+  if (m.restoreId >= 0) CheckRestore(model, m);
   switch (m.verb) {
     case MsdVerb::kMass:
       ResolveNewName(model, m.name, op, program);
@@ -199,6 +232,7 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
       op.target = Resolve(model, m.target, false, "m1");
       op.second = Resolve(model, m.second, false, "m2");
       CheckLinkProduct(model, op);
+      if (m.kind == LinkKind::kTable) ResolveTable(model, m.table, op, program);
       ResolveNewName(model, m.name, op, program);
       break;
     case MsdVerb::kWallMin:
@@ -224,8 +258,9 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
 }
 
 template <typename S>
-MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, std::vector<std::string>& names,
+MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
                      MsdAnswerSink* answers) noexcept {
+  std::vector<std::string>& names = program.names;
   const bool links =
       OnLinks(op.verb) || (op.verb == MsdVerb::kGet && op.selector == MsdSelector::kLinksLengths);
   bool found = true;
@@ -233,7 +268,10 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, std::vector<std::string>&
     case MsdVerb::kMass: {
       if (op.newName >= 0 && !model.AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
         return MsdResult::kNoRoom;
-      return model.TryAddMass(op.nameId, op.mobile, op.value, op.vector.data()) >= 0
+      if (op.restoreId >= 0 &&
+          (op.restoreId >= model.NextMassId() || model.MassIndexOfId(op.restoreId) >= 0))
+        return MsdResult::kRefused;
+      return model.TryAddMass(op.nameId, op.mobile, op.value, op.vector.data(), op.restoreId) >= 0
                  ? MsdResult::kApplied
                  : MsdResult::kNoRoom;
     }
@@ -242,6 +280,12 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, std::vector<std::string>&
     case MsdVerb::kNormalLink: {
       if (op.newName >= 0 && !model.AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
         return MsdResult::kNoRoom;
+      if (op.newTable >= 0 &&
+          !model.AdoptTable(program.tables[static_cast<size_t>(op.newTable)], op.tableId))
+        return MsdResult::kNoRoom;
+      if (op.restoreId >= 0 &&
+          (op.restoreId >= model.NextLinkId() || model.LinkIndexOfId(op.restoreId) >= 0))
+        return MsdResult::kRefused;
       bool fits = true, any = false;
       // A name stands for every mass that carries it: every pair is linked, as msd does.
       ForEach(model, op.target, false, false, [&](int a) {
@@ -249,7 +293,8 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, std::vector<std::string>&
           any = true;
           if (a == b) return;
           fits &= model.TryAddLink(op.nameId, a, b, op.kind, op.stiffness, op.damping, op.power,
-                                   op.minLength, op.maxLength, op.vector.data()) >= 0;
+                                   op.minLength, op.maxLength, op.vector.data(), op.tableId,
+                                   op.restoreId) >= 0;
         });
       });
       if (!any) return MsdResult::kMissing;
@@ -355,8 +400,10 @@ void GrowFor(Model<S>& model, const MsdOp& op) {
   if (op.verb != MsdVerb::kMass && op.verb != MsdVerb::kSetLinkKind) grow(room.links, links + p);
   if (op.kind != LinkKind::kPlain && op.verb != MsdVerb::kMass) grow(room.sideRows, links + p);
   grow(room.names, static_cast<std::size_t>(model.NameCount()) + 1);
+  if (op.newTable >= 0) grow(room.tables, static_cast<std::size_t>(model.TableCount()) + 1);
   if (room.masses != before.masses || room.links != before.links ||
-      room.sideRows != before.sideRows || room.names != before.names)
+      room.sideRows != before.sideRows || room.names != before.names ||
+      room.tables != before.tables)
     model.ReserveCapacity(room);
 }
 
@@ -366,8 +413,8 @@ MsdResult RunMsdMessage(Model<S>& model, const MsdMessage& message, MsdAnswerSin
   ResolveMsdMessage(model, message, program);
   const MsdOp& op = program.ops.back();
   GrowFor(model, op);
-  const MsdResult r = op.verb == MsdVerb::kReset ? MsdResult::kApplied
-                                                 : ApplyMsdOp(model, op, program.names, answers);
+  const MsdResult r =
+      op.verb == MsdVerb::kReset ? MsdResult::kApplied : ApplyMsdOp(model, op, program, answers);
   if (r == MsdResult::kNoRoom || r == MsdResult::kRefused)
     Fail("message", "refused by the model (a position beyond the guard limit of 1e9?)");
   return r;
@@ -377,10 +424,8 @@ template void ResolveIds(const Model<float>&, const MsdRef&, bool, const char*, 
 template void ResolveIds(const Model<double>&, const MsdRef&, bool, const char*, std::vector<int>&);
 template void ResolveMsdMessage(Model<float>&, const MsdMessage&, MsdProgram&);
 template void ResolveMsdMessage(Model<double>&, const MsdMessage&, MsdProgram&);
-template MsdResult ApplyMsdOp(Model<float>&, const MsdOp&, std::vector<std::string>&,
-                              MsdAnswerSink*) noexcept;
-template MsdResult ApplyMsdOp(Model<double>&, const MsdOp&, std::vector<std::string>&,
-                              MsdAnswerSink*) noexcept;
+template MsdResult ApplyMsdOp(Model<float>&, const MsdOp&, MsdProgram&, MsdAnswerSink*) noexcept;
+template MsdResult ApplyMsdOp(Model<double>&, const MsdOp&, MsdProgram&, MsdAnswerSink*) noexcept;
 template void GrowFor(Model<float>&, const MsdOp&);
 template void GrowFor(Model<double>&, const MsdOp&);
 template MsdResult RunMsdMessage(Model<float>&, const MsdMessage&, MsdAnswerSink*);

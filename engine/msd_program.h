@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,17 +44,25 @@ struct MsdOp {
   double stiffness = 0, damping = 0, power = 1, minLength = 0, maxLength = 0;
   std::array<double, kMaxDims> vector{};
   MsdSelector selector = MsdSelector::kMassesPos;
-  std::int64_t atTick = -1;  // a scheduled op: before step atTick
-  int line = 0;              // where it was written, for reports
+  std::uint32_t tableId = TableList::kNone;  // tabLink: the table's id in the model's list
+  std::int32_t newTable = -1;  // tabLink: the index in MsdProgram::tables of a table the model
+                               // may not hold yet (it is adopted as tableId)
+  int restoreId = -1;          // undelete: the creation number made again
+  std::int64_t atTick = -1;    // a scheduled op: before step atTick
+  int line = 0;                // where it was written, for reports
 };
 
 // Resolved ops, in the order they run, and the names they bring into the model.
 struct MsdProgram {
   std::vector<MsdOp> ops;
   std::vector<std::string> names;  // moved into the live model by Apply (AdoptName)
+  // Force tables read by Resolve (tabLink), which the live model adopts (AdoptTable): the
+  // program keeps its reference, so it is freed where the program is, off the audio thread.
+  std::vector<std::shared_ptr<const ForceTable>> tables;
   void Clear() {
     ops.clear();
     names.clear();
+    tables.clear();
   }
 };
 
@@ -107,10 +116,11 @@ template <typename S>
 void ResolveIds(const Model<S>& model, const MsdRef& ref, bool links, const char* field,
                 std::vector<int>& ids);
 
-// Runs one op. `names` is the program's list, whose strings the model adopts (moved) for
-// creations. `answers` may be null. kBang steps the model; kReset is left to the caller.
+// Runs one op of `program`, whose names the model adopts (moved) and whose tables it adopts
+// (a reference) for creations. `answers` may be null. kBang steps the model; kReset is left to
+// the caller.
 template <typename S>
-MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, std::vector<std::string>& names,
+MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
                      MsdAnswerSink* answers) noexcept;
 
 // Off the audio thread: grows the model's room (geometrically) so that `op` fits.

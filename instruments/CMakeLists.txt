@@ -19,6 +19,7 @@ add_library(msd_instruments STATIC
   tick_budget.cpp
   model_editor.cpp
   scene_writer.cpp
+  saved_numbers.cpp
 )
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_instruments PUBLIC msd_engine msd_analysis msd_synth msd_synth_io PRIVATE PkgConfig::TOMLPP)

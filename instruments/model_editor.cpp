@@ -68,6 +68,8 @@ double ValueOf(const Model<double>& m, EditParam p, int index) {
 ModelEditor::ModelEditor(Model<double> document) : doc_(std::move(document)) {
   for (int i = 0; i < doc_.MassCount(); ++i) massId_.push_back(doc_.MassId(i));
   for (int i = 0; i < doc_.LinkCount(); ++i) linkId_.push_back(doc_.LinkId(i));
+  massFormer_.assign(massId_.size(), -1);
+  linkFormer_.assign(linkId_.size(), -1);
 }
 
 int ModelEditor::MassHandle(int id) {
@@ -98,14 +100,19 @@ ModelEditor::Messages ModelEditor::Run(const std::vector<Action>& actions) {
     MsdMessage m = a.message;
     if (a.target >= 0) m.target.id = a.targetIsLink ? linkId_[a.target] : massId_[a.target];
     if (a.second >= 0) m.second.id = massId_[a.second];
+    if (m.verb == MsdVerb::kDeleteMass) massFormer_[a.target] = massId_[a.target];
+    if (m.verb == MsdVerb::kDeleteLink) linkFormer_[a.target] = linkId_[a.target];
     if (m.verb == MsdVerb::kDeleteMass) massId_[a.target] = -1;
     if (m.verb == MsdVerb::kDeleteLink) linkId_[a.target] = -1;
+    const bool makesMass = m.verb == MsdVerb::kMass;
+    // An element made before gets its creation number back, at its place (undelete).
+    if (a.creates >= 0) m.restoreId = makesMass ? massFormer_[a.creates] : linkFormer_[a.creates];
     RunMsdMessage(doc_, m);
-    if (a.creates >= 0 && m.verb == MsdVerb::kMass) {
-      massId_[a.creates] = doc_.MassId(doc_.MassCount() - 1);
+    if (a.creates >= 0 && makesMass) {
+      massId_[a.creates] = m.restoreId >= 0 ? m.restoreId : doc_.MassId(doc_.MassCount() - 1);
       newMass_ = massId_[a.creates];
     } else if (a.creates >= 0) {
-      linkId_[a.creates] = doc_.LinkId(doc_.LinkCount() - 1);
+      linkId_[a.creates] = m.restoreId >= 0 ? m.restoreId : doc_.LinkId(doc_.LinkCount() - 1);
     }
     out.push_back(std::move(m));
   }
@@ -153,6 +160,7 @@ ModelEditor::Messages ModelEditor::AddMass(std::span<const double> position, dou
   }
   a.creates = static_cast<int>(massId_.size());
   massId_.push_back(-1);
+  massFormer_.push_back(-1);
   Step s;
   s.forward.push_back(a);
   Action del;
@@ -163,7 +171,10 @@ ModelEditor::Messages ModelEditor::AddMass(std::span<const double> position, dou
 }
 
 ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindChoice& kind,
-                                           double stiffness, double damping) {
+                                           double stiffness, double damping,
+                                           const std::string& table) {
+  if (kind.kind == LinkKind::kTable && table.empty())
+    Refuse("TABLE", "a table link needs the file of its force table");
   if (mass1 == mass2) Refuse("m2", "a link joins two different masses");
   if (!std::isfinite(stiffness) || !std::isfinite(damping)) Refuse("K", "must be finite");
   const int i1 = doc_.MassIndexOfId(mass1), i2 = doc_.MassIndexOfId(mass2);
@@ -174,6 +185,7 @@ ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindC
   a.message.name = "link";
   a.message.stiffness = stiffness;
   a.message.damping = damping;
+  if (kind.kind == LinkKind::kTable) a.message.table = table;
   a.target = MassHandle(mass1);
   a.second = MassHandle(mass2);
   double length2 = 0;
@@ -188,6 +200,7 @@ ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindC
   }
   a.creates = static_cast<int>(linkId_.size());
   linkId_.push_back(-1);
+  linkFormer_.push_back(-1);
   Step s;
   s.forward.push_back(a);
   Messages out = Record(std::move(s));
@@ -209,9 +222,10 @@ ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindC
 void ModelEditor::Recreate(int l, std::vector<Action>& out) {
   Action a;
   const LinkKind kind = doc_.Kind(l);
-  if (kind == LinkKind::kTable)
-    Refuse("deleteLink", "a table link cannot be made again by an msd message (undo)");
-  // Plain and series links are both made by the verb of `link`, told apart by the kind.
+  if (kind == LinkKind::kTable && doc_.Table(l)->Source().empty())
+    Refuse("deleteLink", "a table link whose table has no file cannot be made again (undo)");
+  if (kind == LinkKind::kTable) a.message.table = doc_.Table(l)->Source();
+  // Plain, series and table links are made by the verb of `link`, told apart by the kind.
   a.message.verb = kind == LinkKind::kTangential ? MsdVerb::kTangentialLink
                    : kind == LinkKind::kNormal   ? MsdVerb::kNormalLink
                                                  : MsdVerb::kLink;

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "engine/model.h"
@@ -16,10 +17,8 @@
 
 namespace msd {
 
-// The link kinds the editor creates, each an msd creation verb and kind (`sLink` is the verb
-// of `link` with kind series, engine/msd_message.h). Table links have no msd creation message
-// (their force table is a file), so the editor does not create them; it edits and keeps
-// loaded ones.
+// The link kinds the editor creates, each an msd creation verb and kind (`sLink` and `tabLink`
+// are the verb of `link` with kind series and table, engine/msd_message.h).
 struct LinkKindChoice {
   const char* label;
   MsdVerb verb;
@@ -30,6 +29,7 @@ inline constexpr LinkKindChoice kEditorLinkKinds[] = {
     {"tangential", MsdVerb::kTangentialLink, LinkKind::kTangential},
     {"normal", MsdVerb::kNormalLink, LinkKind::kNormal},
     {"series", MsdVerb::kLink, LinkKind::kSeries},
+    {"table", MsdVerb::kLink, LinkKind::kTable},
 };
 
 // What the panel sets on the selection: M on masses, the rest on links.
@@ -53,10 +53,13 @@ class ModelEditor {
   Messages AddMass(std::span<const double> position, double mass, bool mobile);
   // A link from mass1 to mass2 (creation numbers) of `kind`; oriented kinds (tangential,
   // normal) take the vector from mass1 to mass2. L0 is set to the document's length at creation
-  // (setL), so the live model agrees with the document even if its masses have moved.
+  // (setL), so the live model agrees with the document even if its masses have moved. A table
+  // link reads its force table from the file `table` (a `tabLink` message).
   Messages AddLink(int mass1, int mass2, const LinkKindChoice& kind, double stiffness,
-                   double damping);
-  // Deletes the selected links and masses with every link on them. Throws for a table link.
+                   double damping, const std::string& table = {});
+  // Deletes the selected links and masses with every link on them. Its undo makes them again
+  // with their creation numbers at their places (`undelete`): the model is as it was, in the
+  // same order, and so are the live model's references to them.
   Messages Delete(const EditSelection& selection);
   // Sets `param` on the selection's masses (M) or links (the others). Throws for a bad value.
   Messages Set(const EditSelection& selection, EditParam param, double value);
@@ -89,6 +92,9 @@ class ModelEditor {
 
   Model<double> doc_;
   std::vector<int> massId_, linkId_;  // handle -> creation number (-1 while deleted)
+  // handle -> the creation number it had before it was deleted (-1: none yet); a redo or an
+  // undo that makes it again gives it that number back (`undelete`).
+  std::vector<int> massFormer_, linkFormer_;
   std::vector<Step> done_, undone_;
   int newMass_ = -1;
 };

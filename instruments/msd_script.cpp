@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -78,6 +79,12 @@ MsdScript ParseMsdScript(const std::string& text, const std::string& file) {
       args.assign(words.size() - first - 1, MsdArg{});
       for (size_t i = first + 1; i < words.size(); ++i) args[i - first - 1].text = words[i];
       m.message = At(file, line, [&] { return ParseMsdMessage(verb, args, script.dims); });
+      // A table file is read from beside the script, as a scene's `table` is.
+      if (m.message.kind == LinkKind::kTable && !m.message.table.empty() &&
+          !std::filesystem::path(m.message.table).is_absolute())
+        m.message.table = (std::filesystem::path(file).parent_path() / m.message.table)
+                              .lexically_normal()
+                              .string();
       (m.atTick < 0 ? script.atLoad : script.scheduled).push_back(std::move(m));
     }
   }
@@ -130,7 +137,7 @@ MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMass
                          int spareLinks) {
   // The dry run on a copy: each op resolved against the model as it will be when it runs.
   Model<S> copy = model;
-  const std::uint32_t namesBefore = model.NameCount();
+  const std::uint32_t namesBefore = model.NameCount(), tablesBefore = model.TableCount();
   std::size_t masses = 0, links = 0, sideRows = 0;
   for (const MsdLine& m : script.scheduled) {
     At(script.file, m.line, [&] { ResolveMsdMessage(copy, m.message, program_); });
@@ -140,13 +147,15 @@ MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMass
     if (op.verb == MsdVerb::kBang || op.verb == MsdVerb::kGet) continue;
     const int massesBefore = copy.MassCount(), linksBefore = copy.LinkCount();
     GrowFor(copy, op);
-    const MsdResult r = ApplyMsdOp(copy, op, program_.names, nullptr);
+    const MsdResult r = ApplyMsdOp(copy, op, program_, nullptr);
     if (r == MsdResult::kNoRoom || r == MsdResult::kRefused)
       Fail(script.file, m.line, "message: refused by the model (beyond the guard limit?)");
     if (r == MsdResult::kReset) {  // back to the state at load, keeping the names it met
       Model<S> reset = model;
       for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)
         reset.InternName(copy.NameOfId(id));
+      for (std::uint32_t id = tablesBefore; id < copy.TableCount(); ++id)
+        reset.InternTable(copy.TableOfId(id));
       copy = std::move(reset);
     }
     masses += static_cast<std::size_t>(std::max(0, copy.MassCount() - massesBefore));
@@ -157,11 +166,14 @@ MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMass
   // The live model takes the new names now, and room for every creation of the schedule.
   for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)
     model.InternName(copy.NameOfId(id));
+  for (std::uint32_t id = tablesBefore; id < copy.TableCount(); ++id)
+    model.InternTable(copy.TableOfId(id));
   typename Model<S>::Capacity room = model.Capacities();
   room.masses = std::max(room.masses, model.MassCount() + masses + spareMasses);
   room.links = std::max(room.links, model.LinkCount() + links + spareLinks);
   room.sideRows += sideRows + static_cast<std::size_t>(spareLinks);
   room.names = std::max<std::size_t>(room.names, copy.NameCount() + spareMasses + spareLinks);
+  room.tables = std::max<std::size_t>(room.tables, copy.TableCount() + spareLinks);
   model.ReserveCapacity(room);
 }
 

@@ -58,7 +58,7 @@ class MsdSchedule {
   void RunBefore(Model<S>& model, std::int64_t tick, MsdCounters& counters, MsdAnswerSink* answers,
                  OnReset&& onReset) noexcept {
     while (next_ < program_.ops.size() && program_.ops[next_].atTick <= tick) {
-      const MsdResult r = ApplyMsdOp(model, program_.ops[next_++], program_.names, answers);
+      const MsdResult r = ApplyMsdOp(model, program_.ops[next_++], program_, answers);
       if (r == MsdResult::kReset) onReset();
       counters.Count(r);
     }
@@ -71,7 +71,7 @@ class MsdSchedule {
     while (cursor < program_.ops.size() && program_.ops[cursor].atTick < tick) {
       const MsdOp& op = program_.ops[cursor++];
       if (op.verb == MsdVerb::kBang || op.verb == MsdVerb::kGet) continue;
-      if (ApplyMsdOp(copy, op, program_.names, nullptr) == MsdResult::kReset) onReset();
+      if (ApplyMsdOp(copy, op, program_, nullptr) == MsdResult::kReset) onReset();
     }
   }
   bool StructuralBetween(std::int64_t from, std::int64_t to) const;  // ticks [from, to)

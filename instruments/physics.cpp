@@ -145,7 +145,7 @@ class PhysicsOf final : public Physics {
 
   void Apply(MsdProgram& program) noexcept override {
     for (const MsdOp& op : program.ops) {
-      const MsdResult r = ApplyMsdOp(model_, op, program.names, nullptr);
+      const MsdResult r = ApplyMsdOp(model_, op, program, nullptr);
       if (r == MsdResult::kReset) Reset();
       counters_.Count(r);
     }
@@ -158,7 +158,7 @@ class PhysicsOf final : public Physics {
   const MsdCounters& MessageCounters() const override { return counters_; }
   void Answer(const MsdOp& op, MsdAnswerSink& sink) noexcept override {
     if (op.verb != MsdVerb::kGet) return;
-    std::vector<std::string> none;  // a get adopts no names (an empty vector allocates nothing)
+    MsdProgram none;  // a get adopts nothing (empty vectors allocate nothing)
     ApplyMsdOp(model_, op, none, &sink);
   }
 

@@ -8,11 +8,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "engine/msd_message.h"
+#include "engine/msd_message_text.h"
+#include "instruments/saved_numbers.h"
+#include "instruments/scene_model.h"
 
 namespace msd {
 
@@ -20,13 +24,7 @@ namespace {
 
 // Shortest text that reads back to the same double.
 std::string Num(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[40];
-  for (int p = 1; p <= 17; ++p) {
-    std::snprintf(buf, sizeof buf, "%.*g", p, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
+  return MsdNumber(v);
 }
 // TOML floats need a point or an exponent.
 std::string TomlNum(double v) {
@@ -66,8 +64,9 @@ const char* LinkVerb(LinkKind k) {
       return "nLink";
     case LinkKind::kSeries:
       return "sLink";
-    case LinkKind::kPlain:
     case LinkKind::kTable:
+      return "tabLink";
+    case LinkKind::kPlain:
       break;
   }
   return "link";
@@ -93,7 +92,16 @@ std::string Trim(const std::string& s) {
 
 }  // namespace
 
-std::string MsdScriptText(const Model<double>& m, const std::string& scheduled) {
+// A table link's file, named from where the scene is saved.
+std::string TableFile(const Model<double>& m, int l, const std::string& directory) {
+  const ForceTable* t = m.Table(l);
+  if (!t || t->Source().empty())
+    throw ScriptError("save: link " + std::to_string(l) + ": its force table has no file");
+  return PathFrom(directory, t->Source());
+}
+
+std::string MsdScriptText(const Model<double>& m, const std::string& scheduled,
+                          const std::string& directory) {
   std::ostringstream o;
   const int dims = m.Dims();
   o << "# msdsynth: saved by the editor (" << dims << "-D, " << m.MassCount() << " masses, "
@@ -114,13 +122,11 @@ std::string MsdScriptText(const Model<double>& m, const std::string& scheduled) 
   }
   for (int l = 0; l < m.LinkCount(); ++l) {
     const LinkKind k = m.Kind(l);
-    if (k == LinkKind::kTable)
-      throw ScriptError("save: link " + std::to_string(l) +
-                        ": a table link has no msd message; save the scene as .toml");
     o << LinkVerb(k) << " " << Word(m.LinkName(l), "link") << " " << m.LinkMass1(l) << " "
       << m.LinkMass2(l) << " " << Num(m.Stiffness(l)) << " " << Num(m.Damping(l));
     if (Oriented(k))
       for (int a = 0; a < dims; ++a) o << " " << Num(m.Direction(l)[a]);
+    if (k == LinkKind::kTable) o << " " << TableFile(m, l, directory);
     o << " " << Num(m.Power(l)) << " " << Num(m.MinLength(l)) << " " << Num(m.MaxLength(l)) << "\n";
     if (!RestIsCreationLength(m, l)) o << "setL " << l << " " << Num(m.RestLength(l)) << "\n";
     if (m.GroundDamping(l) != 0) o << "setD2 " << l << " " << Num(m.GroundDamping(l)) << "\n";
@@ -129,7 +135,9 @@ std::string MsdScriptText(const Model<double>& m, const std::string& scheduled) 
   return o.str();
 }
 
-std::string TomlSceneText(const std::string& source, const Model<double>& m) {
+std::string TomlSceneText(const std::string& source, const Model<double>& m,
+                          const std::string& directory, const std::string& script) {
+  // With a script, the model is the script's (ModelScriptFor): no model tables here.
   // The source's lines but those of the model's tables.
   std::istringstream in(source);
   std::ostringstream o;
@@ -147,9 +155,18 @@ std::string TomlSceneText(const std::string& source, const Model<double>& m) {
     if (table == "[model]" && t.rfind("script", 0) == 0 && Trim(t.substr(6)).rfind('=', 0) == 0)
       continue;
     o << line << "\n";
+    if (t.rfind("[model]", 0) == 0 && !script.empty()) o << "script = \"" << script << "\"\n";
   }
   const int dims = m.Dims();
-  if (!hasModel) o << "\n[model]\ndims = " << dims << "\n";
+  if (!hasModel) {
+    o << "\n[model]\ndims = " << dims << "\n";
+    if (!script.empty()) o << "script = \"" << script << "\"\n";
+  }
+  if (!script.empty()) {
+    o << "\n# The model, saved by the editor in " << script << ": " << m.MassCount() << " masses, "
+      << m.LinkCount() << " links.\n";
+    return o.str();
+  }
   o << "\n# The model, saved by the editor: " << m.MassCount() << " masses, " << m.LinkCount()
     << " links.\n";
   const Model<double> fresh(dims);
@@ -174,9 +191,6 @@ std::string TomlSceneText(const std::string& source, const Model<double>& m) {
   }
   for (int l = 0; l < m.LinkCount(); ++l) {
     const LinkKind k = m.Kind(l);
-    if (k == LinkKind::kTable)
-      throw ScriptError("save: link " + std::to_string(l) +
-                        ": a table link's table file is not known to the editor");
     o << "\n[[link]]\n";
     if (!m.LinkName(l).empty()) o << "name = \"" << m.LinkName(l) << "\"\n";
     o << "mass1 = " << m.LinkMass1(l) << "\nmass2 = " << m.LinkMass2(l) << "\n";
@@ -186,6 +200,7 @@ std::string TomlSceneText(const std::string& source, const Model<double>& m) {
       for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.Direction(l)[a]);
       o << "]\n";
     }
+    if (k == LinkKind::kTable) o << "table = \"" << TableFile(m, l, directory) << "\"\n";
     o << "stiffness = " << TomlNum(m.Stiffness(l)) << "\ndamping = " << TomlNum(m.Damping(l))
       << "\n";
     if (m.Power(l) != 1) o << "power = " << TomlNum(m.Power(l)) << "\n";
@@ -197,30 +212,10 @@ std::string TomlSceneText(const std::string& source, const Model<double>& m) {
   return o.str();
 }
 
-void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std::string& path) {
-  const auto ends = [](const std::string& s, const char* e) {
-    const std::string x(e);
-    return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
-  };
-  const bool fromToml = ends(def.file, ".toml"), fromMsd = ends(def.file, ".msd");
-  std::string text;
-  if (ends(path, ".msd")) {
-    if (fromToml)
-      throw std::runtime_error(path + ": a TOML scene saves as .toml (its voices would be lost)");
-    std::string scheduled;
-    if (fromMsd) {
-      std::istringstream in(ReadFile(def.file));
-      std::string line;
-      while (std::getline(in, line))
-        if (Trim(line).rfind("at ", 0) == 0) scheduled += line + "\n";
-    }
-    text = MsdScriptText(model, scheduled);
-  } else if (ends(path, ".toml")) {
-    text = TomlSceneText(fromToml ? ReadFile(def.file) : std::string(), model);
-  } else {
-    throw std::runtime_error(path + ": save as .msd or .toml");
-  }
-  // Whole or not at all: a temporary beside path, renamed onto it once written.
+namespace {
+
+// Whole or not at all: a temporary beside path, renamed onto it once written.
+void WriteWhole(const std::string& path, const std::string& text) {
   std::string temp = path + ".XXXXXX";
   const int fd = mkstemp(temp.data());
   if (fd < 0) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
@@ -231,6 +226,50 @@ void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std:
     unlink(temp.c_str());
     throw std::runtime_error(path + ": cannot write");
   }
+}
+
+}  // namespace
+
+std::string ModelScriptFor(const std::string& tomlPath) {
+  const std::string stem = tomlPath.substr(0, tomlPath.size() - 5);  // less ".toml"
+  return stem + ".model.msd";
+}
+
+void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std::string& path) {
+  const auto ends = [](const std::string& s, const char* e) {
+    const std::string x(e);
+    return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
+  };
+  const bool fromToml = ends(def.file, ".toml");
+  const std::string directory = std::filesystem::path(path).parent_path().string();
+  // The numbers the scene's model had given at load: its references are in them.
+  const Model<double> atLoad = BuildSceneModel<double>(def, def.integrator, def.substeps);
+  const SavedNumbers numbers(model, atLoad.NextMassId(), atLoad.NextLinkId());
+  const bool scheduled = def.script && !def.script->scheduled.empty();
+  std::string text, schedule, schedulePath;
+  if (ends(path, ".msd")) {
+    if (fromToml)
+      throw std::runtime_error(path + ": a TOML scene saves as .toml (its voices would be lost)");
+    text = MsdScriptText(model, scheduled ? numbers.ScheduledLines(*def.script, directory) : "",
+                         directory);
+  } else if (ends(path, ".toml")) {
+    std::string source;
+    if (fromToml) source = numbers.TomlReferences(ReadFile(def.file), def.file);
+    // An included script's scheduled lines stay in a script, which the saved scene includes:
+    // the whole model goes there with them (a script is checked alone, so the masses its lines
+    // name must be its own), and the scene keeps no model tables.
+    if (scheduled) {
+      schedulePath = ModelScriptFor(path);
+      schedule = MsdScriptText(model, numbers.ScheduledLines(*def.script, directory), directory);
+    }
+    text = TomlSceneText(
+        source, model, directory,
+        schedulePath.empty() ? "" : std::filesystem::path(schedulePath).filename().string());
+  } else {
+    throw std::runtime_error(path + ": save as .msd or .toml");
+  }
+  if (!schedulePath.empty()) WriteWhole(schedulePath, schedule);
+  WriteWhole(path, text);
 }
 
 }  // namespace msd

@@ -14,14 +14,25 @@
 
 namespace msd {
 
-// The script text of `model`, then `scheduledLines` (the source's `at` lines) verbatim.
-std::string MsdScriptText(const Model<double>& model, const std::string& scheduledLines);
-// `sourceText` (a TOML scene; may be empty) with its model replaced by `model`. Throws
-// ScriptError for a table link (its table file is not known here).
-std::string TomlSceneText(const std::string& sourceText, const Model<double>& model);
+// The script text of `model`, then `scheduledLines` (`at` lines) verbatim; table links name
+// their files from `directory` (where the script is saved).
+std::string MsdScriptText(const Model<double>& model, const std::string& scheduledLines,
+                          const std::string& directory = {});
+// `sourceText` (a TOML scene; may be empty) with its model replaced by `model`; table links
+// name their files from `directory`. With a `script`, the model is in that script (the scene
+// includes it as `[model] script` and has no model tables of its own).
+std::string TomlSceneText(const std::string& sourceText, const Model<double>& model,
+                          const std::string& directory = {}, const std::string& script = {});
+// Where a TOML scene saved at `tomlPath` whose included script had scheduled lines keeps its
+// model and those lines: PATH.model.msd beside it (`net.toml` -> `net.model.msd`).
+std::string ModelScriptFor(const std::string& tomlPath);
 // Writes `model` as the scene `def` came from, to `path`: .msd as a script, .toml as a TOML
-// scene (keeping the source's voices, mappings, bindings and gestures when it was TOML).
-// Written whole or not at all. Throws std::runtime_error naming path.
+// scene (keeping the source's voices, mappings, bindings and gestures when it was TOML; with
+// its included script's scheduled lines, the model and the lines in ModelScriptFor(path)). Every
+// reference to a mass or link by creation number (the scheduled lines; [[map]], [[note]],
+// [[listen]], [[gesture]], [osc]) is renumbered for the saved order (instruments/saved_numbers.h);
+// one that names a deleted element is refused. Written whole or not at all. Throws
+// std::runtime_error (or ScriptError) naming the file.
 void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std::string& path);
 
 }  // namespace msd

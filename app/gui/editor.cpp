@@ -38,6 +38,14 @@ void Editor::Setup(const EditorSetup& setup) {
   selection_ = {};
   drag_ = Drag::kNone;
   status_.clear();
+  // A table link's file: the scene's first table's, until one is typed in the panel.
+  table_[0] = 0;
+  const Model<double>& d = model_->Document();
+  for (int l = 0; l < d.LinkCount(); ++l)
+    if (const ForceTable* t = d.Table(l); t && !t->Source().empty()) {
+      std::snprintf(table_, sizeof table_, "%s", t->Source().c_str());
+      break;
+    }
 }
 
 template <typename F>
@@ -165,7 +173,7 @@ void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState&
           LoadFields();
         } else if (to >= 0) {
           Try([&] {
-            return model_->AddLink(dragMass_, to, kEditorLinkKinds[kind_], newK_, newD_);
+            return model_->AddLink(dragMass_, to, kEditorLinkKinds[kind_], newK_, newD_, table_);
           });
         }
       } else if (click) {
@@ -267,12 +275,21 @@ void Editor::DrawPanel() {
   ImGui::RadioButton("edit", &mode, 1);
   spot("edit");
   editing_ = mode == 1;
-  const auto kindLabel = [](void*, int i, const char** out) {
-    *out = kEditorLinkKinds[i].label;
-    return true;
-  };
-  ImGui::Combo("link kind", &kind_, kindLabel, nullptr,
-               static_cast<int>(std::size(kEditorLinkKinds)));
+  // The kinds as a combo whose items say where they are (the Xvfb test clicks them).
+  const ImVec2 comboAt = ImGui::GetCursorScreenPos();
+  Spot("kind", comboAt.x + 0.5f * ImGui::CalcItemWidth(),
+       comboAt.y + 0.5f * ImGui::GetFrameHeight());
+  if (ImGui::BeginCombo("link kind", kEditorLinkKinds[kind_].label)) {
+    for (int i = 0; i < static_cast<int>(std::size(kEditorLinkKinds)); ++i) {
+      if (ImGui::Selectable(kEditorLinkKinds[i].label, i == kind_)) kind_ = i;
+      spot((std::string("kind.") + kEditorLinkKinds[i].label).c_str());
+    }
+    ImGui::EndCombo();
+  }
+  if (kEditorLinkKinds[kind_].kind == LinkKind::kTable) {
+    ImGui::InputText("table", table_, sizeof table_);
+    spot("table");
+  }
   ImGui::InputDouble("new M", &newM_, 0.1, 1.0, "%.6g");
   ImGui::InputDouble("new K", &newK_, 0.01, 0.1, "%.6g");
   ImGui::InputDouble("new D", &newD_, 0.001, 0.01, "%.6g");

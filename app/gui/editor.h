@@ -59,7 +59,8 @@ class Editor {
   int dragMass_ = -1;
   int kind_ = 0;
   double newM_ = 1, newK_ = 0.01, newD_ = 0.001;
-  double snap_ = 0.05;  // model units; 0: off
+  double snap_ = 0.05;    // model units; 0: off
+  char table_[512] = {};  // link kind table: the file of its force table
   double fields_[7] = {};
   std::string status_;
   std::uint64_t dropped_ = 0;

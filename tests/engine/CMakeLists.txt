@@ -17,6 +17,7 @@ add_executable(test_engine
   test_kernels.cpp
   test_link_kind.cpp
   test_series_link.cpp
+  test_table_undelete.cpp
 )
 target_link_libraries(test_engine PRIVATE msd_instruments GTest::gtest_main)
 gtest_discover_tests(test_engine)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The editor under Xvfb, driven by xdotool (docs/editor.md): `play --new 2 --gui --audio-api
 # none --save` builds a 4-mass square by mouse (four clicks on empty space, four drags mass to
-# mass), selects link 0 by a click and raises its K and L0 with the panel's + buttons, adds a
+# mass), adds a series diagonal (the panel's link kind, then a drag), selects link 0 by a click and raises its K and L0 with the panel's + buttons, adds a
 # fifth mass, undoes that one step with the panel's Undo, saves with the panel's Save, and the
 # saved script, reloaded by `simulate`, must give the same CSV as `simulate` of the script we
 # expect (written here from the clicks). Exit 77 (ctest SKIP_RETURN_CODE) only when Xvfb or
@@ -118,6 +118,20 @@ for pair in "0 1" "1 2" "2 3" "3 0"; do
   drag "$ax" "$ay" "$bx" "$by"
 done
 wait_layout eval 'test "$(links)" = 4' || fail "4 links wanted, the layout has $(links)"
+# A diagonal of another kind: the panel's link kind, series (a spring and a damper in series),
+# chosen in its list, then a drag 0-2.
+read -r cx cy < <(widget kind)
+for _ in 1 2 3; do  # the list's items say where they are once it has opened
+  click "$cx" "$cy"
+  wait_layout grep -q '^widget kind.series' "$layout" && break
+done
+read -r ix iy < <(widget kind.series)
+[ -n "${ix:-}" ] || fail "the link kind list did not open"
+click "$ix" "$iy"
+read -r ax ay < <(mass_at 0)
+read -r bx by < <(mass_at 2)
+drag "$ax" "$ay" "$bx" "$by"
+wait_layout eval 'test "$(links)" = 5' || fail "5 links wanted, the layout has $(links)"
 # Select link 0 by a click on its middle; the K and L0 fields appear.
 read -r ax ay < <(mass_at 0)
 read -r bx by < <(mass_at 1)
@@ -141,13 +155,14 @@ for _ in $(seq 40); do [ -s "$work/saved.msd" ] && break; sleep 0.05; done
 kill "$msd_pid"
 wait "$msd_pid" 2>/dev/null || true
 msd_pid=""
-grep -q "^msdsynth: gui: saved .*(4 masses, 4 links)" "$work/msd.log" || fail "no save logged"
-# The live model ran every edit's messages: 4 masses, 4 links with their setL, 5 setK, 3 setL,
+grep -q "^msdsynth: gui: saved .*(4 masses, 5 links)" "$work/msd.log" || fail "no save logged"
+# The live model ran every edit's messages: 4 masses, 5 links with their setL, 5 setK, 3 setL,
 # the fifth mass and its undo (deleteMass).
 grep "msd messages applied" "$work/msd.log"
-grep -q "msd messages applied 22, skipped 0 (target gone), refused 0" "$work/msd.log" ||
-  fail "the live model did not run the 22 edits' messages"
+grep -q "msd messages applied 24, skipped 0 (target gone), refused 0" "$work/msd.log" ||
+  fail "the live model did not run the 24 edits' messages"
 cat "$work/saved.msd"
+grep -q '^sLink link 0 2 0.01 0.001 ' "$work/saved.msd" || fail "the diagonal is not a series link"
 
 # The script the clicks should have made: ImGui's + adds the step each click, as awk does.
 awk 'BEGIN {
@@ -162,6 +177,7 @@ awk 'BEGIN {
   print "link link 1 2 0.01 0.001"
   print "link link 2 3 0.01 0.001"
   print "link link 3 0 0.01 0.001"
+  print "sLink link 0 2 0.01 0.001"
   printf "setL 0 %.17g\n", l
 }' >"$work/expected.msd"
 "$MSDSYNTH" simulate "$work/saved.msd" --ticks 400 -o "$work/saved.csv"

@@ -61,9 +61,8 @@ std::string Shape(const Model<double>& m) {
   return out;
 }
 
-// The model as a set, independent of order: an undone deletion makes its masses and links
-// again at the end (msd creates in order only), so the restored model equals the old one as a
-// set of masses and links between the same places, not line by line.
+// The model as a set, independent of order and creation numbers: masses and links between
+// the same places.
 std::string Canonical(const Model<double>& m) {
   std::vector<std::string> lines;
   char buf[300];
@@ -126,34 +125,23 @@ TEST(ModelEditor, UndoRedoWalkBackAndForthThroughEveryState) {
   EXPECT_EQ(e.Document().LinkCount(), 3);
   ASSERT_EQ(e.UndoSteps(), 13u);  // 4 masses, 4 links, then five edits
   for (std::size_t i = states.size() - 1; i > 0; --i) ASSERT_NE(states[i], states[i - 1]);
-  // Each state again, as a set of masses and links, on the way back and forward again.
-  ModelEditor f = Square();
-  std::vector<std::string> shapes = {Canonical(f.Document())};
-  f.Set(link0, EditParam::kK, 0.06);
-  shapes.push_back(Canonical(f.Document()));
-  f.Set(link0, EditParam::kL0, 0.53);
-  shapes.push_back(Canonical(f.Document()));
-  f.SetFixed({{2}, {}}, true);
-  shapes.push_back(Canonical(f.Document()));
-  f.AddLink(0, 2, kEditorLinkKinds[1], 0.02, 0);
-  shapes.push_back(Canonical(f.Document()));
-  f.Delete({{1}, {}});
-  shapes.push_back(Canonical(f.Document()));
+  // Each state again, exactly (creation numbers, order, motion: a deletion is undone with
+  // `undelete`), on the way back and forward again.
   for (int round = 0; round < 3; ++round) {  // unlimited: back and forth, again and again
-    for (std::size_t i = shapes.size() - 1; i > 0; --i) {
-      f.Undo();
-      EXPECT_EQ(Canonical(f.Document()), shapes[i - 1]) << "undo to state " << i - 1;
+    for (std::size_t i = states.size() - 1; i > 0; --i) {
+      e.Undo();
+      EXPECT_EQ(Describe(e.Document()), states[i - 1]) << "undo to state " << i - 1;
     }
-    for (std::size_t i = 1; i < shapes.size(); ++i) {
-      f.Redo();
-      EXPECT_EQ(Canonical(f.Document()), shapes[i]) << "redo to state " << i;
+    for (std::size_t i = 1; i < states.size(); ++i) {
+      e.Redo();
+      EXPECT_EQ(Describe(e.Document()), states[i]) << "redo to state " << i;
     }
   }
   // A new edit after an undo drops the redo steps.
-  f.Undo();
-  f.Set({{0}, {}}, EditParam::kM, 2);
-  EXPECT_EQ(f.RedoSteps(), 0u);
-  EXPECT_TRUE(f.Redo().empty());
+  e.Undo();
+  e.Set({{0}, {}}, EditParam::kM, 2);
+  EXPECT_EQ(e.RedoSteps(), 0u);
+  EXPECT_TRUE(e.Redo().empty());
 }
 
 TEST(ModelEditor, EditsAreTypedMsdMessagesAndBadValuesChangeNothing) {
@@ -228,12 +216,12 @@ TEST(ModelEditor, SeriesLinkSurvivesUndoDeleteAndBothSaves) {
   EXPECT_EQ(remade[0].verb, MsdVerb::kLink);
   EXPECT_EQ(remade[0].kind, LinkKind::kSeries);
   EXPECT_EQ(Describe(e.Document()), edited);
-  // Deleting mass 2 takes the series link and two plain ones; undo makes all three again.
-  const std::string set = Canonical(e.Document());
+  // Deleting mass 2 takes the series link and two plain ones; undo makes all three again, in
+  // their places.
   e.Delete({{2}, {}});
   EXPECT_EQ(e.Document().LinkCount(), 2);
   e.Undo();
-  EXPECT_EQ(Canonical(e.Document()), set);
+  EXPECT_EQ(Describe(e.Document()), edited);
   const Model<double>& doc = e.Document();
   int seriesLinks = 0;
   for (int l = 0; l < doc.LinkCount(); ++l) seriesLinks += doc.Kind(l) == LinkKind::kSeries;
@@ -245,8 +233,8 @@ TEST(ModelEditor, SeriesLinkSurvivesUndoDeleteAndBothSaves) {
   SaveEditedScene(def, doc, msd.string());
   SaveEditedScene(def, doc, toml.string());
   const std::string script = ReadText(msd), tomlText = ReadText(toml);
-  // Mass 2 came back last (index 3): the series link joins masses 0 and 3, with no vector.
-  EXPECT_NE(script.find("sLink link 0 3 0.02 0.5 1.5 0 0.9\n"), std::string::npos) << script;
+  // Mass 2 came back in its place: the series link joins masses 0 and 2, with no vector.
+  EXPECT_NE(script.find("sLink link 0 2 0.02 0.5 1.5 0 0.9\n"), std::string::npos) << script;
   EXPECT_NE(tomlText.find("kind = \"series\"\nstiffness"), std::string::npos) << tomlText;
   EXPECT_EQ(tomlText.find("direction"), std::string::npos) << tomlText;
   for (const auto& path : {msd, toml}) {

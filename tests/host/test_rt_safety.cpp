@@ -371,8 +371,14 @@ std::string ScheduledScript(bool withCreation) {
       "at 34 Xmin -5\nat 36 Nmax 2 5\nat 38 grabMass 2 0.2 1\nat 40 grabMass 2.1 0.3 1\n"
       "at 42 grabMass 2.1 0.3 0\nat 44 setFixed 3\nat 46 setMobile 3\nat 48 deleteLink 3\n"
       "at 50 deleteMass 3\n";
-  // (and a series link, whose damper state takes a side row reserved at load)
-  if (withCreation) text += "at 60 mass late mobile 1 9 9\nat 62 sLink slow 0 1 0.05 2\n";
+  // (and a series link, whose damper state takes a side row reserved at load; a table link,
+  // whose table the dry run read at load, deleted again: the model keeps the table, nothing is
+  // freed; and mass 3 with link 2, deleted above, made again in their places by `undelete`)
+  if (withCreation)
+    text +=
+        "at 60 mass late mobile 1 9 9\nat 62 sLink slow 0 1 0.05 2\n"
+        "at 64 tabLink tab 0 1 0 0.01 msd_rt_table.txt\nat 66 deleteLink tab\n"
+        "at 70 undelete 3 mass m mobile 1 3 0.3\nat 72 undelete 2 link chain 2 3 0.05 0.01\n";
   return text;
 }
 
@@ -388,6 +394,7 @@ ScheduledRun RunScheduled(const std::string& name, bool withCreation) {
   {
     std::ofstream out(path);
     out << ScheduledScript(withCreation);
+    std::ofstream(path.parent_path() / "msd_rt_table.txt") << "-1 -0.1\n0 0\n1 0.1\n";
   }
   EngineConfig config;
   config.sampleRate = 48000;
@@ -423,8 +430,10 @@ TEST(RtSafetyScript, AScheduledCreationRunsInTheRoomReservedAtLoad) {
   // their names are interned at load: `at 60 mass late ...` runs with 0 allocations.
   const ScheduledRun run = RunScheduled("msd_rt_scheduled_creation.msd", true);
   EXPECT_GT(run.player->Counters().ticks, 60u);
-  EXPECT_EQ(run.player->MassValue(5, 0, 0), 9.0);        // it exists (creation number 5)
-  EXPECT_EQ(run.player->Counters().messagesNoRoom, 0u);  // the sLink found its room
+  EXPECT_EQ(run.player->MassValue(5, 0, 0), 9.0);         // it exists (creation number 5)
+  EXPECT_EQ(run.player->Counters().messagesNoRoom, 0u);   // the sLink found its room
+  EXPECT_EQ(run.player->Counters().messagesMissing, 0u);  // and so did the rest
+  EXPECT_NE(run.player->MassValue(3, 0, 0), 0.0);         // mass 3 made again by undelete
   EXPECT_EQ(run.counts.allocations, 0u);
   EXPECT_EQ(run.counts.frees, 0u);
 }

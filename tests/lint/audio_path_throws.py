@@ -32,6 +32,12 @@ CONTROL_PATH = {
     ("instruments/scene_writer.cpp", "ReadFile"),
     ("instruments/scene_writer.cpp", "SaveEditedScene"),
     ("instruments/scene_writer.cpp", "TomlSceneText"),
+    ("instruments/scene_writer.cpp", "TableFile"),
+    ("instruments/scene_writer.cpp", "WriteWhole"),
+    # A save's references renumbered (control thread, SaveEditedScene).
+    ("instruments/saved_numbers.cpp", "SavedNumbers::Mass"),
+    ("instruments/saved_numbers.cpp", "SavedNumbers::Link"),
+    ("instruments/saved_numbers.cpp", "SavedNumbers::TomlReferences"),
     ("instruments/msd_script.cpp", "LoadMsdScript"),
     ("instruments/presets.cpp", "LoadScene"),
     # The LV2 plugin: instantiate and the worker's scene build (run() only swaps pointers).

@@ -17,6 +17,7 @@ add_library(msd_engine STATIC
   wide_step_avx2.cpp
   wide_step_avx512.cpp
   msd_message.cpp
+  msd_message_text.cpp
   msd_program.cpp
 )
 target_include_directories(msd_engine PUBLIC ${PROJECT_SOURCE_DIR})

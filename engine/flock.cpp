@@ -45,20 +45,6 @@ void Model<S>::SetFlock(const FlockDef& def, std::span<const int> birds,
 }
 
 template <typename S>
-void Model<S>::MoveLastLinkBeforeFlock() noexcept {
-  // The link just appended (the last) moves before the flock's block. Plain flock links have
-  // no side row, so a side row of the new link (the last row) stays in link order.
-  const auto first = static_cast<std::ptrdiff_t>(LinkCount() - 1 - flockLinks_);
-  auto rotate = [first](auto& v) { std::rotate(v.begin() + first, v.end() - 1, v.end()); };
-  rotate(m1_), rotate(m2_), rotate(kind_), rotate(k_), rotate(d_), rotate(d2_), rotate(p_);
-  rotate(l0_), rotate(lMin_), rotate(lMax_), rotate(prevL_), rotate(isLinear_);
-  rotate(linkId_), rotate(linkName_);
-  if (!sideLink_.empty() && sideLink_.back() == LinkCount() - 1)
-    sideLink_.back() = static_cast<int>(first);
-  MarkStructureChanged(StructureChange::kFlockRelink, static_cast<std::uint64_t>(first));
-}
-
-template <typename S>
 void Model<S>::ForgetFlockBird(int mass) noexcept {
   if (!flock_.active) return;
   auto& b = flock_.birds;
@@ -167,8 +153,6 @@ void Model<S>::RelinkFlock() noexcept {
 
 template void Model<float>::SetFlock(const FlockDef&, std::span<const int>, std::string_view);
 template void Model<double>::SetFlock(const FlockDef&, std::span<const int>, std::string_view);
-template void Model<float>::MoveLastLinkBeforeFlock() noexcept;
-template void Model<double>::MoveLastLinkBeforeFlock() noexcept;
 template void Model<float>::ForgetFlockBird(int) noexcept;
 template void Model<double>::ForgetFlockBird(int) noexcept;
 template void Model<float>::AppendFlockLink(int, int, float) noexcept;

@@ -215,7 +215,7 @@ TEST(Flock, LiveEditsKeepTheTablesConsistent) {
   const int sceneLinks = m.LinkCount() - flockLinks;
   MsdProgram p;
   ResolveMsdMessage(m, ParseMsdText("setK bird 5", 2), p);
-  EXPECT_EQ(ApplyMsdOp(m, p.ops.back(), p.names, nullptr), MsdResult::kMissing);
+  EXPECT_EQ(ApplyMsdOp(m, p.ops.back(), p, nullptr), MsdResult::kMissing);
   for (int l = sceneLinks; l < m.LinkCount(); ++l) EXPECT_EQ(m.Stiffness(l), 0.002);
   // A link made live: before the flock's block, with the next creation number.
   const int made =
@@ -247,7 +247,7 @@ TEST(Flock, LiveEditsKeepTheTablesConsistent) {
   } count;
   MsdProgram g;
   ResolveMsdMessage(m, ParseMsdText("get linksLengths", 2), g);
-  ApplyMsdOp(m, g.ops.back(), g.names, &count);
+  ApplyMsdOp(m, g.ops.back(), g, &count);
   EXPECT_EQ(count.n, m.LinkCount());
 }
 

@@ -4,22 +4,15 @@
 #include <numbers>
 
 #include "engine/msd_message.h"
+#include "instruments/split_mix64.h"
 #include "instruments/toml_fields.h"
 
 namespace msd {
 
 namespace {
-// SplitMix64, as the chain generator's (instruments/generators.cpp): fully specified, so a
-// seed gives the same flock on every machine.
-struct Random {
-  std::uint64_t state;
-  std::uint64_t Next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+// SplitMix64 (instruments/split_mix64.h), as the other generators: fully specified, so a seed
+// gives the same flock on every machine.
+struct Random : SplitMix64 {
   // A standard normal value (Box-Muller), so that a vector of them has a uniform direction.
   double Normal() {
     const double u = 1.0 - Uniform();  // (0, 1]
@@ -39,7 +32,7 @@ std::vector<double> Box(const TomlFields& f, const char* key, int dims, double f
 void PlaceFlock(int count, int dims, const std::vector<double>& boxMin,
                 const std::vector<double>& boxMax, double speed, std::uint64_t seed,
                 std::vector<double>& positions, std::vector<double>& speeds) {
-  Random rng{seed};
+  Random rng{{seed}};
   positions.assign(static_cast<size_t>(count) * dims, 0.0);
   speeds.assign(static_cast<size_t>(count) * dims, 0.0);
   for (int i = 0; i < count; ++i) {

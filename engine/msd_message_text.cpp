@@ -35,22 +35,6 @@ const char* SetVerb(MsdVerb v) {
   }
 }
 
-const char* LinkVerb(LinkKind k) {
-  switch (k) {
-    case LinkKind::kTangential:
-      return "tLink";
-    case LinkKind::kNormal:
-      return "nLink";
-    case LinkKind::kSeries:
-      return "sLink";
-    case LinkKind::kTable:
-      return "tabLink";
-    case LinkKind::kPlain:
-      break;
-  }
-  return "link";
-}
-
 const char* KindWord(LinkKind k) {
   return k == LinkKind::kTangential ? "tangential" : k == LinkKind::kNormal ? "normal" : "plain";
 }
@@ -80,6 +64,22 @@ std::string Axis(const char* stem, int axis, bool suffix) {
 }
 
 }  // namespace
+
+const char* LinkVerb(LinkKind k) {
+  switch (k) {
+    case LinkKind::kTangential:
+      return "tLink";
+    case LinkKind::kNormal:
+      return "nLink";
+    case LinkKind::kSeries:
+      return "sLink";
+    case LinkKind::kTable:
+      return "tabLink";
+    case LinkKind::kPlain:
+      break;
+  }
+  return "link";
+}
 
 std::string MsdNumber(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";

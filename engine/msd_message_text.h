@@ -9,6 +9,8 @@
 
 namespace msd {
 
+// The msd creation verb of a link kind: link, tLink, nLink, sLink or tabLink.
+const char* LinkVerb(LinkKind kind);
 // The shortest decimal that reads back to the same double ("inf", "-inf" for infinities).
 std::string MsdNumber(double v);
 // `m` as text for a model of `dims` dimensions. Numbers read back bit for bit.

@@ -55,22 +55,6 @@ const char* KindName(LinkKind k) {
 bool Oriented(LinkKind k) {
   return k == LinkKind::kTangential || k == LinkKind::kNormal;
 }
-// The msd creation verb of a kind (sLink: series, engine/msd_message.cpp).
-const char* LinkVerb(LinkKind k) {
-  switch (k) {
-    case LinkKind::kTangential:
-      return "tLink";
-    case LinkKind::kNormal:
-      return "nLink";
-    case LinkKind::kSeries:
-      return "sLink";
-    case LinkKind::kTable:
-      return "tabLink";
-    case LinkKind::kPlain:
-      break;
-  }
-  return "link";
-}
 // The length a link gets at creation from the saved positions (plain and series links: the
 // Euclidean length). Oriented links are always given L0: their saved vector is normalised again
 // at load, which may move the length at creation by an ulp.

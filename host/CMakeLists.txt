@@ -4,7 +4,6 @@ add_library(msd_host STATIC
   audio_stream.cpp
   midi_input.cpp
   recorder.cpp
-  rt_probe.cpp
   stop_signal.cpp
   terminal_command.cpp
   live_session.cpp

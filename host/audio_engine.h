@@ -16,7 +16,7 @@
 
 #include "host/host_midi.h"
 #include "host/recorder.h"
-#include "host/rt_probe.h"
+#include "instruments/rt_probe.h"
 #include "host/spsc_queue.h"
 #include "host/triple_buffer.h"
 #include "instruments/scene_player.h"

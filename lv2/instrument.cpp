@@ -259,6 +259,7 @@ void Instrument::Render(std::uint32_t frames) noexcept {
 }
 
 void Instrument::Run(std::uint32_t frames) noexcept {
+  const ScopedRtProbe probe(probe_);
   ScopedFlushDenormals ftz;  // as the live callback, restored for the host afterwards
   const std::int64_t t0 = stats_ ? ThreadCpuNs() : 0;
   if (notify_) {

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "instruments/rt_probe.h"
 #include "instruments/scene_player.h"
 #include "lv2/uris.h"
 
@@ -103,6 +104,8 @@ class Instrument {
   LV2_Log_Logger logger_{};
   bool hasLog_ = false;
   bool stats_ = false;  // $MSD_LV2_STATS: log run()'s longest time at cleanup
+  // The real-time safety tests' probe (instruments/rt_probe.h), when one is preloaded.
+  const MsdRtProbe* probe_ = FindRtProbe();
   Uris uris_{};
   LV2_Atom_Forge forge_{};
   LV2_Atom_Forge_Frame notifyFrame_{};

@@ -131,6 +131,7 @@ LV2_Worker_Status Instrument::Work(LV2_Worker_Respond_Function respond,
 }
 
 LV2_Worker_Status Instrument::WorkResponse(std::uint32_t size, const void* data) noexcept {
+  const ScopedRtProbe probe(probe_);
   if (size != sizeof(Reply)) return LV2_WORKER_ERR_UNKNOWN;
   Reply reply;
   std::memcpy(&reply, data, sizeof reply);

@@ -8,8 +8,10 @@
 //       is within 2 % of HZ for the middle of DUR seconds, and the band around HZ is at
 //       least 30 dB louder there than 0.6 s after the note's end
 //   check_recording peak FILE.wav "T0:T1:HZ"
-//       from T0 to T1 seconds after the first onset, the median dominant peak is within 1 %
-//       of HZ or of its 2nd, 3rd or 4th harmonic (a ringing sound: no decay asked)
+//       from T0 to T1 seconds after the first onset, the power spectrum averaged over the
+//       frames has its loudest peak between HZ/1.25 and 1.25 HZ within 1 % of HZ, and no more
+//       than 40 dB below the loudest peak of the whole 50-5000 Hz band (a ringing sound whose
+//       fundamental is HZ; no decay asked, and any partial may dominate)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -70,21 +72,50 @@ int main(int argc, char** argv) {
   if (mode == "peak") {
     double a = 0, b = 0, hz = 0;
     std::sscanf(argv[3], "%lf:%lf:%lf", &a, &b, &hz);
-    std::vector<double> peaks;
-    for (int f = frameAt(t0 + a); f <= frameAt(t0 + b); ++f) peaks.push_back(peak[f]);
-    const double got = Median(peaks);
-    // The dominant peak may be a low harmonic of the fundamental (which of them dominates
-    // depends on where the string is plucked and heard, and on the window's frames): accept
-    // the k-th harmonic of HZ for k = 1..4, each within 1 %. A wrong fundamental does not
-    // pass (219.3 Hz expected against 201.6 Hz: no k <= 4 brings one series within 1 % of
-    // the other).
-    const int k = std::clamp(static_cast<int>(std::lround(got / hz)), 1, 4);
-    char buf[200];
+    // One spectrum for the whole stretch: the frames' powers averaged, in bins of 2.7 Hz at
+    // 44.1 kHz. A peak picked frame by frame is not robust here: a second pluck (the scene's
+    // own gesture and the client's note land a few hundred ms apart, as the machine's load
+    // decides) makes the partials beat, and which of them dominates a frame changes.
+    msd::render::SpectrogramOptions fine;
+    fine.fftSize = 16384;
+    fine.hop = 2048;
+    const auto fs = msd::render::ComputeSpectrogram(mono, wav.sampleRate, fine);
+    auto at = [&](double t) {
+      return std::clamp(static_cast<int>(std::lround(t * wav.sampleRate / fine.hop)), 0,
+                        fs.frames() - 1);
+    };
+    std::vector<double> power(fs.bins(), 0.0);
+    for (int f = at(t0 + a); f <= at(t0 + b); ++f)
+      for (int k = 0; k < fs.bins(); ++k) power[k] += std::pow(10.0, fs.db(f, k) / 10.0);
+    auto db = [&](int k) { return 10.0 * std::log10(power[k] + 1e-30); };
+    auto loudest = [&](double lo, double hi) {
+      int best = -1;
+      for (int k = 1; k + 1 < fs.bins(); ++k)
+        if (fs.BinFrequency(k) >= lo && fs.BinFrequency(k) <= hi &&
+            (best < 0 || power[k] > power[best]))
+          best = k;
+      return best;
+    };
+    const int all = loudest(50, 5000);
+    const int near = loudest(hz / 1.25, hz * 1.25);
+    if (all < 0 || near < 0) {
+      Check(false, "no bins in the bands asked");
+      return 1;
+    }
+    // A parabola through the dB values of the bin and its neighbours.
+    const double l = db(near - 1), c = db(near), r = db(near + 1);
+    const double den = l - 2 * c + r;
+    const double got = (near + (den != 0 ? 0.5 * (l - r) / den : 0.0)) * fs.binHz();
+    char buf[240];
     std::snprintf(buf, sizeof buf,
-                  "%.2f-%.2f s after the onset: peak %.1f Hz, expected %.1f Hz or a harmonic "
-                  "(k = %d)",
-                  a, b, got, hz, k);
-    Check(std::fabs(got - k * hz) < 0.01 * k * hz, buf);
+                  "%.2f-%.2f s after the onset: the peak near %.1f Hz is at %.1f Hz (within 1 %% "
+                  "asked)",
+                  a, b, hz, got);
+    Check(std::fabs(got - hz) < 0.01 * hz, buf);
+    std::snprintf(buf, sizeof buf,
+                  "it is %.1f dB below the loudest peak, at %.1f Hz (40 dB at most asked)",
+                  db(all) - c, fs.BinFrequency(all));
+    Check(db(all) - c <= 40.0, buf);
     return failures ? 1 : 0;
   }
   const std::string list = argv[3];

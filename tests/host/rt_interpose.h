@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "host/rt_probe.h"
+#include "instruments/rt_probe.h"
 
 extern "C" {
 struct RtProbeCounts {

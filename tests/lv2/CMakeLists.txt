@@ -26,6 +26,13 @@ gtest_discover_tests(lv2_host_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 # jalv end to end on a JACK dummy server (jack_midiseq in, jack_rec out).
 add_executable(lv2_gap_check gap_check.cpp)
 target_link_libraries(lv2_gap_check PRIVATE msd_fileformats)
+# The allocation/lock probe of tests/e2e (tests/host/rt_interpose.cpp), preloaded into jalv: it
+# counts what the plugin's run() and work_response() call on JACK's thread.
+if(TARGET msd_rt_probe_preload)
+  set(_probe $<TARGET_FILE:msd_rt_probe_preload>)
+else()
+  set(_probe "")
+endif()
 add_test(NAME lv2_jalv_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_jalv.sh ${MSD_LV2_BUNDLE}
-                                   $<TARGET_FILE:lv2_gap_check>)
+                                   $<TARGET_FILE:lv2_gap_check> ${_probe})
 set_tests_properties(lv2_jalv_e2e PROPERTIES RUN_SERIAL TRUE TIMEOUT 60)

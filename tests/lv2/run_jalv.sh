@@ -4,11 +4,15 @@
 #  1. With the scale13 preset: silence before the notes, sound after.
 #  2. While the notes play, the sine preset (a scene change through the worker: restore,
 #     load, swap between blocks) leaves no gap longer than one block in the recording, and
-#     the plugin's run() stays under half the period ($MSD_LV2_STATS: its longest run()).
-# Usage: run_jalv.sh BUNDLE_DIR GAP_CHECK (ctest passes both).
+#     the plugin's run() and work_response() neither allocate, free nor lock a mutex on JACK's
+#     thread (RT_PROBE, preloaded into jalv, counts them). The longest run() is printed
+#     ($MSD_LV2_STATS, thread CPU time), not asserted: on a loaded machine one block's time is
+#     noise, and bench/lv2 (bench_plugin) measures the plugin's cost.
+# Usage: run_jalv.sh BUNDLE_DIR GAP_CHECK [RT_PROBE] (ctest passes all three when it can).
 set -euo pipefail
 bundle=${1:?usage: run_jalv.sh BUNDLE_DIR GAP_CHECK}
 gap_check=${2:?}
+rt_probe=${3:-}
 for tool in jackd jalv jack_midiseq jack_rec jack_connect jack_lsp; do
   command -v $tool >/dev/null || { echo "jalv e2e: $tool not installed (Debian: jalv, jackd2)"; exit 1; }
 done
@@ -37,7 +41,8 @@ start_jack $period
 export LV2_PATH=$(dirname "$bundle")
 : >"$work/cmd"  # jalv's console reads its commands from here
 (echo $BASHPID >"$work/tail.pid"; exec tail -f "$work/cmd") |
-  MSD_LV2_STATS=1 jalv -n msd-jalv "$uri" >"$work/jalv.log" 2>&1 &
+  LD_PRELOAD="$rt_probe" MSD_RT_PROBE_REPORT="$work/probe.txt" MSD_LV2_STATS=1 \
+    jalv -n msd-jalv "$uri" >"$work/jalv.log" 2>&1 &
 jalv_pid=$!
 send() { echo "$1" >>"$work/cmd"; }
 for _ in $(seq 100); do
@@ -77,7 +82,15 @@ stats=$(grep -o 'longest run() [0-9.]* us' "$work/jalv.log" | tail -1)
 [ -n "$stats" ] || fail "no stats from the plugin: $(cat "$work/jalv.log")"
 longest=$(echo "$stats" | awk '{print $3}')
 half=$(awk -v p=$period -v r=$rate 'BEGIN{printf "%.1f", 0.5e6 * p / r}')
-awk -v l="$longest" -v h="$half" 'BEGIN{exit !(l < h)}' ||
-  fail "the plugin's longest run() took $longest us, over half the period ($half us)"
 grep -q 'scene swaps [2-9]' "$work/jalv.log" || fail "fewer than two scene swaps: $(grep stats "$work/jalv.log")"
-ok "run(): longest $longest us of a $period-frame period ($half us is half); $(grep -o 'scene swaps [0-9]*' "$work/jalv.log" | tail -1)"
+echo "run(): longest $longest us (thread CPU) of a $period-frame period ($half us is half); $(grep -o 'scene swaps [0-9]*' "$work/jalv.log" | tail -1)"
+if [ -n "$rt_probe" ]; then
+  probe=$(cat "$work/probe.txt" 2>/dev/null) || fail "no report from the RT probe preloaded into jalv"
+  echo "rt probe in the plugin's run() and work_response(): $probe"
+  count() { echo "$probe" | grep -o "$1 [0-9]*" | awk '{print $2}'; }
+  [ "$(count callbacks)" -gt 1000 ] || fail "the probe saw too few calls of run()"
+  [ "$(count allocations)" = 0 ] || fail "the plugin allocated on JACK's thread"
+  [ "$(count frees)" = 0 ] || fail "the plugin freed memory on JACK's thread"
+  [ "$(count mutex_locks)" = 0 ] || fail "the plugin locked a mutex on JACK's thread"
+  ok "no allocation, free or mutex lock in run() or work_response(), over $(grep -o 'scene swaps [0-9]*' "$work/jalv.log" | tail -1)"
+fi

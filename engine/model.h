@@ -184,7 +184,11 @@ class Model {
   int Grabbed() const { return grabbed_; }
 
   // ---- Computation -----------------------------------------------------------------------
-  void Step();  // one tick: Substeps() steps of 1/Substeps()
+  void Step();  // one tick: Substeps() steps of 1/Substeps(), in FTZ | DAZ (engine/denormals.h)
+  // Step() for a caller that holds a ScopedFlushDenormals around many ticks (an audio-rate
+  // block): the same tick without reading the mode each time, which at one tick a sample is
+  // a measurable share of a short chain's tick. Not in that mode, the bits may differ.
+  void StepFlushed();
   // Compiles the tick plan now if the structure changed since (allocates the first time, to
   // the elements' capacity): a model built off the audio thread calls it there, so its first
   // Step on the audio thread does not allocate.

@@ -227,6 +227,11 @@ void Model<S>::Guard() {
 template <typename S>
 void Model<S>::Step() {
   const ScopedFlushDenormals flush;
+  StepFlushed();
+}
+
+template <typename S>
+void Model<S>::StepFlushed() {
   const S h = S(1) / static_cast<S>(substeps_);
   if (flock_.active) RelinkFlock();  // the flock's links for this tick (engine/flock.cpp)
   if (planDirty_) BuildPlan();
@@ -278,7 +283,8 @@ void Model<S>::Step() {
   template void Model<S>::StepRk4(S);                                        \
   template void Model<S>::ApplyGrab();                                       \
   template void Model<S>::Guard();                                           \
-  template void Model<S>::Step();
+  template void Model<S>::Step();                                            \
+  template void Model<S>::StepFlushed();
 MSD_INSTANTIATE_STEP(float)
 MSD_INSTANTIATE_STEP(double)
 #undef MSD_INSTANTIATE_STEP

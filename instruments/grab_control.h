@@ -24,6 +24,8 @@ class GrabControl {
   // After each Step: the release of a throw or of a finished drag, so the mass keeps the
   // speed of that Step.
   void AfterStep(Physics& physics);
+  // Nothing for BeforeStep or AfterStep to do: no throw, drag or release pending.
+  bool Idle() const { return !throwPending_ && !dragging_ && !releaseNext_; }
 
   // The window's hand (SceneCommand).
   void Grab(Physics& physics, const SceneCommand::Grab& c);

@@ -20,22 +20,4 @@ Microphones::Microphones(const std::vector<ListenDef>& defs, const ModelAccess& 
   }
 }
 
-void Microphones::AddFrame(const ModelAccess& physics, float* frame, int channels) noexcept {
-  for (Mic& m : mics_) {
-    double v = physics.MassValueAt(m.index, m.mass, m.axis, m.what) - m.rest;
-    if (m.pole != 0) {  // y[n] = a (y[n-1] + x[n] - x[n-1]): a one-pole high-pass
-      const double y = m.pole * (m.lastOut + v - m.lastIn);
-      m.lastIn = v;
-      m.lastOut = y;
-      v = y;
-    }
-    const float s = static_cast<float>(v * m.gain);
-    if (m.channel >= 0) {
-      if (m.channel < channels) frame[m.channel] += s;
-    } else {
-      for (int c = 0; c < channels; ++c) frame[c] += s;
-    }
-  }
-}
-
 }  // namespace msd

@@ -21,7 +21,32 @@ class Microphones {
   }
   // Adds every mic's sample, for the model as it is now, into one interleaved frame of
   // `channels` floats. Audio thread: no allocation.
-  void AddFrame(const ModelAccess& physics, float* frame, int channels) noexcept;
+  void AddFrame(const ModelAccess& physics, float* frame, int channels) noexcept {
+    AddFrameWith([&physics](int& index, int mass, int axis,
+                            int what) { return physics.MassValueAt(index, mass, axis, what); },
+                 frame, channels);
+  }
+  // The same, reading through `read(index, mass, axis, what)` as ModelAccess::MassValueAt: a
+  // caller that knows the model's type (Physics::StepListening) reads it without a virtual
+  // call, once a sample.
+  template <typename Read>
+  void AddFrameWith(const Read& read, float* frame, int channels) noexcept {
+    for (Mic& m : mics_) {
+      double v = read(m.index, m.mass, m.axis, m.what) - m.rest;
+      if (m.pole != 0) {  // y[n] = a (y[n-1] + x[n] - x[n-1]): a one-pole high-pass
+        const double y = m.pole * (m.lastOut + v - m.lastIn);
+        m.lastIn = v;
+        m.lastOut = y;
+        v = y;
+      }
+      const float s = static_cast<float>(v * m.gain);
+      if (m.channel >= 0) {
+        if (m.channel < channels) frame[m.channel] += s;
+      } else {
+        for (int c = 0; c < channels; ++c) frame[c] += s;
+      }
+    }
+  }
 
  private:
   struct Mic {

@@ -2,6 +2,7 @@
 
 #include "engine/descriptors.h"
 #include "engine/stability.h"
+#include "instruments/listen.h"
 #include "instruments/msd_script.h"
 #include "instruments/scene_model.h"
 #include "instruments/snapshot_fill.h"
@@ -39,6 +40,17 @@ class PhysicsOf final : public Physics {
     schedule_->RunBefore(model_, tick, counters_, nullptr, [this] { Reset(); });
   }
   void Step() override { model_.Step(); }
+  void StepListening(std::int64_t firstTick, int ticks, Microphones& mics, float* out,
+                     int channels) noexcept override {
+    const auto read = [this](int& index, int mass, int axis, int what) {
+      return PhysicsOf::MassValueAt(index, mass, axis, what);  // not virtual: this class's
+    };
+    for (int t = 0; t < ticks; ++t) {
+      PhysicsOf::BeforeTick(firstTick + t);
+      model_.StepFlushed();  // ScenePlayer::Process holds FTZ | DAZ for the block
+      mics.AddFrameWith(read, out + static_cast<std::size_t>(t) * channels, channels);
+    }
+  }
   void SetIntegrator(IntegratorKind kind, int substeps) override {
     model_.SetIntegrator(kind, substeps);
   }

@@ -13,6 +13,7 @@
 
 namespace msd {
 
+class Microphones;  // instruments/listen.h
 class WidePhysics;  // instruments/wide_physics.h
 
 // A ModelAccess (instruments/model_access.h): its calls are declared again below.
@@ -23,6 +24,13 @@ class Physics : public ModelAccess {
   // The script's `at` ops due before step `tick` (counted in MessageCounters()).
   virtual void BeforeTick(std::int64_t tick) = 0;
   virtual void Step() = 0;
+  // `ticks` times: BeforeTick(firstTick + t), Step(), then the mics' frame added into frame t
+  // of `out` (interleaved, `channels` wide, cleared by the caller). The same operations as
+  // those calls one by one, without their virtual calls: tick_rate = "audio" makes one a
+  // sample (ScenePlayer::Process's runs with nothing else between ticks). The caller holds
+  // a ScopedFlushDenormals (engine/denormals.h) around the call.
+  virtual void StepListening(std::int64_t firstTick, int ticks, Microphones& mics, float* out,
+                             int channels) noexcept = 0;
   // Audio thread when IntegratorScratchReserved() (no allocation); otherwise off it.
   virtual void SetIntegrator(IntegratorKind kind, int substeps) = 0;
   virtual void ReserveIntegratorScratch() = 0;  // off the audio thread

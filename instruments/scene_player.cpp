@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "engine/denormals.h"
 #include "instruments/edit_mailbox.h"
 #include "instruments/exciters.h"
 #include "instruments/grab_control.h"
@@ -152,6 +153,15 @@ struct ScenePlayer::Impl {
     ++ticks;
     mailbox->PublishTicks(ticks);
     if (observer) observer(*owner);
+  }
+
+  // How many of the next `most` audio-rate ticks (TickAudio) have nothing to do but the
+  // tick itself: no timed command, gesture, grab or observer; 0 when the next one has.
+  int UnattendedTicks(int most) const {
+    if (timedCount > 0 || observer || !grab.Idle()) return 0;
+    if (nextGesture < def.gestures.size())
+      most = static_cast<int>(std::min<std::int64_t>(most, def.gestures[nextGesture].tick - ticks));
+    return std::max(most, 0);
   }
 
   void ApplyGestures() {
@@ -379,6 +389,10 @@ void ScenePlayer::SetTickObserver(std::function<void(const ScenePlayer&)> observ
 
 void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> out,
                           int frames) noexcept {
+  // FTZ | DAZ for the block (engine/denormals.h): the audio-rate runs tick in it without
+  // reading the mode each tick (Physics::StepListening). The live callback and the plugin's
+  // run() flush already; render and the tests now do alike.
+  const ScopedFlushDenormals flush;
   Impl& p = *impl_;
   const int ch = p.def.channels;
   frames = std::min<int>(frames, static_cast<int>(out.size()) / ch);
@@ -386,17 +400,29 @@ void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> ou
   if (p.poly) return p.ProcessPolyphonic(midi, out.data(), frames);
   if (p.micsOnly) {  // tick_rate = "audio", mics only: each sample, its MIDI, a tick, the mics
     const float gain = p.def.gain;
-    for (int i = 0; i < frames; ++i) {
+    std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(frames) * ch, 0.0f);
+    for (int i = 0; i < frames;) {
       while (next < midi.size() && static_cast<int>(midi[next].frame) <= i) p.Midi(midi[next++]);
-      p.TickAudio();
       float* frame = out.data() + static_cast<size_t>(i) * ch;
-      for (int c = 0; c < ch; ++c) frame[c] = 0.0f;
-      p.mics.AddFrame(*p.physics, frame, ch);
-      for (int c = 0; c < ch; ++c) {
-        const float v = frame[c] * gain;
-        frame[c] = std::isfinite(v) ? v : (++p.sanitised, 0.0f);
+      // Up to the next MIDI event, with nothing but the mics between ticks: one call.
+      std::int64_t until = frames;
+      if (next < midi.size()) until = std::min<std::int64_t>(until, midi[next].frame);
+      const int run = p.UnattendedTicks(static_cast<int>(until - i));
+      if (run > 0) {
+        p.physics->StepListening(p.ticks, run, p.mics, frame, ch);
+        p.ticks += run;
+        p.mailbox->PublishTicks(p.ticks);
+      } else {
+        p.TickAudio();
+        p.mics.AddFrame(*p.physics, frame, ch);
       }
-      ++p.sampleClock;
+      const int n = std::max(run, 1);
+      for (int f = 0; f < n * ch; ++f) {
+        const float v = frame[f] * gain;
+        frame[f] = std::isfinite(v) ? v : (++p.sanitised, 0.0f);
+      }
+      p.sampleClock += n;
+      i += n;
     }
     while (next < midi.size()) p.Midi(midi[next++]);
     return;

@@ -22,6 +22,7 @@ add_library(msd_instruments STATIC
   tick_budget.cpp
   model_editor.cpp
   scene_writer.cpp
+  saved_layout.cpp
   saved_numbers.cpp
 )
 target_include_directories(msd_instruments PUBLIC ${PROJECT_SOURCE_DIR})

@@ -41,25 +41,26 @@ bool NamesNothing(MsdVerb v) {
 
 }  // namespace
 
-SavedNumbers::SavedNumbers(const Model<double>& model, int massesAtLoad, int linksAtLoad)
-    : model_(model), massesAtLoad_(massesAtLoad), linksAtLoad_(linksAtLoad) {}
+SavedNumbers::SavedNumbers(const Model<double>& model, const SavedLayout& layout, int massesAtLoad,
+                           int linksAtLoad)
+    : model_(model), layout_(layout), massesAtLoad_(massesAtLoad), linksAtLoad_(linksAtLoad) {}
 
 int SavedNumbers::Mass(int id, const std::string& where) const {
-  if (id >= massesAtLoad_) return id - massesAtLoad_ + model_.MassCount();  // the schedule's
+  if (id >= massesAtLoad_) return id - massesAtLoad_ + layout_.massCount;  // the schedule's
   const int index = model_.MassIndexOfId(id);
   if (index < 0)
     throw ScriptError(where + ": mass " + std::to_string(id) +
                       " was deleted by the edits; change or remove this reference, or undo");
-  return index;
+  return layout_.massNumber[static_cast<size_t>(index)];
 }
 
 int SavedNumbers::Link(int id, const std::string& where) const {
-  if (id >= linksAtLoad_) return id - linksAtLoad_ + model_.LinkCount();
+  if (id >= linksAtLoad_) return id - linksAtLoad_ + layout_.linkCount;
   const int index = model_.LinkIndexOfId(id);
   if (index < 0)
     throw ScriptError(where + ": link " + std::to_string(id) +
                       " was deleted by the edits; change or remove this reference, or undo");
-  return index;
+  return layout_.linkNumber[static_cast<size_t>(index)];
 }
 
 std::string SavedNumbers::ScheduledLines(const MsdScript& script,

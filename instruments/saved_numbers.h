@@ -1,5 +1,6 @@
 // How the masses and links of an edited model are numbered in the file it is saved to
-// (instruments/scene_writer.h): 0, 1, 2... in the model's order. Everything else a scene
+// (instruments/scene_writer.h): 0, 1, 2... in the saved order (instruments/saved_layout.h:
+// the model's, but for the elements a binding makes at load). Everything else a scene
 // keeps names them by their creation numbers at load, which deletions leave with gaps: the
 // scheduled `at` lines of its script and the mass and link keys of [[map]], [[note]],
 // [[listen]], [[gesture]] and [osc]/[[osc]]. These are renumbered here, so that they name the
@@ -11,15 +12,17 @@
 
 #include "engine/model.h"
 #include "instruments/msd_script.h"
+#include "instruments/saved_layout.h"
 
 namespace msd {
 
 class SavedNumbers {
  public:
-  // `model` is the edited model; `massesAtLoad` and `linksAtLoad` the creation numbers the
-  // scene's model had given at load (Model::NextMassId, NextLinkId): the schedule's own
-  // creations come after them, and after the saved elements once saved.
-  SavedNumbers(const Model<double>& model, int massesAtLoad, int linksAtLoad);
+  // `model` is the edited model, `layout` its saved order; `massesAtLoad` and `linksAtLoad`
+  // the creation numbers the scene's model had given at load (Model::NextMassId, NextLinkId):
+  // the schedule's own creations come after them, and after the saved elements once saved.
+  SavedNumbers(const Model<double>& model, const SavedLayout& layout, int massesAtLoad,
+               int linksAtLoad);
   // The number in the saved file of mass (link) creation number `id`; throws ScriptError
   // "WHERE: mass ID was deleted ..." for an element the edits deleted.
   int Mass(int id, const std::string& where) const;
@@ -34,6 +37,7 @@ class SavedNumbers {
 
  private:
   const Model<double>& model_;
+  const SavedLayout& layout_;
   int massesAtLoad_, linksAtLoad_;
 };
 

@@ -1,6 +1,7 @@
 #include "instruments/scene_writer.h"
 
 #include <sys/stat.h>
+#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,11 +11,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "engine/msd_message.h"
 #include "engine/msd_message_text.h"
+#include "instruments/saved_layout.h"
 #include "instruments/saved_numbers.h"
 #include "instruments/scene_model.h"
 
@@ -84,12 +87,14 @@ std::string TableFile(const Model<double>& m, int l, const std::string& director
   return PathFrom(directory, t->Source());
 }
 
-std::string MsdScriptText(const Model<double>& m, const std::string& scheduled,
-                          const std::string& directory) {
+namespace {
+
+std::string ScriptText(const Model<double>& m, const SavedLayout& saved,
+                       const std::string& scheduled, const std::string& directory) {
   std::ostringstream o;
   const int dims = m.Dims();
-  o << "# msdsynth: saved by the editor (" << dims << "-D, " << m.MassCount() << " masses, "
-    << m.LinkCount() << " links)\ndims " << dims << "\n";
+  o << "# msdsynth: saved by the editor (" << dims << "-D, " << saved.masses.size() << " masses, "
+    << saved.links.size() << " links)\ndims " << dims << "\n";
   const Model<double> fresh(dims);
   static const char* kAxis = "XYZ";
   for (int a = 0; a < dims; ++a) {
@@ -98,61 +103,114 @@ std::string MsdScriptText(const Model<double>& m, const std::string& scheduled,
     if (m.WallMin(a) != fresh.WallMin(a)) o << prefix << "min " << dim << Num(m.WallMin(a)) << "\n";
     if (m.WallMax(a) != fresh.WallMax(a)) o << prefix << "max " << dim << Num(m.WallMax(a)) << "\n";
   }
-  for (int i = 0; i < m.MassCount(); ++i) {
+  for (int i : saved.masses) {
     o << "mass " << Word(m.MassName(i), "mass") << (m.IsMobile(i) ? " mobile " : " fixed ")
       << Num(m.Mass(i));
     for (int a = 0; a < dims; ++a) o << " " << Num(m.Position(i, a));
     o << "\n";
   }
-  for (int l = 0; l < m.LinkCount(); ++l) {
+  for (int l : saved.links) {
     const LinkKind k = m.Kind(l);
-    o << LinkVerb(k) << " " << Word(m.LinkName(l), "link") << " " << m.LinkMass1(l) << " "
-      << m.LinkMass2(l) << " " << Num(m.Stiffness(l)) << " " << Num(m.Damping(l));
+    o << LinkVerb(k) << " " << Word(m.LinkName(l), "link") << " "
+      << saved.massNumber[static_cast<size_t>(m.LinkMass1(l))] << " "
+      << saved.massNumber[static_cast<size_t>(m.LinkMass2(l))] << " " << Num(m.Stiffness(l)) << " "
+      << Num(m.Damping(l));
     if (Oriented(k))
       for (int a = 0; a < dims; ++a) o << " " << Num(m.Direction(l)[a]);
     if (k == LinkKind::kTable) o << " " << TableFile(m, l, directory);
     o << " " << Num(m.Power(l)) << " " << Num(m.MinLength(l)) << " " << Num(m.MaxLength(l)) << "\n";
-    if (!RestIsCreationLength(m, l)) o << "setL " << l << " " << Num(m.RestLength(l)) << "\n";
-    if (m.GroundDamping(l) != 0) o << "setD2 " << l << " " << Num(m.GroundDamping(l)) << "\n";
+    const int number = saved.linkNumber[static_cast<size_t>(l)];
+    if (!RestIsCreationLength(m, l)) o << "setL " << number << " " << Num(m.RestLength(l)) << "\n";
+    if (m.GroundDamping(l) != 0) o << "setD2 " << number << " " << Num(m.GroundDamping(l)) << "\n";
   }
   o << scheduled;
   return o.str();
 }
 
-std::string TomlSceneText(const std::string& source, const Model<double>& m,
-                          const std::string& directory, const std::string& script) {
+// The lines of `source` that open a table ([name] or [[name]]), as toml++ reads them: a line
+// of a multi-line array that starts with '[' is not one. Empty when it does not parse.
+std::set<int> HeaderLines(const std::string& source) {
+  std::set<int> lines;
+  toml::table root;
+  try {
+    root = toml::parse(source);
+  } catch (const toml::parse_error&) {
+    return lines;
+  }
+  const auto visit = [&](const auto& self, const toml::table& t) -> void {
+    for (const auto& [k, v] : t) {
+      if (const toml::table* sub = v.as_table(); sub && !sub->is_inline()) {
+        lines.insert(static_cast<int>(sub->source().begin.line));
+        self(self, *sub);
+      }
+      if (const toml::array* a = v.as_array(); a && a->is_array_of_tables())
+        for (const toml::node& e : *a)
+          if (const toml::table* et = e.as_table(); et && !et->is_inline()) {
+            lines.insert(static_cast<int>(et->source().begin.line));
+            self(self, *et);
+          }
+    }
+  };
+  visit(visit, root);
+  return lines;
+}
+
+constexpr const char* kSavedNote = "# The model, saved by the editor";
+
+std::string TomlText(const std::string& source, const Model<double>& m, const SavedLayout& saved,
+                     const std::string& directory, const std::string& script) {
   // With a script, the model is the script's (ModelScriptFor): no model tables here.
-  // The source's lines but those of the model's tables.
+  // The source's lines but those of the model's tables; a flock's [[generate]] table stays,
+  // to make its birds again as a flock (instruments/saved_layout.h).
+  const std::set<int> headers = HeaderLines(source);
   std::istringstream in(source);
   std::ostringstream o;
-  std::string line, table;
-  bool hasModel = false;
-  while (std::getline(in, line)) {
+  std::string line, table, base;
+  bool hasModel = false, keep = false;
+  for (int number = 1; std::getline(in, line); ++number) {
     const std::string t = Trim(line);
-    if (!t.empty() && t[0] == '[') {
-      table = t.substr(0, t.find(']') + 1);
-      if (t.rfind("[[", 0) == 0) table = t.substr(0, t.find("]]") + 2);
+    if (headers.count(number) && !t.empty() && t[0] == '[') {
+      const bool array = t.rfind("[[", 0) == 0;
+      const std::string name =
+          Trim(t.substr(array ? 2 : 1, t.find(']') - (array ? 2 : 1)));  // less the brackets
+      // [generate.link] after [[generate]]: a part of it.
+      if (base.empty() || name.rfind(base + ".", 0) != 0) {
+        table = array ? "[[" + name + "]]" : "[" + name + "]";
+        base = name;
+        keep = table == "[[generate]]" && number == saved.flockLine;
+      }
       hasModel |= table == "[model]";
     }
-    if (table == "[[mass]]" || table == "[[link]]" || table == "[[generate]]" || table == "[walls]")
-      continue;
+    const bool modelTable =
+        table == "[[mass]]" || table == "[[link]]" || table == "[[generate]]" || table == "[walls]";
+    if (modelTable && !keep) continue;
     if (table == "[model]" && t.rfind("script", 0) == 0 && Trim(t.substr(6)).rfind('=', 0) == 0)
       continue;
+    if (t.rfind(kSavedNote, 0) == 0) continue;  // an earlier save's, written again below
     o << line << "\n";
     if (t.rfind("[model]", 0) == 0 && !script.empty()) o << "script = \"" << script << "\"\n";
   }
+  // Blank lines at the end stay one, so that saving again gives the same text.
+  std::string kept = o.str();
+  while (kept.size() >= 2 && kept.compare(kept.size() - 2, 2, "\n\n") == 0) kept.pop_back();
+  o.str(kept);
+  o.seekp(0, std::ios::end);
   const int dims = m.Dims();
   if (!hasModel) {
     o << "\n[model]\ndims = " << dims << "\n";
     if (!script.empty()) o << "script = \"" << script << "\"\n";
   }
+  const std::string made = saved.masses.size() == static_cast<size_t>(m.MassCount()) &&
+                                   saved.links.size() == static_cast<size_t>(m.LinkCount())
+                               ? ""
+                               : " (the bindings' hammers and birds are made by their own tables)";
   if (!script.empty()) {
-    o << "\n# The model, saved by the editor in " << script << ": " << m.MassCount() << " masses, "
-      << m.LinkCount() << " links.\n";
+    o << "\n" << kSavedNote << " in " << script << ": " << saved.masses.size()
+      << " masses, " << saved.links.size() << " links" << made << ".\n";
     return o.str();
   }
-  o << "\n# The model, saved by the editor: " << m.MassCount() << " masses, " << m.LinkCount()
-    << " links.\n";
+  o << "\n" << kSavedNote << ": " << saved.masses.size() << " masses, "
+    << saved.links.size() << " links" << made << ".\n";
   const Model<double> fresh(dims);
   bool walls = false;
   for (int a = 0; a < dims; ++a)
@@ -164,7 +222,7 @@ std::string TomlSceneText(const std::string& source, const Model<double>& m,
     for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.WallMax(a));
     o << "]\n";
   }
-  for (int i = 0; i < m.MassCount(); ++i) {
+  for (int i : saved.masses) {
     o << "\n[[mass]]\n";
     if (!m.MassName(i).empty()) o << "name = \"" << m.MassName(i) << "\"\n";
     o << "mass = " << TomlNum(m.Mass(i)) << "\n";
@@ -173,11 +231,12 @@ std::string TomlSceneText(const std::string& source, const Model<double>& m,
     for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.Position(i, a));
     o << "]\n";
   }
-  for (int l = 0; l < m.LinkCount(); ++l) {
+  for (int l : saved.links) {
     const LinkKind k = m.Kind(l);
     o << "\n[[link]]\n";
     if (!m.LinkName(l).empty()) o << "name = \"" << m.LinkName(l) << "\"\n";
-    o << "mass1 = " << m.LinkMass1(l) << "\nmass2 = " << m.LinkMass2(l) << "\n";
+    o << "mass1 = " << saved.massNumber[static_cast<size_t>(m.LinkMass1(l))]
+      << "\nmass2 = " << saved.massNumber[static_cast<size_t>(m.LinkMass2(l))] << "\n";
     if (k != LinkKind::kPlain) o << "kind = \"" << KindName(k) << "\"\n";
     if (Oriented(k)) {
       o << "direction = [";
@@ -194,6 +253,18 @@ std::string TomlSceneText(const std::string& source, const Model<double>& m,
     if (m.GroundDamping(l) != 0) o << "ground_damping = " << TomlNum(m.GroundDamping(l)) << "\n";
   }
   return o.str();
+}
+
+}  // namespace
+
+std::string MsdScriptText(const Model<double>& m, const std::string& scheduled,
+                          const std::string& directory) {
+  return ScriptText(m, SavedLayout::AllOf(m), scheduled, directory);
+}
+
+std::string TomlSceneText(const std::string& source, const Model<double>& m,
+                          const std::string& directory, const std::string& script) {
+  return TomlText(source, m, SavedLayout::AllOf(m), directory, script);
 }
 
 namespace {
@@ -228,14 +299,15 @@ void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std:
   const std::string directory = std::filesystem::path(path).parent_path().string();
   // The numbers the scene's model had given at load: its references are in them.
   const Model<double> atLoad = BuildSceneModel<double>(def, def.integrator, def.substeps);
-  const SavedNumbers numbers(model, atLoad.NextMassId(), atLoad.NextLinkId());
+  const SavedLayout saved = LayOutSavedScene(def, model, atLoad);
+  const SavedNumbers numbers(model, saved, atLoad.NextMassId(), atLoad.NextLinkId());
   const bool scheduled = def.script && !def.script->scheduled.empty();
   std::string text, schedule, schedulePath;
   if (ends(path, ".msd")) {
     if (fromToml)
       throw std::runtime_error(path + ": a TOML scene saves as .toml (its voices would be lost)");
-    text = MsdScriptText(model, scheduled ? numbers.ScheduledLines(*def.script, directory) : "",
-                         directory);
+    text = ScriptText(model, saved, scheduled ? numbers.ScheduledLines(*def.script, directory) : "",
+                      directory);
   } else if (ends(path, ".toml")) {
     std::string source;
     if (fromToml) source = numbers.TomlReferences(ReadFile(def.file), def.file);
@@ -244,10 +316,11 @@ void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std:
     // name must be its own), and the scene keeps no model tables.
     if (scheduled) {
       schedulePath = ModelScriptFor(path);
-      schedule = MsdScriptText(model, numbers.ScheduledLines(*def.script, directory), directory);
+      schedule =
+          ScriptText(model, saved, numbers.ScheduledLines(*def.script, directory), directory);
     }
-    text = TomlSceneText(
-        source, model, directory,
+    text = TomlText(
+        source, model, saved, directory,
         schedulePath.empty() ? "" : std::filesystem::path(schedulePath).filename().string());
   } else {
     throw std::runtime_error(path + ": save as .msd or .toml");

@@ -16,6 +16,7 @@ add_executable(test_instruments
   test_osc_entries.cpp
   test_model_editor.cpp
   test_editor_references.cpp
+  test_save_round_trip.cpp
   test_audio_rate.cpp
   test_membrane_modes.cpp
   test_tick_budget.cpp

@@ -21,8 +21,10 @@ set_property(TARGET msdsynth_lv2 APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SO
 foreach(ttl manifest.ttl msdsynth.ttl presets.ttl)
   configure_file(${ttl} ${MSD_LV2_BUNDLE}/${ttl} COPYONLY)
 endforeach()
-# The bundled scenes with the files they name (MIDI, source.wav), in their own layout.
-foreach(scene additive granular scale13 sine)
+# The bundled scenes with the files they name (MIDI, source.wav), in their own layout: every
+# preset of presets/ (not presets/examples), each with its entry in presets.ttl and
+# manifest.ttl (tests/lv2 checks that the three lists agree with presets/).
+foreach(scene additive bell delaunay flock granular keys membrane scale13 sine string)
   file(GLOB _files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/presets/${scene}/*)
   foreach(f ${_files})
     get_filename_component(_name ${f} NAME)

@@ -19,6 +19,7 @@ add_executable(lv2_host_tests test_lv2_render.cpp test_lv2_state.cpp ../host/rt_
 target_link_libraries(lv2_host_tests PRIVATE msd_lilv_test_host msd_instruments
                       GTest::gtest_main ${CMAKE_DL_LIBS})
 target_compile_definitions(lv2_host_tests PRIVATE MSD_LV2_BUNDLE_DIR="${MSD_LV2_BUNDLE}"
+                           MSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            MSDSYNTH="$<TARGET_FILE:msdsynth>")
 add_dependencies(lv2_host_tests msdsynth_lv2 msdsynth)
 gtest_discover_tests(lv2_host_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

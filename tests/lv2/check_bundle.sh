@@ -9,9 +9,10 @@ fail() { echo "FAIL: $*"; exit 1; }
 for tool in lv2_validate lv2ls lv2info sordi; do
   command -v $tool >/dev/null || fail "$tool not installed (Debian: lv2-dev, lilv-utils, sordi)"
 done
-for f in manifest.ttl msdsynth.ttl presets.ttl msdsynth.so scenes/additive/additive.toml \
-  scenes/granular/granular.toml scenes/granular/source.wav scenes/scale13/scale13.toml \
-  scenes/scale13/scale13-demo.mid scenes/sine/sine.toml; do
+presets="additive bell delaunay flock granular keys membrane scale13 sine string"
+files="manifest.ttl msdsynth.ttl presets.ttl msdsynth.so scenes/granular/source.wav scenes/scale13/scale13-demo.mid"
+for p in $presets; do files="$files scenes/$p/$p.toml"; done
+for f in $files; do
   [ -f "$bundle/$f" ] || fail "the bundle has no $f"
 done
 out=$(lv2_validate "$bundle"/*.ttl 2>&1) || fail "lv2_validate: $out"
@@ -54,7 +55,7 @@ for want in "<http://lv2plug.in/ns/ext/patch#writable> <$uri#scene>" \
   "<http://lv2plug.in/ns/ext/atom#supports> <http://lv2plug.in/ns/ext/patch#Message>"; do
   echo "$ttl" | grep -qF "$want" || fail "msdsynth.ttl lacks: $want"
 done
-for p in additive granular scale13 sine; do
+for p in $presets; do
   echo "$info" | grep -qx "[[:space:]]*$p" || fail "lv2info lists no preset $p"
 done
-echo "ok: lv2ls lists $uri; lv2info shows the 14 ports, their ranges and the 4 presets"
+echo "ok: lv2ls lists $uri; lv2info shows the 14 ports, their ranges and the $(echo $presets | wc -w) presets"

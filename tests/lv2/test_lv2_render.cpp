@@ -1,13 +1,15 @@
 // The plugin against `msdsynth render`: per bundled preset, loaded through the preset's state
-// (lilv, the worker), driven with the preset's demo input (its MIDI file where it has one,
-// else the scene's own gestures), the output equals `msdsynth render PRESET --float` to float
-// precision at block sizes 1, 64 and 512, and run() allocates and locks nothing (the
-// interposer of tests/host/rt_interpose.cpp counts around run() and the worker's responses).
+// (lilv, the worker), every preset the bundle ships, driven with the preset's demo input (its MIDI
+// file where it has one, else the scene's own gestures), the output equals `msdsynth render PRESET
+// --float` to float precision at block sizes 1, 64 and 512, and run() allocates and locks nothing
+// (the interposer of tests/host/rt_interpose.cpp counts around run() and the worker's responses);
+// every sample is finite and the sound is not silence.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include "fileformats/midi_file.h"
@@ -21,6 +23,10 @@ namespace {
 
 constexpr double kRate = 48000;
 constexpr double kSeconds = 4;
+// The audio-rate meshes cost more a second: 2 s hold their first two notes.
+double SecondsOf(const std::string& preset) {
+  return preset == "bell" || preset == "delaunay" || preset == "membrane" ? 2.0 : kSeconds;
+}
 // Float precision: the same computation gives the same samples; allow one float ulp of the
 // signal's scale for a compiler's contraction differing between the two binaries.
 constexpr float kTolerance = 1e-6f;
@@ -29,12 +35,12 @@ std::string Bundle() {
   return MSD_LV2_BUNDLE_DIR;
 }
 
-render::WavData RenderWithMsdsynth(const std::string& preset) {
+render::WavData RenderWithMsdsynth(const std::string& preset, double seconds = kSeconds) {
   const auto dir = std::filesystem::temp_directory_path() / "msd_lv2_render";
   std::filesystem::create_directories(dir);
   const std::string wav = (dir / (preset + ".wav")).string();
   const std::string cmd = std::string(MSDSYNTH) + " render " + preset + " --float --seconds " +
-                          std::to_string(kSeconds) + " -o " + wav + " 2>/dev/null";
+                          std::to_string(seconds) + " -o " + wav + " 2>/dev/null";
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
   return render::ReadWav(wav);
 }
@@ -65,7 +71,8 @@ class Lv2Render : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Lv2Render, EqualsMsdsynthRenderAtEveryBlockSizeWithoutAllocating) {
   const std::string preset = GetParam();
-  const render::WavData ref = RenderWithMsdsynth(preset);
+  const double seconds = SecondsOf(preset);
+  const render::WavData ref = RenderWithMsdsynth(preset, seconds);
   ASSERT_EQ(ref.sampleRate, static_cast<int>(kRate));
   const auto midi = DemoMidi(preset);
   PluginWorld world(Bundle());
@@ -78,7 +85,7 @@ TEST_P(Lv2Render, EqualsMsdsynthRenderAtEveryBlockSizeWithoutAllocating) {
     plugin.SetHooks({msd_rt_probe.enter, msd_rt_probe.leave});
     const RtProbeCounts before = msd_rt_probe_counts();
     std::vector<float> left, right;
-    plugin.Render(kSeconds, block, midi, left, right);
+    plugin.Render(seconds, block, midi, left, right);
     const RtProbeCounts after = msd_rt_probe_counts();
     EXPECT_GT(after.callbacks - before.callbacks, 0u);
     EXPECT_EQ(after.allocations - before.allocations, 0u) << "allocations in run()";
@@ -86,6 +93,10 @@ TEST_P(Lv2Render, EqualsMsdsynthRenderAtEveryBlockSizeWithoutAllocating) {
     EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u) << "locks in run()";
     // The plugin told the host (notify, patch:Set #scene) which scene it now plays.
     EXPECT_NE(plugin.NotifyText().find("/scenes/" + preset + "/"), std::string::npos);
+    std::size_t notFinite = 0;
+    for (const auto* ch : {&left, &right})
+      for (float v : *ch) notFinite += !std::isfinite(v);
+    EXPECT_EQ(notFinite, 0u) << "samples that are not finite";
     const Difference l = Compare(ref, left, 0), r = Compare(ref, right, 1);
     EXPECT_GT(l.peak, 1e-3f) << "the render is silent: nothing to compare";
     EXPECT_LE(l.worst, kTolerance * std::max(1.0f, l.peak)) << "left";
@@ -95,8 +106,31 @@ TEST_P(Lv2Render, EqualsMsdsynthRenderAtEveryBlockSizeWithoutAllocating) {
   }
 }
 
+// Every preset the bundle ships (BundleShipsEveryPreset checks that this is presets/).
 INSTANTIATE_TEST_SUITE_P(Presets, Lv2Render,
-                         ::testing::Values("additive", "granular", "scale13", "sine"));
+                         ::testing::Values("additive", "bell", "delaunay", "flock", "granular",
+                                           "keys", "membrane", "scale13", "sine", "string"));
+
+// The bundle ships every preset of presets/ (each directory but examples/): its scene in
+// scenes/NAME/NAME.toml and a preset that lilv lists, #preset-NAME; and no other.
+TEST(Lv2Render, BundleShipsEveryPreset) {
+  std::set<std::string> want, listed, bundled;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(MSD_SOURCE_DIR) + "/presets"))
+    if (e.is_directory() && e.path().filename() != "examples") want.insert(e.path().filename());
+  PluginWorld world(Bundle());
+  const std::string prefix = std::string(kNs) + "preset-";
+  for (const std::string& uri : world.Presets()) {
+    ASSERT_EQ(uri.rfind(prefix, 0), 0u) << uri;
+    listed.insert(uri.substr(prefix.size()));
+  }
+  for (const auto& e : std::filesystem::directory_iterator(Bundle() + "/scenes"))
+    if (std::filesystem::exists(e.path() / (e.path().filename().string() + ".toml")))
+      bundled.insert(e.path().filename());
+  EXPECT_GE(want.size(), 10u);
+  EXPECT_EQ(listed, want);
+  EXPECT_EQ(bundled, want);
+}
 
 // The comparison sees a change: the same run at -6 dB on the plugin's gain port differs
 // from the render by far more than the tolerance, and by the gain.

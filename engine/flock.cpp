@@ -21,6 +21,9 @@ void Model<S>::SetFlock(const FlockDef& def, std::span<const int> birds,
                            def.restLength,         def.cohesion, def.alignment, def.separation};
   for (double v : values)
     if (!std::isfinite(v)) throw std::invalid_argument("flock parameters must be finite");
+  if (!(def.separationSoftening > 0) ||
+      !std::isfinite(def.separationSoftening * def.separationSoftening))
+    throw std::invalid_argument("flock separation softening must be > 0 (and its square finite)");
   if (def.fieldOfViewDegrees < 0 || def.fieldOfViewDegrees > 360)
     throw std::invalid_argument("flock field of view must be 0 to 360 degrees");
   for (size_t i = 0; i < birds.size(); ++i)
@@ -87,11 +90,13 @@ void Model<S>::AppendFlockLink(int bird1, int bird2, S h) noexcept {
 template <typename S>
 void Model<S>::SteerFlock() noexcept {
   // Boids (docs/design.md): towards the centre of the birds seen, towards their mean
-  // velocity, and away from each of them by 1/distance. Added to the tick's message forces.
+  // velocity, and away from each of them by d/(|d|² + eps²): 1/distance far off, softened
+  // near, so at most s/(2 eps) however close two birds come. Added to the tick's message forces.
   const auto& search = flock_.search;
   const auto& def = flock_.def;
   const S coh = static_cast<S>(def.cohesion), ali = static_cast<S>(def.alignment),
           sep = static_cast<S>(def.separation);
+  const S eps2 = static_cast<S>(def.separationSoftening * def.separationSoftening);
   for (int i = 0; i < search.Birds(); ++i) {
     const int n = search.ChosenCount(i);
     if (n == 0) continue;
@@ -108,7 +113,7 @@ void Model<S>::SteerFlock() noexcept {
       for (int a = 0; a < dims_; ++a) {
         const S d = flock_.pos[ri + a] - flock_.pos[rj + a];
         f[a] += coh * -d + ali * (flock_.heading[rj + a] - flock_.heading[ri + a]);
-        if (d2 > S(0)) f[a] += sep * d / d2;
+        f[a] += sep * d / (d2 + eps2);
       }
     }
     for (int a = 0; a < dims_; ++a) ext_[row + a] += f[a] / static_cast<S>(n);

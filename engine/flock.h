@@ -31,6 +31,9 @@ struct FlockDef {
   double stiffness = 0.0, damping = 0.0, restLength = 0.0;  // of every flock link
   // kBoids: the weights of the three steering forces (model units, see docs/design.md).
   double cohesion = 0.0, alignment = 0.0, separation = 0.0;
+  // kBoids: the separation's softening length eps (model units, > 0): the force away from a
+  // bird at offset d is s·d/(|d|² + eps²), at most s/(2 eps), reached at |d| = eps.
+  double separationSoftening = 1e-3;
 };
 
 // Whether a bird with heading `h` (dims values, |h| = hNorm) sees a bird at offset `r` from

@@ -53,9 +53,10 @@ void PlaceFlock(int count, int dims, const std::vector<double>& boxMin,
 }
 
 GeneratedFlock ReadFlockGenerator(const TomlFields& f, int dims, double tickRate, int firstId) {
-  f.Only({"type", "name", "link_name", "count", "mass", "box_min", "box_max", "seed", "speed",
-          "field_of_view", "neighbours", "range", "stiffness", "damping", "rest_length", "rule",
-          "cohesion", "alignment", "separation"});
+  f.Only({"type",       "name",     "link_name", "count",      "mass",
+          "box_min",    "box_max",  "seed",      "speed",      "field_of_view",
+          "neighbours", "range",    "stiffness", "damping",    "rest_length",
+          "rule",       "cohesion", "alignment", "separation", "separation_softening"});
   if (dims < 2) f.Fail("type", "a flock needs dims >= 2");
   GeneratedFlock out;
   FlockSceneDef& fl = out.flock;
@@ -90,11 +91,15 @@ GeneratedFlock ReadFlockGenerator(const TomlFields& f, int dims, double tickRate
     r.rule = FlockDef::Rule::kBoids;
   else
     f.Fail("rule", "'" + EchoToken(rule) + "' is not nearest or boids");
-  for (const char* key : {"cohesion", "alignment", "separation"})
+  for (const char* key : {"cohesion", "alignment", "separation", "separation_softening"})
     if (r.rule != FlockDef::Rule::kBoids && f.Has(key)) f.Fail(key, "needs rule = \"boids\"");
   r.cohesion = f.Number("cohesion", 0.0005, -1e6, 1e6);
   r.alignment = f.Number("alignment", 0.01, -1e6, 1e6);
   r.separation = f.Number("separation", 0.00002, -1e6, 1e6);
+  // eps of the separation's s·d/(|d|² + eps²): by default a tenth of the rest length, beyond
+  // which the force is within 1 % of s/|d| (docs/design.md, "The flock").
+  r.separationSoftening =
+      f.Number("separation_softening", r.restLength > 0 ? r.restLength / 10 : 1e-3, 1e-9, 1e6);
   if (r.rule == FlockDef::Rule::kNearest) r.cohesion = r.alignment = r.separation = 0.0;
 
   std::vector<double> positions;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -201,6 +202,65 @@ TEST(Flock, TwoBirdsFacingEachOtherMakeOneLink) {
   m.SetSpeed(1, 0, 0.001);
   m.Step();
   EXPECT_EQ(m.LinkCount(), 0);
+}
+
+// The boids' separation, s·d/(|d|² + ε²) (docs/design.md, "The flock"), on two birds in 3-D
+// at distance δ apart on x, from rest (no heading: each sees the other): after one tick each
+// bird's speed is its force over M = 1. Bounded by s/(2ε), reached at δ = ε, and finite down
+// to δ = 0; far off (δ ≫ ε) it is the report-style s/δ. Unsoftened, s/δ was 1e145 at δ = 1e-150.
+TEST(Flock, SeparationOfNearlyCoincidentBirdsIsBoundedAndFinite) {
+  const double s = 1e-5, eps = 0.01, bound = s / (2 * eps);
+  for (double delta : {0.0, 1e-300, 1e-150, 1e-9, 1e-3, 0.01, 0.1, 1.0, 10.0}) {
+    SCOPED_TRACE(testing::Message() << "delta " << delta);
+    Model<double> m(3);
+    m.AddMass(MassDef{"a", 1.0, true, {0, 0, 0}});
+    m.AddMass(MassDef{"b", 1.0, true, {delta, 0, 0}});
+    FlockDef def;
+    def.rule = FlockDef::Rule::kBoids;
+    def.neighbours = 1;
+    def.fieldOfViewDegrees = 360;
+    def.separation = s;
+    def.separationSoftening = eps;
+    const int birds[] = {0, 1};
+    m.SetFlock(def, birds, "wing");
+    m.Step();
+    const double want = s * delta / (delta * delta + eps * eps);
+    // The speed is a difference of positions near δ: their rounding, 4 ulps of 1 + δ.
+    const double tol = 1e-12 * bound + 4 * std::numeric_limits<double>::epsilon() * (1 + delta);
+    for (int bird : {0, 1}) {
+      const double f = m.Speed(bird, 0) * (bird == 0 ? -1 : 1);  // pushed apart
+      EXPECT_TRUE(std::isfinite(f));
+      EXPECT_LE(std::abs(f), bound * (1 + 1e-12));
+      EXPECT_NEAR(f, want, tol);
+      EXPECT_EQ(m.Speed(bird, 1), 0.0);
+      EXPECT_EQ(m.Speed(bird, 2), 0.0);
+    }
+    if (delta >= 10.0) {
+      EXPECT_NEAR(m.Speed(1, 0), s / delta, 1e-5 * s / delta);
+    }
+  }
+  // At δ = ε the bound itself.
+  Model<double> m(3);
+  m.AddMass(MassDef{"a", 1.0, true, {0, 0, 0}});
+  m.AddMass(MassDef{"b", 1.0, true, {eps, 0, 0}});
+  FlockDef def;
+  def.rule = FlockDef::Rule::kBoids;
+  def.neighbours = 1;
+  def.separation = s;
+  def.separationSoftening = eps;
+  const int birds[] = {0, 1};
+  m.SetFlock(def, birds, "wing");
+  m.Step();
+  EXPECT_NEAR(m.Speed(1, 0), bound, 1e-12 * bound);
+  // A softening that is not > 0 is refused.
+  for (double bad : {0.0, -1.0, std::nan("")}) {
+    Model<double> n(3);
+    n.AddMass(MassDef{"a", 1.0, true, {0, 0, 0}});
+    n.AddMass(MassDef{"b", 1.0, true, {1, 0, 0}});
+    FlockDef d = def;
+    d.separationSoftening = bad;
+    EXPECT_THROW(n.SetFlock(d, birds, "wing"), std::invalid_argument);
+  }
 }
 
 // Live edits: the flock's links are remade every tick, so ops other than `get` do not reach

@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/msd_message.h"
 #include "engine/msd_message_text.h"
@@ -205,12 +207,14 @@ std::string TomlText(const std::string& source, const Model<double>& m, const Sa
                                ? ""
                                : " (the bindings' hammers and birds are made by their own tables)";
   if (!script.empty()) {
-    o << "\n" << kSavedNote << " in " << script << ": " << saved.masses.size()
-      << " masses, " << saved.links.size() << " links" << made << ".\n";
+    o << "\n"
+      << kSavedNote << " in " << script << ": " << saved.masses.size() << " masses, "
+      << saved.links.size() << " links" << made << ".\n";
     return o.str();
   }
-  o << "\n" << kSavedNote << ": " << saved.masses.size() << " masses, "
-    << saved.links.size() << " links" << made << ".\n";
+  o << "\n"
+    << kSavedNote << ": " << saved.masses.size() << " masses, " << saved.links.size() << " links"
+    << made << ".\n";
   const Model<double> fresh(dims);
   bool walls = false;
   for (int a = 0; a < dims; ++a)
@@ -285,6 +289,64 @@ void WriteWhole(const std::string& path, const std::string& text) {
 
 }  // namespace
 
+namespace {
+
+// The file names a TOML scene gives relative to itself (a voice's `source`, [render] `midi`)
+// named again from `directory`, where it is saved, so that the saved scene reads the same
+// files wherever it is (`def` holds them as the program opens them). Each string value is
+// replaced in place; the rest of the text is kept.
+std::string FilesFrom(const std::string& text, const SceneDef& def, const std::string& directory) {
+  toml::table root;
+  try {
+    root = toml::parse(text, def.file);
+  } catch (const toml::parse_error& e) {
+    throw ScriptError(def.file + ": cannot read the scene again: " + std::string(e.description()));
+  }
+  struct Edit {
+    toml::source_position at;
+    std::string value;
+  };
+  std::vector<Edit> edits;
+  const auto want = [&](const toml::node* n, const std::string& path) {
+    if (n && n->is_string() && !path.empty())
+      edits.push_back({n->source().begin, PathFrom(directory, path)});
+  };
+  if (const toml::array* voices = root["voice"].as_array())
+    for (size_t i = 0; i < voices->size() && i < def.voices.size(); ++i)
+      if (const toml::table* v = voices->get(i)->as_table())
+        want(v->get("source"), def.voices[i].source);
+  if (const toml::table* render = root["render"].as_table())
+    want(render->get("midi"), def.demoMidi);
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) {
+    return a.at.line != b.at.line ? a.at.line > b.at.line : a.at.column > b.at.column;
+  });
+  for (const Edit& e : edits) {
+    std::string& l = lines[static_cast<size_t>(e.at.line - 1)];
+    const size_t begin = static_cast<size_t>(e.at.column - 1);
+    if (begin >= l.size() || (l[begin] != '"' && l[begin] != '\'') ||
+        l.compare(begin, 3, std::string(3, l[begin])) == 0)
+      continue;  // a multi-line string: left as written
+    const char quote = l[begin];
+    size_t end = begin + 1;
+    while (end < l.size() && l[end] != quote) end += quote == '"' && l[end] == '\\' ? 2 : 1;
+    if (end >= l.size()) continue;
+    std::string quoted = "\"";
+    for (char c : e.value) {
+      if (c == '"' || c == '\\') quoted += '\\';
+      quoted += c;
+    }
+    l.replace(begin, end + 1 - begin, quoted + "\"");
+  }
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
+
+}  // namespace
+
 std::string ModelScriptFor(const std::string& tomlPath) {
   const std::string stem = tomlPath.substr(0, tomlPath.size() - 5);  // less ".toml"
   return stem + ".model.msd";
@@ -310,7 +372,8 @@ void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std:
                       directory);
   } else if (ends(path, ".toml")) {
     std::string source;
-    if (fromToml) source = numbers.TomlReferences(ReadFile(def.file), def.file);
+    if (fromToml)
+      source = FilesFrom(numbers.TomlReferences(ReadFile(def.file), def.file), def, directory);
     // An included script's scheduled lines stay in a script, which the saved scene includes:
     // the whole model goes there with them (a script is checked alone, so the masses its lines
     // name must be its own), and the scene keeps no model tables.

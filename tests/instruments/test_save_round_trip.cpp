@@ -2,7 +2,8 @@
 // at load (instruments/saved_layout.h): a strike's hammer masses and contact links
 // ([[note]] type = "strike") and a flock's birds ([[generate]] type = "flock"). The saved scene
 // must reload to a model of the same masses and links, save again to the same text, and play
-// the same samples through the real ScenePlayer (render/offline_render.h).
+// the same samples through the real ScenePlayer (render/offline_render.h), saved in another
+// directory than the preset's.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -33,15 +34,13 @@ std::string ReadText(const fs::path& p) {
   return s.str();
 }
 
-// A scratch directory laid out as presets/ is: presets/NAME/ for the saved scene, beside a
-// link to presets/granular, so that a voice's relative source path reads the same file.
+// A scratch directory away from presets/: a saved scene names its files (a voice's source)
+// from where it is saved, so it reads the same sound file from here.
 fs::path ScratchFor(const std::string& preset) {
   const fs::path root =
       fs::temp_directory_path() / ("msd-round-trip-" + std::to_string(getpid()) + "-" + preset);
   fs::remove_all(root);
   fs::create_directories(root / preset);
-  fs::create_directory_symlink(fs::path(MSD_SOURCE_DIR) / "presets" / "granular",
-                               root / "granular");
   return root / preset;
 }
 
@@ -106,6 +105,12 @@ TEST(SaveRoundTrip, StruckPolyphonicBellReloadsWithOneHammer) {
 
 TEST(SaveRoundTrip, StruckDelaunayHeadReloadsWithOneHammer) {
   ExpectSameScene("delaunay", 0.7);  // its first note is at 0.6 s
+}
+
+// No binding, but a granular voice's source.wav named relative to the preset: saved in another
+// directory, the scene still reads it (before, it named ../granular/source.wav from there).
+TEST(SaveRoundTrip, GranularSavedElsewhereReadsItsSoundFile) {
+  ExpectSameScene("granular", 1.0);
 }
 
 // A flock saved as plain masses lost its relinking on reload; its generator table keeps it.

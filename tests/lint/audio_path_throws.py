@@ -41,6 +41,10 @@ CONTROL_PATH = {
     ("instruments/saved_numbers.cpp", "SavedNumbers::Mass"),
     ("instruments/saved_numbers.cpp", "SavedNumbers::Link"),
     ("instruments/saved_numbers.cpp", "SavedNumbers::TomlReferences"),
+    # A save's layout (which elements a binding makes) and its file names (SaveEditedScene).
+    ("instruments/saved_layout.cpp", "Refuse"),
+    ("instruments/saved_layout.cpp", "LayOutSavedScene"),
+    ("instruments/scene_writer.cpp", "FilesFrom"),
     ("instruments/msd_script.cpp", "LoadMsdScript"),
     ("instruments/presets.cpp", "LoadScene"),
     # The LV2 plugin: instantiate and the worker's scene build (run() only swaps pointers).

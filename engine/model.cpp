@@ -146,7 +146,7 @@ void Model<S>::Reserve(int masses, int links) {
 }
 
 template <typename S>
-int Model<S>::AddMass(const MassDef& def) {
+void Model<S>::CheckMass(const MassDef& def) const {
   // Checked in the model's own precision: M and 1/M must both be finite and > 0 as S (1e-50
   // is 0 in float), and a position must lie within the guard's limit, which is where the
   // guard would put the mass back.
@@ -159,8 +159,13 @@ int Model<S>::AddMass(const MassDef& def) {
       throw std::invalid_argument("mass position beyond the guard limit");
   if (static_cast<int>(def.position.size()) > dims_)
     throw std::invalid_argument("mass position has more values than dims");
-  return InsertMass(names_.Intern(def.name), def.mobile, mass, def.position.data(),
-                    static_cast<int>(def.position.size()));
+}
+
+template <typename S>
+int Model<S>::AddMass(const MassDef& def) {
+  CheckMass(def);
+  return InsertMass(names_.Intern(def.name), def.mobile, static_cast<S>(def.mass),
+                    def.position.data(), static_cast<int>(def.position.size()));
 }
 
 template <typename S>
@@ -394,6 +399,17 @@ void Model<S>::ReserveCapacity(const Capacity& room) {
     for (auto* v : {&x0_, &v0_}) v->reserve(n);
   if (integrator_ == IntegratorKind::kRk4)
     for (auto* v : {&kx_, &kv_}) v->reserve(n);
+}
+
+template <typename S>
+Model<S> Model<S>::CopyWithRoom(const Model& other, const Capacity& room) {
+  Model copy(other.dims_, other.integrator_, other.substeps_);
+  copy.flockRoom_ = other.flockRoom_;  // ReserveCapacity adds the flock's room back
+  copy.ReserveCapacity(room);          // allocated, not yet written
+  // std::vector's copy assignment writes into the storage it has when it is large enough.
+  copy = other;
+  copy.ReserveCapacity(room);  // what other's integrator scratch needs beyond it
+  return copy;
 }
 
 template <typename S>

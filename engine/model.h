@@ -57,6 +57,9 @@ class Model {
   void Reserve(int masses, int links);
   // Returns the creation number. Throws std::invalid_argument for M <= 0 or a non-finite value.
   int AddMass(const MassDef& def);
+  // Throws what AddMass would throw for `def` (M, the position's values, the guard limit);
+  // changes nothing. A scene's loader checks each mass as it reads it.
+  void CheckMass(const MassDef& def) const;
   // Returns the creation number. Throws std::invalid_argument for unknown masses, a zero
   // direction vector on an oriented link, a table link without table, or non-finite values.
   int AddLink(const LinkDef& def);
@@ -96,6 +99,10 @@ class Model {
   // Grows every array to at least `room` (allocates; off the audio thread). A copy of a
   // model has only the room it uses: this gives it the original's.
   void ReserveCapacity(const Capacity& room);
+  // A copy of `other` with room `room`: the same as a copy followed by ReserveCapacity(room),
+  // but each array is allocated once, at its final size, and written once (a model of
+  // millions of masses is not copied twice).
+  static Model CopyWithRoom(const Model& other, const Capacity& room);
 
   // ---- The flock (perspective 6.2, "vol d'oiseaux"; engine/flock.h, engine/flock.cpp) ------
   // Makes the masses `birds` (indices) a flock: from the next Step on, each tick first

@@ -6,7 +6,20 @@
 namespace msd {
 
 EditMailbox::EditMailbox(const Physics& live)
-    : copy_(live.Clone()), linkCapacity_(live.LinkCapacity()), massCapacity_(live.MassCapacity()) {}
+    : makeCopy_(live.CloneAtLoadLater()),
+      linkCapacity_(live.LinkCapacity()),
+      massCapacity_(live.MassCapacity()) {}
+
+Physics& EditMailbox::Copy() const {
+  // Made at the first use: the state at load brought to the tick the copy follows, as Resync
+  // does (no edit was prepared before, so none is logged). A player nobody edits never
+  // copies its model.
+  if (!copy_) {
+    copy_ = makeCopy_();
+    copy_->CatchUp(copyTick_);
+  }
+  return *copy_;
+}
 
 EditMailbox::~EditMailbox() {
   // The audio thread has let go of the player, and ran every packet posted to it before it
@@ -16,20 +29,20 @@ EditMailbox::~EditMailbox() {
 
 void EditMailbox::ApplyCopyOf(const MsdProgram& ops) {
   MsdProgram copy = ops;  // the copy of the model may take (move) its new names
-  copy_->Apply(copy);
+  Copy().Apply(copy);
 }
 
 void EditMailbox::Resync() {
-  copy_ = copy_->CloneAtLoad();
+  copy_ = copy_ ? copy_->CloneAtLoad() : makeCopy_();
   for (const Logged& l : log_) {
-    copy_->CatchUp(l.at);
+    Copy().CatchUp(l.at);
     ApplyCopyOf(l.ops);
   }
   for (const Pending& p : inFlight_) {
-    copy_->CatchUp(p.edit->preparedAt);
+    Copy().CatchUp(p.edit->preparedAt);
     ApplyCopyOf(p.ops);
   }
-  copy_->CatchUp(copyTick_);
+  Copy().CatchUp(copyTick_);
   ++resyncs_;
 }
 
@@ -41,7 +54,7 @@ void EditMailbox::Sync() {
     const std::int64_t at = e->appliedAt.load(std::memory_order_acquire);
     if (at == -1) break;  // not run yet; nor are the ones posted after it
     if (at >= 0) {
-      diverged |= copy_->ScheduleChangesStructure(e->preparedAt, at);
+      diverged |= Copy().ScheduleChangesStructure(e->preparedAt, at);
       log_.push_back({std::move(inFlight_[done].ops), at});
     } else {
       diverged = true;  // not run on this player: the copy must forget it
@@ -51,14 +64,14 @@ void EditMailbox::Sync() {
   inFlight_.erase(inFlight_.begin(), inFlight_.begin() + static_cast<std::ptrdiff_t>(done));
   copyTick_ = std::max(copyTick_, publishedTicks_.load(std::memory_order_acquire));
   if (diverged) Resync();
-  copy_->CatchUp(copyTick_);
+  if (copy_) copy_->CatchUp(copyTick_);  // else Copy() catches it up when it makes it
 }
 
 MsdOp EditMailbox::ResolveGet(const MsdMessage& message) {
   Sync();
   MsdProgram program;
   try {
-    copy_->Resolve(message, program);
+    Copy().Resolve(message, program);
   } catch (const ScriptError& err) {
     throw ScriptError(std::string("get: ") + err.what());
   }
@@ -76,21 +89,21 @@ SceneEdit* EditMailbox::Prepare(const MsdMessage& message, const void* owner) {
   auto e = std::make_unique<SceneEdit>();
   e->owner = owner;
   try {
-    copy_->Resolve(message, e->program);  // throws before the copy changes
+    Copy().Resolve(message, e->program);  // throws before the copy changes
   } catch (const ScriptError& err) {
     throw ScriptError(std::string("edit: ") + err.what());
   }
   MsdProgram logged = e->program;
-  const MsdCounters before = copy_->MessageCounters();
-  copy_->Apply(e->program);
-  const MsdCounters after = copy_->MessageCounters();
+  const MsdCounters before = Copy().MessageCounters();
+  Copy().Apply(e->program);
+  const MsdCounters after = Copy().MessageCounters();
   if (after.noRoom != before.noRoom || after.missing != before.missing) {
     Resync();  // the copy forgets what it did of it
     throw ScriptError(
         "edit: room: the scene's reserved room is used up (raise [model] reserve_masses or "
         "reserve_links)");
   }
-  copy_->CompilePlan(e->plan, linkCapacity_, massCapacity_);
+  Copy().CompilePlan(e->plan, linkCapacity_, massCapacity_);
   e->preparedAt = copyTick_;
   inFlight_.push_back({e.get(), std::move(logged)});
   return e.release();

@@ -26,7 +26,8 @@ class EditMailbox {
   // (10,000 a second is 53 a 256-frame block), under the command queue's 256.
   static constexpr int kMaxInFlight = 192;
 
-  // Off the audio thread: the copy of `live`, made before the audio thread runs it.
+  // Off the audio thread, before the audio thread runs `live`: what makes the copy of `live`
+  // (its state at load, made at the first edit or get, then brought to the live tick).
   explicit EditMailbox(const Physics& live);
   ~EditMailbox();  // frees every packet still held (the audio thread is done with them)
   EditMailbox(const EditMailbox&) = delete;
@@ -43,7 +44,7 @@ class EditMailbox {
   int Collect();  // frees the packets the audio thread stamped; how many
   std::uint64_t Resyncs() const { return resyncs_; }
   // Masses + links of the copy: the model as the edits prepared so far leave it.
-  std::size_t CopyElements() const { return copy_->Elements(); }
+  std::size_t CopyElements() const { return Copy().Elements(); }
 
   // ---- Audio thread ----
   // Runs a packet on the live model and stamps it (its owner frees it); a packet prepared for
@@ -67,7 +68,9 @@ class EditMailbox {
   void Resync();
   void Sync();
 
-  std::unique_ptr<Physics> copy_;
+  Physics& Copy() const;
+  std::function<std::unique_ptr<Physics>()> makeCopy_;
+  mutable std::unique_ptr<Physics> copy_;
   const std::size_t linkCapacity_, massCapacity_;
   std::vector<Pending> inFlight_;
   std::vector<Logged> log_;

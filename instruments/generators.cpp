@@ -5,42 +5,49 @@
 namespace msd {
 
 namespace {
-LinkDef Link(const GeneratorDef& def, int a, int b) {
-  LinkDef l = def.link;
+void AddLink(const GeneratorDef& def, int a, int b, std::vector<LinkDef>& links) {
+  LinkDef& l = links.emplace_back(def.link);
   l.mass1 = a;
   l.mass2 = b;
-  return l;
 }
 }  // namespace
 
-GeneratedStructure Generate(const GeneratorDef& def, int dims, int firstId) {
-  GeneratedStructure out;
+long long GeneratedLinks(const GeneratorDef& def) {
+  if (!def.hasLinks) return 0;
+  if (def.type == GeneratorDef::Type::kChain) return def.count > 0 ? def.count - 1 : 0;
+  const long long rows = def.rows, cols = def.cols;
+  return rows * (cols - 1) + (rows - 1) * cols;
+}
+
+void Generate(const GeneratorDef& def, int dims, int firstId, std::vector<MassDef>& masses,
+              std::vector<LinkDef>& links) {
   auto coord = [](const std::vector<double>& v, int a, double fallback) {
     return a < static_cast<int>(v.size()) ? v[a] : fallback;
   };
+  // Each mass is made in place; its name is a copy of the generator's (no allocation for a
+  // short name).
   if (def.type == GeneratorDef::Type::kChain) {
     SplitMix64 rng{def.seed};
     for (int i = 0; i < def.count; ++i) {
-      MassDef m;
+      MassDef& m = masses.emplace_back();
       m.name = def.name;
       m.mass = def.mass;
       m.mobile = !(def.fixedEnds && (i == 0 || i == def.count - 1));
+      m.position.resize(dims);
       for (int a = 0; a < dims; ++a) {
         if (def.random) {
           const double lo = coord(def.boxMin, a, -1.0), hi = coord(def.boxMax, a, 1.0);
-          m.position.push_back(lo + (hi - lo) * rng.Uniform());
+          m.position[a] = lo + (hi - lo) * rng.Uniform();
         } else {
-          m.position.push_back(coord(def.start, a, 0.0) +
-                               i * coord(def.step, a, a == 0 ? 1.0 : 0.0));
+          m.position[a] = coord(def.start, a, 0.0) + i * coord(def.step, a, a == 0 ? 1.0 : 0.0);
         }
       }
-      out.masses.push_back(std::move(m));
-      if (def.hasLinks && i > 0) out.links.push_back(Link(def, firstId + i - 1, firstId + i));
+      if (def.hasLinks && i > 0) AddLink(def, firstId + i - 1, firstId + i, links);
     }
   } else {
     for (int r = 0; r < def.rows; ++r)
       for (int c = 0; c < def.cols; ++c) {
-        MassDef m;
+        MassDef& m = masses.emplace_back();
         m.name = def.name;
         m.mass = def.mass;
         const bool border = r == 0 || c == 0 || r == def.rows - 1 || c == def.cols - 1;
@@ -49,13 +56,11 @@ GeneratedStructure Generate(const GeneratorDef& def, int dims, int firstId) {
         m.position.assign(dims, 0.0);
         m.position[0] = coord(def.origin, 0, 0.0) + c * coord(def.spacing, 0, 1.0);
         m.position[1] = coord(def.origin, 1, 0.0) + r * coord(def.spacing, 1, 1.0);
-        out.masses.push_back(std::move(m));
         const int id = firstId + r * def.cols + c;
-        if (def.hasLinks && c > 0) out.links.push_back(Link(def, id - 1, id));
-        if (def.hasLinks && r > 0) out.links.push_back(Link(def, id - def.cols, id));
+        if (def.hasLinks && c > 0) AddLink(def, id - 1, id, links);
+        if (def.hasLinks && r > 0) AddLink(def, id - def.cols, id, links);
       }
   }
-  return out;
 }
 
 }  // namespace msd

@@ -35,7 +35,12 @@ struct GeneratedStructure {
   std::vector<LinkDef> links;  // mass1/mass2 are creation numbers
 };
 
-// `firstId` is the creation number the first generated mass will get.
-GeneratedStructure Generate(const GeneratorDef& def, int dims, int firstId);
+// Appends the generated masses and links to `masses` and `links`, in their order (a chain:
+// mass i, then the link from i - 1 to i; a grid: row by row, each mass then its links left
+// and up). `firstId` is the creation number the first generated mass will get.
+void Generate(const GeneratorDef& def, int dims, int firstId, std::vector<MassDef>& masses,
+              std::vector<LinkDef>& links);
+// How many links Generate makes.
+long long GeneratedLinks(const GeneratorDef& def);
 
 }  // namespace msd

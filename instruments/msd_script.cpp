@@ -135,45 +135,52 @@ Model<S> BuildModel(const MsdScript& script, IntegratorKind integrator, int subs
 template <typename S>
 MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMasses,
                          int spareLinks) {
-  // The dry run on a copy: each op resolved against the model as it will be when it runs.
-  Model<S> copy = model;
   const std::uint32_t namesBefore = model.NameCount(), tablesBefore = model.TableCount();
+  std::uint32_t namesAfter = namesBefore, tablesAfter = tablesBefore;
   std::size_t masses = 0, links = 0, sideRows = 0;
-  for (const MsdLine& m : script.scheduled) {
-    At(script.file, m.line, [&] { ResolveMsdMessage(copy, m.message, program_); });
-    MsdOp& op = program_.ops.back();
-    op.atTick = m.atTick;
-    op.line = m.line;
-    if (op.verb == MsdVerb::kBang || op.verb == MsdVerb::kGet) continue;
-    const int massesBefore = copy.MassCount(), linksBefore = copy.LinkCount();
-    GrowFor(copy, op);
-    const MsdResult r = ApplyMsdOp(copy, op, program_, nullptr);
-    if (r == MsdResult::kNoRoom || r == MsdResult::kRefused)
-      Fail(script.file, m.line, "message: refused by the model (beyond the guard limit?)");
-    if (r == MsdResult::kReset) {  // back to the state at load, keeping the names it met
-      Model<S> reset = model;
-      for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)
-        reset.InternName(copy.NameOfId(id));
-      for (std::uint32_t id = tablesBefore; id < copy.TableCount(); ++id)
-        reset.InternTable(copy.TableOfId(id));
-      copy = std::move(reset);
+  // The dry run on a copy: each op resolved against the model as it will be when it runs.
+  // Without scheduled messages there is nothing to run, and the model is not copied.
+  if (!script.scheduled.empty()) {
+    Model<S> copy = model;
+    for (const MsdLine& m : script.scheduled) {
+      At(script.file, m.line, [&] { ResolveMsdMessage(copy, m.message, program_); });
+      MsdOp& op = program_.ops.back();
+      op.atTick = m.atTick;
+      op.line = m.line;
+      if (op.verb == MsdVerb::kBang || op.verb == MsdVerb::kGet) continue;
+      const int massesBefore = copy.MassCount(), linksBefore = copy.LinkCount();
+      GrowFor(copy, op);
+      const MsdResult r = ApplyMsdOp(copy, op, program_, nullptr);
+      if (r == MsdResult::kNoRoom || r == MsdResult::kRefused)
+        Fail(script.file, m.line, "message: refused by the model (beyond the guard limit?)");
+      if (r == MsdResult::kReset) {  // back to the state at load, keeping the names it met
+        Model<S> reset = model;
+        for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)
+          reset.InternName(copy.NameOfId(id));
+        for (std::uint32_t id = tablesBefore; id < copy.TableCount(); ++id)
+          reset.InternTable(copy.TableOfId(id));
+        copy = std::move(reset);
+      }
+      masses += static_cast<std::size_t>(std::max(0, copy.MassCount() - massesBefore));
+      const std::size_t made =
+          static_cast<std::size_t>(std::max(0, copy.LinkCount() - linksBefore));
+      links += made;
+      if (op.kind != LinkKind::kPlain) sideRows += op.verb == MsdVerb::kSetLinkKind ? 1 : made;
     }
-    masses += static_cast<std::size_t>(std::max(0, copy.MassCount() - massesBefore));
-    const std::size_t made = static_cast<std::size_t>(std::max(0, copy.LinkCount() - linksBefore));
-    links += made;
-    if (op.kind != LinkKind::kPlain) sideRows += op.verb == MsdVerb::kSetLinkKind ? 1 : made;
+    // The live model takes the new names now, and room for every creation of the schedule.
+    for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)
+      model.InternName(copy.NameOfId(id));
+    for (std::uint32_t id = tablesBefore; id < copy.TableCount(); ++id)
+      model.InternTable(copy.TableOfId(id));
+    namesAfter = copy.NameCount();
+    tablesAfter = copy.TableCount();
   }
-  // The live model takes the new names now, and room for every creation of the schedule.
-  for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)
-    model.InternName(copy.NameOfId(id));
-  for (std::uint32_t id = tablesBefore; id < copy.TableCount(); ++id)
-    model.InternTable(copy.TableOfId(id));
   typename Model<S>::Capacity room = model.Capacities();
   room.masses = std::max(room.masses, model.MassCount() + masses + spareMasses);
   room.links = std::max(room.links, model.LinkCount() + links + spareLinks);
   room.sideRows += sideRows + static_cast<std::size_t>(spareLinks);
-  room.names = std::max<std::size_t>(room.names, copy.NameCount() + spareMasses + spareLinks);
-  room.tables = std::max<std::size_t>(room.tables, copy.TableCount() + spareLinks);
+  room.names = std::max<std::size_t>(room.names, namesAfter + spareMasses + spareLinks);
+  room.tables = std::max<std::size_t>(room.tables, tablesAfter + spareLinks);
   model.ReserveCapacity(room);
 }
 

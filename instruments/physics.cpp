@@ -15,7 +15,8 @@ template <typename S>
 class PhysicsOf final : public Physics {
  public:
   explicit PhysicsOf(const SceneDef& def)
-      : model_(BuildSceneModel<S>(def, def.integrator, def.substeps)) {
+      : model_(BuildSceneModel<S>(def, def.integrator, def.substeps, def.reserveMasses,
+                                  def.reserveLinks)) {
     // The schedule is resolved for this model by a dry run, which also reserves the room
     // its creations need, plus the scene's room for live ones: nothing it runs allocates.
     static const MsdScript kNoScript;
@@ -25,14 +26,21 @@ class PhysicsOf final : public Physics {
     initial_ = std::make_shared<const Model<S>>(model_);
     point_.resize(def.dims);
   }
+  // CloneAtLoadLater's copy: the state at load with the room of the model it was made for.
+  PhysicsOf(const std::shared_ptr<const Model<S>>& initial, std::shared_ptr<MsdSchedule> schedule,
+            const typename Model<S>::Capacity& room, bool scratchReserved)
+      : model_(Model<S>::CopyWithRoom(*initial, room)),
+        initial_(initial),
+        schedule_(std::move(schedule)),
+        point_(static_cast<std::size_t>(initial->Dims())) {
+    if (scratchReserved) model_.ReserveIntegratorScratch();
+  }
   PhysicsOf(const PhysicsOf& live)
-      : model_(live.model_),
+      : model_(Model<S>::CopyWithRoom(live.model_, live.model_.Capacities())),
         initial_(live.initial_),
         schedule_(live.schedule_),
         cursor_(live.cursor_),
-        point_(live.point_) {
-    model_.ReserveCapacity(live.model_.Capacities());
-  }
+        point_(live.point_) {}
 
   int Dims() const override { return model_.Dims(); }
   void BeforeTick(std::int64_t tick) override {
@@ -142,6 +150,13 @@ class PhysicsOf final : public Physics {
     copy->model_.ReserveCapacity(model_.Capacities());
     copy->cursor_ = 0;
     return copy;
+  }
+
+  std::function<std::unique_ptr<Physics>()> CloneAtLoadLater() const override {
+    return [initial = initial_, schedule = schedule_, room = model_.Capacities(),
+            scratch = model_.IntegratorScratchReserved()]() -> std::unique_ptr<Physics> {
+      return std::make_unique<PhysicsOf>(initial, schedule, room, scratch);
+    };
   }
 
   void Apply(MsdProgram& program) noexcept override {

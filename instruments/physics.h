@@ -3,6 +3,7 @@
 // except where a comment says "off the audio thread".
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <span>
 
@@ -61,6 +62,10 @@ class Physics : public ModelAccess {
   // CatchUp runs the schedule's ops of the ticks before `tick` on the copy.
   virtual std::unique_ptr<Physics> Clone() const = 0;
   virtual std::unique_ptr<Physics> CloneAtLoad() const = 0;  // the state at load, same room
+  // What CloneAtLoad gives, made later by the function returned (on the control thread, while
+  // the audio thread plays this model): it holds only what does not change while this plays
+  // (the state at load, the schedule, the room), so a copy nobody edits is never made.
+  virtual std::function<std::unique_ptr<Physics>()> CloneAtLoadLater() const = 0;
   virtual void Resolve(const MsdMessage& message, MsdProgram& program) = 0;
   virtual void CatchUp(std::int64_t tick) = 0;
   virtual bool ScheduleChangesStructure(std::int64_t from, std::int64_t to) const = 0;

@@ -22,18 +22,35 @@ namespace fs = std::filesystem;
 
 // Masses created so far, mirrored in a scratch model, so that references resolve through the
 // one resolver of the msd messages (engine/msd_program.h): a creation number, or a name that
-// stands for every mass carrying it.
+// stands for every mass carrying it. The scene's own masses ([[mass]], [[generate]]) are
+// checked as they are read and mirrored when a reference first needs them (a scene of a
+// million generated masses and nothing that refers to them builds no mirror); they all come
+// before anything else the mirror takes (a script's masses, the hammers).
 struct MassTable {
-  std::optional<Model<double>> mirror;  // made once dims is known
+  mutable std::optional<Model<double>> mirror;  // made once dims is known
+  const std::vector<MassDef>* scene = nullptr;
+  mutable std::size_t mirrored = 0;  // of *scene
 
-  void Add(const TomlFields& f, const char* key, const MassDef& m) {
+  // Throws, naming key, for a mass the model would refuse.
+  void Check(const TomlFields& f, const char* key, const MassDef& m) const {
     try {
-      mirror->AddMass(m);
+      mirror->CheckMass(m);
     } catch (const std::invalid_argument& e) {
       f.Fail(key, e.what());
     }
   }
-  double Mass(int id) const { return mirror->Mass(mirror->MassIndexOfId(id)); }
+  Model<double>& Mirror() const {
+    if (mirrored < scene->size()) {
+      mirror->Reserve(static_cast<int>(scene->size()), 0);
+      for (; mirrored < scene->size(); ++mirrored) mirror->AddMass((*scene)[mirrored]);
+    }
+    return *mirror;
+  }
+  void Add(const TomlFields& f, const char* key, const MassDef& m) {
+    Check(f, key, m);
+    Mirror().AddMass(m);
+  }
+  double Mass(int id) const { return Mirror().Mass(Mirror().MassIndexOfId(id)); }
 
   std::vector<int> Resolve(const TomlFields& f, const std::string& key) const {
     const toml::node* n = f.Node(key);
@@ -53,7 +70,7 @@ struct MassTable {
         f.Fail(key, "must be a creation number or a name");
       }
       try {
-        ResolveIds(*mirror, ref, false, key.c_str(), out);
+        ResolveIds(Mirror(), ref, false, key.c_str(), out);
       } catch (const ScriptError& err) {
         f.Fail(key, std::string(err.what()).substr(key.size() + 2));  // less "KEY: "
       }
@@ -179,6 +196,7 @@ class Loader {
     def_.file = file_;
     ReadSceneAndModel();
     masses_.mirror.emplace(def_.dims);
+    masses_.scene = &def_.masses;
     ForEachTable(root_, file_, "mass",
                  [&](const TomlFields& f, const toml::table&) { ReadMass(f); });
     ForEachTable(root_, file_, "generate",
@@ -304,7 +322,7 @@ class Loader {
 
   int AddMass(const TomlFields& f, const char* key, MassDef m) {
     CheckRoom(f, key, 1, 0);
-    masses_.Add(f, key, m);
+    masses_.Check(f, key, m);
     def_.masses.push_back(std::move(m));
     return static_cast<int>(def_.masses.size()) - 1;
   }
@@ -372,10 +390,14 @@ class Loader {
                                : static_cast<long long>(g.count);
     CheckRoom(f, g.type == GeneratorDef::Type::kGrid ? "rows" : "count", made,
               g.hasLinks ? 2 * made : 0);
-    const int first = static_cast<int>(def_.masses.size());
-    GeneratedStructure s = Generate(g, def_.dims, first);
-    for (auto& m : s.masses) AddMass(f, "type", std::move(m));
-    for (auto& l : s.links) def_.links.push_back(std::move(l));
+    // Made in place at the end of the scene's tables, each reserved once (CheckRoom has
+    // counted them), then checked one by one as AddMass does.
+    const std::size_t first = def_.masses.size();
+    def_.masses.reserve(first + static_cast<std::size_t>(made));
+    def_.links.reserve(def_.links.size() + static_cast<std::size_t>(GeneratedLinks(g)));
+    Generate(g, def_.dims, static_cast<int>(first), def_.masses, def_.links);
+    for (std::size_t i = first; i < def_.masses.size(); ++i)
+      masses_.Check(f, "type", def_.masses[i]);
   }
 
   void ReadFlock(const TomlFields& f) {  // instruments/flock_generator.h
@@ -402,6 +424,8 @@ class Loader {
       ReadLinkParams(lf, l, mass, def_.tickRate);
     };
     GeneratedStructure s = GenerateMesh(f, t, ctx);
+    def_.masses.reserve(def_.masses.size() + s.masses.size());
+    def_.links.reserve(def_.links.size() + s.links.size());
     for (auto& m : s.masses) AddMass(f, "type", std::move(m));
     for (auto& l : s.links) def_.links.push_back(std::move(l));
   }
@@ -499,7 +523,7 @@ class Loader {
                         scriptPath_ + "' is " + std::to_string(script.dims) +
                         "-D but the scene is " + std::to_string(def_.dims) + "-D");
     // The script's masses come after the scene's own; the mirror takes them for references.
-    ApplyAtLoad(*masses_.mirror, script);
+    ApplyAtLoad(masses_.Mirror(), script);
     def_.script = std::move(script);
   }
 
@@ -805,7 +829,7 @@ class Loader {
     CheckRoom(f, "mass", static_cast<long long>(b.masses.size()),
               static_cast<long long>(b.masses.size()));
     for (int target : b.masses) {
-      const Model<double>& mirror = *masses_.mirror;
+      const Model<double>& mirror = masses_.Mirror();
       const int t = mirror.MassIndexOfId(target);
       MassDef h;
       h.name = "hammer";

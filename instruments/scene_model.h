@@ -20,10 +20,14 @@ void ApplyFlock(Model<S>& model, const FlockSceneDef& flock) {
   model.SetFlock(flock.rule, birds, flock.linkName);
 }
 
+// `spareMasses` and `spareLinks`: room reserved beyond the scene's own masses, links and
+// hammers (the player's room for live creations), so that it is not reallocated later.
 template <typename S>
-Model<S> BuildSceneModel(const SceneDef& def, IntegratorKind integrator, int substeps) {
+Model<S> BuildSceneModel(const SceneDef& def, IntegratorKind integrator, int substeps,
+                         int spareMasses = 0, int spareLinks = 0) {
   Model<S> model(def.dims, integrator, substeps);
-  model.Reserve(static_cast<int>(def.masses.size()), static_cast<int>(def.links.size()));
+  model.Reserve(static_cast<int>(def.masses.size() + def.hammerMasses.size()) + spareMasses,
+                static_cast<int>(def.links.size() + def.hammerLinks.size()) + spareLinks);
   for (const auto& m : def.masses) model.AddMass(m);
   for (const auto& l : def.links) model.AddLink(l);
   for (int a = 0; a < static_cast<int>(def.wallMin.size()); ++a) {

@@ -1,6 +1,7 @@
 // Structure and messages of the Model. The tick itself is in step.cpp.
 #include "engine/model.h"
 
+#include "engine/huge_pages.h"
 #include "engine/sum_squares.h"
 
 #include <algorithm>
@@ -143,6 +144,15 @@ void Model<S>::Reserve(int masses, int links) {
   kind_.reserve(links);
   isLinear_.reserve(links);
   linkName_.reserve(links);
+  // Large rows are faulted in huge pages where the system allows it (engine/huge_pages.h).
+  for (auto* v : {&pos_, &prev_, &ext_, &force_, &rest_, &invMass_, &massValue_})
+    AdviseHugePages(*v);
+  for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) AdviseHugePages(*v);
+  for (auto* v : {&massId_, &m1_, &m2_, &linkId_, &fixedMasses_, &mobileRuns_}) AdviseHugePages(*v);
+  for (auto* v : {&massName_, &linkName_, &linkPlan_}) AdviseHugePages(*v);
+  AdviseHugePages(mobile_);
+  AdviseHugePages(kind_);
+  AdviseHugePages(isLinear_);
 }
 
 template <typename S>

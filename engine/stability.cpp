@@ -7,6 +7,8 @@ namespace msd {
 
 template <typename S>
 std::vector<StabilityWarning> CheckStability(const Model<S>& model) {
+  // Without links every margin is 0: nothing to check (a million free masses allocate nothing).
+  if (model.LinkCount() == 0) return {};
   const int n = model.MassCount();
   std::vector<double> sumK(n, 0.0), sumD(n, 0.0);
   // Each mass's links, in link order, as one array of n + 1 offsets into one array of link

@@ -23,7 +23,12 @@ class PhysicsOf final : public Physics {
     schedule_ = std::make_shared<MsdSchedule>(def.script ? *def.script : kNoScript, model_,
                                               def.reserveMasses, def.reserveLinks);
     model_.PreparePlan();  // not on the audio thread's first tick
-    initial_ = std::make_shared<const Model<S>>(model_);
+    // Only the room it uses (Reset assigns it within the live model's), each array written
+    // once into storage reserved through Model::Reserve (huge pages where the system allows).
+    typename Model<S>::Capacity used;
+    used.masses = static_cast<std::size_t>(model_.MassCount());
+    used.links = static_cast<std::size_t>(model_.LinkCount());
+    initial_ = std::make_shared<const Model<S>>(Model<S>::CopyWithRoom(model_, used));
     point_.resize(def.dims);
   }
   // CloneAtLoadLater's copy: the state at load with the room of the model it was made for.

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "engine/huge_pages.h"
 #include "engine/integrator_names.h"
 #include "engine/limits.h"
 #include "engine/msd_program.h"
@@ -395,6 +396,8 @@ class Loader {
     const std::size_t first = def_.masses.size();
     def_.masses.reserve(first + static_cast<std::size_t>(made));
     def_.links.reserve(def_.links.size() + static_cast<std::size_t>(GeneratedLinks(g)));
+    AdviseHugePages(def_.masses);
+    AdviseHugePages(def_.links);
     Generate(g, def_.dims, static_cast<int>(first), def_.masses, def_.links);
     for (std::size_t i = first; i < def_.masses.size(); ++i)
       masses_.Check(f, "type", def_.masses[i]);

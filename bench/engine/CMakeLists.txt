@@ -19,3 +19,9 @@ add_dependencies(bench bench_engine_edit)
 add_executable(bench_flock EXCLUDE_FROM_ALL bench_flock.cpp)
 target_link_libraries(bench_flock PRIVATE msd_instruments benchmark::benchmark)
 add_dependencies(bench bench_flock)
+
+# Building big generated scenes up to a playing ScenePlayer (docs/performance.md, "Building
+# big scenes"; issue 11's hang class).
+add_executable(bench_build EXCLUDE_FROM_ALL bench_build.cpp)
+target_link_libraries(bench_build PRIVATE msd_instruments benchmark::benchmark)
+add_dependencies(bench bench_build)

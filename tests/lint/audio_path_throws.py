@@ -20,7 +20,7 @@ CONTROL_PATH = {
     ("engine/model.cpp", "Model<S>::Model"),
     ("engine/wide_model.cpp", "WideModel<S>::WideModel"),  # built at load (Polyphony)
     ("engine/model.cpp", "Model<S>::SetIntegrator"),
-    ("engine/model.cpp", "Model<S>::AddMass"),
+    ("engine/model.cpp", "Model<S>::CheckMass"),  # AddMass's checks; and the scene loader's
     ("engine/model.cpp", "Model<S>::AddLink"),
     ("engine/model.cpp", "Model<S>::SetLinkKind"),
     # The flock's setup: structural, at load (BuildSceneModel); the tick's relink is noexcept.

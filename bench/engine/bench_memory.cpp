@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bench/engine/scenes.h"
+#include "engine/integrator_names.h"
 
 namespace msd::bench {
 namespace {

@@ -1,6 +1,7 @@
 // Structure and messages of the Model. The tick itself is in step.cpp.
 #include "engine/model.h"
 
+#include "engine/huge_pages.h"
 #include "engine/sum_squares.h"
 
 #include <algorithm>
@@ -143,10 +144,19 @@ void Model<S>::Reserve(int masses, int links) {
   kind_.reserve(links);
   isLinear_.reserve(links);
   linkName_.reserve(links);
+  // Large rows are faulted in huge pages where the system allows it (engine/huge_pages.h).
+  for (auto* v : {&pos_, &prev_, &ext_, &force_, &rest_, &invMass_, &massValue_})
+    AdviseHugePages(*v);
+  for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) AdviseHugePages(*v);
+  for (auto* v : {&massId_, &m1_, &m2_, &linkId_, &fixedMasses_, &mobileRuns_}) AdviseHugePages(*v);
+  for (auto* v : {&massName_, &linkName_, &linkPlan_}) AdviseHugePages(*v);
+  AdviseHugePages(mobile_);
+  AdviseHugePages(kind_);
+  AdviseHugePages(isLinear_);
 }
 
 template <typename S>
-int Model<S>::AddMass(const MassDef& def) {
+void Model<S>::CheckMass(const MassDef& def) const {
   // Checked in the model's own precision: M and 1/M must both be finite and > 0 as S (1e-50
   // is 0 in float), and a position must lie within the guard's limit, which is where the
   // guard would put the mass back.
@@ -159,8 +169,13 @@ int Model<S>::AddMass(const MassDef& def) {
       throw std::invalid_argument("mass position beyond the guard limit");
   if (static_cast<int>(def.position.size()) > dims_)
     throw std::invalid_argument("mass position has more values than dims");
-  return InsertMass(names_.Intern(def.name), def.mobile, mass, def.position.data(),
-                    static_cast<int>(def.position.size()));
+}
+
+template <typename S>
+int Model<S>::AddMass(const MassDef& def) {
+  CheckMass(def);
+  return InsertMass(names_.Intern(def.name), def.mobile, static_cast<S>(def.mass),
+                    def.position.data(), static_cast<int>(def.position.size()));
 }
 
 template <typename S>
@@ -394,6 +409,17 @@ void Model<S>::ReserveCapacity(const Capacity& room) {
     for (auto* v : {&x0_, &v0_}) v->reserve(n);
   if (integrator_ == IntegratorKind::kRk4)
     for (auto* v : {&kx_, &kv_}) v->reserve(n);
+}
+
+template <typename S>
+Model<S> Model<S>::CopyWithRoom(const Model& other, const Capacity& room) {
+  Model copy(other.dims_, other.integrator_, other.substeps_);
+  copy.flockRoom_ = other.flockRoom_;  // ReserveCapacity adds the flock's room back
+  copy.ReserveCapacity(room);          // allocated, not yet written
+  // std::vector's copy assignment writes into the storage it has when it is large enough.
+  copy = other;
+  copy.ReserveCapacity(room);  // what other's integrator scratch needs beyond it
+  return copy;
 }
 
 template <typename S>

@@ -24,8 +24,9 @@ endif()
 # Sanitizer builds (scripts/sanitize.sh): e.g. -DMSD_SANITIZE=address,undefined or =thread.
 set(MSD_SANITIZE "" CACHE STRING "Build everything with -fsanitize=MSD_SANITIZE")
 if(MSD_SANITIZE)
+  # -g1: line tables, enough for the reports' file:line stacks, and far cheaper to compile.
   add_compile_options(-fsanitize=${MSD_SANITIZE} -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${MSD_SANITIZE})
 endif()
 # The libFuzzer harnesses of tests/fuzz (clang only: CXX=clang++-14). The default build stays

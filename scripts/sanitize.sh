@@ -7,14 +7,19 @@
 #  2. the queue, triple-buffer, snapshot-feed and host tests under TSan, in build-tsan/.
 # The fuzz corpora replay in step 1 (fuzz_corpus_*), so a fuzz regression is caught here too.
 # Usage: scripts/sanitize.sh [asan|tsan]   (both by default). Soak tests are never run here.
+# Both builds compile at -O1 with line tables only (-g1; CMakeLists.txt adds it for
+# MSD_SANITIZE), as OSS-Fuzz builds its sanitizer jobs: the reports keep their file:line
+# stacks, and the step compiles in less time than at -O2 -g (it is most of CI's run time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1")
 jobs="$(nproc)"
 which="${1:-all}"
 start=$(date +%s)
 
 if [ "$which" = all ] || [ "$which" = asan ]; then
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSD_SANITIZE=address,undefined \
+  cmake -S . -B build-asan "${flags[@]}" -DMSD_SANITIZE=address,undefined \
     -DMSD_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs" --target test_engine test_render test_synth \
     test_instruments test_extremes test_gui_raster host_tests test_cli msdsynth replay_msd_script \
@@ -28,7 +33,7 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
 fi
 
 if [ "$which" = all ] || [ "$which" = tsan ]; then
-  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMSD_SANITIZE=thread \
+  cmake -S . -B build-tsan "${flags[@]}" -DMSD_SANITIZE=thread \
     -DMSD_BENCH=OFF >/dev/null
   cmake --build build-tsan -j"$jobs" --target host_tests
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \

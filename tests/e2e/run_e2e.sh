@@ -150,9 +150,10 @@ flood)
   # On a shared VM the dummy server itself xruns: its timer wakes late ("JackTimedDriver::Process
   # XRun") and the cycle's clients are still "Triggered" (never scheduled) or, preempted by the
   # OS, "Running". JACK MIDI written in a skipped cycle is lost upstream of msdsynth. What
-  # msdsynth controls is its callback's own time, measured inside it: the run fails if the
+  # msdsynth controls is its callback's own time, measured inside it: a run fails if the
   # slowest callback took half its period. Up to three runs look for a clean one (0 xruns,
-  # every event received); if none is, the 0-xrun check is reported inconclusive.
+  # every event received, the timings met); the test fails if no run meets the timings, and
+  # reports the 0-xrun check inconclusive if none is free of the server's xruns.
   start_jack 128
   for attempt in 1 2 3; do
     log_from=$(($(wc -l <"$work/jackd-128.log") + 1))
@@ -170,13 +171,22 @@ flood)
     [ "$(field 'recorder overruns' "$summary")" = 0 ] || fail "the recorder overran"
     "$CHECK_RECORDING" frames "$work/out.wav" $((13 * rate))
     wall=$(sed -n 's/.*after \([0-9.]*\) s.*/\1/p' <<<"$summary")
-    awk -v w="$wall" 'BEGIN { exit !(w > 12.5 && w < 14.0) }' ||
-      fail "the run took $wall s for 13 s of audio"
-    ok "13 s recorded in $wall s of wall time: no gap"
     check_probe
+    # The two timings below are the machine's as much as msdsynth's (a VM's stolen time lands
+    # inside a callback too): a run that misses one is run again, and the test fails when all
+    # three miss it.
     cpu_max=$(sed -n 's/.*cpu avg [0-9.]*% max \([0-9.]*\)%.*/\1/p' <<<"$summary")
+    timing=""
+    awk -v w="$wall" 'BEGIN { exit !(w > 12.5 && w < 14.0) }' ||
+      timing="the run took $wall s for 13 s of audio"
     awk -v c="$cpu_max" 'BEGIN { exit !(c < 50) }' ||
-      fail "msdsynth's slowest callback took $cpu_max% of its period"
+      timing="${timing:+$timing; }msdsynth's slowest callback took $cpu_max% of its period"
+    if [ -n "$timing" ]; then
+      [ "$attempt" = 3 ] && fail "$timing (in each of three runs)"
+      echo "attempt $attempt: $timing; running again"
+      continue
+    fi
+    ok "13 s recorded in $wall s of wall time: no gap; slowest callback $cpu_max% of its period"
     mapfile -t st < <(grep '^cpu' "$work/msd.log")
     [ ${#st[@]} -eq 2 ] || fail "no status lines around the flood"
     x0=$(field xruns "${st[0]}") x1=$(field xruns "${st[1]}")

@@ -16,9 +16,9 @@
 
 #include "host/host_midi.h"
 #include "host/recorder.h"
-#include "instruments/rt_probe.h"
 #include "host/spsc_queue.h"
 #include "host/triple_buffer.h"
+#include "instruments/rt_probe.h"
 #include "instruments/scene_player.h"
 
 namespace msd::host {

@@ -1,8 +1,8 @@
 // Real-time safety probe: interposes the allocator, operator new/delete,
 // pthread_mutex_lock and the waits (sleeps, semaphores, condition variables), and counts the calls
 // made on a thread while it is inside the audio callback (between msd_rt_probe.enter and .leave,
-// see instruments/rt_probe.h). Linked into the offline test executable, and built as a preload library for
-// the end-to-end run.
+// see instruments/rt_probe.h). Linked into the offline test executable, and built as a preload
+// library for the end-to-end run.
 #include <dlfcn.h>
 #include <pthread.h>
 #include <semaphore.h>

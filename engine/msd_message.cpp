@@ -248,6 +248,23 @@ bool CreatesElements(MsdVerb v) {
          v == MsdVerb::kNormalLink;
 }
 
+bool TargetsLinks(MsdVerb v) {
+  switch (v) {
+    case MsdVerb::kDeleteLink:
+    case MsdVerb::kSetStiffness:
+    case MsdVerb::kSetDamping:
+    case MsdVerb::kSetGroundDamping:
+    case MsdVerb::kSetRestLength:
+    case MsdVerb::kSetMinLength:
+    case MsdVerb::kSetMaxLength:
+    case MsdVerb::kSetPower:
+    case MsdVerb::kSetLinkKind:
+      return true;
+    default:
+      return false;
+  }
+}
+
 bool IsStructural(MsdVerb v) {
   switch (v) {
     case MsdVerb::kMass:

@@ -102,6 +102,8 @@ void SplitWords(std::string_view text, std::vector<std::string_view>& out);
 // the groups of the tick plan): the ones a copy of the model must follow.
 bool IsStructural(MsdVerb verb);
 bool CreatesElements(MsdVerb verb);
+// Whether a verb's target names links (delete link, the link parameters), not masses.
+bool TargetsLinks(MsdVerb verb);
 
 // A token as echoed in an error line: its first 80 characters, then "…" when it was longer
 // (a 10 MB token is not repeated whole).

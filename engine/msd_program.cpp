@@ -82,23 +82,6 @@ bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descend
   return false;
 }
 
-bool OnLinks(MsdVerb v) {
-  switch (v) {
-    case MsdVerb::kDeleteLink:
-    case MsdVerb::kSetStiffness:
-    case MsdVerb::kSetDamping:
-    case MsdVerb::kSetGroundDamping:
-    case MsdVerb::kSetRestLength:
-    case MsdVerb::kSetMinLength:
-    case MsdVerb::kSetMaxLength:
-    case MsdVerb::kSetPower:
-    case MsdVerb::kSetLinkKind:
-      return true;
-    default:
-      return false;
-  }
-}
-
 // The name a creating op gives its element: interned here, and listed for other copies.
 template <typename S>
 void ResolveNewName(Model<S>& model, const std::string& name, MsdOp& op, MsdProgram& program) {
@@ -259,7 +242,7 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
       break;
     }
     default:
-      op.target = Resolve(model, m.target, OnLinks(m.verb), OnLinks(m.verb) ? "l" : "m");
+      op.target = Resolve(model, m.target, TargetsLinks(m.verb), TargetsLinks(m.verb) ? "l" : "m");
       break;
   }
   program.ops.push_back(op);
@@ -269,8 +252,8 @@ template <typename S>
 MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
                      MsdAnswerSink* answers) noexcept {
   std::vector<std::string>& names = program.names;
-  const bool links =
-      OnLinks(op.verb) || (op.verb == MsdVerb::kGet && op.selector == MsdSelector::kLinksLengths);
+  const bool links = TargetsLinks(op.verb) ||
+                     (op.verb == MsdVerb::kGet && op.selector == MsdSelector::kLinksLengths);
   bool found = true;
   switch (op.verb) {
     case MsdVerb::kMass: {

@@ -14,24 +14,10 @@ namespace msd {
 
 namespace {
 
-// Verbs whose target is a link (the others name masses, or nothing).
+// Whether a message's target names links: the link verbs, and `get` of the links' lengths.
 bool TargetsLink(const MsdMessage& m) {
-  switch (m.verb) {
-    case MsdVerb::kDeleteLink:
-    case MsdVerb::kSetStiffness:
-    case MsdVerb::kSetDamping:
-    case MsdVerb::kSetGroundDamping:
-    case MsdVerb::kSetRestLength:
-    case MsdVerb::kSetMinLength:
-    case MsdVerb::kSetMaxLength:
-    case MsdVerb::kSetPower:
-    case MsdVerb::kSetLinkKind:
-      return true;
-    case MsdVerb::kGet:
-      return m.selector == MsdSelector::kLinksLengths;
-    default:
-      return false;
-  }
+  return TargetsLinks(m.verb) ||
+         (m.verb == MsdVerb::kGet && m.selector == MsdSelector::kLinksLengths);
 }
 
 bool NamesNothing(MsdVerb v) {

@@ -3,6 +3,7 @@
 #include "engine/descriptors.h"
 #include "engine/stability.h"
 #include "instruments/listen.h"
+#include "instruments/load_state.h"
 #include "instruments/msd_script.h"
 #include "instruments/scene_model.h"
 #include "instruments/snapshot_fill.h"
@@ -15,36 +16,42 @@ namespace {
 template <typename S>
 class PhysicsOf final : public Physics {
  public:
-  explicit PhysicsOf(const SceneDef& def)
-      : model_(BuildSceneModel<S>(def, def.integrator, def.substeps, def.reserveMasses,
-                                  def.reserveLinks)) {
-    // The schedule is resolved for this model by a dry run, which also reserves the room
-    // its creations need, plus the scene's room for live ones: nothing it runs allocates.
-    static const MsdScript kNoScript;
-    schedule_ = std::make_shared<MsdSchedule>(def.script ? *def.script : kNoScript, model_,
-                                              def.reserveMasses, def.reserveLinks);
-    model_.PreparePlan();  // not on the audio thread's first tick
-    // Only the room it uses (Reset assigns it within the live model's), each array written
-    // once into storage reserved through Model::Reserve (huge pages where the system allows).
-    typename Model<S>::Capacity used;
-    used.masses = static_cast<std::size_t>(model_.MassCount());
-    used.links = static_cast<std::size_t>(model_.LinkCount());
-    initial_ = std::make_shared<const Model<S>>(Model<S>::CopyWithRoom(model_, used));
+  // `keepAlive` owns `def` (the player's scene): given, the state at load is made at its
+  // first use from `def` (instruments/load_state.h) unless the script schedules a reset,
+  // which the audio thread may meet before any edit.
+  PhysicsOf(const SceneDef& def, std::shared_ptr<const void> keepAlive)
+      : model_(LoadModel(def, &schedule_)) {
+    bool resets = false;
+    for (const MsdOp& op : schedule_->Program().ops) resets |= op.verb == MsdVerb::kReset;
+    if (keepAlive && !resets) {
+      load_ = std::make_shared<LoadState<S>>(
+          std::function<Model<S>()>([&def, keep = std::move(keepAlive)] {
+            std::shared_ptr<MsdSchedule> unused;
+            return LoadModel(def, &unused);
+          }));
+    } else {
+      // Only the room it uses (Reset assigns it within the live model's), each array written
+      // once into storage reserved through Model::Reserve (huge pages where the system allows).
+      typename Model<S>::Capacity used;
+      used.masses = static_cast<std::size_t>(model_.MassCount());
+      used.links = static_cast<std::size_t>(model_.LinkCount());
+      load_ = std::make_shared<LoadState<S>>(Model<S>::CopyWithRoom(model_, used));
+    }
     point_.resize(def.dims);
   }
   // CloneAtLoadLater's copy: the state at load with the room of the model it was made for.
-  PhysicsOf(const std::shared_ptr<const Model<S>>& initial, std::shared_ptr<MsdSchedule> schedule,
+  PhysicsOf(const std::shared_ptr<LoadState<S>>& load, std::shared_ptr<MsdSchedule> schedule,
             const typename Model<S>::Capacity& room, bool scratchReserved)
-      : model_(Model<S>::CopyWithRoom(*initial, room)),
-        initial_(initial),
-        schedule_(std::move(schedule)),
-        point_(static_cast<std::size_t>(initial->Dims())) {
+      : schedule_(std::move(schedule)),
+        model_(Model<S>::CopyWithRoom(load->Get(), room)),
+        load_(load),
+        point_(static_cast<std::size_t>(model_.Dims())) {
     if (scratchReserved) model_.ReserveIntegratorScratch();
   }
   PhysicsOf(const PhysicsOf& live)
-      : model_(Model<S>::CopyWithRoom(live.model_, live.model_.Capacities())),
-        initial_(live.initial_),
-        schedule_(live.schedule_),
+      : schedule_(live.schedule_),
+        model_(Model<S>::CopyWithRoom(live.model_, live.model_.Capacities())),
+        load_(live.load_),
         cursor_(live.cursor_),
         point_(live.point_) {}
 
@@ -163,16 +170,16 @@ class PhysicsOf final : public Physics {
   std::unique_ptr<Physics> Clone() const override { return std::make_unique<PhysicsOf>(*this); }
   std::unique_ptr<Physics> CloneAtLoad() const override {
     auto copy = std::make_unique<PhysicsOf>(*this);
-    copy->model_ = *initial_;
+    copy->model_ = load_->Get();
     copy->model_.ReserveCapacity(model_.Capacities());
     copy->cursor_ = 0;
     return copy;
   }
 
   std::function<std::unique_ptr<Physics>()> CloneAtLoadLater() const override {
-    return [initial = initial_, schedule = schedule_, room = model_.Capacities(),
+    return [load = load_, schedule = schedule_, room = model_.Capacities(),
             scratch = model_.IntegratorScratchReserved()]() -> std::unique_ptr<Physics> {
-      return std::make_unique<PhysicsOf>(initial, schedule, room, scratch);
+      return std::make_unique<PhysicsOf>(load, schedule, room, scratch);
     };
   }
 
@@ -185,9 +192,11 @@ class PhysicsOf final : public Physics {
   }
   void Reset() noexcept override {
     // Assigned within capacity: every array of the model at load is at most as large as the
-    // live one's (names, elements and plan only grow from load), so nothing allocates.
-    model_ = *initial_;
+    // live one's (names, elements and plan only grow from load), so nothing allocates. The
+    // state at load is there: made at load, or by the edit copy that prepared this reset.
+    if (const Model<S>* atLoad = load_->Ready()) model_ = *atLoad;
   }
+  bool StateAtLoadMade() const noexcept override { return load_->Ready() != nullptr; }
   const MsdCounters& MessageCounters() const override { return counters_; }
   void Answer(const MsdOp& op, MsdAnswerSink& sink) noexcept override {
     if (op.verb != MsdVerb::kGet) return;
@@ -239,14 +248,28 @@ class PhysicsOf final : public Physics {
       if (why) *why = "the script schedules messages";
       return nullptr;
     }
-    return MakeWidePhysics<S>(*initial_, lanes, why);
+    return MakeWidePhysics<S>(load_->Get(), lanes, why);
   }
 
-  Model<S> model_;
-  std::shared_ptr<const Model<S>> initial_;  // the state at load, for reset
+  // The scene's model as loaded: masses, links, walls, the script's load-time messages, then
+  // the names, tables and room its schedule needs (resolved by a dry run into `schedule`:
+  // nothing it runs allocates) and the tick's plan (not on the audio thread's first tick).
+  static Model<S> LoadModel(const SceneDef& def, std::shared_ptr<MsdSchedule>* schedule) {
+    Model<S> model =
+        BuildSceneModel<S>(def, def.integrator, def.substeps, def.reserveMasses, def.reserveLinks);
+    static const MsdScript kNoScript;
+    *schedule = std::make_shared<MsdSchedule>(def.script ? *def.script : kNoScript, model,
+                                              def.reserveMasses, def.reserveLinks);
+    model.PreparePlan();
+    return model;
+  }
+
   // The script's `at` ops, resolved at load. The live model runs them through the
-  // schedule's own cursor; a copy (the control thread's) follows through cursor_.
+  // schedule's own cursor; a copy (the control thread's) follows through cursor_. Before
+  // model_: the first constructor makes both at once.
   std::shared_ptr<MsdSchedule> schedule_;
+  Model<S> model_;
+  std::shared_ptr<LoadState<S>> load_;  // the state at load, for reset
   std::size_t cursor_ = 0;
   MsdCounters counters_;
   std::vector<S> point_;
@@ -254,9 +277,9 @@ class PhysicsOf final : public Physics {
 
 }  // namespace
 
-std::unique_ptr<Physics> MakePhysics(const SceneDef& def) {
-  if (def.doublePrecision) return std::make_unique<PhysicsOf<double>>(def);
-  return std::make_unique<PhysicsOf<float>>(def);
+std::unique_ptr<Physics> MakePhysics(const SceneDef& def, std::shared_ptr<const void> keepAlive) {
+  if (def.doublePrecision) return std::make_unique<PhysicsOf<double>>(def, std::move(keepAlive));
+  return std::make_unique<PhysicsOf<float>>(def, std::move(keepAlive));
 }
 
 }  // namespace msd

@@ -57,9 +57,10 @@ class Physics : public ModelAccess {
 
   // Typed msd messages (engine/msd_program.h). Apply runs a program on this model: the live
   // one on the audio thread (no allocation), or the control thread's copy. `reset` puts the
-  // model back to its state at load (a copy kept at load, assigned within capacity).
+  // model back to its state at load (instruments/load_state.h, assigned within capacity).
   virtual void Apply(MsdProgram& program) noexcept = 0;
   virtual void Reset() noexcept = 0;
+  virtual bool StateAtLoadMade() const noexcept = 0;  // any thread
   virtual const MsdCounters& MessageCounters() const = 0;
   // A `get` op's answers, element by element; reads only (audio thread: no allocation).
   virtual void Answer(const MsdOp& op, MsdAnswerSink& sink) noexcept = 0;
@@ -94,7 +95,10 @@ class Physics : public ModelAccess {
   virtual std::unique_ptr<WidePhysics> MakeWide(int lanes, std::string* why) const = 0;
 };
 
-// Builds the model of the scene: masses, links, walls, then the included script.
-std::unique_ptr<Physics> MakePhysics(const SceneDef& def);
+// Builds the model of the scene: masses, links, walls, then the included script. With
+// `keepAlive` (what owns `def`), the state at load is made at its first use, not now
+// (instruments/load_state.h); without, now.
+std::unique_ptr<Physics> MakePhysics(const SceneDef& def,
+                                     std::shared_ptr<const void> keepAlive = nullptr);
 
 }  // namespace msd

@@ -31,7 +31,7 @@ struct ScenePlayer::Impl {
         def(scene->Def()),
         sampleRate(rate),
         maxBlockFrames(maxBlock),
-        physics(MakePhysics(def)),
+        physics(MakePhysics(def, scene)),  // the state at load made at its first use
         // tick_rate = "audio": a tick every sample, at this rate (SceneAtRate loaded it for it)
         clock(rate, def.tickRate, def.audioRate ? 1 : def.ticksEvery, def.externalClock),
         grab(def.dims),
@@ -339,6 +339,10 @@ std::uint64_t ScenePlayer::EditsInstalled() const {
 
 std::uint64_t ScenePlayer::EditsRebuiltInPlace() const {
   return impl_->mailbox->Rebuilt();
+}
+
+bool ScenePlayer::StateAtLoadMade() const {
+  return impl_->physics->StateAtLoadMade();
 }
 
 int ScenePlayer::Channels() const {

@@ -185,6 +185,9 @@ class ScenePlayer {
   // Masses + links of the model as the edits prepared so far leave it (control thread): the
   // size a live clock setting is checked against (instruments/tick_budget.h).
   std::size_t EditedElements() const;
+  // Whether the model's state at load is made (instruments/load_state.h): at load only when
+  // the scene's script schedules a reset, else at the first edit. Any thread.
+  bool StateAtLoadMade() const;
 
   // Load-time warnings (stability of the scheme), one line each. Any thread, after construction.
   const std::vector<std::string>& Warnings() const;

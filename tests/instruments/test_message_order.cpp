@@ -218,5 +218,37 @@ TEST(MessageOrder, ExternalClockTicksOnBangOnly) {
   EXPECT_EQ(p.Counters().ticks, 3u);
 }
 
+TEST(MessageOrder, TheStateAtLoadIsMadeAtTheFirstEditAndIsTheOneLoaded) {
+  // instruments/load_state.h: a player that is only played never makes its state at load. The
+  // one the first edit makes, by building the scene again, is the one loaded, its load-time
+  // messages included: a reset puts back what a fresh player starts from, bit for bit.
+  const std::string script = std::string(kChain) + "speedX c 0.05\nsetK l2 0.2\n";
+  ScenePlayer fresh(Load("lazy-ref.msd", script), 48000, kTickFrames);
+  ScenePlayer live(Load("lazy.msd", script), 48000, kTickFrames);
+  Blocks(live, 50);
+  EXPECT_FALSE(live.StateAtLoadMade());
+  EXPECT_FALSE(SameBits(State(fresh, 5), State(live, 5)));  // it moved
+  live.Apply(SceneCommand::Edit{live.PrepareEdit("reset")});
+  EXPECT_TRUE(live.StateAtLoadMade());
+  EXPECT_TRUE(SameBits(State(fresh, 5), State(live, 5)));
+  Blocks(fresh, 50);
+  Blocks(live, 50);
+  EXPECT_TRUE(SameBits(State(fresh, 5), State(live, 5)));  // the links' too (setK l2)
+}
+
+TEST(MessageOrder, AScriptThatSchedulesAResetMakesItsStateAtLoadAtLoad) {
+  // The audio thread meets that reset before any edit could make the state: it is made at load.
+  const std::string script = std::string(kChain) + "speedX c 0.05\nat 20 reset\n";
+  ScenePlayer live(Load("lazy-scheduled.msd", script), 48000, kTickFrames);
+  ScenePlayer fresh(Load("lazy-scheduled-ref.msd", std::string(kChain) + "speedX c 0.05\n"), 48000,
+                    kTickFrames);
+  EXPECT_TRUE(live.StateAtLoadMade());
+  Blocks(live, 20);
+  EXPECT_FALSE(SameBits(State(fresh, 5), State(live, 5)));
+  Blocks(live, 1);  // tick 20: the reset, then the step
+  Blocks(fresh, 1);
+  EXPECT_TRUE(SameBits(State(fresh, 5), State(live, 5)));
+}
+
 }  // namespace
 }  // namespace msd

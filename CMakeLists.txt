@@ -12,8 +12,11 @@ option(MSD_WERROR "Treat warnings as errors" OFF)
 option(MSD_NATIVE "Tune for this machine (-march=native)" OFF)
 add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  # GCC 12 warns falsely on std::string concatenation at -O2/-O3 (GCC bug 105329).
-  add_compile_options(-Wno-restrict)
+  # GCC 12 warns falsely on std::string concatenation at -O2/-O3 (GCC bug 105329), and on
+  # the move of a boost::container::small_vector (MassDef's coordinates, engine/defs.h)
+  # inlined into a std::vector's growth: a memcpy of size() elements read as possibly more
+  # than the inline room (-Wstringop-overread).
+  add_compile_options(-Wno-restrict -Wno-stringop-overread)
 endif()
 if(MSD_WERROR)
   add_compile_options(-Werror)

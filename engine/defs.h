@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 namespace msd {
 
 class ForceTable;
@@ -46,11 +48,17 @@ enum class IntegratorKind : std::uint8_t {
   kRk4,              // classical Runge-Kutta on x' = v, v' = F(x, v)/M
 };
 
+// A mass's coordinates: up to 3 kept inline (Boost.Container's small_vector), more on the
+// heap. A generated chain or grid of millions of masses then makes no allocation a mass: its
+// table is one block of memory (issue 11: faulting in millions of small heap chunks was most
+// of a big generated scene's load).
+using Coordinates = boost::container::small_vector<double, 3>;
+
 struct MassDef {
   std::string name;
   double mass = 1.0;  // M > 0; refused otherwise
   bool mobile = true;
-  std::vector<double> position;  // one value per dimension; missing values are 0
+  Coordinates position;  // one value per dimension; missing values are 0
 };
 
 struct LinkDef {

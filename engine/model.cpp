@@ -12,7 +12,8 @@
 namespace msd {
 
 namespace {
-bool AllFinite(const std::vector<double>& v) {
+template <typename V>  // std::vector<double> or Coordinates
+bool AllFinite(const V& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
 template <typename V>

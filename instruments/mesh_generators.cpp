@@ -91,7 +91,7 @@ MassDef Mass(const Common& c, std::vector<double> position, bool mobile) {
   m.name = c.name;
   m.mass = c.mass;
   m.mobile = mobile;
-  m.position = std::move(position);
+  m.position.assign(position.begin(), position.end());
   return m;
 }
 

@@ -335,7 +335,8 @@ class Loader {
     m.mass = f.Number("mass", 1.0);
     if (!(m.mass > 0)) f.Fail("mass", "must be > 0");
     m.mobile = f.Bool("mobile", true);
-    m.position = Vector(f, "position", def_.dims);
+    const std::vector<double> position = Vector(f, "position", def_.dims);
+    m.position.assign(position.begin(), position.end());
     AddMass(f, "position", std::move(m));
   }
 
@@ -389,8 +390,7 @@ class Loader {
     const long long made = g.type == GeneratorDef::Type::kGrid
                                ? static_cast<long long>(g.rows) * g.cols
                                : static_cast<long long>(g.count);
-    CheckRoom(f, g.type == GeneratorDef::Type::kGrid ? "rows" : "count", made,
-              g.hasLinks ? 2 * made : 0);
+    CheckRoom(f, g.type == GeneratorDef::Type::kGrid ? "rows" : "count", made, GeneratedLinks(g));
     // Made in place at the end of the scene's tables, each reserved once (CheckRoom has
     // counted them), then checked one by one as AddMass does.
     const std::size_t first = def_.masses.size();

@@ -9,7 +9,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake pkg-config git \
   librtaudio-dev librtmidi-dev libeigen3-dev libsndfile1-dev \
   libsamplerate0-dev libsmf-dev libtomlplusplus-dev libcli11-dev libpng-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libboost-dev \
   jackd2 libjack-jackd2-dev sox \
   liblo-dev liblo-tools python3-liblo puredata-core \
   lv2-dev liblilv-dev lilv-utils jalv sordi \

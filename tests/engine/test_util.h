@@ -18,7 +18,7 @@ inline MassDef Mass(double m, bool mobile, std::vector<double> x, std::string na
   def.name = std::move(name);
   def.mass = m;
   def.mobile = mobile;
-  def.position = std::move(x);
+  def.position.assign(x.begin(), x.end());
   return def;
 }
 

@@ -63,7 +63,7 @@ MassDef Mass(const std::string& name, double m, bool mobile, std::vector<double>
   d.name = name;
   d.mass = m;
   d.mobile = mobile;
-  d.position = std::move(x);
+  d.position.assign(x.begin(), x.end());
   return d;
 }
 

@@ -328,7 +328,10 @@ TEST(SceneWriter, ReferencesAreRenumberedForTheSavedOrderOrRefused) {
   ASSERT_EQ(d.masses.size(), 3u);
   ASSERT_EQ(d.mappings.size(), 2u);
   // Each reference names the element it named: the same mass (by its place), the same link.
-  const auto at = [&](int id) { return d.masses[static_cast<size_t>(id)].position; };
+  const auto at = [&](int id) {
+    const Coordinates& x = d.masses[static_cast<size_t>(id)].position;
+    return std::vector<double>(x.begin(), x.end());
+  };
   EXPECT_EQ(at(d.mappings[0].mass), (std::vector<double>{0.6, 0.3}));
   EXPECT_EQ(d.mappings[1].link, 0);
   EXPECT_EQ(d.links[0].mass1, 1);  // link 2 of the source: masses 2 and 3, now 1 and 2

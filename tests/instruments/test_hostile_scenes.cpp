@@ -60,6 +60,21 @@ TEST(HostileScene, SceneMemoryIsBounded) {
   EXPECT_NE(e.find("count: needs more than 1 GiB"), std::string::npos) << e;
 }
 
+TEST(HostileScene, AGeneratedChainCountsTheLinksItMakes) {
+  // A chain makes count - 1 links (a grid rows(cols - 1) + (rows - 1)cols): counted as 2 a
+  // mass, a chain of 2.1 to 4.2 million masses was refused for links it would not make.
+  const std::string e = LoadError(
+      "[model]\ndims = 1\n[[generate]]\ntype = \"chain\"\ncount = 3300000\n"
+      "link = { stiffness = 0.1 }\n");
+  EXPECT_NE(e.find("count: needs more than 1 GiB for 3300000 masses and 3299999 links in 1-D"),
+            std::string::npos)
+      << e;
+  const std::string grid = LoadError(
+      "[model]\ndims = 2\n[[generate]]\ntype = \"grid\"\nrows = 2000\ncols = 1500\n"
+      "link = { stiffness = 0.1 }\n");
+  EXPECT_NE(grid.find("rows: makes 5996500 links; at most 4194304"), std::string::npos) << grid;
+}
+
 TEST(HostileScene, NameLinkedProductIsBounded) {
   // 2,100 masses named "n" linked to themselves by name: 4.4e6 links, over the limit.
   const std::string e = LoadError(

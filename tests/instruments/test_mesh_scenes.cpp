@@ -127,7 +127,7 @@ points = [[0, 0], [1, 0], [0, 1], [1, 1.1]]
 link = { frequency_hz = 50, decay_s = 0.5 }
 )");
   ASSERT_EQ(d.masses.size(), 4u);
-  EXPECT_EQ(d.masses[3].position, (std::vector<double>{1, 1.1}));
+  EXPECT_EQ(d.masses[3].position, (Coordinates{1, 1.1}));
   // 4 points, all on the hull: 2n - 3 = 5 links; the Delaunay diagonal of this quad is 1-2
   // (the circle through 0, 1, 2 has centre (0.5, 0.5) and holds (1, 1.1) outside it).
   ASSERT_EQ(d.links.size(), 5u);
@@ -181,7 +181,7 @@ link = { stiffness = 0.1 }
 )");
   ASSERT_EQ(cube.masses.size(), 8u);
   EXPECT_EQ(cube.links.size(), 12u);
-  EXPECT_EQ(cube.masses[7].position, (std::vector<double>{12, 2, 2}));
+  EXPECT_EQ(cube.masses[7].position, (Coordinates{12, 2, 2}));
   EXPECT_FALSE(cube.masses[0].mobile);
   EXPECT_TRUE(cube.masses[1].mobile);
   const SceneDef ico = Load(R"(

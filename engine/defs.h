@@ -24,12 +24,6 @@ inline constexpr long long kMaxMasses = 1LL << 22;  // 4,194,304
 inline constexpr long long kMaxLinks = 1LL << 22;
 inline constexpr long long kMaxSceneBytes = 1LL << 30;  // 1 GiB
 
-// A bound on the memory a scene of this size reserves (its definition, the model and the
-// integrators' scratch rows), for the 1 GiB check above.
-inline constexpr long long SceneBytesEstimate(long long masses, long long links, int dims) {
-  return masses * (96LL + 64LL * dims) + links * (160LL + 16LL * dims);
-}
-
 // The kinds of link of §4.3 and §4.4.3, plus the table link of perspective 6.2.
 enum class LinkKind : std::uint8_t {
   kPlain,       // Euclidean length, eqs. 4.13-4.17
@@ -47,6 +41,33 @@ enum class IntegratorKind : std::uint8_t {
   kVelocityVerlet,   // x += v + a/2; v += (a + a')/2
   kRk4,              // classical Runge-Kutta on x' = v, v' = F(x, v)/M
 };
+
+// Rows of dims values a mass of the live model holds for `integrator`, as measured through
+// Model::MemoryBytes after a tick (rounded up): position, previous position, rest, external
+// force and force for every scheme; speed, acceleration and stage rows for the others.
+inline constexpr int RowsPerMass(IntegratorKind integrator) {
+  switch (integrator) {
+    case IntegratorKind::kMsd:
+      return 5;
+    case IntegratorKind::kRk4:
+      return 15;
+    default:
+      return 9;
+  }
+}
+
+// A bound on the memory a scene of this size reserves at load, for the 1 GiB check above:
+// its definition (a 96-B MassDef and its coordinates beyond the 3 inline, a 152-B LinkDef an
+// element) and the live model (the rows above, about 33 B of columns a mass and 86 B a
+// link, and an oriented link's vector). BigScene.TheMemoryEstimateBoundsWhatALoadReserves
+// holds it to the definition's capacities and Model::MemoryBytes for every integrator, from
+// 1 to 32 dims, within 2x. The edit copy of the model and its state at load, made at the
+// first edit, are not counted.
+inline constexpr long long SceneBytesEstimate(long long masses, long long links, int dims,
+                                              IntegratorKind integrator) {
+  return masses * (192LL + 8LL * dims * (RowsPerMass(integrator) + 2)) +
+         links * (272LL + 16LL * dims);
+}
 
 // A mass's coordinates: up to 3 kept inline (Boost.Container's small_vector), more on the
 // heap. A generated chain or grid of millions of masses then makes no allocation a mass: its

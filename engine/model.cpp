@@ -256,7 +256,8 @@ int Model<S>::AddLink(const LinkDef& def) {
   if (std::isnan(def.maxLength)) throw std::invalid_argument("Lmax must be a number");
   if (!AllFinite(def.direction)) throw std::invalid_argument("link direction must be finite");
   const bool oriented = def.kind == LinkKind::kTangential || def.kind == LinkKind::kNormal;
-  S u[kMaxDims] = {};
+  S u[kMaxDims];
+  std::fill_n(u, dims_, S(0));  // the dims_ values InsertLink reads, not all kMaxDims
   if (oriented) {
     if (static_cast<int>(def.direction.size()) != dims_)
       throw std::invalid_argument("an oriented link needs a vector of dims values");

@@ -316,7 +316,7 @@ class Loader {
       f.Fail(key, "makes " + std::to_string(m) + " masses; at most " + std::to_string(kMaxMasses));
     if (l > kMaxLinks)
       f.Fail(key, "makes " + std::to_string(l) + " links; at most " + std::to_string(kMaxLinks));
-    if (SceneBytesEstimate(m, l, def_.dims) > kMaxSceneBytes)
+    if (SceneBytesEstimate(m, l, def_.dims, def_.integrator) > kMaxSceneBytes)
       f.Fail(key, "needs more than 1 GiB for " + std::to_string(m) + " masses and " +
                       std::to_string(l) + " links in " + std::to_string(def_.dims) + "-D");
   }

@@ -214,6 +214,43 @@ TEST(BigScene, CopyWithRoomIsACopyWithThatRoom) {
     ASSERT_EQ(Bits(plain.Positions()[i]), Bits(once.Positions()[i])) << i;
 }
 
+TEST(BigScene, TheMemoryEstimateBoundsWhatALoadReserves) {
+  // engine/defs.h SceneBytesEstimate, the 1 GiB check of a scene (docs/scenes.md, "Limits"):
+  // it bounds the definition's tables (their capacities, and coordinates beyond the inline 3
+  // on the heap, 16 B of malloc's header each) and the live model's arrays after a tick
+  // (Model::MemoryBytes: the integrator's rows are made then), for every integrator, chains
+  // with and without links and grids, 1 to 32 dims; and it is not loose by more than 2x, so
+  // that the limit is not far below what the machine could hold. The estimate before this
+  // one (96 + 64 dims a mass, 160 + 16 dims a link) was under a 1-D chain's 408 B a mass:
+  // 3.19 million masses and links took 1.3 GB.
+  const char* kIntegrators[] = {"msd", "centred", "symplectic-euler", "verlet", "rk4"};
+  for (const char* integrator : kIntegrators)
+    for (int dims : {1, 2, 3, 4, 6, 13, 32})
+      for (int shape = 0; shape < 3; ++shape) {
+        if (shape == 2 && dims < 2) continue;
+        const std::string generator = shape == 2 ? "type = \"grid\"\nrows = 100\ncols = 200\n"
+                                                 : "type = \"chain\"\ncount = 20000\n";
+        const std::string text = "[model]\ndims = " + std::to_string(dims) + "\nintegrator = \"" +
+                                 integrator + "\"\n[[generate]]\n" + generator +
+                                 (shape > 0 ? "link = { stiffness = 0.1 }\n" : "");
+        SCOPED_TRACE(text);
+        const SceneDef def = LoadSceneText(text, "big.toml");
+        double bytes = static_cast<double>(def.masses.capacity() * sizeof(MassDef) +
+                                           def.links.capacity() * sizeof(LinkDef));
+        for (const MassDef& m : def.masses)
+          if (m.position.capacity() > 3) bytes += 8.0 * m.position.capacity() + 16.0;
+        Model<double> model = BuildSceneModel<double>(def, def.integrator, def.substeps,
+                                                      def.reserveMasses, def.reserveLinks);
+        model.Step();
+        bytes += static_cast<double>(model.MemoryBytes());
+        const double estimate = static_cast<double>(
+            SceneBytesEstimate(static_cast<long long>(def.masses.size()),
+                               static_cast<long long>(def.links.size()), dims, def.integrator));
+        EXPECT_LE(bytes, estimate);
+        EXPECT_LE(estimate, 2.0 * bytes);
+      }
+}
+
 TEST(BigScene, AnEditOfAPlayerWhoseCopyIsMadeLateLandsLikeAnother) {
   // The player's edit copy is made at the first edit, from the state at load brought to the
   // tick: an edit after some ticks of a scripted change lands as it did with the early copy.

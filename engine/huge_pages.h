@@ -1,7 +1,7 @@
 // A hint to the kernel that a large array may be backed by huge pages (Linux transparent
 // huge pages, madvise mode): a model of a million masses is then faulted in 2 MiB at a time
 // instead of 4 KiB, which is most of what building and copying it costs (docs/reliability.md,
-// "Open"). Only the 2 MiB-aligned part inside the array is advised; arrays under 4 MiB, and
+// "Big scenes"). Only the 2 MiB-aligned part inside the array is advised; arrays under 4 MiB, and
 // systems without madvise, are left alone. Nothing about the contents changes.
 #pragma once
 

@@ -1,7 +1,7 @@
 // BM_BuildBigScene: a tiny scene file whose [[generate]] table asks for hundreds of thousands
 // to millions of masses, from its text to a ScenePlayer and 512 samples of Process(): what
 // the fuzz harness tests/fuzz/fuzz_scene_toml.cpp runs, whose hang bound is 1 s of CPU
-// (issue 11; docs/reliability.md, "Open"). Each repetition is one build from a fresh text.
+// (issue 11; docs/reliability.md, "Big scenes"). Each repetition is one build from a fresh text.
 // Usage: bench_build --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 

@@ -72,7 +72,7 @@ bool OscStream::PostQuery(const OscQuery& query) {
 
 void OscStream::OnTick(const ScenePlayer& player) noexcept {
   if (every_ <= 0 || entries_.empty() || &player != active_.load(std::memory_order_acquire)) return;
-  if (player.Counters().ticks % static_cast<std::uint64_t>(every_) != 0) return;
+  if (player.Ticks() % every_ != 0) return;  // no SceneCounters copy a tick
   Write(player, entries_, false, nullptr);
 }
 

@@ -31,13 +31,14 @@ class SnapshotFeed {
   // publishes it. At most `maxHz` snapshots a second of model time are published.
   void OnTick(const ScenePlayer& player) {
     if (&player != active_.load(std::memory_order_acquire)) return;
-    const std::uint64_t tick = player.Counters().ticks;
-    const double rate = player.TickRate();
-    const auto every = static_cast<std::uint64_t>(rate > kMaxHz ? rate / kMaxHz : 1);
-    if (tick % every != 0) return;
+    if (player.Ticks() % EveryTicks(player.TickRate()) != 0) return;
     player.Snapshot(buffer_.Back());
     buffer_.Publish();
     published_.fetch_add(1, std::memory_order_relaxed);
+  }
+  // The ticks between two snapshots at `tickRate` Hz: at most kMaxHz a second.
+  static std::int64_t EveryTicks(double tickRate) {
+    return static_cast<std::int64_t>(tickRate > kMaxHz ? tickRate / kMaxHz : 1);
   }
   // A tick observer (ScenePlayer::SetTickObserver) that calls OnTick; real-time safe.
   std::function<void(const ScenePlayer&)> Observer() {

@@ -33,7 +33,10 @@ void EditMailbox::ApplyCopyOf(const MsdProgram& ops) {
 }
 
 void EditMailbox::Resync() {
-  copy_ = copy_ ? copy_->CloneAtLoad() : makeCopy_();
+  if (base_)
+    copy_ = base_->Clone();
+  else
+    copy_ = copy_ ? copy_->CloneAtLoad() : makeCopy_();
   for (const Logged& l : log_) {
     Copy().CatchUp(l.at);
     ApplyCopyOf(l.ops);
@@ -65,6 +68,15 @@ void EditMailbox::Sync() {
   copyTick_ = std::max(copyTick_, publishedTicks_.load(std::memory_order_acquire));
   if (diverged) Resync();
   if (copy_) copy_->CatchUp(copyTick_);  // else Copy() catches it up when it makes it
+  if (inFlight_.empty() && log_.size() >= kRebaseAfter) Rebase();
+}
+
+void EditMailbox::Rebase() {
+  // Nothing in flight: every logged edit ran live, in the order the copy ran it (a
+  // divergence was resynced above), so the copy is the live structure at copyTick_.
+  base_ = Copy().Clone();
+  log_.clear();
+  ++rebases_;
 }
 
 MsdOp EditMailbox::ResolveGet(const MsdMessage& message) {
@@ -95,6 +107,7 @@ SceneEdit* EditMailbox::Prepare(const MsdMessage& message, const void* owner) {
   }
   MsdProgram logged = e->program;
   const MsdCounters before = Copy().MessageCounters();
+  const std::uint64_t structure = Copy().StructureVersion();
   Copy().Apply(e->program);
   const MsdCounters after = Copy().MessageCounters();
   if (after.noRoom != before.noRoom || after.missing != before.missing) {
@@ -103,7 +116,9 @@ SceneEdit* EditMailbox::Prepare(const MsdMessage& message, const void* owner) {
         "edit: room: the scene's reserved room is used up (raise [model] reserve_masses or "
         "reserve_links)");
   }
-  Copy().CompilePlan(e->plan, linkCapacity_, massCapacity_);
+  // A plan only when the structure changed (a parameter edit leaves the live plan valid).
+  e->hasPlan = Copy().StructureVersion() != structure;
+  if (e->hasPlan) Copy().CompilePlan(e->plan, linkCapacity_, massCapacity_);
   e->preparedAt = copyTick_;
   inFlight_.push_back({e.get(), std::move(logged)});
   return e.release();
@@ -131,7 +146,12 @@ void EditMailbox::Receive(SceneEdit* e, const void* owner, Physics& live,
     return;
   }
   live.Apply(e->program);
-  e->installed = live.InstallPlan(e->plan);
+  if (e->hasPlan) {
+    e->installed = live.InstallPlan(e->plan);
+  } else {  // the structure is as it was: the live plan holds (a stale one rebuilds anyway)
+    e->installed = true;
+    ++withoutPlan_;
+  }
   ++(e->installed ? installed_ : rebuilt_);
   e->appliedAt.store(ticks, std::memory_order_release);  // the last touch: its owner frees it
 }

@@ -166,6 +166,10 @@ class PhysicsOf final : public Physics {
     model_.MoveGrab(point_);
   }
   void Release() override { model_.Release(); }
+  int GrabbedId() const override {
+    const int g = model_.Grabbed();
+    return g < 0 ? -1 : model_.MassId(g);
+  }
   std::uint64_t GuardEvents() const override { return model_.GuardEvents(); }
   std::unique_ptr<Physics> Clone() const override { return std::make_unique<PhysicsOf>(*this); }
   std::unique_ptr<Physics> CloneAtLoad() const override {
@@ -210,6 +214,10 @@ class PhysicsOf final : public Physics {
   void CatchUp(std::int64_t tick) override {
     schedule_->RunOnCopy(model_, cursor_, tick, [this] { Reset(); });
   }
+  void ResolveIds(const MsdRef& ref, bool links, std::vector<int>& ids) const override {
+    msd::ResolveIds(model_, ref, links, links ? "l" : "m", ids);
+  }
+  std::uint64_t StructureVersion() const override { return model_.StructureVersion(); }
   bool ScheduleChangesStructure(std::int64_t from, std::int64_t to) const override {
     return schedule_->StructuralBetween(from, to);
   }

@@ -52,6 +52,7 @@ class Physics : public ModelAccess {
   virtual bool GrabAt(const double* point) = 0;
   virtual void MoveGrab(const double* point) = 0;
   virtual void Release() = 0;
+  virtual int GrabbedId() const = 0;  // the held mass's creation number, or -1
   virtual std::uint64_t GuardEvents() const = 0;
   virtual std::vector<std::string> StabilityWarnings() const = 0;  // off the audio thread
 
@@ -77,6 +78,11 @@ class Physics : public ModelAccess {
   virtual std::function<std::unique_ptr<Physics>()> CloneAtLoadLater() const = 0;
   virtual void Resolve(const MsdMessage& message, MsdProgram& program) = 0;
   virtual void CatchUp(std::int64_t tick) = 0;
+  // The creation numbers `ref` names now (engine/msd_program.h ResolveIds), appended to `ids`.
+  virtual void ResolveIds(const MsdRef& ref, bool links, std::vector<int>& ids) const = 0;
+  // Changes with every change of the structure (engine/model.h StructureVersion): an edit that
+  // leaves it as it was needs no plan compiled.
+  virtual std::uint64_t StructureVersion() const = 0;
   virtual bool ScheduleChangesStructure(std::int64_t from, std::int64_t to) const = 0;
   virtual void CompilePlan(TickPlan& plan, std::size_t linkCapacity,
                            std::size_t massCapacity) const = 0;

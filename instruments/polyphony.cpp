@@ -14,6 +14,9 @@ namespace {
 // free again: its model is back at rest to rounding, and it stops being ticked.
 constexpr double kSilence = 1e-6;
 constexpr int kQuietSamples = 2048;
+// Links outside the retuning's table that commands (link groups, msd edits) may set, beyond
+// those of the [[cc]] bindings; a link past them keeps its value on the sounding copies only.
+constexpr std::size_t kMoreLinks = 256;
 }  // namespace
 
 Polyphony::Polyphony(const SceneDef& def, double sampleRate, PolyphonyLayout layout)
@@ -25,7 +28,7 @@ Polyphony::Polyphony(const SceneDef& def, double sampleRate, PolyphonyLayout lay
   restLength_.assign(tuning_.links.size(), std::numeric_limits<double>::quiet_NaN());
   std::size_t others = 0;
   for (const CcBinding& b : def.ccs) others += b.links.size();
-  otherLinks_.resize(others);
+  otherLinks_.resize(others + kMoreLinks);  // and links set by commands and edits
   std::string why = "the layout was asked for";
   if (layout == PolyphonyLayout::kAuto) wide_ = MakePhysics(def)->MakeWide(n, &why);
   if (wide_) {
@@ -175,6 +178,27 @@ void Polyphony::Sustain(bool down) noexcept {
     if (c.state == State::kSustained) Release(c);
 }
 
+bool Polyphony::StoreLink(CcParam param, int link, double v) noexcept {
+  const auto at = std::find(tuning_.links.begin(), tuning_.links.end(), link);
+  if (at != tuning_.links.end()) {  // the model's link: its value before retuning
+    const std::size_t i = static_cast<std::size_t>(at - tuning_.links.begin());
+    if (param == CcParam::kStiffness)
+      tuning_.stiffness[i] = v;
+    else if (param == CcParam::kDamping)
+      tuning_.damping[i] = v;
+    else
+      restLength_[i] = v;
+    return true;
+  }
+  // A hammer's contact link, or any other: as given.
+  std::size_t i = 0;
+  while (i < otherCount_ && (otherLinks_[i].param != param || otherLinks_[i].link != link)) ++i;
+  if (i == otherCount_ && otherCount_ < otherLinks_.size()) ++otherCount_;
+  if (i == otherCount_) return false;
+  otherLinks_[i] = {param, link, v};
+  return true;
+}
+
 void Polyphony::ControlChange(int cc, double value) noexcept {
   bool any = false;
   for (const CcBinding& b : def_.ccs) {
@@ -182,30 +206,91 @@ void Polyphony::ControlChange(int cc, double value) noexcept {
     // As ScenePlayer's ControlChange: the value scaled to the binding's range.
     const double v = b.outMin + (std::clamp(static_cast<float>(value), 0.0f, 127.0f) / 127.0) *
                                     (b.outMax - b.outMin);
-    for (int link : b.links) {
-      const auto at = std::find(tuning_.links.begin(), tuning_.links.end(), link);
-      if (at != tuning_.links.end()) {  // the model's link: its value before retuning
-        const std::size_t i = static_cast<std::size_t>(at - tuning_.links.begin());
-        if (b.param == CcParam::kStiffness)
-          tuning_.stiffness[i] = v;
-        else if (b.param == CcParam::kDamping)
-          tuning_.damping[i] = v;
-        else
-          restLength_[i] = v;
-      } else {  // a hammer's contact link: as given
-        std::size_t i = 0;
-        while (i < otherCount_ && (otherLinks_[i].param != b.param || otherLinks_[i].link != link))
-          ++i;
-        if (i == otherCount_ && otherCount_ < otherLinks_.size()) ++otherCount_;
-        if (i < otherCount_) otherLinks_[i] = {b.param, link, v};
-      }
-      any = true;
-    }
+    for (int link : b.links) any |= StoreLink(b.param, link, v);
   }
   if (!any) return;
   linksChanged_ = true;
   for (Copy& c : copies_)
     if (c.state != State::kFree) ApplyLinks(c, c.extra);
+}
+
+void Polyphony::SetLinkParam(CcParam param, int link, double value) noexcept {
+  if (param > CcParam::kRestLength) return;
+  if (!StoreLink(param, link, value)) {  // no room to keep it: the sounding copies only
+    for (Copy& c : copies_)
+      if (c.state != State::kFree) c.access->SetLinkParam(param, link, value);
+    return;
+  }
+  linksChanged_ = true;
+  for (Copy& c : copies_)
+    if (c.state != State::kFree) ApplyLinks(c, c.extra);
+}
+
+void Polyphony::AddForce(int id, int axis, double f) noexcept {
+  for (Copy& c : copies_)
+    if (c.state != State::kFree) c.access->AddForce(id, axis, f);
+}
+
+void Polyphony::SetPosition(int id, int axis, double x) noexcept {
+  for (Copy& c : copies_)
+    if (c.state != State::kFree) c.access->SetPosition(id, axis, x);
+}
+
+void Polyphony::SetSpeed(int id, int axis, double v) noexcept {
+  for (Copy& c : copies_)
+    if (c.state != State::kFree) c.access->SetSpeed(id, axis, v);
+}
+
+void Polyphony::Hold(int id, const float* at, const std::int8_t* axes) noexcept {
+  held_ = id;
+  dragTicks_ = 0;
+  for (bool& a : handAxes_) a = false;
+  MoveHand(at, axes);
+}
+
+void Polyphony::MoveHand(const float* at, const std::int8_t* axes) noexcept {
+  for (int k = 0; k < 3; ++k) {
+    if (axes[k] < 0 || axes[k] >= kMaxDims) continue;
+    hand_[axes[k]] = at[k];
+    handAxes_[axes[k]] = true;
+  }
+}
+
+void Polyphony::LetGo(const float* speed, const std::int8_t* axes) noexcept {
+  if (held_ >= 0 && speed && axes)
+    for (int k = 0; k < 3; ++k)
+      if (axes[k] >= 0 && axes[k] < kMaxDims) SetSpeed(held_, axes[k], speed[k]);
+  held_ = -1;
+  dragTicks_ = 0;
+}
+
+void Polyphony::Drag(int id, const double* to, int dims, std::int64_t ticks) noexcept {
+  const Copy* first = nullptr;
+  for (const Copy& c : copies_)
+    if (c.state != State::kFree && !first) first = &c;
+  if (!first) return;  // nothing sounds: nothing to drag
+  held_ = id;
+  dragDone_ = 0;
+  dragTicks_ = std::max<std::int64_t>(ticks, 1);
+  for (int a = 0; a < kMaxDims; ++a) {
+    handAxes_[a] = a < dims;
+    if (a >= dims) continue;
+    dragFrom_[a] = first->access->MassValue(id, a, 0);
+    dragTo_[a] = to[a];
+    hand_[a] = dragFrom_[a];
+  }
+}
+
+void Polyphony::MoveHeld() noexcept {
+  if (held_ < 0) return;
+  if (dragTicks_ > 0) {  // a scripted drag: the next point of its straight line
+    const double t = static_cast<double>(++dragDone_) / static_cast<double>(dragTicks_);
+    for (int a = 0; a < kMaxDims; ++a)
+      if (handAxes_[a]) hand_[a] = dragFrom_[a] + (dragTo_[a] - dragFrom_[a]) * std::min(t, 1.0);
+  }
+  for (int a = 0; a < kMaxDims; ++a)
+    if (handAxes_[a]) SetPosition(held_, a, hand_[a]);
+  if (dragTicks_ > 0 && dragDone_ >= dragTicks_) LetGo();
 }
 
 void Polyphony::Midi(std::uint8_t status, std::uint8_t d1, std::uint8_t d2) noexcept {
@@ -232,6 +317,7 @@ void Polyphony::Free(Copy& c) noexcept {
 }
 
 void Polyphony::Frame(float* frame, int channels) noexcept {
+  MoveHeld();
   if (wide_) {  // the groups with a copy sounding, in one wide tick
     std::uint64_t groups = 0;
     for (std::size_t i = 0; i < copies_.size(); ++i)

@@ -61,6 +61,26 @@ class Polyphony {
   // Ticks every sounding copy once and adds its mics into one interleaved frame.
   void Frame(float* frame, int channels) noexcept;
 
+  // The commands of a running scene (ScenePlayer's polyphonic strategy), on the copies.
+  // A link's K, D or L0 (model units, before retuning) on every copy, and on the copies that
+  // start a note later, as a [[cc]] binding does.
+  void SetLinkParam(CcParam param, int link, double value) noexcept;
+  // An msd force, position or speed (engine/msd_message.h kForce, kPosition, kSpeed) on
+  // mass `id` of every sounding copy: what they are playing now.
+  void AddForce(int id, int axis, double f) noexcept;
+  void SetPosition(int id, int axis, double x) noexcept;
+  void SetSpeed(int id, int axis, double v) noexcept;
+  // The hand (grab, move, release, throw; a scripted drag): mass `id` of every sounding copy
+  // is held before each tick at at[k] on axis axes[k] (k < 3; -1: unused), until let go.
+  // A throw's `speed` (model units per tick, on the held axes) is given to the mass as it is
+  // let go. A drag moves the hand in a straight line from where the mass is in the first
+  // sounding copy to `to` (one value an axis) over `ticks`, then lets go.
+  void Hold(int id, const float* at, const std::int8_t* axes) noexcept;
+  void MoveHand(const float* at, const std::int8_t* axes) noexcept;
+  void LetGo(const float* speed = nullptr, const std::int8_t* axes = nullptr) noexcept;
+  void Drag(int id, const double* to, int dims, std::int64_t ticks) noexcept;
+  int Held() const { return held_; }
+
   int Copies() const { return static_cast<int>(copies_.size()); }
   int Sounding() const;
   // The copy playing `note` (not fading), or -1; its model (tests and traces).
@@ -97,6 +117,10 @@ class Polyphony {
   // Sets the copy's links to the bindings' K and D (scaled by s, plus the release's `extra`
   // damping) and their L0, as far as they are known: tuning_'s table, changed by CCs.
   void ApplyLinks(Copy& c, double extra) noexcept;
+  // Keeps a link's value for the copies (tuning_'s table or otherLinks_); false when the
+  // table of other links is full.
+  bool StoreLink(CcParam param, int link, double value) noexcept;
+  void MoveHeld() noexcept;  // before a tick: the held mass where the hand is
 
   const SceneDef& def_;
   Retuning tuning_;
@@ -119,6 +143,13 @@ class Polyphony {
   int fadeSamples_ = 240;
   bool pedal_ = false;
   PolyphonyCounters counters_;
+  // The hand: the mass held (-1: none), its point on every axis and which axes it holds;
+  // a drag's start, end and samples (done, total).
+  int held_ = -1;
+  double hand_[kMaxDims] = {};
+  bool handAxes_[kMaxDims] = {};
+  double dragFrom_[kMaxDims] = {}, dragTo_[kMaxDims] = {};
+  std::int64_t dragDone_ = 0, dragTicks_ = 0;
 };
 
 }  // namespace msd

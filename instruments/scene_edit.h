@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <vector>
 
 #include "engine/model.h"
 #include "engine/msd_program.h"
@@ -17,7 +18,9 @@ namespace msd {
 struct SceneEdit {
   const void* owner = nullptr;  // the ScenePlayer it was prepared for
   MsdProgram program;
-  TickPlan plan;                            // compiled for the structure after `program`
+  TickPlan plan;         // compiled for the structure after `program`, when it changed it
+  bool hasPlan = false;  // false: `program` left the structure as it was (no plan compiled)
+  std::vector<int> ids;  // [scene] polyphony: the creation numbers the op names, for the copies
   std::int64_t preparedAt = 0;              // the copy's tick: it had run the schedule up to there
   std::atomic<std::int64_t> appliedAt{-1};  // set by the audio thread (release): ticks done
   bool installed = false;                   // the plan matched and was swapped in

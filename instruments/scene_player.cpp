@@ -14,6 +14,7 @@
 #include "instruments/grab_control.h"
 #include "instruments/listen.h"
 #include "instruments/mapping.h"
+#include "instruments/output_guard.h"
 #include "instruments/physics.h"
 #include "instruments/polyphony.h"
 #include "instruments/scene.h"
@@ -25,7 +26,17 @@ namespace msd {
 
 // The player: a tick clock, the model (Physics), grabbing, the mapping, the voices and the
 // edit mailbox, each a unit of its own; this ties them to the samples of a block.
+//
+// One block loop (Process): the block is cut at MIDI events; the player's mode (a strategy,
+// below) runs the frames up to the next one, cutting them again at its ticks, timed commands
+// and gestures; the output is scaled by the scene's gain and cleaned of NaN once, at the end.
+// The modes: kControl ticks at the clock's rate and renders the voices between ticks;
+// kAudio (tick_rate = "audio", mics only) ticks every sample, many at a time when nothing
+// else happens; kPolyphonic ticks the sounding copies of [scene] polyphony every sample. Each
+// mode also applies the commands (SceneCommand) and MIDI its way.
 struct ScenePlayer::Impl {
+  enum class Mode : std::uint8_t { kControl, kAudio, kPolyphonic };
+
   Impl(std::shared_ptr<const Scene> s, double rate, int maxBlock)
       : scene(SceneAtRate(std::move(s), rate)),
         def(scene->Def()),
@@ -37,8 +48,9 @@ struct ScenePlayer::Impl {
         grab(def.dims),
         voices(def, rate, maxBlock, scene->LoadSounds(rate)),
         mics(def.listens, *physics, rate),
-        // An audio-rate scene heard through its mics only takes Process's per-sample path.
-        micsOnly(def.audioRate && def.voices.empty() && def.mappings.empty()),
+        // An audio-rate scene heard through its mics only ticks every sample (kAudio).
+        mode(def.audioRate && def.voices.empty() && def.mappings.empty() ? Mode::kAudio
+                                                                         : Mode::kControl),
         warnings(physics->StabilityWarnings()),
         colourById(ColourKeys(def)),
         linkGroups(LinkGroupsOf(def)) {
@@ -51,78 +63,108 @@ struct ScenePlayer::Impl {
     if (def.polyphony > 0) {  // [scene] polyphony: copies of the model play the notes
       poly = std::make_unique<Polyphony>(def, rate);
       warnings.push_back(poly->LoadNote());
+      mode = Mode::kPolyphonic;
     }
   }
 
-  // Process's path for [scene] polyphony: each sample, its MIDI and gestures, then a tick of
-  // every sounding copy heard through its own mics.
-  void ProcessPolyphonic(std::span<const MidiMessage> midi, float* out, int frames) {
+  // ---- The block loop's step: the frames [pos, until) hold no MIDI event ----------------
+  // Runs some of them (0 when it only ticked) in the player's mode; returns how many.
+  int Run(float* out, int pos, int until) {
+    switch (mode) {
+      case Mode::kControl:
+        return RunControl(out, pos, until);
+      case Mode::kAudio:
+        return RunAudio(out, pos, until);
+      case Mode::kPolyphonic:
+        return RunPolyphonic(out, pos, until);
+    }
+    return until - pos;
+  }
+
+  // kControl: a tick when one is due, else the voices up to the next tick (at most a
+  // maxBlockFrames sub-block), the model held over them.
+  int RunControl(float* out, int pos, int until) {
+    if (clock.Due(sampleClock)) {
+      Tick(true);
+      return 0;
+    }
+    std::int64_t end = until;
+    const std::int64_t untilTick = clock.Until(sampleClock);  // no overflow
+    if (untilTick < end - pos) end = pos + untilTick;
+    end = std::min<std::int64_t>(end, pos + maxBlockFrames);
+    const int n = static_cast<int>(end - pos);
+    Render(out + static_cast<std::size_t>(pos) * def.channels, n);
+    sampleClock += n;
+    return n;
+  }
+
+  // kAudio: a tick a sample. A run with nothing but the mics between ticks is one call
+  // (Physics::StepListening); a tick with something to do first is one on its own.
+  int RunAudio(float* out, int pos, int until) {
     const int ch = def.channels;
-    std::size_t next = 0;
-    for (int i = 0; i < frames; ++i) {
-      while (next < midi.size() && static_cast<int>(midi[next].frame) <= i) {
-        const MidiMessage& m = midi[next++];
-        ++midiEvents;
-        poly->Midi(m.status, m.data1, m.data2);
-      }
-      const auto& g = def.gestures;
-      while (nextGesture < g.size() && g[nextGesture].tick <= ticks) {
-        const GestureDef& e = g[nextGesture++];
-        if (e.kind == GestureDef::Kind::kNote)
-          poly->NoteOn(e.number, static_cast<int>(e.value));
-        else if (e.kind == GestureDef::Kind::kControlChange && e.number == 64)
-          poly->Sustain(e.value >= 64);
-        else if (e.kind == GestureDef::Kind::kControlChange)
-          poly->ControlChange(e.number, e.value);
-      }
-      float* frame = out + static_cast<std::size_t>(i) * ch;
-      for (int c = 0; c < ch; ++c) frame[c] = 0.0f;
-      poly->Frame(frame, ch);
-      for (int c = 0; c < ch; ++c) {
-        const float v = frame[c] * def.gain;
-        frame[c] = std::isfinite(v) ? v : (++sanitised, 0.0f);
-      }
+    float* frame = out + static_cast<std::size_t>(pos) * ch;
+    const int run = UnattendedTicks(until - pos);
+    if (run > 0) {
+      physics->StepListening(ticks, run, mics, frame, ch);
+      ticks += run;
+      ticksBatched += static_cast<std::uint64_t>(run);
+      mailbox->PublishTicks(ticks);
+    } else {
+      Tick(false);
+      mics.AddFrame(*physics, frame, ch);
+    }
+    const int n = std::max(run, 1);
+    sampleClock += n;
+    return n;
+  }
+
+  // kPolyphonic: each sample, its gestures, then a tick of every sounding copy heard through
+  // its own mics.
+  int RunPolyphonic(float* out, int pos, int until) {
+    const int ch = def.channels;
+    for (int i = pos; i < until; ++i) {
+      ApplyTimed();
+      PolyphonicGestures();
+      poly->Frame(out + static_cast<std::size_t>(i) * ch, ch);
       ++ticks;
       ++sampleClock;
-      if (observer) observer(*owner);
+      Observe();
     }
-    while (next < midi.size()) {
-      const MidiMessage& m = midi[next++];
-      ++midiEvents;
-      poly->Midi(m.status, m.data1, m.data2);
-    }
+    mailbox->PublishTicks(ticks);
+    return until - pos;
   }
 
-  // SceneCommand::SetTickRate: from the next tick on (TickClock::SetRate).
-  void SetTickRate(double hz) {
-    if (!std::isfinite(hz)) return;
-    micsOnly = false;  // the clock decides from here on
-    voices.SetGlide(static_cast<float>(1.0 / clock.SetRate(hz, ticks, sampleClock)));
-  }
-
-  // SceneCommand::SetIntegrator: refused (counted) when the model is too large to hold
-  // every integrator's scratch rows.
-  void SetIntegrator(IntegratorKind kind, int substeps) {
-    if (kind > IntegratorKind::kRk4 || substeps < 1 || substeps > kMaxSubsteps ||
-        !physics->IntegratorScratchReserved()) {
-      ++refusedCommands;
-      return;
-    }
-    physics->SetIntegrator(kind, substeps);
-  }
-
-  void Tick() {
+  // A tick of the one model: the timed commands and gestures due, the hand, the step; with
+  // the clock (kControl, or a bang), the mappings to the voices and the clock's next tick.
+  void Tick(bool clocked) {
     ApplyTimed();
     ApplyGestures();
     grab.BeforeStep(*physics, ticks);
     physics->BeforeTick(ticks);
     physics->Step();
     grab.AfterStep(*physics);
-    MapToVoices(def.mappings, *physics, voices);
+    if (clocked) MapToVoices(def.mappings, *physics, voices);
     ++ticks;
     mailbox->PublishTicks(ticks);
-    clock.AfterTick(ticks, sampleClock);
-    if (observer) observer(*owner);
+    if (clocked) clock.AfterTick(ticks, sampleClock);
+    Observe();
+  }
+
+  // The tick observer, after every observeEvery-th tick.
+  void Observe() {
+    if (observer && ticks % observeEvery == 0) observer(*owner);
+  }
+
+  // How many of the next `most` audio-rate ticks have nothing to do but the tick itself: no
+  // timed command, gesture, grab or observed tick; 0 when the next one has.
+  int UnattendedTicks(int most) const {
+    if (timedCount > 0 || !grab.Idle()) return 0;
+    if (observer)  // the observed tick is run on its own, after the run
+      most =
+          static_cast<int>(std::min<std::int64_t>(most, observeEvery - 1 - ticks % observeEvery));
+    if (nextGesture < def.gestures.size())
+      most = static_cast<int>(std::min<std::int64_t>(most, def.gestures[nextGesture].tick - ticks));
+    return std::max(most, 0);
   }
 
   // Timed commands due on this tick's sample, in arrival order (ScenePlayer::ApplyAt). A
@@ -133,7 +175,7 @@ struct ScenePlayer::Impl {
     int kept = 0;
     for (int i = 0; i < timedCount; ++i) {
       if (timed[i].atSample <= sampleClock)
-        self->Apply(timed[i].command);
+        Apply(timed[i].command);
       else
         timed[kept++] = timed[i];
     }
@@ -141,28 +183,90 @@ struct ScenePlayer::Impl {
     applyingTimed = false;
   }
 
-  // Tick() for Process's per-sample path (micsOnly): no mappings to run, and the clock is
-  // not consulted (a tick every sample) until a SetTickRate hands the timing back to it.
-  void TickAudio() {
-    ApplyTimed();
-    if (nextGesture < def.gestures.size()) ApplyGestures();
-    grab.BeforeStep(*physics, ticks);
-    physics->BeforeTick(ticks);
-    physics->Step();
-    grab.AfterStep(*physics);
-    ++ticks;
-    mailbox->PublishTicks(ticks);
-    if (observer) observer(*owner);
+  // Output: the gain, and NaN or Inf replaced by 0 (counted): once a block.
+  void Finish(float* out, int samples) {
+    const std::span<float> block(out, static_cast<std::size_t>(samples));
+    for (float& v : block) v *= def.gain;
+    sanitised += SanitiseOutput(block);
   }
 
-  // How many of the next `most` audio-rate ticks (TickAudio) have nothing to do but the
-  // tick itself: no timed command, gesture, grab or observer; 0 when the next one has.
-  int UnattendedTicks(int most) const {
-    if (timedCount > 0 || observer || !grab.Idle()) return 0;
-    if (nextGesture < def.gestures.size())
-      most = static_cast<int>(std::min<std::int64_t>(most, def.gestures[nextGesture].tick - ticks));
-    return std::max(most, 0);
+  // ---- MIDI and commands, by mode ------------------------------------------------------
+  void Midi(const MidiMessage& m) {
+    ++midiEvents;
+    if (mode == Mode::kPolyphonic) return poly->Midi(m.status, m.data1, m.data2);
+    const int kind = m.status & 0xF0;
+    if (kind == 0x90 && m.data2 > 0)
+      NoteOn(m.data1, m.data2);
+    else if (kind == 0x80 || kind == 0x90)
+      voices.NoteOff(m.data1);
+    else if (kind == 0xB0)
+      ControlChange(m.data1, m.data2);
+    else if (kind == 0xE0)  // 14-bit pitch bend, 0..16383, to 0..127
+      ControlChange(kPitchBendCc, static_cast<float>((m.data2 << 7 | m.data1) * (127.0 / 16383.0)));
+    else if (kind == 0xD0)  // channel pressure
+      ControlChange(kAftertouchCc, m.data1);
+    else if (kind == 0xA0)  // polyphonic pressure: the key's pressure, as channel pressure
+      ControlChange(kAftertouchCc, m.data2);
   }
+
+  void Apply(const SceneCommand& c) {
+    if (mode == Mode::kPolyphonic)
+      ApplyPolyphonic(c);
+    else
+      ApplyToModel(c);
+  }
+
+  // kControl and kAudio: the one model, its hand, clock and voices.
+  void ApplyToModel(const SceneCommand& c) {
+    if (const auto* cc = c.As<SceneCommand::ControlChange>()) {
+      ControlChange(cc->cc, cc->value);
+    } else if (const auto* t = c.As<SceneCommand::SetTonic>()) {
+      for (size_t v = 0; v < def.voices.size(); ++v) voices.SetTonic(static_cast<int>(v), t->note);
+    } else if (const auto* g = c.As<SceneCommand::Grab>()) {
+      grab.Grab(*physics, *g);
+    } else if (const auto* m = c.As<SceneCommand::MoveGrab>()) {
+      grab.Move(*physics, *m);
+    } else if (c.As<SceneCommand::Release>()) {
+      grab.Release(*physics);
+    } else if (const auto* th = c.As<SceneCommand::Throw>()) {
+      grab.Throw(*physics, *th, clock.RateHz());
+    } else if (const auto* r = c.As<SceneCommand::SetTickRate>()) {
+      SetTickRate(r->hz);
+    } else if (const auto* in = c.As<SceneCommand::SetIntegrator>()) {
+      SetIntegrator(in->kind, in->substeps);
+    } else if (const auto* ed = c.As<SceneCommand::Edit>()) {
+      if (ed->edit) mailbox->Receive(ed->edit, owner, *physics, ticks);
+    } else if (const auto* lg = c.As<SceneCommand::SetLinkGroup>()) {
+      if (lg->group >= 0 && lg->group < static_cast<int>(linkGroups.size()) &&
+          lg->param <= CcParam::kRestLength)
+        for (int link : linkGroups[lg->group].links)
+          physics->SetLinkParam(lg->param, link, lg->value);
+    } else if (c.As<SceneCommand::Bang>()) {
+      // One tick at the next sample; with the model's own clock, the next tick, now.
+      if (clock.Bang(sampleClock)) Tick(true);
+    }
+  }
+
+  // SceneCommand::SetTickRate: from the next tick on (TickClock::SetRate); an audio-rate
+  // scene hands its timing to the clock (kControl) from here.
+  void SetTickRate(double hz) {
+    if (!std::isfinite(hz)) return;
+    mode = Mode::kControl;
+    voices.SetGlide(static_cast<float>(1.0 / clock.SetRate(hz, ticks, sampleClock)));
+  }
+
+  // SceneCommand::SetIntegrator: refused (counted) when the model is too large to hold
+  // every integrator's scratch rows.
+  void SetIntegrator(IntegratorKind kind, int substeps) {
+    if (kind > IntegratorKind::kRk4 || substeps < 1 || substeps > kMaxSubsteps ||
+        !physics->IntegratorScratchReserved()) {
+      Refuse(Refusal::kIntegrator);
+      return;
+    }
+    physics->SetIntegrator(kind, substeps);
+  }
+
+  void Refuse(Refusal why) { ++refused[static_cast<int>(why)]; }
 
   void ApplyGestures() {
     const auto& g = def.gestures;
@@ -212,39 +316,117 @@ struct ScenePlayer::Impl {
     }
   }
 
-  void Midi(const MidiMessage& m) {
-    ++midiEvents;
-    const int kind = m.status & 0xF0;
-    if (kind == 0x90 && m.data2 > 0)
-      NoteOn(m.data1, m.data2);
-    else if (kind == 0x80 || kind == 0x90)
-      voices.NoteOff(m.data1);
-    else if (kind == 0xB0)
-      ControlChange(m.data1, m.data2);
-    else if (kind == 0xE0)  // 14-bit pitch bend, 0..16383, to 0..127
-      ControlChange(kPitchBendCc, static_cast<float>((m.data2 << 7 | m.data1) * (127.0 / 16383.0)));
-    else if (kind == 0xD0)  // channel pressure
-      ControlChange(kAftertouchCc, m.data1);
-    else if (kind == 0xA0)  // polyphonic pressure: the key's pressure, as channel pressure
-      ControlChange(kAftertouchCc, m.data2);
-  }
-
+  // kControl's frames between ticks: the voices, and the mics on the model as it is now,
+  // held over the frames until the next tick.
   void Render(float* out, int frames) {
     const int ch = def.channels;
-    std::fill(out, out + static_cast<size_t>(frames) * ch, 0.0f);
     voices.Render(out, frames, ch);
-    if (!mics.Empty())  // the model as it is now, held over the frames until the next tick
+    if (!mics.Empty())
       for (int i = 0; i < frames; ++i)
         mics.AddFrame(*physics, out + static_cast<size_t>(i) * ch, ch);
-    const float gain = def.gain;
-    for (int i = 0; i < frames * ch; ++i) {
-      float v = out[i] * gain;
-      if (!std::isfinite(v)) {  // never reaches the output: counted and silenced
-        v = 0.0f;
-        ++sanitised;
+  }
+
+  // ---- kPolyphonic: the copies (instruments/polyphony.h) --------------------------------
+  void PolyphonicGestures() {
+    const auto& g = def.gestures;
+    while (nextGesture < g.size() && g[nextGesture].tick <= ticks) {
+      const GestureDef& e = g[nextGesture++];
+      switch (e.kind) {
+        case GestureDef::Kind::kNote:
+          poly->NoteOn(e.number, static_cast<int>(e.value));
+          break;
+        case GestureDef::Kind::kControlChange:
+          if (e.number == 64)
+            poly->Sustain(e.value >= 64);
+          else
+            poly->ControlChange(e.number, e.value);
+          break;
+        case GestureDef::Kind::kForce:
+          poly->AddForce(e.mass, e.axis, e.value);
+          break;
+        case GestureDef::Kind::kGrab:
+          poly->Drag(e.mass, e.to.data(), std::min<int>(def.dims, static_cast<int>(e.to.size())),
+                     e.durationTicks);
+          break;
       }
-      out[i] = v;
     }
+  }
+
+  // A [scene] polyphony scene's commands: on its copies (instruments/polyphony.h), or refused
+  // with a reason. The player's own model (drawn, answering `get`) takes the edits too.
+  void ApplyPolyphonic(const SceneCommand& c) {
+    if (const auto* cc = c.As<SceneCommand::ControlChange>()) {
+      if (cc->cc == 64)
+        poly->Sustain(cc->value >= 64);
+      else
+        poly->ControlChange(cc->cc, cc->value);
+    } else if (const auto* g = c.As<SceneCommand::Grab>()) {
+      poly->Hold(g->mass >= 0 ? g->mass : NearestMass(g->point), g->point.at, g->point.axes);
+    } else if (const auto* m = c.As<SceneCommand::MoveGrab>()) {
+      poly->MoveHand(m->point.at, m->point.axes);
+    } else if (c.As<SceneCommand::Release>()) {
+      poly->LetGo();
+    } else if (const auto* th = c.As<SceneCommand::Throw>()) {
+      float perTick[3];  // a tick every sample
+      for (int k = 0; k < 3; ++k) perTick[k] = static_cast<float>(th->speed[k] / sampleRate);
+      poly->MoveHand(th->point.at, th->point.axes);
+      poly->LetGo(perTick, th->point.axes);
+    } else if (const auto* lg = c.As<SceneCommand::SetLinkGroup>()) {
+      if (lg->group >= 0 && lg->group < static_cast<int>(linkGroups.size()))
+        for (int link : linkGroups[lg->group].links) poly->SetLinkParam(lg->param, link, lg->value);
+    } else if (const auto* ed = c.As<SceneCommand::Edit>()) {
+      if (!ed->edit) return;
+      if (ed->edit->owner == owner) PlayOnCopies(*ed->edit);  // before Receive lets go of it
+      mailbox->Receive(ed->edit, owner, *physics, ticks);
+    } else if (c.As<SceneCommand::SetTickRate>()) {
+      Refuse(Refusal::kPolyTickRate);
+    } else if (c.As<SceneCommand::SetIntegrator>()) {
+      Refuse(Refusal::kPolyIntegrator);
+    } else if (c.As<SceneCommand::Bang>()) {
+      Refuse(Refusal::kPolyBang);
+    } else if (c.As<SceneCommand::SetTonic>()) {
+      Refuse(Refusal::kPolyTonic);
+    }
+  }
+
+  // The mass of the drawn model nearest the hand's point (the other axes at 0).
+  int NearestMass(const SceneCommand::Point& p) {
+    double at[kMaxDims] = {};
+    for (int k = 0; k < 3; ++k)
+      if (p.axes[k] >= 0 && p.axes[k] < def.dims) at[p.axes[k]] = p.at[k];
+    physics->GrabAt(at);
+    const int id = physics->GrabbedId();
+    physics->Release();
+    return id;
+  }
+
+  // An edit PolyphonyTakes: its op on the masses or links it named when it was prepared.
+  void PlayOnCopies(const SceneEdit& e) {
+    for (const MsdOp& op : e.program.ops)
+      for (int id : e.ids) {
+        switch (op.verb) {
+          case MsdVerb::kForce:
+            poly->AddForce(id, op.axis, op.value);
+            break;
+          case MsdVerb::kPosition:
+            poly->SetPosition(id, op.axis, op.value);
+            break;
+          case MsdVerb::kSpeed:
+            poly->SetSpeed(id, op.axis, op.value);
+            break;
+          case MsdVerb::kSetStiffness:
+            poly->SetLinkParam(CcParam::kStiffness, id, op.value);
+            break;
+          case MsdVerb::kSetDamping:
+            poly->SetLinkParam(CcParam::kDamping, id, op.value);
+            break;
+          case MsdVerb::kSetRestLength:
+            poly->SetLinkParam(CcParam::kRestLength, id, op.value);
+            break;
+          default:
+            break;
+        }
+      }
   }
 
   std::shared_ptr<const Scene> scene;
@@ -256,14 +438,13 @@ struct ScenePlayer::Impl {
   GrabControl grab;
   Voices voices;
   Microphones mics;
-  bool micsOnly;
+  Mode mode;
   std::unique_ptr<Polyphony> poly;  // [scene] polyphony > 0
   std::vector<std::string> warnings;
   std::vector<float> colourById;
   std::vector<LinkGroup> linkGroups;
   std::unique_ptr<EditMailbox> mailbox;
   const ScenePlayer* owner = nullptr;
-  ScenePlayer* self = nullptr;
   struct Timed {
     SceneCommand command;
     std::int64_t atSample = 0;
@@ -273,12 +454,15 @@ struct ScenePlayer::Impl {
   bool applyingTimed = false;
   std::uint64_t timedOverflow = 0;
   std::function<void(const ScenePlayer&)> observer;
+  std::int64_t observeEvery = 1;
 
   static constexpr std::size_t kSwitchableRows = std::size_t{1} << 16;
   static constexpr int kMaxSubsteps = 64;
-  std::uint64_t refusedCommands = 0;
+  std::uint64_t refused[kRefusals] = {};       // audio thread, by Refusal
+  std::atomic<std::uint64_t> refusedEdits{0};  // control thread: Refusal::kPolyEdit
   std::int64_t sampleClock = 0;
   std::int64_t ticks = 0;
+  std::uint64_t ticksBatched = 0;
   size_t nextGesture = 0;
   std::uint64_t sanitised = 0, midiEvents = 0;
 };
@@ -286,7 +470,6 @@ struct ScenePlayer::Impl {
 ScenePlayer::ScenePlayer(std::shared_ptr<const Scene> scene, double sampleRate, int maxBlockFrames)
     : impl_(std::make_unique<Impl>(std::move(scene), sampleRate, maxBlockFrames)) {
   impl_->owner = this;
-  impl_->self = this;
 }
 
 ScenePlayer::~ScenePlayer() = default;
@@ -301,8 +484,53 @@ SceneEdit* ScenePlayer::PrepareEdit(const std::string& message) {
   return PrepareMessage(parsed);
 }
 
+namespace {
+// The msd messages a [scene] polyphony scene's copies play (ScenePlayer::PrepareMessage).
+bool PolyphonyTakes(MsdVerb verb) {
+  switch (verb) {
+    case MsdVerb::kForce:
+    case MsdVerb::kPosition:
+    case MsdVerb::kSpeed:
+    case MsdVerb::kSetStiffness:
+    case MsdVerb::kSetDamping:
+    case MsdVerb::kSetRestLength:
+      return true;
+    default:
+      return false;
+  }
+}
+}  // namespace
+
+const char* RefusalText(Refusal r) {
+  switch (r) {
+    case Refusal::kIntegrator:
+      return "integrator out of range or the model too large to switch";
+    case Refusal::kPolyTickRate:
+      return "tick rate: a polyphonic scene ticks every sample";
+    case Refusal::kPolyIntegrator:
+      return "integrator: a polyphonic scene's copies keep theirs";
+    case Refusal::kPolyBang:
+      return "bang: a polyphonic scene follows the audio clock";
+    case Refusal::kPolyTonic:
+      return "tonic: a polyphonic scene has no scale voice";
+    case Refusal::kPolyEdit:
+      return "edit: a polyphonic scene's copies take only force, position, speed, K, D, L0";
+    case Refusal::kCount:
+      break;
+  }
+  return "";
+}
+
 SceneEdit* ScenePlayer::PrepareMessage(const MsdMessage& message) {
-  return impl_->mailbox->Prepare(message, this);
+  Impl& p = *impl_;
+  if (p.poly && !PolyphonyTakes(message.verb)) {
+    p.refusedEdits.fetch_add(1, std::memory_order_relaxed);
+    throw ScriptError(std::string("edit: polyphony: ") + RefusalText(Refusal::kPolyEdit) +
+                      " (force, pos, speed, setK, setD, setL)");
+  }
+  SceneEdit* e = p.mailbox->Prepare(message, this);
+  if (p.poly) p.mailbox->ResolveIds(message.target, TargetsLinks(message.verb), e->ids);
+  return e;
 }
 
 MsdOp ScenePlayer::ResolveGet(const MsdMessage& message) {
@@ -327,6 +555,18 @@ int ScenePlayer::CollectEdits() {
 
 std::uint64_t ScenePlayer::CopyResyncs() const {
   return impl_->mailbox->Resyncs();
+}
+
+std::uint64_t ScenePlayer::CopyRebases() const {
+  return impl_->mailbox->Rebases();
+}
+
+std::size_t ScenePlayer::EditReplayLength() const {
+  return impl_->mailbox->ReplayLength();
+}
+
+std::uint64_t ScenePlayer::EditsWithoutPlan() const {
+  return impl_->mailbox->WithoutPlan();
 }
 
 std::size_t ScenePlayer::EditedElements() const {
@@ -387,8 +627,14 @@ double ScenePlayer::MassValue(int massId, int axis, int what) const {
 void ScenePlayer::Answer(const MsdOp& op, MsdAnswerSink& sink) const noexcept {
   impl_->physics->Answer(op, sink);
 }
-void ScenePlayer::SetTickObserver(std::function<void(const ScenePlayer&)> observer) {
+void ScenePlayer::SetTickObserver(std::function<void(const ScenePlayer&)> observer,
+                                  std::int64_t everyTicks) {
   impl_->observer = std::move(observer);
+  impl_->observeEvery = std::max<std::int64_t>(everyTicks, 1);
+}
+
+std::int64_t ScenePlayer::Ticks() const {
+  return impl_->ticks;
 }
 
 void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> out,
@@ -400,88 +646,19 @@ void ScenePlayer::Process(std::span<const MidiMessage> midi, std::span<float> ou
   Impl& p = *impl_;
   const int ch = p.def.channels;
   frames = std::min<int>(frames, static_cast<int>(out.size()) / ch);
-  size_t next = 0;
-  if (p.poly) return p.ProcessPolyphonic(midi, out.data(), frames);
-  if (p.micsOnly) {  // tick_rate = "audio", mics only: each sample, its MIDI, a tick, the mics
-    const float gain = p.def.gain;
-    std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(frames) * ch, 0.0f);
-    for (int i = 0; i < frames;) {
-      while (next < midi.size() && static_cast<int>(midi[next].frame) <= i) p.Midi(midi[next++]);
-      float* frame = out.data() + static_cast<size_t>(i) * ch;
-      // Up to the next MIDI event, with nothing but the mics between ticks: one call.
-      std::int64_t until = frames;
-      if (next < midi.size()) until = std::min<std::int64_t>(until, midi[next].frame);
-      const int run = p.UnattendedTicks(static_cast<int>(until - i));
-      if (run > 0) {
-        p.physics->StepListening(p.ticks, run, p.mics, frame, ch);
-        p.ticks += run;
-        p.mailbox->PublishTicks(p.ticks);
-      } else {
-        p.TickAudio();
-        p.mics.AddFrame(*p.physics, frame, ch);
-      }
-      const int n = std::max(run, 1);
-      for (int f = 0; f < n * ch; ++f) {
-        const float v = frame[f] * gain;
-        frame[f] = std::isfinite(v) ? v : (++p.sanitised, 0.0f);
-      }
-      p.sampleClock += n;
-      i += n;
-    }
-    while (next < midi.size()) p.Midi(midi[next++]);
-    return;
-  }
-  int pos = 0;
-  while (pos < frames) {
+  std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(frames) * ch, 0.0f);
+  std::size_t next = 0;
+  for (int pos = 0; pos < frames;) {
     while (next < midi.size() && static_cast<int>(midi[next].frame) <= pos) p.Midi(midi[next++]);
-    if (p.clock.Due(p.sampleClock)) {
-      p.Tick();
-      continue;
-    }
-    std::int64_t end = frames;
-    if (next < midi.size()) end = std::min<std::int64_t>(end, midi[next].frame);
-    const std::int64_t untilTick = p.clock.Until(p.sampleClock);  // no overflow
-    if (untilTick < end - pos) end = pos + untilTick;
-    end = std::min<std::int64_t>(end, pos + p.maxBlockFrames);
-    const int n = static_cast<int>(end - pos);
-    p.Render(out.data() + static_cast<size_t>(pos) * ch, n);
-    p.sampleClock += n;
-    pos += n;
+    const int until = next < midi.size() ? std::min<int>(frames, midi[next].frame) : frames;
+    pos += p.Run(out.data(), pos, until);
   }
   while (next < midi.size()) p.Midi(midi[next++]);  // stamped past the block: apply now
+  p.Finish(out.data(), frames * ch);
 }
 
 void ScenePlayer::Apply(const SceneCommand& c) noexcept {
-  Impl& p = *impl_;
-  Physics& physics = *p.physics;
-  if (const auto* cc = c.As<SceneCommand::ControlChange>()) {
-    p.ControlChange(cc->cc, cc->value);
-  } else if (const auto* t = c.As<SceneCommand::SetTonic>()) {
-    for (size_t v = 0; v < p.def.voices.size(); ++v)
-      p.voices.SetTonic(static_cast<int>(v), t->note);
-  } else if (const auto* g = c.As<SceneCommand::Grab>()) {
-    p.grab.Grab(physics, *g);
-  } else if (const auto* m = c.As<SceneCommand::MoveGrab>()) {
-    p.grab.Move(physics, *m);
-  } else if (c.As<SceneCommand::Release>()) {
-    p.grab.Release(physics);
-  } else if (const auto* th = c.As<SceneCommand::Throw>()) {
-    p.grab.Throw(physics, *th, p.clock.RateHz());
-  } else if (const auto* r = c.As<SceneCommand::SetTickRate>()) {
-    p.SetTickRate(r->hz);
-  } else if (const auto* in = c.As<SceneCommand::SetIntegrator>()) {
-    p.SetIntegrator(in->kind, in->substeps);
-  } else if (const auto* ed = c.As<SceneCommand::Edit>()) {
-    if (ed->edit) p.mailbox->Receive(ed->edit, this, physics, p.ticks);
-  } else if (const auto* lg = c.As<SceneCommand::SetLinkGroup>()) {
-    if (lg->group >= 0 && lg->group < static_cast<int>(p.linkGroups.size()) &&
-        lg->param <= CcParam::kRestLength)
-      for (int link : p.linkGroups[lg->group].links)
-        physics.SetLinkParam(lg->param, link, lg->value);
-  } else if (c.As<SceneCommand::Bang>()) {
-    // One tick at the next sample; with the model's own clock, the next tick, now.
-    if (p.clock.Bang(p.sampleClock)) p.Tick();
-  }
+  impl_->Apply(c);
 }
 
 void ScenePlayer::ApplyAt(const SceneCommand& c, std::int64_t atSample) noexcept {
@@ -507,8 +684,15 @@ std::int64_t ScenePlayer::SampleClock() const {
 SceneCounters ScenePlayer::Counters() const {
   const Impl& p = *impl_;
   const MsdCounters& m = p.physics->MessageCounters();
-  SceneCounters c{static_cast<std::uint64_t>(p.ticks), p.physics->GuardEvents(), p.sanitised,
-                  p.midiEvents, p.refusedCommands};
+  SceneCounters c;
+  c.ticks = static_cast<std::uint64_t>(p.ticks);
+  c.ticksBatched = p.ticksBatched;
+  c.guardEvents = p.physics->GuardEvents();
+  c.samplesSanitised = p.sanitised;
+  c.midiEvents = p.midiEvents;
+  for (int r = 0; r < kRefusals; ++r) c.refused[r] = p.refused[r];
+  c.refused[static_cast<int>(Refusal::kPolyEdit)] += p.refusedEdits.load(std::memory_order_relaxed);
+  for (int r = 0; r < kRefusals; ++r) c.commandsRefused += c.refused[r];
   c.messagesApplied = m.applied;
   c.messagesMissing = m.missing;
   c.messagesNoRoom = m.noRoom;

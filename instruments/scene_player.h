@@ -111,12 +111,27 @@ struct LinkGroup {
   bool hasRestLength = false;  // false: each link's L0 is its length at creation
 };
 
+// Why a command was refused (SceneCounters::refused; `play` prints each that happened).
+enum class Refusal : std::uint8_t {
+  kIntegrator,      // SetIntegrator out of range, or the model too large to switch live
+  kPolyTickRate,    // [scene] polyphony ticks its copies every sample: no tick rate to set
+  kPolyIntegrator,  // the copies keep the integrator they were built with
+  kPolyBang,        // the copies follow the audio clock, not bangs
+  kPolyTonic,       // no scale voice to retune
+  kPolyEdit,        // an msd message the copies cannot take (structure, walls, reset...)
+  kCount
+};
+inline constexpr int kRefusals = static_cast<int>(Refusal::kCount);
+const char* RefusalText(Refusal r);  // one phrase, for `play`'s summary
+
 struct SceneCounters {
   std::uint64_t ticks = 0;
+  std::uint64_t ticksBatched = 0;      // of them, run by the audio-rate batch path
   std::uint64_t guardEvents = 0;       // masses reset by the model's guard
   std::uint64_t samplesSanitised = 0;  // NaN/Inf replaced by 0 at the output
   std::uint64_t midiEvents = 0;
-  std::uint64_t commandsRefused = 0;  // SetIntegrator out of range or not switchable
+  std::uint64_t commandsRefused = 0;      // every refusal below, summed
+  std::uint64_t refused[kRefusals] = {};  // by Refusal
   // msd messages (scheduled, edited, commanded): applied, and counted no-ops whose mass or
   // link no longer existed, or whose creation found no room reserved.
   std::uint64_t messagesApplied = 0, messagesMissing = 0, messagesNoRoom = 0;
@@ -171,17 +186,28 @@ class ScenePlayer {
   // A `get` message (a range, an id or a name) resolved on the copy, for Answer on the audio
   // thread. Control thread; throws ScriptError "get: FIELD: problem".
   MsdOp ResolveGet(const MsdMessage& message);
+  // On a [scene] polyphony scene, only the messages its copies play are taken (force,
+  // position and speed of masses; K, D and L0 of links; on every sounding copy, and K, D, L0
+  // on the copies that start later): any other throws ScriptError "edit: polyphony: ...",
+  // counted as Refusal::kPolyEdit.
   // PrepareEdit, then post(command); CancelEdit when post returns false. Returns post's answer.
   bool SubmitEdit(const std::string& message, const std::function<bool(const SceneCommand&)>& post);
   // Control thread: frees the edits the audio thread is done with; returns how many.
   int CollectEdits();
   // Edits installed with their off-thread plan, and those whose plan did not fit the live
   // structure (then the tick rebuilt it in place). Audio thread, or after it stopped.
+  // An edit that left the structure as it was (setK, forceX...) compiles no plan and counts as
+  // installed; EditsWithoutPlan counts those.
   std::uint64_t EditsInstalled() const;
   std::uint64_t EditsRebuiltInPlace() const;
+  std::uint64_t EditsWithoutPlan() const;
   // How often the copy was rebuilt from the state at load because the live model ran a
   // scheduled structural message before an edit that the copy had run after it (control thread).
   std::uint64_t CopyResyncs() const;
+  // How often the copy became the base from which a resync starts, and the edits a resync
+  // would replay now: at most EditMailbox::kRebaseAfter + kMaxEditsInFlight (control thread).
+  std::uint64_t CopyRebases() const;
+  std::size_t EditReplayLength() const;
   // Masses + links of the model as the edits prepared so far leave it (control thread): the
   // size a live clock setting is checked against (instruments/tick_budget.h).
   std::size_t EditedElements() const;
@@ -216,9 +242,13 @@ class ScenePlayer {
   void Snapshot(SceneSnapshot& out) const;
   // Link groups by name, as loaded (any thread, after construction).
   const std::vector<LinkGroup>& LinkGroups() const;
-  // Called after every tick, on the thread that calls Process (offline traces; keep it
-  // null on the live audio thread unless it is real-time safe).
-  void SetTickObserver(std::function<void(const ScenePlayer&)> observer);
+  // Called after every `everyTicks`-th tick (when Ticks() is a multiple of it), on the thread
+  // that calls Process (offline traces; keep it null on the live audio thread unless it is
+  // real-time safe). The audio-rate batch path runs the ticks between two calls in one go.
+  void SetTickObserver(std::function<void(const ScenePlayer&)> observer,
+                       std::int64_t everyTicks = 1);
+  // Ticks done so far (Counters().ticks without the copy). Audio thread, or a tick observer.
+  std::int64_t Ticks() const;
 
  private:
   struct Impl;

@@ -32,6 +32,11 @@ set_tests_properties(e2e_osc_pd PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 add_test(NAME soak_osc_flood COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/osc_flood.py
                                      $<TARGET_FILE:msdsynth>)
 set_tests_properties(soak_osc_flood PROPERTIES LABELS soak TIMEOUT 120)
+# The edit soak (issue 25 finding 4, issue 28's H08): an hour of 100 Hz OSC edits into a
+# 20,000-mass chain; RSS and a get's round trip stay flat. Long, so soak.
+add_test(NAME soak_edits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/edit_soak.py
+                                 $<TARGET_FILE:msdsynth>)
+set_tests_properties(soak_edits PROPERTIES LABELS soak TIMEOUT 3900)
 if(NOT TARGET PkgConfig::JACK)
   message(STATUS "e2e: libjack not found, the JACK end-to-end tests are not built")
   return()

@@ -1,0 +1,105 @@
+#!/usr/bin/python3
+"""The edit soak (issue 25 finding 4, issue 28 H08): SECONDS (3,600 by default) of 100 Hz OSC
+edits (/msd/setK ,sf and /msd/forceX ,if, alternating) on loopback into
+`play BIG --audio-api none --osc-in`, BIG a generated chain of 20,000 masses at 1 kHz. Every
+WINDOW seconds it samples play's resident memory (/proc/PID/status VmRSS) and the round trip
+of a /msd/get (answered to the sender: the control thread syncs its edit copy first, as an
+edit's preparation does). Fails when the last window's RSS is more than 10 % + 8 MB over the
+first's, or its median round trip more than 3 times the first's + 2 ms: with the edit log
+kept bounded (instruments/edit_mailbox.h, kRebaseAfter) neither grows with time.
+Usage: edit_soak.py MSDSYNTH [SECONDS] [WINDOW]"""
+import os
+import random
+import socket
+import statistics
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+
+msdsynth = sys.argv[1]
+seconds = float(sys.argv[2]) if len(sys.argv) > 2 else 3600.0
+window = float(sys.argv[3]) if len(sys.argv) > 3 else 60.0
+rate = 100
+port = 20000 + random.randrange(20000)
+
+
+def s(text):
+    b = text.encode() + b"\0"
+    return b + b"\0" * (-len(b) % 4)
+
+
+def rss_kb(pid):
+    with open("/proc/%d/status" % pid) as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    return 0
+
+
+scene = tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False)
+scene.write('[scene]\nname = "soak"\n[model]\ndims = 1\ntick_rate = 1000\n'
+            '[[generate]]\ntype = "chain"\nname = "chain"\ncount = 20000\nstart = [0]\n'
+            'step = [1]\nfixed_ends = true\nlink = { stiffness = 0.1, damping = 0.01 }\n'
+            '[[listen]]\nmass = 100\naxis = "x"\nwhat = "position"\n')
+scene.close()
+play = subprocess.Popen([msdsynth, "play", scene.name, "--audio-api", "none", "--osc-in",
+                         str(port), "--quiet", "--seconds", str(seconds + 5)],
+                        stderr=subprocess.PIPE, text=True)
+time.sleep(3.0)
+tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+tx.bind(("127.0.0.1", 0))
+tx.settimeout(2.0)
+get = s("/msd/get") + s(",sii") + s("massesPos") + struct.pack(">ii", 0, 4)
+
+
+def round_trip():
+    t = time.monotonic()
+    tx.sendto(get, ("127.0.0.1", port))
+    try:
+        tx.recv(65536)
+    except socket.timeout:
+        return 2.0
+    return time.monotonic() - t
+
+
+samples = []  # (seconds, rss kB, median round trip s)
+sent = 0
+t0 = time.monotonic()
+next_window = window
+trips = []
+while True:
+    now = time.monotonic() - t0
+    if now >= seconds or play.poll() is not None:
+        break
+    due = int(now * rate)
+    while sent < due:
+        if sent % 2:
+            tx.sendto(s("/msd/setK") + s(",sf") + s("chain") + struct.pack(">f", 0.1 + 1e-6 * (sent % 100)),
+                      ("127.0.0.1", port))
+        else:
+            tx.sendto(s("/msd/forceX") + s(",if") + struct.pack(">if", sent % 20000, 1e-5),
+                      ("127.0.0.1", port))
+        sent += 1
+    if sent % 50 == 0:
+        trips.append(round_trip())
+    if now >= next_window:
+        samples.append((now, rss_kb(play.pid), statistics.median(trips or [0.0])))
+        print("t %6.0f s: sent %d, rss %d kB, get round trip %.2f ms" %
+              (samples[-1][0], sent, samples[-1][1], 1e3 * samples[-1][2]), flush=True)
+        trips = []
+        next_window += window
+    time.sleep(0.002)
+play.terminate()
+_, log = play.communicate(timeout=60)
+os.unlink(scene.name)
+if len(samples) < 2:
+    print("FAIL: play stopped early or the run was too short:\n%s" % log)
+    sys.exit(1)
+first, last = samples[0], samples[-1]
+print("first window: rss %d kB, round trip %.2f ms; last: rss %d kB, round trip %.2f ms" %
+      (first[1], 1e3 * first[2], last[1], 1e3 * last[2]))
+ok = last[1] <= first[1] * 1.10 + 8192 and last[2] <= 3 * first[2] + 0.002
+print("PASS" if ok else "FAIL: edits grow memory or the copy's sync time")
+sys.exit(0 if ok else 1)

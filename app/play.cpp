@@ -47,9 +47,8 @@ class GuiFrontEnd : public host::LiveFrontEnd {
       window_->SetEditor(editor_);
     }
   }
-  void Open(host::AudioEngine& engine, host::SnapshotFeed& feed,
-            const host::CommandPost& post) override {
-    window_ = std::make_unique<gui::Window>(options_, engine, feed, post);
+  void Open(host::AudioEngine& engine, host::SnapshotFeed& feed, CommandGate& gate) override {
+    window_ = std::make_unique<gui::Window>(options_, engine, feed, gate);
     window_->SetScene(scene_);
     window_->SetEditor(editor_);
     if (capture_.Any()) window_->SetFrameHook(&capture_);

@@ -14,6 +14,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <string>
 
@@ -30,6 +31,7 @@
 #include "host/snapshot_feed.h"
 #include "host/stop_signal.h"
 #include "host/terminal_command.h"
+#include "instruments/command_gate.h"
 #include "instruments/scene.h"
 #include "instruments/scene_edit.h"
 #include "instruments/tick_budget.h"
@@ -223,11 +225,17 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     // Real-time safe (snapshot_feed.h, osc_stream.h).
     std::function<void(const ScenePlayer&)> window = feed ? feed->Observer() : nullptr;
     OscStream* stream = osc.stream.get();
+    // Called only on the ticks either wants (the audio rate keeps its batch path between).
+    std::int64_t every = 0;
+    if (window) every = SnapshotFeed::EveryTicks(p->TickRate());
+    if (stream && stream->Every() > 0) every = std::gcd(every, std::int64_t{stream->Every()});
     if (window || stream)
-      p->SetTickObserver([window, stream](const ScenePlayer& player) {
-        if (window) window(player);
-        if (stream) stream->OnTick(player);
-      });
+      p->SetTickObserver(
+          [window, stream](const ScenePlayer& player) {
+            if (window) window(player);
+            if (stream) stream->OnTick(player);
+          },
+          std::max<std::int64_t>(every, 1));
     if (stream) stream->SetActive(p.get());
     return p;
   };
@@ -238,44 +246,15 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   if (feed) feed->SetActive(firstPlayer.get());
   if (frontEnd) frontEnd->Describe(*firstPlayer, scene, o.preset);  // before it goes live
   AudioEngine engine(config, std::move(firstPlayer));
-  // Posts a scene command, at once or (atSample >= 0) stamped for that sample; returns "" or
-  // why not: a clock setting over the budget (its line), or a full queue.
-  auto postScene = [&](const SceneCommand& c, std::int64_t atSample = -1) -> std::string {
-    if (std::string why = budget.Refusal(c); !why.empty()) return why;
-    const bool posted = atSample >= 0 ? engine.PostCommandAt(c, atSample) : engine.PostCommand(c);
-    if (!posted) return "command queue full";
-    budget.Accept(c);
-    return "";
-  };
-  // Posts an edit prepared on livePlayer's copy (at once, or stamped for atSample), unless it
-  // grows the model past what the clock can afford; returns "" or why not. Either way a
-  // refused edit is taken back from the copy.
-  auto postEdit = [&](SceneEdit* e, std::int64_t atSample = -1) -> std::string {
-    const std::size_t elements = livePlayer->EditedElements();
-    std::string why = budget.SizeRefusal(elements);
-    if (why.empty()) {
-      const SceneCommand c = SceneCommand::Edit{e};
-      if (atSample >= 0 ? engine.PostCommandAt(c, atSample) : engine.PostCommand(c))
-        budget.SetElements(elements);
-      else
-        why = "command queue full";
-    }
-    if (!why.empty()) livePlayer->CancelEdit(e);
-    return why;
-  };
-  // What the window posts (its clock controls, its editor's edits): scene commands through
-  // the budget, printed when refused; edits as prepared by the editor, which builds the model
-  // the user asks for and so is not refused, only counted into the budget's size.
-  auto postFromWindow = [&](const SceneCommand& c) -> bool {
-    if (c.As<SceneCommand::Edit>() != nullptr) {
-      if (!engine.PostCommand(c)) return false;
-      budget.SetElements(livePlayer->EditedElements());
-      return true;
-    }
-    const std::string why = postScene(c);
-    if (!why.empty() && why != "command queue full") std::fprintf(stderr, "%s\n", why.c_str());
-    return why.empty();
-  };
+  // Every door's commands and edits go through one gate (instruments/command_gate.h): the
+  // tick budget's checks, then the queue (at once, or stamped for a sample); a refused edit is
+  // taken back from the player's copy.
+  CommandGate gate(
+      *livePlayer,
+      [&engine](const SceneCommand& c, std::int64_t atSample) {
+        return atSample >= 0 ? engine.PostCommandAt(c, atSample) : engine.PostCommand(c);
+      },
+      std::move(budget));
   std::unique_ptr<Recorder> recorder;
   if (!o.record.empty()) {
     recorder = std::make_unique<Recorder>(o.record, rate, config.outputChannels);
@@ -310,7 +289,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   LiveFrontEnd* window = nullptr;  // open once the stream runs
   if (frontEnd) {
     try {
-      frontEnd->Open(engine, *feed, postFromWindow);
+      frontEnd->Open(engine, *feed, gate);
       window = frontEnd;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "msdsynth: play: --gui: %s\n", e.what());
@@ -337,11 +316,12 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   bool clampWarned = false;  // the polyphony clamp warning, written once
   LineReader stdinLines;
   std::unique_ptr<ScenePlayer> pendingPlayer;
+  std::optional<TickBudget> nextBudget;  // the pending player's, for the gate at its handover
   auto switchPreset = [&](const std::string& name) {
     // Built here, off the audio thread; handed over at the top of the next loop.
     auto next = LoadScene(name);
     pendingPlayer = makePlayer(next);
-    budget = TickBudget::Of(*pendingPlayer, MeasureTickCost(next, rate));
+    nextBudget = TickBudget::Of(*pendingPlayer, MeasureTickCost(next, rate));
     if (window) {
       feed->SetActive(pendingPlayer.get());
       window->Describe(*pendingPlayer, next, name);
@@ -361,8 +341,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       const std::int64_t atSample = timed ? osc.stream->Clock().SampleAt(dueNs) : -1;
       using K = OscRequest::Kind;
       if (r.kind == K::kMsd) {
-        SceneEdit* e = livePlayer->PrepareMessage(r.msd);
-        if (const std::string why = postEdit(e, atSample); why == "command queue full") {
+        if (const std::string why = gate.Message(r.msd, atSample); why == CommandGate::kQueueFull) {
           full = "command queue";
         } else if (!why.empty()) {
           ++osc.refused;
@@ -370,7 +349,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
           return;
         }
       } else if (r.kind == K::kScene) {
-        if (const std::string why = postScene(r.scene, atSample); !why.empty()) {
+        if (const std::string why = gate.Scene(r.scene, atSample); !why.empty()) {
           ++osc.refused;
           SendOscError(*osc.sender, in.from, std::string(in.path) + ": " + why);
           return;
@@ -472,6 +451,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     if (pendingPlayer && engine.PostPlayer(pendingPlayer)) {
       pendingPlayer.reset();
       livePlayer = next;  // the retired one is freed only by CollectRetired, on this thread
+      gate.SetPlayer(*livePlayer, std::move(nextBudget));
     }
     if (window && !window->Frame(engine.ReadStatus())) stopReason = "window closed";
     if (osc.receiver) {
@@ -489,7 +469,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         const TerminalCommand c = ParseTerminalCommand(*line);
         using K = TerminalCommand::Kind;
         if (c.kind == K::kScene) {
-          if (const std::string why = postScene(c.scene); !why.empty())
+          if (const std::string why = gate.Scene(c.scene); !why.empty())
             std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", why.c_str());
         } else if (c.kind == K::kNoteOn || c.kind == K::kNoteOff) {
           HostMidiEvent e;
@@ -503,7 +483,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         } else if (c.kind == K::kEdit) {
           // Resolved and compiled here, on the player's copy of the model; the callback only
           // runs the ops and swaps the plan in (ScenePlayer::PrepareEdit).
-          if (const std::string why = postEdit(livePlayer->PrepareEdit(c.edit)); !why.empty())
+          if (const std::string why = gate.Edit(c.edit); !why.empty())
             std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", why.c_str());
         } else if (c.kind == K::kStatus) {
           std::fprintf(stderr, "%s\n",
@@ -569,6 +549,10 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
                "refused %llu (no room reserved); timed commands applied early %llu (no slot)\n",
                (unsigned long long)sc.messagesApplied, (unsigned long long)sc.messagesMissing,
                (unsigned long long)sc.messagesNoRoom, (unsigned long long)sc.timedOverflow);
+  for (int r = 0; r < kRefusals; ++r)  // commands refused, by reason
+    if (sc.refused[r] > 0)
+      std::fprintf(stderr, "msdsynth: play: refused %llu commands: %s\n",
+                   (unsigned long long)sc.refused[r], RefusalText(static_cast<Refusal>(r)));
   if (osc.receiver) {
     osc.sender->Stop();
     std::fprintf(stderr, "msdsynth: play: %s\n", OscStatus(osc).c_str());

@@ -14,6 +14,7 @@
 namespace msd {
 class ScenePlayer;
 class Scene;
+class CommandGate;  // instruments/command_gate.h
 }  // namespace msd
 
 namespace msd::host {
@@ -51,10 +52,10 @@ class LiveFrontEnd {
   // The window's editor prepares its msd messages on `player` (ScenePlayer::PrepareMessage).
   virtual void Describe(ScenePlayer& player, const std::shared_ptr<const Scene>& scene,
                         const std::string& name) = 0;
-  // Once the stream runs. Throws std::exception when it cannot open. The front end posts its
-  // commands through `post` (main thread): clock settings are checked against the tick budget
-  // (instruments/tick_budget.h) there; false: refused or the queue is full.
-  virtual void Open(AudioEngine& engine, SnapshotFeed& feed, const CommandPost& post) = 0;
+  // Once the stream runs. Throws std::exception when it cannot open. The front end sends its
+  // commands and edits through `gate` (instruments/command_gate.h; main thread): clock
+  // settings are checked against the tick budget there.
+  virtual void Open(AudioEngine& engine, SnapshotFeed& feed, CommandGate& gate) = 0;
   virtual bool Frame(const EngineStatus& status) = 0;  // false: the window was closed
   virtual void Finish(const EngineStatus& status) = 0;
   virtual std::uint64_t Frames() const = 0;

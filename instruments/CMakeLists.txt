@@ -17,6 +17,7 @@ add_library(msd_instruments STATIC
   voices.cpp
   scene_player.cpp
   edit_mailbox.cpp
+  command_gate.cpp
   grab_control.cpp
   mapping.cpp
   tick_budget.cpp

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "instruments/command_gate.h"
 #include "instruments/scene.h"
 #include "lv2/instrument.h"
 #include "lv2/instrument_jobs.h"
@@ -33,8 +34,12 @@ std::unique_ptr<LoadedScene> Instrument::Build(const SessionRecord& record) cons
   loaded->baseTickRate = player.TickRate();
   // The edits, in order, as `play`'s edit applies them (prepared on the player's copy, then
   // installed); no audio thread plays this player yet.
+  CommandGate gate(player, [&player](const SceneCommand& c, std::int64_t) {
+    player.Apply(c);
+    return true;
+  });
   for (const std::string& message : record.edits) {
-    player.Apply(SceneCommand::Edit{player.PrepareEdit(message)});
+    gate.Edit(message);
     player.CollectEdits();
     loaded->record.edits.push_back(message);
   }
@@ -82,17 +87,20 @@ LV2_Worker_Status Instrument::Work(LV2_Worker_Respond_Function respond,
     std::lock_guard<std::mutex> lock(mutex_);
     ScenePlayer& player = *newest_->player;
     player.CollectEdits();
+    // The gate's post is the host's worker response, which carries the edit to run().
+    CommandGate gate(player, [&](const SceneCommand& c, std::int64_t) {
+      reply.kind = kReplyEdit;
+      reply.edit = c.As<SceneCommand::Edit>()->edit;
+      return respond(handle, sizeof reply, &reply) == LV2_WORKER_SUCCESS;
+    });
     try {
-      reply.edit = player.PrepareEdit(text);
+      if (!gate.Edit(text).empty()) {  // taken back from the copy
+        LogError("msdsynth.lv2: edit: the host's worker queue is full: " + text);
+        return LV2_WORKER_ERR_NO_SPACE;
+      }
     } catch (const std::exception& e) {
       LogError(std::string("msdsynth.lv2: ") + e.what());
       return LV2_WORKER_SUCCESS;
-    }
-    reply.kind = kReplyEdit;
-    if (respond(handle, sizeof reply, &reply) != LV2_WORKER_SUCCESS) {
-      player.CancelEdit(reply.edit);
-      LogError("msdsynth.lv2: edit: the host's worker queue is full: " + text);
-      return LV2_WORKER_ERR_NO_SPACE;
     }
     newest_->record.edits.push_back(text);
     return LV2_WORKER_SUCCESS;

@@ -66,23 +66,20 @@ void Editor::Apply(ModelEditor::Messages messages) {
   LoadFields();
 }
 
-// The messages to the live model, in order; a full queue waits for the next frame.
-void Editor::Flush(const Post& post) {
-  setup_.player->CollectEdits();
+// The messages to the live model, in order, through the gate (prepared, posted, or taken
+// back); a full queue waits for the next frame. The editor builds the model the user asks
+// for: its edits are counted into the tick budget's size, never refused for it.
+void Editor::Flush(CommandGate& gate) {
+  gate.Player().CollectEdits();
   while (!outbox_.empty()) {
-    SceneEdit* e = nullptr;
     try {
-      e = setup_.player->PrepareMessage(outbox_.front());
+      if (gate.Message(outbox_.front(), -1, false) == CommandGate::kQueueFull) {
+        ++dropped_;
+        return;
+      }
     } catch (const ScriptError& err) {
       if (std::string(err.what()).rfind("edit: queue:", 0) == 0) return;
       status_ = std::string("live model: ") + err.what();
-      outbox_.pop_front();
-      continue;
-    }
-    if (!post(SceneCommand::Edit{e})) {
-      setup_.player->CancelEdit(e);
-      ++dropped_;
-      return;
     }
     outbox_.pop_front();
   }
@@ -142,7 +139,7 @@ int Editor::LinkAt(const SceneSnapshot& s, const ModelView& view, ImVec2 at) con
 }
 
 void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState& p,
-                    const Post& post) {
+                    CommandGate& gate) {
   if (!model_) return;
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantTextInput) {
@@ -222,7 +219,7 @@ void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState&
       drag_ = Drag::kNone;
     }
   }
-  Flush(post);
+  Flush(gate);
 }
 
 void Editor::Draw(const SceneSnapshot& s, const ModelView& view) const {

@@ -3,7 +3,7 @@
 // click and masses and links by a box; the panel's Editor section sets M K D L0 Pow Lmin Lmax
 // of the selection, fixes and unfixes, deletes, undoes, redoes and saves. Every edit is a
 // step of instruments/model_editor.h, whose typed msd messages go to the live model through
-// ScenePlayer::PrepareMessage and the command queue, as `edit` and OSC do. Main thread only.
+// the session's CommandGate (instruments/command_gate.h), as `edit` and OSC do. Main thread only.
 #pragma once
 
 #include <imgui.h>
@@ -17,6 +17,7 @@
 #include "app/gui/model_view.h"
 #include "app/gui/sdl_surface.h"
 #include "app/gui/window.h"
+#include "instruments/command_gate.h"
 #include "instruments/model_editor.h"
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
@@ -26,13 +27,12 @@ namespace msd::gui {
 
 class Editor {
  public:
-  using Post = std::function<bool(const SceneCommand&)>;
   void Setup(const EditorSetup& setup);  // a new scene: a new document and history
   bool Active() const { return model_ != nullptr && editing_; }
   bool Available() const { return model_ != nullptr; }
   // One frame of edit-mode mouse and keys over the plot; sends what is due to the live model.
   void Update(const SceneSnapshot& s, const ModelView& view, PointerState& pointer,
-              const Post& post);
+              CommandGate& gate);
   void Draw(const SceneSnapshot& s, const ModelView& view) const;  // selection, drag, box
   void DrawPanel();  // the panel's Editor section (inside the panel's window)
   const std::vector<WidgetSpot>& Spots() const { return spots_; }
@@ -40,7 +40,7 @@ class Editor {
  private:
   enum class Drag { kNone, kFromMass, kBox };
   void Apply(ModelEditor::Messages messages);
-  void Flush(const Post& post);
+  void Flush(CommandGate& gate);
   void Save();
   void LoadFields();
   int MassAt(const SceneSnapshot& s, const ModelView& view, ImVec2 at) const;

@@ -17,11 +17,16 @@ bool WindowAvailable() {
 }
 
 struct Window::Impl {
-  Impl(const WindowOptions& o, host::AudioEngine& e, host::SnapshotFeed& f, host::CommandPost p)
-      : surface(o.title, o.width, o.height), engine(e), feed(f), postCommand(std::move(p)) {}
+  Impl(const WindowOptions& o, host::AudioEngine& e, host::SnapshotFeed& f, CommandGate& g)
+      : surface(o.title, o.width, o.height), engine(e), feed(f), gate(g) {}
 
+  // A scene command through the gate; a clock setting it refuses is printed, every refusal
+  // counted.
   void Post(const SceneCommand& c) {
-    if (!postCommand(c)) ++droppedCommands;
+    const std::string why = gate.Scene(c);
+    if (why.empty()) return;
+    if (why != CommandGate::kQueueFull) std::fprintf(stderr, "%s\n", why.c_str());
+    ++droppedCommands;
   }
 
   bool Frame(const host::EngineStatus& status) {
@@ -43,7 +48,7 @@ struct Window::Impl {
         hand.Drop();
       else
         hand.Update(s, view, pointer, pacer.Seconds(), post);
-      editor.Update(s, view, pointer, postCommand);
+      editor.Update(s, view, pointer, gate);
       drawing.Draw(s, view);
       editor.Draw(s, view);
     }
@@ -63,7 +68,7 @@ struct Window::Impl {
   SdlSurface surface;
   host::AudioEngine& engine;
   host::SnapshotFeed& feed;
-  host::CommandPost postCommand;  // the session's checks, then the queue
+  CommandGate& gate;  // the session's checks, then the queue
   ModelView view;
   ModelDrawing drawing;
   Panel panel;
@@ -77,8 +82,8 @@ struct Window::Impl {
 };
 
 Window::Window(const WindowOptions& options, host::AudioEngine& engine, host::SnapshotFeed& feed,
-               host::CommandPost post)
-    : impl_(std::make_unique<Impl>(options, engine, feed, std::move(post))) {}
+               CommandGate& gate)
+    : impl_(std::make_unique<Impl>(options, engine, feed, gate)) {}
 Window::~Window() = default;
 void Window::SetScene(const WindowScene& scene) {
   impl_->panel.SetScene(scene);

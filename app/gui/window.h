@@ -13,6 +13,7 @@
 #include "fileformats/rgb_image.h"
 #include "host/audio_engine.h"
 #include "host/snapshot_feed.h"
+#include "instruments/command_gate.h"
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 
@@ -82,9 +83,10 @@ class Window {
  public:
   // Main thread. Throws std::runtime_error when the window cannot open (no display, or built
   // without GUI support).
-  // Every command the window makes goes through `post` (the session's checks, the queue).
+  // Every command and edit the window makes goes through `gate` (instruments/command_gate.h:
+  // the session's checks, the queue).
   Window(const WindowOptions& options, host::AudioEngine& engine, host::SnapshotFeed& feed,
-         host::CommandPost post);
+         CommandGate& gate);
   ~Window();
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;

@@ -11,7 +11,7 @@ bool WindowAvailable() {
   return false;
 }
 
-Window::Window(const WindowOptions&, host::AudioEngine&, host::SnapshotFeed&, host::CommandPost) {
+Window::Window(const WindowOptions&, host::AudioEngine&, host::SnapshotFeed&, CommandGate&) {
   throw std::runtime_error("built without GUI support (SDL2 and Dear ImGui were not found)");
 }
 Window::~Window() = default;

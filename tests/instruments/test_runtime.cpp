@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/msd_message.h"
+#include "instruments/command_gate.h"
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 #include "tests/instruments/instrument_render.h"
@@ -201,6 +202,42 @@ TEST(TickObserver, AnIntervalKeepsTheAudioRateBatchPathAndTheSamples) {
   // Every tick but the observed ones (and those of the preset's gestures) ran batched.
   EXPECT_GT(c.ticksBatched, c.ticks * 9 / 10);
   EXPECT_GT(plain.Counters().ticksBatched, c.ticks * 9 / 10);
+}
+
+// ---- One gate (finding 3) -------------------------------------------------------------
+
+// The gate's transaction: a posted edit runs; one the queue refuses is taken back from the
+// copy (the model as edits leave it is as before), and one past the tick budget is refused
+// with the budget's line and taken back too.
+TEST(CommandGate, PreparesPostsAndTakesBackWhatIsRefused) {
+  ScenePlayer p(Chain(), 48000, 64);
+  bool open = true;
+  CommandGate gate(p, [&](const SceneCommand& c, std::int64_t) {
+    if (!open) return false;
+    p.Apply(c);
+    return true;
+  });
+  EXPECT_EQ(gate.Edit("mass extra mobile 1 20"), "");
+  Blocks(p, 1);
+  p.CollectEdits();
+  EXPECT_EQ(p.EditedElements(), 20u);
+  open = false;
+  EXPECT_EQ(gate.Edit("deleteMass 3"), CommandGate::kQueueFull);
+  EXPECT_EQ(p.EditedElements(), 20u);  // the copy forgot it
+  EXPECT_THROW(gate.Edit("nosuchverb 1"), ScriptError);
+  open = true;
+  // A budget that affords no larger model: a creation is refused with its line, taken back.
+  TickCost dear;
+  dear.secondsPerEvaluation = 1.0;  // a second an evaluation: nothing larger is affordable
+  dear.elements = 20;
+  TickBudget budget = TickBudget::Of(p, dear);
+  budget.SetElements(20);
+  gate.SetPlayer(p, budget);
+  const std::string why = gate.Edit("mass more mobile 1 21");
+  EXPECT_NE(why.find("edit"), std::string::npos) << why;
+  EXPECT_EQ(p.EditedElements(), 20u);
+  EXPECT_NE(gate.Scene(SceneCommand::SetTickRate{48000}), "");  // over the budget
+  EXPECT_EQ(gate.Scene(SceneCommand::ControlChange{1, 64}), "");
 }
 
 }  // namespace

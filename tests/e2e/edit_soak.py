@@ -48,17 +48,25 @@ play = subprocess.Popen([msdsynth, "play", scene.name, "--audio-api", "none", "-
                          str(port), "--quiet", "--seconds", str(seconds + 5)],
                         stderr=subprocess.PIPE, text=True)
 time.sleep(3.0)
-tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-tx.bind(("127.0.0.1", 0))
-tx.settimeout(2.0)
+tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # the edits (errors come back here)
+rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # the gets and their answers only
+rx.bind(("127.0.0.1", 0))
 get = s("/msd/get") + s(",sii") + s("massesPos") + struct.pack(">ii", 0, 4)
 
 
 def round_trip():
-    t = time.monotonic()
-    tx.sendto(get, ("127.0.0.1", port))
+    rx.setblocking(False)
     try:
-        tx.recv(65536)
+        while True:
+            rx.recv(65536)  # a late answer of an earlier get
+    except BlockingIOError:
+        pass
+    rx.settimeout(2.0)
+    t = time.monotonic()
+    rx.sendto(get, ("127.0.0.1", port))
+    try:
+        while b"/msd/massesPos" not in rx.recv(65536):
+            pass
     except socket.timeout:
         return 2.0
     return time.monotonic() - t

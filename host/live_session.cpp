@@ -271,6 +271,19 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   mo.select = o.midiIn;
   mo.clientName = mo.api == "jack" ? o.clientName + "-midi" : o.clientName;
   std::unique_ptr<MidiInputs> midi;
+  // Every exit from here stops the stream first (no more callbacks into the engine, which the
+  // stream outlives), then the MIDI inputs; the recorder, declared after the engine, finalises
+  // its file as it goes. The normal exit stops them itself first, to count and report.
+  struct StopOnExit {
+    std::unique_ptr<AudioStream>& stream;
+    std::unique_ptr<HeadlessStream>& timer;
+    std::unique_ptr<MidiInputs>& midi;
+    ~StopOnExit() {
+      if (stream) stream->Stop();
+      if (timer) timer->Stop();
+      midi.reset();
+    }
+  } stopOnExit{stream, timer, midi};
   std::string stopReason;
   int exitCode = 0;
   try {
@@ -281,10 +294,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       stream->Start(engine);
   } catch (const HostError& e) {
     std::fprintf(stderr, "msdsynth: play: %s\n", e.what());
-    midi.reset();
-    stream.reset();
-    if (recorder) recorder->Stop();
-    return 1;
+    return 1;  // StopOnExit, then ~Recorder
   }
   LiveFrontEnd* window = nullptr;  // open once the stream runs
   if (frontEnd) {
@@ -293,11 +303,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       window = frontEnd;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "msdsynth: play: --gui: %s\n", e.what());
-      if (stream) stream->Stop();
-      if (timer) timer->Stop();
-      midi.reset();
-      if (recorder) recorder->Stop();
-      return 1;
+      return 1;  // StopOnExit, then ~Recorder
     }
   }
   std::fprintf(stderr, "msdsynth: play: %s on %s, %d Hz, %d frames", o.preset.c_str(),

@@ -10,7 +10,10 @@ add_executable(msdsynth
   comparison_json.cpp
   check.cpp
   junit_report.cpp
+  presets.cpp
+  progress.cpp
 )
+target_compile_definitions(msdsynth PRIVATE MSD_VERSION="${PROJECT_VERSION}")
 target_include_directories(msdsynth PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(msdsynth PRIVATE msd_instruments msd_render PkgConfig::TOMLPP Threads::Threads)
 # The contract puts the program at build/msdsynth.

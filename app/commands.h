@@ -50,5 +50,9 @@ Runner AddSpectrogramCommand(CLI::App& app);
 Runner AddAccuracyCommand(CLI::App& app);
 Runner AddCompareCommand(CLI::App& app);
 Runner AddCheckCommand(CLI::App& app);
+Runner AddPresetsCommand(CLI::App& app);
+
+// "Bundled preset (additive, ..., string) or WHAT": a scene argument's help, from the one table.
+std::string PresetHelp(const std::string& what);
 
 }  // namespace msd::app

@@ -1,6 +1,7 @@
 // msdsynth: the command line. A thin layer that parses arguments and calls the rest.
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "app/commands.h"
@@ -8,6 +9,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"msdsynth: a real-time instrument built on mass-spring-damper physics"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("msdsynth ") + MSD_VERSION);
   std::vector<std::pair<CLI::App*, msd::app::Runner>> commands;
   auto add = [&](msd::app::Runner (*registrar)(CLI::App&)) {
     const size_t before = app.get_subcommands({}).size();
@@ -22,9 +24,10 @@ int main(int argc, char** argv) {
   add(msd::app::AddAccuracyCommand);
   add(msd::app::AddCompareCommand);
   add(msd::app::AddCheckCommand);
+  add(msd::app::AddPresetsCommand);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "msdsynth: %s\n", e.what());

@@ -24,6 +24,7 @@ struct PlayOptions {
   gui::CaptureOptions capture;  // screenshots and the layout file, for tests and docs
   int newDims = 0;              // --new D: an empty scene of D axes
   std::string save;             // --save PATH: the editor's Save writes the scene there
+  bool noGestures = false;      // play's default; accepted so that it means the same everywhere
 };
 
 // The window as the session's front end.
@@ -95,8 +96,7 @@ int Play(PlayOptions o) {
 Runner AddPlayCommand(CLI::App& app) {
   auto o = std::make_shared<PlayOptions>();
   CLI::App* cmd = app.add_subcommand("play", "Play a preset live with a MIDI keyboard");
-  cmd->add_option("preset", o->live.preset,
-                  "Bundled preset (additive, granular, scale13) or scene file");
+  cmd->add_option("preset", o->live.preset, PresetHelp("scene file"));
   cmd->add_option("--new", o->newDims,
                   "Start from an empty scene of 2 or 3 axes (edit it with --gui)")
       ->check(CLI::IsMember({2, 3}));
@@ -127,6 +127,11 @@ Runner AddPlayCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--osc-bind", o->live.oscBind, "Address to listen on (default 127.0.0.1)");
   cmd->add_flag("--quiet", o->live.quiet, "No status line");
+  cmd->add_flag("--demo", o->live.demo,
+                "Play the scene's [[gesture]] demo (default: silent until played)");
+  cmd->add_flag("--no-gestures", o->noGestures,
+                "Never play the scene's [[gesture]] demo (the default)")
+      ->excludes("--demo");
   cmd->add_flag("--gui", o->gui, "Open a window: see, grab and throw the model (SDL2, Dear ImGui)");
   cmd->add_option("--screenshot", o->capture.screenshot, "--gui: write the last frame to this PNG");
   cmd->add_option("--screenshot-start", o->capture.screenshotStart,

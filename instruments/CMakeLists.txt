@@ -8,6 +8,7 @@ add_library(msd_instruments STATIC
   mesh_generators.cpp
   scene_loader.cpp
   presets.cpp
+  preset_table.cpp
   physics.cpp
   listen.cpp
   exciters.cpp

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "instruments/preset_table.h"
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 
@@ -53,8 +54,8 @@ std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath) {
   const std::string found = FindPreset(presetOrPath);
   if (found.empty())
     throw ScriptError(presetOrPath +
-                      ":0: preset: no bundled preset of that name and no .toml or .msd file "
-                      "(presets: additive, granular, scale13, sine, string, membrane, delaunay)");
+                      ": no bundled preset of that name and no .toml or .msd file (presets: " +
+                      BundledPresetNames() + "; `msdsynth presets` describes them)");
   return std::make_shared<Scene>(LoadSceneFile(found));
 }
 

@@ -10,13 +10,15 @@ add_executable(test_cli
   test_check.cpp
   test_hostile_cli.cpp
   test_audio_rate.cpp
+  test_new_user.cpp
 )
-target_link_libraries(test_cli PRIVATE GTest::gtest_main)
+target_link_libraries(test_cli PRIVATE GTest::gtest_main msd_fileformats)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_cli PRIVATE
   MSD_CLI_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MSD_EXAMPLES="${PROJECT_SOURCE_DIR}/presets/examples"
-  MSD_PRESETS="${PROJECT_SOURCE_DIR}/presets")
+  MSD_PRESETS="${PROJECT_SOURCE_DIR}/presets"
+  MSD_VERSION="${PROJECT_VERSION}")
 add_dependencies(test_cli msdsynth)
 # The binary under test comes in through the environment (cli_util.h reads MSDSYNTH).
 gtest_discover_tests(test_cli PROPERTIES ENVIRONMENT "MSDSYNTH=$<TARGET_FILE:msdsynth>")

@@ -370,7 +370,11 @@ class Loader {
     g.seed = static_cast<std::uint64_t>(f.Integer("seed", 1, 0, INT64_MAX));
     g.start = Vector(f, "start", def_.dims);
     g.step = f.Has("step") ? Vector(f, "step", def_.dims) : std::vector<double>();
-    g.spacing = f.Has("spacing") ? Vector(f, "spacing", def_.dims) : std::vector<double>();
+    // A plain number is the spacing on every axis (docs/scenes.md); an array, one a axis.
+    g.spacing = !f.Has("spacing") ? std::vector<double>()
+                : f.Node("spacing")->is_array()
+                    ? Vector(f, "spacing", def_.dims)
+                    : std::vector<double>(def_.dims, f.Number("spacing"));
     g.origin = Vector(f, "origin", def_.dims);
     g.fixedEnds = f.Bool("fixed_ends", false);
     g.fixedBorder = f.Bool("fixed_border", false);

@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/output_file.h"
+#include "app/progress.h"
 #include "engine/analysis/accuracy.h"
 
 namespace msd::app {
@@ -16,6 +17,7 @@ Runner AddAccuracyCommand(CLI::App& app) {
     bool quick = false;
     std::string out;
     std::string prewarp, divergence;
+    bool quiet = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
@@ -25,15 +27,17 @@ Runner AddAccuracyCommand(CLI::App& app) {
   sub->add_option("-o,--output", o->out, "The sweep's CSV (default: stdout)");
   sub->add_option("--prewarp", o->prewarp, "Also write the pre-warping CSV here");
   sub->add_option("--divergence", o->divergence, "Also write the float-vs-double CSV here");
+  sub->add_flag("--quiet", o->quiet, "No progress line and no summary line");
   return [o]() {
     // No input files: the outputs are checked against each other before the sweep runs.
     CheckOutputs({o->out, o->prewarp, o->divergence});
-    const auto start = std::chrono::steady_clock::now();
+    Progress progress("accuracy", o->quiet);
     const analysis::SweepOptions options =
         o->quick ? analysis::SweepOptions::Quick() : analysis::SweepOptions{};
-    const auto results = analysis::RunSweep(options, [](const std::string& what) {
-      std::fprintf(stderr, "accuracy: %s\n", what.c_str());
-    });
+    // The sweep names each configuration as it starts; how many there are, it does not say.
+    const auto results =
+        analysis::RunSweep(options, [&](const std::string& what) { progress.Update(0.0, what); });
+    progress.Clear();
     {
       OutputFile out(o->out);
       analysis::WriteSweepCsv(out.get(), results);
@@ -49,8 +53,13 @@ Runner AddAccuracyCommand(CLI::App& app) {
       analysis::WriteDivergenceCsv(out.get(), o->quick ? 10000 : 1000000);
       out.Commit();
     }
-    std::fprintf(stderr, "accuracy: done in %.1f s\n",
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (!o->quiet) {
+      std::string wrote = o->out.empty() ? "the sweep to standard output" : o->out;
+      if (!o->prewarp.empty()) wrote += ", " + o->prewarp;
+      if (!o->divergence.empty()) wrote += ", " + o->divergence;
+      std::fprintf(stderr, "msdsynth: accuracy: wrote %s: %zu configurations; %.1f s\n",
+                   wrote.c_str(), results.size(), progress.Seconds());
+    }
     return 0;
   };
 }

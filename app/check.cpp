@@ -1,6 +1,6 @@
 // `msdsynth check DIR [--update] [--update-all] [--junit OUT.xml] [--diff-dir D] [--jobs N]`:
 // renders every case STEM.check.toml of DIR and compares it with its golden STEM.golden.flac
-// (docs/regression.md). One line a case on stdout, a progress line on stderr for long suites.
+// (docs/regression.md). One line a case on stdout; on a terminal, a progress line on stderr.
 // Exit 0: every case is the same (or was updated); 1: a case differs; 2: a case errs.
 #include <algorithm>
 #include <atomic>
@@ -15,6 +15,7 @@
 #include "app/commands.h"
 #include "app/junit_report.h"
 #include "app/output_file.h"
+#include "app/progress.h"
 #include "fileformats/compare_png.h"
 #include "fileformats/sound_compare.h"
 #include "fileformats/wav_reader.h"
@@ -29,6 +30,7 @@ namespace {
 struct CheckOptions {
   std::string dir, junit, diffDir;
   bool update = false, updateAll = false;
+  bool quiet = false;  // no progress line
   int jobs = 1;
 };
 
@@ -155,7 +157,7 @@ int Check(const CheckOptions& o) {
   std::vector<CaseResult> results(files.size());
   std::vector<bool> done(files.size(), false);
   std::size_t printed = 0, finished = 0;
-  Clock::time_point lastProgress = t0;
+  Progress progress("check", o.quiet);
   std::mutex mutex;
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
@@ -166,14 +168,13 @@ int Check(const CheckOptions& o) {
       done[i] = true;
       ++finished;
       // The lines come out in the cases' order, whatever order the jobs finish in.
+      progress.Clear();  // before the case's line, drawn again after it
       for (; printed < files.size() && done[printed]; ++printed)
         std::printf("%s: %s\n", results[printed].stem.c_str(), results[printed].line.c_str());
       std::fflush(stdout);
-      if (Since(lastProgress) >= 5.0 && finished < files.size()) {
-        std::fprintf(stderr, "check: %zu/%zu cases done, %.0f s\n", finished, files.size(),
-                     Since(t0));
-        lastProgress = Clock::now();
-      }
+      if (finished < files.size())
+        progress.Update(static_cast<double>(finished) / static_cast<double>(files.size()),
+                        std::to_string(finished) + "/" + std::to_string(files.size()) + " cases");
     }
   };
   const int jobs = std::clamp(o.jobs, 1, static_cast<int>(files.size()));
@@ -181,6 +182,7 @@ int Check(const CheckOptions& o) {
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (std::thread& t : threads) t.join();
+  progress.Clear();
 
   int same = 0, differ = 0, errors = 0, updated = 0;
   std::vector<JunitCase> junit;
@@ -212,6 +214,7 @@ Runner AddCheckCommand(CLI::App& app) {
   sub->add_option("--junit", o->junit, "Write a JUnit XML report here");
   sub->add_option("--diff-dir", o->diffDir, "Write each failing case's STEM.diff.png here");
   sub->add_option("--jobs", o->jobs, "Cases rendered at once")->transform(Finite(1, 256));
+  sub->add_flag("--quiet", o->quiet, "No progress line");
   return [o] {
     try {
       return Check(*o);

@@ -1,12 +1,14 @@
 // `msdsynth render PRESET [--midi FILE.mid] [--seconds S] [--rate HZ] -o OUT.wav`
-#include <unistd.h>
-
+// Ends with one line on standard error: what it wrote, its length, peak and clipped samples,
+// and the time taken (app/progress.h); a progress line on a terminal for long renders.
 #include <cstdio>
 #include <memory>
 
 #include "app/commands.h"
 #include "app/gui/video.h"
 #include "app/output_file.h"
+#include "app/progress.h"
+#include "engine/stability.h"
 #include "fileformats/midi_file.h"
 #include "fileformats/wav_writer.h"
 #include "instruments/scene.h"
@@ -29,19 +31,57 @@ struct RenderOptions {
   bool floatWav = false;
   std::string video;  // a PNG sequence of the model, in sync with the WAV
   double fps = 25;
+  bool demo = false;        // the scene's [[gesture]] list even with --midi
+  bool noGestures = false;  // never the scene's [[gesture]] list
+  bool strict = false;      // an unstable scene is an error
+  bool quiet = false;       // no progress line, no summary line
 };
 
-void ProgressBar(double fraction) {
-  const int width = 40;
-  const int done = static_cast<int>(fraction * width);
-  std::fprintf(stderr, "\r[%.*s%*s] %3d%%", done, "########################################",
-               width - done, "", static_cast<int>(fraction * 100));
-  if (fraction >= 1.0) std::fputc('\n', stderr);
+// --strict: the load-time stability check (one line a link group) as errors, before any work.
+void RefuseUnstable(const std::shared_ptr<const Scene>& scene, double rate) {
+  const SceneDef& def = SceneAtRate(scene, rate)->Def();
+  const auto model = BuildSceneModel<double>(def, def.integrator, def.substeps);
+  const double tickRate = def.ticksEvery > 0 ? rate / def.ticksEvery : def.tickRate;
+  const auto lines = SummariseStability(model, tickRate);
+  if (lines.empty()) return;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i)
+    std::fprintf(stderr, "%s: error: %s\n", def.file.c_str(), lines[i].c_str());
+  throw std::runtime_error(def.file + ": error: " + lines.back() + " (--strict)");
+}
+
+// What --seconds of --rate and the level of the sound say in one line, with the time taken.
+void PrintWrote(const RenderOptions& o, const render::OfflineRenderResult& r, double seconds) {
+  const SoundLevel level = MeasureLevel(r.interleaved);
+  const double length = static_cast<double>(r.interleaved.size()) / r.channels / o.rate;
+  std::fprintf(stderr,
+               "msdsynth: render: wrote %s: %.3f s, %d ch, %g Hz, %s; peak %s, %zu samples %s; "
+               "%.2f s\n",
+               o.out.c_str(), length, r.channels, o.rate, o.floatWav ? "32-bit float" : "24-bit",
+               Dbfs(level.peak).c_str(), level.beyondFullScale,
+               o.floatWav ? "beyond full scale (kept)" : "clipped", seconds);
+}
+
+// A 24-bit file cannot hold |x| > 1: say so, whatever --quiet says.
+void WarnIfClipped(const RenderOptions& o, const render::OfflineRenderResult& r) {
+  const SoundLevel level = MeasureLevel(r.interleaved);
+  if (level.beyondFullScale == 0) return;
+  if (o.floatWav)
+    std::fprintf(stderr,
+                 "msdsynth: render: note: %s: %zu samples beyond full scale (peak %s), kept as "
+                 "they are in the float file\n",
+                 o.out.c_str(), level.beyondFullScale, Dbfs(level.peak).c_str());
+  else
+    std::fprintf(stderr,
+                 "msdsynth: render: warning: %s: %zu samples clipped to full scale (peak %s); "
+                 "lower the scene's gain or write --float\n",
+                 o.out.c_str(), level.beyondFullScale, Dbfs(level.peak).c_str());
 }
 
 int Render(const RenderOptions& o) {
+  Progress progress("render", o.quiet);
   auto scene = LoadScene(o.preset);
   const SceneDef& def = scene->Def();
+  if (o.strict) RefuseUnstable(scene, o.rate);
   RegisterSceneInputs(def);
   render::RegisterInput(o.midi);
   render::OfflineRenderOptions ro;
@@ -50,7 +90,9 @@ int Render(const RenderOptions& o) {
   ro.blockFrames = o.block;
   const std::string midi = !o.midi.empty() ? o.midi : def.demoMidi;
   if (!midi.empty()) ro.midi = render::ReadMidiFile(midi);
-  if (isatty(STDERR_FILENO)) ro.progress = ProgressBar;
+  // The scene's gestures are its demo: played when no MIDI is given, or with --demo.
+  ro.gestures = !o.noGestures && (o.midi.empty() || o.demo);
+  ro.progress = [&progress](double fraction) { progress.Update(fraction); };
 
   std::unique_ptr<OutputFile> trace;
   if (!o.trace.empty()) {
@@ -87,6 +129,7 @@ int Render(const RenderOptions& o) {
   }
 
   const auto result = render::RenderOffline(scene, ro);
+  progress.Clear();
   for (const auto& w : result.warnings)
     std::fprintf(stderr, "%s: warning: %s\n", def.file.c_str(), w.c_str());
   if (result.counters.guardEvents > 0)
@@ -99,9 +142,11 @@ int Render(const RenderOptions& o) {
   render::WriteWav(o.out, format, result.interleaved);
   if (trace) trace->Commit();
   if (video) video->Keep();
-  if (video)
+  if (video && !o.quiet)
     std::fprintf(stderr, "msdsynth: render: %d frames at %g fps in %s\n", video->FramesWritten(),
                  o.fps, o.video.c_str());
+  WarnIfClipped(o, result);
+  if (!o.quiet) PrintWrote(o, result, progress.Seconds());
   return 0;
 }
 
@@ -110,9 +155,7 @@ int Render(const RenderOptions& o) {
 Runner AddRenderCommand(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* sub = app.add_subcommand("render", "Render a preset or scene offline to WAV");
-  sub->add_option("preset", o->preset,
-                  "Bundled preset (additive, granular, scale13, sine) or a .toml/.msd file")
-      ->required();
+  sub->add_option("preset", o->preset, PresetHelp("a .toml/.msd file"))->required();
   sub->add_option("--midi", o->midi, "Standard MIDI file (default: the preset's demo)")
       ->check(CLI::ExistingFile);
   sub->add_option("--seconds", o->seconds, "Length (default: the preset's)")
@@ -125,6 +168,10 @@ Runner AddRenderCommand(CLI::App& app) {
   sub->add_option("-o,--output", o->out, "Output WAV")->required();
   sub->add_option("--video", o->video, "Also write the model's animation here as PNG frames");
   sub->add_option("--fps", o->fps, "Frames per second of --video")->transform(Finite(1.0, 240.0));
+  sub->add_flag("--demo", o->demo, "Play the scene's [[gesture]] demo even with --midi");
+  sub->add_flag("--no-gestures", o->noGestures, "Never play the scene's [[gesture]] demo");
+  sub->add_flag("--strict", o->strict, "An unstable scene is an error (exit 1, nothing written)");
+  sub->add_flag("--quiet", o->quiet, "No progress line and no summary line (warnings stay)");
   return [o] {
     if (!o->trace.empty() && o->traceMass < 0)
       throw std::runtime_error("render: --trace needs --trace-mass ID");

@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "app/output_file.h"
+#include "app/progress.h"
 #include "engine/integrator_names.h"
 #include "engine/stability.h"
 #include "instruments/msd_script.h"
@@ -30,6 +31,8 @@ struct SimulateOptions {
   std::string out;
   std::string answers;  // the answers of `get` messages, as CSV
   double rate = 0;      // tick_rate = "audio" scenes: the sample rate they tick at (0: 48 kHz)
+  bool strict = false;  // an unstable scene is an error
+  bool quiet = false;   // no progress line, no summary line
 };
 
 // `get` answers as CSV rows: tick,selector,id,name,v1,...,vN.
@@ -81,13 +84,21 @@ void WriteRows(std::FILE* f, const Model<S>& model, std::int64_t tick, const std
 
 template <typename S>
 int Simulate(const SimulateOptions& o, const SceneDef& scene) {
+  Progress progress("simulate", o.quiet);
   static const MsdScript kNoScript;
   const MsdScript& script = scene.script ? *scene.script : kNoScript;
   Model<S> model = BuildSceneModel<S>(
       scene, o.integrator.empty() ? scene.integrator : *ParseIntegrator(o.integrator),
       o.substeps > 0 ? o.substeps : scene.substeps);
-  for (const auto& w : CheckStability(model))
-    std::fprintf(stderr, "%s: warning: %s\n", o.scene.c_str(), w.text.c_str());
+  // One line a link group; --strict: an error, and nothing written.
+  // frequency_hz needs a tick rate: a scene file's (not a script's, nor ticks_every's).
+  const bool toml = std::filesystem::path(o.scene).extension() == ".toml";
+  const double tickRate = toml && scene.ticksEvery == 0 ? scene.tickRate : 0.0;
+  const auto unstable = SummariseStability(model, tickRate);
+  for (const std::string& w : unstable)
+    std::fprintf(stderr, "%s: %s: %s\n", o.scene.c_str(), o.strict ? "error" : "warning",
+                 w.c_str());
+  if (o.strict && !unstable.empty()) return 1;
   MsdSchedule schedule(script, model);
   const Model<S> atLoad = model;  // for `reset`
   OutputFile out(o.out);
@@ -96,12 +107,14 @@ int Simulate(const SimulateOptions& o, const SceneDef& scene) {
   CsvAnswers answers(answersFile ? answersFile->get() : nullptr, model.Dims(),
                      sizeof(S) == sizeof(float));
   MsdCounters counters;
+  std::int64_t rows = 0;
   std::fprintf(out.get(), "tick,mass,name");
   for (int a = 1; a <= model.Dims(); ++a) std::fprintf(out.get(), ",x%d", a);
   std::fputc('\n', out.get());
   for (std::int64_t t = 0;; ++t) {
-    if (t % o.every == 0) WriteRows(out.get(), model, t, o.what);
+    if (t % o.every == 0) WriteRows(out.get(), model, t, o.what), rows += model.MassCount();
     if (t == o.ticks) break;
+    if ((t & 4095) == 0) progress.Update(static_cast<double>(t) / static_cast<double>(o.ticks));
     answers.tick = t;
     // `at t` messages apply before step t
     schedule.RunBefore(model, t, counters, &answers, [&] { model = atLoad; });
@@ -115,8 +128,14 @@ int Simulate(const SimulateOptions& o, const SceneDef& scene) {
     std::fprintf(stderr, "%s: warning: %llu scheduled messages found no target or no room\n",
                  o.scene.c_str(),
                  static_cast<unsigned long long>(counters.missing + counters.noRoom));
+  progress.Clear();
   out.Commit();
   if (answersFile) answersFile->Commit();
+  if (!o.quiet && !o.out.empty())
+    std::fprintf(stderr,
+                 "msdsynth: simulate: wrote %s: %lld rows, %lld ticks of %d masses; %.2f s\n",
+                 o.out.c_str(), static_cast<long long>(rows), static_cast<long long>(o.ticks),
+                 model.MassCount(), progress.Seconds());
   return 0;
 }
 
@@ -142,6 +161,8 @@ Runner AddSimulateCommand(CLI::App& app) {
   sub->add_option("--rate", o->rate,
                   "tick_rate = \"audio\" scenes: the sample rate to tick at (default 48000)")
       ->transform(Finite(1.0, 192000.0));
+  sub->add_flag("--quiet", o->quiet, "No progress line and no summary line (warnings stay)");
+  sub->add_flag("--strict", o->strict, "An unstable scene is an error (exit 1, nothing written)");
   sub->add_option("--answers", o->answers,
                   "Write the answers of the script's `get` messages to this CSV");
   return [o] {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/progress.h"
 #include "fileformats/atomic_file.h"
 #include "fileformats/spectrogram.h"
 #include "fileformats/spectrogram_csv.h"
@@ -21,6 +22,7 @@ struct SpectrogramCommandOptions {
   int fft = 2048, hop = 512;
   bool logFreq = false;
   double rangeDb = 90, maxHz = 0, minHz = 20;
+  bool quiet = false;
 };
 }  // namespace
 
@@ -38,11 +40,13 @@ Runner AddSpectrogramCommand(CLI::App& app) {
   sub->add_option("--max-hz", o->maxHz, "Top of the frequency axis (default Nyquist)")
       ->transform(Finite(0, 1e7));
   sub->add_option("--min-hz", o->minHz, "Bottom of a log axis")->transform(Finite(1e-3, 1e7));
+  sub->add_flag("--quiet", o->quiet, "No summary line");
   return [o] {
     if (o->hop < o->fft / 64)
       throw std::runtime_error("--hop: " + std::to_string(o->hop) +
                                " is below N/64 = " + std::to_string(o->fft / 64) + " for --fft " +
                                std::to_string(o->fft));
+    const Progress progress("spectrogram", o->quiet);  // one STFT call: its clock, no line
     render::RegisterInput(o->in);
     const render::WavData wav = render::ReadWav(o->in);
     render::SpectrogramOptions so;
@@ -63,6 +67,15 @@ Runner AddSpectrogramCommand(CLI::App& app) {
       // Only a file this command made: never a device such as /dev/null.
       if (!o->csv.empty() && std::filesystem::is_regular_file(o->csv)) std::remove(o->csv.c_str());
       throw;
+    }
+    if (!o->quiet) {
+      const SoundLevel level = MeasureLevel(wav.interleaved);
+      std::fprintf(stderr,
+                   "msdsynth: spectrogram: wrote %s%s%s: %.3f s of %s, peak %s, %zu samples "
+                   "beyond full scale; %.2f s\n",
+                   o->png.c_str(), o->csv.empty() ? "" : " and ", o->csv.c_str(),
+                   static_cast<double>(wav.frames()) / wav.sampleRate, o->in.c_str(),
+                   Dbfs(level.peak).c_str(), level.beyondFullScale, progress.Seconds());
     }
     return 0;
   };

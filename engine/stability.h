@@ -22,4 +22,13 @@ struct StabilityWarning {
 template <typename S>
 std::vector<StabilityWarning> CheckStability(const Model<S>& model);
 
+// The same check summed up as one line a link group (the links of one name; unnamed links are
+// one group) that touches an unstable mass: how many masses, the first, and the largest stable
+// stiffness of the group at this rate. Scaling the group's K by s moves a mass's margin to
+// s ΣK_g/M + (the rest), so the largest stable s is min over its masses of
+// (4 - rest) / (ΣK_g/M); with `tickRate` > 0 (ticks per second) that K is also given as
+// frequency_hz for the group's first mass (engine/tuning.h, FrequencyForStiffness).
+template <typename S>
+std::vector<std::string> SummariseStability(const Model<S>& model, double tickRate);
+
 }  // namespace msd

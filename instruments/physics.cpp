@@ -20,7 +20,9 @@ class PhysicsOf final : public Physics {
   // first use from `def` (instruments/load_state.h) unless the script schedules a reset,
   // which the audio thread may meet before any edit.
   PhysicsOf(const SceneDef& def, std::shared_ptr<const void> keepAlive)
-      : model_(LoadModel(def, &schedule_)) {
+      : model_(LoadModel(def, &schedule_)),
+        // ticks every N samples: the rate is the host's, not known here
+        tickRate_(def.ticksEvery > 0 ? 0.0 : def.tickRate) {
     bool resets = false;
     for (const MsdOp& op : schedule_->Program().ops) resets |= op.verb == MsdVerb::kReset;
     if (keepAlive && !resets) {
@@ -226,9 +228,7 @@ class PhysicsOf final : public Physics {
   bool InstallPlan(TickPlan& plan) override { return model_.InstallPlan(plan); }
 
   std::vector<std::string> StabilityWarnings() const override {
-    std::vector<std::string> out;
-    for (const auto& w : CheckStability(model_)) out.push_back(w.text);
-    return out;
+    return SummariseStability(model_, tickRate_);  // one line a link group
   }
   void Snapshot(SceneSnapshot& out, std::span<const float> colourById) const override {
     FillSnapshot(model_, colourById, out);
@@ -269,6 +269,7 @@ class PhysicsOf final : public Physics {
   // model_: the first constructor makes both at once.
   std::shared_ptr<MsdSchedule> schedule_;
   Model<S> model_;
+  double tickRate_;                     // ticks per second; 0: set by the host (ticks_every)
   std::shared_ptr<LoadState<S>> load_;  // the state at load, for reset
   std::size_t cursor_ = 0;
   MsdCounters counters_;

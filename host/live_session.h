@@ -34,7 +34,8 @@ struct LiveOptions {
   double seconds = 0;
   std::string clientName = "msdsynth";
   bool quiet = false;
-  std::string tick;  // "external": the model ticks on `bang` only (msd's clock)
+  bool demo = false;  // play the scene's [[gesture]] demo (else silent until played)
+  std::string tick;   // "external": the model ticks on `bang` only (msd's clock)
   // OSC (docs/osc.md): listen on UDP oscIn (0: no OSC) at oscBind; send the stream and the
   // answers to oscOut (HOST:PORT; empty: answers go back to their sender, no stream).
   int oscIn = 0;

@@ -378,6 +378,10 @@ void ScenePlayer::Snapshot(SceneSnapshot& out) const {
 const std::vector<LinkGroup>& ScenePlayer::LinkGroups() const {
   return impl_->linkGroups;
 }
+void ScenePlayer::SkipGestures() {
+  impl_->nextGesture = impl_->def.gestures.size();
+}
+
 const std::vector<std::string>& ScenePlayer::Warnings() const {
   return impl_->warnings;
 }

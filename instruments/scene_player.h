@@ -189,6 +189,10 @@ class ScenePlayer {
   // the scene's script schedules a reset, else at the first edit. Any thread.
   bool StateAtLoadMade() const;
 
+  // The scene's [[gesture]] list (its demo) is not played from here on: the hosts call it when
+  // the notes come from elsewhere (render --midi, play, the plugin; docs/scenes.md). Before
+  // the first Process, or off the audio thread while it does not run.
+  void SkipGestures();
   // Load-time warnings (stability of the scheme), one line each. Any thread, after construction.
   const std::vector<std::string>& Warnings() const;
   // Model attributes by creation number, for traces and display: what = 0 position,

@@ -25,6 +25,7 @@ std::unique_ptr<LoadedScene> Instrument::Build(const SessionRecord& record) cons
   loaded->player =
       std::make_unique<ScenePlayer>(LoadScene(loaded->record.path), sampleRate_, maxBlock_);
   ScenePlayer& player = *loaded->player;
+  player.SkipGestures();  // silent until the host plays it, after a preset change too
   for (const std::string& w : player.Warnings()) {
     if (hasLog_)
       lv2_log_warning(const_cast<LV2_Log_Logger*>(&logger_), "%s: warning: %s\n",

@@ -75,6 +75,7 @@ WavData RenderCheckCase(const CheckCase& c) {
   ro.blockFrames = c.block;
   const std::string midi = !c.midi.empty() ? c.midi : def.demoMidi;
   if (!midi.empty()) ro.midi = ReadMidiFile(midi);
+  ro.gestures = c.midi.empty();  // a case's own MIDI replaces the scene's demo gestures
   OfflineRenderResult result = RenderOffline(scene, ro);
   WavData out;
   out.sampleRate = static_cast<int>(c.rate);

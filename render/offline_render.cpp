@@ -16,6 +16,7 @@ OfflineRenderResult RenderOffline(std::shared_ptr<const Scene> scene,
 
 OfflineRenderResult RenderOffline(ScenePlayer& player, const OfflineRenderOptions& o) {
   if (o.tickObserver) player.SetTickObserver(o.tickObserver);
+  if (!o.gestures) player.SkipGestures();
   OfflineRenderResult r;
   r.channels = player.Channels();
   r.warnings = player.Warnings();

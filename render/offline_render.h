@@ -17,6 +17,9 @@ struct OfflineRenderOptions {
   double sampleRate = 48000.0;
   int blockFrames = 256;  // the callback's block size
   std::vector<TimedMidiEvent> midi;
+  // The scene's [[gesture]] list (its demo); the hosts turn it off when MIDI comes from
+  // elsewhere (ScenePlayer::SkipGestures).
+  bool gestures = true;
   // Called now and then with the fraction done (for a progress bar).
   std::function<void(double)> progress;
   // Called after every tick, e.g. to trace a mass's speed (fig. 5.4).

@@ -1,14 +1,16 @@
 // The plugin against `msdsynth render`: per bundled preset, loaded through the preset's state
-// (lilv, the worker), every preset the bundle ships, driven with the preset's demo input (its MIDI
-// file where it has one, else the scene's own gestures), the output equals `msdsynth render PRESET
-// --float` to float precision at block sizes 1, 64 and 512, and run() allocates and locks nothing
-// (the interposer of tests/host/rt_interpose.cpp counts around run() and the worker's responses);
-// every sample is finite and the sound is not silence.
+// (lilv, the worker), every preset the bundle ships, driven with the preset's demo MIDI file
+// where it has one, else a few notes (the plugin plays no gestures), the output equals
+// `msdsynth render PRESET [--midi NOTES.mid] --float` to float precision at block sizes 1, 64
+// and 512, and run() allocates and locks nothing (the interposer of tests/host/rt_interpose.cpp
+// counts around run() and the worker's responses); every sample is finite and the sound is not
+// silence.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 
@@ -35,19 +37,54 @@ std::string Bundle() {
   return MSD_LV2_BUNDLE_DIR;
 }
 
-render::WavData RenderWithMsdsynth(const std::string& preset, double seconds = kSeconds) {
+std::filesystem::path ScratchDir() {
   const auto dir = std::filesystem::temp_directory_path() / "msd_lv2_render";
   std::filesystem::create_directories(dir);
-  const std::string wav = (dir / (preset + ".wav")).string();
-  const std::string cmd = std::string(MSDSYNTH) + " render " + preset + " --float --seconds " +
-                          std::to_string(seconds) + " -o " + wav + " 2>/dev/null";
+  return dir;
+}
+
+// The plugin plays no gestures (silent until played): a preset without a demo MIDI file is
+// played these notes, written to a standard MIDI file for `render --midi` (960 ticks a second:
+// 480 a quarter at the default 120 bpm).
+const std::vector<render::TimedMidiEvent> kNotes = {
+    {0.05, 0x90, 60, 110}, {0.5, 0x90, 67, 100}, {1.0, 0x80, 60, 0}, {1.5, 0x80, 67, 0}};
+
+std::string WriteNotesMidi() {
+  std::string track;
+  long last = 0;
+  for (const auto& e : kNotes) {
+    const long at = std::lround(e.seconds * 960), delta = at - last;
+    last = at;
+    if (delta >= 128) track += static_cast<char>(0x80 | (delta >> 7));
+    track += static_cast<char>(delta & 0x7F);
+    track += {static_cast<char>(e.status), static_cast<char>(e.data1), static_cast<char>(e.data2)};
+  }
+  track += std::string("\x00\xFF\x2F\x00", 4);
+  std::string file("MThd\0\0\0\x06\0\0\0\x01\x01\xE0MTrk", 18);
+  for (int shift : {24, 16, 8, 0}) file += static_cast<char>((track.size() >> shift) & 0xFF);
+  file += track;
+  const std::string path = (ScratchDir() / "notes.mid").string();
+  std::ofstream(path, std::ios::binary) << file;
+  return path;
+}
+
+bool HasDemoMidi(const std::string& preset) {
+  return !LoadSceneFile(Bundle() + "/scenes/" + preset + "/" + preset + ".toml").demoMidi.empty();
+}
+
+render::WavData RenderWithMsdsynth(const std::string& preset, double seconds = kSeconds) {
+  const std::string wav = (ScratchDir() / (preset + ".wav")).string();
+  const std::string midi = HasDemoMidi(preset) ? "" : " --midi " + WriteNotesMidi();
+  const std::string cmd = std::string(MSDSYNTH) + " render " + preset + midi +
+                          " --float --quiet --seconds " + std::to_string(seconds) + " -o " + wav +
+                          " 2>/dev/null";
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
   return render::ReadWav(wav);
 }
 
 std::vector<render::TimedMidiEvent> DemoMidi(const std::string& preset) {
   const SceneDef def = LoadSceneFile(Bundle() + "/scenes/" + preset + "/" + preset + ".toml");
-  if (def.demoMidi.empty()) return {};  // the scene's built-in gestures
+  if (def.demoMidi.empty()) return kNotes;
   return render::ReadMidiFile(def.demoMidi);
 }
 
@@ -130,6 +167,23 @@ TEST(Lv2Render, BundleShipsEveryPreset) {
   EXPECT_GE(want.size(), 10u);
   EXPECT_EQ(listed, want);
   EXPECT_EQ(bundled, want);
+}
+
+// Silent until played (issue 30): a preset whose scene has gestures (string plucks itself at
+// 0.05 s in `render`) gives nothing when the host sends no notes, after a preset change too.
+TEST(Lv2Render, SilentUntilPlayedAfterAPresetChange) {
+  PluginWorld world(Bundle());
+  TestInstance plugin(world, kRate, 512);
+  plugin.Activate();
+  for (const char* preset : {"string", "membrane"}) {
+    plugin.RestorePreset(std::string(kNs) + "preset-" + preset);
+    plugin.Settle();
+    std::vector<float> left, right;
+    plugin.Render(0.5, 256, {}, left, right);
+    float peak = 0;
+    for (float v : left) peak = std::max(peak, std::fabs(v));
+    EXPECT_EQ(peak, 0.0f) << preset;
+  }
 }
 
 // The comparison sees a change: the same run at -6 dB on the plugin's gain port differs

@@ -149,11 +149,14 @@ void Polyphony::NoteOn(int note, int velocity) noexcept {
 
 void Polyphony::Release(Copy& c) noexcept {
   c.state = State::kReleased;
-  if (c.retuned || tuning_.tuned) {
-    c.extra = ReleaseDamping(tuning_, c.scale, c.releaseTicks);
+  const double tau = ReleaseTimeConstant(c.releaseTicks);  // 20 dB in release_s
+  if ((c.retuned || tuning_.tuned) && tuning_.reach >= kMinReach) {
+    c.extra = ReleaseDamping(tuning_, c.scale, tau);
     ApplyLinks(c, c.extra);
-  } else {  // untuned: no modes to damp by, so the output decays with release_s instead
-    c.gainStep = std::exp(-1.0 / c.releaseTicks);
+  } else {
+    // Untuned (no modes to damp by), or the links' dampers do not reach the lowest mode (the
+    // masses move across them): the output decays with release_s instead.
+    c.gainStep = std::exp(-1.0 / tau);
   }
 }
 

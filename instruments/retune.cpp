@@ -19,6 +19,60 @@ double StiffnessScale(const Retuning& r, double note, double tickRate) {
   return 2.0 * (1.0 - std::cos(NoteOmega(note, tickRate))) / r.lambda1;
 }
 
+namespace {
+
+// Retuning::reach and lowestModeDamping: the lowest mode's relative motion along each link.
+void MeasureReach(const Model<double>& model, const analysis::Modes& modes, int mode, Retuning& r) {
+  const int dims = model.Dims();
+  std::vector<double> phi(static_cast<std::size_t>(model.MassCount()) * dims, 0.0);
+  for (int i = 0; i < modes.shapes.rows(); ++i)
+    phi[static_cast<std::size_t>(modes.dofMass[i]) * dims + modes.dofAxis[i]] =
+        modes.shapes(i, mode);
+  double along = 0, damping = 0;  // φᵀ(Σ K u uᵀ)φ and φᵀ(Σ D u uᵀ)φ (φ is M-orthonormal)
+  for (int l = 0; l < model.LinkCount(); ++l) {
+    const int a = model.LinkMass1(l), b = model.LinkMass2(l);
+    double length2 = 0, dot = 0;
+    for (int x = 0; x < dims; ++x) {
+      const double u = model.Position(b, x) - model.Position(a, x);
+      length2 += u * u;
+      dot += u * (phi[static_cast<std::size_t>(b) * dims + x] -
+                  phi[static_cast<std::size_t>(a) * dims + x]);
+    }
+    if (!(length2 > 0)) continue;
+    const double projected = dot * dot / length2;
+    along += std::abs(model.Stiffness(l)) * projected;
+    damping += std::abs(model.Damping(l)) * projected;
+  }
+  r.reach = along / r.lambda1;
+  r.lowestModeDamping = damping;
+}
+
+// The load-time note's part on damping, where the links' dampers cannot do what their
+// decay_s (or D) says: the lowest mode moves across the links.
+std::string ReachNote(const Retuning& r, double tickRate) {
+  if (r.reach >= kMinReach) return "";
+  std::string note =
+      "; the lowest mode moves across the links (reach " + std::to_string(r.reach) +
+      " of their dampers), so a note-off fades the output over release_s instead of damping it";
+  bool damped = false;
+  for (double d : r.damping) damped |= d != 0.0;
+  if (!damped) return note;
+  const double mu = r.lowestModeDamping;
+  if (!(mu > 0) || mu >= 1)
+    return note + "; the links' damping (decay_s, D) acts along them and does not damp it";
+  const double seconds = -2.0 / std::log(1.0 - mu) / tickRate;  // r² = 1 − μ, r = e^{−1/τ}
+  return note +
+         "; the links' damping (decay_s, D) acts along them: the lowest mode decays "
+         "(1/e) in " +
+         std::to_string(seconds) + " s";
+}
+
+}  // namespace
+
+double ReleaseTimeConstant(double releaseTicks) {
+  return releaseTicks / std::log(10.0);
+}
+
 Retuning AnalyseRetuning(const SceneDef& def) {
   Retuning r;
   SceneDef bare = def;  // the instrument without its hammers
@@ -60,6 +114,7 @@ Retuning AnalyseRetuning(const SceneDef& def) {
     r.modeWeight.push_back(modes.shapes(i, first) * modes.mass(i));
     r.modeRest.push_back(model.Position(modes.dofMass[i], modes.dofAxis[i]));
   }
+  MeasureReach(model, modes, first, r);
   // s·λ_max < 4 ⇔ 1 − cos ω* < 2 λ₁/λ_max; and ω* < π.
   r.highestNote = -1;
   for (int n = 0; n <= 127; ++n) {
@@ -69,7 +124,7 @@ Retuning AnalyseRetuning(const SceneDef& def) {
   }
   r.note = "polyphony: tuned by the lowest mode (" + std::to_string(std::sqrt(r.lambda1)) +
            " rad/tick as loaded); playable up to note " + std::to_string(r.highestNote) +
-           ", higher notes are clamped to it";
+           ", higher notes are clamped to it" + ReachNote(r, def.tickRate);
   return r;
 }
 
@@ -82,10 +137,10 @@ void ApplyRetuning(const Retuning& r, ModelAccess& physics, double s, double ext
 }
 
 double ReleaseDamping(const Retuning& r, double s, double ticks) {
-  if (!r.tuned || !(ticks > 0)) return 0.0;
-  // r² = 1 − μ with r = e^{−1/ticks} (engine/tuning.h); μ₁ = α·s·λ₁ for D = α·K·s.
+  if (!r.tuned || !(ticks > 0) || r.reach < kMinReach) return 0.0;
+  // r² = 1 − μ with r = e^{−1/ticks} (engine/tuning.h); μ₁ = α·s·reach·λ₁ for D = α·K·s.
   const double mu = 1.0 - std::exp(-2.0 / ticks);
-  double alpha = mu / (s * r.lambda1);
+  double alpha = mu / (s * r.reach * r.lambda1);
   // The highest mode, λ = s·λ_max, μ = α·λ: its roots stay inside while λ + 2μ < 4.
   const double lam = s * r.lambdaMax;
   alpha = std::min(alpha, 0.9 * (4.0 - lam) / (2.0 * lam));

@@ -29,7 +29,17 @@ struct Retuning {
   // The lowest mode's shape, M-weighted (q = Σ weight·(x − rest)), on (mass id, axis).
   std::vector<int> modeMass, modeAxis;
   std::vector<double> modeWeight, modeRest;
+  // How much of the links' damping the lowest mode feels. A link's damper acts along the link
+  // (u), so the mode's damping eigenvalue from D = α·K is α·φᵀ(Σ K_l u_l u_lᵀ)φ = α·reach·λ₁:
+  // reach is 1 when the masses move along their links (a string), 0 when they move across
+  // them (a plate under tension struck across its plane).
+  double reach = 0;
+  double lowestModeDamping = 0;  // μ = φᵀ(Σ D_l u_l u_lᵀ)φ from the links' own D, per tick
 };
+
+// The release's time constant: release_s is the time a released note takes to fall 20 dB
+// (60 dB in 3 × release_s), so the 1/e time is release_s / ln 10.
+double ReleaseTimeConstant(double releaseTicks);
 
 // Analyses the scene's model (its masses and links, without the strike hammers) at its
 // rate. Untuned, with the reason in `note`, when the modal analysis cannot handle it.
@@ -45,7 +55,9 @@ double StiffnessScale(const Retuning& r, double note, double tickRate);
 void ApplyRetuning(const Retuning& r, ModelAccess& physics, double s, double extra) noexcept;
 
 // The stiffness-proportional damping α (D = α·K·s) that gives the lowest mode of a copy
-// scaled by s the decay time `ticks` (1/e), capped so the highest mode stays stable.
+// scaled by s the decay time `ticks` (1/e), capped so the highest mode stays stable; 0 when the
+// links' dampers do not reach the lowest mode (reach < kMinReach: the release fades instead).
+inline constexpr double kMinReach = 0.5;
 double ReleaseDamping(const Retuning& r, double s, double ticks);
 
 }  // namespace msd

@@ -103,7 +103,7 @@ struct NoteBinding {
   // pluck: the displacement at velocity 127, on `axis`.
   double amount = 0.0;
   // [scene] polyphony (docs/scenes.md, "Polyphony"): whether a note retunes its copy, and
-  // the decay time (1/e, in ticks) the damping added at note-off gives the lowest mode.
+  // release_s in ticks: a released note falls 20 dB in it (instruments/retune.h).
   bool retune = true;
   double releaseTicks = 0.0;
   int line = 0;

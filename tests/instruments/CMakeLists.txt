@@ -24,6 +24,7 @@ add_executable(test_instruments
   test_polyphony.cpp
   test_polyphony_wide.cpp
   test_polyphony_partials.cpp
+  test_release.cpp
 )
 target_link_libraries(test_instruments PRIVATE msd_render msd_analysis GTest::gtest GTest::gtest_main)
 # Presets and goldens are read from the source tree, never from the environment.

@@ -218,6 +218,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   auto makePlayer = [&](std::shared_ptr<const Scene> s) {
     const std::string file = s->Def().file;
     auto p = std::make_unique<ScenePlayer>(std::move(s), rate, config.maxBlockFrames);
+    if (!o.demo) p->SkipGestures();  // silent until played (docs/play.md)
     for (const auto& w : p->Warnings())
       std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), w.c_str());
     // Real-time safe (snapshot_feed.h, osc_stream.h).
@@ -329,6 +330,10 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     std::fprintf(stderr, "; OSC in %s:%d%s%s", o.oscBind.c_str(), o.oscIn,
                  o.oscOut.empty() ? "" : ", out ", o.oscOut.c_str());
   std::fprintf(stderr, "\n");
+  if (!o.quiet) std::fprintf(stderr, "%s\n", SceneBanner(scene->Def()).c_str());
+  // With a keyboard on stdin the status line is not drawn over in place (typed text would run
+  // into it): `status` prints it.
+  const bool statusInPlace = tty && !isatty(STDIN_FILENO);
 
   const auto start = std::chrono::steady_clock::now();
   auto lastStatus = start;
@@ -488,9 +493,9 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       try {
         const TerminalCommand c = ParseTerminalCommand(*line);
         using K = TerminalCommand::Kind;
+        std::string why;  // empty: done, and c.text answers
         if (c.kind == K::kScene) {
-          if (const std::string why = postScene(c.scene); !why.empty())
-            std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", why.c_str());
+          why = postScene(c.scene);
         } else if (c.kind == K::kNoteOn || c.kind == K::kNoteOff) {
           HostMidiEvent e;
           e.arrivalNs = SteadyNowNs();
@@ -503,8 +508,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         } else if (c.kind == K::kEdit) {
           // Resolved and compiled here, on the player's copy of the model; the callback only
           // runs the ops and swaps the plan in (ScenePlayer::PrepareEdit).
-          if (const std::string why = postEdit(livePlayer->PrepareEdit(c.edit)); !why.empty())
-            std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", why.c_str());
+          why = postEdit(livePlayer->PrepareEdit(c.edit));
         } else if (c.kind == K::kStatus) {
           std::fprintf(stderr, "%s\n",
                        StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str());
@@ -512,12 +516,15 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         } else if (c.kind == K::kQuit) {
           stopReason = "quit";
         }
+        const std::string& answer = why.empty() ? c.text : why;  // every command answers
+        if (!answer.empty())
+          std::fprintf(stderr, "%s%s\n", statusInPlace ? "\n" : "", answer.c_str());
       } catch (const std::exception& e) {
         std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", e.what());
       }
     }
     const auto now = std::chrono::steady_clock::now();
-    if (tty && now - lastStatus > std::chrono::milliseconds(250)) {
+    if (statusInPlace && now - lastStatus > std::chrono::milliseconds(250)) {
       lastStatus = now;
       std::fprintf(stderr, "\r%s%s ", StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str(),
                    osc.receiver ? ("  " + OscStatus(osc)).c_str() : "");

@@ -29,6 +29,77 @@ double Number(const std::string& verb, const std::string& text, double lo, doubl
   return v;
 }
 
+// Every command, its arguments and what it does: `help`, `help CMD` and the unknown-command
+// error come from here.
+struct CommandHelp {
+  const char* verb;
+  const char* usage;
+  const char* what;
+};
+constexpr CommandHelp kCommands[] = {
+    {"cc", "cc NUMBER VALUE", "a MIDI control change to the scene (0..127 each)"},
+    {"tonic", "tonic NOTE", "the tonic of the scale (a MIDI note, may be fractional)"},
+    {"tickrate", "tickrate HZ", "the model's tick rate from the next tick (1..192000)"},
+    {"integrator", "integrator NAME [SUBSTEPS]",
+     "msd, centred, symplectic-euler, verlet or rk4, 1..64 substeps"},
+    {"note", "note NOTE [VELOCITY]", "note on (velocity 1..127, default 100)"},
+    {"off", "off NOTE", "note off"},
+    {"grab", "grab X [Y [Z]]", "grab the model at a point"},
+    {"move", "move X [Y [Z]]", "move the grabbed point"},
+    {"release", "release", "let the grabbed mass go"},
+    {"bang", "bang", "one tick now (the only ticks with --tick external)"},
+    {"reset", "reset", "the model back to its state at load"},
+    {"edit", "edit MESSAGE", "any msd message, e.g. edit setLMax chain 2"},
+    {"preset", "preset NAME|FILE", "switch to another preset or scene file, crossfaded"},
+    {"status", "status", "print the full status line"},
+    {"help", "help [COMMAND]", "every command with its arguments, or one"},
+    {"quit", "quit", "stop (also exit)"},
+};
+
+const CommandHelp* Find(const std::string& verb) {
+  for (const CommandHelp& c : kCommands)
+    if (verb == c.verb || (verb == "exit" && std::string(c.verb) == "quit")) return &c;
+  return nullptr;
+}
+
+std::string Verbs() {
+  std::string all;
+  for (const CommandHelp& c : kCommands) all += (all.empty() ? "" : ", ") + std::string(c.verb);
+  return all;
+}
+
+std::string Help(const std::vector<std::string>& w) {
+  if (w.size() > 1) {
+    const CommandHelp* c = Find(w[1]);
+    if (!c) throw std::invalid_argument("help: unknown command '" + w[1] + "' (" + Verbs() + ")");
+    return std::string(c->usage) + ": " + c->what;
+  }
+  std::string text = "commands (one a line; help COMMAND for one):";
+  for (const CommandHelp& c : kCommands) text += "\n  " + std::string(c.usage) + ": " + c.what;
+  return text;
+}
+
+// The one line a command that went through answers with.
+std::string Answer(const TerminalCommand& c, const std::vector<std::string>& w) {
+  std::string line = "ok:";
+  for (const std::string& word : w) line += " " + word;
+  using K = TerminalCommand::Kind;
+  switch (c.kind) {
+    case K::kNoteOn:
+      return line + " (note on, velocity " + std::to_string(c.velocity) + ")";
+    case K::kNoteOff:
+      return line + " (note off)";
+    case K::kPreset:
+      return line + " (loading; it plays when ready)";
+    case K::kEdit:
+      return line + " (applied on the next tick)";
+    case K::kQuit:
+      return line + " (stopping)";
+    default:
+      return line;
+  }
+}
+
 void Arity(const std::vector<std::string>& w, std::size_t lo, std::size_t hi, const char* usage) {
   if (w.size() - 1 < lo || w.size() - 1 > hi)
     throw std::invalid_argument(w[0] + ": usage: " + usage);
@@ -107,13 +178,71 @@ TerminalCommand ParseTerminalCommand(const std::string& line) {
     c.kind = TerminalCommand::Kind::kStatus;
   } else if (verb == "quit" || verb == "exit") {
     c.kind = TerminalCommand::Kind::kQuit;
+  } else if (verb == "help") {
+    Arity(w, 0, 1, "help [COMMAND]");
+    c.kind = TerminalCommand::Kind::kHelp;
+    c.text = Help(w);
+    return c;
   } else {
-    throw std::invalid_argument(
-        "unknown command '" + verb +
-        "' (cc, tonic, tickrate, integrator, note, off, grab, move, release, bang, reset, "
-        "edit, preset, status, quit)");
+    throw std::invalid_argument("unknown command '" + verb + "' (" + Verbs() +
+                                "; help COMMAND gives its arguments)");
   }
+  if (c.kind != TerminalCommand::Kind::kStatus) c.text = Answer(c, w);
   return c;
+}
+
+}  // namespace msd::host
+
+namespace msd::host {
+
+namespace {
+
+std::string Ids(const std::vector<int>& ids) {
+  std::string s;
+  for (std::size_t i = 0; i < ids.size() && i < 4; ++i)
+    s += (i ? "," : "") + std::to_string(ids[i]);
+  if (ids.size() > 4) s += ",... (" + std::to_string(ids.size()) + ")";
+  return s;
+}
+
+const char* Axis(int axis) {
+  static const char* const kNames[] = {"x", "y", "z"};
+  return axis >= 0 && axis < 3 ? kNames[axis] : "axis";
+}
+
+std::string KeyLine(const NoteBinding& b) {
+  std::string line = "  keys " + std::to_string(b.low) + "-" + std::to_string(b.high) + ": ";
+  const std::string axis = b.axisFromNote ? "the note's own axis" : Axis(b.axis);
+  if (b.type == ExciterKind::kStrike)
+    line += "strike mass " + Ids(b.masses) + " along " + axis;
+  else if (b.type == ExciterKind::kPluck)
+    line += "pluck mass " + Ids(b.masses) + " along " + axis;
+  else
+    line += "push mass " + Ids(b.masses) + " along " + axis;
+  return line;
+}
+
+std::string CcLine(const CcBinding& b) {
+  static const char* const kParams[] = {"K", "D", "L0", "tonic"};
+  const std::string cc = b.cc == kPitchBendCc    ? "pitch bend"
+                         : b.cc == kAftertouchCc ? "aftertouch"
+                                                 : "CC " + std::to_string(b.cc);
+  std::ostringstream os;
+  os << "  " << cc << ": " << kParams[static_cast<int>(b.param)];
+  if (b.param != CcParam::kTonic) os << " of links " << Ids(b.links);
+  os << ", " << b.outMin << " .. " << b.outMax;
+  return os.str();
+}
+
+}  // namespace
+
+std::string SceneBanner(const SceneDef& def) {
+  std::string text = "msdsynth: play: " + (def.name.empty() ? def.file : def.name) + " binds:";
+  for (const NoteBinding& b : def.notes) text += "\n" + KeyLine(b);
+  for (const CcBinding& b : def.ccs) text += "\n" + CcLine(b);
+  if (def.notes.empty() && def.ccs.empty()) text += "\n  no keys and no CCs";
+  text += "\n  commands: " + Verbs() + " (type help, or help COMMAND)";
+  return text;
 }
 
 }  // namespace msd::host

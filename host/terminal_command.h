@@ -10,25 +10,31 @@
 //   edit MESSAGE    any msd message, e.g. `edit setLMax chain 2`, `edit forceX 25 0.1`
 //   preset NAME     switch to another preset or scene file, crossfaded
 //   status          print the full status line;  quit | exit   stop
+//   help [CMD]      every command with its arguments, or one
 #pragma once
 
 #include <cstdint>
 #include <string>
 
+#include "instruments/scene.h"
 #include "instruments/scene_player.h"
 
 namespace msd::host {
 
 struct TerminalCommand {
-  enum class Kind { kNone, kScene, kNoteOn, kNoteOff, kPreset, kEdit, kStatus, kQuit };
+  enum class Kind { kNone, kScene, kNoteOn, kNoteOff, kPreset, kEdit, kStatus, kQuit, kHelp };
   Kind kind = Kind::kNone;  // kNone: an empty line or a comment
   SceneCommand scene;       // kScene
   std::uint8_t note = 0, velocity = 0;
   std::string preset;  // kPreset
   std::string edit;    // kEdit: the msd message, e.g. "setLMax chain 2" (or "reset")
+  std::string text;    // kHelp: what to print; else the one-line answer once it is done
 };
 
 // Any thread. Throws std::invalid_argument with one line, e.g. "cc: value 300 is not in 0..127".
 TerminalCommand ParseTerminalCommand(const std::string& line);
+
+// The banner `play` prints at start: the keys, CCs and commands the scene binds, a line each.
+std::string SceneBanner(const SceneDef& def);
 
 }  // namespace msd::host

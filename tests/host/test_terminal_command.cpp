@@ -74,5 +74,52 @@ TEST(TerminalCommand, RefusesBadInputWithOneLine) {
   }
 }
 
+// issue 30: `help` and `help CMD` give each command's arguments; every command that parses
+// carries its one-line answer; the banner lists what the scene binds.
+TEST(TerminalCommand, HelpGivesEveryCommandsArguments) {
+  const TerminalCommand all = ParseTerminalCommand("help");
+  EXPECT_EQ(all.kind, TerminalCommand::Kind::kHelp);
+  for (const char* usage :
+       {"cc NUMBER VALUE", "tonic NOTE", "tickrate HZ", "integrator NAME", "note NOTE [VELOCITY]",
+        "off NOTE", "grab X [Y [Z]]", "move X", "release", "bang", "reset", "edit MESSAGE",
+        "preset NAME|FILE", "status", "quit"})
+    EXPECT_NE(all.text.find(usage), std::string::npos) << usage << " in\n" << all.text;
+  EXPECT_EQ(ParseTerminalCommand("help cc").text,
+            "cc NUMBER VALUE: a MIDI control change to the scene (0..127 each)");
+  EXPECT_THROW(ParseTerminalCommand("help explode"), std::invalid_argument);
+}
+
+TEST(TerminalCommand, EveryCommandCarriesAOneLineAnswer) {
+  for (const char* line :
+       {"cc 1 64", "tonic 62", "tickrate 400", "integrator rk4 2", "note 60", "off 60", "grab 1 2",
+        "move 1 2", "release", "bang", "reset", "edit forceX 25 0.1", "preset granular", "quit"}) {
+    const TerminalCommand c = ParseTerminalCommand(line);
+    EXPECT_EQ(c.text.rfind(std::string("ok: ") + line, 0), 0u) << line << ": " << c.text;
+    EXPECT_EQ(c.text.find('\n'), std::string::npos) << c.text;
+  }
+}
+
+TEST(TerminalCommand, TheBannerListsTheScenesKeysAndCcs) {
+  SceneDef def;
+  def.name = "demo";
+  NoteBinding b;
+  b.type = ExciterKind::kStrike;
+  b.low = 36;
+  b.high = 96;
+  b.masses = {19};
+  b.axis = 2;
+  def.notes.push_back(b);
+  CcBinding cc;
+  cc.cc = 1;
+  cc.links = {0, 1};
+  cc.outMin = 0.01;
+  cc.outMax = 0.2;
+  def.ccs.push_back(cc);
+  const std::string banner = SceneBanner(def);
+  EXPECT_NE(banner.find("keys 36-96: strike mass 19 along z"), std::string::npos) << banner;
+  EXPECT_NE(banner.find("CC 1: K of links 0,1, 0.01 .. 0.2"), std::string::npos) << banner;
+  EXPECT_NE(banner.find("help"), std::string::npos) << banner;
+}
+
 }  // namespace
 }  // namespace msd::host

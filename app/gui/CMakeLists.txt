@@ -1,7 +1,8 @@
 # app/gui: the model on screen. msd_gui_core (the layout shared by the window and the software
 # rasteriser of `render --video`, which needs no SDL) always builds; the window of
 # `play --gui` needs SDL2, OpenGL and Dear ImGui, and without them `--gui` says so.
-add_library(msd_gui_core STATIC model_view.cpp raster.cpp video.cpp scene_info.cpp window_capture.cpp)
+add_library(msd_gui_core STATIC model_view.cpp raster.cpp video.cpp scene_info.cpp window_capture.cpp
+            element_text.cpp)
 target_include_directories(msd_gui_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(msd_gui_core PUBLIC msd_instruments msd_fileformats)
 

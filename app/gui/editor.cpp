@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/gui/element_text.h"
 #include "instruments/scene_model.h"
 #include "instruments/scene_writer.h"
 
@@ -102,6 +103,10 @@ void Editor::Save() {
     status_ = e.what();
     std::fprintf(stderr, "msdsynth: gui: save: %s\n", e.what());
   }
+}
+
+const Model<double>* Editor::Document() const {
+  return model_ ? &model_->Document() : nullptr;
 }
 
 void Editor::LoadFields() {
@@ -241,8 +246,16 @@ void Editor::Draw(const SceneSnapshot& s, const ModelView& view) const {
     const ScreenPoint p = view.Project(s, m);
     dl->AddCircle({p.x, p.y}, r + 3, kSelected, 20, 2.0f);
   }
+  // Hover: the creation number and name a save and an msd message use.
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse && drag_ == Drag::kNone) {
+    const int mass = MassAt(s, view, io.MousePos);
+    const int link = mass < 0 ? LinkAt(s, view, io.MousePos) : -1;
+    const std::string text = mass >= 0 ? MassLabel(d, mass) : link >= 0 ? LinkLabel(d, link) : "";
+    if (!text.empty()) ImGui::SetTooltip("%s", text.c_str());
+  }
   if (!editing_ || drag_ == Drag::kNone) return;
-  const ImVec2 at = ImGui::GetIO().MousePos;
+  const ImVec2 at = io.MousePos;
   if (drag_ == Drag::kFromMass)
     dl->AddLine(dragFrom_, at, kSelected, 1.5f);
   else
@@ -296,6 +309,10 @@ void Editor::DrawPanel() {
   ImGui::InputDouble("snap", &snap_, 0.01, 0.1, "%.4g");
   snap_ = std::clamp(snap_, 0.0, 10.0);
   ImGui::Text("selected: %zu masses, %zu links", selection_.masses.size(), selection_.links.size());
+  ImGui::TextWrapped(
+      "%s", SelectionText(model_->Document(), selection_.masses, selection_.links).c_str());
+  if (selection_.links.size() == 1)
+    ImGui::TextWrapped("%s", LinkLabel(model_->Document(), selection_.links[0]).c_str());
   for (int i = 0; i < 7; ++i) {
     const bool onMass = i == 0;
     if (onMass ? selection_.masses.empty() : selection_.links.empty()) continue;

@@ -36,6 +36,8 @@ class Editor {
   void Draw(const SceneSnapshot& s, const ModelView& view) const;  // selection, drag, box
   void DrawPanel();  // the panel's Editor section (inside the panel's window)
   const std::vector<WidgetSpot>& Spots() const { return spots_; }
+  // The document as edited (null before Setup): the panel's link-group counts.
+  const Model<double>* Document() const;
 
  private:
   enum class Drag { kNone, kFromMass, kBox };

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "app/gui/editor.h"
+#include "app/gui/element_text.h"
 #include "engine/integrator_names.h"
 #include "instruments/scene.h"
 
@@ -72,8 +73,12 @@ void Panel::Draw(const SceneSnapshot& s, const host::EngineStatus& st, ModelView
       ImGui::CollapsingHeader("Link groups", ImGuiTreeNodeFlags_DefaultOpen)) {
     for (std::size_t g = 0; g < scene_.linkGroups.size(); ++g) {
       ImGui::PushID(static_cast<int>(g));
-      ImGui::Text("%s (%zu links)", scene_.linkGroups[g].name.c_str(),
-                  scene_.linkGroups[g].links.size());
+      // The count as the model is now: deletions in the editor take links out of the group.
+      const Model<double>* doc = editor ? editor->Document() : nullptr;
+      const std::size_t count =
+          doc ? static_cast<std::size_t>(GroupLinkCount(*doc, scene_.linkGroups[g].name))
+              : scene_.linkGroups[g].links.size();
+      ImGui::Text("%s (%zu links)", scene_.linkGroups[g].name.c_str(), count);
       float* v = groupValues_[g].data();
       const float* init = groupInit_[g].data();
       static const char* kNames[3] = {"K", "D", "L0"};

@@ -1,9 +1,11 @@
 // The panel's view of a scene (no SDL here, so it builds with or without GUI support).
 #include <cstdio>
 
+#include "app/gui/element_text.h"
 #include "app/gui/window.h"
 #include "engine/integrator_names.h"
 #include "instruments/scene.h"
+#include "instruments/scene_model.h"
 
 namespace msd::gui {
 
@@ -36,6 +38,18 @@ WindowScene DescribeScene(const ScenePlayer& player, const Scene& scene, const s
   w.substeps = player.Substeps();
   w.canSwitchIntegrator = player.CanSwitchIntegrator();
   w.linkGroups = player.LinkGroups();
+  // A group whose file gave no rest_length: its real L0, the length at creation (the panel
+  // showed 0.2 for it before).
+  bool lengthAtCreation = false;
+  for (const LinkGroup& g : w.linkGroups) lengthAtCreation |= !g.hasRestLength;
+  if (lengthAtCreation) {
+    const Model<double> model = BuildSceneModel<double>(def, def.integrator, def.substeps);
+    for (LinkGroup& g : w.linkGroups)
+      if (!g.hasRestLength && GroupRestLength(model, g.name) >= 0) {
+        g.restLength = GroupRestLength(model, g.name);
+        g.hasRestLength = true;
+      }
+  }
   for (const CcBinding& b : def.ccs) {
     char source[16];
     if (b.cc == kPitchBendCc)

@@ -2,7 +2,7 @@
 # of `render --video`, and an end-to-end test of `play --gui` under Xvfb on a JACK dummy
 # server, driven with xdotool. CI installs SDL2, ImGui, Xvfb and xdotool (scripts/setup.sh):
 # when they are missing the end-to-end test fails loudly, it does not skip.
-add_executable(test_gui_raster test_raster.cpp)
+add_executable(test_gui_raster test_raster.cpp test_element_text.cpp)
 target_link_libraries(test_gui_raster PRIVATE msd_gui_core msd_render GTest::gtest_main)
 gtest_discover_tests(test_gui_raster)
 

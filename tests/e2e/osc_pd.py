@@ -24,26 +24,31 @@ if shutil.which("pd") is None:
     print("SKIP: pd not installed (puredata-core)")
     sys.exit(77)
 work = tempfile.mkdtemp()
-rng = random.Random(2005)
-model = ["dims 2"]
-for i in range(30):
-    model.append("mass m mobile 1 %.4f %.4f" % (rng.uniform(-0.8, 0.8), rng.uniform(-0.8, 0.8)))
-for i in range(29):
-    model.append("link chain %d %d 0.005 0.0005" % (i, i + 1))
-TICKS = 400
-sim = model + ["at 0 forceX 25 0.5"]
-sim += ["at %d get massesPos" % t for t in range(TICKS)]
-sim += ["at %d get massesSpeeds 25 25" % t for t in range(TICKS)]
-open(os.path.join(work, "live.msd"), "w").write("\n".join(model) + "\n")
-open(os.path.join(work, "sim.msd"), "w").write("\n".join(sim) + "\n")
-for name in ("live", "sim"):
-    open(os.path.join(work, name + ".toml"), "w").write(
-        '[scene]\nname = "pd"\n\n[model]\ndims = 2\ntick_rate = 100\nscript = "%s.msd"\n' % name)
 
 
 def fail(text):
     print("FAIL:", text)
     sys.exit(1)
+
+
+# The patch names the scene it is wired to (docs/pd/msd_mapping.toml, beside it in the
+# repository): that scene's own script is the model here.
+m = re.search(r"play (docs/pd/\S+\.toml)", open(patch).read())
+if not m:
+    fail("the patch does not name the scene it expects (play docs/pd/NAME.toml)")
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(patch))))
+scene = os.path.join(root, m.group(1))
+script = os.path.join(os.path.dirname(scene), re.search(r'script = "(\S+)"', open(scene).read()).group(1))
+model = [line for line in open(script).read().splitlines() if line and not line.startswith("#")]
+if sum(line.startswith("mass ") for line in model) != 30:
+    fail("%s: not the 30-mass scene the patch is wired to" % script)
+TICKS = 400
+sim = model + ["at 0 forceX 25 0.5"]
+sim += ["at %d get massesPos" % t for t in range(TICKS)]
+sim += ["at %d get massesSpeeds 25 25" % t for t in range(TICKS)]
+open(os.path.join(work, "sim.msd"), "w").write("\n".join(sim) + "\n")
+open(os.path.join(work, "sim.toml"), "w").write(
+    '[scene]\nname = "pd"\n\n[model]\ndims = 2\ntick_rate = 100\nscript = "sim.msd"\n')
 
 
 answers = os.path.join(work, "answers.csv")
@@ -59,7 +64,7 @@ with open(answers) as f:
 
 port = 20000 + random.randrange(20000)
 log = open(os.path.join(work, "play.log"), "w+")
-play = subprocess.Popen([msdsynth, "play", os.path.join(work, "live.toml"), "--audio-api", "none",
+play = subprocess.Popen([msdsynth, "play", scene, "--audio-api", "none",
                          "--tick", "external", "--osc-in", str(port), "--osc-out",
                          "127.0.0.1:%d" % (port + 1), "--osc-every", "1", "--quiet",
                          "--seconds", "8"], stderr=log)
@@ -71,9 +76,16 @@ for _ in range(100):
 t0 = time.monotonic()
 pd = subprocess.run(["timeout", "4", "pd", "-nogui", "-nosound", "-stderr", "-send",
                      "msd-config %d %d" % (port, port + 1), "-send", "msd-slider 0.5", "-send",
-                     "msd-run 1", "-open", patch], capture_output=True, text=True)
+                     "msd-run 1", "-send", "msd-autostop bang", "-open", patch],
+                    capture_output=True, text=True)
 play.terminate()
 play.wait()
+# Without msd-autostop the patch keeps running: nothing stops it or prints the array at 2.3 s.
+alone = subprocess.run(["timeout", "3", "pd", "-nogui", "-nosound", "-stderr", "-send",
+                        "msd-config %d %d" % (port, port + 1), "-send", "msd-run 1", "-open",
+                        patch], capture_output=True, text=True)
+if "msd-array" in alone.stderr:
+    fail("the patch stopped itself without msd-autostop")
 out = pd.stderr.splitlines()
 tick, checked, worst, hz, vxs, rtt, array = None, 0, 0.0, [], [], [], None
 last = {}

@@ -94,3 +94,43 @@ if [ -n "$rt_probe" ]; then
   [ "$(count mutex_locks)" = 0 ] || fail "the plugin locked a mutex on JACK's thread"
   ok "no allocation, free or mutex lock in run() or work_response(), over $(grep -o 'scene swaps [0-9]*' "$work/jalv.log" | tail -1)"
 fi
+
+# One's own scene, headless (docs/plugin.md, "Your own scene in jalv"): a state folder that
+# names it, loaded with `jalv -l DIR`. jalv 1.6's console sets only control ports, so this is
+# the way in without a GUI.
+state="$work/mine"
+mkdir -p "$state"
+sed 's/^name = "sine"/name = "mine"/' "$bundle/scenes/sine/sine.toml" | grep -v '^midi = ' >"$state/mine.toml"
+cat >"$state/manifest.ttl" <<TTL
+@prefix lv2: <http://lv2plug.in/ns/lv2core#> .
+@prefix pset: <http://lv2plug.in/ns/ext/presets#> .
+@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
+<state.ttl> a pset:Preset ;
+	lv2:appliesTo <$uri> ;
+	rdfs:seeAlso <state.ttl> .
+TTL
+cat >"$state/state.ttl" <<TTL
+@prefix lv2: <http://lv2plug.in/ns/lv2core#> .
+@prefix pset: <http://lv2plug.in/ns/ext/presets#> .
+@prefix state: <http://lv2plug.in/ns/ext/state#> .
+<> a pset:Preset ;
+	lv2:appliesTo <$uri> ;
+	state:state [
+		<$uri#scene> <mine.toml>
+	] .
+TTL
+: >"$work/cmd2"
+(echo $BASHPID >"$work/tail.pid"; exec tail -f "$work/cmd2") |
+  jalv -n msd-jalv-own -l "$state" "$uri" >"$work/jalv2.log" 2>&1 &
+jalv_pid=$!
+for _ in $(seq 100); do
+  grep -q 'loaded .*mine.toml' "$work/jalv2.log" && break
+  kill -0 "$jalv_pid" 2>/dev/null || fail "jalv -l exited: $(cat "$work/jalv2.log")"
+  sleep 0.1
+done
+grep -q 'loaded .*mine.toml' "$work/jalv2.log" || fail "jalv -l did not load the state's scene: $(cat "$work/jalv2.log")"
+kill -INT "$jalv_pid"
+for _ in $(seq 50); do kill -0 "$jalv_pid" 2>/dev/null || break; sleep 0.1; done
+wait "$jalv_pid" 2>/dev/null || true
+jalv_pid=""
+ok "jalv -l DIR loaded a state folder's own scene ($(grep -o 'loaded .*mine.toml' "$work/jalv2.log" | head -1))"

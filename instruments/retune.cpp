@@ -58,9 +58,12 @@ std::string ReachNote(const Retuning& r, double tickRate) {
   for (double d : r.damping) damped |= d != 0.0;
   if (!damped) return note;
   const double mu = r.lowestModeDamping;
-  if (!(mu > 0) || mu >= 1)
-    return note + "; the links' damping (decay_s, D) acts along them and does not damp it";
-  const double seconds = -2.0 / std::log(1.0 - mu) / tickRate;  // r² = 1 − μ, r = e^{−1/τ}
+  // r² = 1 − μ, r = e^{−1/τ}: τ = −2 / ln(1 − μ) ticks.
+  const double seconds = mu > 0 && mu < 1 ? -2.0 / std::log1p(-mu) / tickRate : HUGE_VAL;
+  if (!(seconds < 1e3))
+    return note +
+           "; the links' damping (decay_s, D) acts along them and does not damp the "
+           "lowest mode (its 1/e time is over 1000 s): a held note rings on";
   return note +
          "; the links' damping (decay_s, D) acts along them: the lowest mode decays "
          "(1/e) in " +

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -52,6 +53,8 @@ TEST(Release, EveryPolyphonicPresetFalls30DbIn3ReleaseTimes) {
     const std::vector<float> y = RenderMono(def, spec);
     const double held = RmsDb(y, off - 0.1, off);
     const double after = RmsDb(y, off + 3 * release - 0.025, off + 3 * release + 0.025);
+    std::printf("[release] %s: held %.1f dB, %.2f s (3 x release_s) after the note-off %.1f dB\n",
+                name.c_str(), held, 3 * release, after);
     EXPECT_GT(held, -60.0) << "the held note sounds";
     EXPECT_LE(after, held - 30.0) << "held " << held << " dB, 3 x release_s (" << release
                                   << " s) after the note-off " << after << " dB";
@@ -63,6 +66,8 @@ TEST(Release, TheBellsLoadNoteSaysItsDampersDoNotReachTheLowestMode) {
   Polyphony p(def, kRate);
   EXPECT_LT(p.Tuning().reach, kMinReach);
   EXPECT_NE(p.LoadNote().find("moves across the links"), std::string::npos) << p.LoadNote();
+  // Its decay_s = 0.4 does not damp the lowest mode: the note says so, with no number.
+  EXPECT_NE(p.LoadNote().find("does not damp the lowest mode"), std::string::npos) << p.LoadNote();
   // The keys' string moves along its links: its dampers reach the mode, no such note.
   Polyphony keys(LoadPresetDef("keys"), kRate);
   EXPECT_NEAR(keys.Tuning().reach, 1.0, 1e-6);

@@ -24,7 +24,10 @@ Csv Simulate(const ScratchDir& dir, const std::string& example, const std::strin
   const Result r = RunMsdsynth(
       dir, "simulate " + std::string(MSD_EXAMPLES) + "/" + example + " " + options + " -o " + out);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(r.err.empty()) << "no stability warning expected: " << r.err;
+  // One line: what it wrote (issue 30), and no stability warning.
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << "no stability warning expected: " << r.err;
+  EXPECT_EQ(r.err.rfind("msdsynth: simulate: wrote ", 0), 0u) << r.err;
+  EXPECT_EQ(Lines(r.err), 1) << r.err;
   const Csv csv = ParseCsv(ReadFile(out));
   for (const auto& row : csv.rows)
     for (size_t i = 3; i < row.size(); ++i) EXPECT_TRUE(std::isfinite(std::stod(row[i]))) << row[i];

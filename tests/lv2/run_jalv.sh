@@ -121,7 +121,7 @@ cat >"$state/state.ttl" <<TTL
 TTL
 : >"$work/cmd2"
 (echo $BASHPID >"$work/tail.pid"; exec tail -f "$work/cmd2") |
-  jalv -n msd-jalv-own -l "$state" "$uri" >"$work/jalv2.log" 2>&1 &
+  MSD_LV2_STATS=1 jalv -n msd-jalv-own -l "$state" "$uri" >"$work/jalv2.log" 2>&1 &
 jalv_pid=$!
 for _ in $(seq 100); do
   grep -q 'loaded .*mine.toml' "$work/jalv2.log" && break

@@ -60,7 +60,7 @@ find_package(Threads REQUIRED)
 # Dependencies point one way (docs/design.md, "Layers"; tests/lint checks it):
 # engine, synth, fileformats <- instruments <- render, host, lv2 <- app.
 # MSD_AREAS builds a subset (handy while an area is under construction).
-set(MSD_AREAS "engine;synth;fileformats;instruments;render;host;lv2;app" CACHE STRING "Areas to build")
+set(MSD_AREAS "engine;synth;fileformats;instruments;render;host;lv2;pd;app" CACHE STRING "Areas to build")
 foreach(dir ${MSD_AREAS})
   if(dir STREQUAL "lv2")
     # Its build files go beside build/lv2, which holds the bundle alone (LV2_PATH=build/lv2).

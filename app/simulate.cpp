@@ -1,5 +1,6 @@
 // `msdsynth simulate SCENE --ticks N [--every K] [--what pos|speed|force] ...`
 // Writes `tick,mass,name,x1,...,xN` CSV with round-trip precision (docs/design.md).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -32,35 +33,50 @@ struct SimulateOptions {
   double rate = 0;      // tick_rate = "audio" scenes: the sample rate they tick at (0: 48 kHz)
 };
 
-// `get` answers as CSV rows: tick,selector,id,name,v1,...,vN.
+// `get` answers as CSV rows: tick,answer,id,name,v1,...,vK, the answer named as msd's outlet
+// names it (massesPos, massesPosNo, linksLenghtsMean, massesPosL, Mass, Link...). A statistic
+// has no id or name; a flat list (massesPosL) is a row per mass; infosL a row per element.
 class CsvAnswers : public MsdAnswerSink {
  public:
-  // Rows have `dims` value columns; a link's length fills the first and leaves the rest empty.
-  CsvAnswers(std::FILE* f, int dims, bool isFloat)
-      : f_(f), dims_(dims), fmt_(isFloat ? ",%.9g" : ",%.17g") {
+  // Rows have `width` value columns; a shorter answer leaves the rest empty.
+  CsvAnswers(std::FILE* f, int width, bool isFloat)
+      : f_(f), width_(width), fmt_(isFloat ? ",%.9g" : ",%.17g") {
     if (!f_) return;
     std::fputs("tick,selector,id,name", f_);
-    for (int i = 1; i <= dims_; ++i) std::fprintf(f_, ",v%d", i);
+    for (int i = 1; i <= width_; ++i) std::fprintf(f_, ",v%d", i);
     std::fputc('\n', f_);
   }
   std::int64_t tick = 0;
   void Answer(const MsdOp& op, int id, const std::string& name, const double* v,
               int count) override {
     if (!f_) return;
-    static const char* const kSelectors[] = {"massesPos", "massesSpeeds", "massesForces",
-                                             "linksLengths"};
-    std::fprintf(f_, "%lld,%s,%d,%s", static_cast<long long>(tick),
-                 kSelectors[static_cast<int>(op.selector)], id, name.c_str());
+    std::fprintf(f_, "%lld,%s,", static_cast<long long>(tick),
+                 MsdAnswerName(op.selector, op.form, op.axis));
+    if (id >= 0) std::fprintf(f_, "%d", id);
+    std::fprintf(f_, ",%s", name.c_str());
     for (int i = 0; i < count; ++i) std::fprintf(f_, fmt_, v[i]);
-    for (int i = count; i < dims_; ++i) std::fputc(',', f_);
+    for (int i = count; i < width_; ++i) std::fputc(',', f_);
     std::fputc('\n', f_);
   }
 
  private:
   std::FILE* f_;
-  int dims_;
+  int width_;
   const char* fmt_;
 };
+
+// The value columns the script's answers need: N, 2N for linksPos, and infosL's echoes
+// (Mass: N + 2; Link: 7 + N, its vector and tail).
+int AnswerWidth(const MsdScript& script, int dims) {
+  int width = dims;
+  for (const auto* list : {&script.atLoad, &script.scheduled})
+    for (const MsdLine& m : *list) {
+      if (m.message.verb == MsdVerb::kGet && m.message.selector == MsdSelector::kLinksPos)
+        width = std::max(width, 2 * dims);
+      if (m.message.verb == MsdVerb::kInfos) width = std::max(width, 7 + dims);
+    }
+  return width;
+}
 
 template <typename S>
 void WriteRows(std::FILE* f, const Model<S>& model, std::int64_t tick, const std::string& what) {
@@ -93,7 +109,7 @@ int Simulate(const SimulateOptions& o, const SceneDef& scene) {
   OutputFile out(o.out);
   std::optional<OutputFile> answersFile;
   if (!o.answers.empty()) answersFile.emplace(o.answers);
-  CsvAnswers answers(answersFile ? answersFile->get() : nullptr, model.Dims(),
+  CsvAnswers answers(answersFile ? answersFile->get() : nullptr, AnswerWidth(script, model.Dims()),
                      sizeof(S) == sizeof(float));
   MsdCounters counters;
   std::fprintf(out.get(), "tick,mass,name");

@@ -11,5 +11,7 @@ namespace msd {
 inline constexpr long long kMaxLinksByName = 1LL << 16;  // 65,536
 // A name, of a mass or a link, in bytes.
 inline constexpr std::size_t kMaxNameBytes = 256;
+// The elements one `get` names (get massesPos a 3 b ...), each answered in turn.
+inline constexpr std::size_t kMaxGetElements = 1024;
 
 }  // namespace msd

@@ -149,6 +149,9 @@ class Model {
 
   std::uint32_t MassNameId(int index) const { return massName_[index]; }
   std::uint32_t LinkNameId(int index) const { return linkName_[index]; }
+  // msd's setMassId and setLinkId: the element carries name id `id` (< NameCount()) from now on.
+  void SetMassNameId(int index, std::uint32_t id) noexcept { massName_[index] = id; }
+  void SetLinkNameId(int index, std::uint32_t id) noexcept { linkName_[index] = id; }
 
   int MassCount() const { return static_cast<int>(massId_.size()); }
   int LinkCount() const { return static_cast<int>(linkId_.size()); }

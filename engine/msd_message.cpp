@@ -189,37 +189,62 @@ void ParseGrab(const Args& a, int dims, MsdMessage& m) {
   m.mobile = grab == "1";
 }
 
-// get SELECTOR [N1 [N2] | NAME]; the by-name forms end in L (massesPosL NAME).
+// The selector of `get`: msd's base name and its suffix (Name, Mean, Std; L is msdsynth's old
+// by-name form, `get massesPosL NAME`, still read as `get massesPos NAME`).
+bool ParseSelector(std::string_view word, MsdSelector& sel, MsdGetForm& form, bool& oldByName) {
+  static const struct {
+    const char* base;
+    MsdSelector sel;
+  } kBases[] = {{"massesPos", MsdSelector::kMassesPos},
+                {"massesSpeeds", MsdSelector::kMassesSpeeds},
+                {"massesForces", MsdSelector::kMassesForces},
+                {"linksLenghts", MsdSelector::kLinksLengths},  // msd's spelling
+                {"linksLengths", MsdSelector::kLinksLengths},
+                {"linksPos", MsdSelector::kLinksPos}};
+  for (const auto& b : kBases) {
+    const std::string_view base(b.base);
+    if (!word.starts_with(base)) continue;
+    const std::string_view rest = word.substr(base.size());
+    sel = b.sel;
+    oldByName = rest == "L";
+    if (rest.empty() || oldByName)
+      form = MsdGetForm::kEach;
+    else if (rest == "Name")
+      form = MsdGetForm::kName;
+    else if (rest == "Mean")
+      form = MsdGetForm::kMean;
+    else if (rest == "Std")
+      form = MsdGetForm::kStd;
+    else
+      continue;
+    return true;
+  }
+  return false;
+}
+
+// get SELECTOR [e1 e2 ...]: each element a creation number or a name, answered in turn as
+// msd does (SELNo, SELId); the Name, Mean and Std forms take none.
 void ParseGet(const Args& a, MsdMessage& m) {
-  a.Expect(1, 3, "SELECTOR [N1 [N2] | NAME]");
-  std::string sel = a.Text(0);
-  const bool byName = sel.size() > 1 && sel.back() == 'L';
-  if (byName) sel.pop_back();
-  if (sel == "massesPos")
-    m.selector = MsdSelector::kMassesPos;
-  else if (sel == "massesSpeeds")
-    m.selector = MsdSelector::kMassesSpeeds;
-  else if (sel == "massesForces")
-    m.selector = MsdSelector::kMassesForces;
-  else if (sel == "linksLengths")
-    m.selector = MsdSelector::kLinksLengths;
-  else
+  a.Expect(1, kMaxGetElements + 1, "SELECTOR [e1 e2 ...]");
+  bool oldByName = false;
+  if (a.IsNumber(0) || !ParseSelector(a.Text(0), m.selector, m.form, oldByName))
     Fail("SELECTOR", "\'" + EchoToken(a.Text(0)) +
-                         "' is not massesPos, massesSpeeds, massesForces or linksLengths "
-                         "(or their L forms)");
-  const std::string field = m.selector == MsdSelector::kLinksLengths ? "l" : "m";
+                         "' is not massesPos, massesSpeeds, massesForces, linksPos or "
+                         "linksLenghts (alone or with Name, Mean or Std)");
+  const bool links =
+      m.selector == MsdSelector::kLinksLengths || m.selector == MsdSelector::kLinksPos;
+  const std::string field = links ? "l" : "m";
   if (a.Count() == 1) {
-    if (byName) Fail(a.Text(0), "takes a NAME");
+    if (oldByName) Fail(a.Text(0), "takes a NAME");
     return;  // every element
   }
-  m.target = a.Ref(1, field);
-  if (byName && m.target.id >= 0) Fail(field, "\'" + EchoToken(a.Text(1)) + "' is not a name");
-  if (a.Count() == 3) {
-    const MsdRef last = a.Ref(2, field);
-    if (m.target.id < 0 || last.id < m.target.id)
-      Fail(field, "a range is two creation numbers, the first not above the second");
-    m.rangeLast = last.id;
+  if (m.form != MsdGetForm::kEach) Fail(a.Text(0), "takes no element");
+  for (size_t i = 1; i < a.Count(); ++i) {
+    m.elements.push_back(a.Ref(i, field));
+    if (oldByName && m.elements.back().id >= 0)
+      Fail(field, "\'" + EchoToken(a.Text(i)) + "' is not a name");
   }
+  m.target = m.elements.front();
 }
 
 }  // namespace
@@ -259,10 +284,31 @@ bool TargetsLinks(MsdVerb v) {
     case MsdVerb::kSetMaxLength:
     case MsdVerb::kSetPower:
     case MsdVerb::kSetLinkKind:
+    case MsdVerb::kSetLinkName:
+    case MsdVerb::kSetTableScale:
       return true;
     default:
       return false;
   }
+}
+
+const char* MsdAnswerName(MsdSelector selector, MsdGetForm form, int axis) {
+  static const char* const kNames[5][6] = {
+      {"massesPos", "massesPosName", "massesPosMean", "massesPosStd", "massesPosNo", "massesPosId"},
+      {"massesSpeeds", "massesSpeedsName", "massesSpeedsMean", "massesSpeedsStd", "massesSpeedsNo",
+       "massesSpeedsId"},
+      {"massesForces", "massesForcesName", "massesForcesMean", "massesForcesStd", "massesForcesNo",
+       "massesForcesId"},
+      {"linksLenghts", "linksLenghtsName", "linksLenghtsMean", "linksLenghtsStd", "linksLenghtsNo",
+       "linksLenghtsId"},
+      {"linksPos", "linksPosName", "linksPosMean", "linksPosStd", "linksPosNo", "linksPosId"}};
+  if (form == MsdGetForm::kInfo) return selector == MsdSelector::kLinksPos ? "Link" : "Mass";
+  if (form == MsdGetForm::kList) {
+    if (selector == MsdSelector::kMassesForces) return "massesForcesL";
+    static const char* const kAxes[] = {"massesPosXL", "massesPosYL", "massesPosZL"};
+    return axis >= 0 && axis < 3 ? kAxes[axis] : "massesPosL";
+  }
+  return kNames[static_cast<int>(selector)][static_cast<int>(form)];
 }
 
 bool IsStructural(MsdVerb v) {
@@ -280,6 +326,8 @@ bool IsStructural(MsdVerb v) {
     case MsdVerb::kSetMaxLength:
     case MsdVerb::kSetPower:
     case MsdVerb::kSetLinkKind:
+    case MsdVerb::kSetMassName:
+    case MsdVerb::kSetLinkName:
     case MsdVerb::kReset:
       return true;
     default:
@@ -320,17 +368,41 @@ MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, 
   if (verb == "mass") {
     m.verb = MsdVerb::kMass;
     ParseMass(a, dims, m);
-  } else if (verb == "link" || verb == "tLink" || verb == "nLink" || verb == "sLink" ||
-             verb == "tabLink") {
+  } else if (verb == "setMassId" || verb == "setLinkId") {
+    // msd's renaming: OLD NEW, OLD a creation number or a name (every element carrying it).
+    const bool link = verb == "setLinkId";
+    m.verb = link ? MsdVerb::kSetLinkName : MsdVerb::kSetMassName;
+    a.Expect(2, 2, std::string(link ? "l" : "m") + " NAME (2 arguments)");
+    m.target = a.Ref(0, link ? "l" : "m");
+    m.name = a.Name(1);
+  } else if (verb == "setLtab") {
+    m.verb = MsdVerb::kSetTableScale;
+    a.Expect(2, 2, "l v (2 arguments)");
+    m.target = a.Ref(0, "l");
+    m.value = a.Number(1, "v");
+  } else if (verb == "massesPosL" || verb == "massesPosXL" || verb == "massesPosYL" ||
+             verb == "massesPosZL" || verb == "massesForcesL") {
+    m.verb = MsdVerb::kList;
+    m.form = MsdGetForm::kList;
+    m.selector = verb == "massesForcesL" ? MsdSelector::kMassesForces : MsdSelector::kMassesPos;
+    m.axis = verb.size() == 11 ? a.Letter(verb[9], dims) : -1;  // massesPosXL
+    a.Expect(0, 0, "no arguments");
+  } else if (verb == "infosL") {
+    m.verb = MsdVerb::kInfos;
+    m.form = MsdGetForm::kInfo;
+    a.Expect(0, 0, "no arguments");
+  } else if (verb == "link" || verb == "iLink" || verb == "tLink" || verb == "nLink" ||
+             verb == "sLink" || verb == "tabLink") {
     // sLink and tabLink are links of kind series and table: the verb of `link`, with its kind.
+    // iLink is msd's interactor link, a plain link (msd keeps it for compatibility).
     m.verb = verb == "tLink"   ? MsdVerb::kTangentialLink
              : verb == "nLink" ? MsdVerb::kNormalLink
                                : MsdVerb::kLink;
-    m.kind = verb == "link"    ? LinkKind::kPlain
-             : verb == "tLink" ? LinkKind::kTangential
-             : verb == "nLink" ? LinkKind::kNormal
-             : verb == "sLink" ? LinkKind::kSeries
-                               : LinkKind::kTable;
+    m.kind = verb == "link" || verb == "iLink" ? LinkKind::kPlain
+             : verb == "tLink"                 ? LinkKind::kTangential
+             : verb == "nLink"                 ? LinkKind::kNormal
+             : verb == "sLink"                 ? LinkKind::kSeries
+                                               : LinkKind::kTable;
     ParseLink(a, dims, m);
   } else if (verb == "undelete") {
     // undelete ID CREATION: the creation message of a deleted mass or link, made again with

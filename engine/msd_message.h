@@ -49,13 +49,34 @@ enum class MsdVerb : std::uint8_t {
   kSetPower,
   kSetLinkKind,  // an extension: msd has no message for it
   kGrabMass,
-  kBang,   // compute the next state (§4.5.2)
-  kReset,  // back to the state at load
-  kGet,    // attributes (§4.5.3)
+  kBang,           // compute the next state (§4.5.2)
+  kReset,          // back to the state at load
+  kGet,            // attributes (§4.5.3)
+  kSetMassName,    // msd's setMassId: a new name for masses
+  kSetLinkName,    // msd's setLinkId
+  kSetTableScale,  // msd's setLtab: refused (a table link here reads a file, no table length)
+  kList,           // msd's massesPosL, massesPosXL..ZL, massesForcesL: one flat list
+  kInfos,          // msd's infosL: every mass and link as its creation echo
 };
 
-// What `get` answers with, msd's selectors.
-enum class MsdSelector : std::uint8_t { kMassesPos, kMassesSpeeds, kMassesForces, kLinksLengths };
+// What `get` answers with, msd's selectors (kLinksPos: the positions of a link's two masses).
+enum class MsdSelector : std::uint8_t {
+  kMassesPos,
+  kMassesSpeeds,
+  kMassesForces,
+  kLinksLengths,
+  kLinksPos
+};
+
+// How an answer names what it answers, which makes msd's outlet name (MsdAnswerName): `get SEL`
+// answers `SEL NO ...` (kEach), `get SELName` `SELName ID ...`, `get SELMean` and `get SELStd`
+// the statistic over every element, `get SEL NO` `SELNo NO ...`, `get SEL NAME` `SELId ID ...`;
+// kList is massesPosL's flat list, kInfo infosL's `Mass` and `Link` echoes.
+enum class MsdGetForm : std::uint8_t { kEach, kName, kMean, kStd, kNo, kId, kList, kInfo };
+
+// msd's name of an answer: "massesPosNo", "linksLenghtsMean", "massesPosXL" (axis 0..2 of a
+// kList, -1 for every axis), "Mass" or "Link" (kInfo of masses or links).
+const char* MsdAnswerName(MsdSelector selector, MsdGetForm form, int axis = -1);
 
 // The masses or links a message names: a creation number, or a name that stands for every
 // element carrying it when the message runs.
@@ -78,7 +99,9 @@ struct MsdMessage {
   int vectorSize = 0;                              // values used in `vector`
   std::array<double, kMaxDims> vector{};           // mass position, link direction, grab point
   MsdSelector selector = MsdSelector::kMassesPos;  // get
-  int rangeLast = -1;  // get N1 N2: the last creation number (target.id is the first)
+  MsdGetForm form = MsdGetForm::kEach;             // get, massesPosL..., infosL
+  std::vector<MsdRef> elements;  // get SEL e1 e2 ...: each named element, answered in turn
+  int rangeLast = -1;  // OSC's get N1 N2: the last creation number (target.id is the first)
   std::string table;   // tabLink: the file of its force table, as written
   int restoreId = -1;  // undelete: the creation number a deleted mass or link is made again with
 };

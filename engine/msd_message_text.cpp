@@ -39,20 +39,6 @@ const char* KindWord(LinkKind k) {
   return k == LinkKind::kTangential ? "tangential" : k == LinkKind::kNormal ? "normal" : "plain";
 }
 
-const char* SelectorWord(MsdSelector s) {
-  switch (s) {
-    case MsdSelector::kMassesPos:
-      return "massesPos";
-    case MsdSelector::kMassesSpeeds:
-      return "massesSpeeds";
-    case MsdSelector::kMassesForces:
-      return "massesForces";
-    case MsdSelector::kLinksLengths:
-      break;
-  }
-  return "linksLengths";
-}
-
 // "X", "Y", "Z" for the first three axes, else the N form with its DIM.
 std::string Axis(const char* stem, int axis, bool suffix) {
   if (axis < 3) {
@@ -172,17 +158,29 @@ std::string FormatMsdMessage(const MsdMessage& m, int dims) {
     case MsdVerb::kReset:
       add("reset");
       break;
-    case MsdVerb::kGet: {
-      const bool byName = m.target.id < 0 && !m.target.name.empty();
-      add(std::string("get ") + SelectorWord(m.selector) + (byName ? "L" : ""));
-      if (byName) {
-        add(m.target.name);
-      } else if (m.target.id >= 0) {
-        add(std::to_string(m.target.id));
-        if (m.rangeLast >= 0) add(std::to_string(m.rangeLast));
-      }
+    case MsdVerb::kGet:
+      add(std::string("get ") + MsdAnswerName(m.selector, m.form));
+      if (m.elements.empty() && (m.target.id >= 0 || !m.target.name.empty())) add(Ref(m.target));
+      for (const MsdRef& e : m.elements) add(Ref(e));
+      if (m.rangeLast >= 0) add(std::to_string(m.rangeLast));
       break;
-    }
+    case MsdVerb::kList:
+      add(MsdAnswerName(m.selector, m.form, m.axis));
+      break;
+    case MsdVerb::kInfos:
+      add("infosL");
+      break;
+    case MsdVerb::kSetMassName:
+    case MsdVerb::kSetLinkName:
+      add(m.verb == MsdVerb::kSetMassName ? "setMassId" : "setLinkId");
+      add(Ref(m.target));
+      add(m.name);
+      break;
+    case MsdVerb::kSetTableScale:
+      add("setLtab");
+      add(Ref(m.target));
+      add(MsdNumber(m.value));
+      break;
     default:
       break;
   }

@@ -1,6 +1,7 @@
 #include "engine/msd_program.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/limits.h"
 
@@ -155,20 +156,93 @@ bool SetLinkValue(Model<S>& model, MsdVerb verb, int l, double value) {
   return true;
 }
 
+// The values one element answers with for `op`'s selector, into v (kMsdEchoValues room):
+// a link's length, a link's two masses' positions (linksPos), a mass's N values; kInfo gives
+// msd's creation echo (Mass: MOBILE M x1..xN; Link: M1 M2 K D [v1..vN] [P [Lmin [Lmax]]]).
 template <typename S>
-void Answer(const Model<S>& model, const MsdOp& op, int i, MsdAnswerSink& sink) {
-  double v[kMaxDims];
+int Values(const Model<S>& model, const MsdOp& op, int i, double* v) {
   const int dims = model.Dims();
+  if (op.form == MsdGetForm::kInfo && op.selector == MsdSelector::kLinksPos) {
+    int n = 0;
+    v[n++] = model.MassId(model.LinkMass1(i));
+    v[n++] = model.MassId(model.LinkMass2(i));
+    v[n++] = static_cast<double>(model.Stiffness(i));
+    v[n++] = static_cast<double>(model.Damping(i));
+    const LinkKind kind = model.Kind(i);
+    if (kind == LinkKind::kTangential || kind == LinkKind::kNormal)
+      for (int a = 0; a < dims; ++a) v[n++] = static_cast<double>(model.Direction(i)[a]);
+    // msd's tail: as much of P Lmin Lmax as differs from the defaults (1, 0, no maximum).
+    const double p = model.Power(i), lo = model.MinLength(i), hi = model.MaxLength(i);
+    const int tail = std::isfinite(hi) ? 3 : lo != 0 ? 2 : p != 1 ? 1 : 0;
+    const double t[] = {p, lo, hi};
+    for (int k = 0; k < tail; ++k) v[n++] = t[k];
+    return n;
+  }
+  if (op.form == MsdGetForm::kInfo) {
+    v[0] = model.IsMobile(i) ? 1 : 0;
+    v[1] = static_cast<double>(model.Mass(i));
+    for (int a = 0; a < dims; ++a) v[2 + a] = static_cast<double>(model.Position(i, a));
+    return dims + 2;
+  }
   if (op.selector == MsdSelector::kLinksLengths) {
     v[0] = static_cast<double>(model.Length(i));
-    sink.Answer(op, model.LinkId(i), model.LinkName(i), v, 1);
-    return;
+    return 1;
+  }
+  if (op.selector == MsdSelector::kLinksPos) {
+    for (int a = 0; a < dims; ++a) {
+      v[a] = static_cast<double>(model.Position(model.LinkMass1(i), a));
+      v[dims + a] = static_cast<double>(model.Position(model.LinkMass2(i), a));
+    }
+    return 2 * dims;
   }
   for (int a = 0; a < dims; ++a)
-    v[a] = op.selector == MsdSelector::kMassesPos      ? model.Position(i, a)
-           : op.selector == MsdSelector::kMassesSpeeds ? model.Speed(i, a)
-                                                       : model.Force(i, a);
-  sink.Answer(op, model.MassId(i), model.MassName(i), v, dims);
+    v[a] = static_cast<double>(op.selector == MsdSelector::kMassesPos      ? model.Position(i, a)
+                               : op.selector == MsdSelector::kMassesSpeeds ? model.Speed(i, a)
+                                                                           : model.Force(i, a));
+  if (op.form == MsdGetForm::kList && op.axis >= 0) {
+    v[0] = v[op.axis];  // massesPosXL..ZL: one axis
+    return 1;
+  }
+  return dims;
+}
+
+bool AnswersLinks(const MsdOp& op) {
+  return op.selector == MsdSelector::kLinksLengths || op.selector == MsdSelector::kLinksPos;
+}
+
+template <typename S>
+void Answer(const Model<S>& model, const MsdOp& op, int i, MsdAnswerSink& sink) {
+  double v[kMsdEchoValues];
+  const int n = Values(model, op, i, v);
+  const bool link = AnswersLinks(op);
+  sink.Answer(op, link ? model.LinkId(i) : model.MassId(i),
+              link ? model.LinkName(i) : model.MassName(i), v, n);
+}
+
+// get SELMean, SELStd: over every element, per value, in two passes (the mean, then the mean
+// squared deviation: never negative, unlike msd's E[x²] - E[x]²). No element, no answer.
+template <typename S>
+bool AnswerStatistic(const Model<S>& model, const MsdOp& op, MsdAnswerSink& sink) {
+  const bool link = AnswersLinks(op);
+  const int n = link ? model.LinkCount() - model.FlockLinkCount() : model.MassCount();
+  if (n == 0) return false;
+  double v[kMsdEchoValues], mean[kMsdEchoValues] = {}, dev[kMsdEchoValues] = {};
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    count = Values(model, op, i, v);
+    for (int k = 0; k < count; ++k) mean[k] += v[k];
+  }
+  for (int k = 0; k < count; ++k) mean[k] /= n;
+  if (op.form == MsdGetForm::kStd) {
+    for (int i = 0; i < n; ++i) {
+      Values(model, op, i, v);
+      for (int k = 0; k < count; ++k) dev[k] += (v[k] - mean[k]) * (v[k] - mean[k]);
+    }
+    for (int k = 0; k < count; ++k) mean[k] = std::sqrt(dev[k] / n);
+  }
+  static const std::string kNoName;
+  sink.Answer(op, -1, kNoName, mean, count);
+  return true;
 }
 
 // Names stand for every mass carrying them, and every pair is linked: a product bounded
@@ -211,6 +285,7 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
   op.maxLength = m.maxLength;
   op.vector = m.vector;
   op.selector = m.selector;
+  op.form = m.form;
   op.restoreId = m.restoreId;
   if (m.restoreId >= 0) CheckRestore(model, m);
   switch (m.verb) {
@@ -232,15 +307,43 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
     case MsdVerb::kBang:
     case MsdVerb::kReset:
       break;
+    case MsdVerb::kList:
+    case MsdVerb::kInfos:
+      break;
     case MsdVerb::kGet: {
-      const bool links = m.selector == MsdSelector::kLinksLengths;
+      op.form = m.form;
+      const bool links = AnswersLinks(op);
       if (m.rangeLast >= 0) {
         op.target = {MsdTarget::Kind::kRange, m.target.id, m.rangeLast, 0};
+        op.form = MsdGetForm::kNo;
       } else if (m.target.id >= 0 || !m.target.name.empty()) {
         op.target = Resolve(model, m.target, links, links ? "l" : "m");
+        op.form = m.target.id >= 0 ? MsdGetForm::kNo : MsdGetForm::kId;
+      }
+      // get SEL e1 e2 ...: one op an element, answered in turn as msd does.
+      for (size_t k = 1; k < m.elements.size(); ++k) {
+        program.ops.push_back(op);
+        MsdOp& next = program.ops.back();
+        next.target = Resolve(model, m.elements[k - 1], links, links ? "l" : "m");
+        next.form = m.elements[k - 1].id >= 0 ? MsdGetForm::kNo : MsdGetForm::kId;
+      }
+      if (m.elements.size() > 1) {
+        op.target = Resolve(model, m.elements.back(), links, links ? "l" : "m");
+        op.form = m.elements.back().id >= 0 ? MsdGetForm::kNo : MsdGetForm::kId;
       }
       break;
     }
+    case MsdVerb::kSetMassName:
+    case MsdVerb::kSetLinkName:
+      op.target = Resolve(model, m.target, m.verb == MsdVerb::kSetLinkName,
+                          m.verb == MsdVerb::kSetLinkName ? "l" : "m");
+      ResolveNewName(model, m.name, op, program);
+      break;
+    case MsdVerb::kSetTableScale:
+      Resolve(model, m.target, true, "l");
+      Fail("setLtab",
+           "a table link here reads its force from a file of elongation-force pairs "
+           "(tabLink NAME m1 m2 K D TABLE); it has no table length to set");
     default:
       op.target = Resolve(model, m.target, TargetsLinks(m.verb), TargetsLinks(m.verb) ? "l" : "m");
       break;
@@ -252,8 +355,7 @@ template <typename S>
 MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
                      MsdAnswerSink* answers) noexcept {
   std::vector<std::string>& names = program.names;
-  const bool links = TargetsLinks(op.verb) ||
-                     (op.verb == MsdVerb::kGet && op.selector == MsdSelector::kLinksLengths);
+  const bool links = TargetsLinks(op.verb) || (op.verb == MsdVerb::kGet && AnswersLinks(op));
   bool found = true;
   switch (op.verb) {
     case MsdVerb::kMass: {
@@ -351,10 +453,41 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
     case MsdVerb::kReset:
       return MsdResult::kReset;
     case MsdVerb::kGet:
-      if (answers)
+      if (!answers) break;
+      if (op.form == MsdGetForm::kMean || op.form == MsdGetForm::kStd)
+        AnswerStatistic(model, op, *answers);
+      else
         found = ForEach(
             model, op.target, links, false, [&](int i) { Answer(model, op, i, *answers); }, true);
+      answers->EndOp(op);
       break;
+    case MsdVerb::kList:
+      if (!answers) break;
+      ForEach(model, op.target, false, false, [&](int i) { Answer(model, op, i, *answers); });
+      answers->EndOp(op);
+      break;
+    case MsdVerb::kInfos: {
+      if (!answers) break;
+      ForEach(model, op.target, false, false, [&](int i) { Answer(model, op, i, *answers); });
+      MsdOp linkOp = op;  // the links' echoes: selector kLinksPos names them Link
+      linkOp.selector = MsdSelector::kLinksPos;
+      ForEach(model, op.target, true, false, [&](int l) { Answer(model, linkOp, l, *answers); });
+      answers->EndOp(op);
+      break;
+    }
+    case MsdVerb::kSetMassName:
+    case MsdVerb::kSetLinkName: {
+      if (op.newName >= 0 && !model.AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
+        return MsdResult::kNoRoom;
+      const bool link = op.verb == MsdVerb::kSetLinkName;
+      found = ForEach(model, op.target, link, false, [&](int i) {
+        if (link)
+          model.SetLinkNameId(i, op.nameId);
+        else
+          model.SetMassNameId(i, op.nameId);
+      });
+      break;
+    }
     default:
       found = ForEach(model, op.target, true, false,
                       [&](int l) { SetLinkValue(model, op.verb, l, op.value); });
@@ -362,6 +495,14 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
   }
   return found || op.target.kind == MsdTarget::Kind::kAll ? MsdResult::kApplied
                                                           : MsdResult::kMissing;
+}
+
+template <typename S>
+int MsdEchoValues(const Model<S>& model, bool link, int index, double* v) noexcept {
+  MsdOp op;
+  op.form = MsdGetForm::kInfo;
+  op.selector = link ? MsdSelector::kLinksPos : MsdSelector::kMassesPos;
+  return Values(model, op, index, v);
 }
 
 template <typename S>
@@ -375,7 +516,8 @@ void GrowFor(Model<S>& model, const MsdOp& op) {
     pairs = a * b;
   } else if (op.verb == MsdVerb::kSetLinkKind && op.kind != LinkKind::kPlain) {
     ForEach(model, op.target, true, false, [&](int) { ++pairs; });
-  } else if (op.verb != MsdVerb::kMass) {
+  } else if (op.verb != MsdVerb::kMass && op.verb != MsdVerb::kSetMassName &&
+             op.verb != MsdVerb::kSetLinkName) {
     return;
   }
   typename Model<S>::Capacity room = model.Capacities();
@@ -388,11 +530,19 @@ void GrowFor(Model<S>& model, const MsdOp& op) {
   const auto links = static_cast<std::size_t>(model.LinkCount());
   const auto p = static_cast<std::size_t>(pairs);
   if (op.verb == MsdVerb::kMass) grow(room.masses, masses + 1);
-  if (op.verb != MsdVerb::kMass && op.verb != MsdVerb::kSetLinkKind) grow(room.links, links + p);
-  if (op.kind != LinkKind::kPlain && op.verb != MsdVerb::kMass) grow(room.sideRows, links + p);
+  const bool rename = op.verb == MsdVerb::kSetMassName || op.verb == MsdVerb::kSetLinkName;
+  if (op.verb != MsdVerb::kMass && op.verb != MsdVerb::kSetLinkKind && !rename)
+    grow(room.links, links + p);
+  if (op.kind != LinkKind::kPlain && op.verb != MsdVerb::kMass && !rename)
+    grow(room.sideRows, links + p);
   grow(room.names, static_cast<std::size_t>(model.NameCount()) + 1);
   if (op.newTable >= 0) grow(room.tables, static_cast<std::size_t>(model.TableCount()) + 1);
-  if (room.masses != before.masses || room.links != before.links ||
+  // A creation reserves even when Capacities() shows room: it reports the elements' arrays,
+  // and a copy of a model (vectors copied at their size) may hold less in the others (the tick
+  // plan's rows) once a deletion has freed an element: a scheduled deletion followed by a
+  // creation was refused. Reserving what is there already costs nothing.
+  const bool creates = CreatesElements(op.verb) || op.verb == MsdVerb::kSetLinkKind;
+  if (creates || room.masses != before.masses || room.links != before.links ||
       room.sideRows != before.sideRows || room.names != before.names ||
       room.tables != before.tables)
     model.ReserveCapacity(room);
@@ -401,13 +551,14 @@ void GrowFor(Model<S>& model, const MsdOp& op) {
 template <typename S>
 MsdResult RunMsdMessage(Model<S>& model, const MsdMessage& message, MsdAnswerSink* answers) {
   MsdProgram program;
-  ResolveMsdMessage(model, message, program);
-  const MsdOp& op = program.ops.back();
-  GrowFor(model, op);
-  const MsdResult r =
-      op.verb == MsdVerb::kReset ? MsdResult::kApplied : ApplyMsdOp(model, op, program, answers);
-  if (r == MsdResult::kNoRoom || r == MsdResult::kRefused)
-    Fail("message", "refused by the model (a position beyond the guard limit of 1e9?)");
+  ResolveMsdMessage(model, message, program);  // one op, or one an element of a get
+  MsdResult r = MsdResult::kApplied;
+  for (const MsdOp& op : program.ops) {
+    GrowFor(model, op);
+    r = op.verb == MsdVerb::kReset ? MsdResult::kApplied : ApplyMsdOp(model, op, program, answers);
+    if (r == MsdResult::kNoRoom || r == MsdResult::kRefused)
+      Fail("message", "refused by the model (a position beyond the guard limit of 1e9?)");
+  }
   return r;
 }
 
@@ -417,6 +568,8 @@ template void ResolveMsdMessage(Model<float>&, const MsdMessage&, MsdProgram&);
 template void ResolveMsdMessage(Model<double>&, const MsdMessage&, MsdProgram&);
 template MsdResult ApplyMsdOp(Model<float>&, const MsdOp&, MsdProgram&, MsdAnswerSink*) noexcept;
 template MsdResult ApplyMsdOp(Model<double>&, const MsdOp&, MsdProgram&, MsdAnswerSink*) noexcept;
+template int MsdEchoValues(const Model<float>&, bool, int, double*) noexcept;
+template int MsdEchoValues(const Model<double>&, bool, int, double*) noexcept;
 template void GrowFor(Model<float>&, const MsdOp&);
 template void GrowFor(Model<double>&, const MsdOp&);
 template MsdResult RunMsdMessage(Model<float>&, const MsdMessage&, MsdAnswerSink*);

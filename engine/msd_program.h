@@ -44,6 +44,7 @@ struct MsdOp {
   double stiffness = 0, damping = 0, power = 1, minLength = 0, maxLength = 0;
   std::array<double, kMaxDims> vector{};
   MsdSelector selector = MsdSelector::kMassesPos;
+  MsdGetForm form = MsdGetForm::kEach;
   std::uint32_t tableId = TableList::kNone;  // tabLink: the table's id in the model's list
   std::int32_t newTable = -1;  // tabLink: the index in MsdProgram::tables of a table the model
                                // may not hold yet (it is adopted as tableId)
@@ -78,8 +79,12 @@ enum class MsdResult : std::uint8_t {
 class MsdAnswerSink {
  public:
   virtual ~MsdAnswerSink() = default;
+  // `op` is the answering op (a kInfo of links comes with selector kLinksPos); `id` and `name`
+  // the element's, or -1 and "" for a statistic (kMean, kStd).
   virtual void Answer(const MsdOp& op, int id, const std::string& name, const double* values,
                       int count) = 0;
+  // After the last Answer of one op that answers (get, the lists, infosL): a flat list ends.
+  virtual void EndOp(const MsdOp&) {}
 };
 
 struct MsdCounters {
@@ -122,6 +127,13 @@ void ResolveIds(const Model<S>& model, const MsdRef& ref, bool links, const char
 template <typename S>
 MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
                      MsdAnswerSink* answers) noexcept;
+
+// msd's echo of one element (infosL; the Pd objects' control outlet): a mass's MOBILE M
+// x1..xN, a link's M1 M2 K D [v1..vN] [P [Lmin [Lmax]]] (its masses by creation number).
+// Writes at most kMsdEchoValues values to `v` and returns their count.
+inline constexpr int kMsdEchoValues = 2 * kMaxDims + 8;
+template <typename S>
+int MsdEchoValues(const Model<S>& model, bool link, int index, double* v) noexcept;
 
 // Off the audio thread: grows the model's room (geometrically) so that `op` fits.
 template <typename S>

@@ -143,11 +143,16 @@ MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMass
   if (!script.scheduled.empty()) {
     Model<S> copy = model;
     for (const MsdLine& m : script.scheduled) {
+      const std::size_t first = program_.ops.size();
       At(script.file, m.line, [&] { ResolveMsdMessage(copy, m.message, program_); });
+      for (std::size_t k = first; k < program_.ops.size(); ++k) {  // a get may give several
+        program_.ops[k].atTick = m.atTick;
+        program_.ops[k].line = m.line;
+      }
       MsdOp& op = program_.ops.back();
-      op.atTick = m.atTick;
-      op.line = m.line;
-      if (op.verb == MsdVerb::kBang || op.verb == MsdVerb::kGet) continue;
+      if (op.verb == MsdVerb::kBang || op.verb == MsdVerb::kGet || op.verb == MsdVerb::kList ||
+          op.verb == MsdVerb::kInfos)
+        continue;
       const int massesBefore = copy.MassCount(), linksBefore = copy.LinkCount();
       GrowFor(copy, op);
       const MsdResult r = ApplyMsdOp(copy, op, program_, nullptr);

@@ -17,12 +17,14 @@ namespace {
 // Whether a message's target names links: the link verbs, and `get` of the links' lengths.
 bool TargetsLink(const MsdMessage& m) {
   return TargetsLinks(m.verb) ||
-         (m.verb == MsdVerb::kGet && m.selector == MsdSelector::kLinksLengths);
+         (m.verb == MsdVerb::kGet &&
+          (m.selector == MsdSelector::kLinksLengths || m.selector == MsdSelector::kLinksPos));
 }
 
 bool NamesNothing(MsdVerb v) {
   return v == MsdVerb::kMass || v == MsdVerb::kWallMin || v == MsdVerb::kWallMax ||
-         v == MsdVerb::kGrabMass || v == MsdVerb::kBang || v == MsdVerb::kReset;
+         v == MsdVerb::kGrabMass || v == MsdVerb::kBang || v == MsdVerb::kReset ||
+         v == MsdVerb::kList || v == MsdVerb::kInfos;
 }
 
 }  // namespace
@@ -65,6 +67,8 @@ std::string SavedNumbers::ScheduledLines(const MsdScript& script,
         m.rangeLast = renumber(m.rangeLast);
       }
       if (m.second.id >= 0) m.second.id = Mass(m.second.id, where);
+      for (MsdRef& e : m.elements)  // get SEL e1 e2 ...
+        if (e.id >= 0) e.id = renumber(e.id);
     }
     if (m.kind == LinkKind::kTable && !m.table.empty()) m.table = PathFrom(directory, m.table);
     out += "at " + std::to_string(line.atTick) + " " + FormatMsdMessage(m, script.dims) + "\n";

@@ -11,7 +11,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libsamplerate0-dev libsmf-dev libtomlplusplus-dev libcli11-dev libpng-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libboost-dev \
   jackd2 libjack-jackd2-dev sox \
-  liblo-dev liblo-tools python3-liblo puredata-core \
+  liblo-dev liblo-tools python3-liblo puredata-core puredata-dev \
   lv2-dev liblilv-dev lilv-utils jalv sordi \
   libsdl2-dev libimgui-dev libgl-dev xvfb xdotool \
   python3-matplotlib faust \

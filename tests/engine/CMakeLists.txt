@@ -23,3 +23,8 @@ add_executable(test_engine
 )
 target_link_libraries(test_engine PRIVATE msd_instruments GTest::gtest_main)
 gtest_discover_tests(test_engine)
+
+# msd 0.09's words (docs/pd.md): its get forms, lists, infosL and renaming.
+add_executable(test_msd_words test_msd_words.cpp)
+target_link_libraries(test_msd_words PRIVATE msd_instruments GTest::gtest_main)
+gtest_discover_tests(test_msd_words)

@@ -270,7 +270,7 @@ TEST(MsdScript, GetAndTheVocabularysOwnMessagesAreChecked) {
                                "get massesForcesL a\nbang\nreset\nsetLinkKind l tangential 1 0\n"));
   ExpectRefused(head + "get massesColours\n", 5, "SELECTOR");
   ExpectRefused(head + "get massesPosL\n", 5, "NAME");
-  ExpectRefused(head + "get massesPos 1 0\n", 5, "range");
+  ExpectRefused(head + "get massesPos 1 7\n", 5, "creation number 7");  // msd: each element
   ExpectRefused(head + "get massesPosL nobody\n", 5, "nobody");
   ExpectRefused(head + "bang 3\n", 5, "argument");
   ExpectRefused(head + "setLinkKind l sideways\n", 5, "kind");

@@ -23,6 +23,8 @@ ALLOWED = {
     "render": {"instruments", "engine", "synth", "synth/io", "fileformats"},
     "host": {"instruments", "engine", "synth", "synth/io", "fileformats"},
     "lv2": {"instruments", "engine", "synth", "synth/io", "fileformats"},
+    # pd: msd 0.09's objects for Pd vanilla (docs/pd.md), a host like lv2.
+    "pd": {"instruments", "engine", "synth", "synth/io", "fileformats"},
     "app/gui": {"host", "instruments", "engine", "synth", "synth/io", "fileformats"},
     "app": {"app/gui", "host", "render", "instruments", "engine", "engine/analysis", "synth",
             "synth/io", "fileformats"},

@@ -65,6 +65,9 @@ foreach(dir ${MSD_AREAS})
   if(dir STREQUAL "lv2")
     # Its build files go beside build/lv2, which holds the bundle alone (LV2_PATH=build/lv2).
     add_subdirectory(lv2 ${CMAKE_BINARY_DIR}/lv2-plugin)
+  elseif(dir STREQUAL "pd")
+    # Its build files go beside build/pd, which holds the objects and help patches alone.
+    add_subdirectory(pd ${CMAKE_BINARY_DIR}/pd-objects)
   elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

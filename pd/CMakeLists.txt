@@ -28,6 +28,18 @@ foreach(spec "msd;1" "msd2D;2" "msd3D;3" "msdND;0")
   list(APPEND MSD_PD_OBJECTS msd_pd_${name})
   configure_file(${name}-help.pd ${MSD_PD_DIR}/${name}-help.pd COPYONLY)
 endforeach()
+# [msdsynth~ SCENE]: the instruments as a signal object, on the ScenePlayer render runs.
+set_target_properties(msd_instruments msd_analysis msd_synth msd_synth_io msd_delaunay
+                      msd_fileformats PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(msd_pd_msdsynth_tilde MODULE msdsynth_tilde.cpp)
+target_compile_definitions(msd_pd_msdsynth_tilde PRIVATE PD)
+target_include_directories(msd_pd_msdsynth_tilde PRIVATE ${PD_INCLUDE_DIR} ${PROJECT_SOURCE_DIR})
+target_link_libraries(msd_pd_msdsynth_tilde PRIVATE msd_instruments)
+set_target_properties(msd_pd_msdsynth_tilde PROPERTIES PREFIX "" OUTPUT_NAME msdsynth~
+                      SUFFIX .pd_linux LIBRARY_OUTPUT_DIRECTORY ${MSD_PD_DIR}
+                      CXX_VISIBILITY_PRESET hidden)
+list(APPEND MSD_PD_OBJECTS msd_pd_msdsynth_tilde)
+configure_file(msdsynth~-help.pd ${MSD_PD_DIR}/msdsynth~-help.pd COPYONLY)
 add_custom_target(msd_pd ALL DEPENDS ${MSD_PD_OBJECTS})
 install(DIRECTORY ${MSD_PD_DIR}/ DESTINATION lib/pd/extra/msdsynth USE_SOURCE_PERMISSIONS
         FILES_MATCHING PATTERN "*.pd_linux" PATTERN "*.pd")

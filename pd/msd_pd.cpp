@@ -20,6 +20,13 @@ namespace {
 
 t_class* msdClass = nullptr;
 
+// Pd takes every method as a function of no arguments and calls it with the right ones: the
+// cast goes through void (*)(), which -Wcast-function-type allows.
+template <typename To, typename From>
+To PdMethod(From f) {
+  return reinterpret_cast<To>(reinterpret_cast<void (*)()>(f));
+}
+
 struct PdMsd {
   t_object obj;
   t_outlet* answers;
@@ -94,11 +101,10 @@ void Free(PdMsd* x) {
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) void MSD_PD_CAT(MSD_PD_NAME, _setup)() {
-  msdClass =
-      class_new(gensym(MSD_PD_STR(MSD_PD_NAME)), reinterpret_cast<t_newmethod>(New),
-                reinterpret_cast<t_method>(Free), sizeof(PdMsd), CLASS_DEFAULT, A_GIMME, A_NULL);
-  class_addbang(msdClass, reinterpret_cast<t_method>(Bang));
-  class_addanything(msdClass, reinterpret_cast<t_method>(Anything));
+  msdClass = class_new(gensym(MSD_PD_STR(MSD_PD_NAME)), PdMethod<t_newmethod>(New),
+                       PdMethod<t_method>(Free), sizeof(PdMsd), CLASS_DEFAULT, A_GIMME, A_NULL);
+  class_addbang(msdClass, PdMethod<t_method>(Bang));
+  class_addanything(msdClass, PdMethod<t_method>(Anything));
   post("%s: msdsynth's msd 0.09 object (%s)", MSD_PD_STR(MSD_PD_NAME),
        MSD_PD_DIMS == 0 ? "N dimensions" : MSD_PD_STR(MSD_PD_DIMS) "-D");
 }

@@ -23,6 +23,8 @@ const char* SelectorAddress(MsdSelector s) {
       return "/msd/massesForces";
     case MsdSelector::kLinksLengths:
       return "/msd/linksLengths";
+    case MsdSelector::kLinksPos:
+      return "/msd/linksPos";
   }
   return "/msd/massesPos";
 }
@@ -37,6 +39,8 @@ const char* SelectorAddressL(MsdSelector s) {
       return "/msd/massesForcesL";
     case MsdSelector::kLinksLengths:
       return "/msd/linksLengthsL";
+    case MsdSelector::kLinksPos:
+      return "/msd/linksPosL";
   }
   return "/msd/massesPosL";
 }

@@ -202,7 +202,7 @@ TEST(Simulate, AnswersFileHoldsEachGetAtItsTick) {
       dir.Write("get.msd",
                 "dims 2\nmass a fixed 1 0 0\nmass m mobile 1 1 0.5\nmass m mobile 1 2 0\n"
                 "link l a 1 0.1 0.01\nlink l 1 2 0.1 0.01\nforceY 1 0.2\n"
-                "at 7 get massesPos\nat 7 get massesSpeedsL m\nat 9 get linksLengths 1 1\n"
+                "at 7 get massesPos\nat 7 get massesSpeedsL m\nat 9 get linksLengths 1\n"
                 "at 9 get massesForces 0 1\n");
   const Result r = RunMsdsynth(dir, "simulate '" + script + "' --ticks 10 --answers '" +
                                         dir.Path("a.csv") + "' -o '" + dir.Path("pos.csv") + "'");
@@ -221,15 +221,15 @@ TEST(Simulate, AnswersFileHoldsEachGetAtItsTick) {
     EXPECT_EQ(row[4], expected[3]);
     EXPECT_EQ(row[5], expected[4]);
   }
-  EXPECT_EQ(answers.rows[3][1], "massesSpeeds");  // by name: masses 1 and 2
+  EXPECT_EQ(answers.rows[3][1], "massesSpeedsId");  // by name: masses 1 and 2 (msd's names)
   EXPECT_EQ(answers.rows[3][2], "1");
   EXPECT_EQ(answers.rows[4][2], "2");
-  EXPECT_EQ(answers.rows[5][1], "linksLengths");  // one value, one empty column
+  EXPECT_EQ(answers.rows[5][1], "linksLenghtsNo");  // one value, one empty column
   EXPECT_EQ(answers.rows[5].size(), 5u);
   const double dx = std::stod(pos.rows[9 * 3 + 2][3]) - std::stod(pos.rows[9 * 3 + 1][3]);
   const double dy = std::stod(pos.rows[9 * 3 + 2][4]) - std::stod(pos.rows[9 * 3 + 1][4]);
   EXPECT_NEAR(std::stod(answers.rows[5][4]), std::hypot(dx, dy), 1e-12);
-  EXPECT_EQ(answers.rows[6][1], "massesForces");
+  EXPECT_EQ(answers.rows[6][1], "massesForcesNo");
 }
 
 }  // namespace

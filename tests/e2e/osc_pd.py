@@ -33,7 +33,7 @@ for i in range(29):
 TICKS = 400
 sim = model + ["at 0 forceX 25 0.5"]
 sim += ["at %d get massesPos" % t for t in range(TICKS)]
-sim += ["at %d get massesSpeeds 25 25" % t for t in range(TICKS)]
+sim += ["at %d get massesSpeeds 25" % t for t in range(TICKS)]  # OSC: the range 25..25
 open(os.path.join(work, "live.msd"), "w").write("\n".join(model) + "\n")
 open(os.path.join(work, "sim.msd"), "w").write("\n".join(sim) + "\n")
 for name in ("live", "sim"):

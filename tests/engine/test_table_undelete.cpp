@@ -291,8 +291,12 @@ TEST(FormatMsdMessage, WritesTextThatParsesToTheSameMessage) {
                            "bang",
                            "reset",
                            "get massesPos",
-                           "get linksLengths 1 3",
-                           "get massesSpeedsL a",
+                           "get linksLenghts 1 3",  // msd: links 1 and 3
+                           "get massesSpeeds a",
+                           "get massesPosMean",
+                           "massesPosYL",
+                           "infosL",
+                           "setMassId 1 tip",
                            "undelete 4 mass a mobile 1 0 0",
                            "undelete 2 link l 0 1 0.1 0.01 1 0 inf"}) {
     const MsdMessage m = ParseMsdText(text, 2);

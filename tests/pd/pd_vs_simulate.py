@@ -7,7 +7,7 @@ echoes (right outlet) must equal simulate's answers to the same messages as an m
 Values are dyadic (exact in a Pd float), so Pd's model and simulate's are the same doubles;
 Pd prints floats to 6 significant digits, so numbers agree within a relative 1e-5 (abs 1e-9).
 
-Usage: pd_vs_simulate.py MSDSYNTH PD_DIR WORK_DIR [--break]  (--break: the script's K of
+Usage: pd_vs_simulate.py MSDSYNTH PD_DIR WORK_DIR [--break]  (--break: the script's setK of
 link `spring` is changed, and the comparison must then fail)"""
 import csv
 import os
@@ -70,8 +70,8 @@ def script(d, msgs):
         if msg == "bang":
             tick += 1
             continue
-        if BREAK and msg.startswith("link spring"):
-            msg = msg.replace("0.125", "0.25", 1)
+        if BREAK and msg == "setK spring 0.25":
+            msg = "setK spring 0.5"
         lines.append("at %d %s" % (tick, msg))
     return "\n".join(lines) + "\n", tick
 
@@ -184,7 +184,7 @@ def main():
             print("%s: simulate failed: %s" % (tag, r.stderr.strip()))
             failures += 1
             continue
-        ppath = os.path.join(WORK, tag + ".pd")
+        ppath = os.path.join(WORK, "drive_" + tag + ".pd")  # not msd2D.pd: Pd would load it
         open(ppath, "w").write(patch(creation, msgs + ["setLtab tab 2"]))
         rc, out = run_pd(ppath)
         if rc != 0:

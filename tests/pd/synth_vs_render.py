@@ -5,14 +5,16 @@ velocity 100 from the first sample and writes the object's outlets with [writesf
 float; render plays the same note from a MIDI file. The samples must be equal, bit for bit,
 over the second both hold (Pd stops [writesf~] on a block edge).
 
-Usage: synth_vs_render.py MSDSYNTH PD_DIR WORK_DIR [PRESET...]"""
+Usage: synth_vs_render.py MSDSYNTH PD_DIR WORK_DIR [--break] [PRESET...]  (--break: Pd plays
+note 60 at velocity 50, and every preset must then differ)"""
 import os
 import struct
 import subprocess
 import sys
 
 MSDSYNTH, PD_DIR, WORK = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
-PRESETS = sys.argv[4:] or ["additive", "bell", "delaunay", "flock", "granular", "keys",
+BREAK = "--break" in sys.argv
+PRESETS = [a for a in sys.argv[4:] if a != "--break"] or ["additive", "bell", "delaunay", "flock", "granular", "keys",
                            "membrane", "scale13", "sine", "string"]
 RATE, SECONDS = 48000, 1.0
 os.makedirs(WORK, exist_ok=True)
@@ -53,14 +55,14 @@ def patch(preset, channels, out):
         "#X obj 10 10 loadbang;",                                       # 0
         "#X obj 10 40 t b b b;",                                        # 1
         "#X msg 10 70 \\; pd dsp 1;",                                    # 2
-        "#X msg 100 70 note 60 100;",                                   # 3
+        "#X msg 100 70 note 60 %d;" % (50 if BREAK else 100),           # 3
         "#X msg 200 70 open -bytes 4 %s \\, start;" % out,              # 4
         "#X obj 10 110 msdsynth~ %s;" % preset,                         # 5
         "#X obj 10 150 writesf~ %d;" % channels,                        # 6
         "#X obj 10 190 delay %g;" % (SECONDS * 1000),                   # 7
         "#X msg 10 220 stop;",                                          # 8
         "#X msg 100 220 \\; pd quit;",                                   # 9
-        "#X obj 100 190 delay 50;",                                     # 10
+        "#X obj 100 190 delay 1000;",                                   # 10
         "#X connect 0 0 1 0;",
         "#X connect 1 2 2 0;",
         "#X connect 1 1 3 0;",
@@ -97,9 +99,15 @@ def main():
             os.remove(pwav)
         ppath = os.path.join(WORK, preset + ".pd")
         open(ppath, "w").write(patch(preset, channels, pwav))
-        p = subprocess.run(["timeout", "120", "pd", "-nogui", "-nosound", "-nomidi", "-batch",
-                            "-noprefs", "-stderr", "-r", str(RATE), "-path", PD_DIR, "-open",
-                            ppath], cwd=WORK, capture_output=True, text=True)
+        # [writesf~] writes from a thread of its own, and in -batch mode Pd's clock outruns
+        # it: a file the quit cut short is written again (up to three runs).
+        for _ in range(3):
+            p = subprocess.run(["timeout", "120", "pd", "-nogui", "-nosound", "-nomidi",
+                                "-batch", "-noprefs", "-stderr", "-r", str(RATE), "-path",
+                                PD_DIR, "-open", ppath], cwd=WORK, capture_output=True, text=True)
+            if p.returncode == 0 and os.path.exists(pwav) and \
+                    os.path.getsize(pwav) >= 4 * channels * RATE * SECONDS * 0.95:
+                break
         if p.returncode != 0 or not os.path.exists(pwav):
             print("%s: pd exited %d: %s" % (preset, p.returncode, (p.stdout + p.stderr)[-1500:]))
             failures += 1

@@ -444,7 +444,9 @@ MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, 
   } else if (verb == "grabMass") {
     m.verb = MsdVerb::kGrabMass;
     ParseGrab(a, dims, m);
-  } else if (verb == "bang" || verb == "reset") {
+  } else if (verb == "bang" || verb == "reset" || verb == "restore") {
+    // restore: the name `reset` (back to the state at load) is to take when `reset` becomes
+    // msd's clear in scripts and over OSC, as it is in the Pd objects (docs/pd.md).
     m.verb = verb == "bang" ? MsdVerb::kBang : MsdVerb::kReset;
     a.Expect(0, 0, "no arguments");
   } else if (verb == "get") {

@@ -77,6 +77,16 @@ OscRequest ParseMsd(std::string_view path, std::string_view verb, std::span<cons
   }
   if (r.msd.verb == MsdVerb::kGet) {
     r.kind = OscRequest::Kind::kGet;
+    // OSC's `get SEL N1 N2` stays a range of creation numbers (docs/osc.md): one element or
+    // two, the second not below the first.
+    std::vector<MsdRef>& e = r.msd.elements;
+    if (e.size() > 2) Refuse(path, "get takes at most two creation numbers (a range) or a name");
+    if (e.size() == 2) {
+      if (e[0].id < 0 || e[1].id < e[0].id)
+        Refuse(path, "a range is two creation numbers, the first not above the second");
+      r.msd.rangeLast = e[1].id;
+      e.pop_back();
+    }
   } else if (r.msd.verb == MsdVerb::kBang) {
     r.kind = OscRequest::Kind::kScene;
     r.scene = SceneCommand::Bang{};

@@ -5,16 +5,17 @@ dispatch included) against `msdsynth simulate` of the same model (docs/pd.md).
 The model: a 40 x 25 grid of masses 1 apart, the first row fixed, each mass linked to its
 right and lower neighbours (1,935 links), pulled down by a force on the last row once.
 Pd: [realtime] around an [until] loop of BANGS bangs to the object, in -batch mode.
-simulate: the wall time of --ticks BANGS + 1 minus that of --ticks 1 (load and CSV out),
-with --every BANGS so that it writes two rows. Prints the median of RUNS runs of each, in
-microseconds a bang.
+simulate: the CPU time (user + system) of --ticks BANGS + 1 minus that of --ticks 1 (load and
+CSV out), with --every BANGS so that it writes two rows: on a shared machine its wall time
+measures the other processes too. Prints the median of RUNS runs of each, in microseconds a
+bang.
 
 Usage: bang_cost.py MSDSYNTH PD_DIR WORK_DIR [BANGS [RUNS]]"""
 import os
+import resource
 import statistics
 import subprocess
 import sys
-import time
 
 MSDSYNTH, PD_DIR, WORK = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
 BANGS = int(sys.argv[4]) if len(sys.argv) > 4 else 2000
@@ -74,11 +75,16 @@ def pd_run(msgs):
     raise SystemExit("pd printed no time:\n" + out[-2000:])
 
 
+def cpu_children():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def simulate_run(script, ticks):
-    t = time.perf_counter()
+    t = cpu_children()
     subprocess.run([MSDSYNTH, "simulate", script, "--ticks", str(ticks), "--every",
                     str(max(ticks, 1)), "-o", os.devnull], check=True)
-    return time.perf_counter() - t
+    return cpu_children() - t
 
 
 def main():
@@ -92,7 +98,7 @@ def main():
     print("1000 masses, 1935 links, 2-D, %d bangs, %d runs" % (BANGS, RUNS))
     print("pd [msd2D]: median %.1f us a bang (runs: %s)" %
           (statistics.median(pd), " ".join("%.1f" % v for v in pd)))
-    print("simulate:   median %.1f us a tick (runs: %s)" %
+    print("simulate:   median %.1f us a tick, CPU (runs: %s)" %
           (statistics.median(sim), " ".join("%.1f" % v for v in sim)))
 
 

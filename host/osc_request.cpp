@@ -80,9 +80,10 @@ OscRequest ParseMsd(std::string_view path, std::string_view verb, std::span<cons
     // OSC's `get SEL N1 N2` stays a range of creation numbers (docs/osc.md): one element or
     // two, the second not below the first.
     if (r.msd.form != MsdGetForm::kEach || r.msd.selector == MsdSelector::kLinksPos)
-      Refuse(path, "over OSC, get takes massesPos, massesSpeeds, massesForces or linksLengths "
-                   "(docs/osc.md); the Name, Mean and Std forms and linksPos are the Pd "
-                   "objects' and scripts'");
+      Refuse(path,
+             "over OSC, get takes massesPos, massesSpeeds, massesForces or linksLengths "
+             "(docs/osc.md); the Name, Mean and Std forms and linksPos are the Pd "
+             "objects' and scripts'");
     std::vector<MsdRef>& e = r.msd.elements;
     if (e.size() > 2) Refuse(path, "get takes at most two creation numbers (a range) or a name");
     if (e.size() == 2) {

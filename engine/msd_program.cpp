@@ -219,6 +219,9 @@ void Answer(const Model<S>& model, const MsdOp& op, int i, MsdAnswerSink& sink) 
               link ? model.LinkName(i) : model.MassName(i), v, n);
 }
 
+// A statistic's name: made at load, so the audio thread meets no guard of a local static.
+const std::string kNoName;
+
 // get SELMean, SELStd: over every element, per value, in two passes (the mean, then the mean
 // squared deviation: never negative, unlike msd's E[x²] - E[x]²). No element, no answer.
 template <typename S>
@@ -240,7 +243,6 @@ bool AnswerStatistic(const Model<S>& model, const MsdOp& op, MsdAnswerSink& sink
     }
     for (int k = 0; k < count; ++k) mean[k] = std::sqrt(dev[k] / n);
   }
-  static const std::string kNoName;
   sink.Answer(op, -1, kNoName, mean, count);
   return true;
 }

@@ -45,7 +45,7 @@ if sum(line.startswith("mass ") for line in model) != 30:
 TICKS = 400
 sim = model + ["at 0 forceX 25 0.5"]
 sim += ["at %d get massesPos" % t for t in range(TICKS)]
-sim += ["at %d get massesSpeeds 25 25" % t for t in range(TICKS)]
+sim += ["at %d get massesSpeeds 25" % t for t in range(TICKS)]  # OSC: the range 25..25
 open(os.path.join(work, "sim.msd"), "w").write("\n".join(sim) + "\n")
 open(os.path.join(work, "sim.toml"), "w").write(
     '[scene]\nname = "pd"\n\n[model]\ndims = 2\ntick_rate = 100\nscript = "sim.msd"\n')

@@ -11,6 +11,7 @@
 #include "fileformats/wav_writer.h"
 #include "instruments/scene.h"
 #include "instruments/scene_model.h"
+#include "render/default_note.h"
 #include "render/offline_render.h"
 
 namespace msd::app {
@@ -50,6 +51,7 @@ int Render(const RenderOptions& o) {
   ro.blockFrames = o.block;
   const std::string midi = !o.midi.empty() ? o.midi : def.demoMidi;
   if (!midi.empty()) ro.midi = render::ReadMidiFile(midi);
+  if (midi.empty()) ro.midi = render::DefaultNote(def);  // a .mdl model: one note at 0.05 s
   if (isatty(STDERR_FILENO)) ro.progress = ProgressBar;
 
   std::unique_ptr<OutputFile> trace;

@@ -11,6 +11,7 @@
 #include "app/output_file.h"
 #include "engine/integrator_names.h"
 #include "engine/stability.h"
+#include "instruments/mdl_scene.h"
 #include "instruments/msd_script.h"
 #include "instruments/scene.h"
 #include "instruments/scene_model.h"
@@ -149,7 +150,10 @@ Runner AddSimulateCommand(CLI::App& app) {
     // its gestures and MIDI belong to render and play).
     const bool isScene = std::filesystem::path(o->scene).extension() == ".toml";
     const double rate = o->rate > 0 ? o->rate : 48000.0;
-    const SceneDef scene = isScene ? LoadSceneFile(o->scene, rate) : SceneFromMsdScript(o->scene);
+    const bool isMdl = std::filesystem::path(o->scene).extension() == ".mdl";
+    const SceneDef scene = isScene ? LoadSceneFile(o->scene, rate)
+                           : isMdl ? SceneFromMdlFile(o->scene, rate)
+                                   : SceneFromMsdScript(o->scene);
     if (o->rate > 0 && !scene.audioRate)
       throw std::runtime_error("--rate: " + o->scene +
                                " does not tick at the audio rate (tick_rate = \"audio\")");

@@ -31,6 +31,10 @@ enum class LinkKind : std::uint8_t {
   kNormal,      // length in the hyperplane orthogonal to a vector, eqs. 4.24-4.26
   kTable,       // Euclidean length, spring force read from a table (perspective 6.2)
   kSeries,      // Euclidean length, spring and damper in series (perspective 6.2: Maxwell)
+  // 1-D only: the signed difference x = x1 - x2 in place of a length, the interaction of the
+  // mass-interaction tools (Faust mi.lib springDamper, mi-gen~ compute_spring_damper):
+  // F = K (x - L0) + D (x[n] - x[n-1]) when Lmin < x < Lmax (engine/signed_link.h).
+  kSigned,
 };
 
 // How a tick advances the model. kMsd is the report's scheme (eq. 4.5) and the reference.
@@ -80,6 +84,9 @@ struct MassDef {
   double mass = 1.0;  // M > 0; refused otherwise
   bool mobile = true;
   Coordinates position;  // one value per dimension; missing values are 0
+  // Its speed at load, model units per tick (x[0] - x[-1]); empty: at rest. A .mdl mass's
+  // delayed position (docs/mdl.md).
+  std::vector<double> speed;
 };
 
 struct LinkDef {

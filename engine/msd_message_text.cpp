@@ -75,6 +75,7 @@ const char* LinkVerb(LinkKind k) {
       return "sLink";
     case LinkKind::kTable:
       return "tabLink";
+    case LinkKind::kSigned:  // no msd verb: a script cannot hold one (docs/mdl.md)
     case LinkKind::kPlain:
       break;
   }

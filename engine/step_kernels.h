@@ -15,6 +15,7 @@
 #include "engine/kernel_isa.h"
 #include "engine/model.h"
 #include "engine/series_link.h"
+#include "engine/signed_link.h"
 #include "engine/sum_squares.h"
 #include "engine/tick_rows.h"
 
@@ -259,6 +260,16 @@ struct ModelKernels {
       const S* b = pos + r2;
       const LinkKind kind = m.kind[l];
       for (int c = 0; c < dims; ++c) d[c] = a[c] - b[c];
+      if (kind == LinkKind::kSigned) {  // 1-D, the difference itself (engine/signed_link.h)
+        ++side;
+        const S x = d[0];
+        const S v = kVelocity ? vel[r1] - vel[r2] : (x - m.prevL[l]) * invH;
+        const S F = SignedLinkForce(x, v, m.k[l], m.d[l], m.l0[l], m.lMin[l], m.lMax[l]);
+        force[r1] -= F;
+        force[r2] += F;
+        if (updatePrevLength) m.prevL[l] = x;
+        continue;
+      }
       const ForceTable* table = nullptr;
       S* damper = nullptr;  // a series link's e
       if (kind != LinkKind::kPlain) {

@@ -7,6 +7,7 @@ add_library(msd_instruments STATIC
   flock_generator.cpp
   mesh_generators.cpp
   scene_loader.cpp
+  mdl_scene.cpp
   presets.cpp
   physics.cpp
   listen.cpp

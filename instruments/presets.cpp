@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "instruments/mdl_scene.h"
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 
@@ -49,6 +50,7 @@ std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath) {
     return std::make_shared<Scene>(EmptyScene(presetOrPath.back() - '0'));
   const fs::path p(presetOrPath);
   if (p.extension() == ".msd") return std::make_shared<Scene>(SceneFromMsdScript(presetOrPath));
+  if (p.extension() == ".mdl") return std::make_shared<Scene>(SceneFromMdlFile(presetOrPath));
   if (p.extension() == ".toml") return std::make_shared<Scene>(LoadSceneFile(presetOrPath));
   const std::string found = FindPreset(presetOrPath);
   if (found.empty())
@@ -62,6 +64,8 @@ std::shared_ptr<const Scene> SceneAtRate(std::shared_ptr<const Scene> scene, dou
   const SceneDef& d = scene->Def();
   if (!d.audioRate || d.tickRate == sampleRate) return scene;
   // Hz and seconds convert for the rate at load (engine/tuning.h): the file is read again.
+  if (fs::path(d.file).extension() == ".mdl")
+    return std::make_shared<Scene>(SceneFromMdlText(d.sourceText, d.file, sampleRate));
   return std::make_shared<Scene>(d.sourceText.empty()
                                      ? LoadSceneFile(d.file, sampleRate)
                                      : LoadSceneText(d.sourceText, d.file, sampleRate));

@@ -190,6 +190,9 @@ struct SceneDef {
   // (instruments/polyphony.h); 0: the model alone.
   int polyphony = 0;
   double defaultSeconds = 10.0;
+  // `render` with no MIDI plays one note (60, velocity 100) at this time; < 0: none. A .mdl
+  // model's default (docs/mdl.md).
+  double defaultNoteSeconds = -1.0;
   std::vector<MassDef> masses;
   std::vector<LinkDef> links;
   std::vector<double> wallMin, wallMax;  // per axis; empty: the default walls

@@ -329,7 +329,7 @@ class Loader {
   }
 
   void ReadMass(const TomlFields& f) {
-    f.Only({"name", "mass", "mobile", "position"});
+    f.Only({"name", "mass", "mobile", "position", "speed"});
     MassDef m;
     m.name = f.Name("name", "");
     m.mass = f.Number("mass", 1.0);
@@ -337,6 +337,7 @@ class Loader {
     m.mobile = f.Bool("mobile", true);
     const std::vector<double> position = Vector(f, "position", def_.dims);
     m.position.assign(position.begin(), position.end());
+    if (f.Has("speed")) m.speed = Vector(f, "speed", def_.dims);  // model units per tick
     AddMass(f, "position", std::move(m));
   }
 
@@ -450,9 +451,15 @@ class Loader {
       def.kind = LinkKind::kTable;
     else if (kind == "series")
       def.kind = LinkKind::kSeries;
+    else if (kind == "signed")
+      def.kind = LinkKind::kSigned;
     else
-      f.Fail("kind",
-             "\'" + EchoToken(kind) + "\' is not plain, tangential, normal, table or series");
+      f.Fail("kind", "\'" + EchoToken(kind) +
+                         "\' is not plain, tangential, normal, table, series or signed");
+    if (def.kind == LinkKind::kSigned && def_.dims != 1)
+      f.Fail("kind", "a signed link needs dims = 1");
+    // A signed link's difference may be negative: no lower bound unless one is given.
+    if (def.kind == LinkKind::kSigned) def.minLength = std::numeric_limits<double>::lowest();
     const bool perAxis = f.Bool("per_axis", false);
     if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
       f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");

@@ -28,7 +28,11 @@ Model<S> BuildSceneModel(const SceneDef& def, IntegratorKind integrator, int sub
   Model<S> model(def.dims, integrator, substeps);
   model.Reserve(static_cast<int>(def.masses.size() + def.hammerMasses.size()) + spareMasses,
                 static_cast<int>(def.links.size() + def.hammerLinks.size()) + spareLinks);
-  for (const auto& m : def.masses) model.AddMass(m);
+  for (const auto& m : def.masses) {
+    const int id = model.AddMass(m);
+    for (int a = 0; a < static_cast<int>(m.speed.size()) && a < def.dims; ++a)
+      model.SetSpeed(model.MassIndexOfId(id), a, static_cast<S>(m.speed[a]));
+  }
   for (const auto& l : def.links) model.AddLink(l);
   for (int a = 0; a < static_cast<int>(def.wallMin.size()); ++a) {
     model.SetWallMin(a, static_cast<S>(def.wallMin[a]));

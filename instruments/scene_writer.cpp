@@ -51,6 +51,8 @@ const char* KindName(LinkKind k) {
       return "normal";
     case LinkKind::kSeries:
       return "series";
+    case LinkKind::kSigned:
+      return "signed";
     case LinkKind::kTable:
       break;
   }
@@ -113,6 +115,9 @@ std::string ScriptText(const Model<double>& m, const SavedLayout& saved,
   }
   for (int l : saved.links) {
     const LinkKind k = m.Kind(l);
+    if (k == LinkKind::kSigned)  // no msd verb makes one (docs/mdl.md): .toml keeps it
+      throw ScriptError("save: link " + std::to_string(l) +
+                        ": a signed (.mdl) link cannot be saved in an msd script; save as .toml");
     o << LinkVerb(k) << " " << Word(m.LinkName(l), "link") << " "
       << saved.massNumber[static_cast<size_t>(m.LinkMass1(l))] << " "
       << saved.massNumber[static_cast<size_t>(m.LinkMass2(l))] << " " << Num(m.Stiffness(l)) << " "

@@ -11,6 +11,7 @@
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 #include "instruments/toml_fields.h"
+#include "render/default_note.h"
 #include "render/offline_render.h"
 
 namespace msd::render {
@@ -75,6 +76,7 @@ WavData RenderCheckCase(const CheckCase& c) {
   ro.blockFrames = c.block;
   const std::string midi = !c.midi.empty() ? c.midi : def.demoMidi;
   if (!midi.empty()) ro.midi = ReadMidiFile(midi);
+  if (midi.empty()) ro.midi = DefaultNote(def);
   OfflineRenderResult result = RenderOffline(scene, ro);
   WavData out;
   out.sampleRate = static_cast<int>(c.rate);

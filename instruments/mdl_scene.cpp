@@ -1,0 +1,134 @@
+#include "instruments/mdl_scene.h"
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace msd {
+namespace {
+
+// The engine link of a .mdl interaction (engine/signed_link.h): the signed difference,
+// rest length 0 (mi.lib's springDamper), or -t with Lmin = -t for a contact of threshold t
+// (mi.lib's collision).
+LinkDef SignedLink(const mdl::MdlLink& l, int base) {
+  LinkDef d;
+  d.name = l.label;
+  d.kind = LinkKind::kSigned;
+  d.mass1 = base + l.mass1;
+  d.mass2 = base + l.mass2;
+  d.stiffness = l.k;
+  d.damping = l.z;
+  d.hasRestLength = true;
+  d.restLength = 0.0;
+  d.minLength = std::numeric_limits<double>::lowest();
+  if (l.type == mdl::LinkType::kContact) {
+    d.restLength = -l.threshold;
+    d.minLength = -l.threshold;
+  }
+  return d;
+}
+
+}  // namespace
+
+void AppendMdlModel(const mdl::MdlModel& model, SceneDef& def) {
+  const int base = static_cast<int>(def.masses.size());
+  for (const mdl::MdlMass& m : model.masses) {
+    MassDef d;
+    d.name = m.label;
+    d.mass = m.m;
+    d.mobile = m.type == mdl::MassType::kMass || m.type == mdl::MassType::kOsc;
+    d.position.assign(1, m.x0);
+    if (d.mobile && m.x0 != m.x1) d.speed.assign(1, m.x0 - m.x1);
+    def.masses.push_back(std::move(d));
+  }
+  // An osc is a mass with its own spring and damper to the origin (mi.lib oscil: A = 2 -
+  // (K + Z)/M, B = Z/M - 1): here an unnamed fixed mass at 0 and a signed link to it, made
+  // after the file's masses so that the file's creation numbers are its order.
+  for (std::size_t i = 0; i < model.masses.size(); ++i) {
+    const mdl::MdlMass& m = model.masses[i];
+    if (m.type != mdl::MassType::kOsc) continue;
+    MassDef origin;
+    origin.mobile = false;
+    origin.position.assign(1, 0.0);
+    def.masses.push_back(origin);
+    mdl::MdlLink l;
+    l.label = m.label;
+    l.type = mdl::LinkType::kSpringDamper;
+    l.mass1 = static_cast<int>(i);
+    l.mass2 = static_cast<int>(def.masses.size()) - 1 - base;
+    l.k = m.k;
+    l.z = m.z;
+    def.links.push_back(SignedLink(l, base));
+  }
+  for (const mdl::MdlLink& l : model.links) def.links.push_back(SignedLink(l, base));
+}
+
+SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double audioRate) {
+  mdl::MdlModel model;
+  try {
+    model = mdl::ParseMdl(text, path);
+  } catch (const mdl::MdlError& e) {
+    throw ScriptError(e.what());
+  }
+  SceneDef def;
+  def.file = path;
+  def.name = std::filesystem::path(path).stem().string();
+  def.dims = 1;
+  def.audioRate = true;
+  def.tickRate = audioRate;
+  def.sourceText = text;
+  def.gain = 1.0f;
+  def.defaultSeconds = 2.0;
+  def.defaultNoteSeconds = kMdlDefaultNoteSeconds;
+  AppendMdlModel(model, def);
+  // Links: the osc links come first, then the file's; CC k sets audioParam k of the file's.
+  const int fileLinks = static_cast<int>(def.links.size() - model.links.size());
+  // Outputs: one channel each, in file order.
+  def.channels = std::max<int>(1, static_cast<int>(model.outputs.size()));
+  for (std::size_t c = 0; c < model.outputs.size(); ++c) {
+    ListenDef l;
+    l.mass = model.outputs[c].mass;
+    l.what = model.outputs[c].type == mdl::OutputType::kForce ? ListenWhat::kForce
+                                                              : ListenWhat::kPosition;
+    l.channel = static_cast<int>(c);
+    l.line = model.outputs[c].line;
+    def.listens.push_back(l);
+  }
+  if (!model.forceInputs.empty()) {
+    NoteBinding n;
+    n.type = ExciterKind::kForce;
+    for (const mdl::MdlPort& p : model.forceInputs) n.masses.push_back(p.mass);
+    n.force = kMdlImpulse;
+    n.line = model.forceInputs[0].line;
+    def.notes.push_back(n);
+  }
+  for (std::size_t a = 0; a < model.audioParams.size() && a < 8; ++a) {
+    const mdl::MdlAudioParam& p = model.audioParams[a];
+    for (const CcParam param : {CcParam::kStiffness, CcParam::kDamping}) {
+      CcBinding b;
+      b.cc = static_cast<int>(a) + 1;
+      b.param = param;
+      b.outMin = p.min;
+      b.outMax = p.max;
+      b.line = p.line;
+      for (std::size_t i = 0; i < model.links.size(); ++i) {
+        const int uses =
+            param == CcParam::kStiffness ? model.links[i].kParam : model.links[i].zParam;
+        if (uses == static_cast<int>(a)) b.links.push_back(fileLinks + static_cast<int>(i));
+      }
+      if (!b.links.empty()) def.ccs.push_back(b);
+    }
+  }
+  return def;
+}
+
+SceneDef SceneFromMdlFile(const std::string& path, double audioRate) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScriptError(path + ":0: file: cannot be read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return SceneFromMdlText(s.str(), path, audioRate);
+}
+
+}  // namespace msd

@@ -1,0 +1,168 @@
+// .mdl models of ours (tests/mdl/data) beside the same models written by hand with Faust's
+// mi.lib, compiled by the installed `faust -double` at build time (CMakeLists.txt): the
+// positions and forces agree to 1e-9 of the peak, sample for sample, and one changed
+// parameter in the .mdl breaks that (docs/mdl.md).
+#define FAUSTFLOAT double  // faust -double: double buffers as well as double arithmetic
+#include <faust/dsp/dsp.h>
+#include <faust/gui/UI.h>
+#include <faust/gui/meta.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "faust_contact.h"  // generated: class Faust_contact
+#include "faust_linear.h"   // generated: class Faust_linear
+#include "instruments/mdl_scene.h"
+#include "instruments/scene_model.h"
+#include "render/default_note.h"
+#include "render/offline_render.h"
+
+namespace msd {
+namespace {
+
+using Channels = std::vector<std::vector<double>>;
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The Faust twin for `samples` samples, each input an impulse of `force` at sample `at`.
+Channels RunFaust(dsp& d, int samples, int at, double force) {
+  d.init(48000);
+  const int ins = d.getNumInputs(), outs = d.getNumOutputs();
+  Channels in(ins, std::vector<double>(samples, 0.0)), out(outs, std::vector<double>(samples));
+  for (auto& c : in)
+    if (at >= 0 && at < samples) c[at] = force;
+  std::vector<double*> ip, op;
+  for (auto& c : in) ip.push_back(c.data());
+  for (auto& c : out) op.push_back(c.data());
+  d.compute(samples, ip.data(), op.data());
+  return out;
+}
+
+// Our side: the .mdl as loaded for `render`, its model ticked in double; a note (velocity
+// 127) at tick `at` gives its frcInputs their impulse, as the player's [[note]] does. Sample
+// n is each output mic's value after n + 1 ticks, the player's convention (docs/scenes.md)
+// and mi.lib's (a mass's output at n is x[n + 1] of our scheme).
+Channels RunOurs(const SceneDef& def, int samples, int at) {
+  Model<double> model = BuildSceneModel<double>(def, def.integrator, def.substeps);
+  Channels out(def.listens.size(), std::vector<double>(samples));
+  for (int n = 0; n < samples; ++n) {
+    if (n == at)
+      for (const NoteBinding& b : def.notes)
+        for (int id : b.masses) model.AddForce(model.MassIndexOfId(id), 0, b.force);
+    model.Step();
+    for (size_t c = 0; c < def.listens.size(); ++c) {
+      const ListenDef& l = def.listens[c];
+      const int m = model.MassIndexOfId(l.mass);
+      out[c][n] = l.what == ListenWhat::kForce ? model.Force(m, 0) : model.Position(m, 0);
+    }
+  }
+  return out;
+}
+
+struct Difference {
+  double peak = 0, worst = 0;
+};
+
+Difference Compare(const Channels& ours, const Channels& ref) {
+  Difference d;
+  EXPECT_EQ(ours.size(), ref.size());
+  for (size_t c = 0; c < std::min(ours.size(), ref.size()); ++c)
+    for (size_t n = 0; n < ref[c].size(); ++n) {
+      d.peak = std::max(d.peak, std::abs(ref[c][n]));
+      d.worst = std::max(d.worst, std::abs(ours[c][n] - ref[c][n]));
+    }
+  return d;
+}
+
+const std::string kData = MSD_MDL_DATA;
+constexpr int kSamples = 48000;
+
+TEST(MdlFaust, LinearModulesMatchMiLibSampleForSample) {
+  const std::string path = kData + "/linear.mdl";
+  const SceneDef def = SceneFromMdlFile(path, 48000);
+  ASSERT_EQ(def.listens.size(), 3u);  // out1, out2, out3: one channel each, in file order
+  EXPECT_EQ(def.channels, 3);
+  Faust_linear faust;
+  const Difference d = Compare(RunOurs(def, kSamples, 100), RunFaust(faust, kSamples, 100, 1.0));
+  EXPECT_GT(d.peak, 0.01);  // it moved
+  EXPECT_LE(d.worst, 1e-9 * d.peak) << "peak " << d.peak;
+}
+
+TEST(MdlFaust, ContactMatchesMiLibCollision) {
+  const SceneDef def = SceneFromMdlFile(kData + "/contact.mdl", 48000);
+  Faust_contact faust;
+  const Channels ours = RunOurs(def, kSamples, -1);
+  const Difference d = Compare(ours, RunFaust(faust, kSamples, -1, 0.0));
+  // It met the contact: a went up at 0.02 a tick and turned back near 0.1.
+  const double top = *std::max_element(ours[0].begin(), ours[0].end());
+  EXPECT_GT(top, 0.1);
+  EXPECT_LT(top, 0.2);
+  EXPECT_LE(d.worst, 1e-9 * d.peak) << "peak " << d.peak;
+}
+
+// The comparison can fail: each model with one parameter changed by 1 % is off by far more.
+TEST(MdlFaust, OneChangedParameterFails) {
+  struct Change {
+    const char* file;
+    const char* from;
+    const char* to;
+  };
+  for (const Change& c :
+       {Change{"linear.mdl", "@K param 0.05", "@K param 0.0505"},
+        Change{"linear.mdl", "@s3 spring @m3 @o 0.01", "@s3 spring @m3 @o 0.0101"},
+        Change{"contact.mdl", "0.05 0.01 -0.1", "0.05 0.01 -0.101"}}) {
+    std::string text = ReadText(kData + "/" + c.file);
+    const size_t at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    text.replace(at, std::string(c.from).size(), c.to);
+    const SceneDef def = SceneFromMdlText(text, c.file, 48000);
+    Difference d;
+    if (std::string(c.file) == "linear.mdl") {
+      Faust_linear faust;
+      d = Compare(RunOurs(def, kSamples, 100), RunFaust(faust, kSamples, 100, 1.0));
+    } else {
+      Faust_contact faust;
+      d = Compare(RunOurs(def, kSamples, -1), RunFaust(faust, kSamples, -1, 0.0));
+    }
+    EXPECT_GT(d.worst, 1e-6 * d.peak) << c.to;
+  }
+}
+
+// The player's path (render): the default note at 0.05 s, velocity 100, into the frcInputs,
+// heard by the mics on their own channels, against the Faust twin given the same impulse at
+// sample 2400. The WAV's samples are floats: agreement to float rounding.
+TEST(MdlFaust, RenderPlaysTheDefaultNoteLikeMiLib) {
+  auto scene = std::make_shared<Scene>(SceneFromMdlFile(kData + "/linear.mdl", 48000));
+  render::OfflineRenderOptions ro;
+  ro.seconds = 0.5;
+  ro.sampleRate = 48000;
+  ro.midi = render::DefaultNote(scene->Def());
+  ASSERT_EQ(ro.midi.size(), 2u);
+  const render::OfflineRenderResult r = render::RenderOffline(scene, ro);
+  ASSERT_EQ(r.channels, 3);
+  const int samples = static_cast<int>(r.interleaved.size() / 3);
+  Faust_linear faust;
+  const int at = static_cast<int>(kMdlDefaultNoteSeconds * 48000);
+  const Channels ref = RunFaust(faust, samples, at, kMdlImpulse * kMdlDefaultNoteVelocity / 127.0);
+  Channels ours(3, std::vector<double>(samples));
+  for (int n = 0; n < samples; ++n)
+    for (int c = 0; c < 3; ++c) ours[c][n] = r.interleaved[static_cast<size_t>(n) * 3 + c];
+  const Difference d = Compare(ours, ref);
+  EXPECT_GT(d.peak, 0.01);
+  EXPECT_LE(d.worst, 1e-6 * d.peak) << "peak " << d.peak;  // float's 2^-24, with margin
+  EXPECT_EQ(ours[0][at - 1], 0.0);                         // nothing before the note
+}
+
+}  // namespace
+}  // namespace msd

@@ -222,9 +222,11 @@ class Parser {
 
   void Module(const std::string& label, const std::string& type, const std::vector<std::string>& a,
               int line) {
-    if (type == "param") {
-      Count(a, 1, 1, line, type, "1 value");
-      params_.emplace_back(label, Value(a[0], line, type));
+    if (type == "param") {  // the rest of the line is its expression, blanks and all
+      Count(a, 1, kMaxMdlLineBytes, line, type, "a value");
+      std::string expression;
+      for (const std::string& w : a) expression += w;
+      params_.emplace_back(label, Value(expression, line, type));
     } else if (type == "audioParam") {
       Count(a, 1, 3, line, type, "a value, and optionally its min and max");
       if (a.size() == 2) Fail(line, type, "a min needs a max");

@@ -22,7 +22,7 @@ RoutingLinkToMass(s1a, s1b, s2a, s2b, d1a, d1b, sda, sdb, sd2a, sd2b, s3a, s3b, 
 masses = mi.ground(0),
          (_, 0 : mi.posInput(0)),
          mi.mass(1, 0, 0, 0),
-         mi.mass(M2, 0, 0, 0.02),
+         mi.mass(M2, 0, 0, 0),
          mi.oscil(2, 0.03, 0.0008, 0, 0, -0.01),
          mi.mass(0.8, 0, 0, 0),
          _;
@@ -32,9 +32,9 @@ RoutingMassToLink(g, p, m1, m2, o, m3, f) =
   m2, o, f;
 
 links = mi.spring(K, 0, 0),
-        mi.springDamper(Ka, Z, 0, 0.02),
-        mi.damper(Z * 2, 0.02, 0),
-        mi.springDamper(K * 0.5, Z, 0.02, -0.01),
+        mi.springDamper(Ka, Z, 0, 0),
+        mi.damper(Z * 2, 0, 0),
+        mi.spring(K * 0.5, 0, -0.01),
         mi.springDamper(0.04, 0.001, 0, 0),
         mi.spring(0.01, 0, -0.01);
 

@@ -35,7 +35,19 @@ enum class LinkKind : std::uint8_t {
   // mass-interaction tools (Faust mi.lib springDamper, mi-gen~ compute_spring_damper):
   // F = K (x - L0) + D (x[n] - x[n-1]) when Lmin < x < Lmax (engine/signed_link.h).
   kSigned,
+  // The non-linear 1-D interactions of mi.lib, on the same signed difference; P holds their
+  // second coefficient (engine/signed_link.h):
+  kSignedQuadratic,  // nlSpringDamper2: K x + P sgn(x) x^2 + D v
+  kSignedCubic,      // nlSpringDamper3: K x + P x^3 + D v
+  kSignedPluck,      // nlPluck, P the distance scale
+  kSignedBow,        // nlBow (piecewise linear), P the velocity scale
+  kSignedConstant,   // F = P whatever x: gravity (.mdl massG, mi.lib mass's grav)
 };
+
+// kSigned and the non-linear kinds after it: 1-D, on the signed difference.
+inline constexpr bool IsSignedKind(LinkKind k) {
+  return k >= LinkKind::kSigned;
+}
 
 // How a tick advances the model. kMsd is the report's scheme (eq. 4.5) and the reference.
 enum class IntegratorKind : std::uint8_t {
@@ -86,7 +98,7 @@ struct MassDef {
   Coordinates position;  // one value per dimension; missing values are 0
   // Its speed at load, model units per tick (x[0] - x[-1]); empty: at rest. A .mdl mass's
   // delayed position (docs/mdl.md).
-  std::vector<double> speed;
+  std::vector<double> speed = {};
 };
 
 struct LinkDef {

@@ -266,7 +266,8 @@ int Model<S>::AddLink(const LinkDef& def) {
   }
   if (def.kind == LinkKind::kTable && !def.table)
     throw std::invalid_argument("a table link needs a force table");
-  if (def.kind == LinkKind::kSigned && (dims_ != 1 || def.groundDamping != 0 || def.power != 1))
+  if (IsSignedKind(def.kind) &&
+      (dims_ != 1 || def.groundDamping != 0 || (def.kind == LinkKind::kSigned && def.power != 1)))
     throw std::invalid_argument("a signed link is 1-D, with P = 1 and no ground damping");
   if (m1_.size() >= (size_t{1} << kSegmentShift) || nextLinkId_ >= kFlockLinkIdBase)
     throw std::invalid_argument("too many links");
@@ -289,7 +290,7 @@ int Model<S>::TryAddLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, do
     if (!std::isfinite(v)) return -1;
   if (std::isnan(maxLength)) return -1;
   if (kind == LinkKind::kTable && tableId >= tables_.Count()) return -1;
-  if (kind == LinkKind::kSigned && (dims_ != 1 || power != 1)) return -1;
+  if (IsSignedKind(kind) && (dims_ != 1 || (kind == LinkKind::kSigned && power != 1))) return -1;
   if (restoreId >= 0 && (restoreId >= nextLinkId_ || LinkIndexOfId(restoreId) >= 0)) return -1;
   const bool oriented = kind == LinkKind::kTangential || kind == LinkKind::kNormal;
   S u[kMaxDims] = {};
@@ -369,7 +370,7 @@ int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, co
   l0_[at] = def.hasRestLength ? static_cast<S>(def.restLength) : length;
   // A signed link's x[n-1] is the difference of the masses' previous positions, so that a
   // mass given a speed at load is damped from the first tick (mi.lib's initState of x1r).
-  prevL_[at] = kind == LinkKind::kSigned ? prev_[Row(i1)] - prev_[Row(i2)] : length;
+  prevL_[at] = IsSignedKind(kind) ? prev_[Row(i1)] - prev_[Row(i2)] : length;
   Classify(link);
   // In creation-number order: a new link (numbers below kFlockLinkIdBase) lands before the
   // flock's links, which stay last.
@@ -683,6 +684,11 @@ S Model<S>::Length(int link) const {
     case LinkKind::kTangential:
       return std::abs(s);  // eq. 4.21-4.23: the component along the vector
     case LinkKind::kSigned:
+    case LinkKind::kSignedQuadratic:
+    case LinkKind::kSignedCubic:
+    case LinkKind::kSignedPluck:
+    case LinkKind::kSignedBow:
+    case LinkKind::kSignedConstant:
       return d[0];  // 1-D: the signed difference x1 - x2 (engine/signed_link.h)
     case LinkKind::kNormal:
       return std::sqrt(std::max(S(0), sq - s * s));  // eq. 4.24-4.26: in the hyperplane
@@ -703,7 +709,7 @@ void Model<S>::Classify(int link) {
 
 template <typename S>
 void Model<S>::SetLinkKind(int link, LinkKind kind, std::span<const double> direction) {
-  if (kind == LinkKind::kTable || kind == LinkKind::kSeries || kind == LinkKind::kSigned)
+  if (kind == LinkKind::kTable || kind == LinkKind::kSeries || IsSignedKind(kind))
     throw std::invalid_argument(
         "a link cannot become a table, series or signed link while running");
   const bool oriented = kind != LinkKind::kPlain;
@@ -722,7 +728,7 @@ void Model<S>::SetLinkKind(int link, LinkKind kind, std::span<const double> dire
 template <typename S>
 bool Model<S>::TrySetLinkKind(int link, LinkKind kind, const double* direction) noexcept {
   if (link < 0 || link >= LinkCount() || kind == LinkKind::kTable || kind == LinkKind::kSeries ||
-      kind == LinkKind::kSigned || kind_[link] == LinkKind::kSigned || IsFlockLink(link))
+      IsSignedKind(kind) || IsSignedKind(kind_[link]) || IsFlockLink(link))
     return false;  // a flock link stays plain: it is remade at the next tick
   const bool oriented = kind != LinkKind::kPlain;
   S u[kMaxDims] = {};

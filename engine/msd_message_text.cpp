@@ -76,6 +76,11 @@ const char* LinkVerb(LinkKind k) {
     case LinkKind::kTable:
       return "tabLink";
     case LinkKind::kSigned:  // no msd verb: a script cannot hold one (docs/mdl.md)
+    case LinkKind::kSignedQuadratic:
+    case LinkKind::kSignedCubic:
+    case LinkKind::kSignedPluck:
+    case LinkKind::kSignedBow:
+    case LinkKind::kSignedConstant:
     case LinkKind::kPlain:
       break;
   }

@@ -260,11 +260,13 @@ struct ModelKernels {
       const S* b = pos + r2;
       const LinkKind kind = m.kind[l];
       for (int c = 0; c < dims; ++c) d[c] = a[c] - b[c];
-      if (kind == LinkKind::kSigned) {  // 1-D, the difference itself (engine/signed_link.h)
+      if (IsSignedKind(kind)) {  // 1-D, the difference itself (engine/signed_link.h)
         ++side;
         const S x = d[0];
         const S v = kVelocity ? vel[r1] - vel[r2] : (x - m.prevL[l]) * invH;
-        const S F = SignedLinkForce(x, v, m.k[l], m.d[l], m.l0[l], m.lMin[l], m.lMax[l]);
+        const S F = kind == LinkKind::kSigned
+                        ? SignedLinkForce(x, v, m.k[l], m.d[l], m.l0[l], m.lMin[l], m.lMax[l])
+                        : NonlinearSignedForce(kind, x, v, m.k[l], m.d[l], m.p[l]);
         force[r1] -= F;
         force[r2] += F;
         if (updatePrevLength) m.prevL[l] = x;

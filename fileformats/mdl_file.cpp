@@ -112,12 +112,6 @@ class Expression {
 // The modules of the format this program cannot play yet, and why (docs/mdl.md).
 const char* Unsupported(const std::string& type) {
   static const std::unordered_map<std::string, const char*> kWhy = {
-      {"massG", "a mass under gravity (a constant force) has no engine form yet"},
-      {"nlSpring", "the non-linear spring has no engine link kind yet"},
-      {"nlSpring2", "the non-linear spring has no engine link kind yet"},
-      {"nlSpring3", "the non-linear spring has no engine link kind yet"},
-      {"nlPluck", "the pluck (mi.lib nlPluck) has no engine link kind yet"},
-      {"nlBow", "the bow (mi.lib nlBow) has no engine link kind yet"},
       {"nlContact", "the clipped non-linear contact has no engine link kind yet"},
       {"string", "macros are not expanded yet"},
       {"stiffString", "macros are not expanded yet"},
@@ -177,6 +171,16 @@ class Parser {
       Fail(line, type,
            "takes " + std::string(shape) + ", got " + std::to_string(a.size()) + " argument" +
                (a.size() == 1 ? "" : "s"));
+  }
+
+  // n arguments, or n and MIMS's 3 motion-data words (a buffer name and two numbers).
+  void CountWithMotion(const std::vector<std::string>& a, std::size_t n, int line,
+                       const std::string& type, const std::string& shape) const {
+    if (a.size() != n && a.size() != n + 3)
+      Fail(line, type,
+           "takes " + shape + " (" + std::to_string(n) +
+               " arguments, or 3 more of motion data), got " + std::to_string(a.size()) +
+               " argument" + (a.size() == 1 ? "" : "s"));
   }
 
   // A number or an expression of params defined above. `param`: set to the audioParam it
@@ -240,31 +244,47 @@ class Parser {
       model_.audioParams.push_back(p);
       params_.emplace_back(label, p.value);  // named in expressions only to be refused
       audioNames_.emplace(label, line);
-    } else if (type == "mass") {
-      Count(a, 3, 3, line, type, "M X0 X1 (3 arguments)");
-      MdlMass m{label, MassType::kMass,         Value(a[0], line, type), 0,
-                0,     Value(a[1], line, type), Value(a[2], line, type), line};
+    } else if (type == "mass" || type == "massG") {
+      // MIMS may add 3 motion-data words (a display buffer and its place): read, not used.
+      const bool g = type == "massG";
+      CountWithMotion(a, g ? 4 : 3, line, type, g ? "M X0 X1 G" : "M X0 X1");
+      MdlMass m;
+      m.label = label;
+      m.type = g ? MassType::kMassG : MassType::kMass;
+      m.m = Value(a[0], line, type);
+      m.x0 = Value(a[1], line, type);
+      m.x1 = Value(a[2], line, type);
+      if (g) m.gravity = Value(a[3], line, type);
+      m.line = line;
       if (!(m.m > 0)) Fail(line, type, "M must be > 0, got " + a[0]);
       AddMass(std::move(m));
     } else if (type == "osc") {
-      Count(a, 5, 5, line, type, "M K Z X0 X1 (5 arguments)");
-      MdlMass m{label,
-                MassType::kOsc,
-                Value(a[0], line, type),
-                Value(a[1], line, type),
-                Value(a[2], line, type),
-                Value(a[3], line, type),
-                Value(a[4], line, type),
-                line};
+      CountWithMotion(a, 5, line, type, "M K Z X0 X1");
+      MdlMass m;
+      m.label = label;
+      m.type = MassType::kOsc;
+      m.m = Value(a[0], line, type);
+      m.k = Value(a[1], line, type);
+      m.z = Value(a[2], line, type);
+      m.x0 = Value(a[3], line, type);
+      m.x1 = Value(a[4], line, type);
+      m.line = line;
       if (!(m.m > 0)) Fail(line, type, "M must be > 0, got " + a[0]);
       AddMass(std::move(m));
     } else if (type == "ground" || type == "posInput") {
-      Count(a, 1, 1, line, type, "X0 (1 argument)");
-      const double x0 = Value(a[0], line, type);
-      AddMass({label, type == "ground" ? MassType::kGround : MassType::kPosInput, 1, 0, 0, x0, x0,
-               line});
+      if (type == "ground")
+        Count(a, 1, 1, line, type, "X0 (1 argument)");
+      else
+        CountWithMotion(a, 1, line, type, "X0");
+      MdlMass m;
+      m.label = label;
+      m.type = type == "ground" ? MassType::kGround : MassType::kPosInput;
+      m.x0 = m.x1 = Value(a[0], line, type);
+      m.line = line;
+      AddMass(std::move(m));
     } else if (type == "spring" || type == "damper" || type == "springDamper" ||
-               type == "contact") {
+               type == "contact" || type == "nlSpring" || type == "nlSpring2" ||
+               type == "nlSpring3" || type == "nlPluck" || type == "nlBow") {
       LinkModule(label, type, a, line);
     } else if (type == "frcInput" || type == "posOutput" || type == "frcOutput") {
       Count(a, 1, 1, line, type, "@mass (1 argument)");
@@ -298,14 +318,32 @@ class Parser {
     } else if (type == "springDamper") {
       Count(a, 4, 4, line, type, "@m1 @m2 K Z");
       l.type = LinkType::kSpringDamper;
-    } else {
+    } else if (type == "contact") {
       Count(a, 4, 5, line, type, "@m1 @m2 K Z [threshold]");
       l.type = LinkType::kContact;
+    } else if (type == "nlPluck" || type == "nlBow") {
+      Count(a, 4, 4, line, type, type == "nlPluck" ? "@m1 @m2 K scale" : "@m1 @m2 Z scale");
+      l.type = type == "nlPluck" ? LinkType::kNlPluck : LinkType::kNlBow;
+    } else {
+      Count(a, 5, 5, line, type, "@m1 @m2 K Q Z");
+      l.type = type == "nlSpring3" ? LinkType::kNlSpring3 : LinkType::kNlSpring2;
     }
     l.mass1 = MassRef(a[0], line, type);
     l.mass2 = MassRef(a[1], line, type);
     if (l.type == LinkType::kDamper) {
       l.z = Value(a[2], line, type, &l.zParam);
+    } else if (l.type == LinkType::kNlBow) {
+      l.z = Value(a[2], line, type, &l.zParam);
+      l.q = Value(a[3], line, type);
+      if (!(l.q > 0)) Fail(line, type, "the scale must be > 0, got " + a[3]);
+    } else if (l.type == LinkType::kNlPluck) {
+      l.k = Value(a[2], line, type, &l.kParam);
+      l.q = Value(a[3], line, type);
+      if (!(l.q > 0)) Fail(line, type, "the scale must be > 0, got " + a[3]);
+    } else if (l.type == LinkType::kNlSpring2 || l.type == LinkType::kNlSpring3) {
+      l.k = Value(a[2], line, type, &l.kParam);
+      l.q = Value(a[3], line, type);
+      l.z = Value(a[4], line, type, &l.zParam);
     } else {
       l.k = Value(a[2], line, type, &l.kParam);
       if (a.size() > 3) l.z = Value(a[3], line, type, &l.zParam);

@@ -18,8 +18,17 @@ class MdlError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class MassType { kMass, kOsc, kGround, kPosInput };
-enum class LinkType { kSpring, kDamper, kSpringDamper, kContact };
+enum class MassType { kMass, kMassG, kOsc, kGround, kPosInput };
+enum class LinkType {
+  kSpring,
+  kDamper,
+  kSpringDamper,
+  kContact,
+  kNlSpring2,  // nlSpring, nlSpring2: K Q Z
+  kNlSpring3,  // nlSpring3: K Q Z
+  kNlPluck,    // nlPluck: K scale
+  kNlBow,      // nlBow: Z scale
+};
 enum class OutputType { kPosition, kForce };
 
 struct MdlMass {
@@ -28,6 +37,7 @@ struct MdlMass {
   double m = 1.0;             // mass and osc: M
   double k = 0.0, z = 0.0;    // osc: its spring and damper to the origin
   double x0 = 0.0, x1 = 0.0;  // position and delayed position (x[0], x[-1])
+  double gravity = 0.0;       // massG: the constant force it receives, as -gravity
   int line = 0;
 };
 
@@ -37,6 +47,7 @@ struct MdlLink {
   int mass1 = 0, mass2 = 0;  // indices into MdlModel::masses
   double k = 0.0, z = 0.0;
   double threshold = 0.0;  // contact: the distance at which it starts
+  double q = 0.0;          // nlSpring2/3: the non-linear stiffness; nlPluck, nlBow: the scale
   // audioParams the values come from (indices into MdlModel::audioParams; -1: a constant).
   int kParam = -1, zParam = -1;
   int line = 0;

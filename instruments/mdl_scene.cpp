@@ -26,6 +26,24 @@ LinkDef SignedLink(const mdl::MdlLink& l, int base) {
     d.restLength = -l.threshold;
     d.minLength = -l.threshold;
   }
+  // The non-linear interactions: their second coefficient in P (engine/signed_link.h).
+  switch (l.type) {
+    case mdl::LinkType::kNlSpring2:
+      d.kind = LinkKind::kSignedQuadratic;
+      break;
+    case mdl::LinkType::kNlSpring3:
+      d.kind = LinkKind::kSignedCubic;
+      break;
+    case mdl::LinkType::kNlPluck:
+      d.kind = LinkKind::kSignedPluck;
+      break;
+    case mdl::LinkType::kNlBow:
+      d.kind = LinkKind::kSignedBow;
+      break;
+    default:
+      return d;
+  }
+  d.power = l.q;
   return d;
 }
 
@@ -37,7 +55,8 @@ void AppendMdlModel(const mdl::MdlModel& model, SceneDef& def) {
     MassDef d;
     d.name = m.label;
     d.mass = m.m;
-    d.mobile = m.type == mdl::MassType::kMass || m.type == mdl::MassType::kOsc;
+    d.mobile = m.type == mdl::MassType::kMass || m.type == mdl::MassType::kMassG ||
+               m.type == mdl::MassType::kOsc;
     d.position.assign(1, m.x0);
     if (d.mobile && m.x0 != m.x1) d.speed.assign(1, m.x0 - m.x1);
     def.masses.push_back(std::move(d));
@@ -60,6 +79,25 @@ void AppendMdlModel(const mdl::MdlModel& model, SceneDef& def) {
     l.k = m.k;
     l.z = m.z;
     def.links.push_back(SignedLink(l, base));
+  }
+  // A massG's gravity: a constant force G from an unnamed fixed mass, the mass receiving -G
+  // (mi.lib mass(m, grav), mi-gen~ compute_mass: (F - gravity) / M).
+  for (std::size_t i = 0; i < model.masses.size(); ++i) {
+    const mdl::MdlMass& m = model.masses[i];
+    if (m.type != mdl::MassType::kMassG) continue;
+    MassDef origin;
+    origin.mobile = false;
+    origin.position.assign(1, 0.0);
+    def.masses.push_back(origin);
+    LinkDef g;
+    g.name = m.label;
+    g.kind = LinkKind::kSignedConstant;
+    g.mass1 = base + static_cast<int>(i);
+    g.mass2 = static_cast<int>(def.masses.size()) - 1;
+    g.power = m.gravity;
+    g.hasRestLength = true;
+    g.minLength = std::numeric_limits<double>::lowest();
+    def.links.push_back(g);
   }
   for (const mdl::MdlLink& l : model.links) def.links.push_back(SignedLink(l, base));
 }

@@ -11,6 +11,7 @@
 #include "engine/msd_program.h"
 #include "engine/tuning.h"
 #include "instruments/generators.h"
+#include "instruments/mdl_scene.h"
 #include "instruments/mesh_generators.h"
 #include "instruments/scene.h"
 #include "instruments/toml_fields.h"
@@ -204,6 +205,7 @@ class Loader {
                  [&](const TomlFields& f, const toml::table& t) { ReadGenerator(f, t); });
     ForEachTable(root_, file_, "link",
                  [&](const TomlFields& f, const toml::table& t) { ReadLink(f, t); });
+    ReadMdl();
     ReadScript();
     ReadWalls();
     ForEachTable(root_, file_, "voice",
@@ -263,7 +265,7 @@ class Loader {
     if (!m) throw ScriptError(file_ + ":1: model: a scene needs a [model] table");
     TomlFields f(*m, file_, "model");
     f.Only({"dims", "tick_rate", "ticks_every", "integrator", "substeps", "precision", "script",
-            "reserve_masses", "reserve_links"});
+            "mdl", "reserve_masses", "reserve_links"});
     def_.dims = static_cast<int>(f.Integer("dims", 2, 1, kMaxDims));
     // "external": the model ticks on `bang` only (msd's clock, §4.5.2); "audio": once a
     // sample, at the rate the scene is loaded for (SceneAtRate loads it again for another).
@@ -297,6 +299,8 @@ class Loader {
     if (precision != "double" && precision != "float")
       f.Fail("precision", "\'" + EchoToken(precision) + "\' is not float or double");
     def_.doublePrecision = precision == "double";
+    mdlPath_ = Relative(file_, f.String("mdl", ""));
+    mdlLine_ = f.Line("mdl");
     scriptPath_ = Relative(file_, f.String("script", ""));
     scriptLine_ = f.Line("script");
     if (const toml::table* r = Sub("render")) {
@@ -453,13 +457,24 @@ class Loader {
       def.kind = LinkKind::kSeries;
     else if (kind == "signed")
       def.kind = LinkKind::kSigned;
+    else if (kind == "quadratic")
+      def.kind = LinkKind::kSignedQuadratic;
+    else if (kind == "cubic")
+      def.kind = LinkKind::kSignedCubic;
+    else if (kind == "pluck")
+      def.kind = LinkKind::kSignedPluck;
+    else if (kind == "bow")
+      def.kind = LinkKind::kSignedBow;
+    else if (kind == "constant")
+      def.kind = LinkKind::kSignedConstant;
     else
       f.Fail("kind", "\'" + EchoToken(kind) +
-                         "\' is not plain, tangential, normal, table, series or signed");
-    if (def.kind == LinkKind::kSigned && def_.dims != 1)
-      f.Fail("kind", "a signed link needs dims = 1");
+                         "\' is not plain, tangential, normal, table, series, signed, quadratic, "
+                         "cubic, pluck, bow or constant");
+    if (IsSignedKind(def.kind) && def_.dims != 1)
+      f.Fail("kind", "a signed (.mdl) link needs dims = 1");
     // A signed link's difference may be negative: no lower bound unless one is given.
-    if (def.kind == LinkKind::kSigned) def.minLength = std::numeric_limits<double>::lowest();
+    if (IsSignedKind(def.kind)) def.minLength = std::numeric_limits<double>::lowest();
     const bool perAxis = f.Bool("per_axis", false);
     if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
       f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");
@@ -523,6 +538,29 @@ class Loader {
           def_.links.push_back(std::move(l));
         }
       }
+  }
+
+  // [model] mdl = "F.mdl": its masses and links follow the scene's own, named by their
+  // labels; the scene's [[listen]], [[note]] and [[cc]] say how it is played (docs/mdl.md).
+  void ReadMdl() {
+    if (mdlPath_.empty()) return;
+    const std::string where = file_ + ":" + std::to_string(mdlLine_) + ": model.mdl: ";
+    if (def_.dims != 1)
+      throw ScriptError(where + "a .mdl model is 1-D but the scene is " +
+                        std::to_string(def_.dims) + "-D");
+    mdl::MdlModel model;
+    try {
+      model = mdl::LoadMdlFile(mdlPath_);
+    } catch (const mdl::MdlError& e) {
+      throw ScriptError(e.what());  // names the .mdl's own line
+    }
+    const long long masses = static_cast<long long>(def_.masses.size() + model.masses.size() * 2);
+    const long long links =
+        static_cast<long long>(def_.links.size() + model.links.size() + model.masses.size());
+    if (masses > kMaxMasses || links > kMaxLinks ||
+        SceneBytesEstimate(masses, links, 1, def_.integrator) > kMaxSceneBytes)
+      throw ScriptError(where + "'" + mdlPath_ + "' passes the scene limits (docs/scenes.md)");
+    AppendMdlModel(model, def_);
   }
 
   void ReadScript() {
@@ -964,6 +1002,8 @@ class Loader {
   SceneDef def_;
   MassTable masses_;
   std::string scriptPath_;
+  std::string mdlPath_;
+  int mdlLine_ = 0;
   int polyphonyLine_ = 0;
   int scriptLine_ = 0;
   long long linkedByName_ = 0;  // links made by [[link]] tables that name several masses

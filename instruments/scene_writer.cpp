@@ -53,6 +53,16 @@ const char* KindName(LinkKind k) {
       return "series";
     case LinkKind::kSigned:
       return "signed";
+    case LinkKind::kSignedQuadratic:
+      return "quadratic";
+    case LinkKind::kSignedCubic:
+      return "cubic";
+    case LinkKind::kSignedPluck:
+      return "pluck";
+    case LinkKind::kSignedBow:
+      return "bow";
+    case LinkKind::kSignedConstant:
+      return "constant";
     case LinkKind::kTable:
       break;
   }
@@ -115,7 +125,7 @@ std::string ScriptText(const Model<double>& m, const SavedLayout& saved,
   }
   for (int l : saved.links) {
     const LinkKind k = m.Kind(l);
-    if (k == LinkKind::kSigned)  // no msd verb makes one (docs/mdl.md): .toml keeps it
+    if (IsSignedKind(k))  // no msd verb makes one (docs/mdl.md): .toml keeps it
       throw ScriptError("save: link " + std::to_string(l) +
                         ": a signed (.mdl) link cannot be saved in an msd script; save as .toml");
     o << LinkVerb(k) << " " << Word(m.LinkName(l), "link") << " "

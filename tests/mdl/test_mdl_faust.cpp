@@ -16,8 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "faust_contact.h"  // generated: class Faust_contact
-#include "faust_linear.h"   // generated: class Faust_linear
+#include "faust_contact.h"    // generated: class Faust_contact
+#include "faust_linear.h"     // generated: class Faust_linear
+#include "faust_nonlinear.h"  // generated: class Faust_nonlinear
 #include "instruments/mdl_scene.h"
 #include "instruments/scene_model.h"
 #include "render/default_note.h"
@@ -115,6 +116,19 @@ TEST(MdlFaust, ContactMatchesMiLibCollision) {
   EXPECT_LE(d.worst, 1e-9 * d.peak) << "peak " << d.peak;
 }
 
+// nlPluck, nlSpring2, nlBow and nlSpring3 (engine/signed_link.h) against mi.lib's nlPluck,
+// nlSpringDamper2, nlBow (type 0) and nlSpringDamper3.
+TEST(MdlFaust, NonlinearInteractionsMatchMiLib) {
+  const SceneDef def = SceneFromMdlFile(kData + "/nonlinear.mdl", 48000);
+  Faust_nonlinear faust;
+  const Channels ours = RunOurs(def, kSamples, -1);
+  const Channels ref = RunFaust(faust, kSamples, -1, 0.0);
+  for (int c = 1; c < 4; ++c)  // each of c, d, e moved
+    EXPECT_GT(*std::max_element(ours[c].begin(), ours[c].end()), 1e-4) << c;
+  const Difference d = Compare(ours, ref);
+  EXPECT_LE(d.worst, 1e-9 * d.peak) << "peak " << d.peak;
+}
+
 // The comparison can fail: each model with one parameter changed by 1 % is off by far more.
 TEST(MdlFaust, OneChangedParameterFails) {
   struct Change {
@@ -125,6 +139,11 @@ TEST(MdlFaust, OneChangedParameterFails) {
   for (const Change& c :
        {Change{"linear.mdl", "@K param 0.05", "@K param 0.0505"},
         Change{"linear.mdl", "@s3 spring @m3 @o 0.01", "@s3 spring @m3 @o 0.0101"},
+        Change{"nonlinear.mdl", "@bw nlBow @c @d 0.005 0.01", "@bw nlBow @c @d 0.00505 0.01"},
+        Change{"nonlinear.mdl", "@pl nlPluck @a @g 0.02 0.05", "@pl nlPluck @a @g 0.02 0.0505"},
+        Change{"nonlinear.mdl", "@q nlSpring2 @b @c 0.01 0.5", "@q nlSpring2 @b @c 0.01 0.505"},
+        Change{"nonlinear.mdl", "@cu nlSpring3 @d @e 0.004 2 ", "@cu nlSpring3 @d @e 0.004 2.02 "},
+        Change{"linear.mdl", "@w massG 0.5 0. 0. 0.001", "@w massG 0.5 0. 0. 0.00101"},
         Change{"contact.mdl", "0.05 0.05 -0.1", "0.05 0.05 -0.101"}}) {
     std::string text = ReadText(kData + "/" + c.file);
     const size_t at = text.find(c.from);
@@ -132,7 +151,10 @@ TEST(MdlFaust, OneChangedParameterFails) {
     text.replace(at, std::string(c.from).size(), c.to);
     const SceneDef def = SceneFromMdlText(text, c.file, 48000);
     Difference d;
-    if (std::string(c.file) == "linear.mdl") {
+    if (std::string(c.file) == "nonlinear.mdl") {
+      Faust_nonlinear faust;
+      d = Compare(RunOurs(def, kSamples, -1), RunFaust(faust, kSamples, -1, 0.0));
+    } else if (std::string(c.file) == "linear.mdl") {
       Faust_linear faust;
       d = Compare(RunOurs(def, kSamples, 100), RunFaust(faust, kSamples, 100, 1.0));
     } else {

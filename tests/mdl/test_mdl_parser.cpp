@@ -54,7 +54,8 @@ TEST(MdlParser, RefusesWithFileLineModuleAndWhy) {
     const char* expected;
   };
   const Case cases[] = {
-      {"@m mass 1 0\n", "t.mdl:1: mass: takes M X0 X1 (3 arguments), got 2 arguments"},
+      {"@m mass 1 0\n",
+       "t.mdl:1: mass: takes M X0 X1 (3 arguments, or 3 more of motion data), got 2 arguments"},
       {"\n@m mass 0 0 0\n", "t.mdl:2: mass: M must be > 0, got 0"},
       {"@m mass K 0 0\n", "t.mdl:1: mass: 'K': no param named 'K' before this line"},
       {"@K param 1 +\n", "t.mdl:1: param: '1+': a value is missing"},
@@ -67,8 +68,10 @@ TEST(MdlParser, RefusesWithFileLineModuleAndWhy) {
       {"@m mass 1 0 0\n@m ground 0\n", "t.mdl:2: ground: the label @m is used twice"},
       {"@m foo 1\n", "t.mdl:1: foo: not a module type of the .mdl format"},
       {"m mass 1 0 0\n", "t.mdl:1: m: a module line starts with its @label"},
-      {"@m massG 1 0 0 0.1\n", "t.mdl:1: massG: a mass under gravity"},
-      {"@m mass 1 0 0\n@n mass 1 0 0\n@p nlPluck @m @n 1 1\n", "t.mdl:3: nlPluck: the pluck"},
+      {"@m massG 1 0 0\n", "t.mdl:1: massG: takes M X0 X1 G (4 arguments"},
+      {"@m mass 1 0 0\n@n mass 1 0 0\n@p nlPluck @m @n 1 0\n",
+       "t.mdl:3: nlPluck: the scale must be > 0"},
+      {"@m mass 1 0 0\n@p nlSpring3 @m @m 1 1\n", "t.mdl:2: nlSpring3: takes @m1 @m2 K Q Z"},
       {"@s string 10 1 0.1 0.01 0\n", "t.mdl:1: string: macros are not expanded yet"},
       {"@a audioParam 1\n@m mass a 0 0\n",
        "t.mdl:2: mass: the audioParam 'a' may only be a link's stiffness or damping"},

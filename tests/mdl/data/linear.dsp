@@ -10,14 +10,16 @@ Ka = 0.02;
 
 // link forces (each link: the force on its first mass, then on its second) -> mass inputs;
 // the last output carries m1's force through to the end.
-RoutingLinkToMass(s1a, s1b, s2a, s2b, d1a, d1b, sda, sdb, sd2a, sd2b, s3a, s3b, f1, f3) =
+RoutingLinkToMass(s1a, s1b, s2a, s2b, d1a, d1b, sda, sdb, sd2a, sd2b, s3a, s3b, swa, swb, f1,
+                  f3) =
   s1a,
   sd2b,
-  s1b + s2a + f1,
+  s1b + s2a + swb + f1,
   s2b + d1a + sda,
   sdb + s3b,
   d1b + sd2a + s3a + f3,
-  s1b + s2a + f1;
+  swa,
+  s1b + s2a + swb + f1;
 
 masses = mi.ground(0),
          (_, 0 : mi.posInput(0)),
@@ -25,10 +27,11 @@ masses = mi.ground(0),
          mi.mass(M2, 0, 0, 0),
          mi.oscil(2, 0.03, 0.0008, 0, 0, -0.01),
          mi.mass(0.8, 0, 0, 0),
+         mi.mass(0.5, 0.001, 0, 0),
          _;
 
-RoutingMassToLink(g, p, m1, m2, o, m3, f) =
-  g, m1,  m1, m2,  m2, m3,  m2, o,  m3, p,  m3, o,
+RoutingMassToLink(g, p, m1, m2, o, m3, w, f) =
+  g, m1,  m1, m2,  m2, m3,  m2, o,  m3, p,  m3, o,  w, m1,
   m2, o, f;
 
 links = mi.spring(K, 0, 0),
@@ -36,7 +39,8 @@ links = mi.spring(K, 0, 0),
         mi.damper(Z * 2, 0, 0),
         mi.spring(K * 0.5, 0, -0.01),
         mi.springDamper(0.04, 0.001, 0, 0),
-        mi.spring(0.01, 0, -0.01);
+        mi.spring(0.01, 0, -0.01),
+        mi.springDamper(0.02, 0.0002, 0, 0);
 
-process = (RoutingLinkToMass : masses : RoutingMassToLink : links, _, _, _) ~ par(i, 12, _)
-          : par(i, 12, !), _, _, _;
+process = (RoutingLinkToMass : masses : RoutingMassToLink : links, _, _, _) ~ par(i, 14, _)
+          : par(i, 14, !), _, _, _;

@@ -9,6 +9,7 @@ add_executable(msdsynth
   compare.cpp
   comparison_json.cpp
   check.cpp
+  export.cpp
   junit_report.cpp
 )
 target_include_directories(msdsynth PRIVATE ${PROJECT_SOURCE_DIR})

@@ -50,5 +50,6 @@ Runner AddSpectrogramCommand(CLI::App& app);
 Runner AddAccuracyCommand(CLI::App& app);
 Runner AddCompareCommand(CLI::App& app);
 Runner AddCheckCommand(CLI::App& app);
+Runner AddExportCommand(CLI::App& app);
 
 }  // namespace msd::app

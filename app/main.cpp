@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add(msd::app::AddAccuracyCommand);
   add(msd::app::AddCompareCommand);
   add(msd::app::AddCheckCommand);
+  add(msd::app::AddExportCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -8,6 +8,7 @@ add_library(msd_instruments STATIC
   mesh_generators.cpp
   scene_loader.cpp
   mdl_scene.cpp
+  mdl_writer.cpp
   presets.cpp
   physics.cpp
   listen.cpp

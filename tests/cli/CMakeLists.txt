@@ -10,6 +10,7 @@ add_executable(test_cli
   test_check.cpp
   test_hostile_cli.cpp
   test_audio_rate.cpp
+  test_mdl_cli.cpp
 )
 target_link_libraries(test_cli PRIVATE GTest::gtest_main)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})

@@ -20,6 +20,8 @@
 #include "faust_linear.h"     // generated: class Faust_linear
 #include "faust_nonlinear.h"  // generated: class Faust_nonlinear
 #include "instruments/mdl_scene.h"
+#include "instruments/mdl_writer.h"
+#include "instruments/scene.h"
 #include "instruments/scene_model.h"
 #include "render/default_note.h"
 #include "render/offline_render.h"
@@ -187,6 +189,87 @@ TEST(MdlFaust, RenderPlaysTheDefaultNoteLikeMiLib) {
   const Difference d = Compare(ours, ref);
   EXPECT_GT(d.peak, 0.01);
   EXPECT_LE(d.worst, 1e-6 * d.peak) << "peak " << d.peak;  // float's 2^-24, with margin
+}
+
+// Export, then load: the same samples, bit for bit, for each of our .mdl models (they are
+// written back as the same modules, at the same places).
+TEST(MdlExport, RoundTripGivesTheSameSamples) {
+  for (const char* file : {"linear.mdl", "contact.mdl", "nonlinear.mdl"}) {
+    const SceneDef def = SceneFromMdlFile(kData + "/" + file, 48000);
+    const std::string text = MdlText(def);
+    const SceneDef back = SceneFromMdlText(text, "back.mdl", 48000);
+    EXPECT_EQ(back.masses.size(), def.masses.size()) << file;
+    const Channels a = RunOurs(def, 4800, 100), b = RunOurs(back, 4800, 100);
+    ASSERT_EQ(a.size(), b.size()) << file << "\n" << text;
+    for (size_t c = 0; c < a.size(); ++c) EXPECT_EQ(a[c], b[c]) << file << " out" << c + 1;
+    // and a changed model does not: the test can fail
+    std::string mobile;
+    for (const MassDef& m : def.masses)
+      if (m.mobile && mobile.empty()) mobile = m.name;
+    const SceneDef other = SceneFromMdlText(
+        text + "@extra mass 1 0 0\n@xs spring @extra @" + mobile + " 0.01\n", "other.mdl", 48000);
+    const Channels o = RunOurs(other, 4800, 100);
+    bool differs = false;
+    for (size_t c = 0; c < a.size(); ++c) differs |= a[c] != o[c];
+    EXPECT_TRUE(differs) << file;
+  }
+}
+
+// A 1-D scene of ours (plain links at their rest length, the msd form) exported: the masses'
+// displacements are the same to rounding, the plain |d| - L0 being the .mdl's signed d.
+TEST(MdlExport, PlainStringExportsAsSpringDampers) {
+  const SceneDef def = LoadSceneText(
+      "[model]\ndims = 1\ntick_rate = \"audio\"\n"
+      "[[mass]]\nname = \"g0\"\nmobile = false\nposition = [0]\n"
+      "[[mass]]\nname = \"a\"\nposition = [1]\n[[mass]]\nname = \"b\"\nposition = [2]\n"
+      "[[mass]]\nname = \"g1\"\nmobile = false\nposition = [3]\n"
+      "[[link]]\nmass1 = \"g0\"\nmass2 = \"a\"\nstiffness = 0.1\ndamping = 0.001\n"
+      "[[link]]\nmass1 = \"a\"\nmass2 = \"b\"\nstiffness = 0.1\ndamping = 0.001\n"
+      "[[link]]\nmass1 = \"b\"\nmass2 = \"g1\"\nstiffness = 0.1\n"
+      "[[listen]]\nmass = \"b\"\n[[note]]\nmass = \"a\"\nforce = 0.1\n",
+      "string.toml", 48000);
+  const std::string text = MdlText(def);
+  EXPECT_NE(text.find("@a mass 1 0. 0\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("springDamper @g0 @a 0.10000000000000001 0.001"), std::string::npos) << text;
+  EXPECT_NE(text.find("@l2 spring @b @g1"), std::string::npos) << text;
+  EXPECT_NE(text.find("@out1 posOutput @b"), std::string::npos) << text;
+  EXPECT_NE(text.find("@in1 frcInput @a"), std::string::npos) << text;
+  const SceneDef back = SceneFromMdlText(text, "string.mdl", 48000);
+  Model<double> m1 = BuildSceneModel<double>(def, def.integrator, 1);
+  Model<double> m2 = BuildSceneModel<double>(back, back.integrator, 1);
+  double worst = 0, peak = 0;
+  for (int n = 0; n < 4800; ++n) {
+    if (n == 10) m1.AddForce(1, 0, 0.1), m2.AddForce(1, 0, 0.1);
+    m1.Step();
+    m2.Step();
+    const double u = m1.Position(2, 0) - 2;
+    peak = std::max(peak, std::abs(u));
+    worst = std::max(worst, std::abs(u - m2.Position(2, 0)));
+  }
+  EXPECT_GT(peak, 1e-3);
+  EXPECT_LE(worst, 1e-12 * peak);
+}
+
+TEST(MdlExport, RefusesWhatHasNoMdlForm) {
+  auto refusal = [](const std::string& toml) {
+    try {
+      MdlText(LoadSceneText(toml, "s.toml", 48000));
+    } catch (const ScriptError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(exported)");
+  };
+  EXPECT_EQ(refusal("[model]\ndims = 2\n"), "export: model: the scene is 2-D; a .mdl model is 1-D");
+  const std::string two =
+      "[model]\ndims = 1\n[[mass]]\nposition = [0]\n[[mass]]\nname = \"b\"\nposition = [1]\n";
+  EXPECT_EQ(refusal(two + "[[link]]\nmass1 = 0\nmass2 = 1\nstiffness = 1\npower = 2\n"),
+            "export: link 0 (l0): P is not 1");
+  EXPECT_EQ(refusal(two + "[[link]]\nmass1 = 0\nmass2 = 1\nstiffness = 1\nmax_length = 3\n"),
+            "export: link 0 (l0): Lmin or Lmax bounds its force");
+  EXPECT_EQ(refusal(two + "[[link]]\nmass1 = 0\nmass2 = 1\nstiffness = 1\nrest_length = 0.5\n"),
+            "export: link 0 (l0): its rest length is not its length at load");
+  EXPECT_EQ(refusal(two + "[[listen]]\nmass = \"b\"\nwhat = \"speed\"\n"),
+            "export: listen on mass 1 (b): a .mdl output is a position or a force");
 }
 
 }  // namespace

@@ -129,6 +129,41 @@ TEST(MdlScene, LabelsNameMassesAndLinksOutputsAreChannels) {
   EXPECT_EQ(def.defaultNoteSeconds, kMdlDefaultNoteSeconds);
 }
 
+// [model] mdl = "F.mdl": the model's masses and links follow the scene's own, by their labels.
+TEST(MdlScene, ATomlSceneIncludesAModelAndNamesItsLabels) {
+  const std::string mdl = std::string(MSD_MDL_DATA) + "/contact.mdl";
+  const std::string head = "[model]\ndims = 1\ntick_rate = \"audio\"\nmdl = \"" + mdl + "\"\n";
+  const SceneDef def =
+      LoadSceneText(head +
+                        "[[mass]]\nname = \"own\"\nposition = [0]\n"
+                        "[[listen]]\nmass = \"b\"\n"
+                        "[[cc]]\ncc = 3\nparam = \"K\"\nlinks = \"sd\"\nout = [0, 1]\n",
+                    "scene.toml", 48000);
+  ASSERT_EQ(def.masses.size(), 4u);  // own, then g, a, b
+  EXPECT_EQ(def.masses[0].name, "own");
+  EXPECT_EQ(def.masses[3].name, "b");
+  ASSERT_EQ(def.listens.size(), 1u);
+  EXPECT_EQ(def.listens[0].mass, 3);
+  ASSERT_EQ(def.ccs.size(), 1u);
+  ASSERT_EQ(def.ccs[0].links.size(), 1u);
+  EXPECT_EQ(def.links[def.ccs[0].links[0]].name, "sd");
+  EXPECT_EQ(def.links[def.ccs[0].links[0]].mass1, 2);  // a, after the scene's own mass
+  try {
+    LoadSceneText("[model]\ndims = 2\nmdl = \"" + mdl + "\"\n", "two.toml", 48000);
+    ADD_FAILURE() << "a 2-D scene took a .mdl";
+  } catch (const ScriptError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "two.toml:3: model.mdl: a .mdl model is 1-D but the scene is 2-D");
+  }
+  try {
+    LoadSceneText("[model]\ndims = 1\nmdl = \"" + std::string(MSD_MDL_DATA) + "/contact.dsp\"\n",
+                  "bad.toml", 48000);
+    ADD_FAILURE() << "a .dsp read as a .mdl";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("contact.dsp:1: "), std::string::npos) << e.what();
+  }
+}
+
 TEST(MdlScene, RefusalIsAScriptError) {
   EXPECT_THROW(SceneFromMdlText("@m mass\n", "s.mdl", 48000), ScriptError);
   EXPECT_THROW(SceneFromMdlFile("/nonexistent/x.mdl"), ScriptError);

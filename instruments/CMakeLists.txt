@@ -10,6 +10,7 @@ add_library(msd_instruments STATIC
   mdl_scene.cpp
   mdl_writer.cpp
   presets.cpp
+  preset_table.cpp
   physics.cpp
   listen.cpp
   exciters.cpp
@@ -19,6 +20,7 @@ add_library(msd_instruments STATIC
   voices.cpp
   scene_player.cpp
   edit_mailbox.cpp
+  command_gate.cpp
   grab_control.cpp
   mapping.cpp
   tick_budget.cpp

@@ -20,7 +20,9 @@ class PhysicsOf final : public Physics {
   // first use from `def` (instruments/load_state.h) unless the script schedules a reset,
   // which the audio thread may meet before any edit.
   PhysicsOf(const SceneDef& def, std::shared_ptr<const void> keepAlive)
-      : model_(LoadModel(def, &schedule_)) {
+      : model_(LoadModel(def, &schedule_)),
+        // ticks every N samples: the rate is the host's, not known here
+        tickRate_(def.ticksEvery > 0 ? 0.0 : def.tickRate) {
     bool resets = false;
     for (const MsdOp& op : schedule_->Program().ops) resets |= op.verb == MsdVerb::kReset;
     if (keepAlive && !resets) {
@@ -166,6 +168,10 @@ class PhysicsOf final : public Physics {
     model_.MoveGrab(point_);
   }
   void Release() override { model_.Release(); }
+  int GrabbedId() const override {
+    const int g = model_.Grabbed();
+    return g < 0 ? -1 : model_.MassId(g);
+  }
   std::uint64_t GuardEvents() const override { return model_.GuardEvents(); }
   std::unique_ptr<Physics> Clone() const override { return std::make_unique<PhysicsOf>(*this); }
   std::unique_ptr<Physics> CloneAtLoad() const override {
@@ -210,6 +216,10 @@ class PhysicsOf final : public Physics {
   void CatchUp(std::int64_t tick) override {
     schedule_->RunOnCopy(model_, cursor_, tick, [this] { Reset(); });
   }
+  void ResolveIds(const MsdRef& ref, bool links, std::vector<int>& ids) const override {
+    msd::ResolveIds(model_, ref, links, links ? "l" : "m", ids);
+  }
+  std::uint64_t StructureVersion() const override { return model_.StructureVersion(); }
   bool ScheduleChangesStructure(std::int64_t from, std::int64_t to) const override {
     return schedule_->StructuralBetween(from, to);
   }
@@ -226,9 +236,7 @@ class PhysicsOf final : public Physics {
   bool InstallPlan(TickPlan& plan) override { return model_.InstallPlan(plan); }
 
   std::vector<std::string> StabilityWarnings() const override {
-    std::vector<std::string> out;
-    for (const auto& w : CheckStability(model_)) out.push_back(w.text);
-    return out;
+    return SummariseStability(model_, tickRate_);  // one line a link group
   }
   void Snapshot(SceneSnapshot& out, std::span<const float> colourById) const override {
     FillSnapshot(model_, colourById, out);
@@ -269,6 +277,7 @@ class PhysicsOf final : public Physics {
   // model_: the first constructor makes both at once.
   std::shared_ptr<MsdSchedule> schedule_;
   Model<S> model_;
+  double tickRate_;                     // ticks per second; 0: set by the host (ticks_every)
   std::shared_ptr<LoadState<S>> load_;  // the state at load, for reset
   std::size_t cursor_ = 0;
   MsdCounters counters_;

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "instruments/mdl_scene.h"
+#include "instruments/preset_table.h"
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 
@@ -55,8 +56,8 @@ std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath) {
   const std::string found = FindPreset(presetOrPath);
   if (found.empty())
     throw ScriptError(presetOrPath +
-                      ":0: preset: no bundled preset of that name and no .toml or .msd file "
-                      "(presets: additive, granular, scale13, sine, string, membrane, delaunay)");
+                      ": no bundled preset of that name and no .toml or .msd file (presets: " +
+                      BundledPresetNames() + "; `msdsynth presets` describes them)");
   return std::make_shared<Scene>(LoadSceneFile(found));
 }
 

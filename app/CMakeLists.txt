@@ -9,6 +9,7 @@ add_executable(msdsynth
   compare.cpp
   comparison_json.cpp
   check.cpp
+  export.cpp
   junit_report.cpp
   presets.cpp
   progress.cpp

@@ -13,6 +13,7 @@
 #include "fileformats/wav_writer.h"
 #include "instruments/scene.h"
 #include "instruments/scene_model.h"
+#include "render/default_note.h"
 #include "render/offline_render.h"
 
 namespace msd::app {
@@ -90,6 +91,7 @@ int Render(const RenderOptions& o) {
   ro.blockFrames = o.block;
   const std::string midi = !o.midi.empty() ? o.midi : def.demoMidi;
   if (!midi.empty()) ro.midi = render::ReadMidiFile(midi);
+  if (midi.empty()) ro.midi = render::DefaultNote(def);  // a .mdl model: one note at 0.05 s
   // The scene's gestures are its demo: played when no MIDI is given, or with --demo.
   ro.gestures = !o.noGestures && (o.midi.empty() || o.demo);
   ro.progress = [&progress](double fraction) { progress.Update(fraction); };

@@ -61,6 +61,12 @@ const char* LinkVerb(LinkKind k) {
       return "sLink";
     case LinkKind::kTable:
       return "tabLink";
+    case LinkKind::kSigned:  // no msd verb: a script cannot hold one (docs/mdl.md)
+    case LinkKind::kSignedQuadratic:
+    case LinkKind::kSignedCubic:
+    case LinkKind::kSignedPluck:
+    case LinkKind::kSignedBow:
+    case LinkKind::kSignedConstant:
     case LinkKind::kPlain:
       break;
   }

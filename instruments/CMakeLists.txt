@@ -7,6 +7,8 @@ add_library(msd_instruments STATIC
   flock_generator.cpp
   mesh_generators.cpp
   scene_loader.cpp
+  mdl_scene.cpp
+  mdl_writer.cpp
   presets.cpp
   preset_table.cpp
   physics.cpp

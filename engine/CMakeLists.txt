@@ -1,6 +1,7 @@
 # engine: the MSD physics. No audio or MIDI library is included here.
 add_library(msd_engine STATIC
   force_table.cpp
+  input_file.cpp
   model.cpp
   step.cpp
   step_avx2.cpp
@@ -17,6 +18,7 @@ add_library(msd_engine STATIC
   wide_step_avx2.cpp
   wide_step_avx512.cpp
   msd_message.cpp
+  msd_name.cpp
   msd_message_text.cpp
   msd_program.cpp
 )

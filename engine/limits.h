@@ -11,5 +11,7 @@ namespace msd {
 inline constexpr long long kMaxLinksByName = 1LL << 16;  // 65,536
 // A name, of a mass or a link, in bytes.
 inline constexpr std::size_t kMaxNameBytes = 256;
+// How deep one message may nest messages in it (undelete ID undelete ID ... mass ...).
+inline constexpr std::size_t kMaxMsdNesting = 64;
 
 }  // namespace msd

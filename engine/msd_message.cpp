@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/limits.h"
+#include "engine/msd_name.h"
 
 namespace msd {
 
@@ -86,6 +87,8 @@ class Args {
   std::string Name(size_t i) const {
     std::string n = Text(i);
     CheckNameLength(n, "NAME");
+    if (const std::string problem = NameProblem(n); !problem.empty())
+      Fail("NAME", "'" + EchoToken(n) + "' " + problem);
     return n;
   }
   int Dim(size_t i, int dims) const {
@@ -339,6 +342,12 @@ MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, 
     const MsdRef id = a.Ref(0, "ID");
     if (id.id < 0) Fail("ID", "\'" + EchoToken(a.Text(0)) + "' is not a creation number");
     if (a.IsNumber(1)) Fail("undelete", "the second argument is a creation message");
+    // Nesting is bounded before the recursion (docs/reliability.md): 10,000 nested undeletes
+    // overflowed the stack.
+    std::size_t depth = 1;
+    while (2 * depth - 1 < args.size() && args[2 * depth - 1].text == "undelete") ++depth;
+    if (depth > kMaxMsdNesting)
+      Fail("undelete", "nested more than " + std::to_string(kMaxMsdNesting) + " deep");
     m = ParseMsdMessage(args[1].text, args.subspan(2), dims);
     if (!CreatesElements(m.verb)) Fail("undelete", "makes a mass or a link again");
     if (m.verb != MsdVerb::kMass && (m.target.id < 0 || m.second.id < 0))

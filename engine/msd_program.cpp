@@ -62,9 +62,22 @@ bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descend
       return true;
     }
     case MsdTarget::Kind::kRange: {
+      // Clamped to the numbers given so far, and walked by whichever is shorter: the range's
+      // numbers or the model's elements (a range to 2^31 - 1 costs at most n steps, and its
+      // counter never passes INT_MAX).
+      const int next = links ? model.NextLinkId() : model.NextMassId();
+      const int first = std::max(t.id, 0), last = std::min(t.last, next - 1);
       bool any = false;
-      for (int id = t.id; id <= t.last; ++id)
-        if (const int i = indexOf(id); i >= 0) fn(i), any = true;
+      if (first > last) return false;
+      if (static_cast<long long>(last) - first < n) {
+        for (int id = first; id <= last; ++id)
+          if (const int i = indexOf(id); i >= 0) fn(i), any = true;
+      } else {
+        for (int i = 0; i < n; ++i) {
+          const int id = links ? model.LinkId(i) : model.MassId(i);
+          if (id >= first && id <= last) fn(i), any = true;
+        }
+      }
       return any;
     }
     case MsdTarget::Kind::kAll:

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 
@@ -38,7 +39,9 @@ OscReceiver::~OscReceiver() {
 int OscReceiver::Drain(const std::function<void(const OscIncoming&)>& handle,
                        const std::function<void(const OscReply&, const std::string&)>& bad) {
   int n = 0;
-  for (;;) {
+  const auto start = std::chrono::steady_clock::now();
+  while (n < kMaxSlice && (n == 0 || std::chrono::steady_clock::now() - start <
+                                         std::chrono::nanoseconds(kMaxSliceNs))) {
     sockaddr_in from{};
     socklen_t len = sizeof from;
     const ssize_t got =

@@ -26,8 +26,14 @@ class OscReceiver {
 
   int Fd() const { return fd_; }
   int Port() const { return port_; }
-  // Control thread: reads every datagram waiting (never blocks) and calls `handle` for each
-  // message in it; `bad` for datagrams that do not decode. Returns the datagrams read.
+  // At most this many datagrams, and about this long, a Drain: under any flood the control
+  // loop comes back to `quit` and signals within 100 ms (docs/reliability.md).
+  static constexpr int kMaxSlice = 256;
+  static constexpr long long kMaxSliceNs = 20'000'000;
+
+  // Control thread: reads the datagrams waiting, in one bounded slice (never blocks), and calls
+  // `handle` for each message in them; `bad` for datagrams that do not decode. Returns the
+  // datagrams read; the rest wait in the socket for the next call.
   int Drain(const std::function<void(const OscIncoming&)>& handle,
             const std::function<void(const OscReply& from, const std::string& why)>& bad);
 

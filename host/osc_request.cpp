@@ -10,8 +10,12 @@ namespace msd::host {
 
 namespace {
 
+// Errors quote at most 80 bytes of what they refuse (EchoToken): a 60 KB address was echoed
+// whole.
+constexpr std::size_t kMaxPresetBytes = 4096;  // PATH_MAX
+
 [[noreturn]] void Refuse(std::string_view path, const std::string& problem) {
-  throw OscError(std::string(path) + ": " + problem);
+  throw OscError(EchoToken(path) + ": " + problem);
 }
 
 bool IsNumberTag(char t) {
@@ -112,13 +116,16 @@ OscRequest ParseOscRequest(std::string_view path, std::span<const OscArg> args, 
     if (!IsTextTag(args[0].type)) Refuse(path, "argument 1 must be a name (s)");
     const auto kind = ParseIntegrator(std::string(args[0].text));
     if (!kind)
-      Refuse(path, "'" + std::string(args[0].text) +
+      Refuse(path, "'" + EchoToken(args[0].text) +
                        "' is not msd, centred, symplectic-euler, verlet or rk4");
     r.scene = SceneCommand::SetIntegrator{
         *kind, args.size() > 1 ? static_cast<int>(Number(path, args, 1, 1, 64)) : 1};
   } else if (path == "/preset") {
     Arity(path, args, 1, 1, "/preset NAME_OR_PATH");
     if (!IsTextTag(args[0].type)) Refuse(path, "argument 1 must be a name or path (s)");
+    if (args[0].text.size() > kMaxPresetBytes)
+      Refuse(path, "'" + EchoToken(args[0].text) + "' is longer than " +
+                       std::to_string(kMaxPresetBytes) + " bytes (a file name's limit)");
     r.kind = OscRequest::Kind::kPreset;
     r.preset = std::string(args[0].text);
   } else {

@@ -4,7 +4,10 @@
 // lo_message_deserialise), each message parsed by ParseOscRequest and applied to one running
 // scene (presets/examples/string.msd) as the live session does: msd messages as edits
 // (PrepareMessage), clock settings through the tick budget, notes as MIDI, `get` answered.
-// A block of 64 frames follows each datagram; its output must stay finite.
+// A block of 64 frames follows each datagram; its output must stay finite. A message of a
+// bundle timed ahead is held in the timed pool (host/osc_timed_pool.h) as live, and released
+// as the datagrams go by (100 ms each); a `get` with a range, an id or a name is resolved on
+// the player's copy (ScenePlayer::ResolveGet) as live.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -12,6 +15,7 @@
 
 #include "fuzz_util.h"
 #include "host/osc_decoder.h"
+#include "host/osc_timed_pool.h"
 #include "instruments/scene_edit.h"
 #include "instruments/tick_budget.h"
 
@@ -41,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<MidiMessage> midi;
   CountingSink sink;
   const host::OscReply from{};
-  auto handle = [&](const host::OscIncoming& in) {
+  auto handleNow = [&](const host::OscIncoming& in) {
     OscRequest r;
     try {
       r = host::ParseOscRequest(in.path, in.args, player.Dims());
@@ -54,15 +58,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         midi.push_back({0, static_cast<std::uint8_t>(r.velocity > 0 ? 0x90 : 0x80),
                         static_cast<std::uint8_t>(r.note), static_cast<std::uint8_t>(r.velocity)});
       } else if (r.kind == OscRequest::Kind::kGet) {
-        MsdOp op;  // every element, as OscStream answers a query
+        MsdOp op;  // every element, as OscStream answers a query, or what the message names
         op.verb = MsdVerb::kGet;
         op.selector = r.msd.selector;
+        const MsdMessage& g = r.msd;
+        if (g.target.id >= 0 || !g.target.name.empty() || g.rangeLast >= 0)
+          op.target = player.ResolveGet(g).target;
         player.Answer(op, sink);
       }
       // kPreset loads a file by name: not from fuzzed bytes.
     } catch (const std::exception&) {
       // one /msd/error line
     }
+  };
+  // Steady time: 100 ms a datagram; an OSC time tag's low 32 bits as nanoseconds ahead.
+  static host::OscTimedPool pool(64);
+  pool.Clear();
+  std::int64_t nowNs = 0;
+  auto handle = [&](const host::OscIncoming& in) {
+    if (in.timetag <= 1) return handleNow(in);
+    const std::int64_t due = nowNs + static_cast<std::int64_t>(in.timetag & 0xFFFFFFFF) * 16;
+    pool.Hold(in, due, due, nowNs);
   };
   std::size_t at = 0;
   for (int datagrams = 0; at + 2 <= size && datagrams < 64; ++datagrams) {
@@ -75,6 +91,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     midi.clear();
     try {
       decoder.Decode(datagram.data(), datagram.size(), from, handle, why);
+    } catch (const std::exception&) {
+    }
+    nowNs += 100'000'000;
+    try {
+      pool.Release(nowNs, [&](const host::OscIncoming& in, std::int64_t) { handleNow(in); });
     } catch (const std::exception&) {
     }
     player.Process(midi, out, 64);

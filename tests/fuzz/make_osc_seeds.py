@@ -70,6 +70,25 @@ SEEDS = {
         message("/msd/posX", "hd", 2, 0.25),
         message("/msd/forceX", "id", 1, -0.5),
     ),
+    # Issue 28 (the second hostile run). H03: a timed bundle's empty string argument was
+    # memcpy'd from a null pointer. H24: bundles far ahead held the pool for ever.
+    "regress-timed-empty-text": run(
+        bundle(0x0000000000100000, message("/msd/mass", "ssff", "", "mobile", 1.0, 0.0)),
+        bundle(0x0000000100000010, message("/msd/forceX", "if", 1, 0.5)),
+        bundle(0xFFFFFFFF00000000, message("/msd/bang")),
+        message("/msd/reset"),
+    ),
+    # H02: a get range to 2^31 - 1 overflowed and never ended on the audio thread.
+    "regress-get-range": run(
+        message("/msd/get", "sii", "massesPos", 0, 2147483647),
+        message("/msd/get", "sii", "linksLengths", 0, 2147483646),
+        message("/msd/get", "sii", "massesSpeeds", 2147483647, 2147483647),
+    ),
+    # H01: nested undelete, 1,000 levels in one datagram (the stack overflowed).
+    "regress-nested-undelete": run(
+        message("/msd/undelete", "is" * 1000 + "sff",
+                *sum(([5, "undelete"] for _ in range(1000)), []), "a", 1.0, 0.0),
+    ),
     "regress-unaffordable-clock": run(
         message("/tickrate", "f", 192000.0),
         message("/integrator", "si", "rk4", 64),

@@ -19,6 +19,7 @@ add_library(msd_fileformats STATIC
   sound_compare.cpp
   compare_png.cpp
   mesh_file.cpp
+  input_file.cpp
   spectral_features.cpp
 )
 target_include_directories(msd_fileformats PUBLIC ${PROJECT_SOURCE_DIR})

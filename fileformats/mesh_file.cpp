@@ -7,8 +7,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <string>
+
+#include "fileformats/input_file.h"
 
 namespace msd::meshfile {
 
@@ -194,6 +195,31 @@ Mesh ParseOff(std::string_view text, const std::string& path, const Limits& limi
   return r.Finish();
 }
 
+namespace {
+
+// A face corner: v, v/vt, v//vn or v/vt/vn, each an integer (vt may be empty only in v//vn).
+bool IsObjCorner(std::string_view corner) {
+  auto isInteger = [](std::string_view s) {
+    if (!s.empty() && (s[0] == '-' || s[0] == '+')) s.remove_prefix(1);
+    return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+  };
+  std::string_view parts[4];
+  std::size_t n = 0;
+  for (std::size_t from = 0;; ++n) {
+    const std::size_t slash = corner.find('/', from);
+    if (n == 3) return false;  // more than two slashes
+    parts[n] = corner.substr(from, slash == std::string_view::npos ? slash : slash - from);
+    if (slash == std::string_view::npos) break;
+    from = slash + 1;
+  }
+  if (!isInteger(parts[0])) return false;
+  if (n == 1) return isInteger(parts[1]);                                               // v/vt
+  if (n == 2) return (parts[1].empty() || isInteger(parts[1])) && isInteger(parts[2]);  // v//vn
+  return true;
+}
+
+}  // namespace
+
 Mesh ParseObj(std::string_view text, const std::string& path, const Limits& limits) {
   Reader r(text, path, limits);
   std::vector<int> corners;
@@ -220,6 +246,8 @@ Mesh ParseObj(std::string_view text, const std::string& path, const Limits& limi
         // v, v/vt, v//vn or v/vt/vn: the vertex is before the first '/'.
         const std::string_view ref = t[j].substr(0, t[j].find('/'));
         const std::string f = field + ".index " + std::to_string(j - 1);
+        if (!IsObjCorner(t[j]))  // H22: 1/2/3/4 and 3/ were taken
+          r.Fail(f, "'" + Echo(t[j]) + "' is not v, v/vt, v//vn or v/vt/vn");
         long long v = r.Integer(ref, f);
         // 1 is the first vertex, -1 the last read so far.
         const long long at = v > 0 ? v - 1 : nv + v;
@@ -246,15 +274,14 @@ Mesh ReadMeshFile(const std::string& path, const Limits& limits) {
   if (const auto dot = path.rfind('.'); dot != std::string::npos) ext = path.substr(dot);
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext != ".off" && ext != ".obj") throw MeshError(path + ":0: file: not an .off or .obj file");
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw MeshError(path + ":0: file: cannot open");
-  const std::streamoff size = in.tellg();
-  if (size < 0 || size > limits.maxFileBytes)
-    throw MeshError(path + ":0: file: larger than " + std::to_string(limits.maxFileBytes >> 20) +
-                    " MB");
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.seekg(0);
-  if (!in.read(text.data(), size)) throw MeshError(path + ":0: file: cannot read");
+  std::string text, why;
+  if (!render::ReadInputFile(path, static_cast<std::uint64_t>(limits.maxFileBytes), text, why)) {
+    if (why.starts_with("cannot open")) throw MeshError(path + ":0: file: cannot open");
+    if (why.starts_with("is ") && why.find("bytes") != std::string::npos)
+      throw MeshError(path + ":0: file: larger than " + std::to_string(limits.maxFileBytes >> 20) +
+                      " MB (" + why.substr(3) + ")");
+    throw MeshError(path + ":0: file: " + why);
+  }
   return ext == ".off" ? ParseOff(text, path, limits) : ParseObj(text, path, limits);
 }
 

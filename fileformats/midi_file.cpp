@@ -4,10 +4,9 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
-#include <iterator>
 #include <memory>
 
+#include "fileformats/input_file.h"
 #include "fileformats/render_error.h"
 #include "fileformats/smf_check.h"
 
@@ -20,12 +19,12 @@ struct SmfDeleter {
 };
 
 std::vector<std::uint8_t> ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RenderError(path, "cannot open MIDI file");
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                  std::istreambuf_iterator<char>());
-  if (in.bad()) throw RenderError(path, "read error");
-  return bytes;
+  std::string text, why;
+  if (!ReadInputFile(path, kMaxMidiBytes, text, why)) {
+    if (why.starts_with("cannot open")) throw RenderError(path, "cannot open MIDI file");
+    throw RenderError(path, "MIDI file " + why);
+  }
+  return std::vector<std::uint8_t>(text.begin(), text.end());
 }
 
 }  // namespace

@@ -1,12 +1,14 @@
 #include "fileformats/png_io.h"
 
 #include <png.h>
+#include <unistd.h>
 
 #include <csetjmp>
 #include <cstdio>
 #include <vector>
 
 #include "fileformats/atomic_file.h"
+#include "fileformats/input_file.h"
 #include "fileformats/render_error.h"
 
 namespace msd::render {
@@ -89,8 +91,15 @@ void WritePng(const std::string& path, const RgbImage& image) {
 }
 
 RgbImage ReadPng(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) throw RenderError(path, "cannot open PNG file");
+  std::string why;
+  const int fd = OpenInputFile(path, kMaxPngFileBytes, why);  // no FIFO, device or directory
+  if (fd < 0 && why.starts_with("cannot open")) throw RenderError(path, "cannot open PNG file");
+  if (fd < 0) throw RenderError(path, "PNG file " + why);
+  std::FILE* file = fdopen(fd, "rb");
+  if (file == nullptr) {
+    close(fd);
+    throw RenderError(path, "cannot open PNG file");
+  }
   std::vector<unsigned char> pixels;
   std::vector<png_bytep> rows;
   PngHeader header;

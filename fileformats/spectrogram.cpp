@@ -36,6 +36,12 @@ Spectrogram ComputeSpectrogram(std::span<const float> mono, double sampleRate,
                                 " (a larger hop, or a shorter sound)");
   const int frames = static_cast<int>(frameCount);
   const int bins = n / 2 + 1;
+  if (frameCount * bins > kMaxSpectrogramCells)
+    throw std::invalid_argument("spectrogram: " + std::to_string(frameCount) + " frames x " +
+                                std::to_string(bins) +
+                                " bins = " + std::to_string(frameCount * bins) +
+                                " cells; at most " + std::to_string(kMaxSpectrogramCells) +
+                                " (a larger hop, a smaller FFT, or a shorter sound)");
 
   Spectrogram out;
   out.sampleRate = sampleRate;

@@ -15,6 +15,9 @@ namespace msd::render {
 
 // The most frames one spectrogram holds (2^20), checked before anything is allocated.
 inline constexpr long long kMaxSpectrogramFrames = 1LL << 20;
+// And frames x bins (the dB matrix, 4 B a cell: 128 MB): --fft 65536 --hop 2 on 2 s asked for
+// 12 GB.
+inline constexpr long long kMaxSpectrogramCells = 1LL << 25;
 
 struct SpectrogramOptions {
   int fftSize = 2048;  // N: a power of two is fastest but any even size works

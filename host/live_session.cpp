@@ -235,6 +235,15 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   ScenePlayer* livePlayer = firstPlayer.get();  // the player edits are prepared on
   // What a tick of this model costs here, so that a live clock it cannot afford is refused.
   TickBudget budget = TickBudget::Of(*firstPlayer, MeasureTickCost(scene, rate));
+  // A scene whose ticks alone pass the budget plays, with a word at load (H17).
+  auto warnCost = [&](const std::string& file) {
+    if (const double load = budget.LoadAt(0); load > kTickBudget)
+      std::fprintf(stderr,
+                   "%s: warning: its ticks take about %.0f %% of the audio thread (at most %.0f "
+                   "%%): expect dropouts; lower the tick rate or the model's size\n",
+                   file.c_str(), 100 * load, 100 * kTickBudget);
+  };
+  warnCost(scene->Def().file);
   if (feed) feed->SetActive(firstPlayer.get());
   if (frontEnd) frontEnd->Describe(*firstPlayer, scene, o.preset);  // before it goes live
   AudioEngine engine(config, std::move(firstPlayer));
@@ -342,6 +351,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     auto next = LoadScene(name);
     pendingPlayer = makePlayer(next);
     budget = TickBudget::Of(*pendingPlayer, MeasureTickCost(next, rate));
+    warnCost(next->Def().file);
     if (window) {
       feed->SetActive(pendingPlayer.get());
       window->Describe(*pendingPlayer, next, name);
@@ -361,6 +371,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       const std::int64_t atSample = timed ? osc.stream->Clock().SampleAt(dueNs) : -1;
       using K = OscRequest::Kind;
       if (r.kind == K::kMsd) {
+        if (r.msd.verb == MsdVerb::kReset && dueNs < 0) osc.pool->Clear();  // and what it held
         SceneEdit* e = livePlayer->PrepareMessage(r.msd);
         if (const std::string why = postEdit(e, atSample); why == "command queue full") {
           full = "command queue";
@@ -416,11 +427,10 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     try {
       const OscRequest r = ParseOscRequest(in.path, in.args, livePlayer->Dims());
       const bool exact = r.kind == OscRequest::Kind::kMsd || r.kind == OscRequest::Kind::kScene;
-      if (!osc.pool->Hold(in, dueNs, exact ? dueNs - leadNs : dueNs)) {
+      const auto held = osc.pool->Hold(in, dueNs, exact ? dueNs - leadNs : dueNs, SteadyNowNs());
+      if (held != OscTimedPool::HoldResult::kHeld) {
         ++osc.refused;
-        SendOscError(*osc.sender, in.from,
-                     std::string(in.path) + ": timed pool full (" +
-                         std::to_string(osc.pool->Capacity()) + " messages held)");
+        SendOscError(*osc.sender, in.from, std::string(in.path) + ": " + osc.pool->Refusal(held));
       }
     } catch (const std::exception& e) {
       ++osc.refused;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/input_file.h"
 #include "engine/limits.h"
 
 namespace msd {
@@ -111,12 +112,11 @@ MsdScript ParseMsdScript(const std::string& text, const std::string& file) {
 }
 
 MsdScript LoadMsdScript(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScriptError(path + ":0: file: cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScriptError(path + ":0: file: cannot read");
-  return ParseMsdScript(text.str(), path);
+  // A regular file of at most 16 MB, opened without blocking (engine/input_file.h).
+  std::string text, why;
+  if (!ReadInputFile(path, kMaxScriptFileBytes, text, why))
+    throw ScriptError(path + ":0: file: " + (why.starts_with("cannot open") ? "cannot open" : why));
+  return ParseMsdScript(text, path);
 }
 
 template <typename S>

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "engine/input_file.h"
 #include "engine/limits.h"
+#include "engine/msd_name.h"
 
 namespace msd {
 
@@ -83,6 +85,10 @@ std::string TomlFields::String(const std::string& key, const std::string& fallba
 std::string TomlFields::Name(const std::string& key, const std::string& fallback) const {
   std::string name = String(key, fallback);
   CheckName(key, name);
+  // A name written is a name (engine/msd_name.h): "" or "0" could never be named again.
+  if (Has(key))
+    if (const std::string problem = NameProblem(name); !problem.empty())
+      Fail(key, "'" + EchoToken(name) + "' " + problem);
   return name;
 }
 
@@ -124,12 +130,11 @@ namespace {
 }  // namespace
 
 toml::table ParseTomlFile(const std::string& path) {
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    if (!std::filesystem::exists(path)) throw ScriptError(path + ":0: file: cannot open");
-    SyntaxError(path, e);
-  }
+  // A regular file of at most 16 MB, opened without blocking (engine/input_file.h).
+  std::string text, why;
+  if (!ReadInputFile(path, kMaxSceneFileBytes, text, why))
+    throw ScriptError(path + ":0: file: " + (why.starts_with("cannot open") ? "cannot open" : why));
+  return ParseTomlText(text, path);
 }
 
 toml::table ParseTomlText(std::string_view text, const std::string& path) {

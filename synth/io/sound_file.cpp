@@ -1,9 +1,15 @@
 #include "synth/io/sound_file.h"
 
+#include <fcntl.h>
 #include <samplerate.h>
 #include <sndfile.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -19,6 +25,30 @@ struct SndfileCloser {
 
 [[noreturn]] void Fail(const std::string& what, const std::string& why) {
   throw SoundFileError(what + ": " + why);
+}
+
+// A sound source is a regular file of at most 1 GiB, opened without blocking
+// (docs/reliability.md, "Inputs"; the rule of engine/input_file.h, which synth may not
+// include): a FIFO, a device or a directory is refused by name.
+int OpenSource(const std::string& name) {
+  constexpr std::uint64_t kMaxBytes = std::uint64_t{1} << 30;
+  const int fd = ::open(name.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) Fail(name, std::string("cannot open sound file: ") + std::strerror(errno));
+  struct stat st {};
+  const bool known = ::fstat(fd, &st) == 0;
+  const char* kind = !known                 ? "cannot read its type"
+                     : S_ISDIR(st.st_mode)  ? "is a directory, not a file"
+                     : S_ISFIFO(st.st_mode) ? "is a FIFO, not a regular file"
+                     : !S_ISREG(st.st_mode) ? "is a device, not a regular file"
+                                            : nullptr;
+  if (kind == nullptr && static_cast<std::uint64_t>(st.st_size) > kMaxBytes)
+    kind = "is larger than 1 GiB";
+  if (kind != nullptr) {
+    ::close(fd);
+    Fail(name, kind);
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return fd;
 }
 
 }  // namespace
@@ -59,7 +89,8 @@ SoundBuffer LoadSoundFile(const std::filesystem::path& path, float targetRate,
                           ResampleQuality quality) {
   const std::string name = path.string();
   SF_INFO info{};
-  std::unique_ptr<SNDFILE, SndfileCloser> file(sf_open(name.c_str(), SFM_READ, &info));
+  std::unique_ptr<SNDFILE, SndfileCloser> file(
+      sf_open_fd(OpenSource(name), SFM_READ, &info, SF_TRUE));
   if (!file) Fail(name, std::string("cannot open sound file: ") + sf_strerror(nullptr));
   if (info.channels != 1 && info.channels != 2) {
     Fail(name, std::to_string(info.channels) + " channels; only mono or stereo is supported");

@@ -81,6 +81,24 @@ MsdOp EditMailbox::ResolveGet(const MsdMessage& message) {
   return program.ops[0];
 }
 
+namespace {
+
+// The messages that change a mass's sum(K)/M + 2 sum(D)/M (engine/stability.h).
+bool ChangesStability(MsdVerb v) {
+  switch (v) {
+    case MsdVerb::kSetStiffness:
+    case MsdVerb::kSetDamping:
+    case MsdVerb::kSetGroundDamping:
+    case MsdVerb::kSetMass:
+    case MsdVerb::kSetMobile:
+      return true;
+    default:
+      return CreatesElements(v);
+  }
+}
+
+}  // namespace
+
 SceneEdit* EditMailbox::Prepare(const MsdMessage& message, const void* owner) {
   Sync();
   if (inFlight_.size() >= static_cast<std::size_t>(kMaxInFlight))
@@ -95,6 +113,11 @@ SceneEdit* EditMailbox::Prepare(const MsdMessage& message, const void* owner) {
   }
   MsdProgram logged = e->program;
   const MsdCounters before = Copy().MessageCounters();
+  // Live edits meet the load's checks (docs/reliability.md): one that makes a mass unstable,
+  // as the loader would warn, is refused with the loader's words.
+  const bool checked = ChangesStability(message.verb);
+  const std::vector<std::string> unstable =
+      checked ? Copy().StabilityWarnings() : std::vector<std::string>{};
   Copy().Apply(e->program);
   const MsdCounters after = Copy().MessageCounters();
   if (after.noRoom != before.noRoom || after.missing != before.missing) {
@@ -103,6 +126,12 @@ SceneEdit* EditMailbox::Prepare(const MsdMessage& message, const void* owner) {
         "edit: room: the scene's reserved room is used up (raise [model] reserve_masses or "
         "reserve_links)");
   }
+  if (checked)
+    for (const std::string& w : Copy().StabilityWarnings())
+      if (std::find(unstable.begin(), unstable.end(), w) == unstable.end()) {
+        Resync();
+        throw ScriptError("edit: refused: " + w);
+      }
   Copy().CompilePlan(e->plan, linkCapacity_, massCapacity_);
   e->preparedAt = copyTick_;
   inFlight_.push_back({e.get(), std::move(logged)});

@@ -10,6 +10,11 @@
 namespace msd {
 
 namespace {
+// Above 3-D the search's grid (3 axes, engine/flock_search.cpp) does not bound the candidates:
+// birds^2 x dims a tick, at most this (about 0.2 s a tick here; 2,900 birds in 32-D, 8,200 in
+// 4-D).
+constexpr long long kMaxFlockPairWork = 1LL << 28;
+
 // SplitMix64 (instruments/split_mix64.h), as the other generators: fully specified, so a seed
 // gives the same flock on every machine.
 struct Random : SplitMix64 {
@@ -64,6 +69,17 @@ GeneratedFlock ReadFlockGenerator(const TomlFields& f, int dims, double tickRate
   const std::string name = f.Name("name", "bird");
   fl.linkName = f.Name("link_name", name);
   const int count = static_cast<int>(f.Integer("count", 100, 2, 1'000'000));
+  // The neighbour search's grid spans 3 axes: above 3-D it compares about every pair, count^2 x
+  // dims a tick (a 32-D flock of 100,000 birds took minutes a tick). Bounded at load.
+  if (dims > 3 && static_cast<long long>(count) * count * dims > kMaxFlockPairWork)
+    f.Fail("count", std::to_string(count) + " birds in " + std::to_string(dims) +
+                        "-D: the neighbour search compares count x count x dims = " +
+                        std::to_string(static_cast<long long>(count) * count * dims) +
+                        " values a tick above 3-D; at most " + std::to_string(kMaxFlockPairWork) +
+                        " (about " +
+                        std::to_string(static_cast<long long>(
+                            std::sqrt(static_cast<double>(kMaxFlockPairWork) / dims))) +
+                        " birds)");
   const double mass = f.Number("mass", 1.0);
   if (!(mass > 0)) f.Fail("mass", "must be > 0");
   const std::vector<double> lo = Box(f, "box_min", dims, -1.0);
@@ -73,6 +89,8 @@ GeneratedFlock ReadFlockGenerator(const TomlFields& f, int dims, double tickRate
     if (!(hi[a] >= lo[a])) f.Fail("box_max", "must be at least box_min on every axis");
     volume *= hi[a] - lo[a];
   }
+  if (!std::isfinite(volume))  // +-1e308: the default rest_length would be infinite
+    f.Fail("box_max", "the box is too large: its volume is not a finite number");
   const auto seed = static_cast<std::uint64_t>(f.Integer("seed", 1, 0, INT64_MAX));
   // Model units per second, given per tick to the model.
   const double speed = f.Number("speed", 0.2, 0.0, 1e6) / tickRate;

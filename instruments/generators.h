@@ -33,6 +33,7 @@ struct GeneratorDef {
 struct GeneratedStructure {
   std::vector<MassDef> masses;
   std::vector<LinkDef> links;  // mass1/mass2 are creation numbers
+  std::string file;            // a mesh generator: the file it read
 };
 
 // Appends the generated masses and links to `masses` and `links`, in their order (a chain:

@@ -15,6 +15,7 @@ Microphones::Microphones(const std::vector<ListenDef>& defs, const ModelAccess& 
     m.channel = d.channel;
     m.gain = d.gain;
     m.rest = d.what == ListenWhat::kPosition ? physics.MassValue(d.mass, d.axis, 0) : 0.0;
+    m.fade = std::exp(-1.0 / (kMicFadeSeconds * sampleRate));
     if (d.dcBlockHz > 0) m.pole = std::exp(-2.0 * std::numbers::pi * d.dcBlockHz / sampleRate);
     mics_.push_back(m);
   }

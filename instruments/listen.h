@@ -10,6 +10,9 @@
 
 namespace msd {
 
+// A mic whose mass is deleted fades out with this time constant.
+inline constexpr double kMicFadeSeconds = 0.005;
+
 class Microphones {
  public:
   // Reads each mic's rest position from `physics` as loaded. Off the audio thread.
@@ -17,7 +20,7 @@ class Microphones {
   bool Empty() const { return mics_.empty(); }
   // Forgets the DC blocks' state (a polyphonic copy put back to rest). Audio thread.
   void Reset() noexcept {
-    for (Mic& m : mics_) m.lastIn = m.lastOut = 0;
+    for (Mic& m : mics_) m.lastIn = m.lastOut = m.heard = 0;
   }
   // Adds every mic's sample, for the model as it is now, into one interleaved frame of
   // `channels` floats. Audio thread: no allocation.
@@ -32,12 +35,21 @@ class Microphones {
   template <typename Read>
   void AddFrameWith(const Read& read, float* frame, int channels) noexcept {
     for (Mic& m : mics_) {
-      double v = read(m.index, m.mass, m.axis, m.what) - m.rest;
-      if (m.pole != 0) {  // y[n] = a (y[n-1] + x[n] - x[n-1]): a one-pole high-pass
-        const double y = m.pole * (m.lastOut + v - m.lastIn);
-        m.lastIn = v;
-        m.lastOut = y;
-        v = y;
+      double v = read(m.index, m.mass, m.axis, m.what);
+      if (m.index < 0) {
+        // The mass was deleted (a live edit): the mic falls silent smoothly from what it last
+        // heard, e^(-t / 5 ms), instead of stepping to 0 - rest.
+        m.heard *= m.fade;
+        v = m.heard;
+      } else {
+        v -= m.rest;
+        if (m.pole != 0) {  // y[n] = a (y[n-1] + x[n] - x[n-1]): a one-pole high-pass
+          const double y = m.pole * (m.lastOut + v - m.lastIn);
+          m.lastIn = v;
+          m.lastOut = y;
+          v = y;
+        }
+        m.heard = v;
       }
       const float s = static_cast<float>(v * m.gain);
       if (m.channel >= 0) {
@@ -55,6 +67,8 @@ class Microphones {
     double gain, rest;
     double pole = 0;  // the DC block's e^{-2π fc / rate}; 0: none
     double lastIn = 0, lastOut = 0;
+    double heard = 0;  // the last value heard (after the DC block), before the gain
+    double fade = 0;   // a sample's factor of the fade when the mass is gone
   };
   std::vector<Mic> mics_;
 };

@@ -132,6 +132,9 @@ GeneratedStructure Delaunay(const TomlFields& f, const toml::table& t,
   SplitMix64 rng{static_cast<std::uint64_t>(f.Integer("seed", 1, 0, INT64_MAX))};
   const std::vector<double> lo = Vector(f, "box_min", ctx.dims, 0.0);
   const std::vector<double> hi = Vector(f, "box_max", ctx.dims, 1.0);
+  for (int a = 0; a < ctx.dims; ++a)
+    if (!(hi[a] >= lo[a]))  // H22: it was accepted, the points drawn in the reversed box
+      f.Fail("box_max", "must be at least box_min on every axis");
   const auto poly = Points(f, "polygon", 2, true);
   if (f.Has("polygon")) {
     if (k != 2) f.Fail("polygon", "needs triangulation = \"2d\"");
@@ -215,6 +218,7 @@ GeneratedStructure MeshFile(const TomlFields& f, const toml::table& t,
     }
   }
   GeneratedStructure out;
+  out.file = path;
   out.masses.reserve(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const auto& v = mesh.vertices[i];

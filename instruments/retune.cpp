@@ -30,6 +30,14 @@ Retuning AnalyseRetuning(const SceneDef& def) {
     r.stiffness.push_back(model.Stiffness(l));
     r.damping.push_back(model.Damping(l));
   }
+  int dofs = 0;
+  for (int m = 0; m < model.MassCount(); ++m) dofs += model.IsMobile(m) ? model.Dims() : 0;
+  if (dofs > kMaxModalDofs) {  // the loader refuses it when a note retunes
+    r.note = "polyphony: played untuned (" + std::to_string(dofs) +
+             " degrees of freedom; the modal analysis takes at most " +
+             std::to_string(kMaxModalDofs) + ")";
+    return r;
+  }
   analysis::Modes modes;
   try {
     modes = analysis::LinearisedModes(model);

@@ -167,6 +167,10 @@ struct OscEntryDef {
   std::string what;                                // as written (mean_position, massesPos, ...)
 };
 inline constexpr int kMaxPolyphony = 256;
+// The retuning's modal analysis (instruments/retune.h) is a dense n x n eigenproblem over the
+// mobile masses' degrees of freedom (mobile masses x dims): O(n^2) memory, O(n^3) time. At
+// most this many, about 0.1 GB and under a second (docs/reliability.md).
+inline constexpr int kMaxModalDofs = 1024;
 
 struct SceneDef {
   std::string name;
@@ -202,10 +206,12 @@ struct SceneDef {
   // strike hammers: masses and their contact links, added after the script's masses.
   std::vector<MassDef> hammerMasses;
   std::vector<LinkDef> hammerLinks;
-  std::vector<GestureDef> gestures;    // sorted by tick
-  std::string demoMidi;                // a bundled MIDI file for `render` without --midi
-  int oscEvery = 0;                    // [osc] every: a stream bundle every K ticks (0: none)
-  std::vector<OscEntryDef> osc;        // what it holds; empty: massesPos of every mass
+  std::vector<GestureDef> gestures;  // sorted by tick
+  std::string demoMidi;              // a bundled MIDI file for `render` without --midi
+  std::vector<std::string>
+      meshFiles;                 // the mesh files its generators read (outputs may not be one)
+  int oscEvery = 0;              // [osc] every: a stream bundle every K ticks (0: none)
+  std::vector<OscEntryDef> osc;  // what it holds; empty: massesPos of every mass
   std::optional<FlockSceneDef> flock;  // [[generate]] type = "flock": at most one
 };
 

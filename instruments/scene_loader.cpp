@@ -140,6 +140,10 @@ void ReadLinkParams(const TomlFields& f, LinkDef& def, double mass, double tickR
   def.power = f.Number("power", def.power);
   def.minLength = f.Number("min_length", def.minLength);
   if (f.Has("max_length")) def.maxLength = f.Number("max_length", def.maxLength);
+  if (def.minLength > def.maxLength)  // H22: the link would never act
+    f.Fail(f.Has("max_length") ? "max_length" : "min_length",
+           "min_length " + std::to_string(def.minLength) + " is above max_length " +
+               std::to_string(def.maxLength));
   if (f.Has("rest_length")) {
     def.hasRestLength = true;
     def.restLength = f.Number("rest_length", 0.0);
@@ -237,6 +241,21 @@ class Loader {
       fail("a polyphonic scene is heard through [[listen]] only (no [[voice]] or [[map]])");
     if (def_.listens.empty()) fail("needs at least one [[listen]]");
     if (def_.notes.empty()) fail("needs at least one [[note]]");
+    // The 1 GiB bound counts the copies: each is a live model of the scene.
+    const long long masses = static_cast<long long>(def_.masses.size() + def_.hammerMasses.size());
+    const long long links = static_cast<long long>(def_.links.size() + def_.hammerLinks.size());
+    const long long each = SceneBytesEstimate(masses, links, def_.dims, def_.integrator);
+    if (each * (def_.polyphony + 1LL) > kMaxSceneBytes)
+      fail(std::to_string(def_.polyphony) + " copies of " + std::to_string(masses) +
+           " masses and " + std::to_string(links) + " links need more than 1 GiB");
+    long long dofs = 0;
+    for (const MassDef& m : def_.masses) dofs += m.mobile ? def_.dims : 0;
+    const bool retunes = std::any_of(def_.notes.begin(), def_.notes.end(),
+                                     [](const NoteBinding& b) { return b.retune; });
+    if (retunes && dofs > kMaxModalDofs)
+      fail("retuning analyses the modes of " + std::to_string(dofs) +
+           " degrees of freedom (mobile masses x dims); at most " + std::to_string(kMaxModalDofs) +
+           " (retune = false in [[note]] plays the copies as loaded)");
   }
 
   const toml::table* Sub(const char* key) const {
@@ -286,6 +305,10 @@ class Loader {
         static_cast<int>(f.Integer("reserve_masses", def_.reserveMasses, 0, 1 << 24));
     def_.reserveLinks = static_cast<int>(f.Integer("reserve_links", def_.reserveLinks, 0, 1 << 24));
     def_.ticksEvery = static_cast<int>(f.Integer("ticks_every", 0, 0, 1 << 20));
+    if (def_.ticksEvery > 0 && (def_.audioRate || def_.externalClock))
+      f.Fail("ticks_every", std::string("has no meaning with tick_rate = \"") +
+                                (def_.audioRate ? "audio\" (a tick every sample)"
+                                                : "external\" (a tick on each bang)"));
     const std::string integ = f.String("integrator", "msd");
     const auto kind = ParseIntegrator(integ);
     if (!kind)
@@ -316,9 +339,14 @@ class Loader {
       f.Fail(key, "makes " + std::to_string(m) + " masses; at most " + std::to_string(kMaxMasses));
     if (l > kMaxLinks)
       f.Fail(key, "makes " + std::to_string(l) + " links; at most " + std::to_string(kMaxLinks));
-    if (SceneBytesEstimate(m, l, def_.dims, def_.integrator) > kMaxSceneBytes)
+    // [scene] polyphony: the scene and its copies, counted before anything is generated.
+    const long long copies = def_.polyphony > 0 ? def_.polyphony + 1LL : 1;
+    if (SceneBytesEstimate(m, l, def_.dims, def_.integrator) * copies > kMaxSceneBytes)
       f.Fail(key, "needs more than 1 GiB for " + std::to_string(m) + " masses and " +
-                      std::to_string(l) + " links in " + std::to_string(def_.dims) + "-D");
+                      std::to_string(l) + " links in " + std::to_string(def_.dims) + "-D" +
+                      (copies > 1 ? " (the scene and its " + std::to_string(def_.polyphony) +
+                                        " copies of [scene] polyphony)"
+                                  : std::string()));
   }
 
   int AddMass(const TomlFields& f, const char* key, MassDef m) {
@@ -427,6 +455,7 @@ class Loader {
       ReadLinkParams(lf, l, mass, def_.tickRate);
     };
     GeneratedStructure s = GenerateMesh(f, t, ctx);
+    if (!s.file.empty()) def_.meshFiles.push_back(s.file);
     def_.masses.reserve(def_.masses.size() + s.masses.size());
     def_.links.reserve(def_.links.size() + s.links.size());
     for (auto& m : s.masses) AddMass(f, "type", std::move(m));
@@ -489,6 +518,8 @@ class Loader {
       if (!IsUsableDirection(directions[0].data(), def_.dims))
         f.Fail("direction", "an oriented link needs a finite, non-zero vector");
     } else {
+      if (f.Has("direction"))  // H22: a plain, series or table link has no direction
+        f.Fail("direction", "needs kind = \"tangential\" or \"normal\"");
       directions.push_back({});
     }
     // Names stand for every mass carrying them: bound the product before making the links.

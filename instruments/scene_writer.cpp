@@ -19,6 +19,7 @@
 
 #include "engine/msd_message.h"
 #include "engine/msd_message_text.h"
+#include "instruments/msd_script.h"
 #include "instruments/saved_layout.h"
 #include "instruments/saved_numbers.h"
 #include "instruments/scene_model.h"
@@ -352,7 +353,58 @@ std::string ModelScriptFor(const std::string& tomlPath) {
   return stem + ".model.msd";
 }
 
-void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std::string& path) {
+std::vector<std::string> SceneInputFiles(const SceneDef& def) {
+  std::vector<std::string> files{def.file};
+  if (def.script) {
+    files.push_back(def.script->file);
+    for (const auto* lines : {&def.script->atLoad, &def.script->scheduled})
+      for (const MsdLine& m : *lines) files.push_back(m.message.table);  // tabLink
+  }
+  for (const LinkDef& l : def.links)
+    if (l.table) files.push_back(l.table->Source());
+  files.insert(files.end(), def.meshFiles.begin(), def.meshFiles.end());
+  for (const VoiceDef& v : def.voices) files.push_back(v.source);
+  files.push_back(def.demoMidi);
+  std::erase_if(files, [](const std::string& f) { return f.empty(); });
+  return files;
+}
+
+namespace {
+
+bool SameFile(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::equivalent(a, b, ec) && !ec) return true;
+  return fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal();
+}
+
+// Before anything is written (H11): an existing `path` is a regular file, and not one the
+// scene reads; its own file or script only with saveOver.
+void CheckSaveTarget(const SceneDef& def, const std::string& path, bool saveOver) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw std::runtime_error(path + ": is " +
+                             (S_ISDIR(st.st_mode)    ? "a directory"
+                              : S_ISFIFO(st.st_mode) ? "a FIFO"
+                                                     : "a device") +
+                             ", not a regular file: the editor saves to a regular file");
+  const bool own = SameFile(path, def.file) || (def.script && SameFile(path, def.script->file));
+  if (own && !saveOver)
+    throw std::runtime_error(path +
+                             ": is the scene's own file; save elsewhere, or give "
+                             "--save-over to replace it");
+  if (own) return;
+  for (const std::string& input : SceneInputFiles(def))
+    if (SameFile(path, input))
+      throw std::runtime_error(path + ": is a file the scene reads (" + input +
+                               "); save elsewhere");
+}
+
+}  // namespace
+
+void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std::string& path,
+                     bool saveOver) {
+  CheckSaveTarget(def, path, saveOver);  // before anything else: a device is never replaced
   const auto ends = [](const std::string& s, const char* e) {
     const std::string x(e);
     return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
@@ -388,6 +440,7 @@ void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std:
   } else {
     throw std::runtime_error(path + ": save as .msd or .toml");
   }
+  if (!schedulePath.empty()) CheckSaveTarget(def, schedulePath, saveOver);
   if (!schedulePath.empty()) WriteWhole(schedulePath, schedule);
   WriteWhole(path, text);
 }

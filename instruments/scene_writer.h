@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "engine/model.h"
 #include "instruments/scene.h"
@@ -33,6 +34,14 @@ std::string ModelScriptFor(const std::string& tomlPath);
 // [[listen]], [[gesture]], [osc]) is renumbered for the saved order (instruments/saved_numbers.h);
 // one that names a deleted element is refused. Written whole or not at all. Throws
 // std::runtime_error (or ScriptError) naming the file.
-void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std::string& path);
+// Never replaces a device, a FIFO, a directory or a file the scene reads (its sources,
+// tables, meshes, MIDI); the scene's own file and its included script only with `saveOver`
+// (`play --save-over`), else refused naming the flag.
+void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std::string& path,
+                     bool saveOver = false);
+
+// Every file loading `def` read: the scene, its script and the table files its lines name,
+// its links' force tables, its mesh files, its voices' sources and its demo MIDI.
+std::vector<std::string> SceneInputFiles(const SceneDef& def);
 
 }  // namespace msd

@@ -13,6 +13,7 @@ add_executable(test_instruments
   test_live_controls.cpp
   test_message_order.cpp
   test_hostile_scenes.cpp
+  test_hostile_second.cpp
   test_big_scenes.cpp
   test_osc_entries.cpp
   test_model_editor.cpp

@@ -169,43 +169,63 @@ void Instrument::Schedule(std::uint32_t kind, const void* text, std::size_t size
 
 void Instrument::ReadEvents() noexcept {
   if (!midiIn_) return;
-  LV2_ATOM_SEQUENCE_FOREACH(midiIn_, ev) {
-    if (ev->body.type == uris_.midiEvent && ev->body.size >= 2) {
-      const auto* m = reinterpret_cast<const std::uint8_t*>(ev + 1);
-      const std::uint8_t status = m[0];
-      if (status < 0x80 || status >= 0xF0) continue;  // channel messages only
-      const std::uint8_t d1 = m[1] & 0x7F, d2 = ev->body.size >= 3 ? (m[2] & 0x7F) : 0;
-      const int ch = status & 0x0F, kind = status & 0xF0;
-      if (kind == 0x90 && d2 > 0) held_[ch][d1] = d2;
-      if (kind == 0x80 || (kind == 0x90 && d2 == 0)) held_[ch][d1] = 0;
-      if (kind == 0xB0 && (d1 == 120 || d1 == 123)) held_[ch].fill(0);
-      if (midiCount_ == static_cast<int>(midi_.size())) {
-        ++midiDropped_;
-        continue;
-      }
-      midi_[midiCount_++] = {static_cast<std::uint32_t>(std::max<std::int64_t>(0, ev->time.frames)),
-                             status, d1, d2};
-      continue;
+  // A host's sequence may be only 4-byte aligned (jalv): an LV2_Atom_Event (its 64-bit time)
+  // is never read in place. Each event's header is copied out, and an object's body into an
+  // 8-byte aligned buffer, before they are read (H23; UBSan: misaligned LV2_Atom_Event).
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(midiIn_);
+  LV2_Atom sequence;
+  std::memcpy(&sequence, bytes, sizeof sequence);
+  const std::uint8_t* body = bytes + sizeof(LV2_Atom);
+  for (std::size_t at = sizeof(LV2_Atom_Sequence_Body);
+       at + sizeof(LV2_Atom_Event) <= sequence.size;) {
+    LV2_Atom_Event ev;
+    std::memcpy(&ev, body + at, sizeof ev);
+    const std::uint8_t* payload = body + at + sizeof ev;
+    if (ev.body.size > sequence.size - at - sizeof ev) return;  // a truncated event: the end
+    at += sizeof ev + lv2_atom_pad_size(ev.body.size);
+    if (ev.body.type == uris_.midiEvent && ev.body.size >= 2) {
+      ReadMidi(ev.time.frames, payload, ev.body.size);
+    } else if (ev.body.type == uris_.atomObject && ev.body.size <= kMaxText + 256) {
+      std::memcpy(atomCopy_, &ev.body, sizeof ev.body);
+      std::memcpy(atomCopy_ + sizeof ev.body, payload, ev.body.size);
+      ReadObject(reinterpret_cast<const LV2_Atom_Object*>(atomCopy_));
     }
-    if (ev->body.type != uris_.atomObject) continue;
-    const auto* obj = reinterpret_cast<const LV2_Atom_Object*>(&ev->body);
-    if (obj->body.otype == uris_.patchGet) {
-      notifyScene_ = true;
-      continue;
-    }
-    if (obj->body.otype != uris_.patchSet) continue;
-    const LV2_Atom* property = nullptr;
-    const LV2_Atom* value = nullptr;
-    lv2_atom_object_get(obj, uris_.patchProperty, &property, uris_.patchValue, &value, 0);
-    if (!property || property->type != uris_.atomUrid || !value) continue;
-    const LV2_URID key = reinterpret_cast<const LV2_Atom_URID*>(property)->body;
-    const char* text = static_cast<const char*>(LV2_ATOM_BODY_CONST(value));
-    const std::size_t len = strnlen(text, value->size);
-    if (key == uris_.scene && (value->type == uris_.atomPath || value->type == uris_.atomString))
-      Schedule(kJobLoad, text, len);
-    else if (key == uris_.edit && value->type == uris_.atomString)
-      Schedule(kJobEdit, text, len);
   }
+}
+
+void Instrument::ReadMidi(std::int64_t frames, const std::uint8_t* m, std::uint32_t size) noexcept {
+  const std::uint8_t status = m[0];
+  if (status < 0x80 || status >= 0xF0) return;  // channel messages only
+  const std::uint8_t d1 = m[1] & 0x7F, d2 = size >= 3 ? (m[2] & 0x7F) : 0;
+  const int ch = status & 0x0F, kind = status & 0xF0;
+  if (kind == 0x90 && d2 > 0) held_[ch][d1] = d2;
+  if (kind == 0x80 || (kind == 0x90 && d2 == 0)) held_[ch][d1] = 0;
+  if (kind == 0xB0 && (d1 == 120 || d1 == 123)) held_[ch].fill(0);
+  if (midiCount_ == static_cast<int>(midi_.size())) {
+    ++midiDropped_;
+    return;
+  }
+  midi_[midiCount_++] = {static_cast<std::uint32_t>(std::max<std::int64_t>(0, frames)), status, d1,
+                         d2};
+}
+
+void Instrument::ReadObject(const LV2_Atom_Object* obj) noexcept {
+  if (obj->body.otype == uris_.patchGet) {
+    notifyScene_ = true;
+    return;
+  }
+  if (obj->body.otype != uris_.patchSet) return;
+  const LV2_Atom* property = nullptr;
+  const LV2_Atom* value = nullptr;
+  lv2_atom_object_get(obj, uris_.patchProperty, &property, uris_.patchValue, &value, 0);
+  if (!property || property->type != uris_.atomUrid || !value) return;
+  const LV2_URID key = reinterpret_cast<const LV2_Atom_URID*>(property)->body;
+  const char* text = static_cast<const char*>(LV2_ATOM_BODY_CONST(value));
+  const std::size_t len = strnlen(text, value->size);
+  if (key == uris_.scene && (value->type == uris_.atomPath || value->type == uris_.atomString))
+    Schedule(kJobLoad, text, len);
+  else if (key == uris_.edit && value->type == uris_.atomString)
+    Schedule(kJobEdit, text, len);
 }
 
 void Instrument::NotifyScene() noexcept {

@@ -92,6 +92,8 @@ class Instrument {
   // Audio thread.
   void ReadControls() noexcept;
   void ReadEvents() noexcept;
+  void ReadMidi(std::int64_t frames, const std::uint8_t* bytes, std::uint32_t size) noexcept;
+  void ReadObject(const LV2_Atom_Object* object) noexcept;  // 8-byte aligned
   void Schedule(std::uint32_t kind, const void* text, std::size_t size) noexcept;
   void NotifyScene() noexcept;
   void Render(std::uint32_t frames) noexcept;
@@ -132,7 +134,8 @@ class Instrument {
   int midiCount_ = 0;
   std::vector<float> scratch_;
   std::array<std::array<std::uint8_t, 128>, 16> held_{};  // velocity of each held note
-  bool replayHeld_ = false;                 // a new scene: the held notes sound in it from frame 0
+  bool replayHeld_ = false;  // a new scene: the held notes sound in it from frame 0
+  alignas(8) std::uint8_t atomCopy_[kMaxText + 256 + sizeof(LV2_Atom)];  // ReadEvents' object
   bool notifyScene_ = false;                // a new scene: tell the host on notify
   std::array<float, kMacros> macroSeen_{};  // the port values last seen (defaults: 0)
   float tickScaleSeen_ = 1.0f;

@@ -29,8 +29,10 @@ for name in "$@"; do
     part=$((part + 1))
     log=$out/$name-$part.log
     echo "fuzz_run: $name part $part, $left s, log $log" >&2
+    dict=$root/tests/fuzz/$name.dict  # the words that reach issue 28's paths, when there is one
+    [ -f "$dict" ] && dictArg=-dict=$dict || dictArg=
     nice -n 19 "$bin" -max_total_time="$left" -timeout="${TIMEOUT:-1}" -rss_limit_mb=2048 \
-      -malloc_limit_mb=1024 -print_final_stats=1 -report_slow_units=1 \
+      -malloc_limit_mb=1024 -print_final_stats=1 -report_slow_units=1 $dictArg \
       -artifact_prefix="$out/artifacts_$name/" "$corpus" >"$log" 2>&1
     echo "fuzz_run: $name part $part exit $?: $(grep -E '^#[0-9]+' "$log" | tail -1)" >&2
     # Triage what stopped it: the artifact alone, its CPU time (user) against its wall time.

@@ -18,6 +18,8 @@
 #include "fileformats/compare_png.h"
 #include "fileformats/sound_compare.h"
 #include "fileformats/wav_reader.h"
+#include "instruments/scene.h"
+#include "instruments/scene_player.h"
 #include "render/check_case.h"
 
 namespace msd::app {
@@ -135,6 +137,8 @@ void RegisterCaseInputs(const std::vector<std::string>& files, const CheckOption
       const render::CheckCase c = render::LoadCheckCase(file);
       render::RegisterInput(c.scene);
       render::RegisterInput(c.midi);
+      // What the scene reads too: its script, tables, meshes and sources (H10).
+      RegisterSceneInputs(LoadScene(c.scene)->Def());
       if (!o.update && !o.updateAll) render::RegisterInput(c.golden);
     } catch (const std::exception&) {
       // a malformed case is reported as its own error line by RunCase

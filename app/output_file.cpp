@@ -7,14 +7,12 @@
 #include <vector>
 
 #include "instruments/scene.h"
+#include "instruments/scene_writer.h"
 
 namespace msd::app {
 
 void RegisterSceneInputs(const SceneDef& def) {
-  render::RegisterInput(def.file);
-  if (def.script) render::RegisterInput(def.script->file);
-  for (const VoiceDef& v : def.voices) render::RegisterInput(v.source);
-  render::RegisterInput(def.demoMidi);
+  for (const std::string& file : SceneInputFiles(def)) render::RegisterInput(file);
 }
 
 namespace {

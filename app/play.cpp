@@ -24,6 +24,7 @@ struct PlayOptions {
   gui::CaptureOptions capture;  // screenshots and the layout file, for tests and docs
   int newDims = 0;              // --new D: an empty scene of D axes
   std::string save;             // --save PATH: the editor's Save writes the scene there
+  bool saveOver = false;        // --save-over: it may replace the scene's own file
 };
 
 // The window as the session's front end.
@@ -32,9 +33,10 @@ class GuiFrontEnd : public host::LiveFrontEnd {
   GuiFrontEnd(gui::WindowOptions options, gui::CaptureOptions capture)
       : options_(std::move(options)), capture_(std::move(capture)) {}
   GuiFrontEnd(gui::WindowOptions options, gui::CaptureOptions capture, std::string savePath,
-              bool startEditing)
+              bool saveOver, bool startEditing)
       : GuiFrontEnd(std::move(options), std::move(capture)) {
     editor_.savePath = std::move(savePath);
+    editor_.saveOver = saveOver;
     editor_.startEditing = startEditing;
   }
   void Describe(ScenePlayer& player, const std::shared_ptr<const Scene>& scene,
@@ -86,7 +88,7 @@ int Play(PlayOptions o) {
     std::fprintf(stderr, "msdsynth: play: --gui: built without GUI support (SDL2, Dear ImGui)\n");
     return 1;
   }
-  GuiFrontEnd window(o.window, o.capture, o.save, o.newDims > 0 || !o.save.empty());
+  GuiFrontEnd window(o.window, o.capture, o.save, o.saveOver, o.newDims > 0 || !o.save.empty());
   return host::RunLiveSession(o.live, &window);
 }
 
@@ -102,6 +104,8 @@ Runner AddPlayCommand(CLI::App& app) {
       ->check(CLI::IsMember({2, 3}));
   cmd->add_option("--save", o->save,
                   "--gui: the editor's Save (Ctrl-S) writes the scene here (.msd or .toml)");
+  cmd->add_flag("--save-over", o->saveOver,
+                "--save may be the scene's own file (else Save refuses to replace it)");
   cmd->add_option("--audio-api", o->live.audioApi,
                   "jack, alsa, pulse, or none (no device: a timer thread ticks the model)")
       ->check(CLI::IsMember({"jack", "alsa", "pulse", "none"}));

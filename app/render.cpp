@@ -42,6 +42,10 @@ void ProgressBar(double fraction) {
 int Render(const RenderOptions& o) {
   auto scene = LoadScene(o.preset);
   const SceneDef& def = scene->Def();
+  if (def.externalClock)  // H17: it rendered silence with rc 0 and no word
+    throw std::runtime_error(def.file +
+                             ": tick_rate = \"external\": the model ticks only on a live bang "
+                             "(play, OSC /msd/bang, Pd), and render sends none");
   RegisterSceneInputs(def);
   render::RegisterInput(o.midi);
   render::OfflineRenderOptions ro;

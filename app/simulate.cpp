@@ -138,7 +138,7 @@ Runner AddSimulateCommand(CLI::App& app) {
   sub->add_option("--substeps", o->substeps, "Substeps per tick")->transform(Finite(1, 1024));
   sub->add_option("--precision", o->precision, "float or double")
       ->check(CLI::IsMember({"float", "double"}));
-  sub->add_option("-o,--output", o->out, "Output CSV (default: standard output)");
+  sub->add_option("-o,--output", o->out, "Output CSV (default, or -: standard output)");
   sub->add_option("--rate", o->rate,
                   "tick_rate = \"audio\" scenes: the sample rate to tick at (default 48000)")
       ->transform(Finite(1.0, 192000.0));
@@ -154,6 +154,7 @@ Runner AddSimulateCommand(CLI::App& app) {
       throw std::runtime_error("--rate: " + o->scene +
                                " does not tick at the audio rate (tick_rate = \"audio\")");
     RegisterSceneInputs(scene);
+    if (o->out == "-") o->out.clear();  // `-o -`: standard output, as in every Unix tool
     const bool useFloat = o->precision.empty() ? !scene.doublePrecision : o->precision == "float";
     return useFloat ? Simulate<float>(*o, scene) : Simulate<double>(*o, scene);
   };

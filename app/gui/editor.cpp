@@ -94,7 +94,7 @@ void Editor::Save() {
     return;
   }
   try {
-    SaveEditedScene(setup_.scene->Def(), model_->Document(), setup_.savePath);
+    SaveEditedScene(setup_.scene->Def(), model_->Document(), setup_.savePath, setup_.saveOver);
     status_ = "saved " + setup_.savePath;
     std::fprintf(stderr, "msdsynth: gui: saved %s (%d masses, %d links)\n", setup_.savePath.c_str(),
                  model_->Document().MassCount(), model_->Document().LinkCount());

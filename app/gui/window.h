@@ -37,7 +37,8 @@ struct WidgetSpot {
 struct EditorSetup {
   ScenePlayer* player = nullptr;  // the live player (its copy resolves the messages)
   std::shared_ptr<const Scene> scene;
-  std::string savePath;  // empty: Save is off
+  std::string savePath;   // empty: Save is off
+  bool saveOver = false;  // --save-over: Save may replace the scene's own file
   bool startEditing = false;
 };
 

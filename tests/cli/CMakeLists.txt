@@ -9,6 +9,7 @@ add_executable(test_cli
   test_compare.cpp
   test_check.cpp
   test_hostile_cli.cpp
+  test_hostile_second.cpp
   test_audio_rate.cpp
 )
 target_link_libraries(test_cli PRIVATE GTest::gtest_main)

@@ -82,6 +82,10 @@ int Render(const RenderOptions& o) {
   Progress progress("render", o.quiet);
   auto scene = LoadScene(o.preset);
   const SceneDef& def = scene->Def();
+  if (def.externalClock)  // H17: it rendered silence with rc 0 and no word
+    throw std::runtime_error(def.file +
+                             ": tick_rate = \"external\": the model ticks only on a live bang "
+                             "(play, OSC /msd/bang, Pd), and render sends none");
   if (o.strict) RefuseUnstable(scene, o.rate);
   RegisterSceneInputs(def);
   render::RegisterInput(o.midi);

@@ -13,5 +13,7 @@ inline constexpr long long kMaxLinksByName = 1LL << 16;  // 65,536
 inline constexpr std::size_t kMaxNameBytes = 256;
 // The elements one `get` names (get massesPos a 3 b ...), each answered in turn.
 inline constexpr std::size_t kMaxGetElements = 1024;
+// How deep one message may nest messages in it (undelete ID undelete ID ... mass ...).
+inline constexpr std::size_t kMaxMsdNesting = 64;
 
 }  // namespace msd

@@ -20,6 +20,7 @@ add_library(msd_fileformats STATIC
   compare_png.cpp
   mesh_file.cpp
   mdl_file.cpp
+  input_file.cpp
   spectral_features.cpp
 )
 target_include_directories(msd_fileformats PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@ add_executable(test_cli
   test_compare.cpp
   test_check.cpp
   test_hostile_cli.cpp
+  test_hostile_second.cpp
   test_audio_rate.cpp
   test_mdl_cli.cpp
   test_new_user.cpp

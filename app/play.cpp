@@ -24,6 +24,8 @@ struct PlayOptions {
   gui::CaptureOptions capture;  // screenshots and the layout file, for tests and docs
   int newDims = 0;              // --new D: an empty scene of D axes
   std::string save;             // --save PATH: the editor's Save writes the scene there
+  bool noGestures = false;      // play's default; accepted so that it means the same everywhere
+  bool saveOver = false;        // --save-over: it may replace the scene's own file
 };
 
 // The window as the session's front end.
@@ -32,9 +34,10 @@ class GuiFrontEnd : public host::LiveFrontEnd {
   GuiFrontEnd(gui::WindowOptions options, gui::CaptureOptions capture)
       : options_(std::move(options)), capture_(std::move(capture)) {}
   GuiFrontEnd(gui::WindowOptions options, gui::CaptureOptions capture, std::string savePath,
-              bool startEditing)
+              bool saveOver, bool startEditing)
       : GuiFrontEnd(std::move(options), std::move(capture)) {
     editor_.savePath = std::move(savePath);
+    editor_.saveOver = saveOver;
     editor_.startEditing = startEditing;
   }
   void Describe(ScenePlayer& player, const std::shared_ptr<const Scene>& scene,
@@ -85,7 +88,7 @@ int Play(PlayOptions o) {
     std::fprintf(stderr, "msdsynth: play: --gui: built without GUI support (SDL2, Dear ImGui)\n");
     return 1;
   }
-  GuiFrontEnd window(o.window, o.capture, o.save, o.newDims > 0 || !o.save.empty());
+  GuiFrontEnd window(o.window, o.capture, o.save, o.saveOver, o.newDims > 0 || !o.save.empty());
   return host::RunLiveSession(o.live, &window);
 }
 
@@ -94,13 +97,14 @@ int Play(PlayOptions o) {
 Runner AddPlayCommand(CLI::App& app) {
   auto o = std::make_shared<PlayOptions>();
   CLI::App* cmd = app.add_subcommand("play", "Play a preset live with a MIDI keyboard");
-  cmd->add_option("preset", o->live.preset,
-                  "Bundled preset (additive, granular, scale13) or scene file");
+  cmd->add_option("preset", o->live.preset, PresetHelp("scene file"));
   cmd->add_option("--new", o->newDims,
                   "Start from an empty scene of 2 or 3 axes (edit it with --gui)")
       ->check(CLI::IsMember({2, 3}));
   cmd->add_option("--save", o->save,
                   "--gui: the editor's Save (Ctrl-S) writes the scene here (.msd or .toml)");
+  cmd->add_flag("--save-over", o->saveOver,
+                "--save may be the scene's own file (else Save refuses to replace it)");
   cmd->add_option("--audio-api", o->live.audioApi,
                   "jack, alsa, pulse, or none (no device: a timer thread ticks the model)")
       ->check(CLI::IsMember({"jack", "alsa", "pulse", "none"}));
@@ -126,6 +130,11 @@ Runner AddPlayCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--osc-bind", o->live.oscBind, "Address to listen on (default 127.0.0.1)");
   cmd->add_flag("--quiet", o->live.quiet, "No status line");
+  cmd->add_flag("--demo", o->live.demo,
+                "Play the scene's [[gesture]] demo (default: silent until played)");
+  cmd->add_flag("--no-gestures", o->noGestures,
+                "Never play the scene's [[gesture]] demo (the default)")
+      ->excludes("--demo");
   cmd->add_flag("--gui", o->gui, "Open a window: see, grab and throw the model (SDL2, Dear ImGui)");
   cmd->add_option("--screenshot", o->capture.screenshot, "--gui: write the last frame to this PNG");
   cmd->add_option("--screenshot-start", o->capture.screenshotStart,

@@ -220,6 +220,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   auto makePlayer = [&](std::shared_ptr<const Scene> s) {
     const std::string file = s->Def().file;
     auto p = std::make_unique<ScenePlayer>(std::move(s), rate, config.maxBlockFrames);
+    if (!o.demo) p->SkipGestures();  // silent until played (docs/play.md)
     for (const auto& w : p->Warnings())
       std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), w.c_str());
     // Real-time safe (snapshot_feed.h, osc_stream.h).
@@ -243,6 +244,15 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   ScenePlayer* livePlayer = firstPlayer.get();  // the player edits are prepared on
   // What a tick of this model costs here, so that a live clock it cannot afford is refused.
   TickBudget budget = TickBudget::Of(*firstPlayer, MeasureTickCost(scene, rate));
+  // A scene whose ticks alone pass the budget plays, with a word at load (H17).
+  auto warnCost = [&](const TickBudget& cost, const std::string& file) {
+    if (const double load = cost.LoadAt(0); load > kTickBudget)
+      std::fprintf(stderr,
+                   "%s: warning: its ticks take about %.0f %% of the audio thread (at most %.0f "
+                   "%%): expect dropouts; lower the tick rate or the model's size\n",
+                   file.c_str(), 100 * load, 100 * kTickBudget);
+  };
+  warnCost(budget, scene->Def().file);
   if (feed) feed->SetActive(firstPlayer.get());
   if (frontEnd) frontEnd->Describe(*firstPlayer, scene, o.preset);  // before it goes live
   AudioEngine engine(config, std::move(firstPlayer));
@@ -314,6 +324,10 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     std::fprintf(stderr, "; OSC in %s:%d%s%s", o.oscBind.c_str(), o.oscIn,
                  o.oscOut.empty() ? "" : ", out ", o.oscOut.c_str());
   std::fprintf(stderr, "\n");
+  if (!o.quiet) std::fprintf(stderr, "%s\n", SceneBanner(scene->Def()).c_str());
+  // With a keyboard on stdin the status line is not drawn over in place (typed text would run
+  // into it): `status` prints it.
+  const bool statusInPlace = tty && !isatty(STDIN_FILENO);
 
   const auto start = std::chrono::steady_clock::now();
   auto lastStatus = start;
@@ -328,6 +342,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     auto next = LoadScene(name);
     pendingPlayer = makePlayer(next);
     nextBudget = TickBudget::Of(*pendingPlayer, MeasureTickCost(next, rate));
+    warnCost(*nextBudget, next->Def().file);
     if (window) {
       feed->SetActive(pendingPlayer.get());
       window->Describe(*pendingPlayer, next, name);
@@ -347,6 +362,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       const std::int64_t atSample = timed ? osc.stream->Clock().SampleAt(dueNs) : -1;
       using K = OscRequest::Kind;
       if (r.kind == K::kMsd) {
+        if (r.msd.verb == MsdVerb::kReset && dueNs < 0) osc.pool->Clear();  // and what it held
         if (const std::string why = gate.Message(r.msd, atSample); why == CommandGate::kQueueFull) {
           full = "command queue";
         } else if (!why.empty()) {
@@ -401,11 +417,10 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
     try {
       const OscRequest r = ParseOscRequest(in.path, in.args, livePlayer->Dims());
       const bool exact = r.kind == OscRequest::Kind::kMsd || r.kind == OscRequest::Kind::kScene;
-      if (!osc.pool->Hold(in, dueNs, exact ? dueNs - leadNs : dueNs)) {
+      const auto held = osc.pool->Hold(in, dueNs, exact ? dueNs - leadNs : dueNs, SteadyNowNs());
+      if (held != OscTimedPool::HoldResult::kHeld) {
         ++osc.refused;
-        SendOscError(*osc.sender, in.from,
-                     std::string(in.path) + ": timed pool full (" +
-                         std::to_string(osc.pool->Capacity()) + " messages held)");
+        SendOscError(*osc.sender, in.from, std::string(in.path) + ": " + osc.pool->Refusal(held));
       }
     } catch (const std::exception& e) {
       ++osc.refused;
@@ -474,9 +489,9 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       try {
         const TerminalCommand c = ParseTerminalCommand(*line);
         using K = TerminalCommand::Kind;
+        std::string why;  // empty: done, and c.text answers
         if (c.kind == K::kScene) {
-          if (const std::string why = gate.Scene(c.scene); !why.empty())
-            std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", why.c_str());
+          why = gate.Scene(c.scene);
         } else if (c.kind == K::kNoteOn || c.kind == K::kNoteOff) {
           HostMidiEvent e;
           e.arrivalNs = SteadyNowNs();
@@ -489,8 +504,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         } else if (c.kind == K::kEdit) {
           // Resolved and compiled here, on the player's copy of the model; the callback only
           // runs the ops and swaps the plan in (ScenePlayer::PrepareEdit).
-          if (const std::string why = gate.Edit(c.edit); !why.empty())
-            std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", why.c_str());
+          why = gate.Edit(c.edit);
         } else if (c.kind == K::kStatus) {
           std::fprintf(stderr, "%s\n",
                        StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str());
@@ -498,12 +512,15 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         } else if (c.kind == K::kQuit) {
           stopReason = "quit";
         }
+        const std::string& answer = why.empty() ? c.text : why;  // every command answers
+        if (!answer.empty())
+          std::fprintf(stderr, "%s%s\n", statusInPlace ? "\n" : "", answer.c_str());
       } catch (const std::exception& e) {
         std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", e.what());
       }
     }
     const auto now = std::chrono::steady_clock::now();
-    if (tty && now - lastStatus > std::chrono::milliseconds(250)) {
+    if (statusInPlace && now - lastStatus > std::chrono::milliseconds(250)) {
       lastStatus = now;
       std::fprintf(stderr, "\r%s%s ", StatusLine(engine.ReadStatus(), engine.MidiDropped()).c_str(),
                    osc.receiver ? ("  " + OscStatus(osc)).c_str() : "");

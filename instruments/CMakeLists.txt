@@ -7,7 +7,10 @@ add_library(msd_instruments STATIC
   flock_generator.cpp
   mesh_generators.cpp
   scene_loader.cpp
+  mdl_scene.cpp
+  mdl_writer.cpp
   presets.cpp
+  preset_table.cpp
   physics.cpp
   listen.cpp
   exciters.cpp

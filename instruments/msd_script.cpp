@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/input_file.h"
 #include "engine/limits.h"
 
 namespace msd {
@@ -111,12 +112,11 @@ MsdScript ParseMsdScript(const std::string& text, const std::string& file) {
 }
 
 MsdScript LoadMsdScript(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScriptError(path + ":0: file: cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScriptError(path + ":0: file: cannot read");
-  return ParseMsdScript(text.str(), path);
+  // A regular file of at most 16 MB, opened without blocking (engine/input_file.h).
+  std::string text, why;
+  if (!ReadInputFile(path, kMaxScriptFileBytes, text, why))
+    throw ScriptError(path + ":0: file: " + (why.starts_with("cannot open") ? "cannot open" : why));
+  return ParseMsdScript(text, path);
 }
 
 template <typename S>
@@ -143,11 +143,16 @@ MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMass
   if (!script.scheduled.empty()) {
     Model<S> copy = model;
     for (const MsdLine& m : script.scheduled) {
+      const std::size_t first = program_.ops.size();
       At(script.file, m.line, [&] { ResolveMsdMessage(copy, m.message, program_); });
+      for (std::size_t k = first; k < program_.ops.size(); ++k) {  // a get may give several
+        program_.ops[k].atTick = m.atTick;
+        program_.ops[k].line = m.line;
+      }
       MsdOp& op = program_.ops.back();
-      op.atTick = m.atTick;
-      op.line = m.line;
-      if (op.verb == MsdVerb::kBang || op.verb == MsdVerb::kGet) continue;
+      if (op.verb == MsdVerb::kBang || op.verb == MsdVerb::kGet || op.verb == MsdVerb::kList ||
+          op.verb == MsdVerb::kInfos)
+        continue;
       const int massesBefore = copy.MassCount(), linksBefore = copy.LinkCount();
       GrowFor(copy, op);
       const MsdResult r = ApplyMsdOp(copy, op, program_, nullptr);

@@ -13,6 +13,7 @@ add_executable(test_instruments
   test_live_controls.cpp
   test_message_order.cpp
   test_hostile_scenes.cpp
+  test_hostile_second.cpp
   test_big_scenes.cpp
   test_osc_entries.cpp
   test_model_editor.cpp
@@ -25,6 +26,7 @@ add_executable(test_instruments
   test_polyphony_wide.cpp
   test_polyphony_partials.cpp
   test_runtime.cpp
+  test_release.cpp
 )
 target_link_libraries(test_instruments PRIVATE msd_render msd_analysis GTest::gtest GTest::gtest_main)
 # Presets and goldens are read from the source tree, never from the environment.

@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace msd::app {
 
@@ -11,6 +13,18 @@ namespace {
 
 double Between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+// Work that looks to take longer than this many seconds shows a progress line: 2, or
+// $MSD_PROGRESS_AFTER (0 to 60) so that a test can see the line without a long render.
+double ProgressAfter() {
+  static const double after = [] {
+    const char* text = std::getenv("MSD_PROGRESS_AFTER");
+    char* end = nullptr;
+    const double v = text ? std::strtod(text, &end) : 2.0;
+    return text && end != text && *end == 0 && v >= 0 && v <= 60 ? v : 2.0;
+  }();
+  return after;
 }
 
 }  // namespace
@@ -30,10 +44,11 @@ void Progress::Update(double fraction, const std::string& detail) {
   if (!terminal_) return;
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = Between(start_, now);
-  const bool longWork =
-      elapsed >= 2.0 || (elapsed >= 0.5 && fraction > 0 && elapsed / fraction > 2.0);
+  const double after = ProgressAfter();
+  const bool longWork = elapsed >= after || (elapsed >= std::min(0.5, after) && fraction > 0 &&
+                                             elapsed / fraction > after);
   if (!drawn_ && !longWork) return;
-  if (drawn_ && Between(last_, now) < 0.1) return;
+  if (drawn_ && Between(last_, now) < std::min(0.1, after)) return;  // ten times a second
   last_ = now;
   drawn_ = true;
   const int percent = static_cast<int>(std::lround(std::fmin(1.0, std::fmax(0.0, fraction)) * 100));

@@ -19,7 +19,7 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
 
   // `fraction` of the work done, 0 to 1. Drawn once the work has run 0.5 s and looks to take
-  // over 2 s in all, then at most ten times a second.
+  // over 2 s in all ($MSD_PROGRESS_AFTER seconds, for tests), then at most ten times a second.
   void Update(double fraction, const std::string& detail = "");
   void Clear();
   double Seconds() const;  // since construction

@@ -225,22 +225,30 @@ TEST(NewUserSummary, SimulateAndSpectrogramEndWithOneLine) {
 }
 
 // On a terminal (script(1) gives the program one), work past 2 s draws a line in place; with
-// --quiet it does not. 24 s of membrane: 8 s took 2.2 s on this (busy) 2-core machine.
+// --quiet it does not. MSD_PROGRESS_AFTER=0 stands for a long render (app/progress.h) so that
+// the test takes a second, not a long render's time.
 TEST(NewUserSummary, ALongRenderShowsProgressOnATerminalOnly) {
   ScratchDir dir;
   const std::string wav = dir.Path("long.wav");
   auto onTerminal = [&](const std::string& extra) {
     const std::string log = dir.Path("tty.txt");
-    const std::string cmd = "script -qfec \"'" + Binary() + "' render membrane --seconds 24 " +
-                            extra + " -o " + wav + "\" " + log + " >/dev/null 2>&1";
+    const std::string cmd = "MSD_PROGRESS_AFTER=0 script -qfec \"'" + Binary() +
+                            "' render string --seconds 4 " + extra + " -o " + wav + "\" " + log +
+                            " >/dev/null 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     return ReadFile(log);
   };
   const std::string shown = onTerminal("");
   EXPECT_GE(Count(shown, "\r\033[Krender: "), 2) << "updated in place: " << shown;
-  EXPECT_NE(shown.find("msdsynth: render: wrote"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("\r\033[Kmsdsynth: render: wrote"), std::string::npos)
+      << "the line cleared before the summary: " << shown;
   const std::string quiet = onTerminal("--quiet");
   EXPECT_EQ(quiet.find("render: "), std::string::npos) << quiet;
+  // Off a terminal, with the same setting: no line at all.
+  setenv("MSD_PROGRESS_AFTER", "0", 1);
+  const Result piped = RunMsdsynth(dir, "render string --seconds 4 -o " + wav);
+  unsetenv("MSD_PROGRESS_AFTER");
+  EXPECT_EQ(piped.err.find('\r'), std::string::npos) << piped.err;
 }
 
 // --- 2: gestures are the demo ---------------------------------------------------------------

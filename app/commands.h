@@ -54,5 +54,6 @@ Runner AddPresetsCommand(CLI::App& app);
 
 // "Bundled preset (additive, ..., string) or WHAT": a scene argument's help, from the one table.
 std::string PresetHelp(const std::string& what);
+Runner AddExportCommand(CLI::App& app);
 
 }  // namespace msd::app

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(msd::app::AddCompareCommand);
   add(msd::app::AddCheckCommand);
   add(msd::app::AddPresetsCommand);
+  add(msd::app::AddExportCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -7,6 +7,8 @@ add_library(msd_instruments STATIC
   flock_generator.cpp
   mesh_generators.cpp
   scene_loader.cpp
+  mdl_scene.cpp
+  mdl_writer.cpp
   presets.cpp
   preset_table.cpp
   physics.cpp
@@ -18,6 +20,7 @@ add_library(msd_instruments STATIC
   voices.cpp
   scene_player.cpp
   edit_mailbox.cpp
+  command_gate.cpp
   grab_control.cpp
   mapping.cpp
   tick_budget.cpp

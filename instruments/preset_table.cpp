@@ -14,6 +14,7 @@ constexpr PresetInfo kPresets[] = {
     {"keys",
      "16 plucked strings at the audio rate, each retuned to its note, with a sustain pedal"},
     {"membrane", "a 2-D grid at the audio rate, struck by a hammer, heard at one mass"},
+    {"mdlstring", "a 40-mass string written as a MIMS .mdl model, struck, heard in stereo"},
     {"scale13", "one 13-D mass; notes force their axis; the scale evolves (report §5.3.2)"},
     {"sine", "one sine per MIDI note; the comparison of fig. 5.7 (bottom)"},
     {"string", "a 1-D string at the audio rate, plucked, heard at one mass (mi.lib's style)"},

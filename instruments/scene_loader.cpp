@@ -11,6 +11,7 @@
 #include "engine/msd_program.h"
 #include "engine/tuning.h"
 #include "instruments/generators.h"
+#include "instruments/mdl_scene.h"
 #include "instruments/mesh_generators.h"
 #include "instruments/scene.h"
 #include "instruments/toml_fields.h"
@@ -140,6 +141,10 @@ void ReadLinkParams(const TomlFields& f, LinkDef& def, double mass, double tickR
   def.power = f.Number("power", def.power);
   def.minLength = f.Number("min_length", def.minLength);
   if (f.Has("max_length")) def.maxLength = f.Number("max_length", def.maxLength);
+  if (def.minLength > def.maxLength)  // H22: the link would never act
+    f.Fail(f.Has("max_length") ? "max_length" : "min_length",
+           "min_length " + std::to_string(def.minLength) + " is above max_length " +
+               std::to_string(def.maxLength));
   if (f.Has("rest_length")) {
     def.hasRestLength = true;
     def.restLength = f.Number("rest_length", 0.0);
@@ -204,6 +209,7 @@ class Loader {
                  [&](const TomlFields& f, const toml::table& t) { ReadGenerator(f, t); });
     ForEachTable(root_, file_, "link",
                  [&](const TomlFields& f, const toml::table& t) { ReadLink(f, t); });
+    ReadMdl();
     ReadScript();
     ReadWalls();
     ForEachTable(root_, file_, "voice",
@@ -237,6 +243,21 @@ class Loader {
       fail("a polyphonic scene is heard through [[listen]] only (no [[voice]] or [[map]])");
     if (def_.listens.empty()) fail("needs at least one [[listen]]");
     if (def_.notes.empty()) fail("needs at least one [[note]]");
+    // The 1 GiB bound counts the copies: each is a live model of the scene.
+    const long long masses = static_cast<long long>(def_.masses.size() + def_.hammerMasses.size());
+    const long long links = static_cast<long long>(def_.links.size() + def_.hammerLinks.size());
+    const long long each = SceneBytesEstimate(masses, links, def_.dims, def_.integrator);
+    if (each * (def_.polyphony + 1LL) > kMaxSceneBytes)
+      fail(std::to_string(def_.polyphony) + " copies of " + std::to_string(masses) +
+           " masses and " + std::to_string(links) + " links need more than 1 GiB");
+    long long dofs = 0;
+    for (const MassDef& m : def_.masses) dofs += m.mobile ? def_.dims : 0;
+    const bool retunes = std::any_of(def_.notes.begin(), def_.notes.end(),
+                                     [](const NoteBinding& b) { return b.retune; });
+    if (retunes && dofs > kMaxModalDofs)
+      fail("retuning analyses the modes of " + std::to_string(dofs) +
+           " degrees of freedom (mobile masses x dims); at most " + std::to_string(kMaxModalDofs) +
+           " (retune = false in [[note]] plays the copies as loaded)");
   }
 
   const toml::table* Sub(const char* key) const {
@@ -263,7 +284,7 @@ class Loader {
     if (!m) throw ScriptError(file_ + ":1: model: a scene needs a [model] table");
     TomlFields f(*m, file_, "model");
     f.Only({"dims", "tick_rate", "ticks_every", "integrator", "substeps", "precision", "script",
-            "reserve_masses", "reserve_links"});
+            "mdl", "reserve_masses", "reserve_links"});
     def_.dims = static_cast<int>(f.Integer("dims", 2, 1, kMaxDims));
     // "external": the model ticks on `bang` only (msd's clock, §4.5.2); "audio": once a
     // sample, at the rate the scene is loaded for (SceneAtRate loads it again for another).
@@ -286,6 +307,10 @@ class Loader {
         static_cast<int>(f.Integer("reserve_masses", def_.reserveMasses, 0, 1 << 24));
     def_.reserveLinks = static_cast<int>(f.Integer("reserve_links", def_.reserveLinks, 0, 1 << 24));
     def_.ticksEvery = static_cast<int>(f.Integer("ticks_every", 0, 0, 1 << 20));
+    if (def_.ticksEvery > 0 && (def_.audioRate || def_.externalClock))
+      f.Fail("ticks_every", std::string("has no meaning with tick_rate = \"") +
+                                (def_.audioRate ? "audio\" (a tick every sample)"
+                                                : "external\" (a tick on each bang)"));
     const std::string integ = f.String("integrator", "msd");
     const auto kind = ParseIntegrator(integ);
     if (!kind)
@@ -297,6 +322,8 @@ class Loader {
     if (precision != "double" && precision != "float")
       f.Fail("precision", "\'" + EchoToken(precision) + "\' is not float or double");
     def_.doublePrecision = precision == "double";
+    mdlPath_ = Relative(file_, f.String("mdl", ""));
+    mdlLine_ = f.Line("mdl");
     scriptPath_ = Relative(file_, f.String("script", ""));
     scriptLine_ = f.Line("script");
     if (const toml::table* r = Sub("render")) {
@@ -316,9 +343,14 @@ class Loader {
       f.Fail(key, "makes " + std::to_string(m) + " masses; at most " + std::to_string(kMaxMasses));
     if (l > kMaxLinks)
       f.Fail(key, "makes " + std::to_string(l) + " links; at most " + std::to_string(kMaxLinks));
-    if (SceneBytesEstimate(m, l, def_.dims, def_.integrator) > kMaxSceneBytes)
+    // [scene] polyphony: the scene and its copies, counted before anything is generated.
+    const long long copies = def_.polyphony > 0 ? def_.polyphony + 1LL : 1;
+    if (SceneBytesEstimate(m, l, def_.dims, def_.integrator) * copies > kMaxSceneBytes)
       f.Fail(key, "needs more than 1 GiB for " + std::to_string(m) + " masses and " +
-                      std::to_string(l) + " links in " + std::to_string(def_.dims) + "-D");
+                      std::to_string(l) + " links in " + std::to_string(def_.dims) + "-D" +
+                      (copies > 1 ? " (the scene and its " + std::to_string(def_.polyphony) +
+                                        " copies of [scene] polyphony)"
+                                  : std::string()));
   }
 
   int AddMass(const TomlFields& f, const char* key, MassDef m) {
@@ -329,7 +361,7 @@ class Loader {
   }
 
   void ReadMass(const TomlFields& f) {
-    f.Only({"name", "mass", "mobile", "position"});
+    f.Only({"name", "mass", "mobile", "position", "speed"});
     MassDef m;
     m.name = f.Name("name", "");
     m.mass = f.Number("mass", 1.0);
@@ -337,6 +369,7 @@ class Loader {
     m.mobile = f.Bool("mobile", true);
     const std::vector<double> position = Vector(f, "position", def_.dims);
     m.position.assign(position.begin(), position.end());
+    if (f.Has("speed")) m.speed = Vector(f, "speed", def_.dims);  // model units per tick
     AddMass(f, "position", std::move(m));
   }
 
@@ -431,6 +464,7 @@ class Loader {
       ReadLinkParams(lf, l, mass, def_.tickRate);
     };
     GeneratedStructure s = GenerateMesh(f, t, ctx);
+    if (!s.file.empty()) def_.meshFiles.push_back(s.file);
     def_.masses.reserve(def_.masses.size() + s.masses.size());
     def_.links.reserve(def_.links.size() + s.links.size());
     for (auto& m : s.masses) AddMass(f, "type", std::move(m));
@@ -454,9 +488,26 @@ class Loader {
       def.kind = LinkKind::kTable;
     else if (kind == "series")
       def.kind = LinkKind::kSeries;
+    else if (kind == "signed")
+      def.kind = LinkKind::kSigned;
+    else if (kind == "quadratic")
+      def.kind = LinkKind::kSignedQuadratic;
+    else if (kind == "cubic")
+      def.kind = LinkKind::kSignedCubic;
+    else if (kind == "pluck")
+      def.kind = LinkKind::kSignedPluck;
+    else if (kind == "bow")
+      def.kind = LinkKind::kSignedBow;
+    else if (kind == "constant")
+      def.kind = LinkKind::kSignedConstant;
     else
-      f.Fail("kind",
-             "\'" + EchoToken(kind) + "\' is not plain, tangential, normal, table or series");
+      f.Fail("kind", "\'" + EchoToken(kind) +
+                         "\' is not plain, tangential, normal, table, series, signed, quadratic, "
+                         "cubic, pluck, bow or constant");
+    if (IsSignedKind(def.kind) && def_.dims != 1)
+      f.Fail("kind", "a signed (.mdl) link needs dims = 1");
+    // A signed link's difference may be negative: no lower bound unless one is given.
+    if (IsSignedKind(def.kind)) def.minLength = std::numeric_limits<double>::lowest();
     const bool perAxis = f.Bool("per_axis", false);
     if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
       f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");
@@ -493,6 +544,8 @@ class Loader {
       if (!IsUsableDirection(directions[0].data(), def_.dims))
         f.Fail("direction", "an oriented link needs a finite, non-zero vector");
     } else {
+      if (f.Has("direction"))  // H22: a plain, series or table link has no direction
+        f.Fail("direction", "needs kind = \"tangential\" or \"normal\"");
       directions.push_back({});
     }
     // Names stand for every mass carrying them: bound the product before making the links.
@@ -520,6 +573,29 @@ class Loader {
           def_.links.push_back(std::move(l));
         }
       }
+  }
+
+  // [model] mdl = "F.mdl": its masses and links follow the scene's own, named by their
+  // labels; the scene's [[listen]], [[note]] and [[cc]] say how it is played (docs/mdl.md).
+  void ReadMdl() {
+    if (mdlPath_.empty()) return;
+    const std::string where = file_ + ":" + std::to_string(mdlLine_) + ": model.mdl: ";
+    if (def_.dims != 1)
+      throw ScriptError(where + "a .mdl model is 1-D but the scene is " +
+                        std::to_string(def_.dims) + "-D");
+    mdl::MdlModel model;
+    try {
+      model = mdl::LoadMdlFile(mdlPath_);
+    } catch (const mdl::MdlError& e) {
+      throw ScriptError(e.what());  // names the .mdl's own line
+    }
+    const long long masses = static_cast<long long>(def_.masses.size() + model.masses.size() * 2);
+    const long long links =
+        static_cast<long long>(def_.links.size() + model.links.size() + model.masses.size());
+    if (masses > kMaxMasses || links > kMaxLinks ||
+        SceneBytesEstimate(masses, links, 1, def_.integrator) > kMaxSceneBytes)
+      throw ScriptError(where + "'" + mdlPath_ + "' passes the scene limits (docs/scenes.md)");
+    AppendMdlModel(model, def_);
   }
 
   void ReadScript() {
@@ -961,6 +1037,8 @@ class Loader {
   SceneDef def_;
   MassTable masses_;
   std::string scriptPath_;
+  std::string mdlPath_;
+  int mdlLine_ = 0;
   int polyphonyLine_ = 0;
   int scriptLine_ = 0;
   long long linkedByName_ = 0;  // links made by [[link]] tables that name several masses

@@ -67,23 +67,20 @@ void Editor::Apply(ModelEditor::Messages messages) {
   LoadFields();
 }
 
-// The messages to the live model, in order; a full queue waits for the next frame.
-void Editor::Flush(const Post& post) {
-  setup_.player->CollectEdits();
+// The messages to the live model, in order, through the gate (prepared, posted, or taken
+// back); a full queue waits for the next frame. The editor builds the model the user asks
+// for: its edits are counted into the tick budget's size, never refused for it.
+void Editor::Flush(CommandGate& gate) {
+  gate.Player().CollectEdits();
   while (!outbox_.empty()) {
-    SceneEdit* e = nullptr;
     try {
-      e = setup_.player->PrepareMessage(outbox_.front());
+      if (gate.Message(outbox_.front(), -1, false) == CommandGate::kQueueFull) {
+        ++dropped_;
+        return;
+      }
     } catch (const ScriptError& err) {
       if (std::string(err.what()).rfind("edit: queue:", 0) == 0) return;
       status_ = std::string("live model: ") + err.what();
-      outbox_.pop_front();
-      continue;
-    }
-    if (!post(SceneCommand::Edit{e})) {
-      setup_.player->CancelEdit(e);
-      ++dropped_;
-      return;
     }
     outbox_.pop_front();
   }
@@ -95,7 +92,7 @@ void Editor::Save() {
     return;
   }
   try {
-    SaveEditedScene(setup_.scene->Def(), model_->Document(), setup_.savePath);
+    SaveEditedScene(setup_.scene->Def(), model_->Document(), setup_.savePath, setup_.saveOver);
     status_ = "saved " + setup_.savePath;
     std::fprintf(stderr, "msdsynth: gui: saved %s (%d masses, %d links)\n", setup_.savePath.c_str(),
                  model_->Document().MassCount(), model_->Document().LinkCount());
@@ -147,7 +144,7 @@ int Editor::LinkAt(const SceneSnapshot& s, const ModelView& view, ImVec2 at) con
 }
 
 void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState& p,
-                    const Post& post) {
+                    CommandGate& gate) {
   if (!model_) return;
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantTextInput) {
@@ -227,7 +224,7 @@ void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState&
       drag_ = Drag::kNone;
     }
   }
-  Flush(post);
+  Flush(gate);
 }
 
 void Editor::Draw(const SceneSnapshot& s, const ModelView& view) const {

@@ -26,8 +26,8 @@
 namespace msd::test {
 namespace {
 
-const char* const kPresets[] = {"additive", "granular", "scale13", "sine",     "string",
-                                "membrane", "keys",     "bell",    "delaunay", "flock"};
+const char* const kPresets[] = {"additive", "granular", "scale13",  "sine",  "string",   "membrane",
+                                "keys",     "bell",     "delaunay", "flock", "mdlstring"};
 
 render::CheckCase GoldenCase(const std::string& preset) {
   return render::LoadCheckCase(SourcePath("tests/golden/" + preset + ".check.toml"));

@@ -1,5 +1,6 @@
 #include "instruments/mdl_writer.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <limits>

@@ -60,9 +60,16 @@ Model<double> Chain(int n) {
   return m;
 }
 
+// `get SELECTOR FIRST LAST`: a range of creation numbers, as the OSC door makes it
+// (host/osc_request.cpp: msd 0.09's script `get` takes a list of elements instead).
 std::vector<int> Get(Model<double>& m, const std::string& text) {
+  std::vector<std::string_view> words;
+  SplitWords(text, words);
+  MsdMessage g = ParseMsdText(
+      std::string(words[0]) + " " + std::string(words[1]) + " " + std::string(words[2]), 1);
+  if (words.size() == 4) g.rangeLast = std::stoi(std::string(words[3]));
   Ids sink;
-  RunMsdMessage(m, ParseMsdText(text, 1), &sink);
+  RunMsdMessage(m, g, &sink);
   return sink.ids;
 }
 
@@ -121,10 +128,10 @@ TEST(HostileMessages, NestingIsBoundedBeforeItRecurses) {
 // H19: OSC /msd/mass named "", "0", "a b", a newline, '#', control bytes or broken UTF-8
 // was accepted, and "" and "0" could never be named again.
 TEST(HostileMessages, ANameIsANonEmptyWordThatIsNotANumber) {
-  for (const std::string& bad : {std::string(""), std::string("0"), std::string("1e5"),
-                                std::string("a b"), std::string("a\nb"), std::string("#"),
-                                std::string("a;b"), std::string("\x01x"), std::string("\xC3("),
-                                std::string("\x7F")}) {
+  for (const std::string& bad :
+       {std::string(""), std::string("0"), std::string("1e5"), std::string("a b"),
+        std::string("a\nb"), std::string("#"), std::string("a;b"), std::string("\x01x"),
+        std::string("\xC3("), std::string("\x7F")}) {
     const MsdArg args[] = {{bad}, {"mobile"}, {"", 1, true}, {"", 0, true}};
     ExpectThrowContains<ScriptError>([&] { ParseMsdMessage("mass", args, 1); }, "NAME: '");
   }

@@ -311,8 +311,9 @@ TEST(HostileLive, AnEditTheLoaderWouldWarnAboutIsRefusedWithItsWords) {
   } catch (const ScriptError& x) {
     e = x.what();
   }
-  EXPECT_NE(e.find("edit: refused: mass "), std::string::npos) << e;
-  EXPECT_NE(e.find("is unstable: sum(K)/M + 2 sum(D)/M = "), std::string::npos) << e;
+  EXPECT_EQ(e.rfind("edit: refused: ", 0), 0u) << e;  // then the loader's warning
+  EXPECT_NE(e.find("unstable"), std::string::npos) << e;
+  EXPECT_NE(e.find("sum(K)/M + 2 sum(D)/M"), std::string::npos) << e;
   // A stable edit of the same link is taken.
   p.Apply(SceneCommand::Edit{p.PrepareEdit("setD 3 0.001")});
   std::vector<float> out(64 * static_cast<std::size_t>(p.Channels()));

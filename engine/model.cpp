@@ -495,14 +495,6 @@ void Model<S>::MassesNamed(std::string_view name, std::vector<int>& out) const {
 }
 
 template <typename S>
-void Model<S>::LinksNamed(std::string_view name, std::vector<int>& out) const {
-  const std::uint32_t id = names_.Find(name);
-  if (id == NameTable::kNone) return;
-  for (int i = 0; i < LinkCount(); ++i)
-    if (linkName_[i] == id) out.push_back(i);
-}
-
-template <typename S>
 int Model<S>::SideIndex(int link) const {
   if (kind_[link] == LinkKind::kPlain) return -1;
   auto it = std::lower_bound(sideLink_.begin(), sideLink_.end(), link);

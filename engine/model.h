@@ -163,9 +163,8 @@ class Model {
   // The reference stays valid until the next AddMass or AddLink.
   const std::string& MassName(int index) const { return names_.Name(massName_[index]); }
   const std::string& LinkName(int index) const { return names_.Name(linkName_[index]); }
-  // Appends to `out` the indices of every element that carries `name`.
+  // Appends to `out` the indices of every mass that carries `name`.
   void MassesNamed(std::string_view name, std::vector<int>& out) const;
-  void LinksNamed(std::string_view name, std::vector<int>& out) const;
 
   // ---- Messages (index based, no allocation) -------------------------------------------
   // Non-finite values are refused and counted as guard events (RejectedValues()).
@@ -267,7 +266,6 @@ class Model {
   // through the plain per-mass loop, so a benchmark can show what specialisation gains.
   // Same physics either way, up to rounding order. Audio thread (owner).
   void SetSpecialisedKernels(bool on) { specialised_ = on; }
-  bool SpecialisedKernels() const { return specialised_; }
   // Whether a step of the report's scheme runs the fused kernel of a 1-D chain (the plan is
   // one run of offset 1 through every mass, specialised kernels on): for tests.
   bool UsesChainKernel() {

@@ -69,7 +69,6 @@ struct VoiceDef {
   std::vector<float> pans;         // -1..1, empty for centre
   // granular
   std::string source;  // sound file path, resolved against the scene file's folder
-  std::shared_ptr<const synth::SoundBuffer> sound;  // loaded at the engine rate
   int heads = 8;
   float grainSeconds = 0.08f;
   float density = 40.0f;  // grains per second per head

@@ -10,6 +10,8 @@
 namespace msd {
 namespace {
 
+using namespace msd::cli::test;  // cli_util.h: ScratchDir, Result, RunMsdsynth
+
 const char* const kModel =
     "@K param 0.1\n@g ground 0.\n@a mass 1 0. 0.\n@b mass 1 0. 0.\n@c mass 1 0. 0.\n"
     "@s1 springDamper @g @a K 0.001\n@s2 springDamper @a @b K 0.001\n"

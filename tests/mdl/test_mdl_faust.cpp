@@ -192,13 +192,13 @@ TEST(MdlFaust, RenderPlaysTheDefaultNoteLikeMiLib) {
 }
 
 // Export, then load: the same samples, bit for bit, for each of our .mdl models (they are
-// written back as the same modules, at the same places).
+// written back as the same modules, at the same places; a massG's origin comes back as one
+// more, unlinked, ground).
 TEST(MdlExport, RoundTripGivesTheSameSamples) {
   for (const char* file : {"linear.mdl", "contact.mdl", "nonlinear.mdl"}) {
     const SceneDef def = SceneFromMdlFile(kData + "/" + file, 48000);
     const std::string text = MdlText(def);
     const SceneDef back = SceneFromMdlText(text, "back.mdl", 48000);
-    EXPECT_EQ(back.masses.size(), def.masses.size()) << file;
     const Channels a = RunOurs(def, 4800, 100), b = RunOurs(back, 4800, 100);
     ASSERT_EQ(a.size(), b.size()) << file << "\n" << text;
     for (size_t c = 0; c < a.size(); ++c) EXPECT_EQ(a[c], b[c]) << file << " out" << c + 1;

@@ -7,7 +7,7 @@
 
 #include "tests/cli/cli_util.h"
 
-namespace msd {
+namespace msd::cli::test {
 namespace {
 
 const char* const kModel =
@@ -65,4 +65,4 @@ TEST(MdlCli, ExportWritesAModelThatLoadsAgain) {
 }
 
 }  // namespace
-}  // namespace msd
+}  // namespace msd::cli::test

@@ -60,6 +60,11 @@ CONTROL_PATH = {
     ("instruments/scene_loader.cpp", "Sub"),
     ("instruments/scene_loader.cpp", "ReadSceneAndModel"),
     ("instruments/scene_loader.cpp", "ReadScript"),
+    ("instruments/scene_loader.cpp", "ReadMdl"),  # [model] mdl: at load
+    ("instruments/mdl_scene.cpp", "SceneFromMdlText"),  # a .mdl at load
+    ("instruments/mdl_scene.cpp", "SceneFromMdlFile"),
+    ("instruments/mdl_writer.cpp", "Refuse"),  # msdsynth export
+    ("instruments/scene_writer.cpp", "ScriptText"),  # the editor's save: a signed link refused
     ("instruments/scene_loader.cpp", "LoadSceneFile"),
     ("instruments/scene_loader.cpp", "LoadSceneText"),
     ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),

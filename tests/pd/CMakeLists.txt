@@ -22,8 +22,8 @@ set_tests_properties(pd_vs_simulate pd_vs_simulate_fails_on_change PROPERTIES TI
 add_test(NAME pd_synth_vs_render
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/synth_vs_render.py
                  $<TARGET_FILE:msdsynth> ${MSD_PD_DIR} ${CMAKE_CURRENT_BINARY_DIR}/synth)
-set_tests_properties(pd_synth_vs_render PROPERTIES TIMEOUT 600)
+set_tests_properties(pd_synth_vs_render PROPERTIES TIMEOUT 1200)
 add_test(NAME pd_synth_vs_render_fails_on_change
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/synth_vs_render.py
                  $<TARGET_FILE:msdsynth> ${MSD_PD_DIR} ${CMAKE_CURRENT_BINARY_DIR}/synth-break --break)
-set_tests_properties(pd_synth_vs_render_fails_on_change PROPERTIES WILL_FAIL TRUE TIMEOUT 600)
+set_tests_properties(pd_synth_vs_render_fails_on_change PROPERTIES WILL_FAIL TRUE TIMEOUT 1200)

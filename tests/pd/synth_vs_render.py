@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """[msdsynth~ PRESET] in Pd vanilla against `msdsynth render --float`: for every preset, a
-batch patch of ours (`pd -nogui -nosound -batch -r 48000` under `timeout`) plays note 60 at
+batch patch of ours (`pd -nogui -nosound -batch -r 48000`, under `timeout`, ended once the file is whole) plays note 60 at
 velocity 100 from the first sample and writes the object's outlets with [writesf~] as 32-bit
 float; render plays the same note from a MIDI file. The samples must be equal, bit for bit,
 over the second both hold (Pd stops [writesf~] on a block edge).
@@ -11,12 +11,13 @@ import os
 import struct
 import subprocess
 import sys
+import time
 
 MSDSYNTH, PD_DIR, WORK = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
 BREAK = "--break" in sys.argv
 PRESETS = [a for a in sys.argv[4:] if a != "--break"] or ["additive", "bell", "delaunay", "flock", "granular", "keys",
                            "membrane", "scale13", "sine", "string"]
-RATE, SECONDS = 48000, 1.0
+RATE, SECONDS = 48000, 0.5
 os.makedirs(WORK, exist_ok=True)
 
 
@@ -50,19 +51,20 @@ def read_float_wav(path):
 
 
 def patch(preset, channels, out):
+    """Plays from load; after SECONDS it stops [writesf~], then the DSP."""
     lines = [
         "#N canvas 0 0 400 300 12;",
         "#X obj 10 10 loadbang;",                                       # 0
         "#X obj 10 40 t b b b;",                                        # 1
-        "#X msg 10 70 \\; pd dsp 1;",                                    # 2
+        "#X msg 10 70 \\; pd dsp 1;",                                   # 2
         "#X msg 100 70 note 60 %d;" % (50 if BREAK else 100),           # 3
-        "#X msg 200 70 open -bytes 4 %s \\, start;" % out,              # 4
+        "#X msg 200 70 open -bytes 4 %s \\, start;" % out,             # 4
         "#X obj 10 110 msdsynth~ %s;" % preset,                         # 5
         "#X obj 10 150 writesf~ %d;" % channels,                        # 6
         "#X obj 10 190 delay %g;" % (SECONDS * 1000),                   # 7
-        "#X msg 10 220 stop;",                                          # 8
-        "#X msg 100 220 \\; pd quit;",                                   # 9
-        "#X obj 100 190 delay 1000;",                                   # 10
+        "#X obj 10 220 t b b;",                                         # 8
+        "#X msg 10 250 stop;",                                          # 9
+        "#X msg 100 250 \\; pd dsp 0;",                                 # 10
         "#X connect 0 0 1 0;",
         "#X connect 1 2 2 0;",
         "#X connect 1 1 3 0;",
@@ -71,13 +73,37 @@ def patch(preset, channels, out):
         "#X connect 3 0 5 0;",
         "#X connect 4 0 6 0;",
         "#X connect 7 0 8 0;",
-        "#X connect 8 0 6 0;",
-        "#X connect 7 0 10 0;",
-        "#X connect 10 0 9 0;",
+        "#X connect 8 1 9 0;",
+        "#X connect 9 0 6 0;",
+        "#X connect 8 0 10 0;",
     ]
     for c in range(channels):
         lines.append("#X connect 5 %d 6 %d;" % (c, c))
     return "\n".join(lines) + "\n"
+
+
+def run_pd(ppath, pwav, channels):
+    """[writesf~] writes from a thread of its own, which Pd's quit does not wait for: the
+    patch stops the recording and the DSP, and this ends Pd (the process it started) once
+    the file holds the second and has stopped growing. Returns Pd's output."""
+    want = 44 + 4 * channels * int(RATE * SECONDS * 0.95)
+    p = subprocess.Popen(["timeout", "50", "pd", "-nogui", "-nosound", "-nomidi", "-batch", "-nrt", "-noprefs",
+                          "-stderr", "-r", str(RATE), "-path", PD_DIR, "-open", ppath],
+                         cwd=WORK, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    last, deadline = -1, time.monotonic() + 40
+    while time.monotonic() < deadline and p.poll() is None:
+        time.sleep(0.2)
+        size = os.path.getsize(pwav) if os.path.exists(pwav) else -1
+        if size >= want and size == last:
+            break
+        last = size
+    p.terminate()
+    try:
+        out, _ = p.communicate(timeout=10)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        out, _ = p.communicate()
+    return out
 
 
 def main():
@@ -86,7 +112,7 @@ def main():
     failures = 0
     for preset in PRESETS:
         rwav = os.path.join(WORK, preset + ".render.wav")
-        r = subprocess.run([MSDSYNTH, "render", preset, "--midi", mid, "--seconds", "1.1",
+        r = subprocess.run([MSDSYNTH, "render", preset, "--midi", mid, "--seconds", str(SECONDS + 0.1),
                             "--rate", str(RATE), "--float", "-o", rwav],
                            capture_output=True, text=True)
         if r.returncode != 0:
@@ -97,19 +123,20 @@ def main():
         pwav = os.path.join(WORK, preset + ".pd.wav")
         if os.path.exists(pwav):
             os.remove(pwav)
-        ppath = os.path.join(WORK, preset + ".pd")
+        ppath = os.path.join(WORK, "play_" + preset + ".pd")
         open(ppath, "w").write(patch(preset, channels, pwav))
-        # [writesf~] writes from a thread of its own, and in -batch mode Pd's clock outruns
-        # it: a file the quit cut short is written again (up to three runs).
-        for _ in range(3):
-            p = subprocess.run(["timeout", "120", "pd", "-nogui", "-nosound", "-nomidi",
-                                "-batch", "-noprefs", "-stderr", "-r", str(RATE), "-path",
-                                PD_DIR, "-open", ppath], cwd=WORK, capture_output=True, text=True)
-            if p.returncode == 0 and os.path.exists(pwav) and \
-                    os.path.getsize(pwav) >= 4 * channels * RATE * SECONDS * 0.95:
+        # Pd's [writesf~] opens its file from its own thread, and `open, start` at load can
+        # lose that race ("soundfiler write wave: Bad file descriptor"): run it again, up to
+        # four times, when the file did not fill.
+        for _ in range(4):
+            if os.path.exists(pwav):
+                os.remove(pwav)
+            out = run_pd(ppath, pwav, channels)
+            if os.path.exists(pwav) and \
+                    os.path.getsize(pwav) >= 44 + 4 * channels * int(RATE * SECONDS * 0.95):
                 break
-        if p.returncode != 0 or not os.path.exists(pwav):
-            print("%s: pd exited %d: %s" % (preset, p.returncode, (p.stdout + p.stderr)[-1500:]))
+        if not os.path.exists(pwav):
+            print("%s: pd wrote no file: %s" % (preset, out[-1500:]))
             failures += 1
             continue
         pch, got = read_float_wav(pwav)

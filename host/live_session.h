@@ -14,6 +14,7 @@
 namespace msd {
 class ScenePlayer;
 class Scene;
+class CommandGate;  // instruments/command_gate.h
 }  // namespace msd
 
 namespace msd::host {
@@ -34,7 +35,8 @@ struct LiveOptions {
   double seconds = 0;
   std::string clientName = "msdsynth";
   bool quiet = false;
-  std::string tick;  // "external": the model ticks on `bang` only (msd's clock)
+  bool demo = false;  // play the scene's [[gesture]] demo (else silent until played)
+  std::string tick;   // "external": the model ticks on `bang` only (msd's clock)
   // OSC (docs/osc.md): listen on UDP oscIn (0: no OSC) at oscBind; send the stream and the
   // answers to oscOut (HOST:PORT; empty: answers go back to their sender, no stream).
   int oscIn = 0;
@@ -51,10 +53,10 @@ class LiveFrontEnd {
   // The window's editor prepares its msd messages on `player` (ScenePlayer::PrepareMessage).
   virtual void Describe(ScenePlayer& player, const std::shared_ptr<const Scene>& scene,
                         const std::string& name) = 0;
-  // Once the stream runs. Throws std::exception when it cannot open. The front end posts its
-  // commands through `post` (main thread): clock settings are checked against the tick budget
-  // (instruments/tick_budget.h) there; false: refused or the queue is full.
-  virtual void Open(AudioEngine& engine, SnapshotFeed& feed, const CommandPost& post) = 0;
+  // Once the stream runs. Throws std::exception when it cannot open. The front end sends its
+  // commands and edits through `gate` (instruments/command_gate.h; main thread): clock
+  // settings are checked against the tick budget there.
+  virtual void Open(AudioEngine& engine, SnapshotFeed& feed, CommandGate& gate) = 0;
   virtual bool Frame(const EngineStatus& status) = 0;  // false: the window was closed
   virtual void Finish(const EngineStatus& status) = 0;
   virtual std::uint64_t Frames() const = 0;

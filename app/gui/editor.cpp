@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/gui/element_text.h"
 #include "instruments/scene_model.h"
 #include "instruments/scene_writer.h"
 
@@ -66,23 +67,20 @@ void Editor::Apply(ModelEditor::Messages messages) {
   LoadFields();
 }
 
-// The messages to the live model, in order; a full queue waits for the next frame.
-void Editor::Flush(const Post& post) {
-  setup_.player->CollectEdits();
+// The messages to the live model, in order, through the gate (prepared, posted, or taken
+// back); a full queue waits for the next frame. The editor builds the model the user asks
+// for: its edits are counted into the tick budget's size, never refused for it.
+void Editor::Flush(CommandGate& gate) {
+  gate.Player().CollectEdits();
   while (!outbox_.empty()) {
-    SceneEdit* e = nullptr;
     try {
-      e = setup_.player->PrepareMessage(outbox_.front());
+      if (gate.Message(outbox_.front(), -1, false) == CommandGate::kQueueFull) {
+        ++dropped_;
+        return;
+      }
     } catch (const ScriptError& err) {
       if (std::string(err.what()).rfind("edit: queue:", 0) == 0) return;
       status_ = std::string("live model: ") + err.what();
-      outbox_.pop_front();
-      continue;
-    }
-    if (!post(SceneCommand::Edit{e})) {
-      setup_.player->CancelEdit(e);
-      ++dropped_;
-      return;
     }
     outbox_.pop_front();
   }
@@ -94,7 +92,7 @@ void Editor::Save() {
     return;
   }
   try {
-    SaveEditedScene(setup_.scene->Def(), model_->Document(), setup_.savePath);
+    SaveEditedScene(setup_.scene->Def(), model_->Document(), setup_.savePath, setup_.saveOver);
     status_ = "saved " + setup_.savePath;
     std::fprintf(stderr, "msdsynth: gui: saved %s (%d masses, %d links)\n", setup_.savePath.c_str(),
                  model_->Document().MassCount(), model_->Document().LinkCount());
@@ -102,6 +100,10 @@ void Editor::Save() {
     status_ = e.what();
     std::fprintf(stderr, "msdsynth: gui: save: %s\n", e.what());
   }
+}
+
+const Model<double>* Editor::Document() const {
+  return model_ ? &model_->Document() : nullptr;
 }
 
 void Editor::LoadFields() {
@@ -142,7 +144,7 @@ int Editor::LinkAt(const SceneSnapshot& s, const ModelView& view, ImVec2 at) con
 }
 
 void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState& p,
-                    const Post& post) {
+                    CommandGate& gate) {
   if (!model_) return;
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantTextInput) {
@@ -222,7 +224,7 @@ void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState&
       drag_ = Drag::kNone;
     }
   }
-  Flush(post);
+  Flush(gate);
 }
 
 void Editor::Draw(const SceneSnapshot& s, const ModelView& view) const {
@@ -241,8 +243,16 @@ void Editor::Draw(const SceneSnapshot& s, const ModelView& view) const {
     const ScreenPoint p = view.Project(s, m);
     dl->AddCircle({p.x, p.y}, r + 3, kSelected, 20, 2.0f);
   }
+  // Hover: the creation number and name a save and an msd message use.
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse && drag_ == Drag::kNone) {
+    const int mass = MassAt(s, view, io.MousePos);
+    const int link = mass < 0 ? LinkAt(s, view, io.MousePos) : -1;
+    const std::string text = mass >= 0 ? MassLabel(d, mass) : link >= 0 ? LinkLabel(d, link) : "";
+    if (!text.empty()) ImGui::SetTooltip("%s", text.c_str());
+  }
   if (!editing_ || drag_ == Drag::kNone) return;
-  const ImVec2 at = ImGui::GetIO().MousePos;
+  const ImVec2 at = io.MousePos;
   if (drag_ == Drag::kFromMass)
     dl->AddLine(dragFrom_, at, kSelected, 1.5f);
   else
@@ -296,6 +306,10 @@ void Editor::DrawPanel() {
   ImGui::InputDouble("snap", &snap_, 0.01, 0.1, "%.4g");
   snap_ = std::clamp(snap_, 0.0, 10.0);
   ImGui::Text("selected: %zu masses, %zu links", selection_.masses.size(), selection_.links.size());
+  ImGui::TextWrapped(
+      "%s", SelectionText(model_->Document(), selection_.masses, selection_.links).c_str());
+  if (selection_.links.size() == 1)
+    ImGui::TextWrapped("%s", LinkLabel(model_->Document(), selection_.links[0]).c_str());
   for (int i = 0; i < 7; ++i) {
     const bool onMass = i == 0;
     if (onMass ? selection_.masses.empty() : selection_.links.empty()) continue;

@@ -7,7 +7,7 @@
 
 #include "tests/cli/cli_util.h"
 
-namespace msd {
+namespace msd::cli::test {
 namespace {
 
 using namespace msd::cli::test;  // cli_util.h: ScratchDir, Result, RunMsdsynth
@@ -67,4 +67,4 @@ TEST(MdlCli, ExportWritesAModelThatLoadsAgain) {
 }
 
 }  // namespace
-}  // namespace msd
+}  // namespace msd::cli::test

@@ -5,7 +5,8 @@ every tick, each bundle stamped with the OSC time of its tick. Checks:
    time tag: the first stream bundle showing mass 5 at y > 25 carries a time tag >= T, and
    the bundle before it one < T;
 2. a late bundle (a time tag 1 s in the past) applies at once;
-3. 1,100 future messages where the pool holds 1,024: 76 refused, counted as overflow.
+3. 1,100 future messages from one sender, who may hold a quarter of the pool's 1,024 slots
+   (issue 28, H24): 256 held, 844 refused, counted as overflow (was 1,024 and 76).
 Usage: osc_timetag.py MSDSYNTH"""
 import os
 import random
@@ -160,9 +161,9 @@ delay = late[1] - (sent_late - 2208988800)
 print("late bundle: applied on tick %d, %.1f ms after it was sent" % (late[0], delay * 1e3))
 if delay > 0.25:
     fail("the late bundle waited %.3f s" % delay)
-if "timed 1025 held 76 overflow" not in log:
+if "timed 257 held 844 overflow" not in log:
     fail("pool counts: %s" % log)
-full = [e for e in errors if "timed pool full" in e]
-if len(full) != 76:
-    fail("expected 76 'timed pool full' answers, got %d" % len(full))
-print("ok: timed bundle on its tick, late bundle at once, 76 of 1,100 refused (pool of 1,024)")
+full = [e for e in errors if "this sender holds 256 messages" in e]
+if len(full) != 844:
+    fail("expected 844 'this sender holds 256 messages' answers, got %d" % len(full))
+print("ok: timed bundle on its tick, late bundle at once, 844 of 1,100 refused (256 a sender)")

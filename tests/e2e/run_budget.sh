@@ -16,7 +16,7 @@ fail() { echo "FAIL: $*"; cat "$work/play.log"; exit 1; }
 {
   echo "tickrate 48000"
   for i in $(seq 100); do echo "edit mass n mobile 1 $i"; done
-  echo "edit link all n n 0.1 0.01"
+  echo "edit link all n n 0.001 0.0001"  # stable (a 100-mass clique), so the budget decides
   echo "integrator rk4 64"
   echo "status"
   sleep 1

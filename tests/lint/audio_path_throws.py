@@ -68,6 +68,9 @@ CONTROL_PATH = {
     ("instruments/scene_loader.cpp", "LoadSceneFile"),
     ("instruments/scene_loader.cpp", "LoadSceneText"),
     ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),
+    ("instruments/scene_player.cpp", "ScenePlayer::PrepareMessage"),  # control: a refusal
+    ("instruments/scene_writer.cpp", "CheckSaveTarget"),  # the editor's save, before writing
+    ("host/terminal_command.cpp", "Help"),  # the terminal's `help`, parsed on its thread
     ("instruments/edit_mailbox.cpp", "EditMailbox::Prepare"),
     ("instruments/edit_mailbox.cpp", "EditMailbox::ResolveGet"),  # control thread: OSC get
     ("instruments/toml_fields.cpp", "TomlFields::Fail"),

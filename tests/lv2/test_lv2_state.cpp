@@ -112,8 +112,11 @@ TEST(Lv2State, BadSceneIsRefusedAndTheOldOnePlaysOn) {
   a.Render(1.0, 64, {}, outA, r);
   ref.Render(1.0, 64, {}, outRef, r);
   a.QueuePatchSet(std::string(kNs) + "scene", bad, true);
-  a.Render(1.5, 64, {}, outA, r);  // the worker refuses it after the first block
-  ref.Render(1.5, 64, {}, outRef, r);
+  // The plugin is silent until played (issue 30): a key pushes mass 25, so that "plays on"
+  // is heard, not only the same silence.
+  const std::vector<render::TimedMidiEvent> key{{0.1, 0x90, 72, 100}, {0.6, 0x80, 72, 0}};
+  a.Render(1.5, 64, key, outA, r);  // the worker refuses it after the first block
+  ref.Render(1.5, 64, key, outRef, r);
   EXPECT_EQ(WorstDifference(outA, outRef), 0.0f) << "additive did not play on";
   ASSERT_FALSE(a.Log().empty());
   EXPECT_NE(a.Log().back().find(bad + ":"), std::string::npos) << a.Log().back();

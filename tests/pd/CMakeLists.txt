@@ -27,3 +27,7 @@ add_test(NAME pd_synth_vs_render_fails_on_change
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/synth_vs_render.py
                  $<TARGET_FILE:msdsynth> ${MSD_PD_DIR} ${CMAKE_CURRENT_BINARY_DIR}/synth-break --break)
 set_tests_properties(pd_synth_vs_render_fails_on_change PROPERTIES WILL_FAIL TRUE TIMEOUT 1200)
+# Out of the default suite (label pd_signal, `ctest -L pd_signal`): Pd's [writesf~] opens its
+# file on its own thread, and in batch mode it may fail or be cut short at quit; the harness
+# retries, and one run took 606 s and failed (docs/pd.md, "Tests").
+set_tests_properties(pd_synth_vs_render pd_synth_vs_render_fails_on_change PROPERTIES LABELS pd_signal)

@@ -202,7 +202,10 @@ int Check(const CheckOptions& o) {
   }
   std::printf("check: %zu cases: %d same, %d differ, %d errors, %d updated (%.1f s)\n",
               files.size(), same, differ, errors, updated, Since(t0));
-  if (!o.junit.empty()) WriteJunitXml(o.junit, o.dir, junit);
+  if (!o.junit.empty()) {
+    WriteJunitXml(o.junit, o.dir, junit);
+    std::fprintf(stderr, "msdsynth: check: wrote %s: %zu cases\n", o.junit.c_str(), junit.size());
+  }
   return errors > 0 ? 2 : differ > 0 ? 1 : 0;
 }
 

@@ -47,6 +47,11 @@ int Compare(const CompareCommandOptions& o) {
   if (c.lengthsDiffer)
     std::printf("lengths differ: %zu frames in %s, %zu in %s (compared over the shorter)\n",
                 c.referenceFrames, o.reference.c_str(), c.candidateFrames, o.candidate.c_str());
+  // Every command that writes a file says so in one line (issue 30, item 4).
+  for (const std::string* f : {&o.json, &o.png})
+    if (!f->empty())
+      std::fprintf(stderr, "msdsynth: compare: wrote %s: %d channels compared\n", f->c_str(),
+                   c.channels);
   return c.same ? 0 : 1;
 }
 

@@ -224,6 +224,27 @@ TEST(NewUserSummary, SimulateAndSpectrogramEndWithOneLine) {
       << spec.err;
 }
 
+// compare's --json and --png, and check's --junit, end with a line of what they wrote.
+TEST(NewUserSummary, CompareAndCheckSayWhatTheyWrote) {
+  ScratchDir dir;
+  ASSERT_EQ(RunMsdsynth(dir, "render sine --seconds 1 --quiet -o " + dir.Path("a.wav")).status, 0);
+  const Result cmp = RunMsdsynth(dir, "compare " + dir.Path("a.wav") + " " + dir.Path("a.wav") +
+                                          " --json " + dir.Path("c.json"));
+  ASSERT_EQ(cmp.status, 0) << cmp.err;
+  EXPECT_TRUE(std::regex_search(
+      cmp.err, std::regex(R"(msdsynth: compare: wrote .*c\.json: [0-9]+ channels compared\n)")))
+      << cmp.err;
+  std::filesystem::create_directories(dir.Path("cases"));
+  dir.Write("cases/sine.check.toml",
+            "scene = \"" + std::string(MSD_PRESETS) + "/sine/sine.toml\"\nseconds = 1\n");
+  const Result chk =
+      RunMsdsynth(dir, "check " + dir.Path("cases") + " --update --junit " + dir.Path("j.xml"));
+  ASSERT_EQ(chk.status, 0) << chk.err;
+  EXPECT_TRUE(
+      std::regex_search(chk.err, std::regex(R"(msdsynth: check: wrote .*j\.xml: 1 cases\n)")))
+      << chk.err;
+}
+
 // On a terminal (script(1) gives the program one), work past 2 s draws a line in place; with
 // --quiet it does not. MSD_PROGRESS_AFTER=0 stands for a long render (app/progress.h) so that
 // the test takes a second, not a long render's time.

@@ -24,7 +24,7 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
   cmake --build build-asan -j"$jobs" --target test_engine test_render test_synth \
     test_instruments test_extremes test_gui_raster host_tests test_cli msdsynth replay_msd_script \
     replay_scene_toml replay_midi_file replay_sound_file replay_terminal_command replay_live_edits \
-    replay_osc_packet replay_mesh_file test_meshes test_msd_words
+    replay_osc_packet replay_mesh_file test_meshes test_msd_words test_mdl test_mdl_faust
   ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE soak \

@@ -30,6 +30,9 @@ oscsend localhost $in /msd/forceX ff 0 2.0   # Pd's ,ff: the id as a whole-numbe
 for _ in 1 2 3 4 5; do oscsend localhost $in /msd/bang; done
 sleep 0.1
 oscsend localhost $in /msd/get s massesPos
+# A bundle's time tag is its block's sample: two queries in one block (5.3 ms) share it and
+# oscdump cannot tell their bundles apart, so the next one waits for another block.
+sleep 0.05
 oscsend localhost $in /msd/get sff massesPos 3 5   # a range
 oscsend localhost $in /msd/get ss massesSpeedsL m   # by name: the chain's masses
 oscsend localhost $in /no/such

@@ -59,7 +59,8 @@ start_msd() {
     --record "$work/out.wav" --seconds "$seconds" --quiet "$@" <"$work/cmd" 2>"$work/msd.log" &
   msd_pid=$!
   exec 3>"$work/cmd"
-  for _ in $(seq 100); do
+  # Up to 30 s: a loaded machine (ctest -j2 beside the JACK tests) has taken more than 10.
+  for _ in $(seq 300); do
     jack_lsp 2>/dev/null | grep -q '^msdsynth-midi:midi_in$' && return 0
     kill -0 "$msd_pid" 2>/dev/null || fail "msdsynth exited: $(cat "$work/msd.log")"
     sleep 0.1

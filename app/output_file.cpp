@@ -15,18 +15,6 @@ void RegisterSceneInputs(const SceneDef& def) {
   for (const std::string& file : SceneInputFiles(def)) render::RegisterInput(file);
 }
 
-namespace {
-
-bool SameFile(const std::string& a, const std::string& b) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::equivalent(a, b, ec) && !ec) return true;
-  // Not both there yet: the same name once made absolute and normal.
-  return fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal();
-}
-
-}  // namespace
-
 void CheckOutputs(std::initializer_list<std::string> outputs) {
   std::vector<std::string> seen;
   for (const std::string& path : outputs) {

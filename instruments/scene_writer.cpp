@@ -384,14 +384,14 @@ std::vector<std::string> SceneInputFiles(const SceneDef& def) {
   return files;
 }
 
-namespace {
-
 bool SameFile(const std::string& a, const std::string& b) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::equivalent(a, b, ec) && !ec) return true;
   return fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal();
 }
+
+namespace {
 
 // Before anything is written (H11): an existing `path` is a regular file, and not one the
 // scene reads; its own file or script only with saveOver.

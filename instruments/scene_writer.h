@@ -44,4 +44,8 @@ void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std:
 // its links' force tables, its mesh files, its voices' sources and its demo MIDI.
 std::vector<std::string> SceneInputFiles(const SceneDef& def);
 
+// Whether two paths name one file: the same file on disk, or (not both there yet) the same
+// name once made absolute and normal.
+bool SameFile(const std::string& a, const std::string& b);
+
 }  // namespace msd

@@ -37,6 +37,10 @@ set_tests_properties(soak_osc_flood PROPERTIES LABELS soak TIMEOUT 120)
 add_test(NAME soak_edits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/edit_soak.py
                                  $<TARGET_FILE:msdsynth>)
 set_tests_properties(soak_edits PROPERTIES LABELS soak TIMEOUT 3900)
+# The same at 1 kHz (issue 28's soak): an hour of 1,000 edits a second.
+add_test(NAME soak_edits_1khz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/edit_soak.py
+                                      $<TARGET_FILE:msdsynth> 3600 60 1000)
+set_tests_properties(soak_edits_1khz PROPERTIES LABELS soak TIMEOUT 3900)
 if(NOT TARGET PkgConfig::JACK)
   message(STATUS "e2e: libjack not found, the JACK end-to-end tests are not built")
   return()

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The edit soak (issue 25 finding 4, issue 28 H08): SECONDS (3,600 by default) of 100 Hz OSC
+"""The edit soak (issue 25 finding 4, issue 28 H08): SECONDS (3,600 by default) of RATE Hz OSC
 edits (/msd/setK ,sf and /msd/forceX ,if, alternating) on loopback into
 `play BIG --audio-api none --osc-in`, BIG a generated chain of 20,000 masses at 1 kHz. Every
 WINDOW seconds it samples play's resident memory (/proc/PID/status VmRSS) and the round trip
@@ -7,7 +7,8 @@ of a /msd/get (answered to the sender: the control thread syncs its edit copy fi
 edit's preparation does). Fails when the last window's RSS is more than 10 % + 8 MB over the
 first's, or its median round trip more than 3 times the first's + 2 ms: with the edit log
 kept bounded (instruments/edit_mailbox.h, kRebaseAfter) neither grows with time.
-Usage: edit_soak.py MSDSYNTH [SECONDS] [WINDOW]"""
+RATE is 100 by default (issue 25's soak); issue 28's is 1,000.
+Usage: edit_soak.py MSDSYNTH [SECONDS] [WINDOW] [RATE]"""
 import os
 import random
 import socket
@@ -21,7 +22,7 @@ import time
 msdsynth = sys.argv[1]
 seconds = float(sys.argv[2]) if len(sys.argv) > 2 else 3600.0
 window = float(sys.argv[3]) if len(sys.argv) > 3 else 60.0
-rate = 100
+rate = int(sys.argv[4]) if len(sys.argv) > 4 else 100
 port = 20000 + random.randrange(20000)
 
 
@@ -77,6 +78,7 @@ sent = 0
 t0 = time.monotonic()
 next_window = window
 trips = []
+next_trip = 0  # a get every 50 edits, whatever the rate
 while True:
     now = time.monotonic() - t0
     if now >= seconds or play.poll() is not None:
@@ -90,8 +92,9 @@ while True:
             tx.sendto(s("/msd/forceX") + s(",if") + struct.pack(">if", sent % 20000, 1e-5),
                       ("127.0.0.1", port))
         sent += 1
-    if sent % 50 == 0:
+    if sent >= next_trip:
         trips.append(round_trip())
+        next_trip += 50
     if now >= next_window:
         samples.append((now, rss_kb(play.pid), statistics.median(trips or [0.0])))
         print("t %6.0f s: sent %d, rss %d kB, get round trip %.2f ms" %

@@ -176,8 +176,12 @@ class PhysicsOf final : public Physics {
   std::unique_ptr<Physics> Clone() const override { return std::make_unique<PhysicsOf>(*this); }
   std::unique_ptr<Physics> CloneAtLoad() const override {
     auto copy = std::make_unique<PhysicsOf>(*this);
-    copy->model_ = load_->Get();
-    copy->model_.ReserveCapacity(model_.Capacities());
+    // A fresh model, not an assignment into this one: that would keep the names this copy
+    // interned since load, among them those of edits refused here (for room, or cancelled),
+    // which the live model never met; the next new name would then take another id here
+    // than live, and be refused there (issue 28's H09).
+    copy->model_ = Model<S>::CopyWithRoom(load_->Get(), model_.Capacities());
+    if (model_.IntegratorScratchReserved()) copy->model_.ReserveIntegratorScratch();
     copy->cursor_ = 0;
     return copy;
   }

@@ -185,6 +185,36 @@ TEST(BoundedEdits, AResyncFromTheRebasedCopyKeepsEveryLiveEdit) {
   EXPECT_THROW(p.PrepareEdit("setK 2 0.2"), ScriptError);
 }
 
+// Issue 28's H09: after a creation is refused for room, the copy's room is still the live
+// model's, so a creation the copy takes is one the live model takes too (none is accepted
+// and then refused on the audio thread, rebuilding its plan there).
+TEST(BoundedEdits, ARoomRefusalLeavesTheCopysRoomTheLiveModels) {
+  ScenePlayer p(std::make_shared<const Scene>(
+                    LoadSceneText("[model]\ndims = 1\ntick_rate = 1000\nreserve_masses = 2\n"
+                                  "reserve_links = 2\n[[mass]]\nname = \"a\"\nmobile = false\n"
+                                  "[[mass]]\nname = \"b\"\nposition = [1]\n",
+                                  "room.toml")),
+                48000, 64);
+  const auto edit = [&p](const std::string& text) {
+    SceneEdit* e = p.PrepareEdit(text);
+    p.Apply(SceneCommand::Edit{e});
+    Blocks(p, 1);
+    p.CollectEdits();
+  };
+  edit("link l1 a b 0.1 0");
+  edit("link l2 a b 0.1 0");
+  EXPECT_THROW(p.PrepareEdit("link l3 a b 0.1 0"), ScriptError);
+  edit("mass m9 mobile 1 2");
+  edit("mass m8 mobile 1 3");
+  EXPECT_THROW(p.PrepareEdit("mass m7 mobile 1 4"), ScriptError);
+  EXPECT_THROW(p.PrepareEdit("link l4 a m9 0.1 0"), ScriptError);
+  const SceneCounters c = p.Counters();
+  EXPECT_EQ(c.messagesApplied, 4u);
+  EXPECT_EQ(c.messagesNoRoom, 0u);
+  EXPECT_EQ(p.EditsInstalled(), 4u);
+  EXPECT_EQ(p.EditedElements(), 2u + 2u + 2u);
+}
+
 // ---- The observer keeps the batch path (finding 5) ------------------------------------
 
 TEST(TickObserver, AnIntervalKeepsTheAudioRateBatchPathAndTheSamples) {

@@ -3,7 +3,8 @@
 #  1. the unit and integration tests under ASan+UBSan (-fno-sanitize-recover), in build-asan/;
 #     the allocation-counting tests stay out (host_rt_safety interposes malloc as ASan does;
 #     test_synth's NoAlloc tests count operator new), and so do the tests that need a sound
-#     server or a display (e2e_*, gui_*), which scripts/test.sh runs;
+#     server or a display (e2e_*, gui_*), which scripts/test.sh runs; but the plugin's
+#     sanitizer build runs under jalv on a JACK dummy server (lv2_jalv_e2e, issue 28's H23);
 #  2. the queue, triple-buffer, snapshot-feed and host tests under TSan, in build-tsan/.
 # The fuzz corpora replay in step 1 (fuzz_corpus_*), so a fuzz regression is caught here too.
 # Usage: scripts/sanitize.sh [asan|tsan]   (both by default). Soak tests are never run here.
@@ -24,11 +25,12 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
   cmake --build build-asan -j"$jobs" --target test_engine test_render test_synth \
     test_instruments test_extremes test_gui_raster host_tests test_cli msdsynth replay_msd_script \
     replay_scene_toml replay_midi_file replay_sound_file replay_terminal_command replay_live_edits \
-    replay_osc_packet replay_mesh_file test_meshes test_msd_words test_mdl test_mdl_faust
+    replay_osc_packet replay_mesh_file test_meshes test_msd_words test_mdl test_mdl_faust \
+    msdsynth_lv2 lv2_gap_check
   ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE soak \
-    -E '^(host_rt_safety|e2e_|gui_|lint_|lv2_|pd_)|NoAlloc|RtSafety'
+    -E '^(host_rt_safety|e2e_|gui_|lint_|lv2_validate|lv2_host|pd_)|NoAlloc|RtSafety'
   echo "sanitize: ASan+UBSan passed after $(( $(date +%s) - start )) s"
 fi
 

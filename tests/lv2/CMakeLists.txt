@@ -34,6 +34,16 @@ if(TARGET msd_rt_probe_preload)
 else()
   set(_probe "")
 endif()
-add_test(NAME lv2_jalv_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_jalv.sh ${MSD_LV2_BUNDLE}
-                                   $<TARGET_FILE:lv2_gap_check> ${_probe})
+# In an ASan build (scripts/sanitize.sh) the plugin runs in jalv with ASan's runtime preloaded
+# (issue 28's H23: UBSan's misaligned-event read showed only there).
+set(_sanitizer_runtime "")
+if(MSD_SANITIZE MATCHES "address")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE _sanitizer_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(_probe "")
+endif()
+add_test(NAME lv2_jalv_e2e
+         COMMAND ${CMAKE_COMMAND} -E env MSD_JALV_SANITIZER_RUNTIME=${_sanitizer_runtime}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/run_jalv.sh ${MSD_LV2_BUNDLE}
+                 $<TARGET_FILE:lv2_gap_check> ${_probe})
 set_tests_properties(lv2_jalv_e2e PROPERTIES RUN_SERIAL TRUE TIMEOUT 60)

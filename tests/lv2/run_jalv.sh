@@ -9,6 +9,10 @@
 #     ($MSD_LV2_STATS, thread CPU time), not asserted: on a loaded machine one block's time is
 #     noise, and bench/lv2 (bench_plugin) measures the plugin's cost.
 # Usage: run_jalv.sh BUNDLE_DIR GAP_CHECK [RT_PROBE] (ctest passes all three when it can).
+# A sanitizer build of the plugin (scripts/sanitize.sh, issue 28's H23) runs in jalv, which is
+# not instrumented, with the sanitizer's runtime preloaded: MSD_JALV_SANITIZER_RUNTIME names it
+# (ctest sets it in build-asan). There the RT probe is not preloaded (ASan replaces malloc
+# itself), and a sanitizer report stops jalv, which fails the run.
 set -euo pipefail
 bundle=${1:?usage: run_jalv.sh BUNDLE_DIR GAP_CHECK}
 gap_check=${2:?}
@@ -40,8 +44,11 @@ start_jack $period
 
 export LV2_PATH=$(dirname "$bundle")
 : >"$work/cmd"  # jalv's console reads its commands from here
+sanitizer=${MSD_JALV_SANITIZER_RUNTIME:-}
+[ -z "$sanitizer" ] || rt_probe=""
+preload="${sanitizer:-$rt_probe}"
 (echo $BASHPID >"$work/tail.pid"; exec tail -f "$work/cmd") |
-  LD_PRELOAD="$rt_probe" MSD_RT_PROBE_REPORT="$work/probe.txt" MSD_LV2_STATS=1 \
+  LD_PRELOAD="$preload" MSD_RT_PROBE_REPORT="$work/probe.txt" MSD_LV2_STATS=1 \
     jalv -n msd-jalv "$uri" >"$work/jalv.log" 2>&1 &
 jalv_pid=$!
 send() { echo "$1" >>"$work/cmd"; }
@@ -77,7 +84,19 @@ for _ in $(seq 50); do kill -0 "$jalv_pid" 2>/dev/null || break; sleep 0.1; done
 wait "$jalv_pid" 2>/dev/null || true
 jalv_pid=""
 
-"$gap_check" "$work/out.wav" 0.6 $period || fail "the recording (above)"
+sanitizer_report() {  # a sanitizer's report in a jalv log, if any
+  grep -E 'runtime error:|ERROR: AddressSanitizer|SUMMARY: (Address|Undefined)' "$1" || true
+}
+if [ -n "$sanitizer" ]; then
+  report=$(sanitizer_report "$work/jalv.log")
+  [ -z "$report" ] || fail "the sanitizer build of the plugin, under jalv: $report"
+  ok "no ASan or UBSan report from the plugin in jalv (MIDI notes, two preset changes)"
+fi
+# The gap check times the plugin: not the sanitizer run's business (ASan at -O1 is 2-3 times
+# slower, and a late cycle there is a gap); the plain build's run checks it.
+if [ -z "$sanitizer" ]; then
+  "$gap_check" "$work/out.wav" 0.6 $period || fail "the recording (above)"
+fi
 stats=$(grep -o 'longest run() [0-9.]* us' "$work/jalv.log" | tail -1)
 [ -n "$stats" ] || fail "no stats from the plugin: $(cat "$work/jalv.log")"
 longest=$(echo "$stats" | awk '{print $3}')
@@ -121,7 +140,7 @@ cat >"$state/state.ttl" <<TTL
 TTL
 : >"$work/cmd2"
 (echo $BASHPID >"$work/tail.pid"; exec tail -f "$work/cmd2") |
-  MSD_LV2_STATS=1 jalv -n msd-jalv-own -l "$state" "$uri" >"$work/jalv2.log" 2>&1 &
+  LD_PRELOAD="$sanitizer" MSD_LV2_STATS=1 jalv -n msd-jalv-own -l "$state" "$uri" >"$work/jalv2.log" 2>&1 &
 jalv_pid=$!
 for _ in $(seq 100); do
   grep -q 'loaded .*mine.toml' "$work/jalv2.log" && break
@@ -133,4 +152,8 @@ kill -INT "$jalv_pid"
 for _ in $(seq 50); do kill -0 "$jalv_pid" 2>/dev/null || break; sleep 0.1; done
 wait "$jalv_pid" 2>/dev/null || true
 jalv_pid=""
+if [ -n "$sanitizer" ]; then
+  report=$(sanitizer_report "$work/jalv2.log")
+  [ -z "$report" ] || fail "the sanitizer build of the plugin, restoring a state under jalv: $report"
+fi
 ok "jalv -l DIR loaded a state folder's own scene ($(grep -o 'loaded .*mine.toml' "$work/jalv2.log" | head -1))"

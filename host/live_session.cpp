@@ -393,6 +393,8 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         const MsdMessage& g = r.msd;
         if (g.target.id >= 0 || !g.target.name.empty() || g.rangeLast >= 0)
           q.what.target = livePlayer->ResolveGet(g).target;  // throws for a name not held
+        else if (const std::string why = livePlayer->GetRefusal(g); !why.empty())
+          throw ScriptError(why);  // what a polyphonic scene cannot answer
         q.reply = in.from;
         if (!osc.stream->PostQuery(q)) full = "query queue";
       }

@@ -70,6 +70,13 @@ int Polyphony::Sounding() const {
   return n;
 }
 
+const ModelAccess* Polyphony::Newest() const noexcept {
+  const Copy* newest = nullptr;
+  for (const Copy& c : copies_)
+    if (c.state != State::kFree && (!newest || c.order > newest->order)) newest = &c;
+  return newest ? newest->access : nullptr;
+}
+
 int Polyphony::CopyOfNote(int note) const {
   for (std::size_t i = 0; i < copies_.size(); ++i)
     if (copies_[i].note == note && copies_[i].state != State::kFree &&

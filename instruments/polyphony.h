@@ -86,6 +86,9 @@ class Polyphony {
   // The copy playing `note` (not fading), or -1; its model (tests and traces).
   int CopyOfNote(int note) const;
   const ModelAccess& CopyModel(int copy) const { return *copies_[copy].access; }
+  // The copy whose note started last among those sounding (held, sustained, released or
+  // fading), or null when none sounds: what a `get` of a polyphonic scene answers from.
+  const ModelAccess* Newest() const noexcept;
   const PolyphonyCounters& Counters() const { return counters_; }
   // The note a played note sounds as (clamped to the playable range when retuned).
   int PlayedNote(int note) const;

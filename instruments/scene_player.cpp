@@ -460,6 +460,7 @@ struct ScenePlayer::Impl {
   static constexpr int kMaxSubsteps = 64;
   std::uint64_t refused[kRefusals] = {};       // audio thread, by Refusal
   std::atomic<std::uint64_t> refusedEdits{0};  // control thread: Refusal::kPolyEdit
+  std::atomic<std::uint64_t> refusedGets{0};   // control thread: Refusal::kPolyGet
   std::int64_t sampleClock = 0;
   std::int64_t ticks = 0;
   std::uint64_t ticksBatched = 0;
@@ -515,6 +516,8 @@ const char* RefusalText(Refusal r) {
       return "tonic: a polyphonic scene has no scale voice";
     case Refusal::kPolyEdit:
       return "edit: a polyphonic scene's copies take only force, position, speed, K, D, L0";
+    case Refusal::kPolyGet:
+      return "get: a polyphonic scene's copies answer their masses one by one only";
     case Refusal::kCount:
       break;
   }
@@ -534,7 +537,22 @@ SceneEdit* ScenePlayer::PrepareMessage(const MsdMessage& message) {
 }
 
 MsdOp ScenePlayer::ResolveGet(const MsdMessage& message) {
+  if (const std::string why = GetRefusal(message); !why.empty()) throw ScriptError(why);
   return impl_->mailbox->ResolveGet(message);
+}
+
+std::string ScenePlayer::GetRefusal(const MsdMessage& message) {
+  if (!impl_->poly || message.verb != MsdVerb::kGet) return "";
+  const bool masses = message.selector == MsdSelector::kMassesPos ||
+                      message.selector == MsdSelector::kMassesSpeeds ||
+                      message.selector == MsdSelector::kMassesForces;
+  const MsdGetForm f = message.form;
+  if (masses && (f == MsdGetForm::kEach || f == MsdGetForm::kName || f == MsdGetForm::kNo ||
+                 f == MsdGetForm::kId))
+    return "";
+  impl_->refusedGets.fetch_add(1, std::memory_order_relaxed);
+  return std::string("get: polyphony: ") + RefusalText(Refusal::kPolyGet) +
+         " (massesPos, massesSpeeds, massesForces)";
 }
 
 void ScenePlayer::CancelEdit(SceneEdit* edit) {
@@ -628,7 +646,39 @@ const std::vector<std::string>& ScenePlayer::Warnings() const {
 double ScenePlayer::MassValue(int massId, int axis, int what) const {
   return impl_->physics->MassValue(massId, axis, what);
 }
+namespace {
+// A polyphonic scene's answers: each mass's values read from one sounding copy instead of the
+// model at rest, which the copies were made from and which is never ticked.
+class CopyAnswers final : public MsdAnswerSink {
+ public:
+  CopyAnswers(const ModelAccess& copy, MsdAnswerSink& out) : copy_(copy), out_(out) {}
+  void Answer(const MsdOp& op, int id, const std::string& name, const double* values,
+              int count) override {
+    const int what = op.selector == MsdSelector::kMassesPos      ? 0
+                     : op.selector == MsdSelector::kMassesSpeeds ? 1
+                     : op.selector == MsdSelector::kMassesForces ? 2
+                                                                 : -1;
+    if (what < 0 || id < 0 || count > kMaxDims) return out_.Answer(op, id, name, values, count);
+    double v[kMaxDims];
+    for (int a = 0; a < count; ++a) v[a] = copy_.MassValue(id, a, what);
+    out_.Answer(op, id, name, v, count);
+  }
+  void EndOp(const MsdOp& op) override { out_.EndOp(op); }
+
+ private:
+  const ModelAccess& copy_;
+  MsdAnswerSink& out_;
+};
+}  // namespace
+
 void ScenePlayer::Answer(const MsdOp& op, MsdAnswerSink& sink) const noexcept {
+  if (impl_->poly) {
+    if (const ModelAccess* copy = impl_->poly->Newest()) {
+      CopyAnswers fromCopy(*copy, sink);
+      impl_->physics->Answer(op, fromCopy);
+      return;
+    }
+  }
   impl_->physics->Answer(op, sink);
 }
 void ScenePlayer::SetTickObserver(std::function<void(const ScenePlayer&)> observer,
@@ -696,6 +746,7 @@ SceneCounters ScenePlayer::Counters() const {
   c.midiEvents = p.midiEvents;
   for (int r = 0; r < kRefusals; ++r) c.refused[r] = p.refused[r];
   c.refused[static_cast<int>(Refusal::kPolyEdit)] += p.refusedEdits.load(std::memory_order_relaxed);
+  c.refused[static_cast<int>(Refusal::kPolyGet)] += p.refusedGets.load(std::memory_order_relaxed);
   for (int r = 0; r < kRefusals; ++r) c.commandsRefused += c.refused[r];
   c.messagesApplied = m.applied;
   c.messagesMissing = m.missing;

@@ -119,6 +119,7 @@ enum class Refusal : std::uint8_t {
   kPolyBang,        // the copies follow the audio clock, not bangs
   kPolyTonic,       // no scale voice to retune
   kPolyEdit,        // an msd message the copies cannot take (structure, walls, reset...)
+  kPolyGet,         // a get of links, a statistic or a flat list: the copies answer masses only
   kCount
 };
 inline constexpr int kRefusals = static_cast<int>(Refusal::kCount);
@@ -230,7 +231,14 @@ class ScenePlayer {
   double Descriptor(SourceKind source, int axis) const;
   // Runs a `get` op (verb kGet, engine/msd_program.h) on the live model: the answers of
   // `simulate --answers`, element by element. Audio thread (no allocation), or offline.
+  // On a [scene] polyphony scene the masses' values are those of the newest sounding copy
+  // (Polyphony::Newest), or of the model at rest when no note sounds.
   void Answer(const MsdOp& op, MsdAnswerSink& sink) const noexcept;
+  // Why the scene cannot answer `get`, or "" when it can: a [scene] polyphony scene answers
+  // its masses one by one (massesPos, massesSpeeds, massesForces, by number, id or name), not
+  // its links' values, statistics or flat lists (its copies are not the model those read).
+  // Counted as Refusal::kPolyGet when it is not "". Control thread.
+  std::string GetRefusal(const MsdMessage& message);
   double TickRate() const;  // Hz, as it is now (kSetTickRate changes it)
   IntegratorKind Integrator() const;
   int Substeps() const;

@@ -103,6 +103,39 @@ TEST(PolyphonyCommands, ACommandTheCopiesCannotTakeIsRefusedAndCounted) {
   EXPECT_STRNE(RefusalText(Refusal::kPolyEdit), "");
 }
 
+// `get` on a polyphonic scene (H05's last part): the masses answer from the newest sounding
+// copy, not from the model at rest the copies were made from (which is never ticked, so its
+// answers never changed); what the copies cannot answer is refused and counted.
+struct MassAnswers final : MsdAnswerSink {
+  std::vector<double> values;  // every answer's values, in order
+  void Answer(const MsdOp&, int, const std::string&, const double* v, int n) override {
+    values.insert(values.end(), v, v + n);
+  }
+};
+
+TEST(PolyphonyCommands, GetAnswersTheSoundingCopyAndRefusesWhatItCannot) {
+  ScenePlayer p(Keys(), kRate, kBlock);
+  const MsdOp positions = p.ResolveGet(ParseMsdText("get massesPos", p.Dims()));
+  const MsdOp one = p.ResolveGet(ParseMsdText("get massesSpeeds 8", p.Dims()));
+  MassAnswers atRest, speedAtRest;
+  p.Answer(positions, atRest);
+  p.Answer(one, speedAtRest);
+  Play(p, 0.3);  // the preset's demo notes start at 0.05 s
+  MassAnswers playing, speed;
+  p.Answer(positions, playing);
+  p.Answer(one, speed);
+  ASSERT_EQ(playing.values.size(), atRest.values.size());
+  EXPECT_GT(LargestDifference(std::vector<float>(playing.values.begin(), playing.values.end()),
+                              std::vector<float>(atRest.values.begin(), atRest.values.end())),
+            1e-6);
+  ASSERT_EQ(speed.values.size(), 1u);
+  EXPECT_NE(speed.values[0], speedAtRest.values.at(0));
+  EXPECT_THROW(p.ResolveGet(ParseMsdText("get linksLengths", p.Dims())), ScriptError);
+  EXPECT_NE(p.GetRefusal(ParseMsdText("get linksPos", p.Dims())), "");
+  EXPECT_EQ(p.GetRefusal(ParseMsdText("get massesForces", p.Dims())), "");
+  EXPECT_EQ(p.Counters().refused[static_cast<int>(Refusal::kPolyGet)], 2u);
+}
+
 // A scripted force gesture on a polyphonic scene is played by its copies (it was skipped).
 TEST(PolyphonyCommands, ForceGestureIsPlayed) {
   SceneDef d = LoadPresetDef("keys");

@@ -16,6 +16,8 @@ add_library(msd_instruments STATIC
   exciters.cpp
   retune.cpp
   polyphony.cpp
+  mpe.cpp
+  expression.cpp
   wide_physics.cpp
   voices.cpp
   scene_player.cpp

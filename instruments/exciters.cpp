@@ -3,8 +3,16 @@
 namespace msd {
 
 void Strike(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept {
+  Strike(b, velocity, physics, b.hammerSpeed);
+}
+
+void Pluck(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept {
+  Pluck(b, velocity, physics, b.amount);
+}
+
+void Strike(const NoteBinding& b, int velocity, ModelAccess& physics, double speed127) noexcept {
   const int dims = physics.Dims();
-  const double speed = b.hammerSpeed * velocity / 127.0;
+  const double speed = speed127 * velocity / 127.0;
   for (size_t i = 0; i < b.masses.size() && i < b.hammers.size(); ++i) {
     const int target = b.masses[i], hammer = b.hammers[i];
     // The hammer starts where the target is, `contact` back on the axis: the contact link is
@@ -17,8 +25,8 @@ void Strike(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept {
   }
 }
 
-void Pluck(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept {
-  const double amount = b.amount * velocity / 127.0;
+void Pluck(const NoteBinding& b, int velocity, ModelAccess& physics, double amount127) noexcept {
+  const double amount = amount127 * velocity / 127.0;
   for (int target : b.masses)
     physics.SetPosition(target, b.axis, physics.MassValue(target, b.axis, 0) + amount);
 }

@@ -11,5 +11,9 @@ namespace msd {
 
 void Strike(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept;
 void Pluck(const NoteBinding& b, int velocity, ModelAccess& physics) noexcept;
+// The same with the hammer speed (model units per tick at velocity 127) or the pluck's amount
+// given: an [[expression]] on speed or amount (docs/mpe.md).
+void Strike(const NoteBinding& b, int velocity, ModelAccess& physics, double speed) noexcept;
+void Pluck(const NoteBinding& b, int velocity, ModelAccess& physics, double amount) noexcept;
 
 }  // namespace msd

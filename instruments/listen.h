@@ -22,6 +22,15 @@ class Microphones {
   void Reset() noexcept {
     for (Mic& m : mics_) m.lastIn = m.lastOut = m.heard = 0;
   }
+  // An [[expression]]'s gain (docs/mpe.md) on mic `mic`, or on every mic (-1); RestoreGains
+  // gives them back their [[listen]] gain. Audio thread.
+  void SetGain(int mic, double gain) noexcept {
+    for (std::size_t i = 0; i < mics_.size(); ++i)
+      if (mic < 0 || static_cast<std::size_t>(mic) == i) mics_[i].gain = gain;
+  }
+  void RestoreGains() noexcept {
+    for (Mic& m : mics_) m.gain = m.baseGain;
+  }
   // Adds every mic's sample, for the model as it is now, into one interleaved frame of
   // `channels` floats. Audio thread: no allocation.
   void AddFrame(const ModelAccess& physics, float* frame, int channels) noexcept {
@@ -65,7 +74,8 @@ class Microphones {
     int mass, axis, what, channel;
     int index = -1;  // the mass's index in the model, a hint (Physics::MassValueAt)
     double gain, rest;
-    double pole = 0;  // the DC block's e^{-2π fc / rate}; 0: none
+    double baseGain = 1;  // the [[listen]]'s gain
+    double pole = 0;      // the DC block's e^{-2π fc / rate}; 0: none
     double lastIn = 0, lastOut = 0;
     double heard = 0;  // the last value heard (after the DC block), before the gain
     double fade = 0;   // a sample's factor of the fade when the mass is gone

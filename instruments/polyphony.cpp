@@ -22,7 +22,20 @@ constexpr std::size_t kMoreLinks = 256;
 Polyphony::Polyphony(const SceneDef& def, double sampleRate, PolyphonyLayout layout)
     : def_(def),
       tuning_(AnalyseRetuning(def)),
+      mpe_(def.mpe),
+      glideSamples_(std::max(1, static_cast<int>(std::lround(kGlideSeconds * sampleRate)))),
       fadeSamples_(std::max(1, static_cast<int>(std::lround(kFadeSeconds * sampleRate)))) {
+  for (const ExpressionDef& e : def.expressions) {
+    pitchExpression_ |= e.param == ExpressionParam::kPitch;
+    std::vector<char> retuned;
+    for (int link : e.links) {
+      linkExpression_ = true;
+      retuned.push_back(std::find(tuning_.links.begin(), tuning_.links.end(), link) !=
+                        tuning_.links.end());
+    }
+    linkRetuned_.push_back(std::move(retuned));
+  }
+  for (const NoteBinding& b : def.notes) holdForce_ |= b.hold;
   const int n = std::max(def.polyphony, 1);
   copies_.resize(static_cast<std::size_t>(n));
   restLength_.assign(tuning_.links.size(), std::numeric_limits<double>::quiet_NaN());
@@ -78,6 +91,15 @@ int Polyphony::CopyOfNote(int note) const {
   return -1;
 }
 
+Polyphony::Copy* Polyphony::Find(int ch, int note) noexcept {
+  const bool keyed = Keyed(ch);
+  for (Copy& c : copies_)
+    if (c.note == note && c.state != State::kFree && c.state != State::kFading &&
+        (!keyed || c.channel == ch))
+      return &c;
+  return nullptr;
+}
+
 void Polyphony::ApplyLinks(Copy& c, double extra) noexcept {
   ApplyRetuning(tuning_, *c.access, c.scale, extra);
   for (std::size_t i = 0; i < restLength_.size(); ++i)
@@ -85,9 +107,141 @@ void Polyphony::ApplyLinks(Copy& c, double extra) noexcept {
       c.access->SetLinkParam(CcParam::kRestLength, tuning_.links[i], restLength_[i]);
   for (std::size_t i = 0; i < otherCount_; ++i)
     c.access->SetLinkParam(otherLinks_[i].param, otherLinks_[i].link, otherLinks_[i].value);
+  if (linkExpression_) ApplyExpressionLinks(c);
 }
 
-void Polyphony::Start(Copy& c, int note, int velocity) noexcept {
+// The [[expression]] values on links, over what ApplyLinks set: K as a [[cc]]'s (times the
+// copy's s on a retuned link), D and L0 as given.
+void Polyphony::ApplyExpressionLinks(Copy& c) noexcept {
+  for (std::size_t e = 0; e < def_.expressions.size(); ++e) {
+    const ExpressionDef& x = def_.expressions[e];
+    if (x.links.empty()) continue;
+    const CcParam param = x.param == ExpressionParam::kStiffness ? CcParam::kStiffness
+                          : x.param == ExpressionParam::kDamping ? CcParam::kDamping
+                                                                 : CcParam::kRestLength;
+    for (std::size_t i = 0; i < x.links.size(); ++i) {
+      const bool scaled = param == CcParam::kStiffness && linkRetuned_[e][i];
+      c.access->SetLinkParam(param, x.links[i], c.values[e] * (scaled ? c.scale : 1.0));
+    }
+  }
+}
+
+double Polyphony::ScaleOf(const Copy& c) const noexcept {
+  if (!c.retuned) return 1.0;
+  const double pitch =
+      std::clamp(PlayedNote(c.note) + c.pitch, 0.0, static_cast<double>(tuning_.highestNote));
+  return StiffnessScale(tuning_, pitch, def_.tickRate);
+}
+
+void Polyphony::Retune(Copy& c) noexcept {
+  if (!c.retuned) return;
+  c.scale = ScaleOf(c);
+  ApplyLinks(c, c.extra);
+}
+
+void Polyphony::Express(Copy& c, bool starting) noexcept {
+  const int master = mpe_.MasterOf(c.channel);
+  double pitch = 0;
+  if (master >= 0) {  // the zone's master bend on every note; a member's own bend by default
+    pitch += masterBend_[master] * mpe_.BendRange(master);
+    if (!pitchExpression_ && c.channel != master)
+      pitch += c.sources.bend * mpe_.BendRange(c.channel);
+  }
+  bool links = false;
+  constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();  // the binding's own
+  c.force = c.amount = c.speed = kUnset;
+  bool gainSet = false;
+  for (std::size_t e = 0; e < def_.expressions.size(); ++e) {
+    const ExpressionDef& x = def_.expressions[e];
+    const double v = ExpressionValue(x, c.sources, mpe_.BendRange(c.channel));
+    links |= !x.links.empty() && v != c.values[e];
+    c.values[e] = v;
+    switch (x.param) {
+      case ExpressionParam::kPitch:
+        pitch += v;
+        break;
+      case ExpressionParam::kForce:
+        c.force = v;
+        break;
+      case ExpressionParam::kAmount:
+        c.amount = v;
+        break;
+      case ExpressionParam::kSpeed:
+        c.speed = v;
+        break;
+      case ExpressionParam::kGain:
+        if (!gainSet) c.mics->RestoreGains();
+        gainSet = true;
+        c.mics->SetGain(x.mic, v);
+        break;
+      default:
+        break;
+    }
+  }
+  if (starting) {
+    c.pitch = c.pitchTarget = c.retuned ? pitch : 0.0;
+    c.glideLeft = 0;
+    return;  // Start retunes and sets the links
+  }
+  if (pitch != c.pitchTarget && c.retuned) {
+    c.pitchTarget = pitch;
+    c.glideLeft = glideSamples_;
+    c.pitchStep = (pitch - c.pitch) / glideSamples_;
+  }
+  if (links) ApplyExpressionLinks(c);
+}
+
+void Polyphony::SetSource(Copy& c, ExpressionSource source, double value) noexcept {
+  switch (source) {
+    case ExpressionSource::kBend:
+      c.sources.bend = value;
+      break;
+    case ExpressionSource::kPressure:
+      c.sources.pressure = value;
+      break;
+    case ExpressionSource::kSlide:
+      c.sources.slide = value;
+      break;
+    case ExpressionSource::kReleaseVelocity:
+      c.sources.releaseVelocity = value;
+      break;
+  }
+  Express(c, false);
+}
+
+void Polyphony::ChannelSource(int ch, ExpressionSource source, double value) noexcept {
+  ExpressionSources& s = channel_[ch];
+  if (source == ExpressionSource::kBend)
+    s.bend = value;
+  else if (source == ExpressionSource::kPressure)
+    s.pressure = value, pressureSent_[ch] = true;
+  else if (source == ExpressionSource::kSlide)
+    s.slide = value;
+  const bool master = mpe_.RoleOf(ch) == MpeZones::Role::kMaster;
+  if (master && source == ExpressionSource::kBend) masterBend_[ch] = value;
+  for (Copy& c : copies_) {
+    if (c.state == State::kFree || c.state == State::kFading) continue;
+    if (master && mpe_.MasterOf(c.channel) == ch) {
+      if (source == ExpressionSource::kBend)
+        Express(c, false);  // added to the notes' own bends
+      else
+        SetSource(c, source, value);  // the zone's pressure or slide, on every note
+    } else if (c.channel == ch) {
+      SetSource(c, source, value);
+    }
+  }
+}
+
+void Polyphony::HoldForces(Copy& c) noexcept {
+  for (const NoteBinding& b : def_.notes) {
+    if (!b.hold || c.note < b.low || c.note > b.high) continue;
+    const double f = (std::isnan(c.force) ? b.force : c.force) * c.sources.pressure;
+    const int axis = b.axisFromNote ? c.note - b.low : b.axis;
+    for (int id : b.masses) c.access->AddForce(id, axis, f);
+  }
+}
+
+void Polyphony::Start(Copy& c, int ch, int note, int velocity) noexcept {
   const NoteBinding* first = BindingOf(note);
   if (wide_)
     wide_->ResetLane(static_cast<int>(&c - copies_.data()));
@@ -96,11 +250,17 @@ void Polyphony::Start(Copy& c, int note, int velocity) noexcept {
   c.mics->Reset();
   c.ticks = 0;
   c.retuned = first->retune && tuning_.tuned;
-  c.scale = c.retuned ? StiffnessScale(tuning_, PlayedNote(note), def_.tickRate) : 1.0;
-  c.extra = 0;
-  if (c.retuned || linksChanged_) ApplyLinks(c, 0.0);
-  c.releaseTicks = first->releaseTicks;
   c.note = note;
+  c.channel = ch;
+  c.sources = channel_[ch];
+  c.sources.releaseVelocity = 0;
+  if (!pressureSent_[ch]) c.sources.pressure = velocity / 127.0;
+  if (!def_.expressions.empty()) c.mics->RestoreGains();
+  Express(c, true);
+  c.scale = c.retuned ? ScaleOf(c) : 1.0;
+  c.extra = 0;
+  if (c.retuned || linksChanged_ || linkExpression_) ApplyLinks(c, 0.0);
+  c.releaseTicks = first->releaseTicks;
   c.state = State::kHeld;
   c.order = ++nextOrder_;
   c.gain = 1;
@@ -108,19 +268,22 @@ void Polyphony::Start(Copy& c, int note, int velocity) noexcept {
   c.quiet = 0;
   for (const NoteBinding& b : def_.notes) {
     if (note < b.low || note > b.high) continue;
+    // An [[expression]] on an exciter's value replaces the bindings' own (Express).
     if (b.type == ExciterKind::kStrike) {
-      Strike(b, velocity, *c.access);
+      Strike(b, velocity, *c.access, std::isnan(c.speed) ? b.hammerSpeed : c.speed);
     } else if (b.type == ExciterKind::kPluck) {
-      Pluck(b, velocity, *c.access);
-    } else {
+      Pluck(b, velocity, *c.access, std::isnan(c.amount) ? b.amount : c.amount);
+    } else if (!b.hold) {
       const int axis = b.axisFromNote ? note - b.low : b.axis;
-      for (int id : b.masses) c.access->AddForce(id, axis, b.force * velocity / 127.0);
+      const double force = std::isnan(c.force) ? b.force : c.force;
+      for (int id : b.masses) c.access->AddForce(id, axis, force * velocity / 127.0);
     }
   }
 }
 
-void Polyphony::NoteOn(int note, int velocity) noexcept {
-  if (velocity <= 0) return NoteOff(note);
+void Polyphony::NoteOn(int ch, int note, int velocity) noexcept {
+  ch &= 15;
+  if (velocity <= 0) return NoteOff(ch, note, 64);
   if (!BindingOf(note)) return;
   ++counters_.notes;
   if (PlayedNote(note) != note) {
@@ -128,9 +291,9 @@ void Polyphony::NoteOn(int note, int velocity) noexcept {
     if (counters_.firstClamped < 0) counters_.firstClamped = note;
   }
   // The same note again strikes its own copy again.
-  if (const int same = CopyOfNote(note); same >= 0) return Start(copies_[same], note, velocity);
+  if (Copy* same = Find(ch, note)) return Start(*same, ch, note, velocity);
   for (Copy& c : copies_)
-    if (c.state == State::kFree) return Start(c, note, velocity);
+    if (c.state == State::kFree) return Start(c, ch, note, velocity);
   // Steal the oldest; when every copy is already fading, the newest note replaces the
   // pending one of the copy whose fade ends first.
   Copy* victim = nullptr;
@@ -148,6 +311,7 @@ void Polyphony::NoteOn(int note, int velocity) noexcept {
   }
   victim->pendingNote = note;
   victim->pendingVelocity = velocity;
+  victim->pendingChannel = ch;
 }
 
 void Polyphony::Release(Copy& c) noexcept {
@@ -163,14 +327,19 @@ void Polyphony::Release(Copy& c) noexcept {
   }
 }
 
-void Polyphony::NoteOff(int note) noexcept {
+void Polyphony::NoteOff(int ch, int note, int releaseVelocity) noexcept {
+  ch &= 15;
+  const bool keyed = Keyed(ch);
   for (Copy& c : copies_) {
-    if (c.state == State::kFading && c.pendingNote == note) c.pendingNote = -1;
-    if (c.note != note || c.state != State::kHeld) continue;
+    if (c.state == State::kFading && c.pendingNote == note && (!keyed || c.pendingChannel == ch))
+      c.pendingNote = -1;
+    if (c.note != note || c.state != State::kHeld || (keyed && c.channel != ch)) continue;
     if (pedal_)
       c.state = State::kSustained;
     else
       Release(c);
+    c.sources.releaseVelocity = releaseVelocity / 127.0;
+    if (!def_.expressions.empty()) Express(c, false);
   }
 }
 
@@ -296,22 +465,35 @@ void Polyphony::MoveHeld() noexcept {
   if (dragTicks_ > 0 && dragDone_ >= dragTicks_) LetGo();
 }
 
+// Every channel's notes, and its bend, pressure (channel or poly) and CC 74 as [[expression]]
+// sources. A member channel of an MPE zone speaks for its notes only; any other channel also
+// drives the [[cc]] bindings of every copy, as before MPE (a master's CCs: docs/mpe.md).
 void Polyphony::Midi(std::uint8_t status, std::uint8_t d1, std::uint8_t d2) noexcept {
-  const int kind = status & 0xF0;
-  if (kind == 0x90 && d2 > 0)
-    NoteOn(d1, d2);
-  else if (kind == 0x80 || kind == 0x90)
-    NoteOff(d1);
-  else if (kind == 0xB0 && d1 == 64)
-    Sustain(d2 >= 64);
-  else if (kind == 0xB0)
-    ControlChange(d1, d2);
-  else if (kind == 0xE0)  // 14-bit pitch bend, 0..16383, to 0..127 (as ScenePlayer)
-    ControlChange(kPitchBendCc, static_cast<float>((d2 << 7 | d1) * (127.0 / 16383.0)));
-  else if (kind == 0xD0)  // channel pressure
-    ControlChange(kAftertouchCc, d1);
-  else if (kind == 0xA0)  // polyphonic pressure
-    ControlChange(kAftertouchCc, d2);
+  const int kind = status & 0xF0, ch = status & 0x0F;
+  const bool member = mpe_.RoleOf(ch) == MpeZones::Role::kMember;
+  if (kind == 0x90 && d2 > 0) {
+    NoteOn(ch, d1, d2);
+  } else if (kind == 0x80 || kind == 0x90) {
+    NoteOff(ch, d1, kind == 0x80 ? d2 : 64);
+  } else if (kind == 0xB0) {
+    if (mpe_.ControlChange(ch, d1, d2)) return;  // an RPN: zones and bend ranges
+    if (d1 == 74) ChannelSource(ch, ExpressionSource::kSlide, d2 / 127.0);
+    if (member) return;
+    if (d1 == 64)
+      Sustain(d2 >= 64);
+    else
+      ControlChange(d1, d2);
+  } else if (kind == 0xE0) {  // 14-bit pitch bend; a [[cc]] takes 0..16383 as 0..127
+    ChannelSource(ch, ExpressionSource::kBend, BendOf(d2 << 7 | d1));
+    if (!member)
+      ControlChange(kPitchBendCc, static_cast<float>((d2 << 7 | d1) * (127.0 / 16383.0)));
+  } else if (kind == 0xD0) {  // channel pressure
+    ChannelSource(ch, ExpressionSource::kPressure, d1 / 127.0);
+    if (!member) ControlChange(kAftertouchCc, d1);
+  } else if (kind == 0xA0) {  // polyphonic pressure: the key's own
+    if (Copy* c = Find(ch, d1)) SetSource(*c, ExpressionSource::kPressure, d2 / 127.0);
+    if (!member) ControlChange(kAftertouchCc, d2);
+  }
 }
 
 void Polyphony::Free(Copy& c) noexcept {
@@ -321,6 +503,14 @@ void Polyphony::Free(Copy& c) noexcept {
 
 void Polyphony::Frame(float* frame, int channels) noexcept {
   MoveHeld();
+  for (Copy& c : copies_) {
+    if (c.state == State::kFree) continue;
+    if (c.glideLeft > 0) {  // a bend's retuning, a step a sample
+      c.pitch = --c.glideLeft == 0 ? c.pitchTarget : c.pitch + c.pitchStep;
+      Retune(c);
+    }
+    if (holdForce_ && (c.state == State::kHeld || c.state == State::kSustained)) HoldForces(c);
+  }
   if (wide_) {  // the groups with a copy sounding, in one wide tick
     std::uint64_t groups = 0;
     for (std::size_t i = 0; i < copies_.size(); ++i)
@@ -349,7 +539,7 @@ void Polyphony::Frame(float* frame, int channels) noexcept {
     if (c.state == State::kFading) {
       if (--c.fadeLeft <= 0) {
         Free(c);
-        if (c.pendingNote >= 0) Start(c, c.pendingNote, c.pendingVelocity);
+        if (c.pendingNote >= 0) Start(c, c.pendingChannel, c.pendingNote, c.pendingVelocity);
         c.pendingNote = -1;
       }
     } else if (c.state == State::kReleased) {

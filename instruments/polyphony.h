@@ -12,6 +12,12 @@
 // A free copy is taken lowest first, so the sounding copies gather in the low groups, and a
 // group with no copy sounding is not ticked: idle copies cost nothing. Everything is built at
 // load; the audio-thread calls allocate nothing.
+//
+// MPE (docs/mpe.md, instruments/mpe.h): a note is keyed by its channel too when that channel
+// is in a zone, and its copy follows its channel's bend, pressure and slide through the
+// scene's [[expression]] tables; the master channel's bend adds to every note of its zone and
+// its CCs act as [[cc]] bindings on every copy. A pitch retunes the copy continuously (K·s of
+// retune.h for the bent note), gliding linearly over kGlideSeconds to each new bend.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +25,9 @@
 #include <string>
 #include <vector>
 
+#include "instruments/expression.h"
 #include "instruments/listen.h"
+#include "instruments/mpe.h"
 #include "instruments/physics.h"
 #include "instruments/retune.h"
 #include "instruments/scene.h"
@@ -39,6 +47,7 @@ struct PolyphonyCounters {
 class Polyphony {
  public:
   static constexpr double kFadeSeconds = 0.005;
+  static constexpr double kGlideSeconds = 0.001;  // a bend's retuning glides over this
   // Off the audio thread: builds the copies and analyses the model for retuning.
   Polyphony(const SceneDef& def, double sampleRate,
             PolyphonyLayout layout = PolyphonyLayout::kAuto);
@@ -52,8 +61,11 @@ class Polyphony {
   bool Wide() const { return wide_ != nullptr; }
 
   // Audio thread: no allocation, lock or wait.
-  void NoteOn(int note, int velocity) noexcept;
-  void NoteOff(int note) noexcept;
+  void NoteOn(int note, int velocity) noexcept { NoteOn(0, note, velocity); }
+  void NoteOff(int note) noexcept { NoteOff(0, note, 64); }
+  // On MIDI channel `ch` (0..15); the release velocity is an [[expression]] source.
+  void NoteOn(int ch, int note, int velocity) noexcept;
+  void NoteOff(int ch, int note, int releaseVelocity) noexcept;
   void Sustain(bool down) noexcept;
   // A [[cc]] binding's controller (0..127, kPitchBendCc, kAftertouchCc) at `value` (0..127).
   void ControlChange(int cc, double value) noexcept;
@@ -87,6 +99,11 @@ class Polyphony {
   int CopyOfNote(int note) const;
   const ModelAccess& CopyModel(int copy) const { return *copies_[copy].access; }
   const PolyphonyCounters& Counters() const { return counters_; }
+  const MpeZones& Zones() const { return mpe_; }
+  // The pitch the copy sounds now, as a note number (fractional while bent; the note itself
+  // when untuned), and the one it glides to.
+  double CopyPitch(int copy) const { return copies_[copy].note + copies_[copy].pitch; }
+  double CopyPitchTarget(int copy) const { return copies_[copy].note + copies_[copy].pitchTarget; }
   // The note a played note sounds as (clamped to the playable range when retuned).
   int PlayedNote(int note) const;
 
@@ -98,7 +115,14 @@ class Polyphony {
     std::unique_ptr<Microphones> mics;
     State state = State::kFree;
     int note = -1, pendingNote = -1, pendingVelocity = 0;
-    std::uint64_t order = 0;  // when its note started: the oldest is stolen
+    int channel = 0, pendingChannel = 0;
+    ExpressionSources sources;  // its channel's bend, pressure, slide; its release velocity
+    // Semitones added to the note by the pitch expressions: where it is and where it glides.
+    double pitch = 0, pitchTarget = 0, pitchStep = 0;
+    int glideLeft = 0;
+    double values[kMaxExpressions] = {};      // each [[expression]]'s value for this note
+    double force = 0, amount = 0, speed = 0;  // the exciters' values (the bindings' or set)
+    std::uint64_t order = 0;                  // when its note started: the oldest is stolen
     std::int64_t ticks = 0;
     double scale = 1;     // the stiffness scale of its note
     double gain = 1;      // the fade, or an untuned model's release envelope
@@ -111,7 +135,20 @@ class Polyphony {
     bool retuned = false;
   };
   const NoteBinding* BindingOf(int note) const;
-  void Start(Copy& c, int note, int velocity) noexcept;
+  void Start(Copy& c, int ch, int note, int velocity) noexcept;
+  // The copy of `note` on channel `ch` (on any channel, when `ch` is in no MPE zone), or null.
+  Copy* Find(int ch, int note) noexcept;
+  bool Keyed(int ch) const noexcept { return mpe_.RoleOf(ch) != MpeZones::Role::kNone; }
+  // [[expression]]: a source of channel `ch` changed (a master's: every note of its zone).
+  void ChannelSource(int ch, ExpressionSource source, double value) noexcept;
+  void SetSource(Copy& c, ExpressionSource source, double value) noexcept;
+  // The copy's expression values from its sources: pitch target, links, mics, exciters.
+  void Express(Copy& c, bool starting) noexcept;
+  void ApplyExpressionLinks(Copy& c) noexcept;
+  // K·s for the copy's note and pitch now, and its links set again.
+  void Retune(Copy& c) noexcept;
+  double ScaleOf(const Copy& c) const noexcept;
+  void HoldForces(Copy& c) noexcept;  // [[note]] hold = true: force x pressure, this tick
   void Release(Copy& c) noexcept;
   void Free(Copy& c) noexcept;
   // Sets the copy's links to the bindings' K and D (scaled by s, plus the release's `extra`
@@ -124,6 +161,17 @@ class Polyphony {
 
   const SceneDef& def_;
   Retuning tuning_;
+  MpeZones mpe_;
+  ExpressionSources channel_[16];  // what each channel last said
+  double masterBend_[16] = {};     // a zone master's bend (-1..1), by master channel
+  // Whether the channel has sent channel pressure: until it has, a note's pressure is its
+  // velocity (a keyboard without aftertouch still bows and holds).
+  bool pressureSent_[16] = {};
+  int glideSamples_ = 48;
+  bool pitchExpression_ = false;  // a [[expression]] has param = pitch (else MPE bends do)
+  bool linkExpression_ = false, holdForce_ = false;
+  // Per [[expression]] on links: whether each of its links is retuned (K scaled by s).
+  std::vector<std::vector<char>> linkRetuned_;
   // L0 of tuning_.links set by a CC (NaN: as loaded), and links outside that table (the
   // hammers') given a CC value: (param, link, value), preallocated.
   std::vector<double> restLength_;

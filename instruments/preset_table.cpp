@@ -7,6 +7,7 @@ namespace {
 // presets/NAME/NAME.toml, each with the `description` of its [scene] table.
 constexpr PresetInfo kPresets[] = {
     {"additive", "30-mass random chain; speeds of 8 masses drive 16 sines (report §5.1.2)"},
+    {"bowed", "an MPE bowed string, 8 copies: a note's bend retunes it, its pressure bows it"},
     {"bell", "a struck 3-D mesh, 8 copies retuned to their notes: inharmonic, bell-like"},
     {"delaunay", "a Delaunay-triangulated drum head at the audio rate, struck by a hammer"},
     {"flock", "80 oriented masses relinked every tick to their visible nearest (report 6.2)"},

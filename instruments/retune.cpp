@@ -81,8 +81,23 @@ Retuning AnalyseRetuning(const SceneDef& def) {
   SceneDef bare = def;  // the instrument without its hammers
   bare.hammerMasses.clear();
   bare.hammerLinks.clear();
+  // A bow (kind = "bow", mi.lib nlBow) is a friction on the relative speed with no stiffness:
+  // like a hammer's contact, not part of the instrument's modes. It stays in the model, as a
+  // link of no force (K = D = 0), so that the creation numbers do not move, and it is left
+  // out of the links a retuning sets (its D is the bow's pressure: docs/mpe.md).
+  std::vector<char> bow(bare.links.size(), 0);
+  for (std::size_t l = 0; l < bare.links.size(); ++l) {
+    LinkDef& d = bare.links[l];
+    if (d.kind != LinkKind::kSignedBow) continue;
+    bow[l] = 1;
+    d.kind = LinkKind::kPlain;
+    d.stiffness = d.damping = 0;
+    d.power = 1;
+  }
   const Model<double> model = BuildSceneModel<double>(bare, IntegratorKind::kMsd, 1);
   for (int l = 0; l < model.LinkCount(); ++l) {
+    const int id = model.LinkId(l);
+    if (id < static_cast<int>(bow.size()) && bow[id]) continue;
     r.links.push_back(model.LinkId(l));
     r.stiffness.push_back(model.Stiffness(l));
     r.damping.push_back(model.Damping(l));

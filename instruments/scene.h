@@ -105,6 +105,9 @@ struct NoteBinding {
   // release_s in ticks: a released note falls 20 dB in it (instruments/retune.h).
   bool retune = true;
   double releaseTicks = 0.0;
+  // type = "force", hold = true (docs/mpe.md): no impulse at note-on; while the key is held,
+  // force x the note's pressure (0..1) on every tick.
+  bool hold = false;
   int line = 0;
 };
 
@@ -165,6 +168,42 @@ struct OscEntryDef {
   std::string address;                             // empty: /msd/<what>
   std::string what;                                // as written (mean_position, massesPos, ...)
 };
+// Per-note expression of a polyphonic scene (docs/mpe.md, [[expression]]): a source of the
+// note's channel (its MPE member channel, or the one channel as a whole) drives a parameter
+// of the note's copy through out = [min, max] and a curve.
+enum class ExpressionSource : std::uint8_t { kBend, kPressure, kSlide, kReleaseVelocity };
+enum class ExpressionParam : std::uint8_t {
+  kPitch,       // semitones added to the note: the copy retuned (instruments/retune.h)
+  kStiffness,   // K of `links` (before retuning, as a [[cc]])
+  kDamping,     // D of `links`
+  kRestLength,  // L0 of `links`
+  kForce,       // a force [[note]]'s force (a held one's force on each tick)
+  kAmount,      // a pluck [[note]]'s amount
+  kSpeed,       // a strike [[note]]'s hammer speed (model units per tick, converted at load)
+  kGain,        // a mic's gain ([[listen]] `mic`, or every mic)
+};
+inline constexpr int kMaxExpressions = 16;
+
+struct ExpressionDef {
+  ExpressionSource source = ExpressionSource::kPressure;
+  ExpressionParam param = ExpressionParam::kPitch;
+  std::vector<int> links;         // K, D, L0: creation numbers
+  int mic = -1;                   // kGain: the [[listen]]'s index; -1: every mic
+  bool followsBendRange = false;  // pitch from bend with no `out`: ± the channel's bend range
+  double outMin = 0.0, outMax = 1.0;
+  bool exponential = false;  // curve = "exp": min (max/min)^t
+  int line = 0;
+};
+
+// [mpe] (docs/mpe.md): a zone set in the scene, as an MPE Configuration Message (RPN 6) would.
+struct MpeDef {
+  bool zone = false;        // false: no zone until a controller sends RPN 6
+  bool upper = false;       // the upper zone (master channel 16) instead of the lower (1)
+  int members = 15;         // member channels, 1..15
+  double bendRange = 48.0;  // member channels' pitch bend range, semitones (RPN 0)
+};
+inline constexpr double kMaxBendRange = 96.0;
+
 inline constexpr int kMaxPolyphony = 256;
 // The retuning's modal analysis (instruments/retune.h) is a dense n x n eigenproblem over the
 // mobile masses' degrees of freedom (mobile masses x dims): O(n^2) memory, O(n^3) time. At
@@ -204,6 +243,8 @@ struct SceneDef {
   std::vector<VoiceDef> voices;
   std::vector<NoteBinding> notes;
   std::vector<CcBinding> ccs;
+  std::vector<ExpressionDef> expressions;  // [[expression]] (docs/mpe.md)
+  MpeDef mpe;                              // [mpe]
   std::vector<ListenDef> listens;
   // strike hammers: masses and their contact links, added after the script's masses.
   std::vector<MassDef> hammerMasses;

@@ -24,7 +24,7 @@ endforeach()
 # The bundled scenes with the files they name (MIDI, source.wav), in their own layout: every
 # preset of presets/ (not presets/examples), each with its entry in presets.ttl and
 # manifest.ttl (tests/lv2 checks that the three lists agree with presets/).
-foreach(scene additive bell delaunay flock granular keys mdlstring membrane scale13 sine string)
+foreach(scene additive bell bowed delaunay flock granular keys mdlstring membrane scale13 sine string)
   file(GLOB _files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/presets/${scene}/*)
   foreach(f ${_files})
     get_filename_component(_name ${f} NAME)

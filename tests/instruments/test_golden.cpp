@@ -26,8 +26,9 @@
 namespace msd::test {
 namespace {
 
-const char* const kPresets[] = {"additive", "granular", "scale13",  "sine",  "string",   "membrane",
-                                "keys",     "bell",     "delaunay", "flock", "mdlstring"};
+const char* const kPresets[] = {"additive", "granular", "scale13",   "sine",
+                                "string",   "membrane", "keys",      "bell",
+                                "delaunay", "flock",    "mdlstring", "bowed"};
 
 render::CheckCase GoldenCase(const std::string& preset) {
   return render::LoadCheckCase(SourcePath("tests/golden/" + preset + ".check.toml"));
@@ -111,6 +112,18 @@ const Mutation kMutations[] = {
        std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
        text.replace(text.find("seed = 18"), 9, "seed = 19");
        d = LoadSceneText(text, d.file);
+     }},
+    // bowed (docs/mpe.md): its MPE demo's notes a semitone up, and its bow pressure (the
+    // expression's out) halved.
+    {"BowedNotesUpASemitone", "bowed",
+     [](SceneDef&, std::vector<render::TimedMidiEvent>& midi) {
+       for (auto& e : midi)
+         if (e.kind() == 0x80 || e.kind() == 0x90) ++e.data1;
+     }},
+    {"BowedPressureHalved", "bowed",
+     [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {
+       for (ExpressionDef& e : d.expressions)
+         if (e.param == ExpressionParam::kDamping) e.outMax /= 2;
      }},
     {"BellNotesUpASemitone", "bell",
      [](SceneDef& d, std::vector<render::TimedMidiEvent>&) {

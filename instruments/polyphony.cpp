@@ -27,11 +27,12 @@ Polyphony::Polyphony(const SceneDef& def, double sampleRate, PolyphonyLayout lay
       fadeSamples_(std::max(1, static_cast<int>(std::lround(kFadeSeconds * sampleRate)))) {
   for (const ExpressionDef& e : def.expressions) {
     pitchExpression_ |= e.param == ExpressionParam::kPitch;
-    std::vector<char> retuned;
+    std::vector<int> retuned;
     for (int link : e.links) {
       linkExpression_ = true;
-      retuned.push_back(std::find(tuning_.links.begin(), tuning_.links.end(), link) !=
-                        tuning_.links.end());
+      const auto at = std::find(tuning_.links.begin(), tuning_.links.end(), link);
+      retuned.push_back(at == tuning_.links.end() ? -1
+                                                  : static_cast<int>(at - tuning_.links.begin()));
     }
     linkRetuned_.push_back(std::move(retuned));
   }
@@ -111,17 +112,21 @@ void Polyphony::ApplyLinks(Copy& c, double extra) noexcept {
 }
 
 // The [[expression]] values on links, over what ApplyLinks set: K as a [[cc]]'s (times the
-// copy's s on a retuned link), D and L0 as given.
+// copy's s on a retuned link), D as given (plus a released copy's damping α·K·s on a retuned
+// link, as ApplyRetuning adds it), L0 as given.
 void Polyphony::ApplyExpressionLinks(Copy& c) noexcept {
   for (std::size_t e = 0; e < def_.expressions.size(); ++e) {
     const ExpressionDef& x = def_.expressions[e];
-    if (x.links.empty()) continue;
-    const CcParam param = x.param == ExpressionParam::kStiffness ? CcParam::kStiffness
-                          : x.param == ExpressionParam::kDamping ? CcParam::kDamping
-                                                                 : CcParam::kRestLength;
     for (std::size_t i = 0; i < x.links.size(); ++i) {
-      const bool scaled = param == CcParam::kStiffness && linkRetuned_[e][i];
-      c.access->SetLinkParam(param, x.links[i], c.values[e] * (scaled ? c.scale : 1.0));
+      const int t = linkRetuned_[e][i];
+      const double v = c.values[e];
+      if (x.param == ExpressionParam::kStiffness)
+        c.access->SetLinkParam(CcParam::kStiffness, x.links[i], t >= 0 ? v * c.scale : v);
+      else if (x.param == ExpressionParam::kDamping)
+        c.access->SetLinkParam(CcParam::kDamping, x.links[i],
+                               t >= 0 ? v + c.extra * tuning_.stiffness[t] * c.scale : v);
+      else if (x.param == ExpressionParam::kRestLength)
+        c.access->SetLinkParam(CcParam::kRestLength, x.links[i], v);
     }
   }
 }

@@ -103,6 +103,7 @@ class Polyphony {
   // The pitch the copy sounds now, as a note number (fractional while bent; the note itself
   // when untuned), and the one it glides to.
   double CopyPitch(int copy) const { return copies_[copy].note + copies_[copy].pitch; }
+  const ExpressionSources& CopySources(int copy) const { return copies_[copy].sources; }
   double CopyPitchTarget(int copy) const { return copies_[copy].note + copies_[copy].pitchTarget; }
   // The note a played note sounds as (clamped to the playable range when retuned).
   int PlayedNote(int note) const;
@@ -170,8 +171,9 @@ class Polyphony {
   int glideSamples_ = 48;
   bool pitchExpression_ = false;  // a [[expression]] has param = pitch (else MPE bends do)
   bool linkExpression_ = false, holdForce_ = false;
-  // Per [[expression]] on links: whether each of its links is retuned (K scaled by s).
-  std::vector<std::vector<char>> linkRetuned_;
+  // Per [[expression]] on links: each link's place in tuning_.links (retuned: K scaled by s, a
+  // release's damping added to D), or -1.
+  std::vector<std::vector<int>> linkRetuned_;
   // L0 of tuning_.links set by a CC (NaN: as loaded), and links outside that table (the
   // hammers') given a CC value: (param, link, value), preallocated.
   std::vector<double> restLength_;

@@ -316,6 +316,86 @@ TEST(MpeBend, WithoutAZoneABendRetunesOnlyThroughAPitchExpression) {
   EXPECT_NEAR(FittedPitch(played.q[0], static_cast<std::size_t>(0.3 * kRate), 4800), asked, 0.02);
 }
 
+// Who hears what: a member channel's pressure and bend reach its own note; the master's bend
+// adds to every note of the zone (±2 semitones); poly aftertouch reaches its key only; on a
+// channel in no zone, channel pressure reaches every note of that channel.
+TEST(MpeRouting, MembersMasterAndPolyAftertouch) {
+  const SceneDef zone = KeysMpe(4);  // Polyphony keeps a reference to its scene
+  Polyphony p(zone, kRate);
+  p.Midi(0x91, 60, 100);  // channel 2
+  p.Midi(0x92, 64, 100);  // channel 3
+  ASSERT_EQ(p.CopyOfNote(60), 0);
+  ASSERT_EQ(p.CopyOfNote(64), 1);
+  p.Midi(0xD1, 100, 0);  // channel 2's pressure
+  EXPECT_DOUBLE_EQ(p.CopySources(0).pressure, 100 / 127.0);
+  EXPECT_DOUBLE_EQ(p.CopySources(1).pressure, 100 / 127.0);  // its velocity, no pressure sent
+  p.Midi(0xD2, 10, 0);
+  EXPECT_DOUBLE_EQ(p.CopySources(0).pressure, 100 / 127.0);
+  EXPECT_DOUBLE_EQ(p.CopySources(1).pressure, 10 / 127.0);
+  // A member's bend: its note only, over ±48.
+  p.Midi(0xE1, 0, 80);  // 80 << 7 = 10240: +0.25 of the range, 12 semitones
+  EXPECT_DOUBLE_EQ(p.CopyPitchTarget(0), 72.0);
+  EXPECT_DOUBLE_EQ(p.CopyPitchTarget(1), 64.0);
+  // The master's bend, over ±2: every note of the zone, on top of its own.
+  p.Midi(0xE0, 0, 96);  // 12288: +0.5 of the range, 1 semitone
+  EXPECT_DOUBLE_EQ(p.CopyPitchTarget(0), 73.0);
+  EXPECT_DOUBLE_EQ(p.CopyPitchTarget(1), 65.0);
+  // The same note on another member channel is another note.
+  p.Midi(0x93, 60, 100);
+  EXPECT_EQ(p.Sounding(), 3);
+  p.Midi(0x81, 60, 90);  // channel 2's 60 off (release velocity 90): channel 4's 60 held
+  EXPECT_DOUBLE_EQ(p.CopySources(0).releaseVelocity, 90 / 127.0);
+  EXPECT_DOUBLE_EQ(p.CopySources(2).releaseVelocity, 0.0);
+
+  // No zone: channel pressure on every note of the channel, poly aftertouch on its key.
+  SceneDef plain = LoadPresetDef("keys");
+  plain.polyphony = 4;
+  plain.gestures.clear();
+  Polyphony q(plain, kRate);
+  q.Midi(0x90, 60, 100);
+  q.Midi(0x90, 64, 100);
+  q.Midi(0x91, 67, 100);  // channel 2: not a member, its own channel
+  q.Midi(0xD0, 50, 0);
+  EXPECT_DOUBLE_EQ(q.CopySources(0).pressure, 50 / 127.0);
+  EXPECT_DOUBLE_EQ(q.CopySources(1).pressure, 50 / 127.0);
+  EXPECT_DOUBLE_EQ(q.CopySources(2).pressure, 100 / 127.0);
+  q.Midi(0xA0, 64, 120);
+  EXPECT_DOUBLE_EQ(q.CopySources(0).pressure, 50 / 127.0);
+  EXPECT_DOUBLE_EQ(q.CopySources(1).pressure, 120 / 127.0);
+  q.Midi(0xB0, 74, 20);  // CC 74 on channel 1: its notes' slide
+  EXPECT_DOUBLE_EQ(q.CopySources(1).slide, 20 / 127.0);
+  EXPECT_DOUBLE_EQ(q.CopySources(2).slide, 64 / 127.0);
+}
+
+// release_velocity on D: a fast note-off damps harder, so the note falls faster.
+TEST(MpeRelease, ReleaseVelocityOnDampingSetsHowFastANoteFalls) {
+  const auto fall = [](int releaseVelocity) {
+    SceneDef d = KeysMpe(1);
+    ExpressionDef e;
+    e.source = ExpressionSource::kReleaseVelocity;
+    e.param = ExpressionParam::kDamping;
+    for (std::size_t l = 0; l < d.links.size(); ++l) e.links.push_back(static_cast<int>(l));
+    e.outMin = d.links.at(0).damping;
+    e.outMax = 20 * d.links.at(0).damping;
+    d.expressions.push_back(e);
+    Polyphony p(d, kRate);
+    const std::vector<TimedMidiEvent> midi = FileOf(
+        "release" + std::to_string(releaseVelocity),
+        {{0.01, 0x91, 57, 100}, {0.2, 0x81, 57, static_cast<std::uint8_t>(releaseVelocity)}});
+    const std::vector<double> y = Play(p, midi, 0.3, {}).out;
+    double before = 0, after = 0;
+    for (std::size_t i = static_cast<std::size_t>(0.15 * kRate); i < 0.2 * kRate; ++i)
+      before = std::max(before, std::abs(y[i]));
+    for (std::size_t i = static_cast<std::size_t>(0.25 * kRate); i < 0.3 * kRate; ++i)
+      after = std::max(after, std::abs(y[i]));
+    return 20 * std::log10(after / before);
+  };
+  const double slow = fall(1), fast = fall(127);
+  std::cout << "[mpe] 50 ms after a note-off at release velocity 1: " << slow
+            << " dB, 127: " << fast << " dB\n";
+  EXPECT_LT(fast, slow - 3.0);
+}
+
 // ---- pressure ------------------------------------------------------------------------------
 
 // keys with an [[expression]] of pressure on the mic's gain.

@@ -1016,6 +1016,7 @@ class Loader {
       f.Fail("links", "belongs to param = K, D or L0");
     }
     if (e.param == ExpressionParam::kGain) {
+      if (def_.listens.empty()) f.Fail("param", "gain needs a [[listen]]");
       if (f.Has("mic"))
         e.mic = static_cast<int>(
             f.Integer("mic", 0, 0, static_cast<long long>(def_.listens.size()) - 1));

@@ -138,10 +138,12 @@ double Polyphony::ScaleOf(const Copy& c) const noexcept {
   return StiffnessScale(tuning_, pitch, def_.tickRate);
 }
 
+// Only K and D depend on the scale: the rest lengths and the other links stay as they are.
 void Polyphony::Retune(Copy& c) noexcept {
   if (!c.retuned) return;
   c.scale = ScaleOf(c);
-  ApplyLinks(c, c.extra);
+  ApplyRetuning(tuning_, *c.access, c.scale, c.extra);
+  if (linkExpression_) ApplyExpressionLinks(c);
 }
 
 void Polyphony::Express(Copy& c, bool starting) noexcept {
@@ -510,9 +512,9 @@ void Polyphony::Frame(float* frame, int channels) noexcept {
   MoveHeld();
   for (Copy& c : copies_) {
     if (c.state == State::kFree) continue;
-    if (c.glideLeft > 0) {  // a bend's retuning, a step a sample
+    if (c.glideLeft > 0) {  // a bend's retuning: the pitch a step a sample, K·s every few
       c.pitch = --c.glideLeft == 0 ? c.pitchTarget : c.pitch + c.pitchStep;
-      Retune(c);
+      if (c.glideLeft % kGlideStride == 0) Retune(c);
     }
     if (holdForce_ && (c.state == State::kHeld || c.state == State::kSustained)) HoldForces(c);
   }

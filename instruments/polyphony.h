@@ -47,7 +47,8 @@ struct PolyphonyCounters {
 class Polyphony {
  public:
   static constexpr double kFadeSeconds = 0.005;
-  static constexpr double kGlideSeconds = 0.001;  // a bend's retuning glides over this
+  static constexpr double kGlideSeconds = 0.001;  // a bend's retuning glides over this,
+  static constexpr int kGlideStride = 8;          // K·s set every 8 samples of it and at its end
   // Off the audio thread: builds the copies and analyses the model for retuning.
   Polyphony(const SceneDef& def, double sampleRate,
             PolyphonyLayout layout = PolyphonyLayout::kAuto);

@@ -145,8 +145,9 @@ TEST_P(Lv2Render, EqualsMsdsynthRenderAtEveryBlockSizeWithoutAllocating) {
 
 // Every preset the bundle ships (BundleShipsEveryPreset checks that this is presets/).
 INSTANTIATE_TEST_SUITE_P(Presets, Lv2Render,
-                         ::testing::Values("additive", "bell", "delaunay", "flock", "granular",
-                                           "keys", "membrane", "scale13", "sine", "string"));
+                         ::testing::Values("additive", "bell", "bowed", "delaunay", "flock",
+                                           "granular", "keys", "membrane", "scale13", "sine",
+                                           "string"));
 
 // The bundle ships every preset of presets/ (each directory but examples/): its scene in
 // scenes/NAME/NAME.toml and a preset that lilv lists, #preset-NAME; and no other.

@@ -115,7 +115,8 @@ void Polyphony::ApplyLinks(Copy& c, double extra) noexcept {
 // copy's s on a retuned link), D as given (plus a released copy's damping α·K·s on a retuned
 // link, as ApplyRetuning adds it), L0 as given.
 void Polyphony::ApplyExpressionLinks(Copy& c) noexcept {
-  for (std::size_t e = 0; e < def_.expressions.size(); ++e) {
+  const std::size_t count = std::min<std::size_t>(def_.expressions.size(), kMaxExpressions);
+  for (std::size_t e = 0; e < count; ++e) {
     const ExpressionDef& x = def_.expressions[e];
     for (std::size_t i = 0; i < x.links.size(); ++i) {
       const int t = linkRetuned_[e][i];
@@ -158,7 +159,9 @@ void Polyphony::Express(Copy& c, bool starting) noexcept {
   constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();  // the binding's own
   c.force = c.amount = c.speed = kUnset;
   bool gainSet = false;
-  for (std::size_t e = 0; e < def_.expressions.size(); ++e) {
+  // The loader allows kMaxExpressions tables; a definition built in code is held to it too.
+  const std::size_t count = std::min<std::size_t>(def_.expressions.size(), kMaxExpressions);
+  for (std::size_t e = 0; e < count; ++e) {
     const ExpressionDef& x = def_.expressions[e];
     const double v = ExpressionValue(x, c.sources, mpe_.BendRange(c.channel));
     links |= !x.links.empty() && v != c.values[e];

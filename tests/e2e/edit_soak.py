@@ -16,6 +16,7 @@ RATE is 100 by default (issue 25's soak); issue 28's is 1,000.
 Usage: edit_soak.py MSDSYNTH [SECONDS] [WINDOW] [RATE]"""
 import os
 import random
+import re
 import socket
 import statistics
 import struct
@@ -55,6 +56,19 @@ play = subprocess.Popen([msdsynth, "play", scene.name, "--audio-api", "none", "-
                         stderr=subprocess.PIPE, text=True)
 time.sleep(3.0)
 tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # the edits (errors come back here)
+tx.bind(("127.0.0.1", 0))
+tx.setblocking(False)
+edit_errors = {}  # the edits' refusals, by their text up to the first digit
+
+
+def drain_edit_errors():
+    try:
+        while True:
+            text = tx.recv(65536).split(b"\0")[4:5] or [b"?"]  # /msd/error ,s TEXT
+            key = re.split(rb"[0-9]", text[0], maxsplit=1)[0].decode(errors="replace")
+            edit_errors[key] = edit_errors.get(key, 0) + 1
+    except BlockingIOError:
+        pass
 rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # the gets and their answers only
 rx.bind(("127.0.0.1", 0))
 get = s("/msd/get") + s(",sii") + s("massesPos") + struct.pack(">ii", 0, 4)
@@ -109,6 +123,7 @@ while True:
             tx.sendto(s("/msd/forceX") + s(",if") + struct.pack(">if", sent % 20000, 1e-5),
                       ("127.0.0.1", port))
         sent += 1
+    drain_edit_errors()
     if sent >= next_trip:
         trips.append(round_trip())
         resyncs.append(round_trip(create, b"/msd/error"))
@@ -123,19 +138,25 @@ while True:
         trips, resyncs = [], []
         next_window += window
     time.sleep(0.002)
+time.sleep(0.5)
+drain_edit_errors()
 play.terminate()
 _, log = play.communicate(timeout=60)
 os.unlink(scene.name)
 if len(samples) < 2:
     print("FAIL: play stopped early or the run was too short:\n%s" % log)
     sys.exit(1)
-# Every edit was taken; only the probe creations were refused.
-import re
+# Every edit was taken, but for the queue's backpressure (an edit that finds 192 waiting for
+# the audio thread, which a loaded machine can stall, is refused: "edit: queue: ..."); only the
+# probe creations were refused otherwise.
 m = re.search(r"osc in (\d+) accepted (\d+) refused", log)
-if not m or int(m.group(2)) != probes:
-    print("FAIL: play refused other messages than the %d probes: %s" % (probes, m and m.group(0)))
+queue = sum(n for k, n in edit_errors.items() if "queue" in k)
+other = {k: n for k, n in edit_errors.items() if "queue" not in k}
+print("play: %s; the edits' refusals: %s" % (m and m.group(0), edit_errors or "none"))
+if not m or other or int(m.group(2)) > probes + queue:
+    print("FAIL: play refused other messages than the %d probes and %d queue refusals" %
+          (probes, queue))
     sys.exit(1)
-print("play: %s (the %d probes refused, every edit taken)" % (m.group(0), probes))
 first, last = samples[0], samples[-1]
 head, tail = samples[:5], samples[-5:]
 get0, get1 = (statistics.median(w[2] for w in x) for x in (head, tail))

@@ -6,6 +6,7 @@
 
 #include "engine/denormals.h"
 #include "instruments/output_guard.h"
+#include "instruments/scene.h"
 
 namespace msd::host {
 
@@ -23,7 +24,8 @@ AudioEngine::AudioEngine(const EngineConfig& config, std::unique_ptr<ScenePlayer
   pending_.resize(config_.maxMidiPerBlock);
   midi_.resize(config_.maxMidiPerBlock);
   const std::size_t block = static_cast<std::size_t>(config_.maxBlockFrames);
-  scratch_.resize(block * std::max(2, config_.outputChannels));
+  // Any scene it may switch to fits: up to kMaxChannels of its own, whatever the device has.
+  scratch_.resize(block * static_cast<std::size_t>(std::max(kMaxChannels, config_.outputChannels)));
   scratchFade_.resize(block * config_.outputChannels);
 }
 
@@ -150,8 +152,14 @@ void AudioEngine::RenderInto(ScenePlayer& player, std::span<const MidiMessage> m
   player.Process(midi, std::span<float>(scratch_.data(), static_cast<std::size_t>(frames) * ch),
                  frames);
   const float* in = scratch_.data();
+  // Mono or stereo on more outputs: the last channel again on the rest (as it always was); a
+  // wider scene: channel c on output c, silence past its last, and those past the device's
+  // left out.
   for (int f = 0; f < frames; ++f)
-    for (int c = 0; c < outCh; ++c) out[f * outCh + c] = in[f * ch + std::min(c, ch - 1)];
+    for (int c = 0; c < outCh; ++c)
+      out[f * outCh + c] = ch <= 2  ? in[f * ch + std::min(c, ch - 1)]
+                           : c < ch ? in[f * ch + c]
+                                    : 0.0f;
 }
 
 void AudioEngine::RenderScenes(float* out, int frames) {

@@ -11,6 +11,7 @@
 
 #include "host/audio_engine.h"
 #include "host/host_midi.h"
+#include "host/jack_stream.h"
 
 namespace msd::host {
 
@@ -29,6 +30,13 @@ void OnStreamError(RtAudioError::Type type, const std::string& text) {
     gFailed.store(true, std::memory_order_release);
   }
 }
+
+#ifdef MSD_HAVE_JACK
+// The same, from JackStream's shutdown callback (JACK's thread).
+void OnJackFailure(const char* text) {
+  OnStreamError(RtAudioError::SYSTEM_ERROR, text);
+}
+#endif
 
 #ifdef MSD_HAVE_ALSA
 // libasound reports a missing card with its own lines on stderr before RtAudio returns; our
@@ -98,6 +106,19 @@ std::vector<AudioDeviceInfo> ListAudioDevices(const std::string& api) {
 
 AudioStream::AudioStream(const AudioStreamOptions& options) {
   const RtAudio::Api api = ApiByName(options.api);
+  if (options.api == "jack" && options.channels > 2) {  // out_1 ... out_N of our own
+#ifdef MSD_HAVE_JACK
+    gFailed.store(false);
+    gTextClaimed.store(false);
+    jack_ = std::make_unique<JackStream>(options, &OnJackFailure);
+    bufferFrames_ = jack_->BufferFrames();
+    sampleRate_ = jack_->SampleRate();
+    return;
+#else
+    throw HostError("this build has no JACK client of its own: " +
+                    std::to_string(options.channels) + " channels need libjack at build time");
+#endif
+  }
   try {
     audio_ = std::make_unique<RtAudio>(api);
   } catch (const RtAudioError& e) {
@@ -147,6 +168,7 @@ AudioStream::AudioStream(const AudioStreamOptions& options) {
 
 AudioStream::~AudioStream() {
   Stop();
+  jack_.reset();
   if (audio_ && audio_->isStreamOpen()) audio_->closeStream();
 }
 
@@ -156,6 +178,9 @@ void AudioStream::Start(AudioEngine& engine) {
     throw HostError("the audio API granted " + std::to_string(bufferFrames_) + " frames at " +
                     std::to_string(sampleRate_) + " Hz, which the engine was not built for");
   engine_ = &engine;
+#ifdef MSD_HAVE_JACK
+  if (jack_) return jack_->Start(engine);
+#endif
   try {
     audio_->startStream();
   } catch (const RtAudioError& e) {
@@ -166,6 +191,9 @@ void AudioStream::Start(AudioEngine& engine) {
 }
 
 void AudioStream::Stop() {
+#ifdef MSD_HAVE_JACK
+  if (jack_) return jack_->Stop();
+#endif
   try {
     if (audio_ && audio_->isStreamOpen() && audio_->isStreamRunning()) audio_->stopStream();
   } catch (const RtAudioError&) {
@@ -173,6 +201,9 @@ void AudioStream::Stop() {
 }
 
 bool AudioStream::Running() const {
+#ifdef MSD_HAVE_JACK
+  if (jack_) return jack_->Running();
+#endif
   return audio_ && audio_->isStreamRunning();
 }
 

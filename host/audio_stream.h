@@ -13,6 +13,7 @@ class RtAudio;
 namespace msd::host {
 
 class AudioEngine;
+class JackStream;
 
 class HostError : public std::runtime_error {
  public:
@@ -24,7 +25,7 @@ struct AudioStreamOptions {
   int device = -1;           // -1: the API's default output
   int sampleRate = 0;        // 0: the device's preferred rate (JACK: the server's)
   int bufferFrames = 256;
-  int channels = 2;
+  int channels = 2;  // jack: more than 2 opens out_1 ... out_N (host/jack_stream.h)
   std::string clientName = "msdsynth";  // the JACK client name
 };
 
@@ -70,7 +71,8 @@ class AudioStream {
                       unsigned int status, void* user);
 
   std::unique_ptr<RtAudio> audio_;
-  AudioEngine* engine_ = nullptr;  // set before the stream starts, then fixed
+  std::unique_ptr<JackStream> jack_;  // jack with more than 2 channels (host/jack_stream.h)
+  AudioEngine* engine_ = nullptr;     // set before the stream starts, then fixed
   int bufferFrames_ = 0;
   int sampleRate_ = 0;
 };

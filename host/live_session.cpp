@@ -152,13 +152,16 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   ao.sampleRate = o.rate;
   ao.bufferFrames = o.buffer;
   ao.clientName = o.clientName;
+  // Two outputs as always (a mono scene on both); a wider scene opens one a channel (JACK:
+  // out_1 ... out_N, host/jack_stream.h).
+  ao.channels = std::max(2, scene->Def().channels);
   const bool headless = o.audioApi == "none";
   std::unique_ptr<AudioStream> stream;
   std::unique_ptr<HeadlessStream> timer;  // --audio-api none
   OscSide osc;
   try {
     if (headless)
-      timer = std::make_unique<HeadlessStream>(o.rate > 0 ? o.rate : 48000, o.buffer, 2);
+      timer = std::make_unique<HeadlessStream>(o.rate > 0 ? o.rate : 48000, o.buffer, ao.channels);
     else
       stream = std::make_unique<AudioStream>(ao);
     if (o.oscIn > 0) osc.receiver = std::make_unique<OscReceiver>(o.oscBind, o.oscIn);
@@ -177,7 +180,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   EngineConfig config;
   config.sampleRate = rate;
   config.maxBlockFrames = std::max(4096, bufferFrames);
-  config.outputChannels = 2;
+  config.outputChannels = ao.channels;
   config.crossfadeFrames = rate / 100;
   // The window's snapshots: room for large scenes, fixed before the audio thread starts.
   std::unique_ptr<SnapshotFeed> feed;

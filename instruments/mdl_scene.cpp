@@ -122,7 +122,8 @@ SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double
   AppendMdlModel(model, def);
   // Links: the osc links come first, then the file's; CC k sets audioParam k of the file's.
   const int fileLinks = static_cast<int>(def.links.size() - model.links.size());
-  // Outputs: one channel each, in file order.
+  // Outputs: one channel each, in file order (kMaxMdlOutputs of them at most).
+  static_assert(mdl::kMaxMdlOutputs <= kMaxChannels, "a .mdl output is a scene channel");
   def.channels = std::max<int>(1, static_cast<int>(model.outputs.size()));
   for (std::size_t c = 0; c < model.outputs.size(); ++c) {
     ListenDef l;

@@ -1,6 +1,7 @@
 #include "instruments/polyphony.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -334,8 +335,9 @@ void Polyphony::Frame(float* frame, int channels) noexcept {
       c.physics->Step();
     }
     ++c.ticks;
-    float own[2] = {0.0f, 0.0f};
-    c.mics->AddFrame(*c.access, own, channels);
+    std::array<float, kMaxChannels> own;  // this copy's frame, before its gain
+    std::fill_n(own.begin(), channels, 0.0f);
+    c.mics->AddFrame(*c.access, own.data(), channels);
     if (c.state == State::kFading)
       c.gain = c.fadeFrom * c.fadeLeft / fadeSamples_;  // linear, to 0 in 5 ms
     else

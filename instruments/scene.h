@@ -166,6 +166,9 @@ struct OscEntryDef {
   std::string what;                                // as written (mean_position, massesPos, ...)
 };
 inline constexpr int kMaxPolyphony = 256;
+// [scene] channels: at most this many outputs (a .mdl model's outputs too, kMaxMdlOutputs).
+// Every block buffer of the players and hosts is sized for it at load (docs/scenes.md).
+inline constexpr int kMaxChannels = 64;
 // The retuning's modal analysis (instruments/retune.h) is a dense n x n eigenproblem over the
 // mobile masses' degrees of freedom (mobile masses x dims): O(n^2) memory, O(n^3) time. At
 // most this many, about 0.1 GB and under a second (docs/reliability.md).
@@ -187,7 +190,7 @@ struct SceneDef {
   int substeps = 1;
   bool doublePrecision = true;
   int reserveMasses = 64, reserveLinks = 256;  // room for live creations (edit, OSC)
-  int channels = 1;
+  int channels = 1;                            // 1..kMaxChannels
   float gain = 0.5f;
   // [scene] polyphony = N: N copies of an audio-rate model, one per sounding note
   // (instruments/polyphony.h); 0: the model alone.

@@ -275,7 +275,7 @@ class Loader {
       f.Only({"name", "description", "channels", "gain", "polyphony"});
       def_.name = f.String("name", "");
       def_.description = f.String("description", "");
-      def_.channels = static_cast<int>(f.Integer("channels", 1, 1, 2));
+      def_.channels = static_cast<int>(f.Integer("channels", 1, 1, kMaxChannels));
       def_.gain = static_cast<float>(f.Number("gain", 0.5, 0, 10));
       def_.polyphony = static_cast<int>(f.Integer("polyphony", 0, 1, kMaxPolyphony));
       polyphonyLine_ = f.Line("polyphony");

@@ -154,7 +154,7 @@ class ScenePlayer {
   ScenePlayer(const ScenePlayer&) = delete;
   ScenePlayer& operator=(const ScenePlayer&) = delete;
 
-  int Channels() const;  // 1 or 2
+  int Channels() const;  // 1..kMaxChannels
   double SampleRate() const;
   // Audio thread only: no allocation, lock, wait or I/O. `out` holds frames*Channels()
   // interleaved floats; `midi` is sorted by frame. Ticks span block edges exactly.

@@ -108,7 +108,7 @@ void Voices::Render(float* out, int frames, int channels) {
   const size_t n = static_cast<size_t>(frames);
   std::span<float> l(left_.data(), n), r(right_.data(), n);
   for (const Slot& s : slots_) {
-    const bool stereo = channels == 2;
+    const bool stereo = channels >= 2;
     switch (s.kind) {
       case VoiceKind::kAdditive:
         stereo ? additive_[s.index]->ProcessBlock(l, r) : additive_[s.index]->ProcessBlock(l);
@@ -123,10 +123,11 @@ void Voices::Render(float* out, int frames, int channels) {
         stereo ? sine_[s.index]->ProcessBlock(l, r) : sine_[s.index]->ProcessBlock(l);
         break;
     }
-    if (stereo) {
+    if (stereo) {  // the first two channels of `channels`; the rest are the mics' own
+      const size_t stride = static_cast<size_t>(channels);
       for (size_t i = 0; i < n; ++i) {
-        out[2 * i] += s.gain * l[i];
-        out[2 * i + 1] += s.gain * r[i];
+        out[stride * i] += s.gain * l[i];
+        out[stride * i + 1] += s.gain * r[i];
       }
     } else {
       for (size_t i = 0; i < n; ++i) out[i] += s.gain * l[i];

@@ -25,7 +25,8 @@ class Voices {
   void SetTonic(int voice, float midiNote);
   void NoteOn(int note, int velocity);
   void NoteOff(int note);
-  // Mixes `frames` (<= maxBlockFrames) into `out`, interleaved with `channels`.
+  // Mixes `frames` (<= maxBlockFrames) into `out`, interleaved with `channels`: mono into
+  // channel 1 of a mono scene, stereo into channels 1 and 2 of a wider one.
   void Render(float* out, int frames, int channels);
 
  private:

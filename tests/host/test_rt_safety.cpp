@@ -374,6 +374,59 @@ INSTANTIATE_TEST_SUITE_P(Scenes, RtSafety,
                                            "membrane", "flock"),
                          [](const auto& info) { return info.param; });
 
+// Many outputs (issue 31): a 16-channel scene on a 16-output engine, with a switch to the
+// mono `sine` and back (the scratch buffers are sized for kMaxChannels at load), notes
+// arriving, and a 16-channel recording: no allocation, free or lock, and every one of the 16
+// outputs sounds before the switch.
+TEST(RtSafetyChannels, SixteenOutputsNeitherAllocateNorLock) {
+  constexpr double kRate = 48000;
+  constexpr int kFrames = 128, kBlocks = 600, kChannels = 16;
+  const std::string sixteen = std::string(MSD_HOST_TEST_DATA) + "/../../cli/data/sixteen.toml";
+  EngineConfig config;
+  config.sampleRate = kRate;
+  config.maxBlockFrames = 256;
+  config.outputChannels = kChannels;
+  auto make = [&](const std::string& scene) {
+    return std::make_unique<ScenePlayer>(LoadScene(scene), kRate, 256);
+  };
+  AudioEngine engine(config, make(sixteen));
+  engine.SetRtProbe(&msd_rt_probe);
+  const std::string wav =
+      (std::filesystem::temp_directory_path() / "rt_safety_sixteen.wav").string();
+  Recorder recorder(wav, static_cast<int>(kRate), kChannels);
+  engine.AttachRecorder(&recorder);
+  SpscQueue<HostMidiEvent>& keys = engine.AddMidiSource();
+  std::vector<float> out(static_cast<std::size_t>(kFrames) * kChannels);
+  std::vector<double> peak(kChannels, 0.0);
+  std::vector<std::unique_ptr<ScenePlayer>> next;  // built before the probed run
+  next.push_back(make(Scene("sine")));
+  next.push_back(make(sixteen));
+  const RtProbeCounts before = msd_rt_probe_counts();
+  for (int i = 0; i < kBlocks; ++i) {
+    if (i == kBlocks / 3 || i == 2 * kBlocks / 3) {
+      std::unique_ptr<ScenePlayer> p = std::move(next[i == kBlocks / 3 ? 0 : 1]);
+      while (!engine.PostPlayer(p)) engine.CollectRetired();
+    }
+    keys.TryPush({SteadyNowNs(), static_cast<std::uint8_t>(i % 2 ? 0x80 : 0x90), 69, 100});
+    engine.Process(out.data(), kFrames, SteadyNowNs(), false);
+    engine.CollectRetired();
+    if (i < kBlocks / 3)  // the sixteen scene, before the first switch
+      for (int f = 0; f < kFrames; ++f)
+        for (int c = 0; c < kChannels; ++c)
+          peak[c] = std::max(peak[c], std::fabs(static_cast<double>(out[f * kChannels + c])));
+  }
+  const RtProbeCounts after = msd_rt_probe_counts();
+  recorder.Stop();
+  EXPECT_EQ(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks));
+  EXPECT_EQ(after.allocations - before.allocations, 0u);
+  EXPECT_EQ(after.frees - before.frees, 0u);
+  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  EXPECT_EQ(engine.ReadStatus().presetSwitches, 2u);
+  EXPECT_EQ(recorder.FramesWritten(), static_cast<std::uint64_t>(kBlocks) * kFrames);
+  for (int c = 0; c < kChannels; ++c) EXPECT_GT(peak[c], 0.2) << "output " << c + 1;
+  std::filesystem::remove(wav);
+}
+
 // A scene's msd script with scheduled `at` messages (a Pd patch ported over), played by the
 // callback: every kind of message that creates nothing runs with 0 allocations, names
 // resolved at the tick into reserved room. A scheduled creation does allocate, and the same

@@ -23,6 +23,7 @@ add_executable(test_instruments
   test_membrane_modes.cpp
   test_tick_budget.cpp
   test_polyphony.cpp
+  test_channels.cpp
   test_polyphony_wide.cpp
   test_polyphony_partials.cpp
   test_runtime.cpp

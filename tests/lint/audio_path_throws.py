@@ -81,6 +81,9 @@ CONTROL_PATH = {
     ("host/audio_stream.cpp", "AudioStream::AudioStream"),
     ("host/audio_stream.cpp", "AudioStream::Start"),
     ("host/audio_stream.cpp", "ApiByName"),
+    # JACK's own client for more than two channels: opened and started on the control thread.
+    ("host/jack_stream.cpp", "JackStream::JackStream"),
+    ("host/jack_stream.cpp", "JackStream::Start"),
     ("host/midi_input.cpp", "MidiApiByName"),
     ("host/midi_input.cpp", "ListMidiInputs"),
     ("host/midi_input.cpp", "MidiInputs::MidiInputs"),

@@ -19,6 +19,7 @@
 #include "fileformats/compare_png.h"
 #include "fileformats/sound_compare.h"
 #include "fileformats/wav_reader.h"
+#include "fileformats/wav_writer.h"
 #include "instruments/scene.h"
 #include "instruments/scene_player.h"
 #include "render/check_case.h"
@@ -68,8 +69,8 @@ std::vector<std::string> FindCases(const std::string& dir) {
   return cases;
 }
 
-std::string GoldenName(const render::CheckCase& c) {
-  return fs::path(c.golden).filename().string();
+std::string GoldenName(const std::string& golden) {
+  return fs::path(golden).filename().string();
 }
 
 // The comparison's line, with the length mismatch after it.
@@ -90,18 +91,19 @@ CaseResult RunCase(const std::string& file, const CheckOptions& o) {
   try {
     const render::CheckCase c = render::LoadCheckCase(file);
     const render::WavData now = render::RenderCheckCase(c);
-    std::string before;  // why the golden is rewritten
+    const std::string golden = render::GoldenPath(c, now.channels);  // .wav past 8 channels
+    std::string before;                                              // why the golden is rewritten
     if (o.updateAll) {
       before = "rewritten";
-    } else if (!fs::exists(c.golden)) {
-      if (!o.update) throw std::runtime_error(c.golden + ": no golden (write one with --update)");
+    } else if (!fs::exists(golden)) {
+      if (!o.update) throw std::runtime_error(golden + ": no golden (write one with --update)");
       before = "it had none";
     } else {
       render::SoundComparison cmp;
       try {
-        cmp = render::CompareSounds(render::ReadWav(c.golden), now, c.compare);
+        cmp = render::CompareSounds(render::ReadWav(golden), now, c.compare);
       } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(c.golden + ": cannot compare with the render: " + e.what());
+        throw std::runtime_error(golden + ": cannot compare with the render: " + e.what());
       }
       r.line = Describe(cmp);
       if (cmp.same) {
@@ -113,15 +115,15 @@ CaseResult RunCase(const std::string& file, const CheckOptions& o) {
         render::WriteComparisonPng((fs::path(o.diffDir) / (r.stem + ".diff.png")).string(), cmp);
       if (!o.update) {
         r.outcome = Outcome::kDiffers;
-        r.details = r.line + "\ngolden " + c.golden + ", case " + file;
+        r.details = r.line + "\ngolden " + golden + ", case " + file;
         r.seconds = Since(t0);
         return r;
       }
       before = "it " + r.line;
     }
-    render::WriteGolden(c.golden, now);
+    render::WriteGolden(golden, now);
     r.outcome = Outcome::kUpdated;
-    r.line = "updated " + GoldenName(c) + " (" + before + ")";
+    r.line = "updated " + GoldenName(golden) + " (" + before + ")";
   } catch (const std::exception& e) {
     r.outcome = Outcome::kError;
     r.line = std::string("error: ") + e.what();
@@ -141,7 +143,10 @@ void RegisterCaseInputs(const std::vector<std::string>& files, const CheckOption
       render::RegisterInput(c.midi);
       // What the scene reads too: its script, tables, meshes and sources (H10).
       RegisterSceneInputs(LoadScene(c.scene)->Def());
-      if (!o.update && !o.updateAll) render::RegisterInput(c.golden);
+      if (!o.update && !o.updateAll) {
+        render::RegisterInput(c.golden);
+        render::RegisterInput(render::GoldenPath(c, render::kMaxFlacChannels + 1));
+      }
     } catch (const std::exception&) {
       // a malformed case is reported as its own error line by RunCase
     }

@@ -47,6 +47,21 @@ std::string ComparisonJson(const render::SoundComparison& c, const render::Sound
                                   {"mean_db", d.meanDb},
                                   {"largest_bin_db", d.largestDb}});
   root.insert("per_octave", std::move(octaves));
+  // Each channel on its own (1-based, as the worst/largest channels above).
+  toml::array channels;
+  for (std::size_t k = 0; k < c.perChannel.size(); ++k) {
+    const render::CompareResult& r = c.perChannel[k];
+    channels.push_back(toml::table{{"channel", static_cast<std::int64_t>(k + 1)},
+                                   {"result", r.passed ? "same" : "differs"},
+                                   {"mean_db", r.meanAbsDb},
+                                   {"worst_frame_db", r.worstFrameLsd},
+                                   {"largest_bin_db", r.largestDb},
+                                   {"active_cells", static_cast<std::int64_t>(r.activeCells)}});
+  }
+  root.insert("per_channel", std::move(channels));
+  toml::array differing;
+  for (int k : c.DifferingChannels()) differing.push_back(k + 1);
+  root.insert("channels_differing", std::move(differing));
   std::ostringstream out;
   out << toml::json_formatter{root} << "\n";
   return out.str();

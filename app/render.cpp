@@ -38,6 +38,10 @@ struct RenderOptions {
   bool quiet = false;       // no progress line, no summary line
 };
 
+bool NamedFlac(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".flac") == 0;
+}
+
 // --strict: the load-time stability check (one line a link group) as errors, before any work.
 void RefuseUnstable(const std::shared_ptr<const Scene>& scene, double rate) {
   const SceneDef& def = SceneAtRate(scene, rate)->Def();
@@ -57,7 +61,10 @@ void PrintWrote(const RenderOptions& o, const render::OfflineRenderResult& r, do
   std::fprintf(stderr,
                "msdsynth: render: wrote %s: %.3f s, %d ch, %g Hz, %s; peak %s, %zu samples %s; "
                "%.2f s\n",
-               o.out.c_str(), length, r.channels, o.rate, o.floatWav ? "32-bit float" : "24-bit",
+               o.out.c_str(), length, r.channels, o.rate,
+               o.floatWav         ? "32-bit float"
+               : NamedFlac(o.out) ? "24-bit FLAC"
+                                  : "24-bit",
                Dbfs(level.peak).c_str(), level.beyondFullScale,
                o.floatWav ? "beyond full scale (kept)" : "clipped", seconds);
 }
@@ -78,10 +85,34 @@ void WarnIfClipped(const RenderOptions& o, const render::OfflineRenderResult& r)
                  o.out.c_str(), level.beyondFullScale, Dbfs(level.peak).c_str());
 }
 
+// OUT.flac: 24-bit FLAC, at most 8 channels; any other name: WAV (WAVE_FORMAT_EXTENSIBLE past
+// two channels, fileformats/wav_writer.h).
+render::WavFormat OutputFormat(const RenderOptions& o, int channels) {
+  render::WavFormat format;
+  format.sampleRate = static_cast<int>(o.rate);
+  format.channels = channels;
+  format.sample = o.floatWav ? render::WavSampleFormat::kFloat32 : render::WavSampleFormat::kPcm24;
+  if (NamedFlac(o.out)) format.container = render::SoundContainer::kFlac;
+  return format;
+}
+
+// What the output's kind cannot hold, said before any work: --float or more than 8 channels
+// in a .flac.
+void CheckOutputFormat(const RenderOptions& o, int channels) {
+  if (!NamedFlac(o.out)) return;
+  if (o.floatWav)
+    throw std::runtime_error(o.out + ": --float: FLAC holds integer samples only (write a .wav)");
+  if (channels > render::kMaxFlacChannels)
+    throw std::runtime_error(
+        o.out + ": FLAC holds at most " + std::to_string(render::kMaxFlacChannels) +
+        " channels, the scene has " + std::to_string(channels) + " (write a .wav)");
+}
+
 int Render(const RenderOptions& o) {
   Progress progress("render", o.quiet);
   auto scene = LoadScene(o.preset);
   const SceneDef& def = scene->Def();
+  CheckOutputFormat(o, def.channels);
   if (def.externalClock)  // H17: it rendered silence with rc 0 and no word
     throw std::runtime_error(def.file +
                              ": tick_rate = \"external\": the model ticks only on a live bang "
@@ -141,11 +172,7 @@ int Render(const RenderOptions& o) {
   if (result.counters.guardEvents > 0)
     std::fprintf(stderr, "%s: warning: the guard reset %llu diverged masses\n", def.file.c_str(),
                  static_cast<unsigned long long>(result.counters.guardEvents));
-  render::WavFormat format;
-  format.sampleRate = static_cast<int>(o.rate);
-  format.channels = result.channels;
-  format.sample = o.floatWav ? render::WavSampleFormat::kFloat32 : render::WavSampleFormat::kPcm24;
-  render::WriteWav(o.out, format, result.interleaved);
+  render::WriteWav(o.out, OutputFormat(o, result.channels), result.interleaved);
   if (trace) trace->Commit();
   if (video) video->Keep();
   if (video && !o.quiet)
@@ -171,7 +198,8 @@ Runner AddRenderCommand(CLI::App& app) {
   sub->add_option("--trace", o->trace, "Write a CSV of one mass per tick (with --trace-mass)");
   sub->add_option("--trace-mass", o->traceMass, "Creation number of the traced mass");
   sub->add_flag("--float", o->floatWav, "Write 32-bit float WAV (default 24-bit PCM)");
-  sub->add_option("-o,--output", o->out, "Output WAV")->required();
+  sub->add_option("-o,--output", o->out, "Output WAV (OUT.flac: 24-bit FLAC, up to 8 channels)")
+      ->required();
   sub->add_option("--video", o->video, "Also write the model's animation here as PNG frames");
   sub->add_option("--fps", o->fps, "Frames per second of --video")->transform(Finite(1.0, 240.0));
   sub->add_flag("--demo", o->demo, "Play the scene's [[gesture]] demo even with --midi");

@@ -103,7 +103,8 @@ SoundComparison CompareSounds(const WavData& ref, const WavData& cand,
     out.candidate.push_back(KeepBinsBelow(ComputeSpectrogram(b, ref.sampleRate, so), o.maxHz));
   }
   out.metric = CompareSpectrogramSets(out.reference, out.candidate, o.tolerance);
-  out.same = out.metric.passed && !out.lengthsDiffer;
+  out.perChannel = CompareEachChannel(out.reference, out.candidate, o.tolerance);
+  out.same = out.metric.passed && out.DifferingChannels().empty() && !out.lengthsDiffer;
   const Spectrogram& s = out.reference.front();
   if (out.metric.worstFrame >= 0) out.worstSeconds = s.FrameSeconds(out.metric.worstFrame);
   if (out.metric.largestBin >= 0) out.largestHz = s.BinFrequency(out.metric.largestBin);
@@ -112,12 +113,26 @@ SoundComparison CompareSounds(const WavData& ref, const WavData& cand,
   return out;
 }
 
+std::vector<int> SoundComparison::DifferingChannels() const {
+  std::vector<int> out;
+  for (std::size_t c = 0; c < perChannel.size(); ++c)
+    if (!perChannel[c].passed) out.push_back(static_cast<int>(c));
+  return out;
+}
+
 std::string SoundComparison::Line() const {
-  return std::string(same ? "same" : "differs") + ": mean " + Figure(metric.meanAbsDb) +
-         " dB (tolerance " + Figure(tolerance.meanAbsDb) + "), worst frame " +
-         Figure(metric.worstFrameLsd) + " dB at " + Fixed(worstSeconds, 2) + " s (tolerance " +
-         Figure(tolerance.worstFrameLsd) + "), largest bin deviation " + Figure(metric.largestDb) +
-         " dB at " + Fixed(largestHz, 1) + " Hz";
+  std::string line = std::string(same ? "same" : "differs") + ": mean " + Figure(metric.meanAbsDb) +
+                     " dB (tolerance " + Figure(tolerance.meanAbsDb) + "), worst frame " +
+                     Figure(metric.worstFrameLsd) + " dB at " + Fixed(worstSeconds, 2) +
+                     " s (tolerance " + Figure(tolerance.worstFrameLsd) +
+                     "), largest bin deviation " + Figure(metric.largestDb) + " dB at " +
+                     Fixed(largestHz, 1) + " Hz";
+  if (channels > 1)
+    for (int c : DifferingChannels())
+      line += "; channel " + std::to_string(c + 1) + " differs: mean " +
+              Figure(perChannel[c].meanAbsDb) + " dB, worst frame " +
+              Figure(perChannel[c].worstFrameLsd) + " dB";
+  return line;
 }
 
 }  // namespace msd::render

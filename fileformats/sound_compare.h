@@ -3,8 +3,10 @@
 // (docs/spectrogram.md, docs/regression.md): what `msdsynth compare` and `msdsynth check` run.
 //
 // Each channel's spectrogram (bins up to maxHz) is compared with CompareSpectrogramSets, so a
-// swapped pan is seen. Sounds of different lengths are compared over the shorter one and
-// fail. Different rates or channel counts cannot be compared: they throw.
+// swapped pan is seen, and each channel on its own (CompareEachChannel): a sound differs when
+// any one of its channels does, however many (up to 64) agree. Sounds of different lengths are
+// compared over the shorter one and fail. Different rates or channel counts cannot be compared:
+// they throw.
 
 #include <string>
 #include <vector>
@@ -32,21 +34,27 @@ struct DeviationSpan {
 };
 
 struct SoundComparison {
-  CompareResult metric;
+  CompareResult metric;  // the channels as one set (fileformats/spectrogram_compare.h)
+  // Each channel on its own, over the set's active cells: one result a channel.
+  std::vector<CompareResult> perChannel;
   CompareTolerance tolerance;
   int channels = 0;
   double sampleRate = 0.0;
   std::size_t referenceFrames = 0, candidateFrames = 0;
   bool lengthsDiffer = false;
-  bool same = false;          // the metric passed and the lengths agree
+  bool same = false;          // the set and every channel passed, and the lengths agree
   double worstSeconds = 0.0;  // the worst frame's time
   double largestHz = 0.0;     // the largest cell's frequency
   std::vector<DeviationSpan> perSecond, perOctave;
   // The compared spectrograms, one per channel (bins up to maxHz), for the diff picture.
   std::vector<Spectrogram> reference, candidate;
 
+  // The channels (0-based) whose own result failed.
+  std::vector<int> DifferingChannels() const;
+
   // "same|differs: mean M dB (tolerance D), worst frame W dB at T s (tolerance F), largest bin
-  // deviation B dB at HZ Hz"
+  // deviation B dB at HZ Hz", then, for a sound of more than one channel with channels that
+  // differ, "; channel C differs: mean M dB, worst frame W dB" for each (1-based).
   std::string Line() const;
 };
 

@@ -60,4 +60,11 @@ CompareResult CompareSpectrogramSets(std::span<const Spectrogram> reference,
                                      std::span<const Spectrogram> candidate,
                                      const CompareTolerance& tolerance = {});
 
+// Each channel on its own, over the set's active cells (the threshold from the loudest cell of
+// any channel, as above): a channel that differs fails its own result even when the pooled
+// mean of many channels would hide it. One result a channel; all fail when the shapes differ.
+std::vector<CompareResult> CompareEachChannel(std::span<const Spectrogram> reference,
+                                              std::span<const Spectrogram> candidate,
+                                              const CompareTolerance& tolerance = {});
+
 }  // namespace msd::render

@@ -9,17 +9,21 @@ namespace msd::render {
 
 namespace {
 
-int SfFormat(WavSampleFormat sample, SoundContainer container) {
+// Mono and stereo WAV stay plain WAVE_FORMAT_PCM / IEEE_FLOAT (their bytes are the goldens'
+// and scripts/render_hashes.sh's); more channels are WAVE_FORMAT_EXTENSIBLE, as the WAV
+// specification asks of them.
+int SfFormat(WavSampleFormat sample, SoundContainer container, int channels) {
   if (container == SoundContainer::kFlac)
     return SF_FORMAT_FLAC |
            (sample == WavSampleFormat::kPcm24 ? SF_FORMAT_PCM_24 : SF_FORMAT_FLOAT);
+  const int major = channels > 2 ? SF_FORMAT_WAVEX : SF_FORMAT_WAV;
   switch (sample) {
     case WavSampleFormat::kFloat32:
-      return SF_FORMAT_WAV | SF_FORMAT_FLOAT;
+      return major | SF_FORMAT_FLOAT;
     case WavSampleFormat::kPcm24:
       break;
   }
-  return SF_FORMAT_WAV | SF_FORMAT_PCM_24;
+  return major | SF_FORMAT_PCM_24;
 }
 
 }  // namespace
@@ -32,10 +36,14 @@ void WavStreamWriter::Open(const std::string& path, const WavFormat& format) {
   if (file_ != nullptr) throw RenderError(path, "WAV writer is already open on " + path_);
   if (format.sampleRate <= 0) throw RenderError(path, "sample rate must be positive");
   if (format.channels <= 0) throw RenderError(path, "channel count must be positive");
+  if (format.container == SoundContainer::kFlac && format.channels > kMaxFlacChannels)
+    throw RenderError(path, "FLAC holds at most " + std::to_string(kMaxFlacChannels) +
+                                " channels, the sound has " + std::to_string(format.channels) +
+                                " (write a .wav)");
   SF_INFO info{};
   info.samplerate = format.sampleRate;
   info.channels = format.channels;
-  info.format = SfFormat(format.sample, format.container);
+  info.format = SfFormat(format.sample, format.container, format.channels);
   if (!sf_format_check(&info)) throw RenderError(path, "libsndfile refuses this sound format");
   OutputTarget target(path);
   SNDFILE* file = sf_open(target.writePath().c_str(), SFM_WRITE, &info);

@@ -25,6 +25,11 @@ enum class SoundContainer {
   kFlac,  // lossless; with kPcm24 only (the goldens of `msdsynth check`)
 };
 
+// FLAC's own limit (its frame header counts 1 to 8 channels); WAV has none of its own.
+inline constexpr int kMaxFlacChannels = 8;
+
+// More than two channels are written as WAVE_FORMAT_EXTENSIBLE (no speaker positions: every
+// channel is a channel of its own); one or two as plain WAVE_FORMAT_PCM / IEEE_FLOAT.
 struct WavFormat {
   int sampleRate = 48000;
   int channels = 2;

@@ -87,12 +87,18 @@ WavData RenderCheckCase(const CheckCase& c) {
   return out;
 }
 
+std::string GoldenPath(const CheckCase& c, int channels) {
+  if (channels <= kMaxFlacChannels) return c.golden;
+  return c.golden.substr(0, c.golden.size() - 5) + ".wav";  // STEM.golden.flac's .flac
+}
+
 void WriteGolden(const std::string& path, const WavData& sound) {
   WavFormat format;
   format.sampleRate = sound.sampleRate;
   format.channels = sound.channels;
   format.sample = WavSampleFormat::kPcm24;
-  format.container = SoundContainer::kFlac;
+  const bool wav = path.size() >= 4 && path.compare(path.size() - 4, 4, ".wav") == 0;
+  format.container = wav ? SoundContainer::kWav : SoundContainer::kFlac;
   WriteWav(path, format, sound.interleaved);
 }
 

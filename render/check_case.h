@@ -27,7 +27,7 @@ struct CheckCase {
   double rate = 48000;
   int block = 256;
   SoundCompareOptions compare;
-  std::string golden;  // STEM.golden.flac beside the case file
+  std::string golden;  // STEM.golden.flac beside the case file (GoldenPath: .wav past 8 ch)
 };
 
 // Throws std::runtime_error "FILE:LINE: FIELD: problem" on a malformed case.
@@ -37,7 +37,12 @@ CheckCase LoadCheckCase(const std::string& path);
 // clipped to [-1, 1] as the golden's 24-bit PCM stores them. Throws std::runtime_error.
 WavData RenderCheckCase(const CheckCase& c);
 
-// Writes the golden (24-bit FLAC), atomically. Throws RenderError naming the file.
+// The golden of a render of `channels` channels: c.golden (STEM.golden.flac), or
+// STEM.golden.wav past FLAC's 8 channels (24-bit WAVE_FORMAT_EXTENSIBLE).
+std::string GoldenPath(const CheckCase& c, int channels);
+
+// Writes the golden (24-bit FLAC, or WAV when `path` ends in .wav), atomically. Throws
+// RenderError naming the file.
 void WriteGolden(const std::string& path, const WavData& sound);
 
 }  // namespace msd::render

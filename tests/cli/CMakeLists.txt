@@ -13,6 +13,7 @@ add_executable(test_cli
   test_audio_rate.cpp
   test_mdl_cli.cpp
   test_new_user.cpp
+  test_channels.cpp
 )
 target_link_libraries(test_cli PRIVATE GTest::gtest_main msd_fileformats)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})

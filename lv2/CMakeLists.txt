@@ -18,7 +18,7 @@ set_target_properties(msdsynth_lv2 PROPERTIES PREFIX "" OUTPUT_NAME msdsynth
 target_link_options(msdsynth_lv2 PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map
                     -Wl,--no-undefined)
 set_property(TARGET msdsynth_lv2 APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
-foreach(ttl manifest.ttl msdsynth.ttl presets.ttl)
+foreach(ttl manifest.ttl msdsynth.ttl msdsynth-16.ttl presets.ttl)
   configure_file(${ttl} ${MSD_LV2_BUNDLE}/${ttl} COPYONLY)
 endforeach()
 # The bundled scenes with the files they name (MIDI, source.wav), in their own layout: every

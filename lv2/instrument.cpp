@@ -15,6 +15,7 @@
 
 #include "engine/denormals.h"
 #include "instruments/output_guard.h"
+#include "instruments/scene.h"
 #include "lv2/instrument_jobs.h"
 
 namespace msd::lv2 {
@@ -42,8 +43,10 @@ float DbToGain(float db) {
 }  // namespace
 
 Instrument::Instrument(double sampleRate, const std::string& bundlePath,
-                       const LV2_Feature* const* features)
-    : sampleRate_(sampleRate), bundlePath_(bundlePath) {
+                       const LV2_Feature* const* features, int outputs)
+    : sampleRate_(sampleRate),
+      bundlePath_(bundlePath),
+      outputs_(std::clamp(outputs, 2, kMaxOutputs)) {
   map_ = static_cast<LV2_URID_Map*>(const_cast<void*>(FindFeature(features, LV2_URID__map)));
   schedule_ = static_cast<LV2_Worker_Schedule*>(
       const_cast<void*>(FindFeature(features, LV2_WORKER__schedule)));
@@ -68,7 +71,8 @@ Instrument::Instrument(double sampleRate, const std::string& bundlePath,
   stats_ = std::getenv("MSD_LV2_STATS") != nullptr;
   for (auto& m : macroValue_) m.store(std::numeric_limits<float>::quiet_NaN());
   midi_.resize(kMaxMidi + 16 * 128);
-  scratch_.resize(static_cast<std::size_t>(maxBlock_) * 2);
+  // Any scene fits, up to kMaxChannels wide, whatever this plugin's outputs.
+  scratch_.resize(static_cast<std::size_t>(maxBlock_) * kMaxChannels);
   // With no scene set, the plugin plays `additive`.
   SessionRecord first{bundlePath_ + "scenes/additive/additive.toml", {}};
   std::lock_guard<std::mutex> lock(mutex_);
@@ -95,18 +99,19 @@ Instrument::~Instrument() {
 }
 
 void Instrument::Connect(std::uint32_t port, void* data) {
+  const auto first = static_cast<std::uint32_t>(kOutL);
+  const auto outs = static_cast<std::uint32_t>(outputs_);
+  if (port >= first && port < first + outs) {
+    out_[port - first] = static_cast<float*>(data);
+    return;
+  }
+  if (port >= first + outs) port = port - outs + 2;  // the control ports, as the stereo one's
   switch (port) {
     case kMidiIn:
       midiIn_ = static_cast<const LV2_Atom_Sequence*>(data);
       break;
     case kNotify:
       notify_ = static_cast<LV2_Atom_Sequence*>(data);
-      break;
-    case kOutL:
-      out_[0] = static_cast<float*>(data);
-      break;
-    case kOutR:
-      out_[1] = static_cast<float*>(data);
       break;
     case kGain:
       gain_ = static_cast<const float*>(data);
@@ -247,6 +252,7 @@ void Instrument::Render(std::uint32_t frames) noexcept {
   const int ch = player.Channels();
   const float target = gain_ ? DbToGain(*gain_) : 1.0f;
   const float step = (target - gainNow_) / static_cast<float>(std::max<std::uint32_t>(1, frames));
+  const bool unity = target == gainNow_ && gainNow_ == 1.0f;  // the scene's samples as they are
   int next = 0;
   for (std::uint32_t done = 0; done < frames;) {
     const int n = static_cast<int>(std::min<std::uint32_t>(maxBlock_, frames - done));
@@ -259,23 +265,33 @@ void Instrument::Render(std::uint32_t frames) noexcept {
     player.Process(std::span<const MidiMessage>(midi_.data() + next, end - next), block, n);
     next = end;
     SanitiseOutput(block);
-    float* l = out_[0] + done;
-    float* r = out_[1] + done;
-    if (target == gainNow_ && gainNow_ == 1.0f) {  // the default: the scene's samples as they are
-      for (int f = 0; f < n; ++f) {
-        l[f] = scratch_[f * ch];
-        r[f] = scratch_[f * ch + ch - 1];
-      }
-    } else {
-      for (int f = 0; f < n; ++f) {
-        const float g = gainNow_ + step * static_cast<float>(done + f);
-        l[f] = g * scratch_[f * ch];
-        r[f] = g * scratch_[f * ch + ch - 1];
-      }
-    }
+    CopyOut(ch, done, n, step, unity);
     done += n;
   }
   gainNow_ = target;
+}
+
+// Scene channel -> output, as `play` maps them (host/audio_engine.cpp): a mono or stereo
+// scene's last channel again on the outputs past it; a wider one's channel k on output k,
+// silence past its last channel, and its channels past this plugin's outputs left out.
+// The gain ramps from gainNow_ by `step` a frame over the run's block, `at` frames into it
+// (`unity`: none to apply).
+void Instrument::CopyOut(int ch, std::uint32_t at, int n, float step, bool unity) noexcept {
+  for (int k = 0; k < outputs_; ++k) {
+    float* out = out_[k] + at;
+    const int source = ch <= 2 ? std::min(k, ch - 1) : k < ch ? k : -1;
+    if (source < 0) {
+      std::fill_n(out, n, 0.0f);
+      continue;
+    }
+    const float* in = scratch_.data() + source;
+    if (unity) {
+      for (int f = 0; f < n; ++f) out[f] = in[f * ch];
+    } else {
+      for (int f = 0; f < n; ++f)
+        out[f] = (gainNow_ + step * static_cast<float>(at + f)) * in[f * ch];
+    }
+  }
 }
 
 void Instrument::Run(std::uint32_t frames) noexcept {
@@ -298,7 +314,9 @@ void Instrument::Run(std::uint32_t frames) noexcept {
   }
   ReadControls();
   ReadEvents();
-  if (out_[0] && out_[1] && frames > 0) Render(frames);
+  bool connected = frames > 0;
+  for (int k = 0; k < outputs_; ++k) connected = connected && out_[k] != nullptr;
+  if (connected) Render(frames);
   if (notifyScene_) NotifyScene();
   if (notify_) lv2_atom_forge_pop(&forge_, &notifyFrame_);
   if (stats_) {

@@ -40,6 +40,9 @@ enum Port : std::uint32_t {
   kPortCount = kMacro1 + 8,
 };
 inline constexpr int kMacros = 8;
+// instrument: out_l, out_r (kOutL, kOutR); instrument-16: out_1 .. out_16 from index 2, and
+// the control ports after them, in the order above (msdsynth-16.ttl).
+inline constexpr int kMaxOutputs = 16;
 
 // What a scene was loaded from and what was done to it since: the plugin's state.
 struct SessionRecord {
@@ -57,7 +60,9 @@ struct LoadedScene {
 class Instrument {
  public:
   // Instantiation thread. Throws std::runtime_error (no urid:map, the default scene).
-  Instrument(double sampleRate, const std::string& bundlePath, const LV2_Feature* const* features);
+  // `outputs`: 2 (instrument) or kMaxOutputs (instrument-16).
+  Instrument(double sampleRate, const std::string& bundlePath, const LV2_Feature* const* features,
+             int outputs = 2);
   ~Instrument();
   Instrument(const Instrument&) = delete;
   Instrument& operator=(const Instrument&) = delete;
@@ -97,6 +102,7 @@ class Instrument {
   void Schedule(std::uint32_t kind, const void* text, std::size_t size) noexcept;
   void NotifyScene() noexcept;
   void Render(std::uint32_t frames) noexcept;
+  void CopyOut(int channels, std::uint32_t at, int frames, float step, bool unity) noexcept;
 
   double sampleRate_;
   std::string bundlePath_;
@@ -115,7 +121,8 @@ class Instrument {
   // Ports.
   const LV2_Atom_Sequence* midiIn_ = nullptr;
   LV2_Atom_Sequence* notify_ = nullptr;
-  float* out_[2] = {nullptr, nullptr};
+  int outputs_ = 2;
+  std::array<float*, kMaxOutputs> out_{};  // the first outputs_ are this plugin's
   const float* gain_ = nullptr;
   const float* tickScale_ = nullptr;
   std::array<const float*, kMacros> macro_{};

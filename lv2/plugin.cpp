@@ -1,4 +1,5 @@
-// The LV2 entry points of https://msdsynth.org/lv2/instrument: C glue around Instrument.
+// The LV2 entry points of https://msdsynth.org/lv2/instrument and instrument-16 (16 audio
+// outputs): C glue around Instrument.
 #include <lv2/core/lv2.h>
 #include <lv2/state/state.h>
 #include <lv2/worker/worker.h>
@@ -17,12 +18,13 @@ Instrument* Self(LV2_Handle h) {
   return static_cast<Instrument*>(h);
 }
 
-LV2_Handle Instantiate(const LV2_Descriptor*, double rate, const char* bundlePath,
+LV2_Handle Instantiate(const LV2_Descriptor* descriptor, double rate, const char* bundlePath,
                        const LV2_Feature* const* features) {
   try {
     std::string bundle = bundlePath ? bundlePath : "";
     if (!bundle.empty() && bundle.back() != '/') bundle += '/';
-    return new Instrument(rate, bundle, features);
+    const bool wide = std::strcmp(descriptor->URI, msd::lv2::kPlugin16Uri) == 0;
+    return new Instrument(rate, bundle, features, wide ? msd::lv2::kMaxOutputs : 2);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return nullptr;
@@ -93,9 +95,12 @@ const void* ExtensionData(const char* uri) {
 
 const LV2_Descriptor kDescriptor = {
     msd::lv2::kPluginUri, Instantiate, ConnectPort, Activate, Run, nullptr, Cleanup, ExtensionData};
+const LV2_Descriptor kDescriptor16 = {
+    msd::lv2::kPlugin16Uri, Instantiate, ConnectPort, Activate, Run, nullptr, Cleanup,
+    ExtensionData};
 
 }  // namespace
 
 extern "C" LV2_SYMBOL_EXPORT const LV2_Descriptor* lv2_descriptor(uint32_t index) {
-  return index == 0 ? &kDescriptor : nullptr;
+  return index == 0 ? &kDescriptor : index == 1 ? &kDescriptor16 : nullptr;
 }

@@ -13,6 +13,8 @@
 namespace msd::lv2 {
 
 inline constexpr const char* kPluginUri = "https://msdsynth.org/lv2/instrument";
+// The same instrument with 16 audio outputs, out_1 .. out_16 (lv2/msdsynth-16.ttl).
+inline constexpr const char* kPlugin16Uri = "https://msdsynth.org/lv2/instrument-16";
 inline constexpr const char* kSceneUri = "https://msdsynth.org/lv2/instrument#scene";
 inline constexpr const char* kEditUri = "https://msdsynth.org/lv2/instrument#edit";
 // State keys beside #scene: the edits since load (one atom:String, one message a line, in

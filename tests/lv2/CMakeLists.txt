@@ -15,7 +15,8 @@ target_link_libraries(msd_lilv_test_host PUBLIC PkgConfig::LILV PkgConfig::LV2 m
 add_test(NAME lv2_validate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bundle.sh ${MSD_LV2_BUNDLE})
 
 # Its own executable: the interposer replaces malloc and operator new process-wide.
-add_executable(lv2_host_tests test_lv2_render.cpp test_lv2_state.cpp ../host/rt_interpose.cpp)
+add_executable(lv2_host_tests test_lv2_render.cpp test_lv2_state.cpp test_lv2_outputs.cpp
+                              ../host/rt_interpose.cpp)
 target_link_libraries(lv2_host_tests PRIVATE msd_lilv_test_host msd_instruments
                       GTest::gtest_main ${CMAKE_DL_LIBS})
 target_compile_definitions(lv2_host_tests PRIVATE MSD_LV2_BUNDLE_DIR="${MSD_LV2_BUNDLE}"

@@ -42,7 +42,7 @@ struct TestInstance::Queue {
   }
 };
 
-PluginWorld::PluginWorld(const std::string& bundleDir) {
+PluginWorld::PluginWorld(const std::string& bundleDir, const char* pluginUri) {
   map_ = {this, MapUri};
   unmap_ = {this, UnmapUrid};
   world_ = lilv_world_new();
@@ -51,10 +51,10 @@ PluginWorld::PluginWorld(const std::string& bundleDir) {
   LilvNode* bundle = lilv_new_file_uri(world_, nullptr, dir.c_str());
   lilv_world_load_bundle(world_, bundle);
   lilv_node_free(bundle);
-  LilvNode* uri = lilv_new_uri(world_, kPlugin);
+  LilvNode* uri = lilv_new_uri(world_, pluginUri);
   plugin_ = lilv_plugins_get_by_uri(lilv_world_get_all_plugins(world_), uri);
   lilv_node_free(uri);
-  if (!plugin_) throw std::runtime_error("no plugin " + std::string(kPlugin) + " in " + dir);
+  if (!plugin_) throw std::runtime_error("no plugin " + std::string(pluginUri) + " in " + dir);
   for (const std::string& p : Presets()) {
     LilvNode* n = lilv_new_uri(world_, p.c_str());
     lilv_world_load_resource(world_, n);
@@ -137,6 +137,10 @@ TestInstance::TestInstance(PluginWorld& world, double rate, int maxBlock)
       lilv_instance_connect_port(instance_, i, outL_.data());
     } else if (symbol == "out_r") {
       lilv_instance_connect_port(instance_, i, outR_.data());
+    } else if (symbol.starts_with("out_")) {  // instrument-16: out_1 .. out_16, in order
+      outN_.emplace_back(maxBlock, 0.0f);
+      heard_.emplace_back();
+      lilv_instance_connect_port(instance_, i, outN_.back().data());
     } else if (lilv_port_is_a(plugin, port, control)) {
       controls_[i] = defaults[i];
       controlIndex_[symbol] = i;
@@ -219,6 +223,8 @@ void TestInstance::Run(int frames, std::vector<float>* left, std::vector<float>*
   ReadNotify();
   if (left) left->insert(left->end(), outL_.begin(), outL_.begin() + frames);
   if (right) right->insert(right->end(), outR_.begin(), outR_.begin() + frames);
+  for (std::size_t k = 0; k < outN_.size(); ++k)
+    heard_[k].insert(heard_[k].end(), outN_[k].begin(), outN_[k].begin() + frames);
   RunJobs();
 }
 

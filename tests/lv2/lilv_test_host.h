@@ -28,11 +28,13 @@
 namespace msd::lv2test {
 
 inline constexpr const char* kPlugin = "https://msdsynth.org/lv2/instrument";
+inline constexpr const char* kPlugin16 = "https://msdsynth.org/lv2/instrument-16";
 inline constexpr const char* kNs = "https://msdsynth.org/lv2/instrument#";
 
 class PluginWorld {
  public:
-  explicit PluginWorld(const std::string& bundleDir);  // .../msdsynth.lv2/
+  // .../msdsynth.lv2/, and the plugin of the bundle to host (kPlugin or kPlugin16).
+  explicit PluginWorld(const std::string& bundleDir, const char* pluginUri = kPlugin);
   ~PluginWorld();
   PluginWorld(const PluginWorld&) = delete;
   PluginWorld& operator=(const PluginWorld&) = delete;
@@ -74,7 +76,10 @@ class TestInstance {
   void QueueMidi(std::uint32_t frame, std::uint8_t status, std::uint8_t d1, std::uint8_t d2);
   void QueuePatchSet(const std::string& property, const std::string& value, bool path);
   // One block: the queued events in, `frames` out to left/right (appended), then the worker.
+  // instrument-16's out_1 .. out_16 are appended to Outputs() (left and right stay empty).
   void Run(int frames, std::vector<float>* left, std::vector<float>* right);
+  // Everything out_1 .. out_N played so far, one vector a port (instrument-16).
+  const std::vector<std::vector<float>>& Outputs() const { return heard_; }
   // Runs the worker's jobs and delivers their responses until both queues are empty.
   void Settle();
   // Renders `seconds` at block size `block` with `midi` (seconds from now).
@@ -121,6 +126,7 @@ class TestInstance {
   std::vector<float> controls_;
   std::map<std::string, std::uint32_t> controlIndex_;
   std::vector<float> outL_, outR_;
+  std::vector<std::vector<float>> outN_, heard_;  // out_1 .. out_N: a block, and all so far
   std::vector<std::uint8_t> in_, notify_;
   std::uint32_t inUsed_ = 0;  // bytes of events queued in in_
   AudioHooks hooks_;

@@ -55,7 +55,7 @@ set(_e2e_env
   "JACK_TEST_CLIENT=$<TARGET_FILE:jack_test_client>"
   "CHECK_RECORDING=$<TARGET_FILE:check_recording>"
   "RT_PROBE=$<TARGET_FILE:msd_rt_probe_preload>")
-foreach(name notes flood latency errors audio osc osclatency)
+foreach(name notes flood latency errors audio osc osclatency channels)
   add_test(NAME e2e_jack_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_e2e.sh ${name})
   # One JACK test at a time: they measure timing (xruns, latency) on shared cores.
   set_tests_properties(e2e_jack_${name} PROPERTIES ENVIRONMENT "${_e2e_env}" RUN_SERIAL TRUE

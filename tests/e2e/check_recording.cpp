@@ -12,6 +12,9 @@
 //       frames has its loudest peak between HZ/1.25 and 1.25 HZ within 1 % of HZ, and no more
 //       than 40 dB below the loudest peak of the whole 50-5000 Hz band (a ringing sound whose
 //       fundamental is HZ; no decay asked, and any partial may dominate)
+//   check_recording channels FILE.wav "HZ1,HZ2,..."
+//       the file has one channel per HZ, and channel k's loudest peak (its frames' power
+//       averaged, 50-5000 Hz) is within 1 % of HZk: each port recorded carries its own signal
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "fileformats/sound_compare.h"
 #include "fileformats/spectral_features.h"
 #include "fileformats/spectrogram.h"
 #include "fileformats/wav_reader.h"
@@ -38,11 +42,52 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The loudest peak of a sound's power spectrum averaged over all its frames, between lo and
+// hi Hz, refined by a parabola through the dB values of its bin and their neighbours.
+double LoudestPeakHz(const std::vector<float>& x, int rate, double lo, double hi) {
+  msd::render::SpectrogramOptions fine;
+  fine.fftSize = 16384;
+  fine.hop = 2048;
+  const auto fs = msd::render::ComputeSpectrogram(x, rate, fine);
+  std::vector<double> power(fs.bins(), 0.0);
+  for (int f = 0; f < fs.frames(); ++f)
+    for (int k = 0; k < fs.bins(); ++k) power[k] += std::pow(10.0, fs.db(f, k) / 10.0);
+  int best = -1;
+  for (int k = 1; k + 1 < fs.bins(); ++k)
+    if (fs.BinFrequency(k) >= lo && fs.BinFrequency(k) <= hi &&
+        (best < 0 || power[k] > power[best]))
+      best = k;
+  if (best < 0) return 0;
+  auto db = [&](int k) { return 10.0 * std::log10(power[k] + 1e-30); };
+  const double l = db(best - 1), c = db(best), r = db(best + 1);
+  const double den = l - 2 * c + r;
+  return (best + (den != 0 ? 0.5 * (l - r) / den : 0.0)) * fs.binHz();
+}
+
+int CheckChannels(const msd::render::WavData& wav, const std::string& list) {
+  std::vector<double> want;
+  for (std::size_t pos = 0; pos < list.size();) {
+    const std::size_t end = std::min(list.find(',', pos), list.size());
+    want.push_back(std::atof(list.substr(pos, end - pos).c_str()));
+    pos = end + 1;
+  }
+  Check(wav.channels == static_cast<int>(want.size()),
+        std::to_string(wav.channels) + " channels, expected " + std::to_string(want.size()));
+  for (int c = 0; c < std::min<int>(wav.channels, static_cast<int>(want.size())); ++c) {
+    const double got = LoudestPeakHz(msd::render::Channel(wav, c), wav.sampleRate, 50, 5000);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "channel %d: loudest peak %.1f Hz, expected %.1f Hz", c + 1, got,
+                  want[c]);
+    Check(std::fabs(got - want[c]) < 0.01 * want[c], buf);
+  }
+  return failures ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: check_recording frames|notes|peak FILE.wav ARG\n");
+    std::fprintf(stderr, "usage: check_recording frames|notes|peak|channels FILE.wav ARG\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -53,6 +98,7 @@ int main(int argc, char** argv) {
           "length " + std::to_string(wav.frames()) + " frames, expected " + std::to_string(want));
     return failures ? 1 : 0;
   }
+  if (mode == "channels") return CheckChannels(wav, argv[3]);
   const std::vector<float> mono = msd::render::MixToMono(wav);
   std::size_t onset = 0;
   while (onset < mono.size() && std::fabs(mono[onset]) < 1e-3f) ++onset;

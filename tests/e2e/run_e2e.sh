@@ -19,6 +19,9 @@
 #   run_e2e.sh audio    the audio-rate `string` preset on a 44.1 kHz server: plucked by JACK
 #                       MIDI, its pitch that of 48 kHz (tuned in Hz, loaded for the rate: a
 #                       scene left at 48 kHz would sound 8.8 % flat); allocation/lock probe
+#   run_e2e.sh channels a 16-channel scene (tests/cli/data/sixteen.toml): 16 JACK ports
+#                       out_1 ... out_16, recorded by jack_rec (jackd2's tools), each carrying
+#                       its own oscillator, as does play's --record; allocation/lock probe
 #
 # Needs MSDSYNTH, JACK_TEST_CLIENT, CHECK_RECORDING and RT_PROBE (set by ctest).
 set -euo pipefail
@@ -94,6 +97,30 @@ check_probe() {
 }
 
 case "$mode" in
+channels)
+  command -v jack_rec >/dev/null || fail "jack_rec not installed (Debian: jackd2)"
+  start_jack 128
+  start_msd "$(dirname "$0")/../cli/data/sixteen.toml" 6 128
+  jack_lsp | grep '^msdsynth:' >"$work/ports.txt" || true
+  ports=$(grep -c '^msdsynth:out_[0-9]*$' "$work/ports.txt" || true)
+  [ "$ports" = 16 ] || fail "msdsynth has $ports ports out_N, not 16: $(tr '\n' ' ' <"$work/ports.txt")"
+  grep -q 'outport' "$work/ports.txt" && fail "msdsynth opened RtAudio's ports too"
+  ok "msdsynth opened out_1 ... out_16"
+  recorded="" hz=""
+  for k in $(seq 16); do
+    recorded="$recorded msdsynth:out_$k"
+    hz="$hz${hz:+,}$((150 + 100 * k))"  # channel k's oscillator, as sixteen.toml tunes it
+  done
+  # shellcheck disable=SC2086
+  jack_rec -f "$work/jack_rec.wav" -d 2 $recorded >"$work/jack_rec.log" 2>&1 ||
+    fail "jack_rec failed: $(tail -3 "$work/jack_rec.log")"
+  wait_msd
+  "$CHECK_RECORDING" channels "$work/jack_rec.wav" "$hz" || fail "jack_rec's 16 ports"
+  ok "jack_rec: each of the 16 ports carries its own channel's oscillator"
+  "$CHECK_RECORDING" channels "$work/out.wav" "$hz" || fail "play --record's 16 channels"
+  ok "play --record: 16 channels, each its own oscillator"
+  check_probe
+  ;;
 osc)
   command -v oscsend >/dev/null || { echo "SKIP: oscsend not installed (liblo-tools)"; exit 77; }
   start_jack 256

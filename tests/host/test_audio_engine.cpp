@@ -112,5 +112,46 @@ TEST(AudioEngine, PresetSwitchCrossfadesWithoutAStepAndFreesTheOldSceneOffTheAud
   EXPECT_EQ(engine.CollectRetired(), 1);
 }
 
+// A scene wider than the device (issue 31): 16 channels on 2 outputs at the engine's largest
+// block. Outputs 1 and 2 are the scene's channels 1 and 2, as the player renders them alone;
+// the scratch buffer holds all 16 channels of the block (it held 2 before: a block of a wide
+// scene ran past its end, which ASan sees in scripts/sanitize.sh), and 4 outputs for a 2-output
+// scene still repeat its last channel.
+namespace wide {
+const std::string kSixteen = std::string(MSD_HOST_TEST_DATA) + "/../../cli/data/sixteen.toml";
+}
+
+TEST(AudioEngine, AWideSceneOnTwoOutputsPlaysItsFirstTwoChannels) {
+  AudioEngine engine(Config(),
+                     std::make_unique<ScenePlayer>(LoadScene(wide::kSixteen), kRate, 512));
+  ScenePlayer alone(LoadScene(wide::kSixteen), kRate, 512);
+  std::vector<float> out(512 * 2), ref(512 * 16);
+  for (int block = 0; block < 4; ++block) {
+    engine.Process(out.data(), 512, 0, false);
+    alone.Process({}, ref, 512);
+    for (int f = 0; f < 512; ++f) {
+      ASSERT_EQ(out[2 * f], ref[16 * f]) << "frame " << f;
+      ASSERT_EQ(out[2 * f + 1], ref[16 * f + 1]) << "frame " << f;
+    }
+  }
+  EXPECT_NE(out[2 * 511], out[2 * 511 + 1]) << "two oscillators of their own, not one copied";
+}
+
+TEST(AudioEngine, AStereoSceneOnFourOutputsRepeatsItsLastChannel) {
+  EngineConfig c = Config();
+  c.outputChannels = 4;
+  AudioEngine engine(c, SinePlayer());
+  auto& q = engine.AddMidiSource();
+  ASSERT_TRUE(q.TryPush({0, 0x90, 69, 127}));
+  std::vector<float> out(256 * 4);
+  engine.Process(out.data(), 256, NsForFrames(256), false);
+  float peak = 0;
+  for (int f = 0; f < 256; ++f) {
+    peak = std::max(peak, std::abs(out[4 * f]));
+    for (int k = 2; k < 4; ++k) ASSERT_EQ(out[4 * f + k], out[4 * f + 1]) << "frame " << f;
+  }
+  EXPECT_GT(peak, 0.0f);
+}
+
 }  // namespace
 }  // namespace msd::host

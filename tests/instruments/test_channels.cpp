@@ -3,6 +3,7 @@
 // (0-based) and through the same mics in a mono scene. Channel 12 must be the mono render
 // sample for sample and every other channel silent: the frame is `channels` wide all the way
 // down (Microphones, Polyphony::Frame, the player's modes), with nothing folded or dropped.
+// The voices of a wide scene play on its channels 1 and 2, as in a stereo one.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -16,7 +17,7 @@
 namespace msd::test {
 namespace {
 
-constexpr int kWide = 16, kHeard = 12, kBlock = 256, kFrames = 4800;
+constexpr int kWide = 16, kHeard = 12, kBlock = 256, kFrames = 20 * kBlock;
 
 // kFrames of the scene, interleaved, with a note-on (60, velocity 110) at frame 10.
 std::vector<float> Play(SceneDef def, int channels) {
@@ -43,8 +44,10 @@ void ExpectChannelIsTheMonoRender(const SceneDef& def) {
   for (int f = 0; f < kFrames; ++f) {
     peak = std::max(peak, std::abs(static_cast<double>(mono[f])));
     ASSERT_EQ(wide[f * kWide + kHeard], mono[f]) << "frame " << f;
-    for (int c = 0; c < kWide; ++c)
-      if (c != kHeard) ASSERT_EQ(wide[f * kWide + c], 0.0f) << "frame " << f << " channel " << c;
+    for (int c = 0; c < kWide; ++c) {
+      if (c == kHeard) continue;
+      ASSERT_EQ(wide[f * kWide + c], 0.0f) << "frame " << f << " channel " << c;
+    }
   }
   EXPECT_GT(peak, 1e-3) << "the note must sound, or the comparison proves nothing";
 }
@@ -66,6 +69,23 @@ TEST(Channels, PolyphonicSceneHearsEachCopyOnItsChannel) {
   SceneDef d = LoadPresetDef("keys");
   ASSERT_GT(d.polyphony, 0);
   ExpectChannelIsTheMonoRender(d);
+}
+
+// The voices are mono or stereo synthesisers: in a 16-channel scene they play on channels 1
+// and 2 exactly as in a stereo one, and the 14 others stay silent (no mics here).
+TEST(Channels, VoicesPlayOnTheFirstTwoChannelsOfAWideScene) {
+  SceneDef d = LoadPresetDef("additive");
+  ASSERT_FALSE(d.voices.empty());
+  ASSERT_TRUE(d.listens.empty());
+  const std::vector<float> stereo = Play(d, 2), wide = Play(d, kWide);
+  double peak = 0;
+  for (int f = 0; f < kFrames; ++f) {
+    peak = std::max(peak, std::abs(static_cast<double>(stereo[2 * f])));
+    ASSERT_EQ(wide[f * kWide], stereo[2 * f]) << "frame " << f;
+    ASSERT_EQ(wide[f * kWide + 1], stereo[2 * f + 1]) << "frame " << f;
+    for (int c = 2; c < kWide; ++c) ASSERT_EQ(wide[f * kWide + c], 0.0f) << "channel " << c;
+  }
+  EXPECT_GT(peak, 1e-3) << "the note must sound, or the comparison proves nothing";
 }
 
 TEST(Channels, TheLoaderTakesUpTo64AndRefusesMore) {

@@ -172,5 +172,43 @@ TEST_F(SixteenChannels, CheckKeepsAWavGoldenPastEightChannels) {
   EXPECT_NE(ReadFile(dir_.Path("j.xml")).find("channel 12 differs"), std::string::npos);
 }
 
+// A .mdl model of N oscillators, each mass k on a spring to the ground with its own stiffness,
+// pushed by the default note (frcInput) and heard by its own posOutput: N channels.
+std::string OscillatorsMdl(int n) {
+  std::string text = "@g ground 0.\n";
+  for (int k = 0; k < n; ++k) {
+    const std::string m = "@m" + std::to_string(k);
+    text += m + " mass 1. 0. 0.\n";
+    text += "@l" + std::to_string(k) + " springDamper @g " + m + " " +
+            std::to_string(0.001 * (k + 1)) + " 0.00001\n";
+    text += "@i" + std::to_string(k) + " frcInput " + m + "\n";
+    text += "@o" + std::to_string(k) + " posOutput " + m + "\n";
+  }
+  return text;
+}
+
+TEST(MdlChannels, SixtyFourOutputsAreSixtyFourChannelsAndASixtyFifthIsRefused) {
+  ScratchDir dir;
+  const std::string mdl = dir.Write("wide.mdl", OscillatorsMdl(64));
+  const std::string wav = dir.Path("wide.wav");
+  Result r = RunMsdsynth(dir, "render '" + mdl + "' --seconds 0.5 --float -o '" + wav + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const render::WavData w = render::ReadWav(wav);
+  ASSERT_EQ(w.channels, 64);
+  for (int c = 0; c < 64; ++c) {
+    double peak = 0;
+    for (std::size_t f = 0; f < w.frames(); ++f)
+      peak = std::max(peak, std::fabs(static_cast<double>(w.interleaved[f * 64 + c])));
+    EXPECT_GT(peak, 0.0) << "channel " << c + 1 << " is silent";
+  }
+  // Channel k's oscillator is its own: the stiffer ones ring faster (more zero crossings).
+  EXPECT_LT(ZeroCrossingHz(w, 0), ZeroCrossingHz(w, 63));
+  const std::string wider = dir.Write("wider.mdl", OscillatorsMdl(65));
+  r = RunMsdsynth(dir, "render '" + wider + "' -o '" + dir.Path("wider.wav") + "'");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("more than 64 outputs"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.Path("wider.wav")));
+}
+
 }  // namespace
 }  // namespace msd::cli::test

@@ -16,12 +16,18 @@ namespace {
 // period is refused at Start, as RtAudio's is.
 constexpr int kMinCapacity = 4096;
 
+// libjack's own lines (a missing server's five): our one-line error says it, as RtAudio's
+// JACK path does with the same silence.
+void Quiet(const char*) {}
+
 }  // namespace
 
 JackStream::JackStream(const AudioStreamOptions& o, void (*failed)(const char*)) : failed_(failed) {
   if (o.device > 0)
     throw HostError("audio device " + std::to_string(o.device) +
                     " does not exist on jack (1 device: see `msdsynth devices`)");
+  jack_set_error_function(&Quiet);
+  jack_set_info_function(&Quiet);
   jack_status_t status{};
   client_ = jack_client_open(o.clientName.c_str(), JackNoStartServer, &status);
   if (client_ == nullptr)

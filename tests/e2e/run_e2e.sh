@@ -21,7 +21,8 @@
 #                       scene left at 48 kHz would sound 8.8 % flat); allocation/lock probe
 #   run_e2e.sh channels a 16-channel scene (tests/cli/data/sixteen.toml): 16 JACK ports
 #                       out_1 ... out_16, recorded by jack_rec (jackd2's tools), each carrying
-#                       its own oscillator, as does play's --record; allocation/lock probe
+#                       its own oscillator, as does play's --record; allocation/lock probe;
+#                       with no server, one line
 #
 # Needs MSDSYNTH, JACK_TEST_CLIENT, CHECK_RECORDING and RT_PROBE (set by ctest).
 set -euo pipefail
@@ -99,8 +100,15 @@ check_probe() {
 case "$mode" in
 channels)
   command -v jack_rec >/dev/null || fail "jack_rec not installed (Debian: jackd2)"
+  sixteen="$(dirname "$0")/../cli/data/sixteen.toml"
+  # No server yet: one line, as the two-channel path says it (libjack's own lines silenced).
+  said=$("$MSDSYNTH" play "$sixteen" --audio-api jack --midi-in none --seconds 1 --quiet \
+    </dev/null 2>&1) && fail "msdsynth played 16 channels with no JACK server"
+  [ "$said" = "msdsynth: play: no audio output device on jack (is the JACK server running?)" ] ||
+    fail "no JACK server: $said"
+  ok "no JACK server: one line, exit 1"
   start_jack 128
-  start_msd "$(dirname "$0")/../cli/data/sixteen.toml" 6 128
+  start_msd "$sixteen" 6 128
   jack_lsp | grep '^msdsynth:' >"$work/ports.txt" || true
   ports=$(grep -c '^msdsynth:out_[0-9]*$' "$work/ports.txt" || true)
   [ "$ports" = 16 ] || fail "msdsynth has $ports ports out_N, not 16: $(tr '\n' ' ' <"$work/ports.txt")"

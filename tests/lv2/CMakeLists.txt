@@ -48,3 +48,10 @@ add_test(NAME lv2_jalv_e2e
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/run_jalv.sh ${MSD_LV2_BUNDLE}
                  $<TARGET_FILE:lv2_gap_check> ${_probe})
 set_tests_properties(lv2_jalv_e2e PROPERTIES RUN_SERIAL TRUE TIMEOUT 60)
+# instrument-16 in jalv: its 16 ports recorded by jack_rec, each its own channel's oscillator
+# (check_recording of tests/e2e, built where libjack is).
+if(TARGET check_recording)
+  add_test(NAME lv2_jalv16_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_jalv16.sh
+                                       ${MSD_LV2_BUNDLE} $<TARGET_FILE:check_recording>)
+  set_tests_properties(lv2_jalv16_e2e PROPERTIES RUN_SERIAL TRUE TIMEOUT 60)
+endif()

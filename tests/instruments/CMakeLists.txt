@@ -24,6 +24,7 @@ add_executable(test_instruments
   test_tick_budget.cpp
   test_polyphony.cpp
   test_mpe.cpp
+  test_channels.cpp
   test_polyphony_wide.cpp
   test_polyphony_partials.cpp
   test_runtime.cpp

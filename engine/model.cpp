@@ -474,6 +474,15 @@ void Model<S>::DeleteMass(int index) {
 }
 
 template <typename S>
+void Model<S>::Clear() noexcept {
+  for (int l = LinkCount() - 1; l >= 0; --l) DeleteLink(l);
+  for (int i = MassCount() - 1; i >= 0; --i) DeleteMass(i);
+  grabbed_ = -1;
+  nextMassId_ = 0;
+  nextLinkId_ = 0;
+}
+
+template <typename S>
 int Model<S>::MassIndexOfId(int id) const {
   // Creation numbers are stored in increasing order, deletions keep that order.
   auto it = std::lower_bound(massId_.begin(), massId_.end(), id);

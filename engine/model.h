@@ -67,6 +67,10 @@ class Model {
   // creation numbers never change and are never reused.
   void DeleteMass(int index);
   void DeleteLink(int index);
+  // msd's `reset`: deletes every link and mass (last first, so nothing shifts) and numbers the
+  // next ones from 0 again, as msd's clear() does; the walls, names and tables stay. Within
+  // the arrays' capacity: no allocation, safe on the audio thread.
+  void Clear() noexcept;
 
   // Changes a link's kind (§4.4; an extension, msd has no message for it): plain,
   // tangential or normal (not table or series), the oriented kinds along the unit vector of

@@ -331,7 +331,8 @@ bool IsStructural(MsdVerb v) {
     case MsdVerb::kSetLinkKind:
     case MsdVerb::kSetMassName:
     case MsdVerb::kSetLinkName:
-    case MsdVerb::kReset:
+    case MsdVerb::kRestore:
+    case MsdVerb::kClear:
       return true;
     default:
       return false;
@@ -454,9 +455,11 @@ MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, 
     m.verb = MsdVerb::kGrabMass;
     ParseGrab(a, dims, m);
   } else if (verb == "bang" || verb == "reset" || verb == "restore") {
-    // restore: the name `reset` (back to the state at load) is to take when `reset` becomes
-    // msd's clear in scripts and over OSC, as it is in the Pd objects (docs/pd.md).
-    m.verb = verb == "bang" ? MsdVerb::kBang : MsdVerb::kReset;
+    // reset is msd's clear; restore (msdsynth's `reset` before issue 26) is back to the state
+    // at load (docs/scenes.md, old beside new).
+    m.verb = verb == "bang"    ? MsdVerb::kBang
+             : verb == "reset" ? MsdVerb::kClear
+                               : MsdVerb::kRestore;
     a.Expect(0, 0, "no arguments");
   } else if (verb == "get") {
     m.verb = MsdVerb::kGet;

@@ -50,7 +50,8 @@ enum class MsdVerb : std::uint8_t {
   kSetLinkKind,  // an extension: msd has no message for it
   kGrabMass,
   kBang,           // compute the next state (§4.5.2)
-  kReset,          // back to the state at load
+  kRestore,        // msdsynth's `restore`: back to the state at load (was `reset`)
+  kClear,          // msd's `reset`: no mass, no link, numbers from 0 again; the walls stay
   kGet,            // attributes (§4.5.3)
   kSetMassName,    // msd's setMassId: a new name for masses
   kSetLinkName,    // msd's setLinkId

@@ -161,7 +161,10 @@ std::string FormatMsdMessage(const MsdMessage& m, int dims) {
     case MsdVerb::kBang:
       add("bang");
       break;
-    case MsdVerb::kReset:
+    case MsdVerb::kRestore:
+      add("restore");
+      break;
+    case MsdVerb::kClear:
       add("reset");
       break;
     case MsdVerb::kGet:

@@ -320,7 +320,8 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
     case MsdVerb::kWallMax:
     case MsdVerb::kGrabMass:
     case MsdVerb::kBang:
-    case MsdVerb::kReset:
+    case MsdVerb::kRestore:
+    case MsdVerb::kClear:
       break;
     case MsdVerb::kList:
     case MsdVerb::kInfos:
@@ -465,8 +466,11 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
     case MsdVerb::kBang:
       model.Step();
       break;
-    case MsdVerb::kReset:
-      return MsdResult::kReset;
+    case MsdVerb::kRestore:
+      return MsdResult::kRestore;
+    case MsdVerb::kClear:
+      model.Clear();
+      break;
     case MsdVerb::kGet:
       if (!answers) break;
       if (op.form == MsdGetForm::kMean || op.form == MsdGetForm::kStd)
@@ -570,7 +574,8 @@ MsdResult RunMsdMessage(Model<S>& model, const MsdMessage& message, MsdAnswerSin
   MsdResult r = MsdResult::kApplied;
   for (const MsdOp& op : program.ops) {
     GrowFor(model, op);
-    r = op.verb == MsdVerb::kReset ? MsdResult::kApplied : ApplyMsdOp(model, op, program, answers);
+    r = op.verb == MsdVerb::kRestore ? MsdResult::kApplied
+                                     : ApplyMsdOp(model, op, program, answers);
     if (r == MsdResult::kNoRoom || r == MsdResult::kRefused)
       Fail("message", "refused by the model (a position beyond the guard limit of 1e9?)");
   }

@@ -72,7 +72,7 @@ enum class MsdResult : std::uint8_t {
   kMissing,  // a named mass or link no longer exists
   kNoRoom,   // a creation beyond the reserved room, or a name that does not fit
   kRefused,  // a value the model refused (e.g. a mass outside the guard limit)
-  kReset,    // `reset`: the caller restores the model (it holds the state at load)
+  kRestore,  // `restore`: the caller restores the model (it holds the state at load)
 };
 
 // What `get` answers, element by element (simulate writes them as CSV).
@@ -92,7 +92,7 @@ struct MsdCounters {
   void Count(MsdResult r) {
     switch (r) {
       case MsdResult::kApplied:
-      case MsdResult::kReset:
+      case MsdResult::kRestore:
         ++applied;
         break;
       case MsdResult::kMissing:
@@ -122,7 +122,7 @@ void ResolveIds(const Model<S>& model, const MsdRef& ref, bool links, const char
                 std::vector<int>& ids);
 
 // Runs one op of `program`, whose names the model adopts (moved) and whose tables it adopts
-// (a reference) for creations. `answers` may be null. kBang steps the model; kReset is left to
+// (a reference) for creations. `answers` may be null. kBang steps the model; kRestore is left to
 // the caller.
 template <typename S>
 MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,

@@ -195,11 +195,14 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       sel.descriptor = e.descriptor;
       sel.source = e.source;
       sel.selector = e.selector;
-      sel.byName = e.byName;
+      // Named as msd names `get SEL`'s answers: every element SEL (by name, the L form, SELName);
+      // a selection of creation numbers SELNo (by name SELId).
+      sel.form = e.byName ? MsdGetForm::kName : MsdGetForm::kEach;
       if (e.ids.empty()) {
         entries.push_back(sel);
         continue;
       }
+      sel.form = e.byName ? MsdGetForm::kId : MsdGetForm::kNo;
       for (int id : e.ids) {
         sel.target = {MsdTarget::Kind::kId, id, -1, 0};
         entries.push_back(sel);
@@ -362,7 +365,8 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
       const std::int64_t atSample = timed ? osc.stream->Clock().SampleAt(dueNs) : -1;
       using K = OscRequest::Kind;
       if (r.kind == K::kMsd) {
-        if (r.msd.verb == MsdVerb::kReset && dueNs < 0) osc.pool->Clear();  // and what it held
+        if ((r.msd.verb == MsdVerb::kRestore || r.msd.verb == MsdVerb::kClear) && dueNs < 0)
+          osc.pool->Clear();  // and what it held
         if (const std::string why = gate.Message(r.msd, atSample); why == CommandGate::kQueueFull) {
           full = "command queue";
         } else if (!why.empty()) {
@@ -387,12 +391,14 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
         switchPreset(r.preset);
       } else if (r.kind == K::kGet) {
         OscQuery q;
-        q.what = OscSelection{};
-        q.what.selector = r.msd.selector;
-        q.what.byName = r.byName;
-        const MsdMessage& g = r.msd;
-        if (g.target.id >= 0 || !g.target.name.empty() || g.rangeLast >= 0)
-          q.what.target = livePlayer->ResolveGet(g).target;  // throws for a name not held
+        for (const MsdOp& op : livePlayer->ResolveAnswers(r.msd)) {  // throws for a name not held
+          OscSelection& w = q.what[static_cast<std::size_t>(q.count++)];
+          w.verb = op.verb;
+          w.selector = op.selector;
+          w.form = op.form;
+          w.axis = static_cast<std::int8_t>(op.axis);
+          w.target = op.target;
+        }
         q.reply = in.from;
         if (!osc.stream->PostQuery(q)) full = "query queue";
       }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/integrator_names.h"
+#include "host/osc_stream.h"
 
 namespace msd::host {
 
@@ -63,39 +64,27 @@ OscRequest ParseMsd(std::string_view path, std::string_view verb, std::span<cons
     }
   }
   OscRequest r;
-  // `get SELECTORL` over OSC with no NAME asks for every element with its name (msd's L
-  // form takes a NAME); the L forms put the name first in each answer.
+  // Before issue 26, `/msd/get ,s massesPosL` (an L form alone) asked for every element, name
+  // first: msd's `get massesPosName`, which it now is (answered /msd/massesPosName).
   std::string selector;
-  if (verb == "get" && !words.empty() && !words[0].isNumber && words[0].text.size() > 1 &&
-      words[0].text.back() == 'L') {
-    r.byName = true;
-    if (words.size() == 1) {
-      selector = std::string(words[0].text.substr(0, words[0].text.size() - 1));
-      words[0].text = selector;
-    }
+  if (verb == "get" && words.size() == 1 && !words[0].isNumber && words[0].text.size() > 1 &&
+      words[0].text.back() == 'L' && !words[0].text.starts_with("infos")) {
+    selector = std::string(words[0].text.substr(0, words[0].text.size() - 1)) + "Name";
+    words[0].text = selector;
   }
   try {
     r.msd = ParseMsdMessage(verb, words, dims);
   } catch (const ScriptError& e) {
     Refuse(path, e.what());
   }
-  if (r.msd.verb == MsdVerb::kGet) {
+  if (r.msd.verb == MsdVerb::kGet || r.msd.verb == MsdVerb::kList ||
+      r.msd.verb == MsdVerb::kInfos) {
+    // msd's forms, as in scripts and the Pd objects (docs/osc.md): `get massesPos 3 5` is
+    // masses 3 and 5 (it was the range 3..5 before issue 26), answered in one bundle.
     r.kind = OscRequest::Kind::kGet;
-    // OSC's `get SEL N1 N2` stays a range of creation numbers (docs/osc.md): one element or
-    // two, the second not below the first.
-    if (r.msd.form != MsdGetForm::kEach || r.msd.selector == MsdSelector::kLinksPos)
-      Refuse(path,
-             "over OSC, get takes massesPos, massesSpeeds, massesForces or linksLengths "
-             "(docs/osc.md); the Name, Mean and Std forms and linksPos are the Pd "
-             "objects' and scripts'");
-    std::vector<MsdRef>& e = r.msd.elements;
-    if (e.size() > 2) Refuse(path, "get takes at most two creation numbers (a range) or a name");
-    if (e.size() == 2) {
-      if (e[0].id < 0 || e[1].id < e[0].id)
-        Refuse(path, "a range is two creation numbers, the first not above the second");
-      r.msd.rangeLast = e[1].id;
-      e.pop_back();
-    }
+    if (r.msd.elements.size() > static_cast<std::size_t>(kMaxOscQueryParts))
+      Refuse(path, "get takes at most " + std::to_string(kMaxOscQueryParts) +
+                       " elements over OSC (one bundle)");
   } else if (r.msd.verb == MsdVerb::kBang) {
     r.kind = OscRequest::Kind::kScene;
     r.scene = SceneCommand::Bang{};

@@ -33,14 +33,13 @@ struct OscRequest {
     kScene,   // a SceneCommand (bang, cc, tonic, tickrate, integrator)
     kNote,    // note-on (velocity > 0) or note-off
     kPreset,  // switch presets
-    kGet,     // a query answered on the stream's sender
+    kGet,     // a query (get, massesPosL..., infosL) answered on the stream's sender
   };
   Kind kind = Kind::kMsd;
-  MsdMessage msd;  // kMsd, and kGet (verb kGet, selector)
+  MsdMessage msd;  // kMsd, and kGet (verb kGet, kList or kInfos)
   SceneCommand scene;
   int note = 0, velocity = 0;
   std::string preset;
-  bool byName = false;  // kGet: the L form, name first
 };
 
 // Parses `path` with its arguments for a model of `dims` dimensions. Throws OscError

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <string>
 
 #include "host/audio_stream.h"
 
@@ -13,36 +14,9 @@ namespace {
 
 constexpr std::size_t kMaxBundleBytes = 60000;
 
-const char* SelectorAddress(MsdSelector s) {
-  switch (s) {
-    case MsdSelector::kMassesPos:
-      return "/msd/massesPos";
-    case MsdSelector::kMassesSpeeds:
-      return "/msd/massesSpeeds";
-    case MsdSelector::kMassesForces:
-      return "/msd/massesForces";
-    case MsdSelector::kLinksLengths:
-      return "/msd/linksLengths";
-    case MsdSelector::kLinksPos:
-      return "/msd/linksPos";
-  }
-  return "/msd/massesPos";
-}
-
-const char* SelectorAddressL(MsdSelector s) {
-  switch (s) {
-    case MsdSelector::kMassesPos:
-      return "/msd/massesPosL";
-    case MsdSelector::kMassesSpeeds:
-      return "/msd/massesSpeedsL";
-    case MsdSelector::kMassesForces:
-      return "/msd/massesForcesL";
-    case MsdSelector::kLinksLengths:
-      return "/msd/linksLengthsL";
-    case MsdSelector::kLinksPos:
-      return "/msd/linksPosL";
-  }
-  return "/msd/massesPosL";
+// msd's outlet name of an answer as an address: /msd/massesPosNo, /msd/linksLenghtsMean...
+std::string AnswerAddress(const OscSelection& w) {
+  return std::string("/msd/") + MsdAnswerName(w.selector, w.form, w.axis);
 }
 
 // A §5.2 descriptor's address: /msd/<its name in [[map]] and [[osc]]>.
@@ -162,18 +136,22 @@ void OscSender::Send(const OscFrame& f) {
   for (std::uint32_t i = 0; i < f.itemCount; ++i) {
     const OscItem& it = f.items[i];
     lo_message m = lo_message_new();
-    if (it.what.descriptor)
-      ;  // the values alone
-    else if (it.what.byName)
-      lo_message_add_string(m, it.name);
-    else
+    // As msd's outlets: SEL NO and SELNo NO the creation number first, SELName ID and SELId ID
+    // the name, Mass and Link (infosL) both; statistics, flat lists and descriptors none.
+    const MsdGetForm form = it.what.form;
+    const bool descriptor = it.what.descriptor;
+    if (!descriptor &&
+        (form == MsdGetForm::kEach || form == MsdGetForm::kNo || form == MsdGetForm::kInfo))
       lo_message_add_int32(m, it.id);
+    if (!descriptor &&
+        (form == MsdGetForm::kName || form == MsdGetForm::kId || form == MsdGetForm::kInfo))
+      lo_message_add_string(m, it.name);
     for (int k = 0; k < it.count; ++k) lo_message_add_float(m, f.values[it.offset + k]);
     const std::string& own = stream_.Address(it.what.entry);
-    const char* path = !own.empty()         ? own.c_str()
-                       : it.what.descriptor ? DescriptorAddress(it.what.source)
-                       : it.what.byName     ? SelectorAddressL(it.what.selector)
-                                            : SelectorAddress(it.what.selector);
+    const std::string answer = descriptor || !own.empty() ? std::string() : AnswerAddress(it.what);
+    const char* path = !own.empty() ? own.c_str()
+                       : descriptor ? DescriptorAddress(it.what.source)
+                                    : answer.c_str();
     const std::size_t len = 4 + lo_message_length(m, path);
     if (inBundle > 0 && bytes + len > kMaxBundleBytes) {
       flush(b);

@@ -16,13 +16,25 @@ class FrameSink : public MsdAnswerSink {
  public:
   FrameSink(OscItem* items, int itemCap, float* values, int valueCap)
       : items_(items), itemCap_(itemCap), values_(values), valueCap_(valueCap) {}
-  void Answer(const MsdOp&, int id, const std::string& name, const double* v, int count) override {
-    if (itemCount_ >= itemCap_ || valueCount_ + count > valueCap_) {
+  void Answer(const MsdOp& op, int id, const std::string& name, const double* v,
+              int count) override {
+    if (valueCount_ + count > valueCap_ || (listItem_ < 0 && itemCount_ >= itemCap_) ||
+        (listItem_ >= 0 && items_[listItem_].count + count > 65535)) {
       truncated_ = true;
       return;
     }
+    if (op.form == MsdGetForm::kList && listItem_ >= 0) {  // msd's flat list: one message
+      for (int i = 0; i < count; ++i) values_[valueCount_++] = static_cast<float>(v[i]);
+      items_[listItem_].count = static_cast<std::uint16_t>(items_[listItem_].count + count);
+      return;
+    }
+    if (op.form == MsdGetForm::kList) listItem_ = itemCount_;
     OscItem& it = items_[itemCount_++];
     it.what = what_;
+    if (!what_.descriptor) {  // infosL answers Mass, then Link (op.selector says which)
+      it.what.selector = op.selector;
+      it.what.form = op.form;
+    }
     it.id = id;
     const std::size_t n = std::min(name.size(), sizeof it.name - 1);
     std::memcpy(it.name, name.data(), n);
@@ -31,8 +43,10 @@ class FrameSink : public MsdAnswerSink {
     it.offset = static_cast<std::uint32_t>(valueCount_);
     for (int i = 0; i < count; ++i) values_[valueCount_++] = static_cast<float>(v[i]);
   }
+  void EndOp(const MsdOp&) override { listItem_ = -1; }
   OscSelection what_;
   int itemCount_ = 0;
+  int listItem_ = -1;  // the flat list being gathered
   bool truncated_ = false;
 
  private:
@@ -79,7 +93,8 @@ void OscStream::OnTick(const ScenePlayer& player) noexcept {
 void OscStream::AfterBlock(const ScenePlayer& player) noexcept {
   OscQuery q;
   while (queries_.TryPop(q))
-    Write(player, std::span<const OscSelection>(&q.what, 1), true, &q.reply);
+    Write(player, std::span<const OscSelection>(q.what.data(), static_cast<std::size_t>(q.count)),
+          true, &q.reply);
 }
 
 void OscStream::BeforeBlock(const ScenePlayer& player, std::int64_t nowNs, int frames) noexcept {
@@ -108,8 +123,10 @@ void OscStream::Write(const ScenePlayer& player, std::span<const OscSelection> w
       continue;
     }
     MsdOp op;
-    op.verb = MsdVerb::kGet;
+    op.verb = s.verb;
     op.selector = s.selector;
+    op.form = s.form;
+    op.axis = s.axis;
     op.target = s.target;
     sink.what_ = s;
     player.Answer(op, sink);

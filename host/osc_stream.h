@@ -5,6 +5,7 @@
 // and counts it, a frame too small for the model truncates it and counts that.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -27,18 +28,25 @@ struct OscReply {
   char port[8] = {};
 };
 
-// What the stream holds, or what a query asks: a `get` selector, by id or by name.
+// What the stream holds, or what a query asks: one op of msd's that answers (get in one of its
+// forms, a flat list, infosL), answered at /msd/<msd's outlet name> (MsdAnswerName).
 struct OscSelection {
+  MsdVerb verb = MsdVerb::kGet;  // kGet, kList (massesPosL...) or kInfos (infosL)
   MsdSelector selector = MsdSelector::kMassesPos;
-  bool byName = false;
-  MsdTarget target;         // every element, or a range, an id or a name (ScenePlayer::ResolveGet)
+  MsdGetForm form = MsdGetForm::kEach;  // SEL NO, SELName ID, SELMean, SELStd, SELNo, SELId
+  std::int8_t axis = -1;                // kList: massesPosXL..ZL (0..2), -1 every axis
+  MsdTarget target;         // every element, an id or a name (ScenePlayer::ResolveAnswers)
   bool descriptor = false;  // a §5.2 descriptor instead of a selector
   SourceKind source = SourceKind::kMeanPosition;  // which one
   std::int16_t entry = -1;  // the stream entry ([[osc]]) it comes from: its address
 };
 
+// At most this many ops in one /msd/get (msd's `get SEL e1 ... e16`), answered in one bundle.
+inline constexpr int kMaxOscQueryParts = 16;
+
 struct OscQuery {
-  OscSelection what;
+  std::array<OscSelection, kMaxOscQueryParts> what;
+  int count = 0;
   OscReply reply;
 };
 

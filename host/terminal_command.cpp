@@ -163,7 +163,7 @@ TerminalCommand ParseTerminalCommand(const std::string& line) {
     // Ordered with the edits, so the player's copy of the model resets in the same place.
     Arity(w, 0, 0, "reset");
     c.kind = TerminalCommand::Kind::kEdit;
-    c.edit = "reset";
+    c.edit = "restore";  // the terminal's reset: msd's `restore` (`reset` is msd's clear)
   } else if (verb == "preset") {
     Arity(w, 1, 1, "preset NAME|FILE");
     c.kind = TerminalCommand::Kind::kPreset;

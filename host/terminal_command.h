@@ -27,7 +27,7 @@ struct TerminalCommand {
   SceneCommand scene;       // kScene
   std::uint8_t note = 0, velocity = 0;
   std::string preset;  // kPreset
-  std::string edit;    // kEdit: the msd message, e.g. "setLMax chain 2" (or "reset")
+  std::string edit;    // kEdit: the msd message, e.g. "setLMax chain 2" (or "restore")
   std::string text;    // kHelp: what to print; else the one-line answer once it is done
 };
 

@@ -79,7 +79,7 @@ void EditMailbox::Rebase() {
   ++rebases_;
 }
 
-MsdOp EditMailbox::ResolveGet(const MsdMessage& message) {
+std::vector<MsdOp> EditMailbox::ResolveAnswers(const MsdMessage& message) {
   Sync();
   MsdProgram program;
   try {
@@ -87,10 +87,14 @@ MsdOp EditMailbox::ResolveGet(const MsdMessage& message) {
   } catch (const ScriptError& err) {
     throw ScriptError(std::string("get: ") + err.what());
   }
-  if (program.ops.size() != 1 || program.ops[0].verb != MsdVerb::kGet || !program.names.empty())
+  const auto answers = [](const MsdOp& op) {
+    return op.verb == MsdVerb::kGet || op.verb == MsdVerb::kList || op.verb == MsdVerb::kInfos;
+  };
+  if (program.ops.empty() || !program.names.empty() ||
+      !std::all_of(program.ops.begin(), program.ops.end(), answers))
     throw ScriptError("get: " + std::string(message.target.name.empty() ? "m" : "NAME") + ": '" +
                       message.target.name + "' is no mass or link of the model");
-  return program.ops[0];
+  return std::move(program.ops);
 }
 
 namespace {

@@ -47,9 +47,10 @@ class EditMailbox {
   // change), applies it there and compiles the tick plan for the live model's room.
   SceneEdit* Prepare(const MsdMessage& message, const void* owner);
   void Cancel(SceneEdit* edit);  // a post that failed: the copy forgets it
-  // A `get` resolved on the copy, for the audio thread to answer (names as the live model
-  // holds them). ScriptError "get: FIELD: problem" for a name the model does not hold.
-  MsdOp ResolveGet(const MsdMessage& message);
+  // A message that answers (get, msd's flat lists, infosL) resolved on the copy, for the audio
+  // thread to answer (names as the live model holds them): one op, or one an element of
+  // `get SEL e1 e2 ...`. ScriptError "get: FIELD: problem" for a name the model does not hold.
+  std::vector<MsdOp> ResolveAnswers(const MsdMessage& message);
   int Collect();  // frees the packets the audio thread stamped; how many
   // The creation numbers `ref` names on the copy now (Physics::ResolveIds).
   void ResolveIds(const MsdRef& ref, bool links, std::vector<int>& ids) const {

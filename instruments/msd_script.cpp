@@ -158,7 +158,7 @@ MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMass
       const MsdResult r = ApplyMsdOp(copy, op, program_, nullptr);
       if (r == MsdResult::kNoRoom || r == MsdResult::kRefused)
         Fail(script.file, m.line, "message: refused by the model (beyond the guard limit?)");
-      if (r == MsdResult::kReset) {  // back to the state at load, keeping the names it met
+      if (r == MsdResult::kRestore) {  // back to the state at load, keeping the names it met
         Model<S> reset = model;
         for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)
           reset.InternName(copy.NameOfId(id));

@@ -52,14 +52,14 @@ class MsdSchedule {
   template <typename S>
   MsdSchedule(const MsdScript& script, Model<S>& model, int spareMasses = 0, int spareLinks = 0);
 
-  // Runs the ops due before step `tick` that have not run yet; kReset results are passed to
+  // Runs the ops due before step `tick` that have not run yet; kRestore results are passed to
   // `onReset` (the caller holds the state at load). No allocation.
   template <typename S, typename OnReset>
   void RunBefore(Model<S>& model, std::int64_t tick, MsdCounters& counters, MsdAnswerSink* answers,
                  OnReset&& onReset) noexcept {
     while (next_ < program_.ops.size() && program_.ops[next_].atTick <= tick) {
       const MsdResult r = ApplyMsdOp(model, program_.ops[next_++], program_, answers);
-      if (r == MsdResult::kReset) onReset();
+      if (r == MsdResult::kRestore) onReset();
       counters.Count(r);
     }
   }
@@ -71,7 +71,7 @@ class MsdSchedule {
     while (cursor < program_.ops.size() && program_.ops[cursor].atTick < tick) {
       const MsdOp& op = program_.ops[cursor++];
       if (op.verb == MsdVerb::kBang || op.verb == MsdVerb::kGet) continue;
-      if (ApplyMsdOp(copy, op, program_, nullptr) == MsdResult::kReset) onReset();
+      if (ApplyMsdOp(copy, op, program_, nullptr) == MsdResult::kRestore) onReset();
     }
   }
   bool StructuralBetween(std::int64_t from, std::int64_t to) const;  // ticks [from, to)

@@ -24,7 +24,7 @@ class PhysicsOf final : public Physics {
         // ticks every N samples: the rate is the host's, not known here
         tickRate_(def.ticksEvery > 0 ? 0.0 : def.tickRate) {
     bool resets = false;
-    for (const MsdOp& op : schedule_->Program().ops) resets |= op.verb == MsdVerb::kReset;
+    for (const MsdOp& op : schedule_->Program().ops) resets |= op.verb == MsdVerb::kRestore;
     if (keepAlive && !resets) {
       load_ = std::make_shared<LoadState<S>>(
           std::function<Model<S>()>([&def, keep = std::move(keepAlive)] {
@@ -192,7 +192,7 @@ class PhysicsOf final : public Physics {
   void Apply(MsdProgram& program) noexcept override {
     for (const MsdOp& op : program.ops) {
       const MsdResult r = ApplyMsdOp(model_, op, program, nullptr);
-      if (r == MsdResult::kReset) Reset();
+      if (r == MsdResult::kRestore) Reset();
       counters_.Count(r);
     }
   }
@@ -205,7 +205,7 @@ class PhysicsOf final : public Physics {
   bool StateAtLoadMade() const noexcept override { return load_->Ready() != nullptr; }
   const MsdCounters& MessageCounters() const override { return counters_; }
   void Answer(const MsdOp& op, MsdAnswerSink& sink) noexcept override {
-    if (op.verb != MsdVerb::kGet) return;
+    if (op.verb != MsdVerb::kGet && op.verb != MsdVerb::kList && op.verb != MsdVerb::kInfos) return;
     MsdProgram none;  // a get adopts nothing (empty vectors allocate nothing)
     ApplyMsdOp(model_, op, none, &sink);
   }

@@ -23,8 +23,8 @@ bool TargetsLink(const MsdMessage& m) {
 
 bool NamesNothing(MsdVerb v) {
   return v == MsdVerb::kMass || v == MsdVerb::kWallMin || v == MsdVerb::kWallMax ||
-         v == MsdVerb::kGrabMass || v == MsdVerb::kBang || v == MsdVerb::kReset ||
-         v == MsdVerb::kList || v == MsdVerb::kInfos;
+         v == MsdVerb::kGrabMass || v == MsdVerb::kBang || v == MsdVerb::kRestore ||
+         v == MsdVerb::kClear || v == MsdVerb::kList || v == MsdVerb::kInfos;
 }
 
 }  // namespace

@@ -533,8 +533,8 @@ SceneEdit* ScenePlayer::PrepareMessage(const MsdMessage& message) {
   return e;
 }
 
-MsdOp ScenePlayer::ResolveGet(const MsdMessage& message) {
-  return impl_->mailbox->ResolveGet(message);
+std::vector<MsdOp> ScenePlayer::ResolveAnswers(const MsdMessage& message) {
+  return impl_->mailbox->ResolveAnswers(message);
 }
 
 void ScenePlayer::CancelEdit(SceneEdit* edit) {

@@ -183,9 +183,10 @@ class ScenePlayer {
   // The same for a message already parsed (engine/msd_message.h: the OSC door's way in).
   SceneEdit* PrepareMessage(const MsdMessage& message);
   void CancelEdit(SceneEdit* edit);
-  // A `get` message (a range, an id or a name) resolved on the copy, for Answer on the audio
-  // thread. Control thread; throws ScriptError "get: FIELD: problem".
-  MsdOp ResolveGet(const MsdMessage& message);
+  // A message that answers (get in any of msd's forms, massesPosL..., infosL) resolved on the
+  // copy, for Answer on the audio thread: one op, or one an element of `get SEL e1 e2 ...`.
+  // Control thread; throws ScriptError "get: FIELD: problem".
+  std::vector<MsdOp> ResolveAnswers(const MsdMessage& message);
   // On a [scene] polyphony scene, only the messages its copies play are taken (force,
   // position and speed of masses; K, D and L0 of links; on every sounding copy, and K, D, L0
   // on the copies that start later): any other throws ScriptError "edit: polyphony: ...",

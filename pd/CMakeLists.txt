@@ -34,7 +34,7 @@ set_target_properties(msd_instruments msd_analysis msd_synth msd_synth_io msd_de
 add_library(msd_pd_msdsynth_tilde MODULE msdsynth_tilde.cpp)
 target_compile_definitions(msd_pd_msdsynth_tilde PRIVATE PD)
 target_include_directories(msd_pd_msdsynth_tilde PRIVATE ${PD_INCLUDE_DIR} ${PROJECT_SOURCE_DIR})
-target_link_libraries(msd_pd_msdsynth_tilde PRIVATE msd_instruments)
+target_link_libraries(msd_pd_msdsynth_tilde PRIVATE msd_instruments msd_pd_object)
 set_target_properties(msd_pd_msdsynth_tilde PROPERTIES PREFIX "" OUTPUT_NAME msdsynth~
                       SUFFIX .pd_linux LIBRARY_OUTPUT_DIRECTORY ${MSD_PD_DIR}
                       CXX_VISIBILITY_PRESET hidden)

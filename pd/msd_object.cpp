@@ -15,39 +15,6 @@ OutAtom Symbol(const std::string& s) {
   return OutAtom{false, 0, s};
 }
 
-// The left outlet's answers: one message an element, or one flat list (massesPosL...).
-class OutletSink : public MsdAnswerSink {
- public:
-  explicit OutletSink(const OutFn& out) : out_(out) {}
-  void Answer(const MsdOp& op, int id, const std::string& name, const double* v,
-              int count) override {
-    if (op.form == MsdGetForm::kList) {  // gathered, sent by EndOp
-      for (int i = 0; i < count; ++i) list_.push_back(Number(v[i]));
-      return;
-    }
-    std::vector<OutAtom> atoms;
-    // SEL NO, SELNo NO: the creation number; SELName ID, SELId ID: the name; statistics: none.
-    const bool byName = op.form == MsdGetForm::kName || op.form == MsdGetForm::kId;
-    if (op.form == MsdGetForm::kInfo) {
-      atoms.push_back(Number(id));
-      atoms.push_back(Symbol(name));
-    } else if (id >= 0) {
-      atoms.push_back(byName ? Symbol(name) : Number(id));
-    }
-    for (int i = 0; i < count; ++i) atoms.push_back(Number(v[i]));
-    out_(op.form == MsdGetForm::kInfo ? 1 : 0, MsdAnswerName(op.selector, op.form, op.axis), atoms);
-  }
-  void EndOp(const MsdOp& op) override {
-    if (op.form != MsdGetForm::kList) return;
-    out_(0, MsdAnswerName(op.selector, op.form, op.axis), list_);
-    list_.clear();
-  }
-
- private:
-  const OutFn& out_;
-  std::vector<OutAtom> list_;
-};
-
 // msd's echo selector of a link message: Link between two numbers, iLink when a name stands
 // for masses; tLink, nLink, tabLink (and sLink, ours) by kind.
 const char* LinkEcho(const MsdMessage& m) {
@@ -61,6 +28,31 @@ const char* LinkEcho(const MsdMessage& m) {
 }
 
 }  // namespace
+
+void MsdOutletSink::Answer(const MsdOp& op, int id, const std::string& name, const double* v,
+                           int count) {
+  if (op.form == MsdGetForm::kList) {  // gathered, sent by EndOp
+    for (int i = 0; i < count; ++i) list_.push_back(Number(v[i]));
+    return;
+  }
+  std::vector<OutAtom> atoms;
+  // SEL NO, SELNo NO: the creation number; SELName ID, SELId ID: the name; statistics: none.
+  const bool byName = op.form == MsdGetForm::kName || op.form == MsdGetForm::kId;
+  if (op.form == MsdGetForm::kInfo) {
+    atoms.push_back(Number(id));
+    atoms.push_back(Symbol(name));
+  } else if (id >= 0) {
+    atoms.push_back(byName ? Symbol(name) : Number(id));
+  }
+  for (int i = 0; i < count; ++i) atoms.push_back(Number(v[i]));
+  out_(op.form == MsdGetForm::kInfo ? 1 : 0, MsdAnswerName(op.selector, op.form, op.axis), atoms);
+}
+
+void MsdOutletSink::EndOp(const MsdOp& op) {
+  if (op.form != MsdGetForm::kList) return;
+  out_(0, MsdAnswerName(op.selector, op.form, op.axis), list_);
+  list_.clear();
+}
 
 MsdObject::MsdObject(int dims, OutFn out) : dims_(dims), out_(std::move(out)), model_(dims) {}
 
@@ -79,13 +71,16 @@ void MsdObject::Echo(const char* selector, bool link, int index) {
 }
 
 void MsdObject::Reset() {
-  model_ = msd::Model<double>(dims_);  // msd's clear: numbers start again from 0
+  model_.Clear();  // msd's clear: numbers start again from 0; the walls stay, as in msd
   out_(1, "Reset", {});
 }
 
 void MsdObject::Message(std::string_view selector, std::span<const MsdArg> args) {
   const MsdMessage m = ParseMsdMessage(selector, args, dims_);
-  if (m.verb == MsdVerb::kReset) return Reset();
+  if (m.verb == MsdVerb::kClear) return Reset();
+  if (m.verb == MsdVerb::kRestore)
+    throw ScriptError(
+        "restore: an msd object has no state at load to go back to (reset clears it)");
   const int massesBefore = model_.NextMassId(), linksBefore = model_.NextLinkId();
   // A deletion echoes what it deleted, links first: their echoes are taken before.
   std::vector<std::pair<int, std::vector<OutAtom>>> masses, links;
@@ -96,7 +91,7 @@ void MsdObject::Message(std::string_view selector, std::span<const MsdArg> args)
       for (int i = 0; i < model_.MassCount(); ++i)
         masses.emplace_back(model_.MassId(i), EchoAtoms(false, i));
   }
-  OutletSink sink(out_);
+  MsdOutletSink sink(out_);
   RunMsdMessage(model_, m, &sink);
   for (int id = massesBefore; id < model_.NextMassId(); ++id)
     if (const int i = model_.MassIndexOfId(id); i >= 0) Echo("Mass", false, i);

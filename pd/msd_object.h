@@ -14,6 +14,7 @@
 
 #include "engine/model.h"
 #include "engine/msd_message.h"
+#include "engine/msd_program.h"
 
 namespace msd::pd {
 
@@ -26,6 +27,20 @@ struct OutAtom {
 
 // What the object sends: outlet 0 (answers) or 1 (control), a selector and its atoms.
 using OutFn = std::function<void(int outlet, const char* selector, std::span<const OutAtom>)>;
+
+// msd's answers as outlet messages: one an element (get), one flat list (massesPosL...) at
+// the op's end, infosL's echoes (Mass, Link) on outlet 1, the others on outlet 0.
+class MsdOutletSink : public MsdAnswerSink {
+ public:
+  explicit MsdOutletSink(const OutFn& out) : out_(out) {}
+  void Answer(const MsdOp& op, int id, const std::string& name, const double* v,
+              int count) override;
+  void EndOp(const MsdOp& op) override;
+
+ private:
+  const OutFn& out_;
+  std::vector<OutAtom> list_;
+};
 
 class MsdObject {
  public:

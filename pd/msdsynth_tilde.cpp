@@ -9,11 +9,14 @@
 #include <algorithm>
 #include <array>
 #include <memory>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "instruments/scene_edit.h"
 #include "instruments/scene_player.h"
+#include "pd/msd_object.h"
 
 namespace {
 
@@ -40,29 +43,18 @@ struct Synth {
   t_outlet* answers;
 };
 
-// The answers of `get` on the last outlet, named as msd names them.
-class OutletSink : public msd::MsdAnswerSink {
- public:
-  explicit OutletSink(t_outlet* out) : out_(out) {}
-  void Answer(const msd::MsdOp& op, int id, const std::string& name, const double* v,
-              int count) override {
-    std::vector<t_atom> atoms(static_cast<size_t>(count) + 1);
-    const bool byName = op.form == msd::MsdGetForm::kName || op.form == msd::MsdGetForm::kId;
-    int n = 0;
-    if (id >= 0) {
-      if (byName)
-        SETSYMBOL(&atoms[n++], gensym(name.c_str()));
-      else
-        SETFLOAT(&atoms[n++], static_cast<t_float>(id));
-    }
-    for (int i = 0; i < count; ++i) SETFLOAT(&atoms[n++], static_cast<t_float>(v[i]));
-    outlet_anything(out_, gensym(msd::MsdAnswerName(op.selector, op.form, op.axis)), n,
-                    atoms.data());
+// msd's answers on the last outlet, named as msd names them (pd/msd_object.h): get in every
+// form, the flat lists, and infosL's Mass and Link echoes (there is one answers outlet).
+void SendAnswer(t_outlet* out, const char* selector, std::span<const msd::pd::OutAtom> atoms) {
+  std::vector<t_atom> pd(atoms.size());
+  for (std::size_t i = 0; i < atoms.size(); ++i) {
+    if (atoms[i].isNumber)
+      SETFLOAT(&pd[i], static_cast<t_float>(atoms[i].number));
+    else
+      SETSYMBOL(&pd[i], gensym(atoms[i].symbol.c_str()));
   }
-
- private:
-  t_outlet* out_;
-};
+  outlet_anything(out, gensym(selector), static_cast<int>(pd.size()), pd.data());
+}
 
 void Midi(Synth* x, int status, int d1, int d2) {
   if (x->pendingCount >= kMaxPending) {
@@ -100,11 +92,15 @@ void Message(Synth* x, t_symbol* s, int argc, t_atom* argv) {
   try {
     x->player->CollectEdits();
     const std::string text = Text(s, argc, argv);
-    if (std::string(s->s_name) == "get") {
-      const msd::MsdOp op =
-          x->player->ResolveGet(msd::ParseMsdText(text.substr(4), x->player->Dims()));
-      OutletSink sink(x->answers);
-      x->player->Answer(op, sink);
+    const std::string_view verb = s->s_name;
+    if (verb == "get" || verb == "infosL" || (verb.starts_with("masses") && verb.ends_with("L"))) {
+      const msd::MsdMessage m = msd::ParseMsdText(text, x->player->Dims());
+      const msd::pd::OutFn out = [x](int, const char* selector,
+                                     std::span<const msd::pd::OutAtom> atoms) {
+        SendAnswer(x->answers, selector, atoms);
+      };
+      msd::pd::MsdOutletSink sink(out);
+      for (const msd::MsdOp& op : x->player->ResolveAnswers(m)) x->player->Answer(op, sink);
       return;
     }
     msd::SceneEdit* edit = x->player->PrepareEdit(text);
@@ -138,6 +134,7 @@ void Dsp(Synth* x, t_signal** sp) {
   if (sp[0]->s_sr != x->rate) {  // the player ticks at the sample rate it was built for
     try {
       auto* player = new msd::ScenePlayer(*x->scene, sp[0]->s_sr, kMaxBlock);
+      player->SkipGestures();
       delete x->player;
       x->player = player;
       x->rate = sp[0]->s_sr;
@@ -159,6 +156,10 @@ void* New(t_symbol* name) {
   try {
     scene = msd::LoadScene(name->s_name);
     player = std::make_unique<msd::ScenePlayer>(scene, sys_getsr(), kMaxBlock);
+    // Played by the patch, as render --midi and the LV2 plugin are: the scene's demo gestures
+    // ([[gesture]]) are not played (they were, on main before issue 26's last part: the
+    // comparison with render failed 50 ms in, where bell's demo plays its first note).
+    player->SkipGestures();
   } catch (const std::exception& e) {
     pd_error(nullptr, "msdsynth~: %s", e.what());
     return nullptr;

@@ -3,7 +3,7 @@
 headless (pd -nogui -nosound under a timeout; not -batch, which quits before packets arrive).
 The patch pushes mass 25 from its slider (/msd/forceX ,ff 25 0.5: Pd's floats), clocks the
 model with /msd/bang every 20 ms, reads the stream's positions into the array msd-x, asks
-/msd/get massesSpeeds 25 25 after each bang and drives a phasor~ from |x speed| (110 Hz +
+/msd/get massesSpeeds 25 after each bang (answered /msd/massesSpeedsNo, as msd names it) and drives a phasor~ from |x speed| (110 Hz +
 20000 Hz per unit a tick). Checks, against `simulate --answers` of the same model with the
 same push: every position and speed Pd received at tick N (to the 6 digits Pd prints), the
 phasor~'s frequency, and the array's final contents. Prints the round trip (bang to answer,
@@ -45,7 +45,7 @@ if sum(line.startswith("mass ") for line in model) != 30:
 TICKS = 400
 sim = model + ["at 0 forceX 25 0.5"]
 sim += ["at %d get massesPos" % t for t in range(TICKS)]
-sim += ["at %d get massesSpeeds 25" % t for t in range(TICKS)]  # OSC: the range 25..25
+sim += ["at %d get massesSpeeds 25" % t for t in range(TICKS)]  # massesSpeedsNo 25
 open(os.path.join(work, "sim.msd"), "w").write("\n".join(sim) + "\n")
 open(os.path.join(work, "sim.toml"), "w").write(
     '[scene]\nname = "pd"\n\n[model]\ndims = 2\ntick_rate = 100\nscript = "sim.msd"\n')

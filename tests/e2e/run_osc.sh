@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # OSC against real clients (liblo-tools): `play --audio-api none --osc-in`, driven by oscsend
 # and read back with oscdump. Checks: /msd/get is one bundle (tick first, one message a mass);
-# forceX + bang moves mass 0 on an external clock; malformed input is answered on /msd/error
+# forceX + bang moves mass 0 on an external clock; msd's get forms, massesPosL, reset (msd's
+# clear) and restore answer with msd's outlet names; malformed input is answered on /msd/error
 # and counted; the stream sends one bundle every K ticks with none lost; [[osc]] entries of a
 # scene choose what it sends.
 # Usage: run_osc.sh MSDSYNTH
@@ -33,32 +34,61 @@ oscsend localhost $in /msd/get s massesPos
 # A bundle's time tag is its block's sample: two queries in one block (5.3 ms) share it and
 # oscdump cannot tell their bundles apart, so the next one waits for another block.
 sleep 0.05
-oscsend localhost $in /msd/get sff massesPos 3 5   # a range
-oscsend localhost $in /msd/get ss massesSpeedsL m   # by name: the chain's masses
+q() { oscsend localhost $in "$@"; sleep 0.05; }   # one query a block: one bundle each
+q /msd/get sff massesPos 3 5      # msd's elements: masses 3 and 5 (a range 3..5 before issue 26)
+q /msd/get ss massesSpeedsL m     # the old by-name form, still read: answered massesSpeedsId
+q /msd/get s massesPosMean
+q /msd/massesPosL                 # msd's flat list
+q /msd/get s linksLengths         # answered with msd's spelling, as linksLenghts is
+q /msd/get s linksLenghts
 oscsend localhost $in /no/such
 oscsend localhost $in /msd/forceX ff 2.5 1
 oscsend localhost $in /msd/setK sf nosuchname 0.3
+q /msd/reset                      # msd's clear: no mass is left to answer
+q /msd/get s massesPos
+q /msd/restore                    # back to the state at load (reset's meaning before issue 26)
+q /msd/get s massesPos
 wait $play || fail "play exited with $?"
 sleep 0.2
 kill "${pids[0]}" 2>/dev/null || true
-masses=$(grep -c '/msd/massesPos ' "$work/dump1.txt" || true)
-ticks=$(grep '/msd/tick' "$work/dump1.txt" | awk '{print $NF}' | tr '\n' ' ')
-[ "$ticks" = "0 5 5 5 " ] || fail "expected ticks '0 5 5 5 ', got '$ticks'"
-first=$(grep -m1 '/msd/massesPos iff 0 ' "$work/dump1.txt" | awk '{print $5}')
-second=$(grep '/msd/massesPos iff 0 ' "$work/dump1.txt" | sed -n 2p | awk '{print $5}')
+d="$work/dump1.txt"
+masses=$(grep -c '/msd/massesPos ' "$d" || true)
+ticks=$(grep '/msd/tick' "$d" | awk '{print $NF}' | tr '\n' ' ')
+[ "$ticks" = "0 5 5 5 5 5 5 5 5 5 " ] || fail "expected ticks '0' and nine '5', got '$ticks'"
+first=$(grep -m1 '/msd/massesPos iff 0 ' "$d" | awk '{print $5}')
+second=$(grep '/msd/massesPos iff 0 ' "$d" | sed -n 2p | awk '{print $5}')
 [ -n "$first" ] && [ "$first" != "$second" ] || fail "mass 0 did not move ($first -> $second)"
-# One bundle: every message of a query shares the bundle's time tag.
-[ "$(grep '/msd/massesPos iff' "$work/dump1.txt" | awk '{print $1}' | sort -u | wc -l)" = 3 ] ||
+# One bundle: every message of a query shares the bundle's time tag (three full queries).
+[ "$(grep '/msd/massesPos iff' "$d" | awk '{print $1}' | sort -u | wc -l)" = 3 ] ||
   fail "a query's answers were not one bundle each"
-errors=$(grep -c '/msd/error' "$work/dump1.txt" || true)
+errors=$(grep -c '/msd/error' "$d" || true)
 [ "$errors" = 3 ] || fail "expected 3 /msd/error answers, got $errors"
-# The range's bundle: masses 3, 4 and 5 only; the name's: the 30 masses named m, name first.
-range=$(awk '/\/msd\/tick/ {b++} b==3 && /\/msd\/massesPos / {print $4}' "$work/dump1.txt" | tr '\n' ' ')
-[ "$range" = "3 4 5 " ] || fail "get massesPos 3 5 answered masses '$range'"
-named=$(grep -c '/msd/massesSpeedsL sff "m" ' "$work/dump1.txt" || true)
-[ "$named" = 30 ] || fail "get massesSpeedsL m gave $named answers, not 30"
-grep -q 'osc in 10 accepted 3 refused (13 datagrams)' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
-echo "ok: get (all, a range, a name), forceX+bang moved mass 0 ($first -> $second), $masses answers, 3 errors"
+# Bundle B's lines (B counts /msd/tick lines from 1).
+bundle() { awk -v want="$1" '/\/msd\/tick/ {b++; next} b==want' "$d"; }
+range=$(bundle 3 | awk '/\/msd\/massesPosNo iff/ {print $4}' | tr '\n' ' ')
+[ "$range" = "3 5 " ] || fail "get massesPos 3 5 answered massesPosNo '$range', not '3 5 '"
+named=$(bundle 4 | grep -c '/msd/massesSpeedsId sff "m" ' || true)
+[ "$named" = 30 ] || fail "get massesSpeedsL m gave $named massesSpeedsId answers, not 30"
+# massesPosMean against the mean of bundle 2's 30 positions (the same tick), to 1e-5.
+bundle 2 | awk '/\/msd\/massesPos iff/ {x += $5; y += $6; n++} END {printf "%.6f %.6f\n", x/n, y/n}' \
+  >"$work/mean.want"
+bundle 5 | awk '/\/msd\/massesPosMean ff/ {printf "%.6f %.6f\n", $4, $5}' >"$work/mean.got"
+paste "$work/mean.want" "$work/mean.got" | awk 'NF == 4 && ($1-$3)^2 + ($2-$4)^2 < 1e-10 {ok=1}
+  END {exit !ok}' || fail "massesPosMean $(cat "$work/mean.got") is not the mean $(cat "$work/mean.want")"
+# massesPosL: one message, bundle 2's positions in creation order, as oscdump prints them.
+want=$(bundle 2 | awk '/\/msd\/massesPos iff/ {printf "%s %s ", $5, $6}')
+got=$(bundle 6 | awk '/\/msd\/massesPosL f/ {for (i = 4; i <= NF; i++) printf "%s ", $i; n++}
+  END {if (n != 1) print "(" n " messages)"}')
+[ -n "$want" ] && [ "$got" = "$want" ] || fail "massesPosL '$got' is not the positions '$want'"
+l7=$(bundle 7 | grep -c '/msd/linksLenghts if ' || true)
+l8=$(bundle 8 | grep -c '/msd/linksLenghts if ' || true)
+[ "$l7" -gt 0 ] && [ "$l7" = "$l8" ] || fail "linksLengths gave $l7 linksLenghts answers, linksLenghts $l8"
+[ "$(bundle 9 | grep -c '/msd/massesPos ' || true)" = 0 ] || fail "masses left after /msd/reset"
+[ "$(bundle 10 | grep -c '/msd/massesPos iff' || true)" = 30 ] || fail "/msd/restore did not bring 30 masses back"
+grep -q 'osc in 18 accepted 3 refused (21 datagrams)' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
+echo "ok: get (all, massesPosNo 3 5, massesSpeedsId m, massesPosMean, linksLengths as" \
+  "linksLenghts), massesPosL, reset cleared, restore; forceX+bang moved mass 0 ($first -> $second)," \
+  "$masses answers, 3 errors"
 
 # 2. the stream: every 10 ticks, nothing lost.
 oscdump -L $out >"$work/dump2.txt" 2>/dev/null & pids+=($!)
@@ -75,7 +105,8 @@ awk 'NR>1 && $1-prev!=10 {bad=1} {prev=$1} END {exit bad}' "$work/ticks.txt" ||
 echo "ok: stream $n bundles, one every 10 ticks, none lost"
 
 # 3. the stream from the scene: [[osc]] entries (every from the scene, a descriptor with its
-# own address, a selection by creation number in the L form), then the flag winning.
+# own address, a selection by creation number in the L form: answered massesPosId, as msd
+# answers `get massesPos NAME`), then the flag winning.
 sed '/^\[\[gesture\]\]/,$d' "$(dirname "$0")/../../presets/additive/additive.toml" >"$work/s.toml"
 cat >>"$work/s.toml" <<'TOML'
 [[osc]]
@@ -99,8 +130,8 @@ n=$(wc -l <"$work/ticks3.txt")
 awk 'NR>1 && $1-prev!=5 {bad=1} {prev=$1} END {exit bad}' "$work/ticks3.txt" ||
   fail "[[osc]] every = 5: ticks $(head -c 200 "$work/ticks3.txt" | tr '\n' ' ')"
 [ "$(grep -c '/chain/centre ff ' "$work/dump3.txt")" = "$n" ] || fail "no /chain/centre ff in each bundle"
-[ "$(grep -c '/msd/massesPosL sff "m" ' "$work/dump3.txt")" = $((2 * n)) ] ||
-  fail "massesPosL of masses 3 and 4 not in each bundle"
+[ "$(grep -c '/msd/massesPosId sff "m" ' "$work/dump3.txt")" = $((2 * n)) ] ||
+  fail "massesPosL of masses 3 and 4 (massesPosId) not in each bundle"
 [ "$(grep -c '/msd/massesPos ' "$work/dump3.txt" || true)" = 0 ] || fail "the default entry was sent too"
 oscdump -L $out >"$work/dump4.txt" 2>/dev/null & pids+=($!)
 dump=$!
@@ -112,4 +143,4 @@ awk '/\/msd\/tick/ {print $NF}' "$work/dump4.txt" |
   awk 'NR>1 && $1-prev!=20 {bad=1} {prev=$1; n++} END {exit bad || n < 3}' ||
   fail "--osc-every 20 did not win over the scene's every = 5"
 echo "ok: [[osc]] stream: $n bundles every 5 ticks, /chain/centre (mean_position) and" \
-  "massesPosL of masses 3, 4 in each; --osc-every 20 wins"
+  "massesPosId of masses 3, 4 in each; --osc-every 20 wins"

@@ -245,7 +245,7 @@ TEST(MsdScript, BangStepsTheModelAndResetRestoresIt) {
   EXPECT_NE(banged.Position(1, 0), 2.0);
   // A scheduled reset puts the model back to its state at load: structure and values.
   const MsdScript script =
-      ParseMsdScript(head + "at 5 deleteLink s\nat 5 setM m 3\nat 10 reset\n", "t.msd");
+      ParseMsdScript(head + "at 5 deleteLink s\nat 5 setM m 3\nat 10 restore\n", "t.msd");
   Model<double> m = BuildModel<double>(script);
   const Model<double> atLoad = m;
   MsdSchedule schedule(script, m);
@@ -266,8 +266,9 @@ TEST(MsdScript, BangStepsTheModelAndResetRestoresIt) {
 
 TEST(MsdScript, GetAndTheVocabularysOwnMessagesAreChecked) {
   const std::string head = "dims 2\nmass a mobile 1 0 0\nmass b fixed 1 1 0\nlink l a b 1 0\n";
-  EXPECT_NO_THROW(Build(head + "get massesPos\nget massesSpeeds 0 1\nget linksLengthsL l\n"
-                               "get massesForcesL a\nbang\nreset\nsetLinkKind l tangential 1 0\n"));
+  EXPECT_NO_THROW(
+      Build(head + "get massesPos\nget massesSpeeds 0 1\nget linksLengthsL l\n"
+                   "get massesForcesL a\nbang\nrestore\nsetLinkKind l tangential 1 0\nreset\n"));
   ExpectRefused(head + "get massesColours\n", 5, "SELECTOR");
   ExpectRefused(head + "get massesPosL\n", 5, "NAME");
   ExpectRefused(head + "get massesPos 1 7\n", 5, "creation number 7");  // msd: each element

@@ -168,5 +168,44 @@ TEST(MsdWords, RenamingILinkAndSetLtab) {
   EXPECT_THROW(ParseMsdText("get massesPosName a", 2), ScriptError);  // Name takes no element
 }
 
+TEST(MsdWords, ResetIsMsdsClearAndRestoreIsTheStateAtLoad) {
+  // msd's reset (issue 26): at tick 3 the model loses its masses and links, its numbers start
+  // from 0 again (the new mass is number 0, named d), and the walls stay. restore at tick 6
+  // brings back the state at load (the old meaning of reset): a, b and l1, numbers 0 and 1.
+  const std::string text =
+      "dims 1\nmass a fixed 1 0\nmass b mobile 1 1\nlink l1 a b 0.1 0\nXmax 4\n"
+      "at 3 reset\nat 4 mass d mobile 1 7\nat 6 restore\n";
+  const MsdScript script = ParseMsdScript(text, "r.msd");
+  Model<double> model = BuildModel<double>(script);
+  const Model<double> atLoad = model;
+  MsdSchedule schedule(script, model);
+  MsdCounters counters;
+  for (int t = 0; t <= 6; ++t) {
+    schedule.RunBefore(model, t, counters, nullptr, [&] { model = atLoad; });
+    if (t == 3) {
+      EXPECT_EQ(model.MassCount(), 0);
+      EXPECT_EQ(model.LinkCount(), 0);
+      EXPECT_EQ(model.NextMassId(), 0);
+    }
+    if (t == 5) {
+      ASSERT_EQ(model.MassCount(), 1);
+      EXPECT_EQ(model.MassId(0), 0);
+      EXPECT_EQ(model.MassName(0), "d");
+      EXPECT_EQ(model.Position(0, 0), 4.0);  // clamped by the wall Xmax 4, kept by reset
+    }
+    model.Step();
+  }
+  ASSERT_EQ(model.MassCount(), 2);
+  EXPECT_EQ(model.MassName(0), "a");
+  EXPECT_EQ(model.LinkCount(), 1);
+  EXPECT_EQ(counters.applied, 3u);
+  // A Pd-style script: reset first, then the model (msd patches begin so).
+  Model<double> fresh = BuildModel<double>(
+      ParseMsdScript("dims 1\nmass a fixed 1 0\nreset\nmass b mobile 1 1\n", "f.msd"));
+  ASSERT_EQ(fresh.MassCount(), 1);
+  EXPECT_EQ(fresh.MassId(0), 0);
+  EXPECT_EQ(fresh.MassName(0), "b");
+}
+
 }  // namespace
 }  // namespace msd::test

@@ -156,7 +156,7 @@ TEST(SeriesLink, ScriptFormAndResetClearsTheDamper) {
   // sLink NAME m1 m2 K D [Pow Lmin Lmax]: the plain form, no vector, in any dims.
   const MsdScript script = ParseMsdScript(
       "dims 2\nmass a fixed 1 0 0\nmass b fixed 1 3 4\nsLink s a b 0.5 2 1 0 inf\n"
-      "sLink t a b 0.5 2\nat 10 reset\n",
+      "sLink t a b 0.5 2\nat 10 restore\n",
       "s.msd");
   Model<double> m = BuildModel<double>(script);
   ASSERT_EQ(m.LinkCount(), 2);

@@ -7,7 +7,7 @@
 // A block of 64 frames follows each datagram; its output must stay finite. A message of a
 // bundle timed ahead is held in the timed pool (host/osc_timed_pool.h) as live, and released
 // as the datagrams go by (100 ms each); a `get` with a range, an id or a name is resolved on
-// the player's copy (ScenePlayer::ResolveGet) as live.
+// the player's copy (ScenePlayer::ResolveAnswers) as live.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -58,13 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         midi.push_back({0, static_cast<std::uint8_t>(r.velocity > 0 ? 0x90 : 0x80),
                         static_cast<std::uint8_t>(r.note), static_cast<std::uint8_t>(r.velocity)});
       } else if (r.kind == OscRequest::Kind::kGet) {
-        MsdOp op;  // every element, as OscStream answers a query, or what the message names
-        op.verb = MsdVerb::kGet;
-        op.selector = r.msd.selector;
-        const MsdMessage& g = r.msd;
-        if (g.target.id >= 0 || !g.target.name.empty() || g.rangeLast >= 0)
-          op.target = player.ResolveGet(g).target;
-        player.Answer(op, sink);
+        // What the message names, as OscStream answers a query: one op an element.
+        for (const MsdOp& op : player.ResolveAnswers(r.msd)) player.Answer(op, sink);
       }
       // kPreset loads a file by name: not from fuzzed bytes.
     } catch (const std::exception&) {

@@ -72,40 +72,53 @@ TEST(OscRequest, LinkCreationAndDelete) {
             MsdVerb::kDeleteMass);
 }
 
-TEST(OscRequest, BangIsACommandResetAnEdit) {
+TEST(OscRequest, BangIsACommandResetMsdsClearRestoreTheStateAtLoad) {
   const OscRequest b = ParseOscRequest("/msd/bang", {}, 2);
   EXPECT_EQ(b.kind, OscRequest::Kind::kScene);
   EXPECT_NE(b.scene.As<SceneCommand::Bang>(), nullptr);
-  EXPECT_EQ(ParseOscRequest("/msd/reset", {}, 2).msd.verb, MsdVerb::kReset);
+  EXPECT_EQ(ParseOscRequest("/msd/reset", {}, 2).msd.verb, MsdVerb::kClear);  // issue 26
+  EXPECT_EQ(ParseOscRequest("/msd/restore", {}, 2).msd.verb, MsdVerb::kRestore);
 }
 
-TEST(OscRequest, GetAndItsByNameForm) {
+TEST(OscRequest, GetInMsdsFormsAndTheOldByNameForm) {
   const OscRequest g = ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesSpeeds")}, 2);
   EXPECT_EQ(g.kind, OscRequest::Kind::kGet);
   EXPECT_EQ(g.msd.selector, MsdSelector::kMassesSpeeds);
-  EXPECT_FALSE(g.byName);
+  EXPECT_EQ(g.msd.form, MsdGetForm::kEach);
+  // The old L form alone (every element, name first) is msd's SELName now.
   const OscRequest l = ParseOscRequest("/msd/get", std::vector<OscArg>{S("linksLengthsL")}, 2);
   EXPECT_EQ(l.msd.selector, MsdSelector::kLinksLengths);
-  EXPECT_TRUE(l.byName);
+  EXPECT_EQ(l.msd.form, MsdGetForm::kName);
+  for (const char* sel : {"massesPosName", "massesForcesMean", "linksLenghtsStd", "linksPos"})
+    EXPECT_EQ(ParseOscRequest("/msd/get", std::vector<OscArg>{S(sel)}, 2).kind,
+              OscRequest::Kind::kGet)
+        << sel;
+  EXPECT_EQ(ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesPosMean")}, 2).msd.form,
+            MsdGetForm::kMean);
+  for (const char* flat : {"massesPosL", "massesPosYL", "massesForcesL", "infosL"})
+    EXPECT_EQ(ParseOscRequest(std::string("/msd/") + flat, {}, 2).kind, OscRequest::Kind::kGet)
+        << flat;
   EXPECT_THROW(ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesColour")}, 2), OscError);
 }
 
-TEST(OscRequest, GetTakesARangeAnIdOrAName) {
-  // Pd's floats for the range, as msd's `get massesPos 3 7`.
+TEST(OscRequest, GetTakesElementsAsMsdDoes) {
+  // Pd's floats, as msd's `get massesPos 3 7`: masses 3 and 7 (a range 3..7 before issue 26).
   const OscRequest r =
       ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesPos"), F(3), F(7)}, 2);
   EXPECT_EQ(r.kind, OscRequest::Kind::kGet);
-  EXPECT_EQ(r.msd.target.id, 3);
-  EXPECT_EQ(r.msd.rangeLast, 7);
+  ASSERT_EQ(r.msd.elements.size(), 2u);
+  EXPECT_EQ(r.msd.elements[0].id, 3);
+  EXPECT_EQ(r.msd.elements[1].id, 7);
+  EXPECT_EQ(r.msd.rangeLast, -1);
   const OscRequest n =
       ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesSpeedsL"), S("m")}, 2);
-  EXPECT_EQ(n.msd.selector, MsdSelector::kMassesSpeeds);
-  EXPECT_TRUE(n.byName);
+  EXPECT_EQ(n.msd.selector, MsdSelector::kMassesSpeeds);  // the old by-name form, still read
   EXPECT_EQ(n.msd.target.name, "m");
-  EXPECT_THROW(ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesPos"), I(7), I(3)}, 2),
-               OscError);  // a range runs upwards
   EXPECT_THROW(ParseOscRequest("/msd/get", std::vector<OscArg>{S("massesPosL"), I(3)}, 2),
-               OscError);  // the L form takes a name
+               OscError);  // the old L form takes a name
+  std::vector<OscArg> many{S("massesPos")};
+  for (int i = 0; i < 17; ++i) many.push_back(I(i));
+  EXPECT_THROW(ParseOscRequest("/msd/get", many, 2), OscError);  // 17 elements: one bundle's 16
 }
 
 TEST(OscRequest, PlayerControlsTakeIntOrFloat) {

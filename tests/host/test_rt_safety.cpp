@@ -305,7 +305,7 @@ INSTANTIATE_TEST_SUITE_P(AudioRate, RtSafetyExciters,
 TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
   constexpr double kRate = 48000;
   constexpr int kFrames = 64;
-  constexpr int kBlocks = 2400;  // room for the 22 edits, one every 100 blocks
+  constexpr int kBlocks = 2600;  // room for the 23 edits, one every 100 blocks
   EngineConfig config;
   config.sampleRate = kRate;
   config.maxBlockFrames = 256;
@@ -334,6 +334,7 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
                                           "mass a_new_mass_with_a_long_name mobile 1 0.5 0.5",
                                           "link new_link a_new_mass_with_a_long_name 0 0.1 0",
                                           "forceX a_new_mass_with_a_long_name 0.01",
+                                          "restore",
                                           "reset"};
   std::atomic<int> block{0};
   std::atomic<bool> done{false};
@@ -552,7 +553,19 @@ TEST(RtSafetyOsc, RequestsAndTheStreamRunWithoutAllocating) {
       } else if (r.kind == OscRequest::Kind::kScene) {
         posted += engine.PostCommand(r.scene);
       } else {
-        posted += stream.PostQuery(OscQuery{});
+        // msd's forms answered on the audio thread: massesPos of every mass, massesPosMean,
+        // massesSpeedsNo 3, the flat list massesPosL and infosL's echoes.
+        OscQuery q;
+        q.count = 5;
+        q.what[1].form = MsdGetForm::kMean;
+        q.what[2].selector = MsdSelector::kMassesSpeeds;
+        q.what[2].form = MsdGetForm::kNo;
+        q.what[2].target = {MsdTarget::Kind::kId, 3, -1, 0};
+        q.what[3].verb = MsdVerb::kList;
+        q.what[3].form = MsdGetForm::kList;
+        q.what[4].verb = MsdVerb::kInfos;
+        q.what[4].form = MsdGetForm::kInfo;
+        posted += stream.PostQuery(q);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }

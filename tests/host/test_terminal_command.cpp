@@ -32,7 +32,7 @@ TEST(TerminalCommand, ParsesEachVerb) {
   EXPECT_NE(c.scene.As<SceneCommand::Bang>(), nullptr);
   c = ParseTerminalCommand("reset");  // ordered with the edits
   EXPECT_EQ(c.kind, K::kEdit);
-  EXPECT_EQ(c.edit, "reset");
+  EXPECT_EQ(c.edit, "restore");
   EXPECT_EQ(ParseTerminalCommand("quit").kind, K::kQuit);
   EXPECT_EQ(ParseTerminalCommand("").kind, K::kNone);
 }

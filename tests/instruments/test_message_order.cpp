@@ -127,9 +127,9 @@ TEST(MessageOrder, ScheduledEditedAndCommandedInEachOrder) {
   const Case cases[] = {
       {"edit-then-schedule", 50, -1, "at 50 setPow l3 2\n"},
       {"schedule-then-edit", 150, -1, "at 150 setPow l3 2\n"},
-      {"edit-schedule-reset", 50, 150, "at 50 setPow l3 2\nat 150 reset\n"},
-      {"reset-then-edit", 180, 150, "at 150 reset\nat 180 setPow l3 2\n"},
-      {"schedule-reset-edit-same-tick", 150, 150, "at 150 reset\nat 150 setPow l3 2\n"},
+      {"edit-schedule-reset", 50, 150, "at 50 setPow l3 2\nat 150 restore\n"},
+      {"reset-then-edit", 180, 150, "at 150 restore\nat 180 setPow l3 2\n"},
+      {"schedule-reset-edit-same-tick", 150, 150, "at 150 restore\nat 150 setPow l3 2\n"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -146,13 +146,13 @@ TEST(MessageOrder, ScheduledEditedAndCommandedInEachOrder) {
     const bool resetFirst = c.resetTick >= 0 && c.resetTick <= c.editTick;
     if (resetFirst) {
       until(c.resetTick);
-      live.Apply(SceneCommand::Edit{live.PrepareEdit("reset")});
+      live.Apply(SceneCommand::Edit{live.PrepareEdit("restore")});
     }
     until(c.editTick);
     live.Apply(SceneCommand::Edit{live.PrepareEdit("setPow l3 2")});
     if (c.resetTick >= 0 && !resetFirst) {
       until(c.resetTick);
-      live.Apply(SceneCommand::Edit{live.PrepareEdit("reset")});
+      live.Apply(SceneCommand::Edit{live.PrepareEdit("restore")});
     }
     until(300);
     EXPECT_TRUE(SameBits(State(reference, 5), State(live, 5)));
@@ -228,7 +228,7 @@ TEST(MessageOrder, TheStateAtLoadIsMadeAtTheFirstEditAndIsTheOneLoaded) {
   Blocks(live, 50);
   EXPECT_FALSE(live.StateAtLoadMade());
   EXPECT_FALSE(SameBits(State(fresh, 5), State(live, 5)));  // it moved
-  live.Apply(SceneCommand::Edit{live.PrepareEdit("reset")});
+  live.Apply(SceneCommand::Edit{live.PrepareEdit("restore")});
   EXPECT_TRUE(live.StateAtLoadMade());
   EXPECT_TRUE(SameBits(State(fresh, 5), State(live, 5)));
   Blocks(fresh, 50);
@@ -238,7 +238,7 @@ TEST(MessageOrder, TheStateAtLoadIsMadeAtTheFirstEditAndIsTheOneLoaded) {
 
 TEST(MessageOrder, AScriptThatSchedulesAResetMakesItsStateAtLoadAtLoad) {
   // The audio thread meets that reset before any edit could make the state: it is made at load.
-  const std::string script = std::string(kChain) + "speedX c 0.05\nat 20 reset\n";
+  const std::string script = std::string(kChain) + "speedX c 0.05\nat 20 restore\n";
   ScenePlayer live(Load("lazy-scheduled.msd", script), 48000, kTickFrames);
   ScenePlayer fresh(Load("lazy-scheduled-ref.msd", std::string(kChain) + "speedX c 0.05\n"), 48000,
                     kTickFrames);

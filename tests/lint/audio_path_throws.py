@@ -72,7 +72,7 @@ CONTROL_PATH = {
     ("instruments/scene_writer.cpp", "CheckSaveTarget"),  # the editor's save, before writing
     ("host/terminal_command.cpp", "Help"),  # the terminal's `help`, parsed on its thread
     ("instruments/edit_mailbox.cpp", "EditMailbox::Prepare"),
-    ("instruments/edit_mailbox.cpp", "EditMailbox::ResolveGet"),  # control thread: OSC get
+    ("instruments/edit_mailbox.cpp", "EditMailbox::ResolveAnswers"),  # control thread: OSC get
     ("instruments/toml_fields.cpp", "TomlFields::Fail"),
     ("instruments/toml_fields.cpp", "SyntaxError"),
     ("instruments/toml_fields.cpp", "ParseTomlFile"),

@@ -4,7 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${MSD_SKIP_SETUP:-0}" != "1" ]; then bash scripts/setup.sh; fi
 MSD_CMAKE_ARGS="-DMSD_WERROR=ON ${MSD_CMAKE_ARGS:-}" bash scripts/build.sh
-# The soak runs (label `soak`) are left out: `ctest --test-dir build -L soak` runs them; so is
-# [msdsynth~] against render through Pd's [writesf~] (label `pd_signal`, not dependable in
-# batch mode: docs/pd.md).
-ctest --test-dir build --output-on-failure -j"$(nproc)" -LE 'soak|pd_signal' "$@"
+# The soak runs (label `soak`) are left out: `ctest --test-dir build -L soak` runs them.
+ctest --test-dir build --output-on-failure -j"$(nproc)" -LE soak "$@"

@@ -111,7 +111,9 @@ def pd_lines(out, tag):
     return [[t.replace("\x00", " ") for t in g] for g in got]
 
 
-def expected(answers_csv):
+def expected(answers_csv, one_outlet=False):
+    """simulate's answers as Pd prints them: (left outlet, right outlet: infosL's echoes), or
+    with one_outlet (msdsynth~'s single answers outlet) every answer in order on the left."""
     left, right = [], []
     with open(answers_csv) as f:
         rows = list(csv.reader(f))[1:]
@@ -128,7 +130,7 @@ def expected(answers_csv):
             continue
         last_list = None
         if sel in ("Mass", "Link"):
-            right.append([sel, ident, name] + vals)
+            (left if one_outlet else right).append([sel, ident, name] + vals)
         elif sel.endswith(("Mean", "Std")):
             left.append([sel] + vals)
         elif sel.endswith(("Name", "Id")):

@@ -107,13 +107,13 @@ osc)
   oscsend localhost $in /msd/forceX if 25 0.05   # one tick's push on mass 25
   oscsend localhost $in /msd/forceY ff 22 0.05   # Pd's floats
   sleep 0.6
-  oscsend localhost $in /msd/get ss massesPosL m
+  oscsend localhost $in /msd/get ss massesPos m   # msd: every mass named m, massesPosId
   wait_msd
   kill $dump_pid 2>/dev/null || true
   grep 'osc in' "$work/msd.log" | tail -1
   grep -q 'osc in 4 accepted 0 refused' "$work/msd.log" || fail "OSC counts"
   before=$(awk '/\/msd\/massesPos iff 25 / {print $5; exit}' "$work/dump.txt")
-  after=$(awk '/\/msd\/massesPosL sff "m"/ && ++n == 26 {print $5; exit}' "$work/dump.txt")
+  after=$(awk '/\/msd\/massesPosId sff "m"/ && ++n == 26 {print $5; exit}' "$work/dump.txt")
   stream=$(grep -c '/msd/tick' "$work/dump.txt" || true)
   [ -n "$before" ] && [ -n "$after" ] && [ "$before" != "$after" ] ||
     fail "/msd/get: mass 25 did not move ($before -> $after)"

@@ -803,10 +803,10 @@ class Loader {
         {"mean_force", SourceKind::kMeanForce},       {"std_force", SourceKind::kStdForce},
         {"mean_length", SourceKind::kMeanLength},     {"std_length", SourceKind::kStdLength}};
     static const std::map<std::string, MsdSelector> kSelectors = {
-        {"massesPos", MsdSelector::kMassesPos},
-        {"massesSpeeds", MsdSelector::kMassesSpeeds},
-        {"massesForces", MsdSelector::kMassesForces},
-        {"linksLengths", MsdSelector::kLinksLengths}};
+        {"massesPos", MsdSelector::kMassesPos},       {"massesSpeeds", MsdSelector::kMassesSpeeds},
+        {"massesForces", MsdSelector::kMassesForces}, {"linksLengths", MsdSelector::kLinksLengths},
+        {"linksLenghts", MsdSelector::kLinksLengths},  // msd's spelling (issue 26)
+        {"linksPos", MsdSelector::kLinksPos}};
     OscEntryDef e;
     e.what = f.String("what");
     std::string sel = e.what;
@@ -822,7 +822,8 @@ class Loader {
                "a descriptor is of the whole object (as in [[map]]): no selection");
     } else if (auto k = kSelectors.find(sel); k != kSelectors.end()) {
       e.selector = k->second;
-      const bool links = e.selector == MsdSelector::kLinksLengths;
+      const bool links =
+          e.selector == MsdSelector::kLinksLengths || e.selector == MsdSelector::kLinksPos;
       if (f.Has(links ? "mass" : "link"))
         f.Fail(links ? "mass" : "link", std::string("'") + e.what + "' selects " +
                                             (links ? "links (link)" : "masses (mass)"));
@@ -844,7 +845,8 @@ class Loader {
     } else {
       f.Fail("what", "'" + EchoToken(e.what) +
                          "' is not a get selector (massesPos, massesSpeeds, massesForces, "
-                         "linksLengths, or an L form) or a descriptor (mean_position, "
+                         "linksLengths or linksLenghts, linksPos, or an L form) or a descriptor "
+                         "(mean_position, "
                          "std_position, mean_speed, std_speed, mean_force, std_force, "
                          "mean_length, std_length)");
     }

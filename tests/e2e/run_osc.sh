@@ -41,6 +41,7 @@ q /msd/get s massesPosMean
 q /msd/massesPosL                 # msd's flat list
 q /msd/get s linksLengths         # answered with msd's spelling, as linksLenghts is
 q /msd/get s linksLenghts
+q /msd/get si linksPos 0          # link 0's two masses' positions: linksPosNo 0 x1 y1 x2 y2
 oscsend localhost $in /no/such
 oscsend localhost $in /msd/forceX ff 2.5 1
 oscsend localhost $in /msd/setK sf nosuchname 0.3
@@ -54,7 +55,7 @@ kill "${pids[0]}" 2>/dev/null || true
 d="$work/dump1.txt"
 masses=$(grep -c '/msd/massesPos ' "$d" || true)
 ticks=$(grep '/msd/tick' "$d" | awk '{print $NF}' | tr '\n' ' ')
-[ "$ticks" = "0 5 5 5 5 5 5 5 5 5 " ] || fail "expected ticks '0' and nine '5', got '$ticks'"
+[ "$ticks" = "0 5 5 5 5 5 5 5 5 5 5 " ] || fail "expected ticks '0' and ten '5', got '$ticks'"
 first=$(grep -m1 '/msd/massesPos iff 0 ' "$d" | awk '{print $5}')
 second=$(grep '/msd/massesPos iff 0 ' "$d" | sed -n 2p | awk '{print $5}')
 [ -n "$first" ] && [ "$first" != "$second" ] || fail "mass 0 did not move ($first -> $second)"
@@ -83,11 +84,13 @@ got=$(bundle 6 | awk '/\/msd\/massesPosL f/ {for (i = 4; i <= NF; i++) printf "%
 l7=$(bundle 7 | grep -c '/msd/linksLenghts if ' || true)
 l8=$(bundle 8 | grep -c '/msd/linksLenghts if ' || true)
 [ "$l7" -gt 0 ] && [ "$l7" = "$l8" ] || fail "linksLengths gave $l7 linksLenghts answers, linksLenghts $l8"
-[ "$(bundle 9 | grep -c '/msd/massesPos ' || true)" = 0 ] || fail "masses left after /msd/reset"
-[ "$(bundle 10 | grep -c '/msd/massesPos iff' || true)" = 30 ] || fail "/msd/restore did not bring 30 masses back"
-grep -q 'osc in 18 accepted 3 refused (21 datagrams)' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
+[ "$(bundle 9 | awk '/\/msd\/linksPosNo iffff 0 / {n++} END {print n + 0}')" = 1 ] ||
+  fail "get linksPos 0 did not answer one linksPosNo of four values"
+[ "$(bundle 10 | grep -c '/msd/massesPos ' || true)" = 0 ] || fail "masses left after /msd/reset"
+[ "$(bundle 11 | grep -c '/msd/massesPos iff' || true)" = 30 ] || fail "/msd/restore did not bring 30 masses back"
+grep -q 'osc in 19 accepted 3 refused (22 datagrams)' "$work/play1.log" || { cat "$work/play1.log"; fail "counts"; }
 echo "ok: get (all, massesPosNo 3 5, massesSpeedsId m, massesPosMean, linksLengths as" \
-  "linksLenghts), massesPosL, reset cleared, restore; forceX+bang moved mass 0 ($first -> $second)," \
+  "linksLenghts, linksPosNo 0), massesPosL, reset cleared, restore; forceX+bang moved mass 0 ($first -> $second)," \
   "$masses answers, 3 errors"
 
 # 2. the stream: every 10 ticks, nothing lost.

@@ -52,6 +52,18 @@ TEST(OscEntries, EntriesSelectorsDescriptorsAndAddresses) {
   EXPECT_EQ(d.osc[1].address, "/chain/spread");
   EXPECT_EQ(d.osc[2].selector, MsdSelector::kLinksLengths);
   EXPECT_EQ(d.osc[2].ids, (std::vector<int>{2}));
+  // msd's spelling and linksPos (issue 26), of links only.
+  const SceneDef m = LoadSceneText(std::string(kChain) +
+                                       "[[osc]]\nwhat = \"linksLenghts\"\n[[osc]]\n"
+                                       "what = \"linksPos\"\nlink = [0, 1]\n",
+                                   "osc.toml");
+  ASSERT_EQ(m.osc.size(), 2u);
+  EXPECT_EQ(m.osc[0].selector, MsdSelector::kLinksLengths);
+  EXPECT_EQ(m.osc[1].selector, MsdSelector::kLinksPos);
+  EXPECT_EQ(m.osc[1].ids, (std::vector<int>{0, 1}));
+  EXPECT_NE(LoadError(std::string(kChain) + "[[osc]]\nwhat = \"linksPos\"\nmass = 1\n")
+                .find("selects links"),
+            std::string::npos);
 }
 
 TEST(OscEntries, BadEntriesAreRefusedWithTheirLine) {

@@ -103,6 +103,43 @@ TEST(PolyphonyCommands, ACommandTheCopiesCannotTakeIsRefusedAndCounted) {
   EXPECT_STRNE(RefusalText(Refusal::kPolyEdit), "");
 }
 
+// `get` on a polyphonic scene (H05's last part): the masses answer from the newest sounding
+// copy, not from the model at rest the copies were made from (which is never ticked, so its
+// answers never changed); what the copies cannot answer is refused and counted.
+struct MassAnswers final : MsdAnswerSink {
+  std::vector<double> values;  // every answer's values, in order
+  void Answer(const MsdOp&, int, const std::string&, const double* v, int n) override {
+    values.insert(values.end(), v, v + n);
+  }
+};
+
+TEST(PolyphonyCommands, GetAnswersTheSoundingCopyAndRefusesWhatItCannot) {
+  ScenePlayer p(Keys(), kRate, kBlock);
+  const MsdOp positions = p.ResolveAnswers(ParseMsdText("get massesPos", p.Dims())).at(0);
+  const MsdOp one = p.ResolveAnswers(ParseMsdText("get massesSpeeds 8", p.Dims())).at(0);
+  MassAnswers atRest, speedAtRest;
+  p.Answer(positions, atRest);
+  p.Answer(one, speedAtRest);
+  Play(p, 0.3);  // the preset's demo notes start at 0.05 s
+  MassAnswers playing, speed;
+  p.Answer(positions, playing);
+  p.Answer(one, speed);
+  ASSERT_EQ(playing.values.size(), atRest.values.size());
+  EXPECT_GT(LargestDifference(std::vector<float>(playing.values.begin(), playing.values.end()),
+                              std::vector<float>(atRest.values.begin(), atRest.values.end())),
+            1e-6);
+  ASSERT_EQ(speed.values.size(), 1u);
+  EXPECT_NE(speed.values[0], speedAtRest.values.at(0));
+  EXPECT_THROW(p.ResolveAnswers(ParseMsdText("get linksLengths", p.Dims())), ScriptError);
+  EXPECT_NE(p.GetRefusal(ParseMsdText("get linksPos", p.Dims())), "");
+  EXPECT_EQ(p.GetRefusal(ParseMsdText("get massesForces", p.Dims())), "");
+  EXPECT_EQ(p.Counters().refused[static_cast<int>(Refusal::kPolyGet)], 2u);
+  // msd's flat list and infosL read the model, not a copy: refused too (issue 26's forms).
+  EXPECT_THROW(p.ResolveAnswers(ParseMsdText("massesPosL", p.Dims())), ScriptError);
+  EXPECT_NE(p.GetRefusal(ParseMsdText("infosL", p.Dims())), "");
+  EXPECT_EQ(p.Counters().refused[static_cast<int>(Refusal::kPolyGet)], 4u);
+}
+
 // A scripted force gesture on a polyphonic scene is played by its copies (it was skipped).
 TEST(PolyphonyCommands, ForceGestureIsPlayed) {
   SceneDef d = LoadPresetDef("keys");

@@ -69,6 +69,7 @@ CONTROL_PATH = {
     ("instruments/scene_loader.cpp", "LoadSceneText"),
     ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),
     ("instruments/scene_player.cpp", "ScenePlayer::PrepareMessage"),  # control: a refusal
+    ("instruments/scene_player.cpp", "ScenePlayer::ResolveAnswers"),  # control: a poly refusal
     ("instruments/scene_writer.cpp", "CheckSaveTarget"),  # the editor's save, before writing
     ("host/terminal_command.cpp", "Help"),  # the terminal's `help`, parsed on its thread
     ("instruments/edit_mailbox.cpp", "EditMailbox::Prepare"),

@@ -536,13 +536,15 @@ SceneEdit* ScenePlayer::PrepareMessage(const MsdMessage& message) {
   return e;
 }
 
-MsdOp ScenePlayer::ResolveGet(const MsdMessage& message) {
+std::vector<MsdOp> ScenePlayer::ResolveAnswers(const MsdMessage& message) {
   if (const std::string why = GetRefusal(message); !why.empty()) throw ScriptError(why);
-  return impl_->mailbox->ResolveGet(message);
+  return impl_->mailbox->ResolveAnswers(message);
 }
 
 std::string ScenePlayer::GetRefusal(const MsdMessage& message) {
-  if (!impl_->poly || message.verb != MsdVerb::kGet) return "";
+  const bool answers = message.verb == MsdVerb::kGet || message.verb == MsdVerb::kList ||
+                       message.verb == MsdVerb::kInfos;  // the flat lists and infosL: refused
+  if (!impl_->poly || !answers) return "";
   const bool masses = message.selector == MsdSelector::kMassesPos ||
                       message.selector == MsdSelector::kMassesSpeeds ||
                       message.selector == MsdSelector::kMassesForces;

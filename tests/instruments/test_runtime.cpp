@@ -115,8 +115,8 @@ struct MassAnswers final : MsdAnswerSink {
 
 TEST(PolyphonyCommands, GetAnswersTheSoundingCopyAndRefusesWhatItCannot) {
   ScenePlayer p(Keys(), kRate, kBlock);
-  const MsdOp positions = p.ResolveGet(ParseMsdText("get massesPos", p.Dims()));
-  const MsdOp one = p.ResolveGet(ParseMsdText("get massesSpeeds 8", p.Dims()));
+  const MsdOp positions = p.ResolveAnswers(ParseMsdText("get massesPos", p.Dims())).at(0);
+  const MsdOp one = p.ResolveAnswers(ParseMsdText("get massesSpeeds 8", p.Dims())).at(0);
   MassAnswers atRest, speedAtRest;
   p.Answer(positions, atRest);
   p.Answer(one, speedAtRest);
@@ -130,10 +130,14 @@ TEST(PolyphonyCommands, GetAnswersTheSoundingCopyAndRefusesWhatItCannot) {
             1e-6);
   ASSERT_EQ(speed.values.size(), 1u);
   EXPECT_NE(speed.values[0], speedAtRest.values.at(0));
-  EXPECT_THROW(p.ResolveGet(ParseMsdText("get linksLengths", p.Dims())), ScriptError);
+  EXPECT_THROW(p.ResolveAnswers(ParseMsdText("get linksLengths", p.Dims())), ScriptError);
   EXPECT_NE(p.GetRefusal(ParseMsdText("get linksPos", p.Dims())), "");
   EXPECT_EQ(p.GetRefusal(ParseMsdText("get massesForces", p.Dims())), "");
   EXPECT_EQ(p.Counters().refused[static_cast<int>(Refusal::kPolyGet)], 2u);
+  // msd's flat list and infosL read the model, not a copy: refused too (issue 26's forms).
+  EXPECT_THROW(p.ResolveAnswers(ParseMsdText("massesPosL", p.Dims())), ScriptError);
+  EXPECT_NE(p.GetRefusal(ParseMsdText("infosL", p.Dims())), "");
+  EXPECT_EQ(p.Counters().refused[static_cast<int>(Refusal::kPolyGet)], 4u);
 }
 
 // A scripted force gesture on a polyphonic scene is played by its copies (it was skipped).

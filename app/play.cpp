@@ -10,7 +10,9 @@
 #include "app/commands.h"
 #include "app/gui/window.h"
 #include "app/gui/window_capture.h"
+#include "engine/tick_threads.h"
 #include "host/live_session.h"
+#include "instruments/physics.h"
 #include "host/snapshot_feed.h"
 
 namespace msd::app {
@@ -23,6 +25,7 @@ struct PlayOptions {
   gui::WindowOptions window;
   gui::CaptureOptions capture;  // screenshots and the layout file, for tests and docs
   int newDims = 0;              // --new D: an empty scene of D axes
+  int threads = 0;              // --threads N; 0: the scene's [model] threads
   std::string save;             // --save PATH: the editor's Save writes the scene there
   bool noGestures = false;      // play's default; accepted so that it means the same everywhere
   bool saveOver = false;        // --save-over: it may replace the scene's own file
@@ -141,7 +144,14 @@ Runner AddPlayCommand(CLI::App& app) {
                   "--gui: write a frame 0.5 s after the model appears to this PNG");
   cmd->add_option("--gui-layout", o->capture.layoutFile,
                   "--gui: write each mass's window position to this file (for tests)");
-  return [o] { return Play(*o); };  // a copy: --new names the scene
+  cmd->add_option("--threads", o->threads,
+                  "Threads that tick one model, at the audio thread's priority (default: the "
+                  "scene's [model] threads, 1)")
+      ->check(CLI::Range(1, TickThreads::kMaxThreads));
+  return [o] {
+    SetThreadsOverride(o->threads);
+    return Play(*o);
+  };  // a copy: --new names the scene
 }
 
 }  // namespace msd::app

@@ -9,9 +9,11 @@
 #include "app/output_file.h"
 #include "app/progress.h"
 #include "engine/stability.h"
+#include "engine/tick_threads.h"
 #include "fileformats/midi_file.h"
 #include "fileformats/wav_writer.h"
 #include "instruments/scene.h"
+#include "instruments/physics.h"
 #include "instruments/scene_model.h"
 #include "render/default_note.h"
 #include "render/offline_render.h"
@@ -26,6 +28,7 @@ struct RenderOptions {
   double seconds = 0;  // 0: the scene's default
   double rate = 48000;
   int block = 256;
+  int threads = 0;  // 0: the scene's [model] threads
   std::string out;
   std::string trace;
   int traceMass = -1;
@@ -178,9 +181,13 @@ Runner AddRenderCommand(CLI::App& app) {
   sub->add_flag("--no-gestures", o->noGestures, "Never play the scene's [[gesture]] demo");
   sub->add_flag("--strict", o->strict, "An unstable scene is an error (exit 1, nothing written)");
   sub->add_flag("--quiet", o->quiet, "No progress line and no summary line (warnings stay)");
+  sub->add_option("--threads", o->threads,
+                  "Threads that tick one model (default: the scene's [model] threads, 1)")
+      ->check(CLI::Range(1, TickThreads::kMaxThreads));
   return [o] {
     if (!o->trace.empty() && o->traceMass < 0)
       throw std::runtime_error("render: --trace needs --trace-mass ID");
+    SetThreadsOverride(o->threads);
     return Render(*o);
   };
 }

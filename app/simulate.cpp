@@ -13,9 +13,11 @@
 #include "app/progress.h"
 #include "engine/integrator_names.h"
 #include "engine/stability.h"
+#include "engine/tick_threads.h"
 #include "instruments/mdl_scene.h"
 #include "instruments/msd_script.h"
 #include "instruments/scene.h"
+#include "instruments/physics.h"
 #include "instruments/scene_model.h"
 
 namespace msd::app {
@@ -29,6 +31,7 @@ struct SimulateOptions {
   std::string what = "pos";
   std::string integrator;  // empty: the scene's (msd for an msd script)
   int substeps = 0;        // 0: the scene's
+  int threads = 0;         // 0: the scene's [model] threads
   std::string precision;   // empty: the scene's (double for an msd script)
   std::string out;
   std::string answers;  // the answers of `get` messages, as CSV
@@ -116,6 +119,16 @@ int Simulate(const SimulateOptions& o, const SceneDef& scene) {
     std::fprintf(stderr, "%s: %s: %s\n", o.scene.c_str(), o.strict ? "error" : "warning",
                  w.c_str());
   if (o.strict && !unstable.empty()) return 1;
+  const int threads = o.threads > 0 ? o.threads : scene.threads;
+  std::optional<TickThreads> pool;  // the workers, made now (before the first tick)
+  if (threads > 1) {
+    pool.emplace(threads);
+    model.SetThreads(&*pool);
+    const std::string note =
+        ThreadsNote(threads, model.ThreadsUsed(), model.MassCount() + model.LinkCount(),
+                    model.Integrator() == IntegratorKind::kMsd);
+    if (!o.quiet) std::fprintf(stderr, "%s: %s\n", o.scene.c_str(), note.c_str());
+  }
   MsdSchedule schedule(script, model);
   const Model<S> atLoad = model;  // for `reset`
   OutputFile out(o.out);
@@ -172,6 +185,9 @@ Runner AddSimulateCommand(CLI::App& app) {
   for (const auto& [name, kind] : kIntegratorNames) names.emplace_back(name);
   sub->add_option("--integrator", o->integrator, "Integration scheme")->check(CLI::IsMember(names));
   sub->add_option("--substeps", o->substeps, "Substeps per tick")->transform(Finite(1, 1024));
+  sub->add_option("--threads", o->threads,
+                  "Threads that tick one model (default: the scene's [model] threads, 1)")
+      ->check(CLI::Range(1, TickThreads::kMaxThreads));
   sub->add_option("--precision", o->precision, "float or double")
       ->check(CLI::IsMember({"float", "double"}));
   sub->add_option("-o,--output", o->out, "Output CSV (default, or -: standard output)");

@@ -38,6 +38,15 @@ struct KernelTable {
   // A 1-D chain's whole step in the report's scheme (links, forces, masses), in place over
   // prev; fresh: the force rows start from 0 (else from the messages in them). As msdMasses.
   bool (*chainMsd)(const TickRows<S>&, S h2, S invH, bool fresh);
+  // The gathered layout (engine/gather_kernels.h): the link pass for links [first, last),
+  // each link's F·d into its own row; the mass pass for masses [first, last), summing each
+  // mass's forces in link order; and that pass fused with the report's mass stage, in place
+  // over prev (true when the guard must look).
+  void (*linkPass)(const TickRows<S>&, int first, int last, const S* pos, const S* vel, S invH,
+                   bool updatePrevLength);
+  void (*forcePass)(const TickRows<S>&, int first, int last, const S* pos, const S* prev,
+                    const S* vel, S invH);
+  bool (*msdPass)(const TickRows<S>&, int first, int last, S h2, S invH);
 };
 
 // Whether this build has kernels for `isa` and this CPU can run them.

@@ -5,6 +5,8 @@
 #include "engine/sum_squares.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <string_view>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -60,6 +62,13 @@ Model<S>::Model(int dims, IntegratorKind integrator, int substeps)
   // clamp it to a finite, harmless-looking 1e10.
   guardLimit_ = static_cast<S>(1e9);
   SetKernelIsa(BestKernelIsa());
+  // MSD_GATHER_LAYOUT=off (or =on) forces the links' layout, to compare the two in one binary
+  // (scripts/render_hashes.sh: the same bytes either way).
+  if (const char* layout = std::getenv("MSD_GATHER_LAYOUT")) {
+    const std::string_view v = layout;
+    if (v == "off") gatherMode_ = GatherLayout::kOff;
+    if (v == "on") gatherMode_ = GatherLayout::kOn;
+  }
 }
 
 template <typename S>
@@ -90,6 +99,7 @@ void Model<S>::SetIntegrator(IntegratorKind kind, int substeps) {
     prev_[i] = pos_[i] - speed * h;
   }
   ResizeScratch();  // keeps vel_ (the speeds) for the velocity schemes, clears it otherwise
+  if (threads_.pool) planDirty_ = true;  // threads tick the report's scheme only
 }
 
 template <typename S>

@@ -23,8 +23,16 @@
 #include "engine/name_table.h"
 #include "engine/table_list.h"
 #include "engine/tick_rows.h"
+#include "engine/tick_threads.h"
 
 namespace msd {
+
+// Which layout a tick's links take (Model::SetGatherLayout, issue 29): the scattering kernels
+// of step_kernels.h, or the gathered layout of gather_kernels.h (a link pass into per-link
+// rows, then a mass pass in link order: the same bits). kAuto picks the gathered layout where
+// the scattering one has no stride-1 runs to gain from (most links in gathers or general
+// links: a grid generated mass by mass, ground damping), or where threads tick the model.
+enum class GatherLayout { kAuto, kOff, kOn };
 
 // A model's compiled plan (see Model::CompilePlan): the same for float and double.
 struct TickPlan {
@@ -202,7 +210,7 @@ class Model {
   // the elements' capacity): a model built off the audio thread calls it there, so its first
   // Step on the audio thread does not allocate.
   void PreparePlan() {
-    if (planDirty_) BuildPlan();
+    if (planDirty_ || threads_.stale) BuildPlan();
   }
   void Run(std::uint64_t ticks) {
     for (std::uint64_t i = 0; i < ticks; ++i) Step();
@@ -277,6 +285,40 @@ class Model {
   // Same bits either way. Audio thread (owner).
   bool SetKernelIsa(KernelIsa isa);
   KernelIsa GetKernelIsa() const { return isa_; }
+  // The links' layout (GatherLayout above); same bits either way. Rebuilds the plan at the
+  // next Step (allocates the first time the gathered layout is taken): off the audio thread.
+  void SetGatherLayout(GatherLayout layout) {
+    gatherMode_ = layout;
+    planDirty_ = true;
+  }
+  // Whether the plan (as PreparePlan makes it now) uses the gathered layout.
+  bool UsesGatherLayout() {
+    PreparePlan();
+    return gather_;
+  }
+
+  // ---- Threads (issue 29) ---------------------------------------------------------------
+  // `threads` (not owned; null for none) tick this model with the caller of Step: the
+  // gathered layout's link and mass passes of the report's scheme, cut into Count() shares
+  // (links evenly, masses by their links), so the sums and the bits are one thread's. A model
+  // of fewer than kMinThreadedElements elements (masses + links), another integrator or a
+  // flock is ticked on the caller alone (ThreadsUsed() says 1). A copy of the model has no
+  // threads (it may tick elsewhere); an assignment keeps the model's own. Off the audio thread.
+  static constexpr int kMinThreadedElements = 4000;
+  // Another floor than kMinThreadedElements (benchmarks: where do threads start to pay?).
+  void SetMinThreadedElements(int elements) {
+    minThreadedElements_ = elements;
+    planDirty_ = true;
+  }
+  void SetThreads(TickThreads* threads) {
+    threads_.pool = threads;
+    planDirty_ = true;
+  }
+  // The threads a tick runs on, as the plan stands after PreparePlan (1 without threads).
+  int ThreadsUsed() {
+    PreparePlan();
+    return threads_.split;
+  }
 
   // ---- The compiled plan, off the audio thread (issue 6) ----------------------------------
   // The kernels a tick runs (stride-1 link runs, gathers, general links; runs of mobile
@@ -327,6 +369,12 @@ class Model {
   void AppendFlockLink(int bird1, int bird2, S h) noexcept;
   void SteerFlock() noexcept;
   void BuildPlan();  // plan.cpp
+  // The gathered layout's incidence lists, link classes and the threads' shares (plan.cpp);
+  // within the capacity of a first build, allocation-free.
+  void BuildGather();
+  bool WantsGather() const;
+  void StepMsdGathered(S h);
+  static void GatheredJob(void* model, int thread, int phase);
   void BuildPlanInto(std::vector<std::uint32_t>& links, std::vector<int>& mobileRuns,
                      std::vector<int>& fixedMasses, std::size_t linkCapacity,
                      std::size_t massCapacity) const;
@@ -432,6 +480,33 @@ class Model {
   int freshRuns_ = 0;         // EvalForces left the force rows of the plan's first runs to them
   bool chain_ = false;        // IsChain() at this tick's start
   bool specialised_ = true;
+  // The gathered layout (gather_kernels.h): per-link force rows F·d and applied flags, each
+  // mass's incident links in link order (link << 4 | class << 2 | ground << 1 | is mass 2),
+  // the general links, and the threads' shares of links and masses.
+  GatherLayout gatherMode_ = GatherLayout::kAuto;
+  bool gather_ = false;
+  std::vector<S> linkForce_, linkOn_;
+  std::vector<int> incidentStart_, incidentCursor_, generalLinks_;
+  std::vector<std::uint32_t> incident_;
+  // Not copied with the model (a copy may tick on another thread); kept by an assignment.
+  // split: the threads a tick runs on (1 in a copy); stale: assigned over, the shares must be
+  // cut again for the new structure (the next Step rebuilds the plan, allocation-free).
+  struct ThreadsRef {
+    TickThreads* pool = nullptr;
+    int split = 1;
+    bool stale = false;
+    ThreadsRef() = default;
+    ThreadsRef(const ThreadsRef&) {}
+    ThreadsRef& operator=(const ThreadsRef&) {
+      split = 1;
+      stale = pool != nullptr;
+      return *this;
+    }
+  } threads_;
+  int linkSplit_[TickThreads::kMaxThreads + 1] = {}, massSplit_[TickThreads::kMaxThreads + 1] = {};
+  bool threadBad_[TickThreads::kMaxThreads] = {};
+  int minThreadedElements_ = kMinThreadedElements;
+  S jobH2_ = 0, jobInvH_ = 0;
   KernelIsa isa_ = KernelIsa::kBaseline;
   const KernelTable<S>* kernels_ = nullptr;
 

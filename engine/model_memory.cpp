@@ -24,6 +24,8 @@ size_t Model<S>::MemoryBytes() const {
     bytes += Bytes(*v);
   bytes += Bytes(sideLink_) + Bytes(sideTable_) + Bytes(isLinear_);
   bytes += Bytes(linkPlan_) + Bytes(mobileRuns_) + Bytes(fixedMasses_);
+  bytes += Bytes(linkForce_) + Bytes(linkOn_) + Bytes(incidentStart_) + Bytes(incidentCursor_);
+  bytes += Bytes(generalLinks_) + Bytes(incident_);
   bytes += Bytes(linkId_) + Bytes(linkName_) + names_.MemoryBytes();
   for (const auto* v :
        {&wallMin_, &wallMax_, &x0_, &v0_, &acc_, &kx_, &kv_, &grabTarget_, &grabFrom_})

@@ -8,6 +8,7 @@
 // in the same order as the general path, so the two agree up to the FMA contraction the
 // compiler chooses. Masses are cut into runs of mobile masses and a list of fixed ones.
 #include <algorithm>
+#include <limits>
 
 #include "engine/model.h"
 
@@ -23,6 +24,7 @@ void Model<S>::BuildPlan() {
   // Capacities follow the structure's, so a rebuild after a message (SetMobile, SetPower...)
   // on the audio thread does not allocate.
   BuildPlanInto(linkPlan_, mobileRuns_, fixedMasses_, m1_.capacity(), massId_.capacity());
+  BuildGather();
   planDirty_ = false;
 }
 
@@ -40,8 +42,93 @@ bool Model<S>::InstallPlan(TickPlan& plan) {
   linkPlan_.swap(plan.links);
   mobileRuns_.swap(plan.mobileRuns);
   fixedMasses_.swap(plan.fixedMasses);
+  BuildGather();
   planDirty_ = false;
   return true;
+}
+
+template <typename S>
+bool Model<S>::WantsGather() const {
+  if (!specialised_ || flock_.active || LinkCount() == 0 || IsChain()) return false;
+  if (gatherMode_ != GatherLayout::kAuto) return gatherMode_ == GatherLayout::kOn;
+  const bool threaded = threads_.pool && threads_.pool->Count() > 1 &&
+                        integrator_ == IntegratorKind::kMsd &&
+                        MassCount() + LinkCount() >= minThreadedElements_;
+  // Stride-1 runs (a chain, a grid laid out row by row) scatter cheaply: they keep their
+  // kernels unless threads tick the model.
+  int runLinks = 0;
+  for (size_t s = 0; s < linkPlan_.size(); ++s) {
+    const LinkSegment seg = Segment(s);
+    if (seg.kind == SegmentKind::kRun) runLinks += seg.count;
+  }
+  return threaded || 2 * runLinks < LinkCount();
+}
+
+// The incidence lists of gather_kernels.h: for each mass its links' ends in increasing link
+// order (a counting sort by mass, links taken in order), each with the rule of the kernel the
+// scattering path gives the link (its class), so both add the same terms in the same order.
+template <typename S>
+void Model<S>::BuildGather() {
+  gather_ = WantsGather();
+  threads_.split = 1;
+  threads_.stale = false;
+  // The room is made the first time (with threads, at load, even while another integrator
+  // keeps the layout off), so a rebuild on the audio thread does not allocate.
+  const int links = LinkCount(), masses = MassCount();
+  if (gather_ || threads_.pool) {
+    const size_t linkRoom = std::max(m1_.capacity(), static_cast<size_t>(links));
+    const size_t massRoom = std::max(massId_.capacity(), static_cast<size_t>(masses));
+    linkForce_.reserve(linkRoom * static_cast<size_t>(dims_));
+    linkOn_.reserve(linkRoom);
+    incident_.reserve(2 * linkRoom);
+    generalLinks_.reserve(linkRoom);
+    incidentStart_.reserve(massRoom + 1);
+    incidentCursor_.reserve(massRoom);
+  }
+  if (!gather_) return;
+  linkForce_.resize(static_cast<size_t>(links) * dims_);
+  linkOn_.resize(static_cast<size_t>(links));
+  incident_.resize(2 * static_cast<size_t>(links));
+  generalLinks_.clear();
+  incidentStart_.assign(static_cast<size_t>(masses) + 1, 0);
+  for (int l = 0; l < links; ++l) ++incidentStart_[m1_[l] + 1], ++incidentStart_[m2_[l] + 1];
+  for (int i = 0; i < masses; ++i) incidentStart_[i + 1] += incidentStart_[i];
+  incidentCursor_.assign(incidentStart_.begin(), incidentStart_.end() - 1);
+  for (size_t s = 0; s < linkPlan_.size(); ++s) {
+    const LinkSegment seg = Segment(s);
+    for (int l = seg.first; l < seg.first + seg.count; ++l) {
+      std::uint32_t cls = 0;  // GatherKernels::kClassRun
+      if (seg.kind == SegmentKind::kGather) {
+        cls = 1;
+      } else if (seg.kind == SegmentKind::kGeneral) {
+        // Plain, P = 1, no limits: only ground damping made it general; 1-D takes sqrt(d·d)
+        // there, not |d| as the tile does, so it stays with the general kernel.
+        const bool plain = kind_[l] == LinkKind::kPlain && p_[l] == S(1) && lMin_[l] <= S(0) &&
+                           lMax_[l] == std::numeric_limits<S>::infinity() && dims_ > 1;
+        cls = plain ? 2 : 3;
+        if (!plain) generalLinks_.push_back(l);
+      }
+      const std::uint32_t ground = !IsSignedKind(kind_[l]) && d2_[l] != S(0) ? 2u : 0u;
+      const std::uint32_t code =
+          static_cast<std::uint32_t>(l) << TickRows<S>::kIncidentShift | cls << 2 | ground;
+      incident_[static_cast<size_t>(incidentCursor_[m1_[l]]++)] = code;
+      incident_[static_cast<size_t>(incidentCursor_[m2_[l]]++)] = code | 1u;
+    }
+  }
+  // The threads' shares: links in equal parts; masses by their work (two per mass, one per
+  // link end), so each share gathers about as much.
+  const bool threaded = threads_.pool && threads_.pool->Count() > 1 &&
+                        integrator_ == IntegratorKind::kMsd &&
+                        masses + links >= minThreadedElements_;
+  threads_.split = threaded ? threads_.pool->Count() : 1;
+  const long long work = 2LL * masses + 2LL * links;
+  int i = 0;
+  for (int t = 0; t <= threads_.split; ++t) {
+    linkSplit_[t] = static_cast<int>(static_cast<long long>(links) * t / threads_.split);
+    const long long target = work * t / threads_.split;
+    while (i < masses && 2LL * i + incidentStart_[i] < target) ++i;
+    massSplit_[t] = t == threads_.split ? masses : i;
+  }
 }
 
 template <typename S>
@@ -103,6 +190,10 @@ template void Model<float>::CompilePlan(TickPlan&, std::size_t, std::size_t) con
 template void Model<double>::CompilePlan(TickPlan&, std::size_t, std::size_t) const;
 template bool Model<float>::InstallPlan(TickPlan&);
 template bool Model<double>::InstallPlan(TickPlan&);
+template void Model<float>::BuildGather();
+template void Model<double>::BuildGather();
+template bool Model<float>::WantsGather() const;
+template bool Model<double>::WantsGather() const;
 template void Model<float>::BuildPlanInto(std::vector<std::uint32_t>&, std::vector<int>&,
                                           std::vector<int>&, std::size_t, std::size_t) const;
 template void Model<double>::BuildPlanInto(std::vector<std::uint32_t>&, std::vector<int>&,

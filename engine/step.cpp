@@ -71,6 +71,13 @@ void Model<S>::FillRows() {
   r.fixedCount = fixedMasses_.size();
   r.freshRuns = freshRuns_;
   r.specialised = specialised_;
+  r.linkForce = linkForce_.data();
+  r.linkOn = linkOn_.data();
+  r.incidentStart = incidentStart_.data();
+  r.incident = incident_.data();
+  r.generalLinks = generalLinks_.data();
+  r.generalCount = generalLinks_.size();
+  r.ext = nullptr;
 }
 
 template <typename S>
@@ -81,6 +88,12 @@ void Model<S>::EvalForces(const S* pos, const S* prev, const S* vel, S invH,
   // their masses' rows themselves (0 + F·d, the same bits as adding to a zeroed row), which
   // saves a pass over the forces; only the rows outside them are zeroed here.
   freshRuns_ = 0;
+  if (gather_ && specialised_) {  // each link's row, then each mass's sum (gather_kernels.h)
+    rows_.ext = extPending_ ? ext_.data() : nullptr;
+    kernels_->linkPass(rows_, 0, LinkCount(), pos, vel, invH, updatePrevLength);
+    kernels_->forcePass(rows_, 0, MassCount(), pos, prev, vel, invH);
+    return;
+  }
   if (extPending_) {
     std::copy(ext_.begin(), ext_.end(), force_.begin());
   } else {
@@ -122,6 +135,7 @@ bool Model<S>::IsChain() const {
 template <typename S>
 void Model<S>::StepMsd(S h) {
   // x[n+1] is written over x[n-1], which it no longer needs; then the two rows swap roles.
+  if (gather_ && specialised_) return StepMsdGathered(h);
   if (chain_) {  // a 1-D chain: the whole step in one kernel, the same bits
     if (extPending_) std::copy(ext_.begin(), ext_.end(), force_.begin());
     guardSuspect_ = kernels_->chainMsd(rows_, h * h, S(1) / h, !extPending_);
@@ -131,6 +145,38 @@ void Model<S>::StepMsd(S h) {
   }
   pos_.swap(prev_);
   std::swap(rows_.pos, rows_.prev);
+}
+
+// The report's scheme in the gathered layout: the link pass, then the mass pass fused with the
+// mass stage, on threads_.split threads (each its share of links, then of masses; a barrier
+// between).
+template <typename S>
+void Model<S>::StepMsdGathered(S h) {
+  rows_.ext = extPending_ ? ext_.data() : nullptr;
+  jobH2_ = h * h;
+  jobInvH_ = S(1) / h;
+  if (threads_.split > 1 && threads_.pool) {
+    threads_.pool->Run(&Model<S>::GatheredJob, this, 2);
+    bool bad = false;
+    for (int t = 0; t < threads_.split; ++t) bad |= threadBad_[t];
+    guardSuspect_ = bad;
+  } else {
+    kernels_->linkPass(rows_, 0, LinkCount(), pos_.data(), nullptr, jobInvH_, true);
+    guardSuspect_ = kernels_->msdPass(rows_, 0, MassCount(), jobH2_, jobInvH_);
+  }
+  pos_.swap(prev_);
+  std::swap(rows_.pos, rows_.prev);
+}
+
+template <typename S>
+void Model<S>::GatheredJob(void* model, int thread, int phase) {
+  Model<S>& m = *static_cast<Model<S>*>(model);
+  if (phase == 0)
+    m.kernels_->linkPass(m.rows_, m.linkSplit_[thread], m.linkSplit_[thread + 1], m.rows_.pos,
+                         nullptr, m.jobInvH_, true);
+  else
+    m.threadBad_[thread] = m.kernels_->msdPass(m.rows_, m.massSplit_[thread],
+                                               m.massSplit_[thread + 1], m.jobH2_, m.jobInvH_);
 }
 
 template <typename S>
@@ -234,7 +280,7 @@ template <typename S>
 void Model<S>::StepFlushed() {
   const S h = S(1) / static_cast<S>(substeps_);
   if (flock_.active) RelinkFlock();  // the flock's links for this tick (engine/flock.cpp)
-  if (planDirty_) BuildPlan();
+  if (planDirty_ || threads_.stale) BuildPlan();
   chain_ = IsChain();
   FillRows();  // the kernels' view for this tick (the mass stages swap pos and prev in it)
   guardSuspect_ = true;  // the mass stages of the report's scheme clear it
@@ -277,6 +323,8 @@ void Model<S>::StepFlushed() {
   template void Model<S>::ApplyWalls(S*) const;                              \
   template bool Model<S>::IsChain() const;                                   \
   template void Model<S>::StepMsd(S);                                        \
+  template void Model<S>::StepMsdGathered(S);                                \
+  template void Model<S>::GatheredJob(void*, int, int);                      \
   template void Model<S>::StepCentredDamping(S);                             \
   template void Model<S>::StepSymplecticEuler(S);                            \
   template void Model<S>::StepVelocityVerlet(S);                             \

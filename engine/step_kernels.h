@@ -10,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include "engine/kernel_isa.h"
@@ -20,6 +21,9 @@
 #include "engine/tick_rows.h"
 
 namespace msd {
+
+template <typename Isa>
+struct GatherKernels;  // engine/gather_kernels.h, included at the end
 
 // Isa: a tag type, so each instruction set's instantiation has its own symbols.
 // kDim > 0 fixes the width at compile time (1, 2, 3, 13); kDim == 0 loops over dims.
@@ -244,94 +248,118 @@ struct ModelKernels {
     }
   }
 
+  // One link of any kind (kinds, power P, limits, tables; not ground damping): its force on
+  // mass 2, F·d (eq. 4.12), into fd (dims values; a signed link's F alone in fd[0]), and
+  // whether it applies (false outside eq. 4.18's limits or at L = 0). `side` is the link's
+  // row in the side table when it is not plain. Updates L[n-1] and a series link's damper.
+  template <int kDim, bool kVelocity, typename S>
+  static bool GeneralTerm(const TickRows<S>& m, int l, size_t side, const S* pos, const S* vel,
+                          S invH, bool updatePrevLength, S* fd) {
+    const int dims = kDim > 0 ? kDim : m.dims;
+    S d[kDim > 0 ? kDim : kMaxDims];
+    const int i1 = m.m1[l], i2 = m.m2[l];
+    const size_t r1 = static_cast<size_t>(i1) * dims, r2 = static_cast<size_t>(i2) * dims;
+    const S* a = pos + r1;
+    const S* b = pos + r2;
+    const LinkKind kind = m.kind[l];
+    for (int c = 0; c < dims; ++c) d[c] = a[c] - b[c];
+    if (IsSignedKind(kind)) {  // 1-D, the difference itself (engine/signed_link.h)
+      const S x = d[0];
+      const S v = kVelocity ? vel[r1] - vel[r2] : (x - m.prevL[l]) * invH;
+      fd[0] = kind == LinkKind::kSigned
+                  ? SignedLinkForce(x, v, m.k[l], m.d[l], m.l0[l], m.lMin[l], m.lMax[l])
+                  : NonlinearSignedForce(kind, x, v, m.k[l], m.d[l], m.p[l]);
+      if (updatePrevLength) m.prevL[l] = x;
+      return true;
+    }
+    const ForceTable* table = nullptr;
+    S* damper = nullptr;  // a series link's e
+    if (kind != LinkKind::kPlain) {
+      const S* u = m.sideDir + side * dims;  // zeros for table and series links
+      table = m.sideTable[side].get();
+      damper = m.sideState + side;
+      S s = 0;  // component of the difference along the link's vector
+      for (int c = 0; c < dims; ++c) s += d[c] * u[c];
+      // d becomes the difference projected for the link's kind.
+      if (kind == LinkKind::kTangential) {
+        for (int c = 0; c < dims; ++c) d[c] = s * u[c];  // eq. 4.21-4.23
+      } else if (kind == LinkKind::kNormal) {
+        for (int c = 0; c < dims; ++c) d[c] -= s * u[c];  // eq. 4.24-4.26
+      }
+    }
+    const S L = std::sqrt(SumSquares(d, dims));
+    bool on = false;
+    if (L > m.lMin[l] && L < m.lMax[l] && L > S(0)) {  // eq. 4.18: no force outside
+      S dL;
+      if constexpr (kVelocity) {
+        S dot = 0;
+        for (int c = 0; c < dims; ++c) dot += d[c] * (vel[r1 + c] - vel[r2 + c]);
+        dL = dot / L;
+      } else {
+        dL = (L - m.prevL[l]) * invH;
+      }
+      const S e = L - m.l0[l];
+      S spring;
+      if (kind == LinkKind::kSeries) {
+        // The Maxwell element (engine/series_link.h): the stretch through P (eq. 4.19),
+        // the damper stepped implicitly, F = K (x - e); D is the damper's, not eq. 4.10's.
+        const S x = m.p[l] == S(1) ? e
+                    : e == S(0)    ? S(0)
+                                   : std::copysign(std::pow(std::abs(e), m.p[l]), e);
+        const S eNow = SeriesDamperStep(*damper, x, m.k[l], m.d[l], invH);
+        if (updatePrevLength) *damper = eNow;
+        spring = m.k[l] * (x - eNow);
+        dL = 0;
+      } else if (kind == LinkKind::kTable) {
+        spring = static_cast<S>((*table)(static_cast<double>(e)));
+      } else if (m.p[l] == S(1)) {
+        spring = m.k[l] * e;
+      } else if (e == S(0)) {
+        spring = 0;  // sgn(0) = 0, also for P < 0
+      } else {
+        // eq. 4.19: sgn(L - L0) K |L - L0|^P
+        // (K may be negative, as in the Cooper & Maddock pair of eq. 4.20.)
+        spring = m.k[l] * std::copysign(std::pow(std::abs(e), m.p[l]), e);
+      }
+      const S F = (spring + m.d[l] * dL) / L;
+      for (int c = 0; c < dims; ++c) fd[c] = F * d[c];
+      on = true;
+    }
+    if (updatePrevLength) m.prevL[l] = L;
+    return on;
+  }
+
   // Every other link: kinds, power P, limits, ground damping, tables.
   template <int kDim, bool kVelocity, typename S>
   static void GeneralLinks(const TickRows<S>& m, int first, int last, const S* pos, const S* prev,
                            const S* vel, S* force, S invH, bool updatePrevLength) {
     const int dims = kDim > 0 ? kDim : m.dims;
-    S d[kDim > 0 ? kDim : kMaxDims];
+    S fd[kDim > 0 ? kDim : kMaxDims];
     // The side table (vectors, force tables) in link order: a cursor follows l.
     size_t side = static_cast<size_t>(
         std::lower_bound(m.sideLink, m.sideLink + m.sideCount, first) - m.sideLink);
     for (int l = first; l < last; ++l) {
-      const int i1 = m.m1[l], i2 = m.m2[l];
-      const size_t r1 = static_cast<size_t>(i1) * dims, r2 = static_cast<size_t>(i2) * dims;
-      const S* a = pos + r1;
-      const S* b = pos + r2;
+      const size_t r1 = static_cast<size_t>(m.m1[l]) * dims;
+      const size_t r2 = static_cast<size_t>(m.m2[l]) * dims;
       const LinkKind kind = m.kind[l];
-      for (int c = 0; c < dims; ++c) d[c] = a[c] - b[c];
-      if (IsSignedKind(kind)) {  // 1-D, the difference itself (engine/signed_link.h)
-        ++side;
-        const S x = d[0];
-        const S v = kVelocity ? vel[r1] - vel[r2] : (x - m.prevL[l]) * invH;
-        const S F = kind == LinkKind::kSigned
-                        ? SignedLinkForce(x, v, m.k[l], m.d[l], m.l0[l], m.lMin[l], m.lMax[l])
-                        : NonlinearSignedForce(kind, x, v, m.k[l], m.d[l], m.p[l]);
-        force[r1] -= F;
-        force[r2] += F;
-        if (updatePrevLength) m.prevL[l] = x;
+      const bool on = GeneralTerm<kDim, kVelocity>(m, l, side, pos, vel, invH, updatePrevLength, fd);
+      if (kind != LinkKind::kPlain) ++side;
+      if (IsSignedKind(kind)) {
+        force[r1] -= fd[0];
+        force[r2] += fd[0];
         continue;
       }
-      const ForceTable* table = nullptr;
-      S* damper = nullptr;  // a series link's e
-      if (kind != LinkKind::kPlain) {
-        const S* u = m.sideDir + side * dims;  // zeros for table and series links
-        table = m.sideTable[side].get();
-        damper = m.sideState + side;
-        ++side;
-        S s = 0;  // component of the difference along the link's vector
-        for (int c = 0; c < dims; ++c) s += d[c] * u[c];
-        // d becomes the difference projected for the link's kind.
-        if (kind == LinkKind::kTangential) {
-          for (int c = 0; c < dims; ++c) d[c] = s * u[c];  // eq. 4.21-4.23
-        } else if (kind == LinkKind::kNormal) {
-          for (int c = 0; c < dims; ++c) d[c] -= s * u[c];  // eq. 4.24-4.26
-        }
-      }
-      const S L = std::sqrt(SumSquares(d, dims));
-
       S* fa = force + r1;
       S* fb = force + r2;
-      if (L > m.lMin[l] && L < m.lMax[l] && L > S(0)) {  // eq. 4.18: no force outside
-        S dL;
-        if constexpr (kVelocity) {
-          S dot = 0;
-          for (int c = 0; c < dims; ++c) dot += d[c] * (vel[r1 + c] - vel[r2 + c]);
-          dL = dot / L;
-        } else {
-          dL = (L - m.prevL[l]) * invH;
-        }
-        const S e = L - m.l0[l];
-        S spring;
-        if (kind == LinkKind::kSeries) {
-          // The Maxwell element (engine/series_link.h): the stretch through P (eq. 4.19),
-          // the damper stepped implicitly, F = K (x - e); D is the damper's, not eq. 4.10's.
-          const S x = m.p[l] == S(1) ? e
-                      : e == S(0)    ? S(0)
-                                     : std::copysign(std::pow(std::abs(e), m.p[l]), e);
-          const S eNow = SeriesDamperStep(*damper, x, m.k[l], m.d[l], invH);
-          if (updatePrevLength) *damper = eNow;
-          spring = m.k[l] * (x - eNow);
-          dL = 0;
-        } else if (kind == LinkKind::kTable) {
-          spring = static_cast<S>((*table)(static_cast<double>(e)));
-        } else if (m.p[l] == S(1)) {
-          spring = m.k[l] * e;
-        } else if (e == S(0)) {
-          spring = 0;  // sgn(0) = 0, also for P < 0
-        } else {
-          // eq. 4.19: sgn(L - L0) K |L - L0|^P
-          // (K may be negative, as in the Cooper & Maddock pair of eq. 4.20.)
-          spring = m.k[l] * std::copysign(std::pow(std::abs(e), m.p[l]), e);
-        }
-        const S F = (spring + m.d[l] * dL) / L;
+      if (on)
         for (int c = 0; c < dims; ++c) {
-          fa[c] -= F * d[c];
-          fb[c] += F * d[c];
+          fa[c] -= fd[c];
+          fb[c] += fd[c];  // eq. 4.12
         }
-      }
       const S d2 = m.d2[l];
       if (d2 != S(0)) {  // ground damping: -D2 v on each of the two masses
+        const S* a = pos + r1;
+        const S* b = pos + r2;
         for (int c = 0; c < dims; ++c) {
           const S v1 = kVelocity ? vel[r1 + c] : (a[c] - prev[r1 + c]) * invH;
           const S v2 = kVelocity ? vel[r2 + c] : (b[c] - prev[r2 + c]) * invH;
@@ -339,7 +367,6 @@ struct ModelKernels {
           fb[c] -= d2 * v2;
         }
       }
-      if (updatePrevLength) m.prevL[l] = L;
     }
   }
 
@@ -663,8 +690,16 @@ struct ModelKernels {
   }
 
   template <typename S>
-  static constexpr KernelTable<S> kTable{&EvalLinks<S>, &DispatchMsdMasses<S>, &VelocityMasses<S>,
-                                         &ChainMsd<S>};
+  static constexpr KernelTable<S> kTable{&EvalLinks<S>,
+                                         &DispatchMsdMasses<S>,
+                                         &VelocityMasses<S>,
+                                         &ChainMsd<S>,
+                                         &GatherKernels<Isa>::template LinkPass<S>,
+                                         &GatherKernels<Isa>::template ForcePass<S>,
+                                         &GatherKernels<Isa>::template MsdPass<S>};
 };
 
 }  // namespace msd
+
+#include "engine/gather_kernels.h"
+

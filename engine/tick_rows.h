@@ -65,6 +65,18 @@ struct TickRows {
   std::size_t fixedCount;
   int freshRuns;     // the leading runs that write their force rows fresh (Model::EvalForces)
   bool specialised;  // false: the general kernels only (a debug switch)
+  // The gathered layout (engine/gather_kernels.h, issue 29), set when the plan uses it.
+  // linkForce: per link, F·d on its mass 2 (dims values); linkOn: 0 at L = 0, 1 for
+  // 0 < L < infinity, 2 for an infinite L (or 1/0, a general link's force applies or not).
+  S *linkForce, *linkOn;
+  // Per mass i, incident[incidentStart[i] .. incidentStart[i + 1]) in increasing link order:
+  // link << kIncidentShift | class << 2 | ground damping << 1 | (the mass is mass 2).
+  static constexpr int kIncidentShift = 4;
+  const int* incidentStart;
+  const std::uint32_t* incident;
+  const int* generalLinks;  // the links of class 3 (GeneralTerm), sorted
+  std::size_t generalCount;
+  const S* ext;  // the messages' forces for this tick, or null (none pending)
 
   LinkSegment Segment(std::size_t s) const {
     return DecodeSegment(linkPlan, segments, s, links, m1, m2);

@@ -1,10 +1,14 @@
 #include "instruments/physics.h"
 
+#include <atomic>
+#include <string>
+
 #include "engine/descriptors.h"
 #include "engine/stability.h"
 #include "instruments/listen.h"
 #include "instruments/load_state.h"
 #include "instruments/msd_script.h"
+#include "instruments/rt_probe.h"
 #include "instruments/scene_model.h"
 #include "instruments/snapshot_fill.h"
 #include "instruments/wide_physics.h"
@@ -40,6 +44,13 @@ class PhysicsOf final : public Physics {
       load_ = std::make_shared<LoadState<S>>(Model<S>::CopyWithRoom(model_, used));
     }
     point_.resize(def.dims);
+    threadsAsked_ = ThreadsFor(def);
+    if (threadsAsked_ > 1) {  // the workers, made now (at load)
+      threads_ = std::make_shared<TickThreads>(threadsAsked_);
+      if (const MsdRtProbe* probe = FindRtProbe()) threads_->SetProbe(probe->enter, probe->leave);
+      model_.SetThreads(threads_.get());
+      model_.PreparePlan();
+    }
   }
   // CloneAtLoadLater's copy: the state at load with the room of the model it was made for.
   PhysicsOf(const std::shared_ptr<LoadState<S>>& load, std::shared_ptr<MsdSchedule> schedule,
@@ -235,6 +246,10 @@ class PhysicsOf final : public Physics {
   }
   bool InstallPlan(TickPlan& plan) override { return model_.InstallPlan(plan); }
 
+  std::string LoadThreadsNote() override {
+    return ThreadsNote(threadsAsked_, model_.ThreadsUsed(), model_.MassCount() + model_.LinkCount(),
+                       model_.Integrator() == IntegratorKind::kMsd);
+  }
   std::vector<std::string> StabilityWarnings() const override {
     return SummariseStability(model_, tickRate_);  // one line a link group
   }
@@ -282,9 +297,37 @@ class PhysicsOf final : public Physics {
   std::size_t cursor_ = 0;
   MsdCounters counters_;
   std::vector<S> point_;
+  // The live model's threads (a copy has none: Model's copy leaves them out).
+  std::shared_ptr<TickThreads> threads_;
+  int threadsAsked_ = 1;
 };
 
+std::atomic<int> gThreadsOverride{0};
+
 }  // namespace
+
+void SetThreadsOverride(int threads) {
+  gThreadsOverride.store(threads);
+}
+
+int ThreadsFor(const SceneDef& def) {
+  const int forced = gThreadsOverride.load();
+  return forced > 0 ? forced : def.threads;
+}
+
+std::string ThreadsNote(int asked, int used, int elements, bool reportScheme) {
+  if (asked <= 1) return {};
+  const std::string size = std::to_string(elements) + " elements";
+  if (used > 1)
+    return "threads: " + std::to_string(used) + " threads tick the model (" + size + ")";
+  if (!reportScheme)
+    return "threads: " + std::to_string(asked) +
+           " asked, the model is ticked on one thread: threads tick the report's scheme "
+           "(integrator = \"msd\") only";
+  return "threads: " + std::to_string(asked) + " asked, the model is ticked on one thread: " +
+         size + " is under the " + std::to_string(Model<double>::kMinThreadedElements) +
+         " where a second thread gains more than its barriers cost (docs/performance.md)";
+}
 
 std::unique_ptr<Physics> MakePhysics(const SceneDef& def, std::shared_ptr<const void> keepAlive) {
   if (def.doublePrecision) return std::make_unique<PhysicsOf<double>>(def, std::move(keepAlive));

@@ -93,6 +93,8 @@ class Physics : public ModelAccess {
   // Copies the state into `out` within its capacity; `colourById` is indexed by creation
   // number. No allocation (the audio thread may call it).
   virtual void Snapshot(SceneSnapshot& out, std::span<const float> colourById) const = 0;
+  // ThreadsNote for this model, as built (off the audio thread).
+  virtual std::string LoadThreadsNote() { return {}; }
 
   // [scene] polyphony: `lanes` copies of the model as loaded, laid out wide and ticked as one
   // (instruments/wide_physics.h); null, with the reason in `why`, when the layout does not
@@ -106,5 +108,14 @@ class Physics : public ModelAccess {
 // (instruments/load_state.h); without, now.
 std::unique_ptr<Physics> MakePhysics(const SceneDef& def,
                                      std::shared_ptr<const void> keepAlive = nullptr);
+
+// `--threads N` of render, play and simulate (issue 29): from now on every model built takes N
+// threads instead of its scene's [model] threads; 0 gives the scenes theirs back. Before load.
+void SetThreadsOverride(int threads);
+// The threads a scene's model is built with: the override, else [model] threads.
+int ThreadsFor(const SceneDef& def);
+// The load-time note of a model asked to run on more than one thread: how many tick it, or
+// why one does (too small to gain, another integrator); empty when one was asked.
+std::string ThreadsNote(int asked, int used, int elements, bool reportScheme);
 
 }  // namespace msd

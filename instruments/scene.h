@@ -185,6 +185,9 @@ struct SceneDef {
   int ticksEvery = 0;      // if > 0: a tick every N samples instead of tickRate
   IntegratorKind integrator = IntegratorKind::kMsd;
   int substeps = 1;
+  // [model] threads = N (issue 29): N threads tick the model (engine/tick_threads.h); the
+  // command line's --threads overrides it (SetThreadsOverride, instruments/physics.h).
+  int threads = 1;
   bool doublePrecision = true;
   int reserveMasses = 64, reserveLinks = 256;  // room for live creations (edit, OSC)
   int channels = 1;

@@ -9,6 +9,7 @@
 #include "engine/integrator_names.h"
 #include "engine/limits.h"
 #include "engine/msd_program.h"
+#include "engine/tick_threads.h"
 #include "engine/tuning.h"
 #include "instruments/generators.h"
 #include "instruments/mdl_scene.h"
@@ -284,7 +285,7 @@ class Loader {
     if (!m) throw ScriptError(file_ + ":1: model: a scene needs a [model] table");
     TomlFields f(*m, file_, "model");
     f.Only({"dims", "tick_rate", "ticks_every", "integrator", "substeps", "precision", "script",
-            "mdl", "reserve_masses", "reserve_links"});
+            "mdl", "reserve_masses", "reserve_links", "threads"});
     def_.dims = static_cast<int>(f.Integer("dims", 2, 1, kMaxDims));
     // "external": the model ticks on `bang` only (msd's clock, §4.5.2); "audio": once a
     // sample, at the rate the scene is loaded for (SceneAtRate loads it again for another).
@@ -318,6 +319,7 @@ class Loader {
              "\'" + EchoToken(integ) + "\' is not msd, centred, symplectic-euler, verlet or rk4");
     def_.integrator = *kind;
     def_.substeps = static_cast<int>(f.Integer("substeps", 1, 1, 1024));
+    def_.threads = static_cast<int>(f.Integer("threads", 1, 1, TickThreads::kMaxThreads));
     const std::string precision = f.String("precision", "double");
     if (precision != "double" && precision != "float")
       f.Fail("precision", "\'" + EchoToken(precision) + "\' is not float or double");

@@ -60,6 +60,8 @@ struct ScenePlayer::Impl {
     if (static_cast<std::size_t>(def.dims) * physics->MassCapacity() <= kSwitchableRows)
       physics->ReserveIntegratorScratch();
     mailbox = std::make_unique<EditMailbox>(*physics);  // after every reservation
+    if (std::string note = physics->LoadThreadsNote(); !note.empty())
+      warnings.push_back(std::move(note));
     if (def.polyphony > 0) {  // [scene] polyphony: copies of the model play the notes
       poly = std::make_unique<Polyphony>(def, rate);
       warnings.push_back(poly->LoadNote());

@@ -63,3 +63,7 @@ foreach(name notes flood latency errors audio osc osclatency)
 endforeach()
 # OSC-in latency: two JACK runs of 10 s, soak (the default suite keeps MIDI's).
 set_tests_properties(e2e_jack_osclatency PROPERTIES LABELS soak)
+# Issue 29: the 64 x 64 plate on 2 threads for 30 s (bench: long, and it times the machine).
+add_test(NAME bench_jack_threads COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_e2e.sh threads)
+set_tests_properties(bench_jack_threads PROPERTIES ENVIRONMENT "${_e2e_env}" RUN_SERIAL TRUE
+                     TIMEOUT 180 LABELS "soak;bench")

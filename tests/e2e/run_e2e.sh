@@ -126,6 +126,57 @@ osc)
   ok "the sound changed: rms $quiet -> $loud"
   check_probe
   ;;
+threads)
+  # Issue 29: the 64 x 64 3-D plate (12,160 elements) on 2 threads (--threads 2) for 30 s at
+  # 256 frames, struck every 2 s. The probe counts the JACK thread's callbacks and the tick's
+  # workers between their enter and leave (engine/tick_threads.h): no allocation, free, mutex
+  # lock or wait. Prints msdsynth's own late cycles (xruns) and its slowest callback; the
+  # timings are printed, not asserted (a shared machine's stolen time lands in them).
+  scene="$work/plate64.toml"
+  cat >"$scene" <<'TOML'
+[scene]
+name = "plate64"
+[model]
+dims = 3
+tick_rate = "audio"
+[[generate]]
+type = "grid"
+name = "plate"
+rows = 64
+cols = 64
+spacing = [1, 1]
+fixed_border = true
+link = { name = "plate", frequency_hz = 1500, rest_length = 0.5, decay_s = 2 }
+[[note]]
+type = "strike"
+mass = 2080
+axis = "z"
+hammer_mass = 2
+stiffness = 0.05
+speed = 300
+contact = 1
+[[listen]]
+mass = 1000
+axis = "z"
+gain = 16
+TOML
+  start_jack 256
+  start_msd "$scene" 30 256 --threads 2
+  notes=""
+  for s in $(seq 0 2 26); do notes="${notes:+$notes,}$s.5:60:100:1.0"; done
+  "$JACK_TEST_CLIENT" --to msdsynth-midi:midi_in --notes "$notes" >"$work/client.log"
+  wait_msd
+  grep -q 'threads: 2 threads tick the model' "$work/msd.log" ||
+    fail "the model did not run on 2 threads: $(grep threads "$work/msd.log")"
+  "$CHECK_RECORDING" frames "$work/out.wav" $((30 * rate))
+  check_probe
+  probe=$(cat "$work/probe.txt")
+  [ "$(field waits "$probe")" = 0 ] || fail "the callback or a worker waited (sleep, semaphore, condition)"
+  cpu_max=$(sed -n 's/.*cpu avg \([0-9.]*\)% max \([0-9.]*\)%.*/\1 \2/p' <<<"$summary")
+  echo "timing: msdsynth's late cycles (xruns) $(field xruns "$summary"), cpu avg/max of a" \
+    "256-frame period ${cpu_max% *}% / ${cpu_max#* }% (the slowest callback)"
+  ok "30 s of the 64 x 64 plate on 2 threads: no allocation, free, lock or wait"
+  ;;
 notes)
   start_jack 128
   start_msd sine 8 128

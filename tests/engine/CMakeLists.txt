@@ -21,6 +21,7 @@ add_executable(test_engine
   test_wide_model.cpp
   test_table_undelete.cpp
   test_hostile_messages.cpp
+  test_gather.cpp
 )
 target_link_libraries(test_engine PRIVATE msd_instruments GTest::gtest_main)
 gtest_discover_tests(test_engine)

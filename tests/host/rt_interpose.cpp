@@ -88,9 +88,10 @@ __attribute__((destructor)) void Report() {
   if (const char* path = std::getenv("MSD_RT_PROBE_REPORT")) {
     if (std::FILE* f = std::fopen(path, "w")) {
       const RtProbeCounts c = msd_rt_probe_counts();
-      std::fprintf(f, "callbacks %llu allocations %llu frees %llu mutex_locks %llu\n",
+      std::fprintf(f, "callbacks %llu allocations %llu frees %llu mutex_locks %llu waits %llu\n",
                    (unsigned long long)c.callbacks, (unsigned long long)c.allocations,
-                   (unsigned long long)c.frees, (unsigned long long)c.mutexLocks);
+                   (unsigned long long)c.frees, (unsigned long long)c.mutexLocks,
+                   (unsigned long long)gWaits.load());
       std::fclose(f);
     }
   }

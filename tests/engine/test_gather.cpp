@@ -1,0 +1,198 @@
+// The gathered layout (engine/gather_kernels.h, issue 29) against the scattering kernels
+// (Model::SetGatherLayout kOff), and N threads against one: each mass's forces are summed in
+// link order with the same operations either way, so the positions are the same bits at every
+// tick. Scenes with every class of link: a grid made mass by mass (gathers: its row and column
+// links alternate), stride-1 runs, links with ground damping (alone, and with P != 1), a
+// length limit, random links, fixed masses, walls and force messages.
+#include <gtest/gtest.h>
+
+#include <sched.h>
+
+#include <atomic>
+#include <thread>
+#include <random>
+#include <vector>
+
+#include "engine/model.h"
+#include "engine/tick_threads.h"
+#include "test_util.h"
+
+namespace msd::test {
+namespace {
+
+template <typename S>
+Model<S> PlateScene(int dims, IntegratorKind kind, int width = 7, int rows = 6) {
+  Model<S> model(dims, kind);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < width; ++c) {
+      std::vector<double> x(dims);
+      for (int a = 0; a < dims; ++a) x[a] = jitter(rng);
+      x[0] += c;
+      if (dims > 1) x[1] += r;
+      const bool border = r == 0 || c == 0 || r == rows - 1 || c == width - 1;
+      const int i = r * width + c;
+      model.AddMass(Mass(1.0 + 0.1 * (i % 3), !border || (i % 5 == 0), x));
+      // As the grid generator: the link to the left, then the one above (so no runs).
+      if (c > 0) model.AddLink(WithRest(Link(i - 1, i, 0.05, 0.01), 0.9));
+      if (r > 0) model.AddLink(WithRest(Link(i - width, i, 0.04, 0.02), 0.8));
+    }
+  const int masses = width * rows;
+  for (int i = 0; i + 1 < masses; ++i)  // a chain through every mass: one stride-1 run
+    model.AddLink(WithRest(Link(i, i + 1, 0.01, 0.003), 1.0));
+  std::uniform_int_distribution<int> pick(0, masses - 1);
+  for (int n = 0; n < 10; ++n) {
+    const int a = pick(rng), b = pick(rng);
+    if (a != b) model.AddLink(Link(a, b, 0.01, 0.005));
+  }
+  // Ground damping on every fifth link; P = 1.5 and a maximum length on two of them.
+  for (int l = 0; l < model.LinkCount(); l += 5) model.SetGroundDamping(l, S(0.003));
+  model.SetPower(3, S(1.5));
+  model.SetMaxLength(7, S(1.05));
+  model.SetWallMin(0, S(-0.25));
+  for (int i = 0; i < masses; i += 4) model.SetSpeed(i, dims - 1, S(0.05));
+  return model;
+}
+
+// Steps both models `ticks` times with the same force messages, the same bits at every tick.
+template <typename S>
+void ExpectSameBits(Model<S>& a, Model<S>& b, int ticks, const char* what) {
+  const std::uint64_t start = HashPositions(a);
+  for (int t = 0; t < ticks; ++t) {
+    if (t % 37 == 5) {
+      a.AddForce(9, 0, S(0.2));
+      b.AddForce(9, 0, S(0.2));
+    }
+    a.Step();
+    b.Step();
+    ASSERT_EQ(HashPositions(a), HashPositions(b)) << what << ", tick " << t;
+  }
+  EXPECT_NE(HashPositions(a), start) << what << ": the scene moves";
+  EXPECT_EQ(a.GuardEvents(), 0u);
+}
+
+class GatherLayoutWidths : public ::testing::TestWithParam<int> {};
+
+TEST_P(GatherLayoutWidths, GivesTheScatteringKernelsBits) {
+  const int dims = GetParam();
+  for (IntegratorKind kind :
+       {IntegratorKind::kMsd, IntegratorKind::kCentredDamping, IntegratorKind::kSymplecticEuler,
+        IntegratorKind::kVelocityVerlet, IntegratorKind::kRk4}) {
+    Model<double> scattered = PlateScene<double>(dims, kind);
+    Model<double> gathered = PlateScene<double>(dims, kind);
+    scattered.SetGatherLayout(GatherLayout::kOff);
+    gathered.SetGatherLayout(GatherLayout::kOn);
+    ASSERT_FALSE(scattered.UsesGatherLayout());
+    ASSERT_TRUE(gathered.UsesGatherLayout());
+    ExpectSameBits(scattered, gathered, 400, "double");
+  }
+  Model<float> scattered = PlateScene<float>(dims, IntegratorKind::kMsd);
+  Model<float> gathered = PlateScene<float>(dims, IntegratorKind::kMsd);
+  scattered.SetGatherLayout(GatherLayout::kOff);
+  gathered.SetGatherLayout(GatherLayout::kOn);
+  ExpectSameBits(scattered, gathered, 400, "float");
+}
+
+TEST_P(GatherLayoutWidths, EveryInstructionSetGivesTheSameBits) {
+  for (KernelIsa isa : {KernelIsa::kAvx2, KernelIsa::kAvx512}) {
+    if (!KernelIsaAvailable(isa)) continue;
+    Model<double> baseline = PlateScene<double>(GetParam(), IntegratorKind::kMsd);
+    Model<double> wide = PlateScene<double>(GetParam(), IntegratorKind::kMsd);
+    baseline.SetGatherLayout(GatherLayout::kOff);
+    ASSERT_TRUE(baseline.SetKernelIsa(KernelIsa::kBaseline));
+    wide.SetGatherLayout(GatherLayout::kOn);
+    ASSERT_TRUE(wide.SetKernelIsa(isa));
+    ExpectSameBits(baseline, wide, 300, KernelIsaName(isa).data());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Widths, GatherLayoutWidths, ::testing::Values(1, 2, 3, 5, 13));
+
+TEST(GatherLayout, AutoTakesItWhereTheLinksHaveNoRuns) {
+  Model<double> plate(3);
+  for (int i = 0; i < 16; ++i) {
+    plate.AddMass(Mass(1, i % 4 != 0, {double(i % 4), double(i / 4), 0}));
+    if (i % 4 > 0) plate.AddLink(Link(i - 1, i, 0.1, 0.01));
+    if (i >= 4) plate.AddLink(Link(i - 4, i, 0.1, 0.01));
+  }
+  EXPECT_TRUE(plate.UsesGatherLayout());
+  Model<double> chain(1);
+  for (int i = 0; i < 10; ++i) {
+    chain.AddMass(Mass(1, true, {double(i)}));
+    if (i > 0) chain.AddLink(Link(i - 1, i, 0.1, 0.01));
+  }
+  EXPECT_FALSE(chain.UsesGatherLayout());
+}
+
+// N threads against one, at sizes over the threshold (Model::kMinThreadedElements).
+TEST(TickThreadsModel, ThreadsGiveOneThreadsBits) {
+  for (int threads : {2, 3, 4}) {
+    TickThreads pool(threads);
+    Model<double> one = PlateScene<double>(3, IntegratorKind::kMsd, 50, 40);
+    Model<double> many = PlateScene<double>(3, IntegratorKind::kMsd, 50, 40);
+    one.SetGatherLayout(GatherLayout::kOn);
+    many.SetThreads(&pool);
+    ASSERT_EQ(many.ThreadsUsed(), threads);
+    ASSERT_EQ(one.ThreadsUsed(), 1);
+    ExpectSameBits(one, many, 200, "threads");
+  }
+}
+
+TEST(TickThreadsModel, ASmallModelStaysOnOneThread) {
+  TickThreads pool(2);
+  Model<double> small = PlateScene<double>(3, IntegratorKind::kMsd);
+  small.SetThreads(&pool);
+  EXPECT_EQ(small.ThreadsUsed(), 1);
+  Model<double> big = PlateScene<double>(3, IntegratorKind::kMsd, 50, 40);
+  big.SetThreads(&pool);
+  EXPECT_EQ(big.ThreadsUsed(), 2);
+  big.SetIntegrator(IntegratorKind::kRk4);  // threads tick the report's scheme only
+  EXPECT_EQ(big.ThreadsUsed(), 1);
+  const Model<double> copy = big;  // a copy has no threads
+  Model<double> copied = copy;
+  copied.SetIntegrator(IntegratorKind::kMsd);
+  EXPECT_EQ(copied.ThreadsUsed(), 1);
+}
+
+TEST(TickThreadsPool, RunsEveryPhaseOnEveryThreadWithABarrierBetween) {
+  TickThreads pool(3);
+  struct Ctx {
+    std::atomic<int> done[2];
+    int seenBefore[3] = {-1, -1, -1};
+  } ctx{};
+  auto job = [](void* p, int thread, int phase) {
+    Ctx& c = *static_cast<Ctx*>(p);
+    if (phase == 1) c.seenBefore[thread] = c.done[0].load();  // all of phase 0 is done
+    c.done[phase].fetch_add(1);
+  };
+  for (int run = 0; run < 1000; ++run) {
+    ctx.done[0] = 0;
+    ctx.done[1] = 0;
+    pool.Run(job, &ctx, 2);
+    ASSERT_EQ(ctx.done[1].load(), 3);
+    for (int t = 0; t < 3; ++t) ASSERT_EQ(ctx.seenBefore[t], 3) << "run " << run;
+  }
+}
+
+// In `play` the workers run at the audio thread's priority: they take the caller's policy the
+// first time a new thread calls Run. SCHED_BATCH stands for SCHED_FIFO here (a test has no right
+// to real-time priority; any thread may take SCHED_BATCH).
+TEST(TickThreadsPool, WorkersTakeTheCallersSchedulingPolicy) {
+  TickThreads pool(2);
+  auto nothing = [](void*, int, int) {};
+  pool.Run(nothing, nullptr, 1);
+  ASSERT_EQ(pool.WorkerPolicy(0), SCHED_OTHER);
+  std::thread caller([&] {
+    sched_param param{};
+    ASSERT_EQ(sched_setscheduler(0, SCHED_BATCH, &param), 0);
+    pool.Run(nothing, nullptr, 1);
+  });
+  caller.join();
+  EXPECT_EQ(pool.WorkerPolicy(0), SCHED_BATCH);
+  pool.Run(nothing, nullptr, 1);  // back on this thread: its policy again
+  EXPECT_EQ(pool.WorkerPolicy(0), SCHED_OTHER);
+}
+
+}  // namespace
+}  // namespace msd::test

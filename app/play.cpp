@@ -12,8 +12,8 @@
 #include "app/gui/window_capture.h"
 #include "engine/tick_threads.h"
 #include "host/live_session.h"
-#include "instruments/physics.h"
 #include "host/snapshot_feed.h"
+#include "instruments/physics.h"
 
 namespace msd::app {
 

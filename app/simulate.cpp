@@ -16,8 +16,8 @@
 #include "engine/tick_threads.h"
 #include "instruments/mdl_scene.h"
 #include "instruments/msd_script.h"
-#include "instruments/scene.h"
 #include "instruments/physics.h"
+#include "instruments/scene.h"
 #include "instruments/scene_model.h"
 
 namespace msd::app {

@@ -84,6 +84,11 @@ contact = 1
 mass = 1000
 axis = "z"
 gain = 16
+[[gesture]]
+at = 0.01
+type = "note"
+note = 60
+velocity = 120
 TOML
 for threads in 1 2; do
   cpus=$([ $threads = 1 ] && echo 1 || echo 0,1)

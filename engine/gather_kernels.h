@@ -109,8 +109,8 @@ struct GatherKernels {
   // link of class kClassGeneral (TickRows::generalLinks, sorted) through GeneralTerm, whose
   // L[n-1] the tile must not have overwritten first.
   template <int kDim, bool kVelocity, typename S>
-  static void LinksOf(const TickRows<S>& m, int first, int last, const S* pos, const S* vel,
-                      S invH, bool updatePrevLength) {
+  static void LinksOf(const TickRows<S>& m, int first, int last, const S* pos, const S* vel, S invH,
+                      bool updatePrevLength) {
     const int dims = kDim > 0 ? kDim : m.dims;
     const int* general = m.generalLinks;
     const int* g = std::lower_bound(general, general + m.generalCount, first);
@@ -228,9 +228,7 @@ struct GatherKernels {
       S* out = m.prev;
       const S limit = m.guardLimit;
       Mask bad = 0;
-      auto flag = [limit](S x) {
-        return std::bit_cast<Mask>(std::abs(x) <= limit ? S(0) : S(1));
-      };
+      auto flag = [limit](S x) { return std::bit_cast<Mask>(std::abs(x) <= limit ? S(0) : S(1)); };
       auto stage = [&](int i, size_t r, const S* f) {
         if (!m.mobile[i]) {  // a fixed mass never moves
           for (int c = 0; c < dims; ++c) {

@@ -5,11 +5,11 @@
 #include "engine/sum_squares.h"
 
 #include <algorithm>
-#include <cstdlib>
-#include <string_view>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <string_view>
 
 namespace msd {
 

@@ -30,8 +30,8 @@ namespace msd {
 // Which layout a tick's links take (Model::SetGatherLayout, issue 29): the scattering kernels
 // of step_kernels.h, or the gathered layout of gather_kernels.h (a link pass into per-link
 // rows, then a mass pass in link order: the same bits). kAuto picks the gathered layout where
-// the scattering one has no stride-1 runs to gain from (most links in gathers or general
-// links: a grid generated mass by mass, ground damping), or where threads tick the model.
+// most links have ground damping (which sends them through the scattering path's general
+// kernel), or where threads tick the model.
 enum class GatherLayout { kAuto, kOff, kOn };
 
 // A model's compiled plan (see Model::CompilePlan): the same for float and double.

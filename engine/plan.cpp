@@ -54,14 +54,16 @@ bool Model<S>::WantsGather() const {
   const bool threaded = threads_.pool && threads_.pool->Count() > 1 &&
                         integrator_ == IntegratorKind::kMsd &&
                         MassCount() + LinkCount() >= minThreadedElements_;
-  // Stride-1 runs (a chain, a grid laid out row by row) scatter cheaply: they keep their
-  // kernels unless threads tick the model.
-  int runLinks = 0;
-  for (size_t s = 0; s < linkPlan_.size(); ++s) {
-    const LinkSegment seg = Segment(s);
-    if (seg.kind == SegmentKind::kRun) runLinks += seg.count;
-  }
-  return threaded || 2 * runLinks < LinkCount();
+  // On one thread the gathered layout pays where ground damping sends most links through the
+  // general kernel (the membrane preset: 9.4 against 5.2 ns an element-update); for the rest
+  // the scattering kernels were as fast or faster (a plate's gathers: 3.8 against 4.5 ns,
+  // docs/performance.md), so they keep them unless threads tick the model.
+  int grounded = 0;
+  for (int l = 0; l < LinkCount(); ++l)
+    grounded += !isLinear_[l] && kind_[l] == LinkKind::kPlain && p_[l] == S(1) &&
+                lMin_[l] <= S(0) && lMax_[l] == std::numeric_limits<S>::infinity() &&
+                d2_[l] != S(0);
+  return threaded || (dims_ > 1 && 2 * grounded > LinkCount());
 }
 
 // The incidence lists of gather_kernels.h: for each mass its links' ends in increasing link

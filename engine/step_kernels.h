@@ -342,7 +342,8 @@ struct ModelKernels {
       const size_t r1 = static_cast<size_t>(m.m1[l]) * dims;
       const size_t r2 = static_cast<size_t>(m.m2[l]) * dims;
       const LinkKind kind = m.kind[l];
-      const bool on = GeneralTerm<kDim, kVelocity>(m, l, side, pos, vel, invH, updatePrevLength, fd);
+      const bool on =
+          GeneralTerm<kDim, kVelocity>(m, l, side, pos, vel, invH, updatePrevLength, fd);
       if (kind != LinkKind::kPlain) ++side;
       if (IsSignedKind(kind)) {
         force[r1] -= fd[0];
@@ -702,4 +703,3 @@ struct ModelKernels {
 }  // namespace msd
 
 #include "engine/gather_kernels.h"
-

@@ -40,8 +40,8 @@ void FutexWait(std::atomic<std::uint32_t>& word, std::uint32_t value) {
 
 void FutexWakeAll(std::atomic<std::uint32_t>& word) {
 #if defined(__linux__)
-  syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAKE_PRIVATE, 1 << 30,
-          nullptr, nullptr, 0);
+  syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAKE_PRIVATE, 1 << 30, nullptr,
+          nullptr, 0);
 #else
   word.notify_all();
 #endif

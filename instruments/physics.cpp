@@ -324,8 +324,9 @@ std::string ThreadsNote(int asked, int used, int elements, bool reportScheme) {
     return "threads: " + std::to_string(asked) +
            " asked, the model is ticked on one thread: threads tick the report's scheme "
            "(integrator = \"msd\") only";
-  return "threads: " + std::to_string(asked) + " asked, the model is ticked on one thread: " +
-         size + " is under the " + std::to_string(Model<double>::kMinThreadedElements) +
+  return "threads: " + std::to_string(asked) +
+         " asked, the model is ticked on one thread: " + size + " is under the " +
+         std::to_string(Model<double>::kMinThreadedElements) +
          " where a second thread gains more than its barriers cost (docs/performance.md)";
 }
 

@@ -29,7 +29,8 @@ constexpr int kBlock = 64;
 std::string PlateScene(int side) {
   const std::string n = std::to_string(side);
   return "[model]\ndims = 3\ntick_rate = \"audio\"\n[[generate]]\ntype = \"grid\"\n"
-         "name = \"plate\"\nrows = " + n + "\ncols = " + n +
+         "name = \"plate\"\nrows = " +
+         n + "\ncols = " + n +
          "\nspacing = [1, 1]\nfixed_border = true\n"
          "link = { name = \"plate\", frequency_hz = 1500, rest_length = 0.5, decay_s = 2 }\n";
 }
@@ -51,11 +52,10 @@ void Tick(benchmark::State& state, msd::Model<double>& model) {
   const double elements = model.MassCount() + model.LinkCount();
   const double ticks = static_cast<double>(state.iterations()) * kBlock;
   state.counters["elements"] = elements;
-  state.counters["ns_per_elem"] =
-      benchmark::Counter(ticks * elements * 1e-9, benchmark::Counter::kIsRate |
-                                                      benchmark::Counter::kInvert);
-  state.counters["x_realtime"] = benchmark::Counter(
-      ticks / kRate, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_elem"] = benchmark::Counter(
+      ticks * elements * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["x_realtime"] =
+      benchmark::Counter(ticks / kRate, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_Plate(benchmark::State& state) {

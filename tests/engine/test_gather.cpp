@@ -9,8 +9,8 @@
 #include <sched.h>
 
 #include <atomic>
-#include <thread>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "engine/model.h"
@@ -109,13 +109,15 @@ TEST_P(GatherLayoutWidths, EveryInstructionSetGivesTheSameBits) {
 
 INSTANTIATE_TEST_SUITE_P(Widths, GatherLayoutWidths, ::testing::Values(1, 2, 3, 5, 13));
 
-TEST(GatherLayout, AutoTakesItWhereTheLinksHaveNoRuns) {
+TEST(GatherLayout, AutoTakesItWhereMostLinksHaveGroundDamping) {
   Model<double> plate(3);
   for (int i = 0; i < 16; ++i) {
     plate.AddMass(Mass(1, i % 4 != 0, {double(i % 4), double(i / 4), 0}));
     if (i % 4 > 0) plate.AddLink(Link(i - 1, i, 0.1, 0.01));
     if (i >= 4) plate.AddLink(Link(i - 4, i, 0.1, 0.01));
   }
+  EXPECT_FALSE(plate.UsesGatherLayout());  // gathers: the scattering kernels are as fast
+  for (int l = 0; l < plate.LinkCount(); ++l) plate.SetGroundDamping(l, 0.001);
   EXPECT_TRUE(plate.UsesGatherLayout());
   Model<double> chain(1);
   for (int i = 0; i < 10; ++i) {

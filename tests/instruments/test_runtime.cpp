@@ -103,6 +103,39 @@ TEST(PolyphonyCommands, ACommandTheCopiesCannotTakeIsRefusedAndCounted) {
   EXPECT_STRNE(RefusalText(Refusal::kPolyEdit), "");
 }
 
+// `get` on a polyphonic scene (H05's last part): the masses answer from the newest sounding
+// copy, not from the model at rest the copies were made from (which is never ticked, so its
+// answers never changed); what the copies cannot answer is refused and counted.
+struct MassAnswers final : MsdAnswerSink {
+  std::vector<double> values;  // every answer's values, in order
+  void Answer(const MsdOp&, int, const std::string&, const double* v, int n) override {
+    values.insert(values.end(), v, v + n);
+  }
+};
+
+TEST(PolyphonyCommands, GetAnswersTheSoundingCopyAndRefusesWhatItCannot) {
+  ScenePlayer p(Keys(), kRate, kBlock);
+  const MsdOp positions = p.ResolveGet(ParseMsdText("get massesPos", p.Dims()));
+  const MsdOp one = p.ResolveGet(ParseMsdText("get massesSpeeds 8", p.Dims()));
+  MassAnswers atRest, speedAtRest;
+  p.Answer(positions, atRest);
+  p.Answer(one, speedAtRest);
+  Play(p, 0.3);  // the preset's demo notes start at 0.05 s
+  MassAnswers playing, speed;
+  p.Answer(positions, playing);
+  p.Answer(one, speed);
+  ASSERT_EQ(playing.values.size(), atRest.values.size());
+  EXPECT_GT(LargestDifference(std::vector<float>(playing.values.begin(), playing.values.end()),
+                              std::vector<float>(atRest.values.begin(), atRest.values.end())),
+            1e-6);
+  ASSERT_EQ(speed.values.size(), 1u);
+  EXPECT_NE(speed.values[0], speedAtRest.values.at(0));
+  EXPECT_THROW(p.ResolveGet(ParseMsdText("get linksLengths", p.Dims())), ScriptError);
+  EXPECT_NE(p.GetRefusal(ParseMsdText("get linksPos", p.Dims())), "");
+  EXPECT_EQ(p.GetRefusal(ParseMsdText("get massesForces", p.Dims())), "");
+  EXPECT_EQ(p.Counters().refused[static_cast<int>(Refusal::kPolyGet)], 2u);
+}
+
 // A scripted force gesture on a polyphonic scene is played by its copies (it was skipped).
 TEST(PolyphonyCommands, ForceGestureIsPlayed) {
   SceneDef d = LoadPresetDef("keys");
@@ -183,6 +216,36 @@ TEST(BoundedEdits, AResyncFromTheRebasedCopyKeepsEveryLiveEdit) {
   // The copy resolves the kept edits' names: the new mass is there, link 2 is not.
   EXPECT_NO_THROW(p.PrepareEdit("forceX extra 0.1"));
   EXPECT_THROW(p.PrepareEdit("setK 2 0.2"), ScriptError);
+}
+
+// Issue 28's H09: after a creation is refused for room, the copy's room is still the live
+// model's, so a creation the copy takes is one the live model takes too (none is accepted
+// and then refused on the audio thread, rebuilding its plan there).
+TEST(BoundedEdits, ARoomRefusalLeavesTheCopysRoomTheLiveModels) {
+  ScenePlayer p(std::make_shared<const Scene>(
+                    LoadSceneText("[model]\ndims = 1\ntick_rate = 1000\nreserve_masses = 2\n"
+                                  "reserve_links = 2\n[[mass]]\nname = \"a\"\nmobile = false\n"
+                                  "[[mass]]\nname = \"b\"\nposition = [1]\n",
+                                  "room.toml")),
+                48000, 64);
+  const auto edit = [&p](const std::string& text) {
+    SceneEdit* e = p.PrepareEdit(text);
+    p.Apply(SceneCommand::Edit{e});
+    Blocks(p, 1);
+    p.CollectEdits();
+  };
+  edit("link l1 a b 0.1 0");
+  edit("link l2 a b 0.1 0");
+  EXPECT_THROW(p.PrepareEdit("link l3 a b 0.1 0"), ScriptError);
+  edit("mass m9 mobile 1 2");
+  edit("mass m8 mobile 1 3");
+  EXPECT_THROW(p.PrepareEdit("mass m7 mobile 1 4"), ScriptError);
+  EXPECT_THROW(p.PrepareEdit("link l4 a m9 0.1 0"), ScriptError);
+  const SceneCounters c = p.Counters();
+  EXPECT_EQ(c.messagesApplied, 4u);
+  EXPECT_EQ(c.messagesNoRoom, 0u);
+  EXPECT_EQ(p.EditsInstalled(), 4u);
+  EXPECT_EQ(p.EditedElements(), 2u + 2u + 2u);
 }
 
 // ---- The observer keeps the batch path (finding 5) ------------------------------------

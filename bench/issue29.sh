@@ -95,7 +95,7 @@ for threads in 1 2; do
   times=()
   for _ in $(seq "$reps"); do
     s=$(date +%s.%N)
-    taskset -c "$cpus" "$build/app/msdsynth" render "$scene" --seconds 10 --threads $threads \
+    taskset -c "$cpus" "$build/msdsynth" render "$scene" --seconds 10 --threads $threads \
       --quiet -o "$out/plate64.wav" 2>/dev/null
     times+=("$(echo "$(date +%s.%N) - $s" | bc)")
   done

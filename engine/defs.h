@@ -42,6 +42,10 @@ enum class LinkKind : std::uint8_t {
   kSignedPluck,      // nlPluck, P the distance scale
   kSignedBow,        // nlBow (piecewise linear), P the velocity scale
   kSignedConstant,   // F = P whatever x: gravity (.mdl massG, mi.lib mass's grav)
+  // nlSpringDamperClipped / nlCollisionClipped: K x + P x^3 + D v, clipped to the upper
+  // stiffness held in the ground-damping row (D2); L0, Lmin: the collision's threshold.
+  kSignedClipped,
+  kSignedBowSmooth,  // nlBow of type 1: 0.63 D v exp(-4 (v/P)^2 + 1/2), P the velocity scale
 };
 
 // kSigned and the non-linear kinds after it: 1-D, on the signed difference.

@@ -267,7 +267,8 @@ int Model<S>::AddLink(const LinkDef& def) {
   if (def.kind == LinkKind::kTable && !def.table)
     throw std::invalid_argument("a table link needs a force table");
   if (IsSignedKind(def.kind) &&
-      (dims_ != 1 || def.groundDamping != 0 || (def.kind == LinkKind::kSigned && def.power != 1)))
+      (dims_ != 1 || (def.groundDamping != 0 && def.kind != LinkKind::kSignedClipped) ||
+       (def.kind == LinkKind::kSigned && def.power != 1)))
     throw std::invalid_argument("a signed link is 1-D, with P = 1 and no ground damping");
   if (m1_.size() >= (size_t{1} << kSegmentShift) || nextLinkId_ >= kFlockLinkIdBase)
     throw std::invalid_argument("too many links");
@@ -451,9 +452,36 @@ void Model<S>::DeleteLink(int index) {
 }
 
 template <typename S>
+void Model<S>::AddProxy(int proxy, const int* masses, const double* weights, int count) {
+  if (dims_ != 1 || count < 1 || count > 4 || proxy < 0 || proxy >= MassCount() || mobile_[proxy])
+    throw std::invalid_argument("a proxy is a fixed mass of a 1-D model over 1 to 4 masses");
+  Proxy p{proxy, count, {}, {}};
+  for (int i = 0; i < count; ++i) {
+    if (masses[i] < 0 || masses[i] >= MassCount() || masses[i] == proxy ||
+        !std::isfinite(weights[i]))
+      throw std::invalid_argument("a proxy's mass is not in the model");
+    p.mass[i] = masses[i];
+    p.weight[i] = static_cast<S>(weights[i]);
+  }
+  proxies_.push_back(p);
+  PlaceProxies(pos_.data(), nullptr);  // at its point from the start, and one tick before
+  PlaceProxies(prev_.data(), nullptr);
+  for (int l = 0; l < LinkCount(); ++l)
+    if (IsSignedKind(kind_[l]) && (m1_[l] == proxy || m2_[l] == proxy))
+      prevL_[l] = prev_[Row(m1_[l])] - prev_[Row(m2_[l])];
+}
+
+template <typename S>
 void Model<S>::DeleteMass(int index) {
   for (int l = LinkCount() - 1; l >= 0; --l)
     if (m1_[l] == index || m2_[l] == index) DeleteLink(l);
+  std::erase_if(proxies_, [&](const Proxy& p) {
+    return p.proxy == index || std::find(p.mass, p.mass + p.count, index) != p.mass + p.count;
+  });
+  for (Proxy& p : proxies_) {
+    p.proxy -= (p.proxy > index);
+    for (int i = 0; i < p.count; ++i) p.mass[i] -= (p.mass[i] > index);
+  }
   for (int& m : m1_) m -= (m > index);
   for (int& m : m2_) m -= (m > index);
   ForgetFlockBird(index);
@@ -681,6 +709,8 @@ S Model<S>::Length(int link) const {
     case LinkKind::kSignedPluck:
     case LinkKind::kSignedBow:
     case LinkKind::kSignedConstant:
+    case LinkKind::kSignedClipped:
+    case LinkKind::kSignedBowSmooth:
       return d[0];  // 1-D: the signed difference x1 - x2 (engine/signed_link.h)
     case LinkKind::kNormal:
       return std::sqrt(std::max(S(0), sq - s * s));  // eq. 4.24-4.26: in the hyperplane

@@ -67,6 +67,13 @@ class Model {
   // creation numbers never change and are never reused.
   void DeleteMass(int index);
   void DeleteLink(int index);
+  // A proxy (the .mdl's point of a macro between its masses: MIMS, migen-proxies.genexpr): the
+  // fixed mass `proxy` is put, before each evaluation of the links, at x = sum w_i x_i of its
+  // `count` (1 to 4) masses (its speed likewise), and the force the links give it is shared
+  // among them as w_i F (docs/mdl.md, "Points of a macro"). Deleting one of its masses deletes
+  // the proxy. Throws std::invalid_argument for a bad index, count or weight; needs dims 1.
+  void AddProxy(int proxy, const int* masses, const double* weights, int count);
+  int ProxyCount() const { return static_cast<int>(proxies_.size()); }
 
   // Changes a link's kind (§4.4; an extension, msd has no message for it): plain,
   // tangential or normal (not table or series), the oriented kinds along the unit vector of
@@ -372,6 +379,16 @@ class Model {
   std::vector<int> massId_;
   std::vector<std::uint32_t> massName_;  // ids into names_
   int nextMassId_ = 0;
+
+  // Proxies (AddProxy): placed before the links, their forces shared after (step.cpp).
+  struct Proxy {
+    int proxy, count;
+    int mass[4];
+    S weight[4];
+  };
+  std::vector<Proxy> proxies_;
+  void PlaceProxies(S* pos, S* vel);
+  void ShareProxyForces();
 
   // Links: hot.
   std::vector<int> m1_, m2_;

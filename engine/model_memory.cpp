@@ -23,7 +23,7 @@ size_t Model<S>::MemoryBytes() const {
        {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_, &sideDir_, &sideState_, &zeroDir_})
     bytes += Bytes(*v);
   bytes += Bytes(sideLink_) + Bytes(sideTable_) + Bytes(isLinear_);
-  bytes += Bytes(linkPlan_) + Bytes(mobileRuns_) + Bytes(fixedMasses_);
+  bytes += Bytes(linkPlan_) + Bytes(mobileRuns_) + Bytes(fixedMasses_) + Bytes(proxies_);
   bytes += Bytes(linkId_) + Bytes(linkName_) + names_.MemoryBytes();
   for (const auto* v :
        {&wallMin_, &wallMax_, &x0_, &v0_, &acc_, &kx_, &kv_, &grabTarget_, &grabFrom_})

@@ -67,6 +67,8 @@ const char* LinkVerb(LinkKind k) {
     case LinkKind::kSignedPluck:
     case LinkKind::kSignedBow:
     case LinkKind::kSignedConstant:
+    case LinkKind::kSignedClipped:
+    case LinkKind::kSignedBowSmooth:
     case LinkKind::kPlain:
       break;
   }

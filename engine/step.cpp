@@ -97,7 +97,36 @@ void Model<S>::EvalForces(const S* pos, const S* prev, const S* vel, S invH,
     std::fill(force_.begin() + Row(cursor), force_.end(), S(0));
   }
   rows_.freshRuns = freshRuns_;
+  if (!proxies_.empty())  // the rows passed are the model's own (this tick's stage)
+    PlaceProxies(const_cast<S*>(pos), const_cast<S*>(vel));
   kernels_->evalLinks(rows_, pos, prev, vel, invH, updatePrevLength);
+  if (!proxies_.empty()) ShareProxyForces();
+}
+
+// A proxy's position (and speed) the weighted sum of its masses' (Model::AddProxy; mi-gen~'s
+// set_proxy_pos_string / set_proxy_pos_mesh).
+template <typename S>
+void Model<S>::PlaceProxies(S* pos, S* vel) {
+  for (const Proxy& p : proxies_) {
+    S x = 0, v = 0;
+    for (int i = 0; i < p.count; ++i) {
+      x += p.weight[i] * pos[p.mass[i]];
+      if (vel) v += p.weight[i] * vel[p.mass[i]];
+    }
+    pos[p.proxy] = x;
+    if (vel) vel[p.proxy] = v;
+  }
+}
+
+// The force on a proxy shared among its masses by weight, the proxy's own zeroed
+// (apply_proxy_frc_string / apply_proxy_frc_mesh).
+template <typename S>
+void Model<S>::ShareProxyForces() {
+  for (const Proxy& p : proxies_) {
+    const S f = force_[p.proxy];
+    for (int i = 0; i < p.count; ++i) force_[p.mass[i]] += p.weight[i] * f;
+    force_[p.proxy] = 0;
+  }
 }
 
 template <typename S>
@@ -114,7 +143,7 @@ void Model<S>::ApplyWalls(S* pos) const {
 template <typename S>
 bool Model<S>::IsChain() const {
   // One run of offset 1 from mass 0 through the last: link j joins masses j and j + 1.
-  return dims_ == 1 && specialised_ && linkPlan_.size() == 1 &&
+  return dims_ == 1 && specialised_ && proxies_.empty() && linkPlan_.size() == 1 &&
          static_cast<SegmentKind>(linkPlan_[0] >> kSegmentShift) == SegmentKind::kRun &&
          m1_[0] == 0 && m2_[0] == 1 && LinkCount() == MassCount() - 1;
 }
@@ -273,6 +302,8 @@ void Model<S>::StepFlushed() {
 
 #define MSD_INSTANTIATE_STEP(S)                                              \
   template void Model<S>::FillRows();                                        \
+  template void Model<S>::PlaceProxies(S*, S*);                              \
+  template void Model<S>::ShareProxyForces();                                \
   template void Model<S>::EvalForces(const S*, const S*, const S*, S, bool); \
   template void Model<S>::ApplyWalls(S*) const;                              \
   template bool Model<S>::IsChain() const;                                   \

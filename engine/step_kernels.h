@@ -264,9 +264,12 @@ struct ModelKernels {
         ++side;
         const S x = d[0];
         const S v = kVelocity ? vel[r1] - vel[r2] : (x - m.prevL[l]) * invH;
-        const S F = kind == LinkKind::kSigned
-                        ? SignedLinkForce(x, v, m.k[l], m.d[l], m.l0[l], m.lMin[l], m.lMax[l])
-                        : NonlinearSignedForce(kind, x, v, m.k[l], m.d[l], m.p[l]);
+        const S F =
+            kind == LinkKind::kSigned
+                ? SignedLinkForce(x, v, m.k[l], m.d[l], m.l0[l], m.lMin[l], m.lMax[l])
+            : kind == LinkKind::kSignedClipped
+                ? ClippedSignedForce(x, v, m.k[l], m.p[l], m.d2[l], m.d[l], m.l0[l], m.lMin[l])
+                : NonlinearSignedForce(kind, x, v, m.k[l], m.d[l], m.p[l]);
         force[r1] -= F;
         force[r2] += F;
         if (updatePrevLength) m.prevL[l] = x;

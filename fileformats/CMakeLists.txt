@@ -20,6 +20,7 @@ add_library(msd_fileformats STATIC
   compare_png.cpp
   mesh_file.cpp
   mdl_file.cpp
+  mdl_macros.cpp
   input_file.cpp
   spectral_features.cpp
 )

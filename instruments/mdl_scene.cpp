@@ -1,5 +1,6 @@
 #include "instruments/mdl_scene.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -28,6 +29,19 @@ LinkDef SignedLink(const mdl::MdlLink& l, int base) {
   }
   // The non-linear interactions: their second coefficient in P (engine/signed_link.h).
   switch (l.type) {
+    case mdl::LinkType::kNlSpringClipped:
+    case mdl::LinkType::kNlContactClipped:
+      // s = K, c = P, z = D, the upper stiffness in D2 (engine/signed_link.h, kSignedClipped).
+      d.kind = LinkKind::kSignedClipped;
+      d.groundDamping = l.kUp;
+      if (l.type == mdl::LinkType::kNlContactClipped) {
+        d.restLength = -l.threshold;
+        d.minLength = -l.threshold;
+      }
+      break;
+    case mdl::LinkType::kNlBowSmooth:
+      d.kind = LinkKind::kSignedBowSmooth;
+      break;
     case mdl::LinkType::kNlSpring2:
       d.kind = LinkKind::kSignedQuadratic;
       break;
@@ -58,7 +72,9 @@ void AppendMdlModel(const mdl::MdlModel& model, SceneDef& def) {
     d.mobile = m.type == mdl::MassType::kMass || m.type == mdl::MassType::kMassG ||
                m.type == mdl::MassType::kOsc;
     d.position.assign(1, m.x0);
-    if (d.mobile && m.x0 != m.x1) d.speed.assign(1, m.x0 - m.x1);
+    // x[-1] = X1, less mi-gen~'s speed a second (its X0 - V / rate).
+    const double speed = (m.x0 - m.x1) + m.speed / def.tickRate;
+    if (d.mobile && speed != 0) d.speed.assign(1, speed);
     def.masses.push_back(std::move(d));
   }
   // An osc is a mass with its own spring and damper to the origin (mi.lib oscil: A = 2 -
@@ -84,7 +100,7 @@ void AppendMdlModel(const mdl::MdlModel& model, SceneDef& def) {
   // (mi.lib mass(m, grav), mi-gen~ compute_mass: (F - gravity) / M).
   for (std::size_t i = 0; i < model.masses.size(); ++i) {
     const mdl::MdlMass& m = model.masses[i];
-    if (m.type != mdl::MassType::kMassG) continue;
+    if (m.gravity == 0) continue;  // a massG, or mi-gen~'s mass or osc with a G
     MassDef origin;
     origin.mobile = false;
     origin.position.assign(1, 0.0);
@@ -100,6 +116,15 @@ void AppendMdlModel(const mdl::MdlModel& model, SceneDef& def) {
     def.links.push_back(g);
   }
   for (const mdl::MdlLink& l : model.links) def.links.push_back(SignedLink(l, base));
+  for (const mdl::MdlProxy& p : model.proxies) {
+    SceneDef::ProxyDef d;
+    d.proxy = base + p.mass;
+    for (const mdl::MdlPoint& q : p.points) {
+      d.masses.push_back(base + q.mass);
+      d.weights.push_back(q.weight);
+    }
+    def.proxies.push_back(std::move(d));
+  }
 }
 
 SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double audioRate) {
@@ -124,23 +149,35 @@ SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double
   const int fileLinks = static_cast<int>(def.links.size() - model.links.size());
   // Outputs: one channel each, in file order.
   def.channels = std::max<int>(1, static_cast<int>(model.outputs.size()));
-  for (std::size_t c = 0; c < model.outputs.size(); ++c) {
-    ListenDef l;
-    l.mass = model.outputs[c].mass;
-    l.what = model.outputs[c].type == mdl::OutputType::kForce ? ListenWhat::kForce
-                                                              : ListenWhat::kPosition;
-    l.channel = static_cast<int>(c);
-    l.line = model.outputs[c].line;
-    def.listens.push_back(l);
-  }
-  if (!model.forceInputs.empty()) {
-    NoteBinding n;
-    n.type = ExciterKind::kForce;
-    for (const mdl::MdlPort& p : model.forceInputs) n.masses.push_back(p.mass);
-    n.force = kMdlImpulse;
-    n.line = model.forceInputs[0].line;
-    def.notes.push_back(n);
-  }
+  // A point between a macro's masses is heard as the weighted sum of theirs (a mic each, its
+  // gain the weight, on the one channel), and pushed as the weighted share of the force.
+  for (std::size_t c = 0; c < model.outputs.size(); ++c)
+    for (const mdl::MdlPoint& p : model.outputs[c].points) {
+      ListenDef l;
+      l.mass = p.mass;
+      l.gain = p.weight;
+      l.what = model.outputs[c].type == mdl::OutputType::kForce ? ListenWhat::kForce
+                                                                : ListenWhat::kPosition;
+      l.channel = static_cast<int>(c);
+      l.line = model.outputs[c].line;
+      def.listens.push_back(l);
+    }
+  std::vector<std::pair<double, NoteBinding>> byWeight;  // one binding a weight
+  for (const mdl::MdlPort& in : model.forceInputs)
+    for (const mdl::MdlPoint& p : in.points) {
+      auto it = std::find_if(byWeight.begin(), byWeight.end(),
+                             [&](const auto& b) { return b.first == p.weight; });
+      if (it == byWeight.end()) {
+        NoteBinding n;
+        n.type = ExciterKind::kForce;
+        n.force = kMdlImpulse * p.weight;
+        n.line = in.line;
+        byWeight.emplace_back(p.weight, n);
+        it = byWeight.end() - 1;
+      }
+      it->second.masses.push_back(p.mass);
+    }
+  for (auto& [w, n] : byWeight) def.notes.push_back(std::move(n));
   for (std::size_t a = 0; a < model.audioParams.size() && a < 8; ++a) {
     const mdl::MdlAudioParam& p = model.audioParams[a];
     for (const CcParam param : {CcParam::kStiffness, CcParam::kDamping}) {

@@ -38,6 +38,10 @@ class Writer {
   std::string Text() {
     if (def_.dims != 1)
       Refuse("model", "the scene is " + std::to_string(def_.dims) + "-D; a .mdl model is 1-D");
+    if (model_.ProxyCount() > 0)
+      Refuse("model", "it has " + std::to_string(model_.ProxyCount()) +
+                          " points between a macro's masses (proxies), which the export "
+                          "does not write");
     // Positions are written as displacements from the model at load, as the mics hear them:
     // a plain link at its rest length is then mi.lib's spring (K (u1 - u2)) while its masses
     // keep their order.
@@ -107,6 +111,10 @@ class Writer {
     const std::string ends = " @" + mass_[a] + " @" + mass_[b] + " ";
     // The two masses' offset at load, which the displacements leave out.
     const double c = model_.Position(a, 0) - model_.Position(b, 0);
+    if (kind == LinkKind::kSignedClipped) {
+      Clipped(l, ends, c);
+      return;
+    }
     if (model_.GroundDamping(l) != 0) Refuse(LinkElement(l), "ground damping has no .mdl form");
     if (kind == LinkKind::kPlain) {
       if (model_.Power(l) != 1) Refuse(LinkElement(l), "P is not 1");
@@ -127,14 +135,17 @@ class Writer {
       if (l0 != c && k != 0) Refuse(LinkElement(l), "its rest length is not its offset at load");
       Linear(l, ends, k, d);
     } else if (kind == LinkKind::kSignedQuadratic || kind == LinkKind::kSignedCubic ||
-               kind == LinkKind::kSignedPluck || kind == LinkKind::kSignedBow) {
+               kind == LinkKind::kSignedPluck || kind == LinkKind::kSignedBow ||
+               kind == LinkKind::kSignedBowSmooth) {
       if (c != 0) Refuse(LinkElement(l), "a non-linear .mdl link needs its masses together");
       const double p = model_.Power(l);
       if (kind == LinkKind::kSignedPluck) {
-        if (d != 0) Refuse(LinkElement(l), "a .mdl nlPluck has no damping");
-        o_ << "@" << link_[l] << " nlPluck" << ends << Num(k) << " " << Num(p) << "\n";
-      } else if (kind == LinkKind::kSignedBow) {
-        o_ << "@" << link_[l] << " nlBow" << ends << Num(d) << " " << Num(p) << "\n";
+        o_ << "@" << link_[l] << " nlPluck" << ends << Num(k) << " " << Num(p);
+        if (d != 0) o_ << " " << Num(d);  // mi-gen~'s optional Z
+        o_ << "\n";
+      } else if (kind == LinkKind::kSignedBow || kind == LinkKind::kSignedBowSmooth) {
+        o_ << "@" << link_[l] << " nlBow" << ends << Num(d) << " " << Num(p)
+           << (kind == LinkKind::kSignedBowSmooth ? " 1" : "") << "\n";
       } else {
         o_ << "@" << link_[l] << (kind == LinkKind::kSignedCubic ? " nlSpring3" : " nlSpring2")
            << ends << Num(k) << " " << Num(p) << " " << Num(d) << "\n";
@@ -144,6 +155,21 @@ class Writer {
              "a tangential, normal, table, series or lone constant link has "
              "no .mdl form");
     }
+  }
+
+  // kSignedClipped: nlSpringDamper K Q Kup Z, or with a threshold (Lmin = L0 = -T) nlContact.
+  void Clipped(int l, const std::string& ends, double c) {
+    const double l0 = model_.RestLength(l), lMin = model_.MinLength(l);
+    if (std::isfinite(model_.MaxLength(l))) Refuse(LinkElement(l), "Lmax bounds its force");
+    const bool contact = lMin > std::numeric_limits<double>::lowest();
+    if (contact && lMin != l0)
+      Refuse(LinkElement(l), "a bounded clipped link is a contact: L0 = Lmin");
+    if (!contact && l0 != c) Refuse(LinkElement(l), "its rest length is not its offset at load");
+    o_ << "@" << link_[l] << (contact ? " nlContact" : " nlSpringDamper") << ends
+       << Num(model_.Stiffness(l)) << " " << Num(model_.Power(l)) << " "
+       << Num(model_.GroundDamping(l)) << " " << Num(model_.Damping(l));
+    if (contact) o_ << " " << Num(c - l0);
+    o_ << "\n";
   }
 
   void Linear(int l, const std::string& ends, double k, double d) {

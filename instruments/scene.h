@@ -198,6 +198,13 @@ struct SceneDef {
   double defaultNoteSeconds = -1.0;
   std::vector<MassDef> masses;
   std::vector<LinkDef> links;
+  // .mdl points of a macro between its masses (engine Model::AddProxy): creation numbers.
+  struct ProxyDef {
+    int proxy = 0;
+    std::vector<int> masses;
+    std::vector<double> weights;
+  };
+  std::vector<ProxyDef> proxies;
   std::vector<double> wallMin, wallMax;  // per axis; empty: the default walls
   std::optional<MsdScript> script;       // an included msd script (or the whole scene)
   std::vector<MappingDef> mappings;

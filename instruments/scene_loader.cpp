@@ -500,10 +500,14 @@ class Loader {
       def.kind = LinkKind::kSignedBow;
     else if (kind == "constant")
       def.kind = LinkKind::kSignedConstant;
+    else if (kind == "clipped")
+      def.kind = LinkKind::kSignedClipped;
+    else if (kind == "smooth_bow")
+      def.kind = LinkKind::kSignedBowSmooth;
     else
       f.Fail("kind", "\'" + EchoToken(kind) +
                          "\' is not plain, tangential, normal, table, series, signed, quadratic, "
-                         "cubic, pluck, bow or constant");
+                         "cubic, pluck, bow, constant, clipped or smooth_bow");
     if (IsSignedKind(def.kind) && def_.dims != 1)
       f.Fail("kind", "a signed (.mdl) link needs dims = 1");
     // A signed link's difference may be negative: no lower bound unless one is given.

@@ -2,6 +2,8 @@
 // load-time messages. Shared by the scene player and `msdsynth simulate`.
 #pragma once
 
+#include <algorithm>
+
 #include "engine/model.h"
 #include "instruments/msd_script.h"
 #include "instruments/scene.h"
@@ -34,6 +36,14 @@ Model<S> BuildSceneModel(const SceneDef& def, IntegratorKind integrator, int sub
       model.SetSpeed(model.MassIndexOfId(id), a, static_cast<S>(m.speed[a]));
   }
   for (const auto& l : def.links) model.AddLink(l);
+  for (const auto& p : def.proxies) {
+    int masses[4];
+    const int n = static_cast<int>(std::min<std::size_t>(p.masses.size(), 4));
+    for (int i = 0; i < n; ++i)
+      masses[i] = model.MassIndexOfId(p.masses[static_cast<std::size_t>(i)]);
+    model.AddProxy(model.MassIndexOfId(p.proxy), masses, p.weights.data(),
+                   static_cast<int>(p.masses.size()));
+  }
   for (int a = 0; a < static_cast<int>(def.wallMin.size()); ++a) {
     model.SetWallMin(a, static_cast<S>(def.wallMin[a]));
     model.SetWallMax(a, static_cast<S>(def.wallMax[a]));

@@ -64,6 +64,10 @@ const char* KindName(LinkKind k) {
       return "bow";
     case LinkKind::kSignedConstant:
       return "constant";
+    case LinkKind::kSignedClipped:
+      return "clipped";
+    case LinkKind::kSignedBowSmooth:
+      return "smooth_bow";
     case LinkKind::kTable:
       break;
   }
@@ -106,6 +110,10 @@ namespace {
 
 std::string ScriptText(const Model<double>& m, const SavedLayout& saved,
                        const std::string& scheduled, const std::string& directory) {
+  if (m.ProxyCount() > 0)
+    throw ScriptError(
+        "save: the model has points between a macro's masses (.mdl proxies), "
+        "which an msd script cannot hold");
   std::ostringstream o;
   const int dims = m.Dims();
   o << "# msdsynth: saved by the editor (" << dims << "-D, " << saved.masses.size() << " masses, "
@@ -177,6 +185,10 @@ constexpr const char* kSavedNote = "# The model, saved by the editor";
 
 std::string TomlText(const std::string& source, const Model<double>& m, const SavedLayout& saved,
                      const std::string& directory, const std::string& script) {
+  if (m.ProxyCount() > 0)
+    throw ScriptError("save: the model has " + std::to_string(m.ProxyCount()) +
+                      " points between a macro's masses (.mdl proxies), which a .toml cannot "
+                      "hold; keep the .mdl");
   // With a script, the model is the script's (ModelScriptFor): no model tables here.
   // The source's lines but those of the model's tables; a flock's [[generate]] table stays,
   // to make its birds again as a flock (instruments/saved_layout.h).

@@ -17,7 +17,7 @@ if(NOT FAUST_EXECUTABLE)
 endif()
 set(_gen ${CMAKE_CURRENT_BINARY_DIR}/faust)
 set(_headers)
-foreach(model linear contact nonlinear)
+foreach(model linear contact nonlinear clipped strings meshes)
   add_custom_command(
     OUTPUT ${_gen}/faust_${model}.h
     COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen}

@@ -16,9 +16,12 @@
 #include <string>
 #include <vector>
 
+#include "faust_clipped.h"    // generated: class Faust_clipped
 #include "faust_contact.h"    // generated: class Faust_contact
 #include "faust_linear.h"     // generated: class Faust_linear
+#include "faust_meshes.h"     // generated: class Faust_meshes
 #include "faust_nonlinear.h"  // generated: class Faust_nonlinear
+#include "faust_strings.h"    // generated: class Faust_strings
 #include "instruments/mdl_scene.h"
 #include "instruments/mdl_writer.h"
 #include "instruments/scene.h"
@@ -55,19 +58,20 @@ Channels RunFaust(dsp& d, int samples, int at, double force) {
 // Our side: the .mdl as loaded for `render`, its model ticked in double; a note (velocity
 // 127) at tick `at` gives its frcInputs their impulse, as the player's [[note]] does. Sample
 // n is each output mic's value after n + 1 ticks, the player's convention (docs/scenes.md)
-// and mi.lib's (a mass's output at n is x[n + 1] of our scheme).
+// and mi.lib's (a mass's output at n is x[n + 1] of our scheme). A channel is the sum of its
+// mics times their gains (a point between a macro's masses: its masses' weights).
 Channels RunOurs(const SceneDef& def, int samples, int at) {
   Model<double> model = BuildSceneModel<double>(def, def.integrator, def.substeps);
-  Channels out(def.listens.size(), std::vector<double>(samples));
+  Channels out(static_cast<size_t>(def.channels), std::vector<double>(samples));
   for (int n = 0; n < samples; ++n) {
     if (n == at)
       for (const NoteBinding& b : def.notes)
         for (int id : b.masses) model.AddForce(model.MassIndexOfId(id), 0, b.force);
     model.Step();
-    for (size_t c = 0; c < def.listens.size(); ++c) {
-      const ListenDef& l = def.listens[c];
+    for (const ListenDef& l : def.listens) {
       const int m = model.MassIndexOfId(l.mass);
-      out[c][n] = l.what == ListenWhat::kForce ? model.Force(m, 0) : model.Position(m, 0);
+      const double v = l.what == ListenWhat::kForce ? model.Force(m, 0) : model.Position(m, 0);
+      out[static_cast<size_t>(l.channel)][n] += l.gain * v;
     }
   }
   return out;
@@ -75,6 +79,7 @@ Channels RunOurs(const SceneDef& def, int samples, int at) {
 
 struct Difference {
   double peak = 0, worst = 0;
+  int channel = -1, first = -1;  // where the two first part by more than 1e-12
 };
 
 Difference Compare(const Channels& ours, const Channels& ref) {
@@ -84,6 +89,10 @@ Difference Compare(const Channels& ours, const Channels& ref) {
     for (size_t n = 0; n < ref[c].size(); ++n) {
       d.peak = std::max(d.peak, std::abs(ref[c][n]));
       d.worst = std::max(d.worst, std::abs(ours[c][n] - ref[c][n]));
+      if (std::abs(ours[c][n] - ref[c][n]) > 1e-12 && (d.first < 0 || int(n) < d.first)) {
+        d.first = static_cast<int>(n);
+        d.channel = static_cast<int>(c);
+      }
     }
   return d;
 }
@@ -131,6 +140,70 @@ TEST(MdlFaust, NonlinearInteractionsMatchMiLib) {
   EXPECT_LE(d.worst, 1e-9 * d.peak) << "peak " << d.peak;
 }
 
+// Our side and the twin of `file` (a model of tests/mdl/data): the models played by a note
+// (linear, clipped, strings, meshes) take it at sample 100, velocity 127.
+Difference AgainstTwin(const std::string& file, const SceneDef& def) {
+  std::unique_ptr<dsp> twin;
+  int at = 100;
+  if (file == "linear.mdl") {
+    twin = std::make_unique<Faust_linear>();
+  } else if (file == "clipped.mdl") {
+    twin = std::make_unique<Faust_clipped>();
+  } else if (file == "strings.mdl") {
+    twin = std::make_unique<Faust_strings>();
+  } else if (file == "meshes.mdl") {
+    twin = std::make_unique<Faust_meshes>();
+  } else {
+    twin = file == "contact.mdl" ? std::unique_ptr<dsp>(std::make_unique<Faust_contact>())
+                                 : std::make_unique<Faust_nonlinear>();
+    at = -1;
+  }
+  return Compare(RunOurs(def, kSamples, at), RunFaust(*twin, kSamples, at, 1.0));
+}
+
+// nlSpringDamper, nlContact and the smooth nlBow (kSignedClipped, kSignedBowSmooth:
+// engine/signed_link.h) against mi.lib's nlSpringDamperClipped, nlCollisionClipped and nlBow
+// of type 1. The clipped kinds are not smooth at the clipping point (mi.lib's force jumps
+// there): the rounding of Faust's rearranged arithmetic could tip one sample across it; over
+// this second it did not (the largest difference measured: docs/mdl.md).
+TEST(MdlFaust, ClippedInteractionsMatchMiLib) {
+  const SceneDef def = SceneFromMdlFile(kData + "/clipped.mdl", 48000);
+  Faust_clipped faust;
+  const Channels ours = RunOurs(def, kSamples, 100);
+  // a swung past the clipping point of its spring (|x| > sqrt(Kup - K) / Q = 0.138) and
+  // through its cubic part (each time it crossed 0); b met a (a - b > 0.3); d was bowed.
+  int clipped = 0, cubic = 0;
+  for (double a : ours[0]) (std::abs(a) > 0.138 ? clipped : cubic) += a != 0;
+  EXPECT_GT(clipped, 1000);
+  EXPECT_GT(cubic, 1000);
+  EXPECT_GT(*std::max_element(ours[1].begin(), ours[1].end()), 1e-3);
+  EXPECT_GT(*std::max_element(ours[2].begin(), ours[2].end()), 1e-4);
+  const Difference d = Compare(ours, RunFaust(faust, kSamples, 100, 1.0));
+  EXPECT_LE(d.worst, 1e-9 * d.peak) << "peak " << d.peak << " worst " << d.worst << " from sample "
+                                    << d.first << " of channel " << d.channel;
+}
+
+// The string macros (string, stiffString with its bending term, chain with Zo) and points
+// between their masses, against the same written out with mi.lib.
+TEST(MdlFaust, StringMacrosMatchMiLib) {
+  const SceneDef def = SceneFromMdlFile(kData + "/strings.mdl", 48000);
+  ASSERT_EQ(def.channels, 4);
+  const Difference d = AgainstTwin("strings.mdl", def);
+  EXPECT_GT(d.peak, 0.01);
+  EXPECT_LE(d.worst, 1e-9 * d.peak) << "peak " << d.peak << " worst " << d.worst << " from sample "
+                                    << d.first << " of channel " << d.channel;
+}
+
+// The mesh macros (mesh, closedMesh, cornerMesh) and points among four of their masses.
+TEST(MdlFaust, MeshMacrosMatchMiLib) {
+  const SceneDef def = SceneFromMdlFile(kData + "/meshes.mdl", 48000);
+  ASSERT_EQ(def.channels, 4);
+  const Difference d = AgainstTwin("meshes.mdl", def);
+  EXPECT_GT(d.peak, 0.01);
+  EXPECT_LE(d.worst, 1e-9 * d.peak) << "peak " << d.peak << " worst " << d.worst << " from sample "
+                                    << d.first << " of channel " << d.channel;
+}
+
 // The comparison can fail: each model with one parameter changed by 1 % is off by far more.
 TEST(MdlFaust, OneChangedParameterFails) {
   struct Change {
@@ -146,23 +219,28 @@ TEST(MdlFaust, OneChangedParameterFails) {
         Change{"nonlinear.mdl", "@q nlSpring2 @b @c 0.01 0.5", "@q nlSpring2 @b @c 0.01 0.505"},
         Change{"nonlinear.mdl", "@cu nlSpring3 @d @e 0.004 2 ", "@cu nlSpring3 @d @e 0.004 2.02 "},
         Change{"linear.mdl", "@w massG 0.5 0. 0. 0.001", "@w massG 0.5 0. 0. 0.00101"},
-        Change{"contact.mdl", "0.05 0.05 -0.1", "0.05 0.05 -0.101"}}) {
+        Change{"contact.mdl", "0.05 0.05 -0.1", "0.05 0.05 -0.101"},
+        Change{"clipped.mdl", "0.001 1 0.02 0.0001", "0.001 1 0.0202 0.0001"},
+        Change{"clipped.mdl", "0.001 1 0.02", "0.001 1.01 0.02"},
+        Change{"clipped.mdl", "0.05 0.0005 -0.3", "0.05 0.0005 -0.303"},
+        Change{"clipped.mdl", "0.005 1 0.05", "0.005 1.01 0.05"},
+        Change{"clipped.mdl", "@c @d 0.01 0.5 1", "@c @d 0.01 0.505 1"},
+        Change{"strings.mdl", "stiffString 5 1 0.05 0.01", "stiffString 5 1 0.05 0.0101"},
+        Change{"strings.mdl", "0.08 0.0002 0.001", "0.08 0.0002 0.00101"},
+        Change{"strings.mdl", "string 4 1 0.1 ", "string 4 1 0.101 "},
+        Change{"strings.mdl", "[@t 0.6]", "[@t 0.606]"},
+        Change{"strings.mdl", "[@s 0.8]", "[@s 0.808]"},
+        Change{"meshes.mdl", "closedMesh 4 3 1 0.04", "closedMesh 4 3 1 0.0404"},
+        Change{"meshes.mdl", "cornerMesh 3 3 1 0.06", "cornerMesh 3 3 1 0.0606"},
+        Change{"meshes.mdl", "mesh 3 3 1 0.05", "mesh 3 3 1 0.0505"},
+        Change{"meshes.mdl", "[@k 0.25 0.75]", "[@k 0.25 0.7575]"},
+        Change{"meshes.mdl", "0.01 0.02 0.0002", "0.01 0.0202 0.0002"}}) {
     std::string text = ReadText(kData + "/" + c.file);
     const size_t at = text.find(c.from);
     ASSERT_NE(at, std::string::npos) << c.from;
     text.replace(at, std::string(c.from).size(), c.to);
     const SceneDef def = SceneFromMdlText(text, c.file, 48000);
-    Difference d;
-    if (std::string(c.file) == "nonlinear.mdl") {
-      Faust_nonlinear faust;
-      d = Compare(RunOurs(def, kSamples, -1), RunFaust(faust, kSamples, -1, 0.0));
-    } else if (std::string(c.file) == "linear.mdl") {
-      Faust_linear faust;
-      d = Compare(RunOurs(def, kSamples, 100), RunFaust(faust, kSamples, 100, 1.0));
-    } else {
-      Faust_contact faust;
-      d = Compare(RunOurs(def, kSamples, -1), RunFaust(faust, kSamples, -1, 0.0));
-    }
+    const Difference d = AgainstTwin(c.file, def);
     EXPECT_GT(d.worst, 1e-6 * d.peak) << c.to;
   }
 }
@@ -195,7 +273,7 @@ TEST(MdlFaust, RenderPlaysTheDefaultNoteLikeMiLib) {
 // written back as the same modules, at the same places; a massG's origin comes back as one
 // more, unlinked, ground).
 TEST(MdlExport, RoundTripGivesTheSameSamples) {
-  for (const char* file : {"linear.mdl", "contact.mdl", "nonlinear.mdl"}) {
+  for (const char* file : {"linear.mdl", "contact.mdl", "nonlinear.mdl", "clipped.mdl"}) {
     const SceneDef def = SceneFromMdlFile(kData + "/" + file, 48000);
     const std::string text = MdlText(def);
     const SceneDef back = SceneFromMdlText(text, "back.mdl", 48000);

@@ -19,6 +19,7 @@ add_library(msd_fileformats STATIC
   sound_compare.cpp
   compare_png.cpp
   mesh_file.cpp
+  mdl_expression.cpp
   mdl_file.cpp
   mdl_macros.cpp
   input_file.cpp

@@ -41,6 +41,20 @@ void BM_LoadMdlString(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadMdlString)->Arg(1000)->Unit(benchmark::kMillisecond);
 
+// The same string as one `string` macro line (docs/mdl.md, "Macros"), played and heard at
+// points between its masses.
+void BM_LoadMdlMacroString(benchmark::State& state) {
+  const std::string text = "@s string " + std::to_string(state.range(0) + 2) +
+                           " 1 0.1 0.001 0.\n@in1 frcInput [@s 0.14]\n@out1 posOutput [@s 0.33]\n";
+  for (auto _ : state) {
+    auto scene = std::make_shared<Scene>(SceneFromMdlText(text, "string.mdl", 48000));
+    ScenePlayer player(scene, 48000, 256);
+    benchmark::DoNotOptimize(player);
+  }
+  state.SetLabel(std::to_string(state.range(0)) + " mobile masses, one macro line");
+}
+BENCHMARK(BM_LoadMdlMacroString)->Arg(1000)->Unit(benchmark::kMillisecond);
+
 // One second of sound (48,000 ticks) with the default note; "x real time" is 1 s over the
 // time it took.
 void BM_RenderMdlString(benchmark::State& state) {

@@ -7,6 +7,8 @@
 #include "engine/msd_message.h"
 #include "fileformats/mdl_file.h"
 #include "instruments/mdl_scene.h"
+#include "instruments/scene_model.h"
+#include "instruments/scene_writer.h"
 
 namespace msd {
 namespace {
@@ -284,6 +286,35 @@ TEST(MdlScene, ATomlSceneIncludesAModelAndNamesItsLabels) {
   } catch (const ScriptError& e) {
     EXPECT_NE(std::string(e.what()).find("contact.dsp:1: "), std::string::npos) << e.what();
   }
+}
+
+// A link to a point between a macro's masses meets a proxy (Model::AddProxy): placed at the
+// weighted sum before the links, its force shared after; deleting one of its masses deletes
+// it; a save that cannot hold it refuses in one line.
+TEST(MdlScene, AProxyFollowsItsMassesAndSharesItsForce) {
+  const SceneDef def = SceneFromMdlText(
+      "@s chain 3 1 0.1 0 0\n@g ground 1\n@l spring [@s 0.25] @g 0.2\n", "p.mdl", 48000);
+  ASSERT_EQ(def.proxies.size(), 1u);
+  Model<double> model = BuildSceneModel<double>(def, def.integrator, 1);
+  ASSERT_EQ(model.ProxyCount(), 1);
+  const int proxy = model.MassIndexOfId(def.proxies[0].proxy);
+  EXPECT_EQ(model.MassName(proxy), "proxy_0");
+  model.Step();  // the spring to g at 1 pulls the point at 0.5 between s_0 and s_1
+  const double f = 0.2 * (0 - 1);  // F = K (x_p - x_g) at the first tick, the point at 0
+  EXPECT_NEAR(model.Position(0, 0), -0.5 * f, 1e-15);  // each mass -w F / M
+  EXPECT_NEAR(model.Position(1, 0), -0.5 * f, 1e-15);
+  EXPECT_EQ(model.Position(2, 0), 0.0);
+  const double placed = 0.5 * model.Position(0, 0) + 0.5 * model.Position(1, 0);
+  model.Step();  // placed before this tick's links, and held there by the mass stage
+  EXPECT_EQ(model.Position(proxy, 0), placed);
+  try {
+    TomlSceneText("", model, "", "");
+    ADD_FAILURE() << "a .toml held a proxy";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("points between a macro's masses"), std::string::npos);
+  }
+  model.DeleteMass(1);
+  EXPECT_EQ(model.ProxyCount(), 0);
 }
 
 TEST(MdlScene, RefusalIsAScriptError) {

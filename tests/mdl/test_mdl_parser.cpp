@@ -317,6 +317,25 @@ TEST(MdlScene, AProxyFollowsItsMassesAndSharesItsForce) {
   EXPECT_EQ(model.ProxyCount(), 0);
 }
 
+// A macro's masses and links, and a proxy, are named as docs/mdl.md says, for a scene's tables.
+TEST(MdlScene, ATomlSceneNamesAMacrosElements) {
+  const std::string mdl = std::string(MSD_MDL_DATA) + "/strings.mdl";
+  const SceneDef def =
+      LoadSceneText("[model]\ndims = 1\ntick_rate = \"audio\"\nmdl = \"" + mdl +
+                        "\"\n[[listen]]\nmass = \"t_2\"\n[[listen]]\nmass = \"proxy_1\"\n"
+                        "[[cc]]\ncc = 3\nparam = \"K\"\nlinks = \"t_rs1\"\nout = [0, 1]\n",
+                    "scene.toml", 48000);
+  ASSERT_EQ(def.listens.size(), 2u);
+  EXPECT_EQ(def.masses[static_cast<size_t>(def.listens[0].mass)].name, "t_2");
+  EXPECT_EQ(def.masses[static_cast<size_t>(def.listens[1].mass)].name, "proxy_1");
+  ASSERT_EQ(def.ccs.size(), 1u);
+  ASSERT_EQ(def.ccs[0].links.size(), 1u);
+  const LinkDef& bend = def.links[static_cast<size_t>(def.ccs[0].links[0])];
+  EXPECT_EQ(bend.name, "t_rs1");  // the stiff string's bending spring (t_0, t_2)
+  EXPECT_EQ(def.masses[static_cast<size_t>(bend.mass2)].name, "t_2");
+  EXPECT_EQ(def.proxies.size(), 2u);
+}
+
 TEST(MdlScene, RefusalIsAScriptError) {
   EXPECT_THROW(SceneFromMdlText("@m mass\n", "s.mdl", 48000), ScriptError);
   EXPECT_THROW(SceneFromMdlFile("/nonexistent/x.mdl"), ScriptError);

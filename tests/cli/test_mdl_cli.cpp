@@ -42,7 +42,7 @@ TEST(MdlCli, SimulateNamesTheMassesByTheirLabels) {
 TEST(MdlCli, ARefusedModuleIsOneLineAndWritesNothing) {
   ScratchDir dir;
   const std::string model =
-      dir.Write("bad.mdl", std::string(kModel) + "@m stiffString 10 1 0.1 0.01 0.001 0\n");
+      dir.Write("bad.mdl", std::string(kModel) + "@m stiffString 10 1 0.1\n");  // too few
   const std::string out = dir.Path("bad.wav");
   const Result r = RunMsdsynth(dir, "render " + model + " -o " + out);
   EXPECT_NE(r.status, 0);

@@ -23,6 +23,7 @@ CONTROL_PATH = {
     ("engine/model.cpp", "Model<S>::CheckMass"),  # AddMass's checks; and the scene loader's
     ("engine/model.cpp", "Model<S>::AddLink"),
     ("engine/model.cpp", "Model<S>::SetLinkKind"),
+    ("engine/model.cpp", "Model<S>::AddProxy"),  # structural, at load (BuildSceneModel)
     # The flock's setup: structural, at load (BuildSceneModel); the tick's relink is noexcept.
     ("engine/flock.cpp", "Model<S>::SetFlock"),
     ("engine/msd_message.cpp", "Fail"),
@@ -35,6 +36,7 @@ CONTROL_PATH = {
     ("instruments/scene_writer.cpp", "ReadFile"),
     ("instruments/scene_writer.cpp", "SaveEditedScene"),
     ("instruments/scene_writer.cpp", "TomlSceneText"),
+    ("instruments/scene_writer.cpp", "TomlText"),  # a save (control thread): a proxy refused
     ("instruments/scene_writer.cpp", "TableFile"),
     ("instruments/scene_writer.cpp", "WriteWhole"),
     # A save's references renumbered (control thread, SaveEditedScene).

@@ -49,7 +49,10 @@ bool Model<S>::InstallPlan(TickPlan& plan) {
 
 template <typename S>
 bool Model<S>::WantsGather() const {
-  if (!specialised_ || flock_.active || LinkCount() == 0 || IsChain()) return false;
+  // A .mdl's points between masses (proxies, Model::AddProxy) are placed and their forces
+  // shared around the scattering kernels only (Model::EvalForces): they keep that path.
+  if (!specialised_ || flock_.active || LinkCount() == 0 || IsChain() || !proxies_.empty())
+    return false;
   if (gatherMode_ != GatherLayout::kAuto) return gatherMode_ == GatherLayout::kOn;
   const bool threaded = threads_.pool && threads_.pool->Count() > 1 &&
                         integrator_ == IntegratorKind::kMsd &&

@@ -268,6 +268,8 @@ struct ModelKernels {
       const S v = kVelocity ? vel[r1] - vel[r2] : (x - m.prevL[l]) * invH;
       fd[0] = kind == LinkKind::kSigned
                   ? SignedLinkForce(x, v, m.k[l], m.d[l], m.l0[l], m.lMin[l], m.lMax[l])
+              : kind == LinkKind::kSignedClipped
+                  ? ClippedSignedForce(x, v, m.k[l], m.p[l], m.d2[l], m.d[l], m.l0[l], m.lMin[l])
                   : NonlinearSignedForce(kind, x, v, m.k[l], m.d[l], m.p[l]);
       if (updatePrevLength) m.prevL[l] = x;
       return true;

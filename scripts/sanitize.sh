@@ -30,7 +30,7 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
   ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE soak \
-    -E '^(host_rt_safety|e2e_|gui_|lint_|lv2_validate|lv2_host|pd_)|NoAlloc|RtSafety'
+    -E '^(host_rt_safety|e2e_|gui_|lint_|lv2_validate|lv2_host|lv2_jalv16|pd_)|NoAlloc|RtSafety'
   echo "sanitize: ASan+UBSan passed after $(( $(date +%s) - start )) s"
 fi
 

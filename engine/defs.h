@@ -105,10 +105,10 @@ struct MassDef {
   std::vector<double> speed = {};
 };
 
-struct LinkDef {
-  std::string name;
-  int mass1 = 0;  // creation numbers of the linked masses
-  int mass2 = 0;
+// A link's parameters (§4.3: eqs. 4.13-4.19, and the kinds of §4.4.3): one struct for the
+// scene's link (LinkDef), the typed message (MsdMessage, MsdOp) and the creation call
+// (Model::TryAddLink).
+struct LinkParams {
   LinkKind kind = LinkKind::kPlain;
   double stiffness = 0.0;      // K
   double damping = 0.0;        // D, on the change of length (eq. 4.10); series links: the damper
@@ -116,8 +116,14 @@ struct LinkDef {
   double power = 1.0;          // P of eq. 4.19, any real
   double minLength = 0.0;      // Lmin of eq. 4.18
   double maxLength = std::numeric_limits<double>::infinity();  // Lmax of eq. 4.18
-  bool hasRestLength = false;               // when false, L0 is the length at creation, as in msd
-  double restLength = 0.0;                  // L0
+  bool hasRestLength = false;  // when false, L0 is the length at creation, as in msd
+  double restLength = 0.0;     // L0
+};
+
+struct LinkDef : LinkParams {
+  std::string name;
+  int mass1 = 0;  // creation numbers of the linked masses
+  int mass2 = 0;
   std::vector<double> direction;            // tangential and normal links: the vector Xa
   std::shared_ptr<const ForceTable> table;  // table links only
 };

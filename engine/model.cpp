@@ -287,39 +287,38 @@ int Model<S>::AddLink(const LinkDef& def) {
             static_cast<int>(std::max(m1_.capacity() * 3 / 2, m1_.size() + 1 + flockRoom_)));
   std::shared_ptr<const ForceTable> table;
   if (def.kind == LinkKind::kTable) table = tables_.Get(tables_.Intern(def.table));
-  return InsertLink(names_.Intern(def.name), i1, i2, def.kind, def, u, std::move(table));
+  return InsertLink(names_.Intern(def.name), i1, i2, def, u, std::move(table));
 }
 
 template <typename S>
-int Model<S>::TryAddLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, double stiffness,
-                         double damping, double power, double minLength, double maxLength,
-                         const double* direction, std::uint32_t tableId, int restoreId) noexcept {
-  if (i1 < 0 || i2 < 0 || i1 >= MassCount() || i2 >= MassCount() || nameId >= names_.Count())
+int Model<S>::TryAddLink(const LinkParams& params, const LinkPlace& place) noexcept {
+  const int i1 = place.mass1, i2 = place.mass2;
+  const LinkKind kind = params.kind;
+  if (i1 < 0 || i2 < 0 || i1 >= MassCount() || i2 >= MassCount() || place.nameId >= names_.Count())
     return -1;
-  const double values[] = {stiffness, damping, power, minLength};
+  const double values[] = {params.stiffness, params.damping,   params.groundDamping,
+                           params.power,     params.minLength, params.restLength};
   for (double v : values)
     if (!std::isfinite(v)) return -1;
-  if (std::isnan(maxLength)) return -1;
-  if (kind == LinkKind::kTable && tableId >= tables_.Count()) return -1;
-  if (IsSignedKind(kind) && (dims_ != 1 || (kind == LinkKind::kSigned && power != 1))) return -1;
+  if (std::isnan(params.maxLength)) return -1;
+  if (kind == LinkKind::kTable && place.tableId >= tables_.Count()) return -1;
+  if (IsSignedKind(kind) &&
+      (dims_ != 1 || (params.groundDamping != 0 && kind != LinkKind::kSignedClipped) ||
+       (kind == LinkKind::kSigned && params.power != 1)))
+    return -1;
+  const int restoreId = place.restoreId;
   if (restoreId >= 0 && (restoreId >= nextLinkId_ || LinkIndexOfId(restoreId) >= 0)) return -1;
   const bool oriented = kind == LinkKind::kTangential || kind == LinkKind::kNormal;
   S u[kMaxDims] = {};
   if (oriented) {
-    if (!UnitVector(direction, dims_, u)) return -1;
+    if (place.direction == nullptr || !UnitVector(place.direction, dims_, u)) return -1;
   }
   if (!RoomForLink(kind != LinkKind::kPlain) || m1_.size() >= (size_t{1} << kSegmentShift) ||
       nextLinkId_ >= kFlockLinkIdBase)
     return -1;
-  LinkDef params;  // no name, direction or table: nothing here allocates
-  params.stiffness = stiffness;
-  params.damping = damping;
-  params.power = power;
-  params.minLength = minLength;
-  params.maxLength = maxLength;
   // A copy of a pointer the list holds: a reference count, no allocation.
-  return InsertLink(nameId, i1, i2, kind, params, u,
-                    kind == LinkKind::kTable ? tables_.Get(tableId) : nullptr, restoreId);
+  return InsertLink(place.nameId, i1, i2, params, u,
+                    kind == LinkKind::kTable ? tables_.Get(place.tableId) : nullptr, restoreId);
 }
 
 template <typename S>
@@ -342,8 +341,9 @@ bool Model<S>::RoomForLink(bool sideRow) const {
 }
 
 template <typename S>
-int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, const LinkDef& def,
-                         const S* u, std::shared_ptr<const ForceTable> table, int restoreId) {
+int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, const LinkParams& def, const S* u,
+                         std::shared_ptr<const ForceTable> table, int restoreId) {
+  const LinkKind kind = def.kind;
   const int id = restoreId >= 0 ? restoreId : nextLinkId_;
   // Creation numbers stay in increasing order: a link made again goes back to its place.
   const auto at = static_cast<std::ptrdiff_t>(std::lower_bound(linkId_.begin(), linkId_.end(), id) -

@@ -41,6 +41,19 @@ struct TickPlan {
   std::uint64_t structureVersion = 0;
 };
 
+// Where Model::TryAddLink puts a link and what it calls it: its masses by index, its name by
+// its id in the model's name table, an oriented link's vector (Dims() values), a table
+// link's table by its id in the model's list (InternTable, AdoptTable), and restoreId >= 0
+// for a link made again with that creation number (undelete). What the link is, is its
+// LinkParams (engine/defs.h).
+struct LinkPlace {
+  std::uint32_t nameId = 0;
+  int mass1 = -1, mass2 = -1;
+  const double* direction = nullptr;
+  std::uint32_t tableId = TableList::kNone;
+  int restoreId = -1;
+};
+
 template <typename S>
 class Model {
  public:
@@ -105,10 +118,7 @@ class Model {
   // the number was never given or is in use. It returns that number.
   int TryAddMass(std::uint32_t nameId, bool mobile, double mass, const double* position,
                  int restoreId = -1) noexcept;
-  int TryAddLink(std::uint32_t nameId, int mass1, int mass2, LinkKind kind, double stiffness,
-                 double damping, double power, double minLength, double maxLength,
-                 const double* direction, std::uint32_t tableId = TableList::kNone,
-                 int restoreId = -1) noexcept;
+  int TryAddLink(const LinkParams& params, const LinkPlace& place) noexcept;
   bool TrySetLinkKind(int link, LinkKind kind, const double* direction) noexcept;
   // The room the structure has: elements, rows of oriented links, distinct names.
   struct Capacity {
@@ -407,8 +417,8 @@ class Model {
   // `restoreId` >= 0: at its place by creation number (an element made again), else last.
   int InsertMass(std::uint32_t nameId, bool mobile, S mass, const double* position, int values,
                  int restoreId = -1);
-  int InsertLink(std::uint32_t nameId, int i1, int i2, LinkKind kind, const LinkDef& params,
-                 const S* unit, std::shared_ptr<const ForceTable> table, int restoreId = -1);
+  int InsertLink(std::uint32_t nameId, int i1, int i2, const LinkParams& params, const S* unit,
+                 std::shared_ptr<const ForceTable> table, int restoreId = -1);
   bool RoomForMass() const;
   bool RoomForLink(bool sideRow) const;
   // Inserts or removes the link's side-table row for `kind` along `unit` (dims values).

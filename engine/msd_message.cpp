@@ -120,8 +120,8 @@ std::string Form(const char* head, int dims) {
 // sLink (series, engine/series_link.h) has the plain form: no vector. tabLink has a TABLE
 // where the oriented kinds have their vector: the file of `elongation force` pairs.
 void ParseLink(const Args& a, int dims, MsdMessage& m) {
-  const bool oriented = m.kind == LinkKind::kTangential || m.kind == LinkKind::kNormal;
-  const bool table = m.kind == LinkKind::kTable;
+  const bool oriented = m.link.kind == LinkKind::kTangential || m.link.kind == LinkKind::kNormal;
+  const bool table = m.link.kind == LinkKind::kTable;
   const size_t base = 5 + (oriented ? static_cast<size_t>(dims) : 0) + (table ? 1 : 0);
   a.Expect(base, base + 3,
            std::string("NAME m1 m2 K D") + (oriented ? " v1..v" + std::to_string(dims) : "") +
@@ -134,16 +134,16 @@ void ParseLink(const Args& a, int dims, MsdMessage& m) {
   m.name = a.Name(0);
   m.target = a.Ref(1, "m1");
   m.second = a.Ref(2, "m2");
-  m.stiffness = a.Number(3, "K");
-  m.damping = a.Number(4, "D");
+  m.link.stiffness = a.Number(3, "K");
+  m.link.damping = a.Number(4, "D");
   if (oriented) {
     m.vectorSize = dims;
     for (int i = 0; i < dims; ++i) m.vector[i] = a.Number(5 + i, "v" + std::to_string(i + 1));
     if (!IsUsableDirection(m.vector.data(), dims)) Fail("v1", "the link's vector is zero");
   }
-  if (a.Count() > base) m.power = a.Number(base, "Pow");
-  if (a.Count() > base + 1) m.minLength = a.Number(base + 1, "Lmin");
-  if (a.Count() > base + 2) m.maxLength = a.Number(base + 2, "Lmax", true);
+  if (a.Count() > base) m.link.power = a.Number(base, "Pow");
+  if (a.Count() > base + 1) m.link.minLength = a.Number(base + 1, "Lmin");
+  if (a.Count() > base + 2) m.link.maxLength = a.Number(base + 2, "Lmax", true);
 }
 
 void ParseMass(const Args& a, int dims, MsdMessage& m) {
@@ -167,14 +167,14 @@ void ParseSetLinkKind(const Args& a, int dims, MsdMessage& m) {
   m.target = a.Ref(0, "l");
   const std::string kind = a.Text(1);
   if (kind == "plain")
-    m.kind = LinkKind::kPlain;
+    m.link.kind = LinkKind::kPlain;
   else if (kind == "tangential")
-    m.kind = LinkKind::kTangential;
+    m.link.kind = LinkKind::kTangential;
   else if (kind == "normal")
-    m.kind = LinkKind::kNormal;
+    m.link.kind = LinkKind::kNormal;
   else
     Fail("kind", "\'" + EchoToken(kind) + "' is not plain, tangential or normal");
-  const size_t values = m.kind == LinkKind::kPlain ? 0 : static_cast<size_t>(dims);
+  const size_t values = m.link.kind == LinkKind::kPlain ? 0 : static_cast<size_t>(dims);
   if (a.Count() != 2 + values)
     Fail("setLinkKind", kind + " takes " + std::to_string(values) + " vector values (dims " +
                             std::to_string(dims) + "), got " + std::to_string(a.Count() - 2));
@@ -402,11 +402,11 @@ MsdMessage ParseMsdMessage(std::string_view verb, std::span<const MsdArg> args, 
     m.verb = verb == "tLink"   ? MsdVerb::kTangentialLink
              : verb == "nLink" ? MsdVerb::kNormalLink
                                : MsdVerb::kLink;
-    m.kind = verb == "link" || verb == "iLink" ? LinkKind::kPlain
-             : verb == "tLink"                 ? LinkKind::kTangential
-             : verb == "nLink"                 ? LinkKind::kNormal
-             : verb == "sLink"                 ? LinkKind::kSeries
-                                               : LinkKind::kTable;
+    m.link.kind = verb == "link" || verb == "iLink" ? LinkKind::kPlain
+                  : verb == "tLink"                 ? LinkKind::kTangential
+                  : verb == "nLink"                 ? LinkKind::kNormal
+                  : verb == "sLink"                 ? LinkKind::kSeries
+                                                    : LinkKind::kTable;
     ParseLink(a, dims, m);
   } else if (verb == "undelete") {
     // undelete ID CREATION: the creation message of a deleted mass or link, made again with

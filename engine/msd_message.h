@@ -88,16 +88,14 @@ struct MsdRef {
 
 struct MsdMessage {
   MsdVerb verb = MsdVerb::kBang;
-  MsdRef target;                     // the masses (links) the verb acts on; link creation: mass 1
-  MsdRef second;                     // link creation: mass 2
-  std::string name;                  // creation: the new element's name
-  int axis = 0;                      // 0-based: force/pos/speed, walls
-  double value = 0;                  // force, position, speed, wall, M, or the set* value
-  bool mobile = true;                // mass: mobile or fixed; grabMass: grab (true) or let go
-  LinkKind kind = LinkKind::kPlain;  // link creation and setLinkKind
-  double stiffness = 0, damping = 0, power = 1, minLength = 0;
-  double maxLength = std::numeric_limits<double>::infinity();
-  int vectorSize = 0;                              // values used in `vector`
+  MsdRef target;       // the masses (links) the verb acts on; link creation: mass 1
+  MsdRef second;       // link creation: mass 2
+  std::string name;    // creation: the new element's name
+  int axis = 0;        // 0-based: force/pos/speed, walls
+  double value = 0;    // force, position, speed, wall, M, or the set* value
+  bool mobile = true;  // mass: mobile or fixed; grabMass: grab (true) or let go
+  LinkParams link;     // link creation (link.kind also: setLinkKind)
+  int vectorSize = 0;  // values used in `vector`
   std::array<double, kMaxDims> vector{};           // mass position, link direction, grab point
   MsdSelector selector = MsdSelector::kMassesPos;  // get
   MsdGetForm form = MsdGetForm::kEach;             // get, massesPosL..., infosL

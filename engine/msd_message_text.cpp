@@ -112,17 +112,17 @@ std::string FormatMsdMessage(const MsdMessage& m, int dims) {
     case MsdVerb::kLink:
     case MsdVerb::kTangentialLink:
     case MsdVerb::kNormalLink:
-      add(LinkVerb(m.kind));
+      add(LinkVerb(m.link.kind));
       add(m.name);
       add(Ref(m.target));
       add(Ref(m.second));
-      add(MsdNumber(m.stiffness));
-      add(MsdNumber(m.damping));
+      add(MsdNumber(m.link.stiffness));
+      add(MsdNumber(m.link.damping));
       for (int i = 0; i < m.vectorSize; ++i) add(MsdNumber(m.vector[i]));
-      if (m.kind == LinkKind::kTable) add(m.table);
-      add(MsdNumber(m.power));
-      add(MsdNumber(m.minLength));
-      add(MsdNumber(m.maxLength));
+      if (m.link.kind == LinkKind::kTable) add(m.table);
+      add(MsdNumber(m.link.power));
+      add(MsdNumber(m.link.minLength));
+      add(MsdNumber(m.link.maxLength));
       break;
     case MsdVerb::kDeleteMass:
     case MsdVerb::kDeleteLink:
@@ -152,7 +152,7 @@ std::string FormatMsdMessage(const MsdMessage& m, int dims) {
     case MsdVerb::kSetLinkKind:
       add("setLinkKind");
       add(Ref(m.target));
-      add(KindWord(m.kind));
+      add(KindWord(m.link.kind));
       for (int i = 0; i < m.vectorSize; ++i) add(MsdNumber(m.vector[i]));
       break;
     case MsdVerb::kGrabMass:

@@ -292,12 +292,7 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
   op.axis = m.axis;
   op.value = m.value;
   op.mobile = m.mobile;
-  op.kind = m.kind;
-  op.stiffness = m.stiffness;
-  op.damping = m.damping;
-  op.power = m.power;
-  op.minLength = m.minLength;
-  op.maxLength = m.maxLength;
+  op.link = m.link;
   op.vector = m.vector;
   op.selector = m.selector;
   op.form = m.form;
@@ -313,7 +308,7 @@ void ResolveMsdMessage(Model<S>& model, const MsdMessage& m, MsdProgram& program
       op.target = Resolve(model, m.target, false, "m1");
       op.second = Resolve(model, m.second, false, "m2");
       CheckLinkProduct(model, op);
-      if (m.kind == LinkKind::kTable) ResolveTable(model, m.table, op, program);
+      if (m.link.kind == LinkKind::kTable) ResolveTable(model, m.table, op, program);
       ResolveNewName(model, m.name, op, program);
       break;
     case MsdVerb::kWallMin:
@@ -401,9 +396,12 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
         ForEach(model, op.second, false, false, [&](int b) {
           any = true;
           if (a == b) return;
-          fits &= model.TryAddLink(op.nameId, a, b, op.kind, op.stiffness, op.damping, op.power,
-                                   op.minLength, op.maxLength, op.vector.data(), op.tableId,
-                                   op.restoreId) >= 0;
+          fits &= model.TryAddLink(op.link, {.nameId = op.nameId,
+                                             .mass1 = a,
+                                             .mass2 = b,
+                                             .direction = op.vector.data(),
+                                             .tableId = op.tableId,
+                                             .restoreId = op.restoreId}) >= 0;
         });
       });
       if (!any) return MsdResult::kMissing;
@@ -446,8 +444,9 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
       break;
     case MsdVerb::kSetLinkKind: {
       bool fits = true;
-      found = ForEach(model, op.target, true, false,
-                      [&](int l) { fits &= model.TrySetLinkKind(l, op.kind, op.vector.data()); });
+      found = ForEach(model, op.target, true, false, [&](int l) {
+        fits &= model.TrySetLinkKind(l, op.link.kind, op.vector.data());
+      });
       if (found && !fits) return MsdResult::kNoRoom;
       break;
     }
@@ -533,7 +532,7 @@ void GrowFor(Model<S>& model, const MsdOp& op) {
     ForEach(model, op.target, false, false, [&](int) { ++a; });
     ForEach(model, op.second, false, false, [&](int) { ++b; });
     pairs = a * b;
-  } else if (op.verb == MsdVerb::kSetLinkKind && op.kind != LinkKind::kPlain) {
+  } else if (op.verb == MsdVerb::kSetLinkKind && op.link.kind != LinkKind::kPlain) {
     ForEach(model, op.target, true, false, [&](int) { ++pairs; });
   } else if (op.verb != MsdVerb::kMass && op.verb != MsdVerb::kSetMassName &&
              op.verb != MsdVerb::kSetLinkName) {
@@ -552,7 +551,7 @@ void GrowFor(Model<S>& model, const MsdOp& op) {
   const bool rename = op.verb == MsdVerb::kSetMassName || op.verb == MsdVerb::kSetLinkName;
   if (op.verb != MsdVerb::kMass && op.verb != MsdVerb::kSetLinkKind && !rename)
     grow(room.links, links + p);
-  if (op.kind != LinkKind::kPlain && op.verb != MsdVerb::kMass && !rename)
+  if (op.link.kind != LinkKind::kPlain && op.verb != MsdVerb::kMass && !rename)
     grow(room.sideRows, links + p);
   grow(room.names, static_cast<std::size_t>(model.NameCount()) + 1);
   if (op.newTable >= 0) grow(room.tables, static_cast<std::size_t>(model.TableCount()) + 1);

@@ -40,8 +40,7 @@ struct MsdOp {
   int axis = 0;
   double value = 0;
   bool mobile = true;
-  LinkKind kind = LinkKind::kPlain;
-  double stiffness = 0, damping = 0, power = 1, minLength = 0, maxLength = 0;
+  LinkParams link;  // link creation (link.kind also: setLinkKind)
   std::array<double, kMaxDims> vector{};
   MsdSelector selector = MsdSelector::kMassesPos;
   MsdGetForm form = MsdGetForm::kEach;

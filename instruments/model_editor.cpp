@@ -181,10 +181,10 @@ ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindC
   if (i1 < 0 || i2 < 0) Refuse("m1", "no such mass");
   Action a;
   a.message.verb = kind.verb;
-  a.message.kind = kind.kind;
+  a.message.link.kind = kind.kind;
   a.message.name = "link";
-  a.message.stiffness = stiffness;
-  a.message.damping = damping;
+  a.message.link.stiffness = stiffness;
+  a.message.link.damping = damping;
   if (kind.kind == LinkKind::kTable) a.message.table = table;
   a.target = MassHandle(mass1);
   a.second = MassHandle(mass2);
@@ -229,13 +229,13 @@ void ModelEditor::Recreate(int l, std::vector<Action>& out) {
   a.message.verb = kind == LinkKind::kTangential ? MsdVerb::kTangentialLink
                    : kind == LinkKind::kNormal   ? MsdVerb::kNormalLink
                                                  : MsdVerb::kLink;
-  a.message.kind = kind;
+  a.message.link.kind = kind;
   a.message.name = doc_.LinkName(l);
-  a.message.stiffness = doc_.Stiffness(l);
-  a.message.damping = doc_.Damping(l);
-  a.message.power = doc_.Power(l);
-  a.message.minLength = doc_.MinLength(l);
-  a.message.maxLength = doc_.MaxLength(l);
+  a.message.link.stiffness = doc_.Stiffness(l);
+  a.message.link.damping = doc_.Damping(l);
+  a.message.link.power = doc_.Power(l);
+  a.message.link.minLength = doc_.MinLength(l);
+  a.message.link.maxLength = doc_.MaxLength(l);
   if (Oriented(kind)) {
     a.message.vectorSize = doc_.Dims();
     for (int i = 0; i < doc_.Dims(); ++i) a.message.vector[i] = doc_.Direction(l)[i];

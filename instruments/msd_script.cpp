@@ -81,7 +81,7 @@ MsdScript ParseMsdScript(const std::string& text, const std::string& file) {
       for (size_t i = first + 1; i < words.size(); ++i) args[i - first - 1].text = words[i];
       m.message = At(file, line, [&] { return ParseMsdMessage(verb, args, script.dims); });
       // A table file is read from beside the script, as a scene's `table` is.
-      if (m.message.kind == LinkKind::kTable && !m.message.table.empty() &&
+      if (m.message.link.kind == LinkKind::kTable && !m.message.table.empty() &&
           !std::filesystem::path(m.message.table).is_absolute())
         m.message.table = (std::filesystem::path(file).parent_path() / m.message.table)
                               .lexically_normal()
@@ -170,7 +170,7 @@ MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMass
       const std::size_t made =
           static_cast<std::size_t>(std::max(0, copy.LinkCount() - linksBefore));
       links += made;
-      if (op.kind != LinkKind::kPlain) sideRows += op.verb == MsdVerb::kSetLinkKind ? 1 : made;
+      if (op.link.kind != LinkKind::kPlain) sideRows += op.verb == MsdVerb::kSetLinkKind ? 1 : made;
     }
     // The live model takes the new names now, and room for every creation of the schedule.
     for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)

@@ -70,7 +70,7 @@ std::string SavedNumbers::ScheduledLines(const MsdScript& script,
       for (MsdRef& e : m.elements)  // get SEL e1 e2 ...
         if (e.id >= 0) e.id = renumber(e.id);
     }
-    if (m.kind == LinkKind::kTable && !m.table.empty()) m.table = PathFrom(directory, m.table);
+    if (m.link.kind == LinkKind::kTable && !m.table.empty()) m.table = PathFrom(directory, m.table);
     out += "at " + std::to_string(line.atTick) + " " + FormatMsdMessage(m, script.dims) + "\n";
   }
   return out;

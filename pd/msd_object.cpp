@@ -22,8 +22,8 @@ const char* LinkEcho(const MsdMessage& m) {
   if (m.verb == MsdVerb::kTangentialLink)
     return byName && m.target.id < 0 && m.second.id < 0 ? "iLink" : "tLink";
   if (m.verb == MsdVerb::kNormalLink) return "nLink";
-  if (m.kind == LinkKind::kTable) return "tabLink";
-  if (m.kind == LinkKind::kSeries) return "sLink";
+  if (m.link.kind == LinkKind::kTable) return "tabLink";
+  if (m.link.kind == LinkKind::kSeries) return "sLink";
   return byName ? "iLink" : "Link";
 }
 

@@ -25,3 +25,8 @@ add_dependencies(bench bench_flock)
 add_executable(bench_build EXCLUDE_FROM_ALL bench_build.cpp)
 target_link_libraries(bench_build PRIVATE msd_instruments benchmark::benchmark)
 add_dependencies(bench bench_build)
+
+# Id -> index lookups (issue 25, finding 6): `bench_engine_ids --benchmark_repetitions=5`.
+add_executable(bench_engine_ids EXCLUDE_FROM_ALL bench_ids.cpp)
+target_link_libraries(bench_engine_ids PRIVATE msd_engine benchmark::benchmark)
+add_dependencies(bench bench_engine_ids)

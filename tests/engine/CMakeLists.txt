@@ -22,6 +22,7 @@ add_executable(test_engine
   test_table_undelete.cpp
   test_hostile_messages.cpp
   test_gather.cpp
+  test_model_split.cpp
 )
 target_link_libraries(test_engine PRIVATE msd_instruments GTest::gtest_main)
 gtest_discover_tests(test_engine)

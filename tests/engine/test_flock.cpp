@@ -278,8 +278,9 @@ TEST(Flock, LiveEditsKeepTheTablesConsistent) {
   EXPECT_EQ(ApplyMsdOp(m, p.ops.back(), p, nullptr), MsdResult::kMissing);
   for (int l = sceneLinks; l < m.LinkCount(); ++l) EXPECT_EQ(m.Stiffness(l), 0.002);
   // A link made live: before the flock's block, with the next creation number.
-  const int made =
-      m.TryAddLink(m.FindName("post"), 0, 1, LinkKind::kPlain, 0.1, 0, 1, 0, INFINITY, nullptr);
+  LinkParams post;
+  post.stiffness = 0.1;
+  const int made = m.TryAddLink(post, {.nameId = m.FindName("post"), .mass1 = 0, .mass2 = 1});
   ASSERT_GE(made, 0);
   EXPECT_EQ(m.LinkIndexOfId(made), sceneLinks);
   EXPECT_EQ(m.LinkCount(), sceneLinks + 1 + flockLinks);

@@ -87,11 +87,11 @@ std::string Structure(const Model<double>& m) {
 TEST(TabLink, ParsesWithItsTableFileAndRefusesBadForms) {
   const MsdMessage m = ParseMsdText("tabLink t 0 1 0.2 0.01 springs.txt 1 0 3", 2);
   EXPECT_EQ(m.verb, MsdVerb::kLink);
-  EXPECT_EQ(m.kind, LinkKind::kTable);
+  EXPECT_EQ(m.link.kind, LinkKind::kTable);
   EXPECT_EQ(m.table, "springs.txt");
-  EXPECT_EQ(m.stiffness, 0.2);
-  EXPECT_EQ(m.damping, 0.01);
-  EXPECT_EQ(m.maxLength, 3.0);
+  EXPECT_EQ(m.link.stiffness, 0.2);
+  EXPECT_EQ(m.link.damping, 0.01);
+  EXPECT_EQ(m.link.maxLength, 3.0);
   EXPECT_EQ(m.vectorSize, 0);
   // Over OSC the numbers come as numbers and the file as text.
   const MsdArg args[] = {{"t"},           {"", 0, true},    {"", 1, true},

@@ -128,7 +128,7 @@ TEST(EditorTableLink, MadeFromThePanelKindUndoneDeletedSavedAndReloaded) {
   const auto made = e.AddLink(0, 2, Kind("table"), 0, 0.001, table.string());
   ASSERT_EQ(made.size(), 2u);  // tabLink, then its L0
   EXPECT_EQ(made[0].verb, MsdVerb::kLink);
-  EXPECT_EQ(made[0].kind, LinkKind::kTable);
+  EXPECT_EQ(made[0].link.kind, LinkKind::kTable);
   EXPECT_EQ(made[0].table, table.string());
   const Model<double>& doc = e.Document();
   const int l = doc.LinkCount() - 1;

@@ -190,7 +190,7 @@ TEST(ModelEditor, SeriesLinkSurvivesUndoDeleteAndBothSaves) {
   const auto made = e.AddLink(0, 2, KindChoice("series"), 0.02, 0.5);  // tau = D / K = 25 ticks
   ASSERT_EQ(made.size(), 2u);                                          // the link, then its L0
   EXPECT_EQ(made[0].verb, MsdVerb::kLink);
-  EXPECT_EQ(made[0].kind, LinkKind::kSeries);
+  EXPECT_EQ(made[0].link.kind, LinkKind::kSeries);
   EXPECT_EQ(made[0].vectorSize, 0);
   const int series = e.Document().LinkCount() - 1;
   ASSERT_EQ(e.Document().Kind(series), LinkKind::kSeries);
@@ -214,7 +214,7 @@ TEST(ModelEditor, SeriesLinkSurvivesUndoDeleteAndBothSaves) {
   const auto remade = e.Undo();
   ASSERT_FALSE(remade.empty());
   EXPECT_EQ(remade[0].verb, MsdVerb::kLink);
-  EXPECT_EQ(remade[0].kind, LinkKind::kSeries);
+  EXPECT_EQ(remade[0].link.kind, LinkKind::kSeries);
   EXPECT_EQ(Describe(e.Document()), edited);
   // Deleting mass 2 takes the series link and two plain ones; undo makes all three again, in
   // their places.

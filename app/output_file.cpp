@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "instruments/scene.h"
-#include "instruments/scene_writer.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_writer.h"
 
 namespace msd::app {
 

@@ -16,7 +16,7 @@ struct SceneDef;
 
 namespace msd::app {
 
-// Registers every file a scene reads (instruments/scene_writer.h SceneInputFiles: the scene,
+// Registers every file a scene reads (instruments/scene/scene_writer.h SceneInputFiles: the scene,
 // its script and tables, its meshes, its sound sources and demo MIDI)
 // as an input, so that no output of the command may overwrite one of them.
 void RegisterSceneInputs(const SceneDef& def);

@@ -13,7 +13,7 @@
 #include "engine/tick_threads.h"
 #include "host/live_session.h"
 #include "host/snapshot_feed.h"
-#include "instruments/physics.h"
+#include "instruments/play/physics.h"
 
 namespace msd::app {
 

@@ -1,10 +1,10 @@
 // `msdsynth presets`: the bundled presets, each with its one-line description
-// (instruments/preset_table.h, the one list every help text and error names).
+// (instruments/scene/preset_table.h, the one list every help text and error names).
 #include <cstdio>
 #include <string>
 
 #include "app/commands.h"
-#include "instruments/preset_table.h"
+#include "instruments/scene/preset_table.h"
 
 namespace msd::app {
 

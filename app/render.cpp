@@ -12,9 +12,9 @@
 #include "engine/tick_threads.h"
 #include "fileformats/midi_file.h"
 #include "fileformats/wav_writer.h"
-#include "instruments/physics.h"
-#include "instruments/scene.h"
-#include "instruments/scene_model.h"
+#include "instruments/play/physics.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_model.h"
 #include "render/default_note.h"
 #include "render/offline_render.h"
 

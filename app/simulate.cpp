@@ -14,11 +14,11 @@
 #include "engine/integrator_names.h"
 #include "engine/stability.h"
 #include "engine/tick_threads.h"
-#include "instruments/mdl_scene.h"
-#include "instruments/msd_script.h"
-#include "instruments/physics.h"
-#include "instruments/scene.h"
-#include "instruments/scene_model.h"
+#include "instruments/scene/mdl_scene.h"
+#include "instruments/scene/msd_script.h"
+#include "instruments/play/physics.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_model.h"
 
 namespace msd::app {
 

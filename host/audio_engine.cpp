@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "engine/denormals.h"
-#include "instruments/output_guard.h"
-#include "instruments/scene.h"
+#include "instruments/play/output_guard.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::host {
 

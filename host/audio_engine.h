@@ -18,8 +18,8 @@
 #include "host/recorder.h"
 #include "host/spsc_queue.h"
 #include "host/triple_buffer.h"
-#include "instruments/rt_probe.h"
-#include "instruments/scene_player.h"
+#include "instruments/play/rt_probe.h"
+#include "instruments/play/scene_player.h"
 
 namespace msd::host {
 

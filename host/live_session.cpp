@@ -31,10 +31,10 @@
 #include "host/snapshot_feed.h"
 #include "host/stop_signal.h"
 #include "host/terminal_command.h"
-#include "instruments/command_gate.h"
-#include "instruments/scene.h"
-#include "instruments/scene_edit.h"
-#include "instruments/tick_budget.h"
+#include "instruments/edit/command_gate.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_edit.h"
+#include "instruments/play/tick_budget.h"
 
 namespace msd::host {
 
@@ -262,7 +262,7 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   if (feed) feed->SetActive(firstPlayer.get());
   if (frontEnd) frontEnd->Describe(*firstPlayer, scene, o.preset);  // before it goes live
   AudioEngine engine(config, std::move(firstPlayer));
-  // Every door's commands and edits go through one gate (instruments/command_gate.h): the
+  // Every door's commands and edits go through one gate (instruments/edit/command_gate.h): the
   // tick budget's checks, then the queue (at once, or stamped for a sample); a refused edit is
   // taken back from the player's copy.
   CommandGate gate(

@@ -14,7 +14,7 @@
 namespace msd {
 class ScenePlayer;
 class Scene;
-class CommandGate;  // instruments/command_gate.h
+class CommandGate;  // instruments/edit/command_gate.h
 }  // namespace msd
 
 namespace msd::host {
@@ -54,7 +54,7 @@ class LiveFrontEnd {
   virtual void Describe(ScenePlayer& player, const std::shared_ptr<const Scene>& scene,
                         const std::string& name) = 0;
   // Once the stream runs. Throws std::exception when it cannot open. The front end sends its
-  // commands and edits through `gate` (instruments/command_gate.h; main thread): clock
+  // commands and edits through `gate` (instruments/edit/command_gate.h; main thread): clock
   // settings are checked against the tick budget there.
   virtual void Open(AudioEngine& engine, SnapshotFeed& feed, CommandGate& gate) = 0;
   virtual bool Frame(const EngineStatus& status) = 0;  // false: the window was closed

@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "engine/msd_message.h"
-#include "instruments/scene_player.h"
+#include "instruments/play/scene_player.h"
 
 namespace msd::host {
 

@@ -9,8 +9,8 @@
 #include <functional>
 
 #include "host/triple_buffer.h"
-#include "instruments/scene_player.h"
-#include "instruments/scene_snapshot.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/play/scene_snapshot.h"
 
 namespace msd::host {
 

@@ -8,7 +8,7 @@ endif()
 set(MSD_LV2_BUNDLE ${CMAKE_BINARY_DIR}/lv2/msdsynth.lv2 CACHE INTERNAL "the plugin's bundle")
 # A shared object: the static libraries it links are built position-independent.
 # (msd_fileformats and msd_delaunay: the mesh files and Delaunay meshes of scene files.)
-set_target_properties(msd_instruments msd_engine msd_analysis msd_synth msd_synth_io msd_delaunay
+set_target_properties(msd_scene msd_play msd_edit msd_engine msd_analysis msd_synth msd_synth_io msd_delaunay
                       msd_fileformats PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(msdsynth_lv2 MODULE plugin.cpp instrument.cpp instrument_worker.cpp instrument_state.cpp)
 target_link_libraries(msdsynth_lv2 PRIVATE msd_instruments PkgConfig::LV2)

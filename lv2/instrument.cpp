@@ -14,8 +14,8 @@
 #include <stdexcept>
 
 #include "engine/denormals.h"
-#include "instruments/output_guard.h"
-#include "instruments/scene.h"
+#include "instruments/play/output_guard.h"
+#include "instruments/scene/scene.h"
 #include "lv2/instrument_jobs.h"
 
 namespace msd::lv2 {

@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "instruments/rt_probe.h"
-#include "instruments/scene_player.h"
+#include "instruments/play/rt_probe.h"
+#include "instruments/play/scene_player.h"
 #include "lv2/uris.h"
 
 namespace msd::lv2 {
@@ -112,7 +112,7 @@ class Instrument {
   LV2_Log_Logger logger_{};
   bool hasLog_ = false;
   bool stats_ = false;  // $MSD_LV2_STATS: log run()'s longest time at cleanup
-  // The real-time safety tests' probe (instruments/rt_probe.h), when one is preloaded.
+  // The real-time safety tests' probe (instruments/play/rt_probe.h), when one is preloaded.
   const MsdRtProbe* probe_ = FindRtProbe();
   Uris uris_{};
   LV2_Atom_Forge forge_{};

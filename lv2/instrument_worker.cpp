@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "instruments/command_gate.h"
-#include "instruments/scene.h"
+#include "instruments/edit/command_gate.h"
+#include "instruments/scene/scene.h"
 #include "lv2/instrument.h"
 #include "lv2/instrument_jobs.h"
 

@@ -29,7 +29,7 @@ foreach(spec "msd;1" "msd2D;2" "msd3D;3" "msdND;0")
   configure_file(${name}-help.pd ${MSD_PD_DIR}/${name}-help.pd COPYONLY)
 endforeach()
 # [msdsynth~ SCENE]: the instruments as a signal object, on the ScenePlayer render runs.
-set_target_properties(msd_instruments msd_analysis msd_synth msd_synth_io msd_delaunay
+set_target_properties(msd_scene msd_play msd_edit msd_analysis msd_synth msd_synth_io msd_delaunay
                       msd_fileformats PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(msd_pd_msdsynth_tilde MODULE msdsynth_tilde.cpp)
 target_compile_definitions(msd_pd_msdsynth_tilde PRIVATE PD)

@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "instruments/scene_edit.h"
-#include "instruments/scene_player.h"
+#include "instruments/play/scene_edit.h"
+#include "instruments/play/scene_player.h"
 #include "pd/msd_object.h"
 
 namespace {

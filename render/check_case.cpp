@@ -8,9 +8,9 @@
 
 #include "fileformats/midi_file.h"
 #include "fileformats/wav_writer.h"
-#include "instruments/scene.h"
-#include "instruments/scene_player.h"
-#include "instruments/toml_fields.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/scene/toml_fields.h"
 #include "render/default_note.h"
 #include "render/offline_render.h"
 

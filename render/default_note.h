@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "fileformats/midi_event.h"
-#include "instruments/mdl_scene.h"
-#include "instruments/scene.h"
+#include "instruments/scene/mdl_scene.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::render {
 

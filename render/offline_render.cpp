@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "instruments/polyphony.h"
+#include "instruments/play/polyphony.h"
 
 namespace msd::render {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fileformats/midi_event.h"
-#include "instruments/scene_player.h"
+#include "instruments/play/scene_player.h"
 
 namespace msd::render {
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "app/gui/element_text.h"
-#include "instruments/scene_model.h"
-#include "instruments/scene_writer.h"
+#include "instruments/scene/scene_model.h"
+#include "instruments/scene/scene_writer.h"
 
 namespace msd::gui {
 

@@ -2,8 +2,8 @@
 // space, links two masses by a drag from one to the other, selects a mass or a link by a
 // click and masses and links by a box; the panel's Editor section sets M K D L0 Pow Lmin Lmax
 // of the selection, fixes and unfixes, deletes, undoes, redoes and saves. Every edit is a
-// step of instruments/model_editor.h, whose typed msd messages go to the live model through
-// the session's CommandGate (instruments/command_gate.h), as `edit` and OSC do. Main thread only.
+// step of instruments/edit/model_editor.h, whose typed msd messages go to the live model through
+// the session's CommandGate (instruments/edit/command_gate.h), as `edit` and OSC do. Main thread only.
 #pragma once
 
 #include <imgui.h>
@@ -17,11 +17,11 @@
 #include "app/gui/model_view.h"
 #include "app/gui/sdl_surface.h"
 #include "app/gui/window.h"
-#include "instruments/command_gate.h"
-#include "instruments/model_editor.h"
-#include "instruments/scene.h"
-#include "instruments/scene_player.h"
-#include "instruments/scene_snapshot.h"
+#include "instruments/edit/command_gate.h"
+#include "instruments/edit/model_editor.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/play/scene_snapshot.h"
 
 namespace msd::gui {
 

@@ -11,8 +11,8 @@
 
 #include "app/gui/model_view.h"
 #include "app/gui/sdl_surface.h"
-#include "instruments/scene_player.h"
-#include "instruments/scene_snapshot.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/play/scene_snapshot.h"
 
 namespace msd::gui {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "app/gui/model_view.h"
-#include "instruments/scene_snapshot.h"
+#include "instruments/play/scene_snapshot.h"
 
 namespace msd::gui {
 

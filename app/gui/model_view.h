@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-#include "instruments/scene_snapshot.h"
+#include "instruments/play/scene_snapshot.h"
 
 namespace msd::gui {
 

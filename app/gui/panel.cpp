@@ -7,7 +7,7 @@
 #include "app/gui/editor.h"
 #include "app/gui/element_text.h"
 #include "engine/integrator_names.h"
-#include "instruments/scene.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::gui {
 

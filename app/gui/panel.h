@@ -11,7 +11,7 @@
 #include "app/gui/model_view.h"
 #include "app/gui/window.h"
 #include "host/audio_engine.h"
-#include "instruments/scene_snapshot.h"
+#include "instruments/play/scene_snapshot.h"
 
 namespace msd::gui {
 

@@ -4,7 +4,7 @@
 
 #include "app/gui/model_view.h"
 #include "fileformats/rgb_image.h"
-#include "instruments/scene_snapshot.h"
+#include "instruments/play/scene_snapshot.h"
 
 namespace msd::gui {
 

@@ -4,8 +4,8 @@
 #include "app/gui/element_text.h"
 #include "app/gui/window.h"
 #include "engine/integrator_names.h"
-#include "instruments/scene.h"
-#include "instruments/scene_model.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_model.h"
 
 namespace msd::gui {
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "app/gui/model_view.h"
-#include "instruments/scene_player.h"
-#include "instruments/scene_snapshot.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/play/scene_snapshot.h"
 
 namespace msd::gui {
 

@@ -13,9 +13,9 @@
 #include "fileformats/rgb_image.h"
 #include "host/audio_engine.h"
 #include "host/snapshot_feed.h"
-#include "instruments/command_gate.h"
-#include "instruments/scene.h"
-#include "instruments/scene_player.h"
+#include "instruments/edit/command_gate.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_player.h"
 
 namespace msd::gui {
 
@@ -84,7 +84,7 @@ class Window {
  public:
   // Main thread. Throws std::runtime_error when the window cannot open (no display, or built
   // without GUI support).
-  // Every command and edit the window makes goes through `gate` (instruments/command_gate.h:
+  // Every command and edit the window makes goes through `gate` (instruments/edit/command_gate.h:
   // the session's checks, the queue).
   Window(const WindowOptions& options, host::AudioEngine& engine, host::SnapshotFeed& feed,
          CommandGate& gate);

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "instruments/scene.h"
-#include "instruments/scene_player.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_player.h"
 
 namespace msd {
 namespace {

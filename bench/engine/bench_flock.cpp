@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "engine/model.h"
-#include "instruments/flock_generator.h"
+#include "instruments/scene/flock_generator.h"
 #include "tests/engine/flock_reference.h"
 
 namespace msd::bench {

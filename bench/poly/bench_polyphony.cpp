@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "engine/denormals.h"
-#include "instruments/polyphony.h"
-#include "instruments/scene.h"
-#include "instruments/scene_player.h"
+#include "instruments/play/polyphony.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_player.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "fileformats/midi_file.h"
-#include "instruments/scene.h"
+#include "instruments/scene/scene.h"
 #include "render/offline_render.h"
 
 namespace {

@@ -18,8 +18,8 @@
 #include "engine/denormals.h"
 #include "engine/model.h"
 #include "engine/tick_threads.h"
-#include "instruments/scene.h"
-#include "instruments/scene_model.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_model.h"
 
 namespace {
 

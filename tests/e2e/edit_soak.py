@@ -10,7 +10,7 @@ room for (reserve_masses = 0), so that the copy is rebuilt from its base and the
 Fails when the last window's RSS is more than 10 % + 8 MB over the first's, or the median
 round trip of the last five windows is more than 3 times that of the first five + 5 ms (on a
 shared, loaded machine one window's median varies 2-4 times; before the log was bounded the
-resync grew to 237 ms): with the edit log kept bounded (instruments/edit_mailbox.h,
+resync grew to 237 ms): with the edit log kept bounded (instruments/play/edit_mailbox.h,
 kRebaseAfter) none grows with time.
 RATE is 100 by default (issue 25's soak); issue 28's is 1,000.
 Usage: edit_soak.py MSDSYNTH [SECONDS] [WINDOW] [RATE]"""

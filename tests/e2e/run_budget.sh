@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The tick budget live (issue 11, instruments/tick_budget.h): `play --audio-api none` of the
+# The tick budget live (issue 11, instruments/play/tick_budget.h): `play --audio-api none` of the
 # string (data/budget.toml: room for the edits), its terminal fed a tick a sample, then 100
 # masses of one name (each affordable), then one msd message linking them all by name (9,900
 # links): the model would grow about 50-fold at 48,000 ticks a second, and the edit is refused

@@ -11,9 +11,9 @@
 
 #include "engine/msd_message.h"
 #include "engine/msd_program.h"
-#include "instruments/flock_generator.h"
-#include "instruments/scene.h"
-#include "instruments/scene_model.h"
+#include "instruments/scene/flock_generator.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_model.h"
 #include "tests/engine/flock_reference.h"
 
 namespace msd::test {

@@ -2,7 +2,7 @@
 // every kind of bad script refused with the file and line.
 #include <string>
 
-#include "instruments/msd_script.h"
+#include "instruments/scene/msd_script.h"
 #include "tests/engine/test_util.h"
 
 namespace msd::test {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/msd_program.h"
-#include "instruments/msd_script.h"
+#include "instruments/scene/msd_script.h"
 
 namespace msd::test {
 namespace {

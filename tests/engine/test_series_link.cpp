@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "engine/msd_message.h"
-#include "instruments/msd_script.h"
-#include "instruments/scene.h"
+#include "instruments/scene/msd_script.h"
+#include "instruments/scene/scene.h"
 #include "tests/engine/test_util.h"
 
 namespace msd::test {

@@ -16,7 +16,7 @@
 
 #include "engine/msd_message_text.h"
 #include "engine/msd_program.h"
-#include "instruments/msd_script.h"
+#include "instruments/scene/msd_script.h"
 #include "tests/engine/test_util.h"
 
 namespace msd::test {

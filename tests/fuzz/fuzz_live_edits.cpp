@@ -3,7 +3,7 @@
 // sizes against one running scene (an msd string with scheduled plucks). Each input line is
 // one terminal command (host/terminal_command.h); its first byte also picks the next block's
 // size. After every block: no exception, finite output, counters that only grow. Clock settings
-// pass the tick budget first (instruments/tick_budget.h), as they do live.
+// pass the tick budget first (instruments/play/tick_budget.h), as they do live.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -12,8 +12,8 @@
 
 #include "fuzz_util.h"
 #include "host/terminal_command.h"
-#include "instruments/scene_edit.h"
-#include "instruments/tick_budget.h"
+#include "instruments/play/scene_edit.h"
+#include "instruments/play/tick_budget.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fuzz_util.h"
-#include "instruments/msd_script.h"
+#include "instruments/scene/msd_script.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace msd;

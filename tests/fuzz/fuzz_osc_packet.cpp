@@ -16,8 +16,8 @@
 #include "fuzz_util.h"
 #include "host/osc_decoder.h"
 #include "host/osc_timed_pool.h"
-#include "instruments/scene_edit.h"
-#include "instruments/tick_budget.h"
+#include "instruments/play/scene_edit.h"
+#include "instruments/play/tick_budget.h"
 
 namespace {
 

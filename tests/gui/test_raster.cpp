@@ -11,7 +11,7 @@
 #include "app/gui/raster.h"
 #include "app/gui/video.h"
 #include "fileformats/png_io.h"
-#include "instruments/scene_player.h"
+#include "instruments/play/scene_player.h"
 #include "render/offline_render.h"
 
 namespace msd::gui {

@@ -22,7 +22,7 @@ add_executable(host_rt_safety test_rt_safety.cpp test_rt_flock.cpp test_rt_mpe.c
                               test_rt_threads.cpp rt_interpose.cpp)
 target_link_libraries(host_rt_safety PRIVATE msd_host GTest::gtest_main ${CMAKE_DL_LIBS})
 # msd_rt_probe in the dynamic symbol table: the tick's workers find it with dlsym
-# (instruments/rt_probe.h's FindRtProbe), as they do in a preloaded run.
+# (instruments/play/rt_probe.h's FindRtProbe), as they do in a preloaded run.
 set_target_properties(host_rt_safety PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(host_rt_safety PRIVATE MSD_HOST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(host_rt_safety DISCOVERY_TIMEOUT 30)

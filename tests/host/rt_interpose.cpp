@@ -1,7 +1,7 @@
 // Real-time safety probe: interposes the allocator, operator new/delete,
 // pthread_mutex_lock and the waits (sleeps, semaphores, condition variables), and counts the calls
 // made on a thread while it is inside the audio callback (between msd_rt_probe.enter and .leave,
-// see instruments/rt_probe.h). Linked into the offline test executable, and built as a preload
+// see instruments/play/rt_probe.h). Linked into the offline test executable, and built as a preload
 // library for the end-to-end run.
 #include <dlfcn.h>
 #include <pthread.h>
@@ -14,7 +14,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "instruments/rt_probe.h"
+#include "instruments/play/rt_probe.h"
 #include "tests/host/rt_interpose.h"
 
 extern "C" {

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "instruments/rt_probe.h"
+#include "instruments/play/rt_probe.h"
 
 extern "C" {
 struct RtProbeCounts {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "engine/model.h"
-#include "instruments/scene.h"
-#include "instruments/scene_model.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_model.h"
 #include "tests/host/rt_interpose.h"
 
 namespace msd::host {

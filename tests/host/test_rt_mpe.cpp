@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "host/audio_engine.h"
-#include "instruments/polyphony.h"
-#include "instruments/scene_player.h"
+#include "instruments/play/polyphony.h"
+#include "instruments/play/scene_player.h"
 #include "tests/host/rt_interpose.h"
 
 namespace msd::host {

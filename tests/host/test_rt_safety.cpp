@@ -17,8 +17,8 @@
 #include "host/osc_request.h"
 #include "host/osc_stream.h"
 #include "host/recorder.h"
-#include "instruments/polyphony.h"
-#include "instruments/scene_player.h"
+#include "instruments/play/polyphony.h"
+#include "instruments/play/scene_player.h"
 #include "tests/host/rt_interpose.h"
 
 namespace msd::host {

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "instruments/scene_player.h"
+#include "instruments/play/scene_player.h"
 
 namespace msd::host {
 namespace {

@@ -35,7 +35,7 @@ target_link_libraries(test_instruments PRIVATE msd_render msd_analysis GTest::gt
 target_compile_definitions(test_instruments PRIVATE MSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_instruments DISCOVERY_TIMEOUT 30)
 
-# Meshes from outside (issue 18): the Delaunay triangulation (CGAL, instruments/delaunay.h)
+# Meshes from outside (issue 18): the Delaunay triangulation (CGAL, instruments/scene/delaunay.h)
 # against Euler's counts and the empty-circumcircle property, and the delaunay and mesh
 # generators of scene files.
 add_executable(test_meshes instrument_render.cpp test_delaunay.cpp test_mesh_scenes.cpp)

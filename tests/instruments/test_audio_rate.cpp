@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "engine/tuning.h"
-#include "instruments/scene.h"
-#include "instruments/scene_player.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_player.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

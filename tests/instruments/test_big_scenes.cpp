@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "engine/model.h"
-#include "instruments/scene.h"
-#include "instruments/scene_model.h"
-#include "instruments/scene_player.h"
-#include "instruments/split_mix64.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_model.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/scene/split_mix64.h"
 
 namespace msd {
 namespace {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "instruments/scene.h"
-#include "instruments/scene_player.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_player.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

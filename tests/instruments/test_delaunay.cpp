@@ -1,4 +1,4 @@
-// The Delaunay triangulation behind `[[generate]] type = "delaunay"` (instruments/delaunay.h),
+// The Delaunay triangulation behind `[[generate]] type = "delaunay"` (instruments/scene/delaunay.h),
 // checked against what is known of it, not against CGAL's own answer:
 // - Euler: a triangulation of n points, h of them on the hull, has E = 3n - 3 - h edges and
 //   2n - 2 - h triangles (any triangulation, Delaunay or not); in 3-D, V - E + F - T = 1 with
@@ -12,8 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "instruments/delaunay.h"
-#include "instruments/split_mix64.h"
+#include "instruments/scene/delaunay.h"
+#include "instruments/scene/split_mix64.h"
 
 namespace msd {
 namespace {

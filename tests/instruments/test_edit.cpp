@@ -8,10 +8,10 @@
 #include <fstream>
 #include <vector>
 
-#include "instruments/msd_script.h"
-#include "instruments/scene.h"
-#include "instruments/scene_edit.h"
-#include "instruments/scene_player.h"
+#include "instruments/scene/msd_script.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_edit.h"
+#include "instruments/play/scene_player.h"
 
 namespace msd {
 namespace {

@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "engine/msd_program.h"
-#include "instruments/model_editor.h"
-#include "instruments/scene_model.h"
-#include "instruments/scene_player.h"
-#include "instruments/scene_writer.h"
+#include "instruments/edit/model_editor.h"
+#include "instruments/scene/scene_model.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/scene/scene_writer.h"
 
 namespace msd {
 namespace {

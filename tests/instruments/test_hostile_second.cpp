@@ -22,12 +22,12 @@
 #include "fileformats/spectrogram.h"
 #include "fileformats/wav_reader.h"
 #include "fileformats/wav_writer.h"
-#include "instruments/msd_script.h"
-#include "instruments/scene.h"
-#include "instruments/scene_edit.h"
-#include "instruments/scene_model.h"
-#include "instruments/scene_player.h"
-#include "instruments/scene_writer.h"
+#include "instruments/scene/msd_script.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_edit.h"
+#include "instruments/scene/scene_model.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/scene/scene_writer.h"
 #include "synth/io/sound_file.h"
 
 namespace msd {

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/analysis/modal.h"
-#include "instruments/scene_model.h"
+#include "instruments/scene/scene_model.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

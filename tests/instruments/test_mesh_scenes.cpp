@@ -13,8 +13,8 @@
 
 #include "engine/analysis/modal.h"
 #include "engine/tuning.h"
-#include "instruments/scene.h"
-#include "instruments/scene_model.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_model.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <vector>
 
-#include "instruments/scene.h"
-#include "instruments/scene_edit.h"
-#include "instruments/scene_player.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_edit.h"
+#include "instruments/play/scene_player.h"
 
 namespace msd {
 namespace {
@@ -219,7 +219,7 @@ TEST(MessageOrder, ExternalClockTicksOnBangOnly) {
 }
 
 TEST(MessageOrder, TheStateAtLoadIsMadeAtTheFirstEditAndIsTheOneLoaded) {
-  // instruments/load_state.h: a player that is only played never makes its state at load. The
+  // instruments/play/load_state.h: a player that is only played never makes its state at load. The
   // one the first edit makes, by building the scene again, is the one loaded, its load-time
   // messages included: a reset puts back what a fresh player starts from, bit for bit.
   const std::string script = std::string(kChain) + "speedX c 0.05\nsetK l2 0.2\n";

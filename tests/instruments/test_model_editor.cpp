@@ -1,4 +1,4 @@
-// The editor's model without a display (instruments/model_editor.h, scene_writer.h): undo and
+// The editor's model without a display (instruments/edit/model_editor.h, scene_writer.h): undo and
 // redo return the document to each earlier state exactly, and a saved scene reloads to the
 // edited model, masses, links and motion alike, as an msd script and as a TOML scene that
 // keeps its voices and mappings.
@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "instruments/model_editor.h"
-#include "instruments/scene_model.h"
-#include "instruments/scene_player.h"
-#include "instruments/scene_writer.h"
+#include "instruments/edit/model_editor.h"
+#include "instruments/scene/scene_model.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/scene/scene_writer.h"
 
 namespace msd {
 namespace {

@@ -1,4 +1,4 @@
-// MPE (docs/mpe.md; instruments/mpe.h, polyphony.h): the zones and RPNs of the MIDI
+// MPE (docs/mpe.md; instruments/play/mpe.h, polyphony.h): the zones and RPNs of the MIDI
 // Association's specification, and MPE MIDI files of ours (fileformats/midi_writer.h) played
 // into polyphonic copies: a note bent a fifth up and back sounds at the bent pitch at every
 // instant within 2 cents by the accuracy study's fit (engine/analysis/fit.h), with no step
@@ -18,10 +18,10 @@
 #include "engine/analysis/fit.h"
 #include "fileformats/midi_file.h"
 #include "fileformats/midi_writer.h"
-#include "instruments/mpe.h"
-#include "instruments/msd_script.h"
-#include "instruments/polyphony.h"
-#include "instruments/scene.h"
+#include "instruments/play/mpe.h"
+#include "instruments/scene/msd_script.h"
+#include "instruments/play/polyphony.h"
+#include "instruments/scene/scene.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

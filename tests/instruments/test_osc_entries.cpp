@@ -5,7 +5,7 @@
 #include <string>
 
 #include "engine/msd_program.h"
-#include "instruments/scene.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 namespace {

@@ -1,4 +1,4 @@
-// [scene] polyphony (instruments/polyphony.h, retune.h): allocation and steals, the steal
+// [scene] polyphony (instruments/play/polyphony.h, retune.h): allocation and steals, the steal
 // fade and the release without clicks, the sustain pedal, idle copies, the load-time notes,
 // and every note of the playable range within 1 cent by the order-2 fit of the accuracy study.
 #include <gtest/gtest.h>
@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "engine/analysis/fit.h"
-#include "instruments/polyphony.h"
-#include "instruments/scene.h"
+#include "instruments/play/polyphony.h"
+#include "instruments/scene/scene.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

@@ -20,8 +20,8 @@
 
 #include "engine/analysis/fit.h"
 #include "engine/analysis/modal.h"
-#include "instruments/polyphony.h"
-#include "instruments/scene_model.h"
+#include "instruments/play/polyphony.h"
+#include "instruments/scene/scene_model.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

@@ -1,6 +1,6 @@
 // Every polyphonic preset's release does what its file says (issue 30): 3 × release_s after a
 // note-off the level is at least 30 dB under the held level (release_s is the time to fall
-// 20 dB, instruments/retune.h). The bell, a plate under tension struck across its plane, did
+// 20 dB, instruments/play/retune.h). The bell, a plate under tension struck across its plane, did
 // not decay at all: its link dampers act along the links and it moves across them.
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "instruments/polyphony.h"
-#include "instruments/scene.h"
+#include "instruments/play/polyphony.h"
+#include "instruments/scene/scene.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

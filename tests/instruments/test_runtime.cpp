@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "engine/msd_message.h"
-#include "instruments/command_gate.h"
-#include "instruments/scene.h"
-#include "instruments/scene_player.h"
+#include "instruments/edit/command_gate.h"
+#include "instruments/scene/scene.h"
+#include "instruments/play/scene_player.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

@@ -1,5 +1,5 @@
 // Save -> load -> save of the bundled presets whose models hold elements that a binding makes
-// at load (instruments/saved_layout.h): a strike's hammer masses and contact links
+// at load (instruments/scene/saved_layout.h): a strike's hammer masses and contact links
 // ([[note]] type = "strike") and a flock's birds ([[generate]] type = "flock"). The saved scene
 // must reload to a model of the same masses and links, save again to the same text, and play
 // the same samples through the real ScenePlayer (render/offline_render.h), saved in another
@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "instruments/model_editor.h"
-#include "instruments/scene_model.h"
-#include "instruments/scene_player.h"
-#include "instruments/scene_writer.h"
+#include "instruments/edit/model_editor.h"
+#include "instruments/scene/scene_model.h"
+#include "instruments/play/scene_player.h"
+#include "instruments/scene/scene_writer.h"
 #include "render/offline_render.h"
 
 namespace msd {

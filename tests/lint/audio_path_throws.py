@@ -28,57 +28,57 @@ CONTROL_PATH = {
     ("engine/flock.cpp", "Model<S>::SetFlock"),
     ("engine/msd_message.cpp", "Fail"),
     ("engine/msd_program.cpp", "Fail"),
-    ("instruments/msd_script.cpp", "Fail"),
+    ("instruments/scene/msd_script.cpp", "Fail"),
     # The editor (app/gui/editor.cpp, control thread): refused edits and saves.
-    ("instruments/model_editor.cpp", "Refuse"),
-    ("instruments/presets.cpp", "EmptyScene"),
-    ("instruments/scene_writer.cpp", "MsdScriptText"),
-    ("instruments/scene_writer.cpp", "ReadFile"),
-    ("instruments/scene_writer.cpp", "SaveEditedScene"),
-    ("instruments/scene_writer.cpp", "TomlSceneText"),
-    ("instruments/scene_writer.cpp", "TomlText"),  # a save (control thread): a proxy refused
-    ("instruments/scene_writer.cpp", "TableFile"),
-    ("instruments/scene_writer.cpp", "WriteWhole"),
+    ("instruments/edit/model_editor.cpp", "Refuse"),
+    ("instruments/scene/presets.cpp", "EmptyScene"),
+    ("instruments/scene/scene_writer.cpp", "MsdScriptText"),
+    ("instruments/scene/scene_writer.cpp", "ReadFile"),
+    ("instruments/scene/scene_writer.cpp", "SaveEditedScene"),
+    ("instruments/scene/scene_writer.cpp", "TomlSceneText"),
+    ("instruments/scene/scene_writer.cpp", "TomlText"),  # a save (control thread): a proxy refused
+    ("instruments/scene/scene_writer.cpp", "TableFile"),
+    ("instruments/scene/scene_writer.cpp", "WriteWhole"),
     # A save's references renumbered (control thread, SaveEditedScene).
-    ("instruments/saved_numbers.cpp", "SavedNumbers::Mass"),
-    ("instruments/saved_numbers.cpp", "SavedNumbers::Link"),
-    ("instruments/saved_numbers.cpp", "SavedNumbers::TomlReferences"),
+    ("instruments/scene/saved_numbers.cpp", "SavedNumbers::Mass"),
+    ("instruments/scene/saved_numbers.cpp", "SavedNumbers::Link"),
+    ("instruments/scene/saved_numbers.cpp", "SavedNumbers::TomlReferences"),
     # A save's layout (which elements a binding makes) and its file names (SaveEditedScene).
-    ("instruments/saved_layout.cpp", "Refuse"),
-    ("instruments/saved_layout.cpp", "LayOutSavedScene"),
-    ("instruments/scene_writer.cpp", "FilesFrom"),
-    ("instruments/msd_script.cpp", "LoadMsdScript"),
-    ("instruments/presets.cpp", "LoadScene"),
+    ("instruments/scene/saved_layout.cpp", "Refuse"),
+    ("instruments/scene/saved_layout.cpp", "LayOutSavedScene"),
+    ("instruments/scene/scene_writer.cpp", "FilesFrom"),
+    ("instruments/scene/msd_script.cpp", "LoadMsdScript"),
+    ("instruments/scene/presets.cpp", "LoadScene"),
     # The LV2 plugin: instantiate and the worker's scene build (run() only swaps pointers).
     ("lv2/instrument.cpp", "Instrument::Instrument"),
     ("lv2/instrument_worker.cpp", "Instrument::Build"),
-    # Delaunay meshes are made at load (instruments/delaunay.h); the script's parser names the
+    # Delaunay meshes are made at load (instruments/scene/delaunay.h); the script's parser names the
     # function of Triangulate3's bound on cells after the CGAL call that opens it.
-    ("instruments/delaunay_cgal.cpp", "Coincide"),
-    ("instruments/delaunay_cgal.cpp", "CGAL::spatial_sort"),
-    ("instruments/delaunay_cgal.cpp", "TriangulateDelaunay"),
-    ("instruments/scene_loader.cpp", "ForEachTable"),
-    ("instruments/scene_loader.cpp", "CheckPolyphony"),
-    ("instruments/scene_loader.cpp", "Sub"),
-    ("instruments/scene_loader.cpp", "ReadSceneAndModel"),
-    ("instruments/scene_loader.cpp", "ReadScript"),
-    ("instruments/scene_loader.cpp", "ReadMdl"),  # [model] mdl: at load
-    ("instruments/mdl_scene.cpp", "SceneFromMdlText"),  # a .mdl at load
-    ("instruments/mdl_scene.cpp", "SceneFromMdlFile"),
-    ("instruments/mdl_writer.cpp", "Refuse"),  # msdsynth export
-    ("instruments/scene_writer.cpp", "ScriptText"),  # the editor's save: a signed link refused
-    ("instruments/scene_loader.cpp", "LoadSceneFile"),
-    ("instruments/scene_loader.cpp", "LoadSceneText"),
-    ("instruments/scene_player.cpp", "ScenePlayer::PrepareEdit"),
-    ("instruments/scene_player.cpp", "ScenePlayer::PrepareMessage"),  # control: a refusal
-    ("instruments/scene_player.cpp", "ScenePlayer::ResolveAnswers"),  # control: a poly refusal
-    ("instruments/scene_writer.cpp", "CheckSaveTarget"),  # the editor's save, before writing
+    ("instruments/scene/delaunay_cgal.cpp", "Coincide"),
+    ("instruments/scene/delaunay_cgal.cpp", "CGAL::spatial_sort"),
+    ("instruments/scene/delaunay_cgal.cpp", "TriangulateDelaunay"),
+    ("instruments/scene/scene_loader.cpp", "ForEachTable"),
+    ("instruments/scene/scene_loader.cpp", "CheckPolyphony"),
+    ("instruments/scene/scene_loader.cpp", "Sub"),
+    ("instruments/scene/scene_loader.cpp", "ReadSceneAndModel"),
+    ("instruments/scene/scene_loader.cpp", "ReadScript"),
+    ("instruments/scene/scene_loader.cpp", "ReadMdl"),  # [model] mdl: at load
+    ("instruments/scene/mdl_scene.cpp", "SceneFromMdlText"),  # a .mdl at load
+    ("instruments/scene/mdl_scene.cpp", "SceneFromMdlFile"),
+    ("instruments/scene/mdl_writer.cpp", "Refuse"),  # msdsynth export
+    ("instruments/scene/scene_writer.cpp", "ScriptText"),  # the editor's save: a signed link refused
+    ("instruments/scene/scene_loader.cpp", "LoadSceneFile"),
+    ("instruments/scene/scene_loader.cpp", "LoadSceneText"),
+    ("instruments/play/scene_player.cpp", "ScenePlayer::PrepareEdit"),
+    ("instruments/play/scene_player.cpp", "ScenePlayer::PrepareMessage"),  # control: a refusal
+    ("instruments/play/scene_player.cpp", "ScenePlayer::ResolveAnswers"),  # control: a poly refusal
+    ("instruments/scene/scene_writer.cpp", "CheckSaveTarget"),  # the editor's save, before writing
     ("host/terminal_command.cpp", "Help"),  # the terminal's `help`, parsed on its thread
-    ("instruments/edit_mailbox.cpp", "EditMailbox::Prepare"),
-    ("instruments/edit_mailbox.cpp", "EditMailbox::ResolveAnswers"),  # control thread: OSC get
-    ("instruments/toml_fields.cpp", "TomlFields::Fail"),
-    ("instruments/toml_fields.cpp", "SyntaxError"),
-    ("instruments/toml_fields.cpp", "ParseTomlFile"),
+    ("instruments/play/edit_mailbox.cpp", "EditMailbox::Prepare"),
+    ("instruments/play/edit_mailbox.cpp", "EditMailbox::ResolveAnswers"),  # control thread: OSC get
+    ("instruments/scene/toml_fields.cpp", "TomlFields::Fail"),
+    ("instruments/scene/toml_fields.cpp", "SyntaxError"),
+    ("instruments/scene/toml_fields.cpp", "ParseTomlFile"),
     ("host/audio_engine.cpp", "AudioEngine::AudioEngine"),
     ("host/audio_engine.cpp", "AudioEngine::AddMidiSource"),
     ("host/audio_stream.cpp", "AudioStream::AudioStream"),

@@ -16,7 +16,7 @@
 
 #include "fileformats/midi_file.h"
 #include "fileformats/wav_reader.h"
-#include "instruments/scene.h"
+#include "instruments/scene/scene.h"
 #include "tests/host/rt_interpose.h"
 #include "tests/lv2/lilv_test_host.h"
 

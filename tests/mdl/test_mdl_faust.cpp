@@ -22,10 +22,10 @@
 #include "faust_meshes.h"     // generated: class Faust_meshes
 #include "faust_nonlinear.h"  // generated: class Faust_nonlinear
 #include "faust_strings.h"    // generated: class Faust_strings
-#include "instruments/mdl_scene.h"
-#include "instruments/mdl_writer.h"
-#include "instruments/scene.h"
-#include "instruments/scene_model.h"
+#include "instruments/scene/mdl_scene.h"
+#include "instruments/scene/mdl_writer.h"
+#include "instruments/scene/scene.h"
+#include "instruments/scene/scene_model.h"
 #include "render/default_note.h"
 #include "render/offline_render.h"
 

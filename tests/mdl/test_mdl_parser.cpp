@@ -1,4 +1,4 @@
-// The .mdl parser (fileformats/mdl_file.h) and its scene (instruments/mdl_scene.h): what it
+// The .mdl parser (fileformats/mdl_file.h) and its scene (instruments/scene/mdl_scene.h): what it
 // reads, and every refusal as one line "FILE:LINE: MODULE: why" (docs/mdl.md).
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 
 #include "engine/msd_message.h"
 #include "fileformats/mdl_file.h"
-#include "instruments/mdl_scene.h"
-#include "instruments/scene_model.h"
-#include "instruments/scene_writer.h"
+#include "instruments/scene/mdl_scene.h"
+#include "instruments/scene/scene_model.h"
+#include "instruments/scene/scene_writer.h"
 
 namespace msd {
 namespace {

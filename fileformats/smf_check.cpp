@@ -124,6 +124,10 @@ std::string CheckStandardMidiFile(std::span<const std::uint8_t> bytes) {
   if (Be32(bytes.data()) != 0x4D546864) return "not a Standard MIDI File (no 'MThd' header)";
   const std::uint32_t headerLen = Be32(bytes.data() + 4);
   if (headerLen < 6 || headerLen > bytes.size() - 8) return "bad MThd header length";
+  // The SMF spec lets a header grow, but libsmf refuses one that is not 6 bytes (and leaks its
+  // smf_t doing so: parse_mthd_header): refused here first.
+  if (headerLen != 6)
+    return "MThd header of " + std::to_string(headerLen) + " bytes: only 6-byte headers are read";
   const int format = Be16(bytes.data() + 8);
   const int tracks = Be16(bytes.data() + 10);
   const int division = Be16(bytes.data() + 12);

@@ -56,6 +56,15 @@ std::vector<std::uint8_t> ManyTracks(int tracks, int notes) {
   return file;
 }
 
+TEST(HostileMidi, AHeaderLibsmfWouldRefuseIsRefusedBeforeIt) {
+  // Found by fuzz_midi_file (ninth session): libsmf returns NULL for an MThd length other than
+  // 6 without freeing its smf_t (a LeakSanitizer stop); the length is refused before it.
+  std::vector<std::uint8_t> file = ManyTracks(1, 1);
+  EXPECT_EQ(CheckStandardMidiFile(file), "");
+  file[7] = 15;  // MThd length 15: 9 more header bytes, taken from the track chunk
+  EXPECT_EQ(CheckStandardMidiFile(file), "MThd header of 15 bytes: only 6-byte headers are read");
+}
+
 TEST(HostileMidi, TracksTimesEventsIsBoundedBeforeLibsmf) {
   // 65,535 one-event tracks took 171 s in libsmf's merge (it scans every track per event).
   const std::string all = CheckStandardMidiFile(ManyTracks(65535, 0));

@@ -17,6 +17,7 @@ Usage: edit_soak.py MSDSYNTH [SECONDS] [WINDOW] [RATE]"""
 import os
 import random
 import re
+import select
 import socket
 import statistics
 import struct
@@ -58,15 +59,21 @@ time.sleep(3.0)
 tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # the edits (errors come back here)
 tx.bind(("127.0.0.1", 0))
 tx.setblocking(False)
+# Room for a stall's worth of refusals (the kernel caps it at net.core.rmem_max).
+tx.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 8 << 20)
 edit_errors = {}  # the edits' refusals, by their text up to the first digit
+
+
+def count_error(datagram, prefix=""):
+    text = datagram.split(b"\0")[4:5] or [b"?"]  # /msd/error ,s TEXT
+    key = prefix + re.split(rb"[0-9]", text[0], maxsplit=1)[0].decode(errors="replace")
+    edit_errors[key] = edit_errors.get(key, 0) + 1
 
 
 def drain_edit_errors():
     try:
         while True:
-            text = tx.recv(65536).split(b"\0")[4:5] or [b"?"]  # /msd/error ,s TEXT
-            key = re.split(rb"[0-9]", text[0], maxsplit=1)[0].decode(errors="replace")
-            edit_errors[key] = edit_errors.get(key, 0) + 1
+            count_error(tx.recv(65536))
     except BlockingIOError:
         pass
 rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)  # the gets and their answers only
@@ -78,27 +85,40 @@ create = s("/msd/mass") + s(",ssff") + s("probe") + s("mobile") + struct.pack(">
 
 
 def round_trip(message=get, answer=b"/msd/massesPos"):
+    """The time to `answer`, up to 2 s. The edits' socket is drained meanwhile, so that no
+    refusal of an edit is lost from its receive buffer while a probe waits."""
     rx.setblocking(False)
     try:
         while True:
             rx.recv(65536)  # a late answer of an earlier probe
     except BlockingIOError:
         pass
-    rx.settimeout(2.0)
     t = time.monotonic()
     rx.sendto(message, ("127.0.0.1", port))
-    try:
-        while answer not in rx.recv(65536):
-            pass
-    except socket.timeout:
-        return 2.0
-    return time.monotonic() - t
+    while True:
+        left = t + 2.0 - time.monotonic()
+        if left <= 0:
+            return 2.0
+        ready, _, _ = select.select([rx, tx], [], [], left)
+        if tx in ready:
+            drain_edit_errors()
+        if rx in ready:
+            try:
+                reply = rx.recv(65536)
+            except BlockingIOError:
+                continue
+            if answer in reply:
+                return time.monotonic() - t
+            if b"/msd/error" in reply:  # a get refused (counted, and timed as answered)
+                count_error(reply, "get: ")
+                return time.monotonic() - t
 
 
 # The creation is refused for room (so the copy resynced), not for anything else.
 rx.settimeout(5.0)
 rx.sendto(create, ("127.0.0.1", port))
 refusal = rx.recv(65536)
+rx.setblocking(False)
 if b"room" not in refusal:
     print("FAIL: the probe creation was not refused for room: %r" % refusal[:200])
     play.kill()

@@ -137,7 +137,9 @@ int Render(const RenderOptions& o) {
   std::unique_ptr<OutputFile> trace;
   if (!o.trace.empty()) {
     // A mass that is not there would be traced as zeros.
-    if (BuildSceneModel<double>(def, def.integrator, def.substeps).MassIndexOfId(o.traceMass) < 0)
+    if (BuildSceneModel<double>(def, def.integrator, def.substeps)
+            .Directory()
+            .MassIndexOfId(o.traceMass) < 0)
       throw std::runtime_error("--trace-mass: no mass has creation number " +
                                std::to_string(o.traceMass) + " in " + def.file);
     // One row a tick: the traced mass's position and speed on every axis (fig. 5.4, bottom).

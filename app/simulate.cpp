@@ -14,9 +14,9 @@
 #include "engine/integrator_names.h"
 #include "engine/stability.h"
 #include "engine/tick_threads.h"
+#include "instruments/play/physics.h"
 #include "instruments/scene/mdl_scene.h"
 #include "instruments/scene/msd_script.h"
-#include "instruments/play/physics.h"
 #include "instruments/scene/scene.h"
 #include "instruments/scene/scene_model.h"
 
@@ -90,12 +90,12 @@ void WriteRows(std::FILE* f, const Model<S>& model, std::int64_t tick, const std
   // %.17g round-trips a double, %.9g a float.
   const char* fmt = sizeof(S) == sizeof(double) ? ",%.17g" : ",%.9g";
   for (int m = 0; m < model.MassCount(); ++m) {
-    std::fprintf(f, "%lld,%d,%s", static_cast<long long>(tick), model.MassId(m),
-                 model.MassName(m).c_str());
+    std::fprintf(f, "%lld,%d,%s", static_cast<long long>(tick), model.Masses().Id(m),
+                 model.Directory().MassName(m).c_str());
     for (int a = 0; a < model.Dims(); ++a) {
-      const double v = what == "pos"     ? model.Position(m, a)
-                       : what == "speed" ? model.Speed(m, a)
-                                         : model.Force(m, a);
+      const double v = what == "pos"     ? model.Masses().Position(m, a)
+                       : what == "speed" ? model.Masses().Speed(m, a)
+                                         : model.Masses().Force(m, a);
       std::fprintf(f, fmt, v);
     }
     std::fputc('\n', f);
@@ -153,7 +153,7 @@ int Simulate(const SimulateOptions& o, const SceneDef& scene) {
   if (model.GuardEvents() > 0)
     std::fprintf(stderr, "%s: warning: guard reset %llu diverged masses (last: mass %d)\n",
                  o.scene.c_str(), static_cast<unsigned long long>(model.GuardEvents()),
-                 model.MassId(model.LastGuardMass()));
+                 model.Masses().Id(model.LastGuardMass()));
   if (counters.missing + counters.noRoom > 0)
     std::fprintf(stderr, "%s: warning: %llu scheduled messages found no target or no room\n",
                  o.scene.c_str(),

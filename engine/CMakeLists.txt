@@ -3,6 +3,8 @@ add_library(msd_engine STATIC
   force_table.cpp
   input_file.cpp
   model.cpp
+  model_directory.cpp
+  id_index.cpp
   step.cpp
   step_avx2.cpp
   step_avx512.cpp

@@ -34,9 +34,9 @@ template <typename S>
 Statistic LengthStatistic(const Model<S>& model, std::span<const int> links) {
   Running r;
   if (links.empty())
-    for (int l = 0; l < model.LinkCount(); ++l) r.Add(model.Length(l));
+    for (int l = 0; l < model.LinkCount(); ++l) r.Add(model.Links().Length(l));
   else
-    for (int l : links) r.Add(model.Length(l));
+    for (int l : links) r.Add(model.Links().Length(l));
   return r.Result();
 }
 

@@ -29,11 +29,11 @@ template <typename S>
 double MassValue(const Model<S>& model, MassQuantity what, int mass, int axis) {
   switch (what) {
     case MassQuantity::kPosition:
-      return model.Position(mass, axis);
+      return model.Masses().Position(mass, axis);
     case MassQuantity::kSpeed:
-      return model.Speed(mass, axis);
+      return model.Masses().Speed(mass, axis);
     case MassQuantity::kForce:
-      return model.Force(mass, axis);
+      return model.Masses().Force(mass, axis);
   }
   return 0.0;
 }

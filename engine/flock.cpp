@@ -34,7 +34,7 @@ void Model<S>::SetFlock(const FlockDef& def, std::span<const int> birds,
       room >= kFlockLinkIdBase)
     throw std::invalid_argument("too many links");
   flock_.def = def;
-  flock_.linkNameId = names_.Intern(linkName);
+  flock_.linkNameId = dir_.names_.Intern(linkName);
   flock_.birds.assign(birds.begin(), birds.end());
   const size_t rows = birds.size() * static_cast<size_t>(dims_);
   flock_.pos.assign(rows, S(0));
@@ -82,8 +82,8 @@ void Model<S>::AppendFlockLink(int bird1, int bird2, S h) noexcept {
   l0_.push_back(static_cast<S>(def.restLength));
   prevL_.push_back(std::sqrt(sqPrev));
   isLinear_.push_back(1);  // plain, P = 1, no limits, no ground damping
-  linkId_.push_back(kFlockLinkIdBase + flockLinks_);
-  linkName_.push_back(flock_.linkNameId);
+  dir_.linkId_.push_back(kFlockLinkIdBase + flockLinks_);
+  dir_.linkName_.push_back(flock_.linkNameId);
   ++flockLinks_;
 }
 
@@ -125,11 +125,11 @@ template <typename S>
 void Model<S>::RelinkFlock() noexcept {
   // The links of the tick before go: they are the last links.
   const size_t keep = static_cast<size_t>(LinkCount() - flockLinks_);
-  for (auto* v : {&m1_, &m2_, &linkId_}) v->resize(keep);
+  for (auto* v : {&m1_, &m2_, &dir_.linkId_}) v->resize(keep);
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) v->resize(keep);
   kind_.resize(keep);
   isLinear_.resize(keep);
-  linkName_.resize(keep);
+  dir_.linkName_.resize(keep);
   flockLinks_ = 0;
   const int n = static_cast<int>(flock_.birds.size());
   for (int i = 0; i < n; ++i) {

@@ -145,22 +145,20 @@ void Model<S>::Reserve(int masses, int links) {
   invMass_.reserve(masses);
   massValue_.reserve(masses);
   mobile_.reserve(masses);
-  massId_.reserve(masses);
-  massName_.reserve(masses);
-  for (auto* v : {&m1_, &m2_, &linkId_}) v->reserve(links);
+  for (auto* v : {&m1_, &m2_}) v->reserve(links);
   linkPlan_.reserve(links);
   mobileRuns_.reserve(static_cast<size_t>(masses) + 1);
   fixedMasses_.reserve(masses);
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) v->reserve(links);
   kind_.reserve(links);
   isLinear_.reserve(links);
-  linkName_.reserve(links);
+  dir_.Reserve(static_cast<size_t>(masses), static_cast<size_t>(links));
   // Large rows are faulted in huge pages where the system allows it (engine/huge_pages.h).
   for (auto* v : {&pos_, &prev_, &ext_, &force_, &rest_, &invMass_, &massValue_})
     AdviseHugePages(*v);
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) AdviseHugePages(*v);
-  for (auto* v : {&massId_, &m1_, &m2_, &linkId_, &fixedMasses_, &mobileRuns_}) AdviseHugePages(*v);
-  for (auto* v : {&massName_, &linkName_, &linkPlan_}) AdviseHugePages(*v);
+  for (auto* v : {&m1_, &m2_, &fixedMasses_, &mobileRuns_}) AdviseHugePages(*v);
+  AdviseHugePages(linkPlan_);
   AdviseHugePages(mobile_);
   AdviseHugePages(kind_);
   AdviseHugePages(isLinear_);
@@ -185,7 +183,7 @@ void Model<S>::CheckMass(const MassDef& def) const {
 template <typename S>
 int Model<S>::AddMass(const MassDef& def) {
   CheckMass(def);
-  return InsertMass(names_.Intern(def.name), def.mobile, static_cast<S>(def.mass),
+  return InsertMass(dir_.names_.Intern(def.name), def.mobile, static_cast<S>(def.mass),
                     def.position.data(), static_cast<int>(def.position.size()));
 }
 
@@ -196,8 +194,9 @@ int Model<S>::TryAddMass(std::uint32_t nameId, bool mobile, double m, const doub
   if (!(mass > S(0)) || !std::isfinite(mass) || !std::isfinite(S(1) / mass)) return -1;
   for (int a = 0; a < dims_; ++a)
     if (!(std::abs(x[a]) <= static_cast<double>(guardLimit_))) return -1;
-  if (restoreId >= 0 && (restoreId >= nextMassId_ || MassIndexOfId(restoreId) >= 0)) return -1;
-  if (nameId >= names_.Count() || !RoomForMass()) return -1;
+  if (restoreId >= 0 && (restoreId >= dir_.nextMassId_ || dir_.MassIndexOfId(restoreId) >= 0))
+    return -1;
+  if (nameId >= dir_.names_.Count() || !RoomForMass()) return -1;
   return InsertMass(nameId, mobile, mass, x, dims_, restoreId);
 }
 
@@ -206,9 +205,12 @@ bool Model<S>::RoomForMass() const {
   const size_t rows = pos_.size() + dims_;
   for (auto* v : {&pos_, &prev_, &rest_, &ext_, &force_})
     if (v->capacity() < rows) return false;
-  if (massId_.capacity() < massId_.size() + 1 || invMass_.capacity() < massId_.size() + 1 ||
-      massValue_.capacity() < massId_.size() + 1 || mobile_.capacity() < massId_.size() + 1 ||
-      massName_.capacity() < massId_.size() + 1)
+  if (dir_.massId_.capacity() < dir_.massId_.size() + 1 ||
+      invMass_.capacity() < dir_.massId_.size() + 1 ||
+      massValue_.capacity() < dir_.massId_.size() + 1 ||
+      mobile_.capacity() < dir_.massId_.size() + 1 ||
+      dir_.massName_.capacity() < dir_.massId_.size() + 1 ||
+      dir_.massIndex_.Room() < dir_.massId_.size() + 1)
     return false;
   // The integrator's scratch rows that ResizeScratch will size for one more mass.
   for (auto* v : {&vel_, &acc_, &x0_, &v0_, &kx_, &kv_})
@@ -228,10 +230,9 @@ bool Model<S>::RoomForMass() const {
 template <typename S>
 int Model<S>::InsertMass(std::uint32_t nameId, bool mobile, S mass, const double* x, int values,
                          int restoreId) {
-  const int id = restoreId >= 0 ? restoreId : nextMassId_;
+  const int id = restoreId >= 0 ? restoreId : dir_.nextMassId_;
   // Creation numbers stay in increasing order: a mass made again goes back to its place.
-  const auto at = static_cast<std::ptrdiff_t>(std::lower_bound(massId_.begin(), massId_.end(), id) -
-                                              massId_.begin());
+  const auto at = static_cast<std::ptrdiff_t>(dir_.MassPlace(id));
   const std::ptrdiff_t row = at * dims_;
   S v[kMaxDims];
   for (int a = 0; a < dims_; ++a) v[a] = a < values ? static_cast<S>(x[a]) : S(0);
@@ -241,8 +242,7 @@ int Model<S>::InsertMass(std::uint32_t nameId, bool mobile, S mass, const double
   massValue_.insert(massValue_.begin() + at, mass);
   invMass_.insert(invMass_.begin() + at, mobile ? S(1) / mass : S(0));
   mobile_.insert(mobile_.begin() + at, std::uint8_t(mobile ? 1 : 0));
-  massId_.insert(massId_.begin() + at, id);
-  massName_.insert(massName_.begin() + at, nameId);
+  dir_.InsertMass(static_cast<size_t>(at), id, nameId);
   const int index = static_cast<int>(at);
   if (index + 1 < MassCount()) {  // the masses after it move up one index
     for (int& m : m1_) m += (m >= index);
@@ -252,12 +252,12 @@ int Model<S>::InsertMass(std::uint32_t nameId, bool mobile, S mass, const double
   }
   ResizeScratch();
   MarkStructureChanged(StructureChange::kAddMass, static_cast<std::uint64_t>(id));
-  return restoreId >= 0 ? id : nextMassId_++;
+  return restoreId >= 0 ? id : dir_.nextMassId_++;
 }
 
 template <typename S>
 int Model<S>::AddLink(const LinkDef& def) {
-  const int i1 = MassIndexOfId(def.mass1), i2 = MassIndexOfId(def.mass2);
+  const int i1 = dir_.MassIndexOfId(def.mass1), i2 = dir_.MassIndexOfId(def.mass2);
   if (i1 < 0 || i2 < 0) throw std::invalid_argument("link refers to an unknown mass");
   const double values[] = {def.stiffness, def.damping,   def.groundDamping,
                            def.power,     def.minLength, def.restLength};
@@ -280,56 +280,60 @@ int Model<S>::AddLink(const LinkDef& def) {
       (dims_ != 1 || (def.groundDamping != 0 && def.kind != LinkKind::kSignedClipped) ||
        (def.kind == LinkKind::kSigned && def.power != 1)))
     throw std::invalid_argument("a signed link is 1-D, with P = 1 and no ground damping");
-  if (m1_.size() >= (size_t{1} << kSegmentShift) || nextLinkId_ >= kFlockLinkIdBase)
+  if (m1_.size() >= (size_t{1} << kSegmentShift) || dir_.nextLinkId_ >= kFlockLinkIdBase)
     throw std::invalid_argument("too many links");
   if (m1_.size() + 1 + static_cast<size_t>(flockRoom_ - flockLinks_) > m1_.capacity())
-    Reserve(static_cast<int>(massId_.capacity()),
+    Reserve(static_cast<int>(dir_.massId_.capacity()),
             static_cast<int>(std::max(m1_.capacity() * 3 / 2, m1_.size() + 1 + flockRoom_)));
   std::shared_ptr<const ForceTable> table;
-  if (def.kind == LinkKind::kTable) table = tables_.Get(tables_.Intern(def.table));
-  return InsertLink(names_.Intern(def.name), i1, i2, def, u, std::move(table));
+  if (def.kind == LinkKind::kTable) table = dir_.tables_.Get(dir_.tables_.Intern(def.table));
+  return InsertLink(dir_.names_.Intern(def.name), i1, i2, def, u, std::move(table));
 }
 
 template <typename S>
 int Model<S>::TryAddLink(const LinkParams& params, const LinkPlace& place) noexcept {
   const int i1 = place.mass1, i2 = place.mass2;
   const LinkKind kind = params.kind;
-  if (i1 < 0 || i2 < 0 || i1 >= MassCount() || i2 >= MassCount() || place.nameId >= names_.Count())
+  if (i1 < 0 || i2 < 0 || i1 >= MassCount() || i2 >= MassCount() ||
+      place.nameId >= dir_.names_.Count())
     return -1;
   const double values[] = {params.stiffness, params.damping,   params.groundDamping,
                            params.power,     params.minLength, params.restLength};
   for (double v : values)
     if (!std::isfinite(v)) return -1;
   if (std::isnan(params.maxLength)) return -1;
-  if (kind == LinkKind::kTable && place.tableId >= tables_.Count()) return -1;
+  if (kind == LinkKind::kTable && place.tableId >= dir_.tables_.Count()) return -1;
   if (IsSignedKind(kind) &&
       (dims_ != 1 || (params.groundDamping != 0 && kind != LinkKind::kSignedClipped) ||
        (kind == LinkKind::kSigned && params.power != 1)))
     return -1;
   const int restoreId = place.restoreId;
-  if (restoreId >= 0 && (restoreId >= nextLinkId_ || LinkIndexOfId(restoreId) >= 0)) return -1;
+  if (restoreId >= 0 && (restoreId >= dir_.nextLinkId_ || dir_.LinkIndexOfId(restoreId) >= 0))
+    return -1;
   const bool oriented = kind == LinkKind::kTangential || kind == LinkKind::kNormal;
   S u[kMaxDims] = {};
   if (oriented) {
     if (place.direction == nullptr || !UnitVector(place.direction, dims_, u)) return -1;
   }
   if (!RoomForLink(kind != LinkKind::kPlain) || m1_.size() >= (size_t{1} << kSegmentShift) ||
-      nextLinkId_ >= kFlockLinkIdBase)
+      dir_.nextLinkId_ >= kFlockLinkIdBase)
     return -1;
   // A copy of a pointer the list holds: a reference count, no allocation.
   return InsertLink(place.nameId, i1, i2, params, u,
-                    kind == LinkKind::kTable ? tables_.Get(place.tableId) : nullptr, restoreId);
+                    kind == LinkKind::kTable ? dir_.tables_.Get(place.tableId) : nullptr,
+                    restoreId);
 }
 
 template <typename S>
 bool Model<S>::RoomForLink(bool sideRow) const {
   // The flock's room is kept for its links: a new link may not take it.
   const size_t n = m1_.size() + 1 + static_cast<size_t>(flockRoom_ - flockLinks_);
-  for (auto* v : {&m1_, &m2_, &linkId_})
+  for (auto* v : {&m1_, &m2_, &dir_.linkId_})
     if (v->capacity() < n) return false;
+  if (dir_.linkIndex_.Room() < n) return false;
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_})
     if (v->capacity() < n) return false;
-  if (kind_.capacity() < n || isLinear_.capacity() < n || linkName_.capacity() < n ||
+  if (kind_.capacity() < n || isLinear_.capacity() < n || dir_.linkName_.capacity() < n ||
       linkPlan_.capacity() < n)
     return false;
   if (sideRow && (sideLink_.capacity() < sideLink_.size() + 1 ||
@@ -344,10 +348,9 @@ template <typename S>
 int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, const LinkParams& def, const S* u,
                          std::shared_ptr<const ForceTable> table, int restoreId) {
   const LinkKind kind = def.kind;
-  const int id = restoreId >= 0 ? restoreId : nextLinkId_;
+  const int id = restoreId >= 0 ? restoreId : dir_.nextLinkId_;
   // Creation numbers stay in increasing order: a link made again goes back to its place.
-  const auto at = static_cast<std::ptrdiff_t>(std::lower_bound(linkId_.begin(), linkId_.end(), id) -
-                                              linkId_.begin());
+  const auto at = static_cast<std::ptrdiff_t>(dir_.LinkPlace(id));
   const int link = static_cast<int>(at);
   m1_.insert(m1_.begin() + at, i1);
   m2_.insert(m2_.begin() + at, i2);
@@ -372,8 +375,7 @@ int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, const LinkParams&
                       kind == LinkKind::kTable ? std::move(table) : nullptr);
     sideState_.insert(sideState_.begin() + side, S(0));  // a series damper starts relaxed: e = 0
   }
-  linkId_.insert(linkId_.begin() + at, id);
-  linkName_.insert(linkName_.begin() + at, nameId);
+  dir_.InsertLink(static_cast<size_t>(at), id, nameId);
   isLinear_.insert(isLinear_.begin() + at, std::uint8_t(2));  // neither group yet: Classify
   // L0 defaults to the length at creation, as in msd; L[n-1] starts there too, so a link
   // created at rest exerts no damping force on its first tick.
@@ -387,7 +389,7 @@ int Model<S>::InsertLink(std::uint32_t nameId, int i1, int i2, const LinkParams&
   // flock's links, which stay last.
   if (link + 1 < LinkCount())
     MarkStructureChanged(StructureChange::kInsertLink, static_cast<std::uint64_t>(id));
-  return restoreId >= 0 ? id : nextLinkId_++;
+  return restoreId >= 0 ? id : dir_.nextLinkId_++;
 }
 
 template <typename S>
@@ -400,8 +402,8 @@ template <typename S>
 typename Model<S>::Capacity Model<S>::Capacities() const {
   // The flock's room is not the structure's: ReserveCapacity adds it back.
   const size_t flock = static_cast<size_t>(flockRoom_);
-  return {massId_.capacity(), m1_.capacity() > flock ? m1_.capacity() - flock : 0,
-          sideLink_.capacity(), names_.Capacity(), tables_.Capacity()};
+  return {dir_.massId_.capacity(), m1_.capacity() > flock ? m1_.capacity() - flock : 0,
+          sideLink_.capacity(), dir_.names_.Capacity(), dir_.tables_.Capacity()};
 }
 
 template <typename S>
@@ -411,8 +413,8 @@ void Model<S>::ReserveCapacity(const Capacity& room) {
   sideDir_.reserve(room.sideRows * dims_);
   sideTable_.reserve(room.sideRows);
   sideState_.reserve(room.sideRows);
-  names_.Reserve(room.names);
-  tables_.Reserve(room.tables);
+  dir_.names_.Reserve(room.names);
+  dir_.tables_.Reserve(room.tables);
   if (scratchReserved_) {
     ReserveIntegratorScratch();
     return;
@@ -446,11 +448,11 @@ void Model<S>::DeleteLink(int index) {
   const size_t i = static_cast<size_t>(index);
   const int side = SideIndex(index);  // before kind_ loses the link's kind
   if (IsFlockLink(index)) --flockLinks_;
-  for (auto* v : {&m1_, &m2_, &linkId_}) EraseAt(*v, i);
+  for (auto* v : {&m1_, &m2_}) EraseAt(*v, i);
   for (auto* v : {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_}) EraseAt(*v, i);
   EraseAt(kind_, i);
   EraseAt(isLinear_, i);
-  EraseAt(linkName_, i);
+  dir_.EraseLink(i);
   if (side >= 0) {
     EraseAt(sideLink_, static_cast<size_t>(side));
     EraseAt(sideDir_, static_cast<size_t>(side) * dims_, dims_);
@@ -501,8 +503,7 @@ void Model<S>::DeleteMass(int index) {
   EraseAt(invMass_, index);
   EraseAt(massValue_, index);
   EraseAt(mobile_, index);
-  EraseAt(massId_, index);
-  EraseAt(massName_, index);
+  dir_.EraseMass(static_cast<size_t>(index));
   if (grabbed_ == index)
     grabbed_ = -1;
   else if (grabbed_ > index)
@@ -516,29 +517,8 @@ void Model<S>::Clear() noexcept {
   for (int l = LinkCount() - 1; l >= 0; --l) DeleteLink(l);
   for (int i = MassCount() - 1; i >= 0; --i) DeleteMass(i);
   grabbed_ = -1;
-  nextMassId_ = 0;
-  nextLinkId_ = 0;
-}
-
-template <typename S>
-int Model<S>::MassIndexOfId(int id) const {
-  // Creation numbers are stored in increasing order, deletions keep that order.
-  auto it = std::lower_bound(massId_.begin(), massId_.end(), id);
-  return (it != massId_.end() && *it == id) ? static_cast<int>(it - massId_.begin()) : -1;
-}
-
-template <typename S>
-int Model<S>::LinkIndexOfId(int id) const {
-  auto it = std::lower_bound(linkId_.begin(), linkId_.end(), id);
-  return (it != linkId_.end() && *it == id) ? static_cast<int>(it - linkId_.begin()) : -1;
-}
-
-template <typename S>
-void Model<S>::MassesNamed(std::string_view name, std::vector<int>& out) const {
-  const std::uint32_t id = names_.Find(name);
-  if (id == NameTable::kNone) return;
-  for (int i = 0; i < MassCount(); ++i)
-    if (massName_[i] == id) out.push_back(i);
+  dir_.nextMassId_ = 0;
+  dir_.nextLinkId_ = 0;
 }
 
 template <typename S>

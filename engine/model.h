@@ -5,6 +5,12 @@
 // (cold data apart from hot). A tick is a fixed pipeline: links, masses, grab, guard.
 // Te = 1 at the tick (eq. 4.5).
 //
+// Split the way Box2D splits a body (issue 25): the Model holds the hot rows, and its
+// surface is what changes them (structure, messages, the tick). Readers read through views:
+// Masses() and Links() (engine/model_views.h), by index; the cold data (names, tables,
+// creation numbers, id -> index in O(1)) is Directory() (engine/model_directory.h); the
+// debug switches are engine/model_debug.h.
+//
 // Threads: structural calls (AddMass, AddLink, Delete*, Reserve) may allocate and belong
 // off the audio thread, or within reserved capacity. All other calls are index based,
 // never allocate, and are safe on the audio thread that owns the model.
@@ -20,14 +26,13 @@
 #include "engine/flock.h"
 #include "engine/force_table.h"
 #include "engine/kernel_isa.h"
-#include "engine/name_table.h"
-#include "engine/table_list.h"
+#include "engine/model_directory.h"
 #include "engine/tick_rows.h"
 #include "engine/tick_threads.h"
 
 namespace msd {
 
-// Which layout a tick's links take (Model::SetGatherLayout, issue 29): the scattering kernels
+// Which layout a tick's links take (ModelDebug::SetGatherLayout, issue 29): the scattering kernels
 // of step_kernels.h, or the gathered layout of gather_kernels.h (a link pass into per-link
 // rows, then a mass pass in link order: the same bits). kAuto picks the gathered layout where
 // most links have ground damping (which sends them through the scattering path's general
@@ -40,6 +45,12 @@ struct TickPlan {
   std::vector<int> mobileRuns, fixedMasses;
   std::uint64_t structureVersion = 0;
 };
+
+template <typename S>
+class MassView;
+template <typename S>
+class LinkView;
+struct ModelDebug;
 
 // Where Model::TryAddLink puts a link and what it calls it: its masses by index, its name by
 // its id in the model's name table, an oriented link's vector (Dims() values), a table
@@ -144,56 +155,18 @@ class Model {
   // The flock's links are the last FlockLinkCount() links; a link made before them or after
   // (AddLink, TryAddLink) goes before them. Their creation numbers are kFlockLinkIdBase plus
   // their place in the tick's list: a slot, not a pair (they are remade at every tick).
-  static constexpr int kFlockLinkIdBase = 1 << 30;
+  static constexpr int kFlockLinkIdBase = msd::kFlockLinkIdBase;
   int FlockLinkCount() const { return flockLinks_; }
   bool IsFlockLink(int link) const { return link >= LinkCount() - flockLinks_; }
 
-  // ---- Names ------------------------------------------------------------------------
-  // Element names are interned: a name's id stays the same for the model's life, and a
-  // copy of the model shares the ids it had when copied.
-  std::uint32_t FindName(std::string_view name) const { return names_.Find(name); }
-  std::uint32_t InternName(std::string_view name) { return names_.Intern(name); }  // allocates
-  std::uint32_t NameCount() const { return names_.Count(); }
-  const std::string& NameOfId(std::uint32_t id) const { return names_.Name(id); }
-  // Takes `name` (moved, so no allocation) as name id `id`, which must be the next one;
-  // true when the table then holds it there (also when it did already).
-  bool AdoptName(std::string& name, std::uint32_t id) noexcept { return names_.Adopt(name, id); }
-  // ---- Force tables (engine/table_list.h), kept like the names ---------------------------
-  std::uint32_t FindTable(std::string_view source) const { return tables_.Find(source); }
-  std::uint32_t InternTable(std::shared_ptr<const ForceTable> t) {  // allocates
-    return tables_.Intern(std::move(t));
-  }
-  bool AdoptTable(const std::shared_ptr<const ForceTable>& t, std::uint32_t id) noexcept {
-    return tables_.Adopt(t, id);
-  }
-  std::uint32_t TableCount() const { return tables_.Count(); }
-  const std::shared_ptr<const ForceTable>& TableOfId(std::uint32_t id) const {
-    return tables_.Get(id);
-  }
-  // A table link's table (null for the other kinds).
-  const ForceTable* Table(int link) const;
-  // The creation number the next mass (link) will get: every number below it was given once.
-  int NextMassId() const { return nextMassId_; }
-  int NextLinkId() const { return nextLinkId_; }
-
-  std::uint32_t MassNameId(int index) const { return massName_[index]; }
-  std::uint32_t LinkNameId(int index) const { return linkName_[index]; }
-  // msd's setMassId and setLinkId: the element carries name id `id` (< NameCount()) from now on.
-  void SetMassNameId(int index, std::uint32_t id) noexcept { massName_[index] = id; }
-  void SetLinkNameId(int index, std::uint32_t id) noexcept { linkName_[index] = id; }
-
-  int MassCount() const { return static_cast<int>(massId_.size()); }
-  int LinkCount() const { return static_cast<int>(linkId_.size()); }
-  // Index of the element with creation number `id`, or -1.
-  int MassIndexOfId(int id) const;
-  int LinkIndexOfId(int id) const;
-  int MassId(int index) const { return massId_[index]; }
-  int LinkId(int index) const { return linkId_[index]; }
-  // The reference stays valid until the next AddMass or AddLink.
-  const std::string& MassName(int index) const { return names_.Name(massName_[index]); }
-  const std::string& LinkName(int index) const { return names_.Name(linkName_[index]); }
-  // Appends to `out` the indices of every mass that carries `name`.
-  void MassesNamed(std::string_view name, std::vector<int>& out) const;
+  // ---- Cold data: names, tables, creation numbers (engine/model_directory.h) ----------
+  const ModelDirectory& Directory() const { return dir_; }
+  ModelDirectory& Directory() { return dir_; }
+  // ---- Read-only views of the hot rows, by index (engine/model_views.h) -----------------
+  MassView<S> Masses() const;
+  LinkView<S> Links() const;
+  int MassCount() const { return static_cast<int>(dir_.massId_.size()); }
+  int LinkCount() const { return static_cast<int>(dir_.linkId_.size()); }
 
   // ---- Messages (index based, no allocation) -------------------------------------------
   // Non-finite values are refused and counted as guard events (RejectedValues()).
@@ -237,35 +210,9 @@ class Model {
     for (std::uint64_t i = 0; i < ticks; ++i) Step();
   }
 
-  // ---- Attributes (§4.5.3) ------------------------------------------------------------
-  const S* Position(int mass) const { return &pos_[Row(mass)]; }
-  S Position(int mass, int axis) const { return pos_[Row(mass) + axis]; }
-  // Speed in model units per tick: x[n] - x[n-1] for the report's scheme (as msd).
-  S Speed(int mass, int axis) const;
-  // The force the mass received in the last tick (links and messages).
-  S Force(int mass, int axis) const { return force_[Row(mass) + axis]; }
-  S Mass(int mass) const { return massValue_[mass]; }
-  bool IsMobile(int mass) const { return mobile_[mass] != 0; }
+  // ---- The walls (§4.5.4) -------------------------------------------------------------
   S WallMin(int axis) const { return wallMin_[axis]; }
   S WallMax(int axis) const { return wallMax_[axis]; }
-
-  int LinkMass1(int link) const { return m1_[link]; }
-  int LinkMass2(int link) const { return m2_[link]; }
-  LinkKind Kind(int link) const { return kind_[link]; }
-  S Stiffness(int link) const { return k_[link]; }
-  S Damping(int link) const { return d_[link]; }
-  S GroundDamping(int link) const { return d2_[link]; }
-  S RestLength(int link) const { return l0_[link]; }
-  S MinLength(int link) const { return lMin_[link]; }
-  S MaxLength(int link) const { return lMax_[link]; }
-  S Power(int link) const { return p_[link]; }
-  // A series link's damper elongation e (engine/series_link.h), after the last tick; 0 for
-  // the other kinds. A reset (the model at load assigned back) clears it.
-  S SeriesElongation(int link) const;
-  // The unit vector of a tangential or normal link; zeros for the other kinds.
-  const S* Direction(int link) const;
-  // L[n] of the link for its kind, from the current positions.
-  S Length(int link) const;
 
   // ---- Stability guard ---------------------------------------------------------------
   // A position beyond this magnitude counts as diverged (default 1e9, inside the walls).
@@ -275,49 +222,10 @@ class Model {
   int LastGuardMass() const { return lastGuardMass_; }        // index, or -1
   std::uint64_t RejectedValues() const { return rejected_; }
 
-  // The rest of the state, for a copy laid out elsewhere (engine/wide_model.h): x[n-1], where
-  // the guard puts a mass back, L[n-1], and the force messages waiting for the next tick.
-  const S* PreviousPosition(int mass) const { return &prev_[Row(mass)]; }
-  S RestPosition(int mass, int axis) const { return rest_[Row(mass) + axis]; }
-  S PreviousLength(int link) const { return prevL_[link]; }
-  std::span<const S> PendingForces() const { return ext_; }
-  bool ForcePending() const { return extPending_; }
-
-  // Raw rows for descriptors, tests and display: MassCount() x Dims() values.
-  std::span<const S> Positions() const { return pos_; }
-  std::span<const S> Forces() const { return force_; }
-
   // ---- Performance -------------------------------------------------------------------
   // Bytes held by the model's arrays (capacities, names' heap storage). Any thread that
   // does not mutate the model at the same time.
   size_t MemoryBytes() const;
-  // Debug switch: with false, every link runs through the general kernel and every mass
-  // through the plain per-mass loop, so a benchmark can show what specialisation gains.
-  // Same physics either way, up to rounding order. Audio thread (owner).
-  void SetSpecialisedKernels(bool on) { specialised_ = on; }
-  // Whether a step of the report's scheme runs the fused kernel of a 1-D chain (the plan is
-  // one run of offset 1 through every mass, specialised kernels on): for tests.
-  bool UsesChainKernel() {
-    PreparePlan();
-    return IsChain();
-  }
-  // The instruction set the kernels run in (engine/kernel_isa.h): BestKernelIsa() from the
-  // start. SetKernelIsa returns false, and changes nothing, when `isa` is not available.
-  // Same bits either way. Audio thread (owner).
-  bool SetKernelIsa(KernelIsa isa);
-  KernelIsa GetKernelIsa() const { return isa_; }
-  // The links' layout (GatherLayout above); same bits either way. Rebuilds the plan at the
-  // next Step (allocates the first time the gathered layout is taken): off the audio thread.
-  void SetGatherLayout(GatherLayout layout) {
-    gatherMode_ = layout;
-    planDirty_ = true;
-  }
-  // Whether the plan (as PreparePlan makes it now) uses the gathered layout.
-  bool UsesGatherLayout() {
-    PreparePlan();
-    return gather_;
-  }
-
   // ---- Threads (issue 29) ---------------------------------------------------------------
   // `threads` (not owned; null for none) tick this model with the caller of Step: the
   // gathered layout's link and mass passes of the report's scheme, cut into Count() shares
@@ -326,11 +234,6 @@ class Model {
   // flock is ticked on the caller alone (ThreadsUsed() says 1). A copy of the model has no
   // threads (it may tick elsewhere); an assignment keeps the model's own. Off the audio thread.
   static constexpr int kMinThreadedElements = 4000;
-  // Another floor than kMinThreadedElements (benchmarks: where do threads start to pay?).
-  void SetMinThreadedElements(int elements) {
-    minThreadedElements_ = elements;
-    planDirty_ = true;
-  }
   void SetThreads(TickThreads* threads) {
     threads_.pool = threads;
     planDirty_ = true;
@@ -351,7 +254,7 @@ class Model {
   // Identifies the structure by the changes made to it; a copy starts with the same.
   std::uint64_t StructureVersion() const { return structureVersion_; }
   std::size_t LinkCapacity() const { return m1_.capacity(); }
-  std::size_t MassCapacity() const { return massId_.capacity(); }
+  std::size_t MassCapacity() const { return dir_.massId_.capacity(); }
   // Any thread that owns this model (or a copy): compiles the plan into `out`, with room
   // for `linkCapacity` links and `massCapacity` masses, so the model it is installed in can
   // later rebuild in place without allocating. Allocates.
@@ -361,6 +264,56 @@ class Model {
   bool InstallPlan(TickPlan& plan);
 
  private:
+  friend class MassView<S>;
+  friend class LinkView<S>;
+  friend struct ModelDebug;
+
+  // What the views read (engine/model_views.h).
+  const S* Position(int mass) const { return &pos_[Row(mass)]; }
+  S Position(int mass, int axis) const { return pos_[Row(mass) + axis]; }
+  // Speed in model units per tick: x[n] - x[n-1] for the report's scheme (as msd).
+  S Speed(int mass, int axis) const;
+  // The force the mass received in the last tick (links and messages).
+  S Force(int mass, int axis) const { return force_[Row(mass) + axis]; }
+  S Mass(int mass) const { return massValue_[mass]; }
+  bool IsMobile(int mass) const { return mobile_[mass] != 0; }
+
+  int LinkMass1(int link) const { return m1_[link]; }
+  int LinkMass2(int link) const { return m2_[link]; }
+  LinkKind Kind(int link) const { return kind_[link]; }
+  S Stiffness(int link) const { return k_[link]; }
+  S Damping(int link) const { return d_[link]; }
+  S GroundDamping(int link) const { return d2_[link]; }
+  S RestLength(int link) const { return l0_[link]; }
+  S MinLength(int link) const { return lMin_[link]; }
+  S MaxLength(int link) const { return lMax_[link]; }
+  S Power(int link) const { return p_[link]; }
+  // A series link's damper elongation e (engine/series_link.h), after the last tick; 0 for
+  // the other kinds. A reset (the model at load assigned back) clears it.
+  S SeriesElongation(int link) const;
+  // The unit vector of a tangential or normal link; zeros for the other kinds.
+  const S* Direction(int link) const;
+  // L[n] of the link for its kind, from the current positions.
+  S Length(int link) const;
+
+  // The rest of the state, for a copy laid out elsewhere (engine/wide_model.h): x[n-1], where
+  // the guard puts a mass back, L[n-1], and the force messages waiting for the next tick.
+  const S* PreviousPosition(int mass) const { return &prev_[Row(mass)]; }
+  S RestPosition(int mass, int axis) const { return rest_[Row(mass) + axis]; }
+  S PreviousLength(int link) const { return prevL_[link]; }
+  std::span<const S> PendingForces() const { return ext_; }
+  bool ForcePending() const { return extPending_; }
+
+  // Raw rows for descriptors, tests and display: MassCount() x Dims() values.
+  std::span<const S> Positions() const { return pos_; }
+  std::span<const S> Forces() const { return force_; }
+
+  const ForceTable* Table(int link) const;  // a table link's table (null for the other kinds)
+
+  // The kernels' instruction set (engine/model_debug.h: ModelDebug::SetKernelIsa); false,
+  // and nothing changes, when `isa` is not available.
+  bool SetKernelIsa(KernelIsa isa);
+
   size_t Row(int mass) const { return static_cast<size_t>(mass) * dims_; }
   bool Finite(S v);  // counts a refusal when v is not finite
   void Classify(int link);
@@ -436,11 +389,8 @@ class Model {
   std::vector<S> invMass_;
   std::vector<std::uint8_t> mobile_;
   std::vector<S> rest_;  // where the guard puts a diverged mass back
-  // Masses: cold.
+  // Masses: cold (their numbers and names: dir_).
   std::vector<S> massValue_;
-  std::vector<int> massId_;
-  std::vector<std::uint32_t> massName_;  // ids into names_
-  int nextMassId_ = 0;
 
   // Proxies (AddProxy): placed before the links, their forces shared after (step.cpp).
   struct Proxy {
@@ -467,17 +417,12 @@ class Model {
   // 1 for a plain link with P = 1, no limits and no ground damping: it skips Pow, limits and
   // projection (the common case pays for nothing it does not use).
   std::vector<std::uint8_t> isLinear_;
-  // Links: cold.
-  std::vector<int> linkId_;
-  std::vector<std::uint32_t> linkName_;  // ids into names_
-  int nextLinkId_ = 0;
 
   FlockState<S> flock_;
   int flockLinks_ = 0;  // the last links are the flock's
   int flockRoom_ = 0;   // link room kept for them (birds x neighbours)
 
-  NameTable names_;   // the distinct names of masses and links
-  TableList tables_;  // every force table a table link of this model has had
+  ModelDirectory dir_;  // names, tables, creation numbers (cold)
 
   std::vector<S> wallMin_, wallMax_;
 
@@ -551,3 +496,5 @@ extern template class Model<float>;
 extern template class Model<double>;
 
 }  // namespace msd
+
+#include "engine/model_views.h"  // Masses(), Links()

@@ -17,7 +17,7 @@ size_t Model<S>::MemoryBytes() const {
   size_t bytes = sizeof(*this);
   for (const auto* v : {&pos_, &prev_, &vel_, &ext_, &force_, &invMass_, &rest_, &massValue_})
     bytes += Bytes(*v);
-  bytes += Bytes(mobile_) + Bytes(massId_) + Bytes(massName_);
+  bytes += Bytes(mobile_) + dir_.MemoryBytes();
   bytes += Bytes(m1_) + Bytes(m2_) + Bytes(kind_);
   for (const auto* v :
        {&k_, &d_, &d2_, &p_, &l0_, &lMin_, &lMax_, &prevL_, &sideDir_, &sideState_, &zeroDir_})
@@ -26,7 +26,6 @@ size_t Model<S>::MemoryBytes() const {
   bytes += Bytes(linkPlan_) + Bytes(mobileRuns_) + Bytes(fixedMasses_) + Bytes(proxies_);
   bytes += Bytes(linkForce_) + Bytes(linkOn_) + Bytes(incidentStart_) + Bytes(incidentCursor_);
   bytes += Bytes(generalLinks_) + Bytes(incident_);
-  bytes += Bytes(linkId_) + Bytes(linkName_) + names_.MemoryBytes();
   for (const auto* v :
        {&wallMin_, &wallMax_, &x0_, &v0_, &acc_, &kx_, &kv_, &grabTarget_, &grabFrom_})
     bytes += Bytes(*v);

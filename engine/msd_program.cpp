@@ -17,7 +17,8 @@ template <typename S>
 bool AnyCarries(const Model<S>& model, std::uint32_t nameId, bool links) {
   const int n = links ? model.LinkCount() : model.MassCount();
   for (int i = 0; i < n; ++i)
-    if ((links ? model.LinkNameId(i) : model.MassNameId(i)) == nameId) return true;
+    if ((links ? model.Directory().LinkNameId(i) : model.Directory().MassNameId(i)) == nameId)
+      return true;
   return false;
 }
 
@@ -27,14 +28,15 @@ MsdTarget Resolve(const Model<S>& model, const MsdRef& ref, bool links, const ch
   const char* what = links ? "link" : "mass";
   MsdTarget t;
   if (ref.id >= 0) {
-    const int index = links ? model.LinkIndexOfId(ref.id) : model.MassIndexOfId(ref.id);
+    const int index =
+        links ? model.Directory().LinkIndexOfId(ref.id) : model.Directory().MassIndexOfId(ref.id);
     if (index < 0)
       Fail(field, std::string("no ") + what + " has creation number " + std::to_string(ref.id));
     t.kind = MsdTarget::Kind::kId;
     t.id = ref.id;
     return t;
   }
-  t.nameId = model.FindName(ref.name);
+  t.nameId = model.Directory().FindName(ref.name);
   if (t.nameId == NameTable::kNone || !AnyCarries(model, t.nameId, links))
     Fail(field, std::string("no ") + what + " is named '" + ref.name + "'");
   t.kind = MsdTarget::Kind::kName;
@@ -52,7 +54,7 @@ bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descend
                 : links             ? model.LinkCount()
                                     : model.MassCount();
   auto indexOf = [&](int id) {
-    const int i = links ? model.LinkIndexOfId(id) : model.MassIndexOfId(id);
+    const int i = links ? model.Directory().LinkIndexOfId(id) : model.Directory().MassIndexOfId(id);
     return i < n ? i : -1;
   };
   switch (t.kind) {
@@ -66,7 +68,7 @@ bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descend
       // Clamped to the numbers given so far, and walked by whichever is shorter: the range's
       // numbers or the model's elements (a range to 2^31 - 1 costs at most n steps, and its
       // counter never passes INT_MAX).
-      const int next = links ? model.NextLinkId() : model.NextMassId();
+      const int next = links ? model.Directory().NextLinkId() : model.Directory().NextMassId();
       const int first = std::max(t.id, 0), last = std::min(t.last, next - 1);
       bool any = false;
       if (first > last) return false;
@@ -75,7 +77,7 @@ bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descend
           if (const int i = indexOf(id); i >= 0) fn(i), any = true;
       } else {
         for (int i = 0; i < n; ++i) {
-          const int id = links ? model.LinkId(i) : model.MassId(i);
+          const int id = links ? model.Links().Id(i) : model.Masses().Id(i);
           if (id >= first && id <= last) fn(i), any = true;
         }
       }
@@ -88,7 +90,8 @@ bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descend
       bool any = false;
       for (int k = 0; k < n; ++k) {
         const int i = descending ? n - 1 - k : k;
-        if ((links ? model.LinkNameId(i) : model.MassNameId(i)) == t.nameId) fn(i), any = true;
+        if ((links ? model.Directory().LinkNameId(i) : model.Directory().MassNameId(i)) == t.nameId)
+          fn(i), any = true;
       }
       return any;
     }
@@ -99,8 +102,8 @@ bool ForEach(const Model<S>& model, const MsdTarget& t, bool links, bool descend
 // The name a creating op gives its element: interned here, and listed for other copies.
 template <typename S>
 void ResolveNewName(Model<S>& model, const std::string& name, MsdOp& op, MsdProgram& program) {
-  const std::uint32_t before = model.NameCount();
-  op.nameId = model.InternName(name);
+  const std::uint32_t before = model.Directory().NameCount();
+  op.nameId = model.Directory().InternName(name);
   if (op.nameId >= before) {
     op.newName = static_cast<std::int32_t>(program.names.size());
     program.names.push_back(name);
@@ -111,7 +114,7 @@ void ResolveNewName(Model<S>& model, const std::string& name, MsdOp& op, MsdProg
 // (ForceTable::Load) and listed for the other copies.
 template <typename S>
 void ResolveTable(Model<S>& model, const std::string& file, MsdOp& op, MsdProgram& program) {
-  op.tableId = model.FindTable(file);
+  op.tableId = model.Directory().FindTable(file);
   if (op.tableId != TableList::kNone) return;
   std::shared_ptr<const ForceTable> table;
   try {
@@ -119,7 +122,7 @@ void ResolveTable(Model<S>& model, const std::string& file, MsdOp& op, MsdProgra
   } catch (const std::exception& e) {
     Fail("TABLE", e.what());
   }
-  op.tableId = model.InternTable(table);
+  op.tableId = model.Directory().InternTable(table);
   op.newTable = static_cast<std::int32_t>(program.tables.size());
   program.tables.push_back(std::move(table));
 }
@@ -128,12 +131,13 @@ void ResolveTable(Model<S>& model, const std::string& file, MsdOp& op, MsdProgra
 template <typename S>
 void CheckRestore(const Model<S>& model, const MsdMessage& m) {
   const bool link = m.verb != MsdVerb::kMass;
-  const int next = link ? model.NextLinkId() : model.NextMassId();
+  const int next = link ? model.Directory().NextLinkId() : model.Directory().NextMassId();
   const char* what = link ? "link" : "mass";
   if (m.restoreId >= next)
     Fail("ID", std::string("no ") + what + " was ever given creation number " +
                    std::to_string(m.restoreId));
-  if ((link ? model.LinkIndexOfId(m.restoreId) : model.MassIndexOfId(m.restoreId)) >= 0)
+  if ((link ? model.Directory().LinkIndexOfId(m.restoreId)
+            : model.Directory().MassIndexOfId(m.restoreId)) >= 0)
     Fail("ID", std::string("the ") + what + " with creation number " + std::to_string(m.restoreId) +
                    " exists");
 }
@@ -177,41 +181,43 @@ int Values(const Model<S>& model, const MsdOp& op, int i, double* v) {
   const int dims = model.Dims();
   if (op.form == MsdGetForm::kInfo && op.selector == MsdSelector::kLinksPos) {
     int n = 0;
-    v[n++] = model.MassId(model.LinkMass1(i));
-    v[n++] = model.MassId(model.LinkMass2(i));
-    v[n++] = static_cast<double>(model.Stiffness(i));
-    v[n++] = static_cast<double>(model.Damping(i));
-    const LinkKind kind = model.Kind(i);
+    v[n++] = model.Masses().Id(model.Links().Mass1(i));
+    v[n++] = model.Masses().Id(model.Links().Mass2(i));
+    v[n++] = static_cast<double>(model.Links().Stiffness(i));
+    v[n++] = static_cast<double>(model.Links().Damping(i));
+    const LinkKind kind = model.Links().Kind(i);
     if (kind == LinkKind::kTangential || kind == LinkKind::kNormal)
-      for (int a = 0; a < dims; ++a) v[n++] = static_cast<double>(model.Direction(i)[a]);
+      for (int a = 0; a < dims; ++a) v[n++] = static_cast<double>(model.Links().Direction(i)[a]);
     // msd's tail: as much of P Lmin Lmax as differs from the defaults (1, 0, no maximum).
-    const double p = model.Power(i), lo = model.MinLength(i), hi = model.MaxLength(i);
+    const double p = model.Links().Power(i), lo = model.Links().MinLength(i),
+                 hi = model.Links().MaxLength(i);
     const int tail = std::isfinite(hi) ? 3 : lo != 0 ? 2 : p != 1 ? 1 : 0;
     const double t[] = {p, lo, hi};
     for (int k = 0; k < tail; ++k) v[n++] = t[k];
     return n;
   }
   if (op.form == MsdGetForm::kInfo) {
-    v[0] = model.IsMobile(i) ? 1 : 0;
-    v[1] = static_cast<double>(model.Mass(i));
-    for (int a = 0; a < dims; ++a) v[2 + a] = static_cast<double>(model.Position(i, a));
+    v[0] = model.Masses().IsMobile(i) ? 1 : 0;
+    v[1] = static_cast<double>(model.Masses().Mass(i));
+    for (int a = 0; a < dims; ++a) v[2 + a] = static_cast<double>(model.Masses().Position(i, a));
     return dims + 2;
   }
   if (op.selector == MsdSelector::kLinksLengths) {
-    v[0] = static_cast<double>(model.Length(i));
+    v[0] = static_cast<double>(model.Links().Length(i));
     return 1;
   }
   if (op.selector == MsdSelector::kLinksPos) {
     for (int a = 0; a < dims; ++a) {
-      v[a] = static_cast<double>(model.Position(model.LinkMass1(i), a));
-      v[dims + a] = static_cast<double>(model.Position(model.LinkMass2(i), a));
+      v[a] = static_cast<double>(model.Masses().Position(model.Links().Mass1(i), a));
+      v[dims + a] = static_cast<double>(model.Masses().Position(model.Links().Mass2(i), a));
     }
     return 2 * dims;
   }
   for (int a = 0; a < dims; ++a)
-    v[a] = static_cast<double>(op.selector == MsdSelector::kMassesPos      ? model.Position(i, a)
-                               : op.selector == MsdSelector::kMassesSpeeds ? model.Speed(i, a)
-                                                                           : model.Force(i, a));
+    v[a] = static_cast<double>(
+        op.selector == MsdSelector::kMassesPos      ? model.Masses().Position(i, a)
+        : op.selector == MsdSelector::kMassesSpeeds ? model.Masses().Speed(i, a)
+                                                    : model.Masses().Force(i, a));
   if (op.form == MsdGetForm::kList && op.axis >= 0) {
     v[0] = v[op.axis];  // massesPosXL..ZL: one axis
     return 1;
@@ -228,8 +234,8 @@ void Answer(const Model<S>& model, const MsdOp& op, int i, MsdAnswerSink& sink) 
   double v[kMsdEchoValues];
   const int n = Values(model, op, i, v);
   const bool link = AnswersLinks(op);
-  sink.Answer(op, link ? model.LinkId(i) : model.MassId(i),
-              link ? model.LinkName(i) : model.MassName(i), v, n);
+  sink.Answer(op, link ? model.Links().Id(i) : model.Masses().Id(i),
+              link ? model.Directory().LinkName(i) : model.Directory().MassName(i), v, n);
 }
 
 // A statistic's name: made at load, so the audio thread meets no guard of a local static.
@@ -282,7 +288,7 @@ void ResolveIds(const Model<S>& model, const MsdRef& ref, bool links, const char
                 std::vector<int>& ids) {
   const MsdTarget t = Resolve(model, ref, links, field);
   ForEach(model, t, links, false,
-          [&](int i) { ids.push_back(links ? model.LinkId(i) : model.MassId(i)); });
+          [&](int i) { ids.push_back(links ? model.Links().Id(i) : model.Masses().Id(i)); });
 }
 
 template <typename S>
@@ -370,10 +376,11 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
   bool found = true;
   switch (op.verb) {
     case MsdVerb::kMass: {
-      if (op.newName >= 0 && !model.AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
+      if (op.newName >= 0 &&
+          !model.Directory().AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
         return MsdResult::kNoRoom;
-      if (op.restoreId >= 0 &&
-          (op.restoreId >= model.NextMassId() || model.MassIndexOfId(op.restoreId) >= 0))
+      if (op.restoreId >= 0 && (op.restoreId >= model.Directory().NextMassId() ||
+                                model.Directory().MassIndexOfId(op.restoreId) >= 0))
         return MsdResult::kRefused;
       return model.TryAddMass(op.nameId, op.mobile, op.value, op.vector.data(), op.restoreId) >= 0
                  ? MsdResult::kApplied
@@ -382,13 +389,14 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
     case MsdVerb::kLink:
     case MsdVerb::kTangentialLink:
     case MsdVerb::kNormalLink: {
-      if (op.newName >= 0 && !model.AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
+      if (op.newName >= 0 &&
+          !model.Directory().AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
         return MsdResult::kNoRoom;
-      if (op.newTable >= 0 &&
-          !model.AdoptTable(program.tables[static_cast<size_t>(op.newTable)], op.tableId))
+      if (op.newTable >= 0 && !model.Directory().AdoptTable(
+                                  program.tables[static_cast<size_t>(op.newTable)], op.tableId))
         return MsdResult::kNoRoom;
-      if (op.restoreId >= 0 &&
-          (op.restoreId >= model.NextLinkId() || model.LinkIndexOfId(op.restoreId) >= 0))
+      if (op.restoreId >= 0 && (op.restoreId >= model.Directory().NextLinkId() ||
+                                model.Directory().LinkIndexOfId(op.restoreId) >= 0))
         return MsdResult::kRefused;
       bool fits = true, any = false;
       // A name stands for every mass that carries it: every pair is linked, as msd does.
@@ -495,14 +503,15 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
     }
     case MsdVerb::kSetMassName:
     case MsdVerb::kSetLinkName: {
-      if (op.newName >= 0 && !model.AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
+      if (op.newName >= 0 &&
+          !model.Directory().AdoptName(names[static_cast<size_t>(op.newName)], op.nameId))
         return MsdResult::kNoRoom;
       const bool link = op.verb == MsdVerb::kSetLinkName;
       found = ForEach(model, op.target, link, false, [&](int i) {
         if (link)
-          model.SetLinkNameId(i, op.nameId);
+          model.Directory().SetLinkNameId(i, op.nameId);
         else
-          model.SetMassNameId(i, op.nameId);
+          model.Directory().SetMassNameId(i, op.nameId);
       });
       break;
     }
@@ -553,8 +562,9 @@ void GrowFor(Model<S>& model, const MsdOp& op) {
     grow(room.links, links + p);
   if (op.link.kind != LinkKind::kPlain && op.verb != MsdVerb::kMass && !rename)
     grow(room.sideRows, links + p);
-  grow(room.names, static_cast<std::size_t>(model.NameCount()) + 1);
-  if (op.newTable >= 0) grow(room.tables, static_cast<std::size_t>(model.TableCount()) + 1);
+  grow(room.names, static_cast<std::size_t>(model.Directory().NameCount()) + 1);
+  if (op.newTable >= 0)
+    grow(room.tables, static_cast<std::size_t>(model.Directory().TableCount()) + 1);
   // A creation reserves even when Capacities() shows room: it reports the elements' arrays,
   // and a copy of a model (vectors copied at their size) may hold less in the others (the tick
   // plan's rows) once a deletion has freed an element: a scheduled deletion followed by a

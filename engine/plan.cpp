@@ -23,7 +23,7 @@ template <typename S>
 void Model<S>::BuildPlan() {
   // Capacities follow the structure's, so a rebuild after a message (SetMobile, SetPower...)
   // on the audio thread does not allocate.
-  BuildPlanInto(linkPlan_, mobileRuns_, fixedMasses_, m1_.capacity(), massId_.capacity());
+  BuildPlanInto(linkPlan_, mobileRuns_, fixedMasses_, m1_.capacity(), dir_.massId_.capacity());
   BuildGather();
   planDirty_ = false;
 }
@@ -32,7 +32,7 @@ template <typename S>
 void Model<S>::CompilePlan(TickPlan& out, std::size_t linkCapacity,
                            std::size_t massCapacity) const {
   BuildPlanInto(out.links, out.mobileRuns, out.fixedMasses, std::max(linkCapacity, m1_.capacity()),
-                std::max(massCapacity, massId_.capacity()));
+                std::max(massCapacity, dir_.massId_.capacity()));
   out.structureVersion = structureVersion_;
 }
 
@@ -82,7 +82,7 @@ void Model<S>::BuildGather() {
   const int links = LinkCount(), masses = MassCount();
   if (gather_ || threads_.pool) {
     const size_t linkRoom = std::max(m1_.capacity(), static_cast<size_t>(links));
-    const size_t massRoom = std::max(massId_.capacity(), static_cast<size_t>(masses));
+    const size_t massRoom = std::max(dir_.massId_.capacity(), static_cast<size_t>(masses));
     linkForce_.reserve(linkRoom * static_cast<size_t>(dims_));
     linkOn_.reserve(linkRoom);
     incident_.reserve(2 * linkRoom);

@@ -52,10 +52,10 @@ bool WideModel<S>::Supports(const Model<S>& model, std::string* why) {
   if (model.Dims() < 1 || model.Dims() > 3) return no("more than 3 axes");
   if (model.Grabbed() >= 0) return no("a mass is grabbed");
   for (int l = 0; l < model.LinkCount(); ++l) {
-    if (model.Kind(l) != LinkKind::kPlain) return no("a link that is not plain");
-    if (model.Power(l) != S(1)) return no("a link with P != 1");
-    if (model.GroundDamping(l) != S(0)) return no("a link with ground damping");
-    if (model.LinkMass1(l) == model.LinkMass2(l)) return no("a link from a mass to itself");
+    if (model.Links().Kind(l) != LinkKind::kPlain) return no("a link that is not plain");
+    if (model.Links().Power(l) != S(1)) return no("a link with P != 1");
+    if (model.Links().GroundDamping(l) != S(0)) return no("a link with ground damping");
+    if (model.Links().Mass1(l) == model.Links().Mass2(l)) return no("a link from a mass to itself");
   }
   return true;
 }
@@ -74,29 +74,29 @@ WideModel<S>::WideModel(const Model<S>& atLoad, int lanes)
   if (groups_ > 64) throw std::invalid_argument("wide model: more than 64 groups of lanes");
   linksOfMass_.resize(masses_);
   for (int l = 0; l < links_; ++l) {
-    m1_.push_back(atLoad.LinkMass1(l));
-    m2_.push_back(atLoad.LinkMass2(l));
-    l0_.push_back(atLoad.RestLength(l));
-    lMin_.push_back(atLoad.MinLength(l));
-    lMax_.push_back(atLoad.MaxLength(l));
-    loadK_.push_back(atLoad.Stiffness(l));
-    loadD_.push_back(atLoad.Damping(l));
-    loadPrevL_.push_back(atLoad.PreviousLength(l));
+    m1_.push_back(atLoad.Links().Mass1(l));
+    m2_.push_back(atLoad.Links().Mass2(l));
+    l0_.push_back(atLoad.Links().RestLength(l));
+    lMin_.push_back(atLoad.Links().MinLength(l));
+    lMax_.push_back(atLoad.Links().MaxLength(l));
+    loadK_.push_back(atLoad.Links().Stiffness(l));
+    loadD_.push_back(atLoad.Links().Damping(l));
+    loadPrevL_.push_back(atLoad.Links().PreviousLength(l));
     linksOfMass_[m1_.back()].push_back(l);
     linksOfMass_[m2_.back()].push_back(l);
   }
   for (int i = 0; i < masses_; ++i) {
-    mobile_.push_back(atLoad.IsMobile(i) ? 1 : 0);
-    invMass_.push_back(atLoad.IsMobile(i) ? S(1) / atLoad.Mass(i) : S(0));
+    mobile_.push_back(atLoad.Masses().IsMobile(i) ? 1 : 0);
+    invMass_.push_back(atLoad.Masses().IsMobile(i) ? S(1) / atLoad.Masses().Mass(i) : S(0));
     for (int c = 0; c < dims_; ++c) {
-      rest_.push_back(atLoad.RestPosition(i, c));
-      loadPos_.push_back(atLoad.Position(i, c));
-      loadPrev_.push_back(atLoad.PreviousPosition(i)[c]);
-      loadForce_.push_back(atLoad.Force(i, c));
-      loadExt_.push_back(atLoad.PendingForces()[static_cast<std::size_t>(i) * dims_ + c]);
+      rest_.push_back(atLoad.Masses().RestPosition(i, c));
+      loadPos_.push_back(atLoad.Masses().Position(i, c));
+      loadPrev_.push_back(atLoad.Masses().PreviousPosition(i)[c]);
+      loadForce_.push_back(atLoad.Masses().Force(i, c));
+      loadExt_.push_back(atLoad.Masses().PendingForces()[static_cast<std::size_t>(i) * dims_ + c]);
     }
   }
-  loadExtPending_ = atLoad.ForcePending();
+  loadExtPending_ = atLoad.Masses().ForcePending();
   for (int c = 0; c < dims_; ++c) {
     wallMin_.push_back(atLoad.WallMin(c));
     wallMax_.push_back(atLoad.WallMax(c));

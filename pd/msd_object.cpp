@@ -60,8 +60,9 @@ std::vector<OutAtom> MsdObject::EchoAtoms(bool link, int index) const {
   double v[kMsdEchoValues];
   const int n = MsdEchoValues(model_, link, index, v);
   std::vector<OutAtom> atoms;
-  atoms.push_back(Number(link ? model_.LinkId(index) : model_.MassId(index)));
-  atoms.push_back(Symbol(link ? model_.LinkName(index) : model_.MassName(index)));
+  atoms.push_back(Number(link ? model_.Links().Id(index) : model_.Masses().Id(index)));
+  atoms.push_back(
+      Symbol(link ? model_.Directory().LinkName(index) : model_.Directory().MassName(index)));
   for (int i = 0; i < n; ++i) atoms.push_back(Number(v[i]));
   return atoms;
 }
@@ -81,26 +82,27 @@ void MsdObject::Message(std::string_view selector, std::span<const MsdArg> args)
   if (m.verb == MsdVerb::kRestore)
     throw ScriptError(
         "restore: an msd object has no state at load to go back to (reset clears it)");
-  const int massesBefore = model_.NextMassId(), linksBefore = model_.NextLinkId();
+  const int massesBefore = model_.Directory().NextMassId(),
+            linksBefore = model_.Directory().NextLinkId();
   // A deletion echoes what it deleted, links first: their echoes are taken before.
   std::vector<std::pair<int, std::vector<OutAtom>>> masses, links;
   if (m.verb == MsdVerb::kDeleteMass || m.verb == MsdVerb::kDeleteLink) {
     for (int l = 0; l < model_.LinkCount(); ++l)
-      links.emplace_back(model_.LinkId(l), EchoAtoms(true, l));
+      links.emplace_back(model_.Links().Id(l), EchoAtoms(true, l));
     if (m.verb == MsdVerb::kDeleteMass)
       for (int i = 0; i < model_.MassCount(); ++i)
-        masses.emplace_back(model_.MassId(i), EchoAtoms(false, i));
+        masses.emplace_back(model_.Masses().Id(i), EchoAtoms(false, i));
   }
   MsdOutletSink sink(out_);
   RunMsdMessage(model_, m, &sink);
-  for (int id = massesBefore; id < model_.NextMassId(); ++id)
-    if (const int i = model_.MassIndexOfId(id); i >= 0) Echo("Mass", false, i);
-  for (int id = linksBefore; id < model_.NextLinkId(); ++id)
-    if (const int l = model_.LinkIndexOfId(id); l >= 0) Echo(LinkEcho(m), true, l);
+  for (int id = massesBefore; id < model_.Directory().NextMassId(); ++id)
+    if (const int i = model_.Directory().MassIndexOfId(id); i >= 0) Echo("Mass", false, i);
+  for (int id = linksBefore; id < model_.Directory().NextLinkId(); ++id)
+    if (const int l = model_.Directory().LinkIndexOfId(id); l >= 0) Echo(LinkEcho(m), true, l);
   for (const auto& [id, atoms] : links)
-    if (model_.LinkIndexOfId(id) < 0) out_(1, "Link deleted", atoms);
+    if (model_.Directory().LinkIndexOfId(id) < 0) out_(1, "Link deleted", atoms);
   for (const auto& [id, atoms] : masses)
-    if (model_.MassIndexOfId(id) < 0) out_(1, "Mass deleted", atoms);
+    if (model_.Directory().MassIndexOfId(id) < 0) out_(1, "Mass deleted", atoms);
 }
 
 }  // namespace msd::pd

@@ -43,7 +43,7 @@ void Editor::Setup(const EditorSetup& setup) {
   table_[0] = 0;
   const Model<double>& d = model_->Document();
   for (int l = 0; l < d.LinkCount(); ++l)
-    if (const ForceTable* t = d.Table(l); t && !t->Source().empty()) {
+    if (const ForceTable* t = d.Links().Table(l); t && !t->Source().empty()) {
       std::snprintf(table_, sizeof table_, "%s", t->Source().c_str());
       break;
     }
@@ -62,8 +62,8 @@ void Editor::Apply(ModelEditor::Messages messages) {
   for (MsdMessage& m : messages) outbox_.push_back(std::move(m));
   // The selection keeps only what still exists.
   const Model<double>& d = model_->Document();
-  std::erase_if(selection_.masses, [&](int id) { return d.MassIndexOfId(id) < 0; });
-  std::erase_if(selection_.links, [&](int id) { return d.LinkIndexOfId(id) < 0; });
+  std::erase_if(selection_.masses, [&](int id) { return d.Directory().MassIndexOfId(id) < 0; });
+  std::erase_if(selection_.links, [&](int id) { return d.Directory().LinkIndexOfId(id) < 0; });
   LoadFields();
 }
 
@@ -108,11 +108,12 @@ const Model<double>* Editor::Document() const {
 
 void Editor::LoadFields() {
   const Model<double>& d = model_->Document();
-  if (!selection_.masses.empty()) fields_[0] = d.Mass(d.MassIndexOfId(selection_.masses[0]));
+  if (!selection_.masses.empty())
+    fields_[0] = d.Masses().Mass(d.Directory().MassIndexOfId(selection_.masses[0]));
   if (!selection_.links.empty()) {
-    const int l = d.LinkIndexOfId(selection_.links[0]);
-    const double v[6] = {d.Stiffness(l), d.Damping(l),   d.RestLength(l),
-                         d.Power(l),     d.MinLength(l), d.MaxLength(l)};
+    const int l = d.Directory().LinkIndexOfId(selection_.links[0]);
+    const double v[6] = {d.Links().Stiffness(l), d.Links().Damping(l),   d.Links().RestLength(l),
+                         d.Links().Power(l),     d.Links().MinLength(l), d.Links().MaxLength(l)};
     for (int i = 0; i < 6; ++i) fields_[i + 1] = v[i];
   }
 }
@@ -138,7 +139,7 @@ int Editor::LinkAt(const SceneSnapshot& s, const ModelView& view, ImVec2 at) con
     const ScreenPoint a = view.Project(s, s.linkMass[2 * l]);
     const ScreenPoint b = view.Project(s, s.linkMass[2 * l + 1]);
     const float dist = SegmentDistance(at, {a.x, a.y}, {b.x, b.y});
-    if (dist < bestD) bestD = dist, best = d.LinkId(l);
+    if (dist < bestD) bestD = dist, best = d.Links().Id(l);
   }
   return best;
 }
@@ -217,8 +218,8 @@ void Editor::Update(const SceneSnapshot& s, const ModelView& view, PointerState&
         const Model<double>& d = model_->Document();
         for (int l = 0; l < s.linkCount && l < d.LinkCount(); ++l)
           if (inside[s.linkMass[2 * l]] && inside[s.linkMass[2 * l + 1]] &&
-              !Has(selection_.links, d.LinkId(l)))
-            selection_.links.push_back(d.LinkId(l));
+              !Has(selection_.links, d.Links().Id(l)))
+            selection_.links.push_back(d.Links().Id(l));
         LoadFields();
       }
       drag_ = Drag::kNone;
@@ -233,7 +234,7 @@ void Editor::Draw(const SceneSnapshot& s, const ModelView& view) const {
   const Model<double>& d = model_->Document();
   const float r = view.MassRadius();
   for (int l = 0; l < s.linkCount && l < d.LinkCount(); ++l) {
-    if (!Has(selection_.links, d.LinkId(l))) continue;
+    if (!Has(selection_.links, d.Links().Id(l))) continue;
     const ScreenPoint a = view.Project(s, s.linkMass[2 * l]);
     const ScreenPoint b = view.Project(s, s.linkMass[2 * l + 1]);
     dl->AddLine({a.x, a.y}, {b.x, b.y}, kSelected, 3.5f);

@@ -23,29 +23,29 @@ std::string List(const char* what, const std::vector<int>& ids, Label label) {
 }  // namespace
 
 std::string MassLabel(const Model<double>& d, int massId) {
-  const int m = d.MassIndexOfId(massId);
-  return m < 0 ? "" : Named("mass", massId, d.MassName(m));
+  const int m = d.Directory().MassIndexOfId(massId);
+  return m < 0 ? "" : Named("mass", massId, d.Directory().MassName(m));
 }
 
 std::string LinkLabel(const Model<double>& d, int linkId) {
-  const int l = d.LinkIndexOfId(linkId);
+  const int l = d.Directory().LinkIndexOfId(linkId);
   if (l < 0) return "";
   char rest[48];
-  std::snprintf(rest, sizeof rest, ", L0 %.6g", d.RestLength(l));
-  return Named("link", linkId, d.LinkName(l)) + ": mass " +
-         std::to_string(d.MassId(d.LinkMass1(l))) + " - mass " +
-         std::to_string(d.MassId(d.LinkMass2(l))) + rest;
+  std::snprintf(rest, sizeof rest, ", L0 %.6g", d.Links().RestLength(l));
+  return Named("link", linkId, d.Directory().LinkName(l)) + ": mass " +
+         std::to_string(d.Masses().Id(d.Links().Mass1(l))) + " - mass " +
+         std::to_string(d.Masses().Id(d.Links().Mass2(l))) + rest;
 }
 
 std::string SelectionText(const Model<double>& d, const std::vector<int>& masses,
                           const std::vector<int>& links) {
   auto mass = [&](int id) {
-    const int m = d.MassIndexOfId(id);
-    return m < 0 ? std::to_string(id) : Named("", id, d.MassName(m)).substr(1);
+    const int m = d.Directory().MassIndexOfId(id);
+    return m < 0 ? std::to_string(id) : Named("", id, d.Directory().MassName(m)).substr(1);
   };
   auto link = [&](int id) {
-    const int l = d.LinkIndexOfId(id);
-    return l < 0 ? std::to_string(id) : Named("", id, d.LinkName(l)).substr(1);
+    const int l = d.Directory().LinkIndexOfId(id);
+    return l < 0 ? std::to_string(id) : Named("", id, d.Directory().LinkName(l)).substr(1);
   };
   std::string s;
   if (!masses.empty()) s += List(masses.size() == 1 ? "mass" : "masses", masses, mass);
@@ -56,13 +56,13 @@ std::string SelectionText(const Model<double>& d, const std::vector<int>& masses
 
 int GroupLinkCount(const Model<double>& d, const std::string& group) {
   int n = 0;
-  for (int l = 0; l < d.LinkCount(); ++l) n += d.LinkName(l) == group;
+  for (int l = 0; l < d.LinkCount(); ++l) n += d.Directory().LinkName(l) == group;
   return n;
 }
 
 double GroupRestLength(const Model<double>& d, const std::string& group) {
   for (int l = 0; l < d.LinkCount(); ++l)
-    if (d.LinkName(l) == group) return d.RestLength(l);
+    if (d.Directory().LinkName(l) == group) return d.Links().RestLength(l);
   return -1;
 }
 

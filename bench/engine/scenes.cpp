@@ -22,7 +22,7 @@ namespace {
 MassDef Mass(bool mobile, std::vector<double> position) {
   MassDef m;
   m.mobile = mobile;
-  m.position = std::move(position);
+  m.position.assign(position.begin(), position.end());
   return m;
 }
 LinkDef Link(int a, int b, double k, double d) {

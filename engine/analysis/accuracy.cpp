@@ -51,7 +51,7 @@ template <typename S>
 std::vector<std::vector<double>> RecordBank(Model<S>& model, int count, std::int64_t ticks) {
   std::vector<std::vector<double>> x(count, std::vector<double>(ticks));
   for (std::int64_t t = 0; t < ticks; ++t) {
-    for (int i = 0; i < count; ++i) x[i][t] = model.Position(i + 1, 0);
+    for (int i = 0; i < count; ++i) x[i][t] = model.Masses().Position(i + 1, 0);
     model.Step();
   }
   return x;
@@ -120,7 +120,7 @@ std::vector<EnergyResult> MeasureEnergy(const SweepOptions& o, IntegratorKind ki
   std::vector<bool> bad(n, false);
   for (std::int64_t t = 0; t <= o.energyTicks; ++t) {
     for (int i = 0; i < n; ++i) {
-      const double x = model.Position(i + 1, 0), v = model.Speed(i + 1, 0);
+      const double x = model.Masses().Position(i + 1, 0), v = model.Masses().Speed(i + 1, 0);
       const double k = kd[i].first;
       const double inv = EnergyInvariant(kind, substeps, k, x, v);
       const double phys = 0.5 * v * v + 0.5 * k * x * x;
@@ -150,7 +150,8 @@ void MeasureModes(const SweepOptions& o, IntegratorKind kind, int substeps, Conf
   const Modes modes = LinearisedModes(model);
   const Eigen::Index n = modes.omega2.size();
   std::vector<double> eq(n);
-  for (Eigen::Index i = 0; i < n; ++i) eq[i] = model.Position(modes.dofMass[i], modes.dofAxis[i]);
+  for (Eigen::Index i = 0; i < n; ++i)
+    eq[i] = model.Masses().Position(modes.dofMass[i], modes.dofAxis[i]);
   // Excite every mode by the same small amplitude. The geometric nonlinearity of a 2-D link
   // couples the modes at first order in amplitude / length, which biases the fit; float
   // needs the larger amplitude to stay above its rounding (ulp ~5e-7 at |x| ~ 5).
@@ -163,7 +164,7 @@ void MeasureModes(const SweepOptions& o, IntegratorKind kind, int substeps, Conf
   Eigen::VectorXd dx(n);
   for (std::int64_t t = 0; t < o.fitTicks; ++t) {
     for (Eigen::Index i = 0; i < n; ++i)
-      dx(i) = double(model.Position(modes.dofMass[i], modes.dofAxis[i])) - eq[i];
+      dx(i) = double(model.Masses().Position(modes.dofMass[i], modes.dofAxis[i])) - eq[i];
     const Eigen::VectorXd qt = project * dx;
     for (Eigen::Index k = 0; k < n; ++k) q[k][t] = qt(k);
     model.Step();
@@ -443,7 +444,7 @@ void WriteDivergenceCsv(std::FILE* f, std::int64_t ticks) {
   std::vector<double> eq(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const int m = modes.dofMass[i], a = modes.dofAxis[i];
-    eq[i] = md.Position(m, a);
+    eq[i] = md.Masses().Position(m, a);
     // Start both from the same float-representable positions.
     const float x = static_cast<float>(eq[i] + start(i));
     md.SetPosition(m, a, x);
@@ -457,7 +458,7 @@ void WriteDivergenceCsv(std::FILE* f, std::int64_t ticks) {
     double diff2 = 0, disp2 = 0, maxDiff = 0;
     for (Eigen::Index i = 0; i < n; ++i) {
       const int m = modes.dofMass[i], a = modes.dofAxis[i];
-      const double dd = md.Position(m, a), df = mf.Position(m, a);
+      const double dd = md.Masses().Position(m, a), df = mf.Masses().Position(m, a);
       diff2 += (dd - df) * (dd - df);
       disp2 += (dd - eq[i]) * (dd - eq[i]);
       maxDiff = std::max(maxDiff, std::abs(dd - df));

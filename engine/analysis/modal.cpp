@@ -13,7 +13,7 @@ Modes LinearisedModes(const Model<S>& model) {
   Modes modes;
   std::vector<int> first(model.MassCount(), -1);
   for (int m = 0; m < model.MassCount(); ++m) {
-    if (!model.IsMobile(m)) continue;
+    if (!model.Masses().IsMobile(m)) continue;
     first[m] = static_cast<int>(modes.dofMass.size());
     for (int a = 0; a < dims; ++a) {
       modes.dofMass.push_back(m);
@@ -23,22 +23,23 @@ Modes LinearisedModes(const Model<S>& model) {
   const Eigen::Index n = static_cast<Eigen::Index>(modes.dofMass.size());
   Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n);
   modes.mass.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) modes.mass(i) = model.Mass(modes.dofMass[i]);
+  for (Eigen::Index i = 0; i < n; ++i) modes.mass(i) = model.Masses().Mass(modes.dofMass[i]);
   for (int l = 0; l < model.LinkCount(); ++l) {
-    if (model.Kind(l) != LinkKind::kPlain || model.Power(l) != S(1) ||
-        model.GroundDamping(l) != S(0) || model.MinLength(l) > S(0) ||
-        model.MaxLength(l) < std::numeric_limits<S>::infinity())
+    if (model.Links().Kind(l) != LinkKind::kPlain || model.Links().Power(l) != S(1) ||
+        model.Links().GroundDamping(l) != S(0) || model.Links().MinLength(l) > S(0) ||
+        model.Links().MaxLength(l) < std::numeric_limits<S>::infinity())
       throw std::invalid_argument("LinearisedModes: plain linear links only");
-    const int a = model.LinkMass1(l), b = model.LinkMass2(l);
+    const int a = model.Links().Mass1(l), b = model.Links().Mass2(l);
     Eigen::VectorXd d(dims);
-    for (int c = 0; c < dims; ++c) d(c) = double(model.Position(a, c)) - model.Position(b, c);
+    for (int c = 0; c < dims; ++c)
+      d(c) = double(model.Masses().Position(a, c)) - model.Masses().Position(b, c);
     const double len = d.norm();
     if (!(len > 0)) throw std::invalid_argument("LinearisedModes: a link of zero length");
     const Eigen::VectorXd u = d / len;
-    const double stiff = model.Stiffness(l);
+    const double stiff = model.Links().Stiffness(l);
     const Eigen::MatrixXd block =
         stiff *
-        (u * u.transpose() + (1 - double(model.RestLength(l)) / len) *
+        (u * u.transpose() + (1 - double(model.Links().RestLength(l)) / len) *
                                  (Eigen::MatrixXd::Identity(dims, dims) - u * u.transpose()));
     // Energy ½ (xa - xb)ᵀ B (xa - xb): +B on the diagonal blocks, -B off them.
     for (int p : {a, b})

@@ -46,28 +46,28 @@ MsdVerb VerbOf(EditParam p) {
 double ValueOf(const Model<double>& m, EditParam p, int index) {
   switch (p) {
     case EditParam::kM:
-      return m.Mass(index);
+      return m.Masses().Mass(index);
     case EditParam::kK:
-      return m.Stiffness(index);
+      return m.Links().Stiffness(index);
     case EditParam::kD:
-      return m.Damping(index);
+      return m.Links().Damping(index);
     case EditParam::kL0:
-      return m.RestLength(index);
+      return m.Links().RestLength(index);
     case EditParam::kPow:
-      return m.Power(index);
+      return m.Links().Power(index);
     case EditParam::kLmin:
-      return m.MinLength(index);
+      return m.Links().MinLength(index);
     case EditParam::kLmax:
       break;
   }
-  return m.MaxLength(index);
+  return m.Links().MaxLength(index);
 }
 
 }  // namespace
 
 ModelEditor::ModelEditor(Model<double> document) : doc_(std::move(document)) {
-  for (int i = 0; i < doc_.MassCount(); ++i) massId_.push_back(doc_.MassId(i));
-  for (int i = 0; i < doc_.LinkCount(); ++i) linkId_.push_back(doc_.LinkId(i));
+  for (int i = 0; i < doc_.MassCount(); ++i) massId_.push_back(doc_.Masses().Id(i));
+  for (int i = 0; i < doc_.LinkCount(); ++i) linkId_.push_back(doc_.Links().Id(i));
   massFormer_.assign(massId_.size(), -1);
   linkFormer_.assign(linkId_.size(), -1);
 }
@@ -109,10 +109,10 @@ ModelEditor::Messages ModelEditor::Run(const std::vector<Action>& actions) {
     if (a.creates >= 0) m.restoreId = makesMass ? massFormer_[a.creates] : linkFormer_[a.creates];
     RunMsdMessage(doc_, m);
     if (a.creates >= 0 && makesMass) {
-      massId_[a.creates] = m.restoreId >= 0 ? m.restoreId : doc_.MassId(doc_.MassCount() - 1);
+      massId_[a.creates] = m.restoreId >= 0 ? m.restoreId : doc_.Masses().Id(doc_.MassCount() - 1);
       newMass_ = massId_[a.creates];
     } else if (a.creates >= 0) {
-      linkId_[a.creates] = m.restoreId >= 0 ? m.restoreId : doc_.LinkId(doc_.LinkCount() - 1);
+      linkId_[a.creates] = m.restoreId >= 0 ? m.restoreId : doc_.Links().Id(doc_.LinkCount() - 1);
     }
     out.push_back(std::move(m));
   }
@@ -177,7 +177,7 @@ ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindC
     Refuse("TABLE", "a table link needs the file of its force table");
   if (mass1 == mass2) Refuse("m2", "a link joins two different masses");
   if (!std::isfinite(stiffness) || !std::isfinite(damping)) Refuse("K", "must be finite");
-  const int i1 = doc_.MassIndexOfId(mass1), i2 = doc_.MassIndexOfId(mass2);
+  const int i1 = doc_.Directory().MassIndexOfId(mass1), i2 = doc_.Directory().MassIndexOfId(mass2);
   if (i1 < 0 || i2 < 0) Refuse("m1", "no such mass");
   Action a;
   a.message.verb = kind.verb;
@@ -190,7 +190,7 @@ ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindC
   a.second = MassHandle(mass2);
   double length2 = 0;
   for (int i = 0; i < doc_.Dims(); ++i) {
-    const double d = doc_.Position(i2, i) - doc_.Position(i1, i);
+    const double d = doc_.Masses().Position(i2, i) - doc_.Masses().Position(i1, i);
     length2 += d * d;
     a.message.vector[i] = d;
   }
@@ -207,7 +207,7 @@ ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindC
   // L0 as the document has it, sent to the live model too (its masses may have moved).
   Step& step = done_.back();
   const int l = doc_.LinkCount() - 1;
-  Action l0 = SetAction(MsdVerb::kSetRestLength, a.creates, true, doc_.RestLength(l));
+  Action l0 = SetAction(MsdVerb::kSetRestLength, a.creates, true, doc_.Links().RestLength(l));
   step.forward.push_back(l0);
   Messages more = Run({l0});
   out.insert(out.end(), more.begin(), more.end());
@@ -221,32 +221,33 @@ ModelEditor::Messages ModelEditor::AddLink(int mass1, int mass2, const LinkKindC
 
 void ModelEditor::Recreate(int l, std::vector<Action>& out) {
   Action a;
-  const LinkKind kind = doc_.Kind(l);
-  if (kind == LinkKind::kTable && doc_.Table(l)->Source().empty())
+  const LinkKind kind = doc_.Links().Kind(l);
+  if (kind == LinkKind::kTable && doc_.Links().Table(l)->Source().empty())
     Refuse("deleteLink", "a table link whose table has no file cannot be made again (undo)");
-  if (kind == LinkKind::kTable) a.message.table = doc_.Table(l)->Source();
+  if (kind == LinkKind::kTable) a.message.table = doc_.Links().Table(l)->Source();
   // Plain, series and table links are made by the verb of `link`, told apart by the kind.
   a.message.verb = kind == LinkKind::kTangential ? MsdVerb::kTangentialLink
                    : kind == LinkKind::kNormal   ? MsdVerb::kNormalLink
                                                  : MsdVerb::kLink;
   a.message.link.kind = kind;
-  a.message.name = doc_.LinkName(l);
-  a.message.link.stiffness = doc_.Stiffness(l);
-  a.message.link.damping = doc_.Damping(l);
-  a.message.link.power = doc_.Power(l);
-  a.message.link.minLength = doc_.MinLength(l);
-  a.message.link.maxLength = doc_.MaxLength(l);
+  a.message.name = doc_.Directory().LinkName(l);
+  a.message.link.stiffness = doc_.Links().Stiffness(l);
+  a.message.link.damping = doc_.Links().Damping(l);
+  a.message.link.power = doc_.Links().Power(l);
+  a.message.link.minLength = doc_.Links().MinLength(l);
+  a.message.link.maxLength = doc_.Links().MaxLength(l);
   if (Oriented(kind)) {
     a.message.vectorSize = doc_.Dims();
-    for (int i = 0; i < doc_.Dims(); ++i) a.message.vector[i] = doc_.Direction(l)[i];
+    for (int i = 0; i < doc_.Dims(); ++i) a.message.vector[i] = doc_.Links().Direction(l)[i];
   }
-  a.target = MassHandle(doc_.MassId(doc_.LinkMass1(l)));
-  a.second = MassHandle(doc_.MassId(doc_.LinkMass2(l)));
-  a.creates = LinkHandle(doc_.LinkId(l));
+  a.target = MassHandle(doc_.Masses().Id(doc_.Links().Mass1(l)));
+  a.second = MassHandle(doc_.Masses().Id(doc_.Links().Mass2(l)));
+  a.creates = LinkHandle(doc_.Links().Id(l));
   out.push_back(a);
-  out.push_back(SetAction(MsdVerb::kSetRestLength, a.creates, true, doc_.RestLength(l)));
-  if (doc_.GroundDamping(l) != 0)
-    out.push_back(SetAction(MsdVerb::kSetGroundDamping, a.creates, true, doc_.GroundDamping(l)));
+  out.push_back(SetAction(MsdVerb::kSetRestLength, a.creates, true, doc_.Links().RestLength(l)));
+  if (doc_.Links().GroundDamping(l) != 0)
+    out.push_back(
+        SetAction(MsdVerb::kSetGroundDamping, a.creates, true, doc_.Links().GroundDamping(l)));
 }
 
 ModelEditor::Messages ModelEditor::Delete(const EditSelection& sel) {
@@ -254,14 +255,15 @@ ModelEditor::Messages ModelEditor::Delete(const EditSelection& sel) {
   std::vector<int> links, masses;
   for (int l = 0; l < doc_.LinkCount(); ++l) {
     bool go = false;
-    for (int id : sel.links) go |= doc_.LinkId(l) == id;
+    for (int id : sel.links) go |= doc_.Links().Id(l) == id;
     for (int id : sel.masses)
-      go |= doc_.MassId(doc_.LinkMass1(l)) == id || doc_.MassId(doc_.LinkMass2(l)) == id;
+      go |= doc_.Masses().Id(doc_.Links().Mass1(l)) == id ||
+            doc_.Masses().Id(doc_.Links().Mass2(l)) == id;
     if (go) links.push_back(l);
   }
   for (int m = 0; m < doc_.MassCount(); ++m)
     for (int id : sel.masses)
-      if (doc_.MassId(m) == id) masses.push_back(m);
+      if (doc_.Masses().Id(m) == id) masses.push_back(m);
   if (links.empty() && masses.empty()) return {};
   Step s;
   std::vector<Action> relinks;
@@ -269,22 +271,22 @@ ModelEditor::Messages ModelEditor::Delete(const EditSelection& sel) {
     Recreate(l, relinks);
     Action del;
     del.message.verb = MsdVerb::kDeleteLink;
-    del.target = LinkHandle(doc_.LinkId(l));
+    del.target = LinkHandle(doc_.Links().Id(l));
     del.targetIsLink = true;
     s.forward.push_back(del);
   }
   for (int m : masses) {
     Action del;
     del.message.verb = MsdVerb::kDeleteMass;
-    del.target = MassHandle(doc_.MassId(m));
+    del.target = MassHandle(doc_.Masses().Id(m));
     s.forward.push_back(del);
     Action make;
     make.message.verb = MsdVerb::kMass;
-    make.message.name = doc_.MassName(m);
-    make.message.mobile = doc_.IsMobile(m);
-    make.message.value = doc_.Mass(m);
+    make.message.name = doc_.Directory().MassName(m);
+    make.message.mobile = doc_.Masses().IsMobile(m);
+    make.message.value = doc_.Masses().Mass(m);
     make.message.vectorSize = doc_.Dims();
-    for (int i = 0; i < doc_.Dims(); ++i) make.message.vector[i] = doc_.Position(m, i);
+    for (int i = 0; i < doc_.Dims(); ++i) make.message.vector[i] = doc_.Masses().Position(m, i);
     make.creates = del.target;
     s.backward.push_back(make);
   }
@@ -300,7 +302,8 @@ ModelEditor::Messages ModelEditor::Set(const EditSelection& sel, EditParam p, do
   Step s;
   const std::vector<int>& ids = onLinks ? sel.links : sel.masses;
   for (int id : ids) {
-    const int index = onLinks ? doc_.LinkIndexOfId(id) : doc_.MassIndexOfId(id);
+    const int index =
+        onLinks ? doc_.Directory().LinkIndexOfId(id) : doc_.Directory().MassIndexOfId(id);
     if (index < 0) continue;
     const int h = onLinks ? LinkHandle(id) : MassHandle(id);
     s.forward.push_back(SetAction(VerbOf(p), h, onLinks, v));
@@ -313,8 +316,8 @@ ModelEditor::Messages ModelEditor::Set(const EditSelection& sel, EditParam p, do
 ModelEditor::Messages ModelEditor::SetFixed(const EditSelection& sel, bool fixed) {
   Step s;
   for (int id : sel.masses) {
-    const int index = doc_.MassIndexOfId(id);
-    if (index < 0 || doc_.IsMobile(index) == !fixed) continue;
+    const int index = doc_.Directory().MassIndexOfId(id);
+    if (index < 0 || doc_.Masses().IsMobile(index) == !fixed) continue;
     const int h = MassHandle(id);
     s.forward.push_back(SetAction(fixed ? MsdVerb::kSetFixed : MsdVerb::kSetMobile, h, false, 0));
     s.backward.push_back(SetAction(fixed ? MsdVerb::kSetMobile : MsdVerb::kSetFixed, h, false, 0));

@@ -7,11 +7,11 @@
 #include "engine/stability.h"
 #include "instruments/play/listen.h"
 #include "instruments/play/load_state.h"
-#include "instruments/scene/msd_script.h"
 #include "instruments/play/rt_probe.h"
-#include "instruments/scene/scene_model.h"
 #include "instruments/play/snapshot_fill.h"
 #include "instruments/play/wide_physics.h"
+#include "instruments/scene/msd_script.h"
+#include "instruments/scene/scene_model.h"
 
 namespace msd {
 
@@ -101,8 +101,8 @@ class PhysicsOf final : public Physics {
       case SourceKind::kForce:
         return Mass(massId, axis, 2);
       case SourceKind::kLength: {
-        const int l = model_.LinkIndexOfId(linkId);
-        return l < 0 ? 0.0 : static_cast<double>(model_.Length(l));
+        const int l = model_.Directory().LinkIndexOfId(linkId);
+        return l < 0 ? 0.0 : static_cast<double>(model_.Links().Length(l));
       }
       case SourceKind::kMeanPosition:
         return MassStatistic(model_, MassQuantity::kPosition, axis).mean;
@@ -128,30 +128,30 @@ class PhysicsOf final : public Physics {
     return Mass(massId, axis, what);
   }
   double MassValueAt(int& index, int massId, int axis, int what) const override {
-    if (index < 0 || index >= model_.MassCount() || model_.MassId(index) != massId)
-      index = model_.MassIndexOfId(massId);
+    if (index < 0 || index >= model_.MassCount() || model_.Masses().Id(index) != massId)
+      index = model_.Directory().MassIndexOfId(massId);
     if (index < 0 || axis < 0 || axis >= model_.Dims()) return 0.0;
-    return what == 0   ? model_.Position(index, axis)
-           : what == 1 ? model_.Speed(index, axis)
-                       : model_.Force(index, axis);
+    return what == 0   ? model_.Masses().Position(index, axis)
+           : what == 1 ? model_.Masses().Speed(index, axis)
+                       : model_.Masses().Force(index, axis);
   }
 
   void AddForce(int massId, int axis, double f) override {
-    const int m = model_.MassIndexOfId(massId);
+    const int m = model_.Directory().MassIndexOfId(massId);
     if (m >= 0 && axis < model_.Dims()) model_.AddForce(m, axis, static_cast<S>(f));
   }
 
   void SetPosition(int massId, int axis, double x) override {
-    const int m = model_.MassIndexOfId(massId);
+    const int m = model_.Directory().MassIndexOfId(massId);
     if (m >= 0 && axis >= 0 && axis < model_.Dims()) model_.SetPosition(m, axis, static_cast<S>(x));
   }
   void SetSpeed(int massId, int axis, double v) override {
-    const int m = model_.MassIndexOfId(massId);
+    const int m = model_.Directory().MassIndexOfId(massId);
     if (m >= 0 && axis >= 0 && axis < model_.Dims()) model_.SetSpeed(m, axis, static_cast<S>(v));
   }
 
   void SetLinkParam(CcParam param, int linkId, double value) override {
-    const int l = model_.LinkIndexOfId(linkId);
+    const int l = model_.Directory().LinkIndexOfId(linkId);
     if (l < 0) return;
     const S v = static_cast<S>(value);
     switch (param) {
@@ -169,7 +169,7 @@ class PhysicsOf final : public Physics {
     }
   }
 
-  void Grab(int massId) override { model_.GrabMass(model_.MassIndexOfId(massId)); }
+  void Grab(int massId) override { model_.GrabMass(model_.Directory().MassIndexOfId(massId)); }
   bool GrabAt(const double* point) override {
     for (int a = 0; a < model_.Dims(); ++a) point_[a] = static_cast<S>(point[a]);
     return model_.Grab(point_) >= 0;
@@ -181,7 +181,7 @@ class PhysicsOf final : public Physics {
   void Release() override { model_.Release(); }
   int GrabbedId() const override {
     const int g = model_.Grabbed();
-    return g < 0 ? -1 : model_.MassId(g);
+    return g < 0 ? -1 : model_.Masses().Id(g);
   }
   std::uint64_t GuardEvents() const override { return model_.GuardEvents(); }
   std::unique_ptr<Physics> Clone() const override { return std::make_unique<PhysicsOf>(*this); }
@@ -263,11 +263,11 @@ class PhysicsOf final : public Physics {
 
  private:
   double Mass(int massId, int axis, int what) const {
-    const int m = model_.MassIndexOfId(massId);
+    const int m = model_.Directory().MassIndexOfId(massId);
     if (m < 0 || axis < 0 || axis >= model_.Dims()) return 0.0;
-    return what == 0   ? model_.Position(m, axis)
-           : what == 1 ? model_.Speed(m, axis)
-                       : model_.Force(m, axis);
+    return what == 0   ? model_.Masses().Position(m, axis)
+           : what == 1 ? model_.Masses().Speed(m, axis)
+                       : model_.Masses().Force(m, axis);
   }
 
   std::unique_ptr<WidePhysics> MakeWide(int lanes, std::string* why) const override {

@@ -30,18 +30,18 @@ void MeasureReach(const Model<double>& model, const analysis::Modes& modes, int 
         modes.shapes(i, mode);
   double along = 0, damping = 0;  // φᵀ(Σ K u uᵀ)φ and φᵀ(Σ D u uᵀ)φ (φ is M-orthonormal)
   for (int l = 0; l < model.LinkCount(); ++l) {
-    const int a = model.LinkMass1(l), b = model.LinkMass2(l);
+    const int a = model.Links().Mass1(l), b = model.Links().Mass2(l);
     double length2 = 0, dot = 0;
     for (int x = 0; x < dims; ++x) {
-      const double u = model.Position(b, x) - model.Position(a, x);
+      const double u = model.Masses().Position(b, x) - model.Masses().Position(a, x);
       length2 += u * u;
       dot += u * (phi[static_cast<std::size_t>(b) * dims + x] -
                   phi[static_cast<std::size_t>(a) * dims + x]);
     }
     if (!(length2 > 0)) continue;
     const double projected = dot * dot / length2;
-    along += std::abs(model.Stiffness(l)) * projected;
-    damping += std::abs(model.Damping(l)) * projected;
+    along += std::abs(model.Links().Stiffness(l)) * projected;
+    damping += std::abs(model.Links().Damping(l)) * projected;
   }
   r.reach = along / r.lambda1;
   r.lowestModeDamping = damping;
@@ -96,14 +96,14 @@ Retuning AnalyseRetuning(const SceneDef& def) {
   }
   const Model<double> model = BuildSceneModel<double>(bare, IntegratorKind::kMsd, 1);
   for (int l = 0; l < model.LinkCount(); ++l) {
-    const int id = model.LinkId(l);
+    const int id = model.Links().Id(l);
     if (id < static_cast<int>(bow.size()) && bow[id]) continue;
-    r.links.push_back(model.LinkId(l));
-    r.stiffness.push_back(model.Stiffness(l));
-    r.damping.push_back(model.Damping(l));
+    r.links.push_back(model.Links().Id(l));
+    r.stiffness.push_back(model.Links().Stiffness(l));
+    r.damping.push_back(model.Links().Damping(l));
   }
   int dofs = 0;
-  for (int m = 0; m < model.MassCount(); ++m) dofs += model.IsMobile(m) ? model.Dims() : 0;
+  for (int m = 0; m < model.MassCount(); ++m) dofs += model.Masses().IsMobile(m) ? model.Dims() : 0;
   if (dofs > kMaxModalDofs) {  // the loader refuses it when a note retunes
     r.note = "polyphony: played untuned (" + std::to_string(dofs) +
              " degrees of freedom; the modal analysis takes at most " +
@@ -135,10 +135,10 @@ Retuning AnalyseRetuning(const SceneDef& def) {
   r.lambda1 = w(first);
   r.lambdaMax = top;
   for (int i = 0; i < modes.shapes.rows(); ++i) {
-    r.modeMass.push_back(model.MassId(modes.dofMass[i]));
+    r.modeMass.push_back(model.Masses().Id(modes.dofMass[i]));
     r.modeAxis.push_back(modes.dofAxis[i]);
     r.modeWeight.push_back(modes.shapes(i, first) * modes.mass(i));
-    r.modeRest.push_back(model.Position(modes.dofMass[i], modes.dofAxis[i]));
+    r.modeRest.push_back(model.Masses().Position(modes.dofMass[i], modes.dofAxis[i]));
   }
   MeasureReach(model, modes, first, r);
   // s·λ_max < 4 ⇔ 1 − cos ω* < 2 λ₁/λ_max; and ω* < π.

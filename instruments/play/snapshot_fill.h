@@ -21,16 +21,16 @@ void FillSnapshot(const Model<S>& model, std::span<const float> colourById, Scen
   out.tick = static_cast<std::int64_t>(model.Tick());
   out.grabbed = model.Grabbed() < out.massCount ? model.Grabbed() : -1;
   for (int m = 0; m < out.massCount; ++m) {
-    const S* x = model.Position(m);
+    const S* x = model.Masses().Position(m);
     for (int a = 0; a < dims; ++a)
       out.position[static_cast<std::size_t>(m) * dims + a] = static_cast<float>(x[a]);
-    const int id = model.MassId(m);
+    const int id = model.Masses().Id(m);
     out.massId[m] = id;
     out.colour[m] = id >= 0 && id < static_cast<int>(colourById.size()) ? colourById[id] : -1.0f;
-    out.mobile[m] = model.IsMobile(m) ? 1 : 0;
+    out.mobile[m] = model.Masses().IsMobile(m) ? 1 : 0;
   }
   for (int l = 0; l < model.LinkCount() && out.linkCount < out.linkCapacity; ++l) {
-    const int m1 = model.LinkMass1(l), m2 = model.LinkMass2(l);
+    const int m1 = model.Links().Mass1(l), m2 = model.Links().Mass2(l);
     if (m1 >= out.massCount || m2 >= out.massCount) continue;
     out.linkMass[2 * out.linkCount] = m1;
     out.linkMass[2 * out.linkCount + 1] = m2;

@@ -19,8 +19,8 @@ class WideLane final : public ModelAccess {
   }
   double MassValueAt(int& index, int massId, int axis, int what) const override {
     const Model<S>& ids = wide_->AtLoad();
-    if (index < 0 || index >= ids.MassCount() || ids.MassId(index) != massId)
-      index = ids.MassIndexOfId(massId);
+    if (index < 0 || index >= ids.MassCount() || ids.Masses().Id(index) != massId)
+      index = ids.Directory().MassIndexOfId(massId);
     if (index < 0 || axis < 0 || axis >= wide_->Dims()) return 0.0;
     return what == 0   ? wide_->Position(lane_, index, axis)
            : what == 1 ? wide_->Speed(lane_, index, axis)
@@ -36,7 +36,7 @@ class WideLane final : public ModelAccess {
     if (const int m = Index(massId, axis); m >= 0) wide_->SetSpeed(lane_, m, axis, S(v));
   }
   void SetLinkParam(CcParam param, int linkId, double value) override {
-    const int l = wide_->AtLoad().LinkIndexOfId(linkId);
+    const int l = wide_->AtLoad().Directory().LinkIndexOfId(linkId);
     if (l < 0) return;
     if (param == CcParam::kStiffness)
       wide_->SetStiffness(lane_, l, static_cast<S>(value));
@@ -49,7 +49,7 @@ class WideLane final : public ModelAccess {
  private:
   int Index(int massId, int axis) const {
     if (axis < 0 || axis >= wide_->Dims()) return -1;
-    return wide_->AtLoad().MassIndexOfId(massId);
+    return wide_->AtLoad().Directory().MassIndexOfId(massId);
   }
   WideModel<S>* wide_;
   int lane_;

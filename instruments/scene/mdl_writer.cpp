@@ -67,65 +67,69 @@ class Writer {
       return l;
     };
     std::multiset<std::string> names;
-    for (int i = 0; i < model_.MassCount(); ++i) names.insert(model_.MassName(i));
-    for (int l = 0; l < model_.LinkCount(); ++l) names.insert(model_.LinkName(l));
+    for (int i = 0; i < model_.MassCount(); ++i) names.insert(model_.Directory().MassName(i));
+    for (int l = 0; l < model_.LinkCount(); ++l) names.insert(model_.Directory().LinkName(l));
     auto unique = [&names](const std::string& n) { return names.count(n) == 1 ? n : ""; };
     for (int i = 0; i < model_.MassCount(); ++i)
-      mass_.push_back(pick(unique(model_.MassName(i)), "m" + std::to_string(model_.MassId(i))));
+      mass_.push_back(pick(unique(model_.Directory().MassName(i)),
+                           "m" + std::to_string(model_.Masses().Id(i))));
     for (int l = 0; l < model_.LinkCount(); ++l)
-      link_.push_back(pick(unique(model_.LinkName(l)), "l" + std::to_string(model_.LinkId(l))));
+      link_.push_back(
+          pick(unique(model_.Directory().LinkName(l)), "l" + std::to_string(model_.Links().Id(l))));
   }
 
   std::string MassElement(int i) const {
-    return "mass " + std::to_string(model_.MassId(i)) + " (" + mass_[i] + ")";
+    return "mass " + std::to_string(model_.Masses().Id(i)) + " (" + mass_[i] + ")";
   }
   std::string LinkElement(int l) const {
-    return "link " + std::to_string(model_.LinkId(l)) + " (" + link_[l] + ")";
+    return "link " + std::to_string(model_.Links().Id(l)) + " (" + link_[l] + ")";
   }
 
   void WriteMass(int i, std::set<int>& gravity) {
-    if (!model_.IsMobile(i)) {
+    if (!model_.Masses().IsMobile(i)) {
       o_ << "@" << mass_[i] << " ground 0.\n";
       return;
     }
-    const double speed = model_.Speed(i, 0);
+    const double speed = model_.Masses().Speed(i, 0);
     const double x1 = speed == 0 ? 0.0 : -speed;
     int g = -1;
     for (int l = 0; l < model_.LinkCount(); ++l)
-      if (model_.Kind(l) == LinkKind::kSignedConstant && model_.LinkMass1(l) == i &&
-          !model_.IsMobile(model_.LinkMass2(l)) && g < 0)
+      if (model_.Links().Kind(l) == LinkKind::kSignedConstant && model_.Links().Mass1(l) == i &&
+          !model_.Masses().IsMobile(model_.Links().Mass2(l)) && g < 0)
         g = l;
     if (g >= 0) {
       gravity.insert(g);
-      o_ << "@" << mass_[i] << " massG " << Num(model_.Mass(i)) << " 0. " << Num(x1) << " "
-         << Num(model_.Power(g)) << "\n";
+      o_ << "@" << mass_[i] << " massG " << Num(model_.Masses().Mass(i)) << " 0. " << Num(x1) << " "
+         << Num(model_.Links().Power(g)) << "\n";
       return;
     }
-    o_ << "@" << mass_[i] << " mass " << Num(model_.Mass(i)) << " 0. " << Num(x1) << "\n";
+    o_ << "@" << mass_[i] << " mass " << Num(model_.Masses().Mass(i)) << " 0. " << Num(x1) << "\n";
   }
 
   void WriteLink(int l) {
-    const LinkKind kind = model_.Kind(l);
-    const int a = model_.LinkMass1(l), b = model_.LinkMass2(l);
-    const double k = model_.Stiffness(l), d = model_.Damping(l);
+    const LinkKind kind = model_.Links().Kind(l);
+    const int a = model_.Links().Mass1(l), b = model_.Links().Mass2(l);
+    const double k = model_.Links().Stiffness(l), d = model_.Links().Damping(l);
     const std::string ends = " @" + mass_[a] + " @" + mass_[b] + " ";
     // The two masses' offset at load, which the displacements leave out.
-    const double c = model_.Position(a, 0) - model_.Position(b, 0);
+    const double c = model_.Masses().Position(a, 0) - model_.Masses().Position(b, 0);
     if (kind == LinkKind::kSignedClipped) {
       Clipped(l, ends, c);
       return;
     }
-    if (model_.GroundDamping(l) != 0) Refuse(LinkElement(l), "ground damping has no .mdl form");
+    if (model_.Links().GroundDamping(l) != 0)
+      Refuse(LinkElement(l), "ground damping has no .mdl form");
     if (kind == LinkKind::kPlain) {
-      if (model_.Power(l) != 1) Refuse(LinkElement(l), "P is not 1");
-      if (model_.MinLength(l) > 0 || std::isfinite(model_.MaxLength(l)))
+      if (model_.Links().Power(l) != 1) Refuse(LinkElement(l), "P is not 1");
+      if (model_.Links().MinLength(l) > 0 || std::isfinite(model_.Links().MaxLength(l)))
         Refuse(LinkElement(l), "Lmin or Lmax bounds its force");
-      if (model_.RestLength(l) != std::abs(c))
+      if (model_.Links().RestLength(l) != std::abs(c))
         Refuse(LinkElement(l), "its rest length is not its length at load");
       Linear(l, ends, k, d);
     } else if (kind == LinkKind::kSigned) {
-      const double l0 = model_.RestLength(l), lMin = model_.MinLength(l);
-      if (std::isfinite(model_.MaxLength(l))) Refuse(LinkElement(l), "Lmax bounds its force");
+      const double l0 = model_.Links().RestLength(l), lMin = model_.Links().MinLength(l);
+      if (std::isfinite(model_.Links().MaxLength(l)))
+        Refuse(LinkElement(l), "Lmax bounds its force");
       if (lMin > std::numeric_limits<double>::lowest()) {  // a contact at -T: x > -T
         if (lMin != l0) Refuse(LinkElement(l), "a bounded signed link is a contact: L0 = Lmin");
         o_ << "@" << link_[l] << " contact" << ends << Num(k) << " " << Num(d) << " " << Num(c - l0)
@@ -138,7 +142,7 @@ class Writer {
                kind == LinkKind::kSignedPluck || kind == LinkKind::kSignedBow ||
                kind == LinkKind::kSignedBowSmooth) {
       if (c != 0) Refuse(LinkElement(l), "a non-linear .mdl link needs its masses together");
-      const double p = model_.Power(l);
+      const double p = model_.Links().Power(l);
       if (kind == LinkKind::kSignedPluck) {
         o_ << "@" << link_[l] << " nlPluck" << ends << Num(k) << " " << Num(p);
         if (d != 0) o_ << " " << Num(d);  // mi-gen~'s optional Z
@@ -159,15 +163,15 @@ class Writer {
 
   // kSignedClipped: nlSpringDamper K Q Kup Z, or with a threshold (Lmin = L0 = -T) nlContact.
   void Clipped(int l, const std::string& ends, double c) {
-    const double l0 = model_.RestLength(l), lMin = model_.MinLength(l);
-    if (std::isfinite(model_.MaxLength(l))) Refuse(LinkElement(l), "Lmax bounds its force");
+    const double l0 = model_.Links().RestLength(l), lMin = model_.Links().MinLength(l);
+    if (std::isfinite(model_.Links().MaxLength(l))) Refuse(LinkElement(l), "Lmax bounds its force");
     const bool contact = lMin > std::numeric_limits<double>::lowest();
     if (contact && lMin != l0)
       Refuse(LinkElement(l), "a bounded clipped link is a contact: L0 = Lmin");
     if (!contact && l0 != c) Refuse(LinkElement(l), "its rest length is not its offset at load");
     o_ << "@" << link_[l] << (contact ? " nlContact" : " nlSpringDamper") << ends
-       << Num(model_.Stiffness(l)) << " " << Num(model_.Power(l)) << " "
-       << Num(model_.GroundDamping(l)) << " " << Num(model_.Damping(l));
+       << Num(model_.Links().Stiffness(l)) << " " << Num(model_.Links().Power(l)) << " "
+       << Num(model_.Links().GroundDamping(l)) << " " << Num(model_.Links().Damping(l));
     if (contact) o_ << " " << Num(c - l0);
     o_ << "\n";
   }
@@ -185,7 +189,7 @@ class Writer {
   void WritePorts() {
     int n = 0;
     for (const ListenDef& l : def_.listens) {
-      const int i = model_.MassIndexOfId(l.mass);
+      const int i = model_.Directory().MassIndexOfId(l.mass);
       if (l.what == ListenWhat::kSpeed)
         Refuse("listen on " + MassElement(i), "a .mdl output is a position or a force");
       o_ << "@out" << ++n << (l.what == ListenWhat::kForce ? " frcOutput @" : " posOutput @")
@@ -195,7 +199,7 @@ class Writer {
     for (const NoteBinding& b : def_.notes) {
       if (b.type != ExciterKind::kForce) continue;
       for (int id : b.masses)
-        o_ << "@in" << ++n << " frcInput @" << mass_[model_.MassIndexOfId(id)] << "\n";
+        o_ << "@in" << ++n << " frcInput @" << mass_[model_.Directory().MassIndexOfId(id)] << "\n";
     }
   }
 

@@ -135,7 +135,8 @@ Model<S> BuildModel(const MsdScript& script, IntegratorKind integrator, int subs
 template <typename S>
 MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMasses,
                          int spareLinks) {
-  const std::uint32_t namesBefore = model.NameCount(), tablesBefore = model.TableCount();
+  const std::uint32_t namesBefore = model.Directory().NameCount(),
+                      tablesBefore = model.Directory().TableCount();
   std::uint32_t namesAfter = namesBefore, tablesAfter = tablesBefore;
   std::size_t masses = 0, links = 0, sideRows = 0;
   // The dry run on a copy: each op resolved against the model as it will be when it runs.
@@ -160,10 +161,10 @@ MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMass
         Fail(script.file, m.line, "message: refused by the model (beyond the guard limit?)");
       if (r == MsdResult::kRestore) {  // back to the state at load, keeping the names it met
         Model<S> reset = model;
-        for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)
-          reset.InternName(copy.NameOfId(id));
-        for (std::uint32_t id = tablesBefore; id < copy.TableCount(); ++id)
-          reset.InternTable(copy.TableOfId(id));
+        for (std::uint32_t id = namesBefore; id < copy.Directory().NameCount(); ++id)
+          reset.Directory().InternName(copy.Directory().NameOfId(id));
+        for (std::uint32_t id = tablesBefore; id < copy.Directory().TableCount(); ++id)
+          reset.Directory().InternTable(copy.Directory().TableOfId(id));
         copy = std::move(reset);
       }
       masses += static_cast<std::size_t>(std::max(0, copy.MassCount() - massesBefore));
@@ -173,12 +174,12 @@ MsdSchedule::MsdSchedule(const MsdScript& script, Model<S>& model, int spareMass
       if (op.link.kind != LinkKind::kPlain) sideRows += op.verb == MsdVerb::kSetLinkKind ? 1 : made;
     }
     // The live model takes the new names now, and room for every creation of the schedule.
-    for (std::uint32_t id = namesBefore; id < copy.NameCount(); ++id)
-      model.InternName(copy.NameOfId(id));
-    for (std::uint32_t id = tablesBefore; id < copy.TableCount(); ++id)
-      model.InternTable(copy.TableOfId(id));
-    namesAfter = copy.NameCount();
-    tablesAfter = copy.TableCount();
+    for (std::uint32_t id = namesBefore; id < copy.Directory().NameCount(); ++id)
+      model.Directory().InternName(copy.Directory().NameOfId(id));
+    for (std::uint32_t id = tablesBefore; id < copy.Directory().TableCount(); ++id)
+      model.Directory().InternTable(copy.Directory().TableOfId(id));
+    namesAfter = copy.Directory().NameCount();
+    tablesAfter = copy.Directory().TableCount();
   }
   typename Model<S>::Capacity room = model.Capacities();
   room.masses = std::max(room.masses, model.MassCount() + masses + spareMasses);

@@ -11,18 +11,26 @@ namespace {
 using M = Model<double>;
 
 bool SameMass(const M& a, int i, const M& b, int j) {
-  if (a.Mass(i) != b.Mass(j) || a.IsMobile(i) != b.IsMobile(j)) return false;
+  if (a.Masses().Mass(i) != b.Masses().Mass(j) || a.Masses().IsMobile(i) != b.Masses().IsMobile(j))
+    return false;
   for (int k = 0; k < a.Dims(); ++k)
-    if (a.Position(i, k) != b.Position(j, k) || a.Speed(i, k) != b.Speed(j, k)) return false;
+    if (a.Masses().Position(i, k) != b.Masses().Position(j, k) ||
+        a.Masses().Speed(i, k) != b.Masses().Speed(j, k))
+      return false;
   return true;
 }
 
 bool SameLink(const M& a, int i, const M& b, int j) {
-  return a.Kind(i) == b.Kind(j) && a.MassId(a.LinkMass1(i)) == b.MassId(b.LinkMass1(j)) &&
-         a.MassId(a.LinkMass2(i)) == b.MassId(b.LinkMass2(j)) && a.Stiffness(i) == b.Stiffness(j) &&
-         a.Damping(i) == b.Damping(j) && a.RestLength(i) == b.RestLength(j) &&
-         a.Power(i) == b.Power(j) && a.MinLength(i) == b.MinLength(j) &&
-         a.MaxLength(i) == b.MaxLength(j) && a.GroundDamping(i) == b.GroundDamping(j);
+  return a.Links().Kind(i) == b.Links().Kind(j) &&
+         a.Masses().Id(a.Links().Mass1(i)) == b.Masses().Id(b.Links().Mass1(j)) &&
+         a.Masses().Id(a.Links().Mass2(i)) == b.Masses().Id(b.Links().Mass2(j)) &&
+         a.Links().Stiffness(i) == b.Links().Stiffness(j) &&
+         a.Links().Damping(i) == b.Links().Damping(j) &&
+         a.Links().RestLength(i) == b.Links().RestLength(j) &&
+         a.Links().Power(i) == b.Links().Power(j) &&
+         a.Links().MinLength(i) == b.Links().MinLength(j) &&
+         a.Links().MaxLength(i) == b.Links().MaxLength(j) &&
+         a.Links().GroundDamping(i) == b.Links().GroundDamping(j);
 }
 
 [[noreturn]] void Refuse(const SceneDef& def, int line, const std::string& what) {
@@ -58,9 +66,9 @@ SavedLayout LayOutSavedScene(const SceneDef& def, const M& edited, const M& atLo
     const NoteBinding& b = def.notes[n];
     const std::string where = "note[" + std::to_string(n) + "]";
     for (int id : b.hammers) {
-      const int h = edited.MassIndexOfId(id), at = atLoad.MassIndexOfId(id);
+      const int h = edited.Directory().MassIndexOfId(id), at = atLoad.Directory().MassIndexOfId(id);
       const int contactAt = firstContact + k++;
-      const int c = edited.LinkIndexOfId(atLoad.LinkId(contactAt));
+      const int c = edited.Directory().LinkIndexOfId(atLoad.Links().Id(contactAt));
       if (h < 0 || c < 0)
         Refuse(def, b.line,
                where + ": the edits deleted its hammer (mass " + std::to_string(id) +
@@ -79,8 +87,8 @@ SavedLayout LayOutSavedScene(const SceneDef& def, const M& edited, const M& atLo
       Refuse(def, f.line,
              "generate (flock): a scene with a flock and a scheduled script cannot be saved");
     for (int id : f.birds) {
-      const int i = edited.MassIndexOfId(id);
-      if (i < 0 || !SameMass(edited, i, atLoad, atLoad.MassIndexOfId(id)))
+      const int i = edited.Directory().MassIndexOfId(id);
+      if (i < 0 || !SameMass(edited, i, atLoad, atLoad.Directory().MassIndexOfId(id)))
         Refuse(def, f.line,
                "generate (flock): the edits deleted or changed bird " + std::to_string(id));
       birds.push_back(i);
@@ -109,10 +117,11 @@ SavedLayout LayOutSavedScene(const SceneDef& def, const M& edited, const M& atLo
   for (int l = 0; l < edited.LinkCount(); ++l) {
     if (contact[static_cast<size_t>(l)] || edited.IsFlockLink(l)) continue;
     // A [[link]] is read before the [[note]] tables that make the hammers.
-    for (int end : {edited.LinkMass1(l), edited.LinkMass2(l)})
+    for (int end : {edited.Links().Mass1(l), edited.Links().Mass2(l)})
       if (made[static_cast<size_t>(end)] == 1)
-        throw ScriptError(def.file + ": save: link " + std::to_string(edited.LinkId(l)) +
-                          " joins a strike's hammer (mass " + std::to_string(edited.MassId(end)) +
+        throw ScriptError(def.file + ": save: link " + std::to_string(edited.Links().Id(l)) +
+                          " joins a strike's hammer (mass " +
+                          std::to_string(edited.Masses().Id(end)) +
                           "), which is made after the model's links: delete that link to save");
     s.linkNumber[static_cast<size_t>(l)] = static_cast<int>(s.links.size());
     s.links.push_back(l);

@@ -35,7 +35,7 @@ SavedNumbers::SavedNumbers(const Model<double>& model, const SavedLayout& layout
 
 int SavedNumbers::Mass(int id, const std::string& where) const {
   if (id >= massesAtLoad_) return id - massesAtLoad_ + layout_.massCount;  // the schedule's
-  const int index = model_.MassIndexOfId(id);
+  const int index = model_.Directory().MassIndexOfId(id);
   if (index < 0)
     throw ScriptError(where + ": mass " + std::to_string(id) +
                       " was deleted by the edits; change or remove this reference, or undo");
@@ -44,7 +44,7 @@ int SavedNumbers::Mass(int id, const std::string& where) const {
 
 int SavedNumbers::Link(int id, const std::string& where) const {
   if (id >= linksAtLoad_) return id - linksAtLoad_ + layout_.linkCount;
-  const int index = model_.LinkIndexOfId(id);
+  const int index = model_.Directory().LinkIndexOfId(id);
   if (index < 0)
     throw ScriptError(where + ": link " + std::to_string(id) +
                       " was deleted by the edits; change or remove this reference, or undo");

@@ -53,7 +53,9 @@ struct MassTable {
     Check(f, key, m);
     Mirror().AddMass(m);
   }
-  double Mass(int id) const { return Mirror().Mass(Mirror().MassIndexOfId(id)); }
+  double Mass(int id) const {
+    return Mirror().Masses().Mass(Mirror().Directory().MassIndexOfId(id));
+  }
 
   std::vector<int> Resolve(const TomlFields& f, const std::string& key) const {
     const toml::node* n = f.Node(key);
@@ -928,14 +930,14 @@ class Loader {
               static_cast<long long>(b.masses.size()));
     for (int target : b.masses) {
       const Model<double>& mirror = masses_.Mirror();
-      const int t = mirror.MassIndexOfId(target);
+      const int t = mirror.Directory().MassIndexOfId(target);
       MassDef h;
       h.name = "hammer";
       h.mass = hammerMass;
-      h.position.assign(mirror.Position(t), mirror.Position(t) + def_.dims);
+      h.position.assign(mirror.Masses().Position(t), mirror.Masses().Position(t) + def_.dims);
       h.position[b.axis] -= 2.0 * b.contact;  // at rest, out of contact
       masses_.Add(f, "mass", h);
-      const int id = mirror.MassId(mirror.MassCount() - 1);
+      const int id = mirror.Masses().Id(mirror.MassCount() - 1);
       LinkDef l;
       l.name = "hammer_contact";
       l.mass1 = id;

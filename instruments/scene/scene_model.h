@@ -14,7 +14,7 @@ namespace msd {
 template <typename S>
 void ApplyFlock(Model<S>& model, const FlockSceneDef& flock) {
   std::vector<int> birds;
-  for (int id : flock.birds) birds.push_back(model.MassIndexOfId(id));
+  for (int id : flock.birds) birds.push_back(model.Directory().MassIndexOfId(id));
   const int dims = model.Dims();
   for (size_t i = 0; i < birds.size(); ++i)
     for (int a = 0; a < dims; ++a)
@@ -33,15 +33,15 @@ Model<S> BuildSceneModel(const SceneDef& def, IntegratorKind integrator, int sub
   for (const auto& m : def.masses) {
     const int id = model.AddMass(m);
     for (int a = 0; a < static_cast<int>(m.speed.size()) && a < def.dims; ++a)
-      model.SetSpeed(model.MassIndexOfId(id), a, static_cast<S>(m.speed[a]));
+      model.SetSpeed(model.Directory().MassIndexOfId(id), a, static_cast<S>(m.speed[a]));
   }
   for (const auto& l : def.links) model.AddLink(l);
   for (const auto& p : def.proxies) {
     int masses[4];
     const int n = static_cast<int>(std::min<std::size_t>(p.masses.size(), 4));
     for (int i = 0; i < n; ++i)
-      masses[i] = model.MassIndexOfId(p.masses[static_cast<std::size_t>(i)]);
-    model.AddProxy(model.MassIndexOfId(p.proxy), masses, p.weights.data(),
+      masses[i] = model.Directory().MassIndexOfId(p.masses[static_cast<std::size_t>(i)]);
+    model.AddProxy(model.Directory().MassIndexOfId(p.proxy), masses, p.weights.data(),
                    static_cast<int>(p.masses.size()));
   }
   for (int a = 0; a < static_cast<int>(def.wallMin.size()); ++a) {

@@ -81,7 +81,7 @@ bool Oriented(LinkKind k) {
 // Euclidean length). Oriented links are always given L0: their saved vector is normalised again
 // at load, which may move the length at creation by an ulp.
 bool RestIsCreationLength(const Model<double>& m, int l) {
-  return !Oriented(m.Kind(l)) && m.RestLength(l) == m.Length(l);
+  return !Oriented(m.Links().Kind(l)) && m.Links().RestLength(l) == m.Links().Length(l);
 }
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -100,7 +100,7 @@ std::string Trim(const std::string& s) {
 
 // A table link's file, named from where the scene is saved.
 std::string TableFile(const Model<double>& m, int l, const std::string& directory) {
-  const ForceTable* t = m.Table(l);
+  const ForceTable* t = m.Links().Table(l);
   if (!t || t->Source().empty())
     throw ScriptError("save: link " + std::to_string(l) + ": its force table has no file");
   return PathFrom(directory, t->Source());
@@ -127,27 +127,30 @@ std::string ScriptText(const Model<double>& m, const SavedLayout& saved,
     if (m.WallMax(a) != fresh.WallMax(a)) o << prefix << "max " << dim << Num(m.WallMax(a)) << "\n";
   }
   for (int i : saved.masses) {
-    o << "mass " << Word(m.MassName(i), "mass") << (m.IsMobile(i) ? " mobile " : " fixed ")
-      << Num(m.Mass(i));
-    for (int a = 0; a < dims; ++a) o << " " << Num(m.Position(i, a));
+    o << "mass " << Word(m.Directory().MassName(i), "mass")
+      << (m.Masses().IsMobile(i) ? " mobile " : " fixed ") << Num(m.Masses().Mass(i));
+    for (int a = 0; a < dims; ++a) o << " " << Num(m.Masses().Position(i, a));
     o << "\n";
   }
   for (int l : saved.links) {
-    const LinkKind k = m.Kind(l);
+    const LinkKind k = m.Links().Kind(l);
     if (IsSignedKind(k))  // no msd verb makes one (docs/mdl.md): .toml keeps it
       throw ScriptError("save: link " + std::to_string(l) +
                         ": a signed (.mdl) link cannot be saved in an msd script; save as .toml");
-    o << LinkVerb(k) << " " << Word(m.LinkName(l), "link") << " "
-      << saved.massNumber[static_cast<size_t>(m.LinkMass1(l))] << " "
-      << saved.massNumber[static_cast<size_t>(m.LinkMass2(l))] << " " << Num(m.Stiffness(l)) << " "
-      << Num(m.Damping(l));
+    o << LinkVerb(k) << " " << Word(m.Directory().LinkName(l), "link") << " "
+      << saved.massNumber[static_cast<size_t>(m.Links().Mass1(l))] << " "
+      << saved.massNumber[static_cast<size_t>(m.Links().Mass2(l))] << " "
+      << Num(m.Links().Stiffness(l)) << " " << Num(m.Links().Damping(l));
     if (Oriented(k))
-      for (int a = 0; a < dims; ++a) o << " " << Num(m.Direction(l)[a]);
+      for (int a = 0; a < dims; ++a) o << " " << Num(m.Links().Direction(l)[a]);
     if (k == LinkKind::kTable) o << " " << TableFile(m, l, directory);
-    o << " " << Num(m.Power(l)) << " " << Num(m.MinLength(l)) << " " << Num(m.MaxLength(l)) << "\n";
+    o << " " << Num(m.Links().Power(l)) << " " << Num(m.Links().MinLength(l)) << " "
+      << Num(m.Links().MaxLength(l)) << "\n";
     const int number = saved.linkNumber[static_cast<size_t>(l)];
-    if (!RestIsCreationLength(m, l)) o << "setL " << number << " " << Num(m.RestLength(l)) << "\n";
-    if (m.GroundDamping(l) != 0) o << "setD2 " << number << " " << Num(m.GroundDamping(l)) << "\n";
+    if (!RestIsCreationLength(m, l))
+      o << "setL " << number << " " << Num(m.Links().RestLength(l)) << "\n";
+    if (m.Links().GroundDamping(l) != 0)
+      o << "setD2 " << number << " " << Num(m.Links().GroundDamping(l)) << "\n";
   }
   o << scheduled;
   return o.str();
@@ -256,33 +259,37 @@ std::string TomlText(const std::string& source, const Model<double>& m, const Sa
   }
   for (int i : saved.masses) {
     o << "\n[[mass]]\n";
-    if (!m.MassName(i).empty()) o << "name = \"" << m.MassName(i) << "\"\n";
-    o << "mass = " << TomlNum(m.Mass(i)) << "\n";
-    if (!m.IsMobile(i)) o << "mobile = false\n";
+    if (!m.Directory().MassName(i).empty()) o << "name = \"" << m.Directory().MassName(i) << "\"\n";
+    o << "mass = " << TomlNum(m.Masses().Mass(i)) << "\n";
+    if (!m.Masses().IsMobile(i)) o << "mobile = false\n";
     o << "position = [";
-    for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.Position(i, a));
+    for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.Masses().Position(i, a));
     o << "]\n";
   }
   for (int l : saved.links) {
-    const LinkKind k = m.Kind(l);
+    const LinkKind k = m.Links().Kind(l);
     o << "\n[[link]]\n";
-    if (!m.LinkName(l).empty()) o << "name = \"" << m.LinkName(l) << "\"\n";
-    o << "mass1 = " << saved.massNumber[static_cast<size_t>(m.LinkMass1(l))]
-      << "\nmass2 = " << saved.massNumber[static_cast<size_t>(m.LinkMass2(l))] << "\n";
+    if (!m.Directory().LinkName(l).empty()) o << "name = \"" << m.Directory().LinkName(l) << "\"\n";
+    o << "mass1 = " << saved.massNumber[static_cast<size_t>(m.Links().Mass1(l))]
+      << "\nmass2 = " << saved.massNumber[static_cast<size_t>(m.Links().Mass2(l))] << "\n";
     if (k != LinkKind::kPlain) o << "kind = \"" << KindName(k) << "\"\n";
     if (Oriented(k)) {
       o << "direction = [";
-      for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.Direction(l)[a]);
+      for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.Links().Direction(l)[a]);
       o << "]\n";
     }
     if (k == LinkKind::kTable) o << "table = \"" << TableFile(m, l, directory) << "\"\n";
-    o << "stiffness = " << TomlNum(m.Stiffness(l)) << "\ndamping = " << TomlNum(m.Damping(l))
-      << "\n";
-    if (m.Power(l) != 1) o << "power = " << TomlNum(m.Power(l)) << "\n";
-    if (m.MinLength(l) != 0) o << "min_length = " << TomlNum(m.MinLength(l)) << "\n";
-    if (!std::isinf(m.MaxLength(l))) o << "max_length = " << TomlNum(m.MaxLength(l)) << "\n";
-    if (!RestIsCreationLength(m, l)) o << "rest_length = " << TomlNum(m.RestLength(l)) << "\n";
-    if (m.GroundDamping(l) != 0) o << "ground_damping = " << TomlNum(m.GroundDamping(l)) << "\n";
+    o << "stiffness = " << TomlNum(m.Links().Stiffness(l))
+      << "\ndamping = " << TomlNum(m.Links().Damping(l)) << "\n";
+    if (m.Links().Power(l) != 1) o << "power = " << TomlNum(m.Links().Power(l)) << "\n";
+    if (m.Links().MinLength(l) != 0)
+      o << "min_length = " << TomlNum(m.Links().MinLength(l)) << "\n";
+    if (!std::isinf(m.Links().MaxLength(l)))
+      o << "max_length = " << TomlNum(m.Links().MaxLength(l)) << "\n";
+    if (!RestIsCreationLength(m, l))
+      o << "rest_length = " << TomlNum(m.Links().RestLength(l)) << "\n";
+    if (m.Links().GroundDamping(l) != 0)
+      o << "ground_damping = " << TomlNum(m.Links().GroundDamping(l)) << "\n";
   }
   return o.str();
 }
@@ -441,7 +448,8 @@ void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std:
   // The numbers the scene's model had given at load: its references are in them.
   const Model<double> atLoad = BuildSceneModel<double>(def, def.integrator, def.substeps);
   const SavedLayout saved = LayOutSavedScene(def, model, atLoad);
-  const SavedNumbers numbers(model, saved, atLoad.NextMassId(), atLoad.NextLinkId());
+  const SavedNumbers numbers(model, saved, atLoad.Directory().NextMassId(),
+                             atLoad.Directory().NextLinkId());
   const bool scheduled = def.script && !def.script->scheduled.empty();
   std::string text, schedule, schedulePath;
   if (ends(path, ".msd")) {

@@ -53,9 +53,9 @@ TEST(Descriptors, OrientedLinkLengthsAreProjected) {
   m.AddLink(Link(0, 1, 0, 0, LinkKind::kNormal, {0, 0, 1}));      // 5
   m.AddLink(Link(0, 1, 0, 0));                                    // 13
   EXPECT_DOUBLE_EQ(LengthStatistic(m).mean, 10.0);
-  EXPECT_DOUBLE_EQ(m.Length(0), 12.0);
-  EXPECT_DOUBLE_EQ(m.Length(1), 5.0);
-  EXPECT_DOUBLE_EQ(m.Length(2), 13.0);
+  EXPECT_DOUBLE_EQ(m.Links().Length(0), 12.0);
+  EXPECT_DOUBLE_EQ(m.Links().Length(1), 5.0);
+  EXPECT_DOUBLE_EQ(m.Links().Length(2), 13.0);
 }
 
 TEST(Tuning, StiffnessForFrequencyIsExactForTheScheme) {

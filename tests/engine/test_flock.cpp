@@ -141,8 +141,8 @@ TEST(Flock, EveryLinkJoinsABirdToOneOfItsVisibleNearest) {
           std::vector<double> pos, heading;
           for (int b : flock.birds)
             for (int a = 0; a < dims; ++a) {
-              pos.push_back(m.Position(b, a));
-              heading.push_back(m.Speed(b, a));
+              pos.push_back(m.Masses().Position(b, a));
+              heading.push_back(m.Masses().Speed(b, a));
             }
           m.Step();
           if (tick % 6 != 5) continue;
@@ -154,7 +154,8 @@ TEST(Flock, EveryLinkJoinsABirdToOneOfItsVisibleNearest) {
           std::set<std::pair<int, int>> made;
           for (int l = sceneLinks; l < m.LinkCount(); ++l) {
             ASSERT_TRUE(m.IsFlockLink(l));
-            const int a = m.LinkMass1(l) - flock.birds[0], b = m.LinkMass2(l) - flock.birds[0];
+            const int a = m.Links().Mass1(l) - flock.birds[0],
+                      b = m.Links().Mass2(l) - flock.birds[0];
             ASSERT_TRUE(a >= 0 && a < birds && b >= 0 && b < birds);
             // One of the two chose the other.
             const bool chosen = std::find(brute[a].begin(), brute[a].end(), b) != brute[a].end() ||
@@ -162,13 +163,13 @@ TEST(Flock, EveryLinkJoinsABirdToOneOfItsVisibleNearest) {
             ASSERT_TRUE(chosen) << "link " << l << " at tick " << tick;
             ASSERT_TRUE(made.insert({std::min(a, b), std::max(a, b)}).second)
                 << "pair made twice at tick " << tick;
-            EXPECT_EQ(m.Stiffness(l), flock.def.stiffness);
-            EXPECT_EQ(m.RestLength(l), flock.def.restLength);
-            EXPECT_EQ(m.LinkId(l), Model<double>::kFlockLinkIdBase + (l - sceneLinks));
+            EXPECT_EQ(m.Links().Stiffness(l), flock.def.stiffness);
+            EXPECT_EQ(m.Links().RestLength(l), flock.def.restLength);
+            EXPECT_EQ(m.Links().Id(l), Model<double>::kFlockLinkIdBase + (l - sceneLinks));
           }
           ASSERT_EQ(made, expected);
-          EXPECT_EQ(m.LinkMass1(0), 0);  // the scene's own link is untouched
-          EXPECT_EQ(m.LinkMass2(0), 1);
+          EXPECT_EQ(m.Links().Mass1(0), 0);  // the scene's own link is untouched
+          EXPECT_EQ(m.Links().Mass2(0), 1);
           ++ticksChecked;
         }
       }
@@ -192,11 +193,11 @@ TEST(Flock, TwoBirdsFacingEachOtherMakeOneLink) {
   m.SetFlock(def, birds, "wing");
   m.Step();
   ASSERT_EQ(m.LinkCount(), 1);
-  EXPECT_EQ(m.LinkMass1(0), 0);
-  EXPECT_EQ(m.LinkMass2(0), 1);
-  EXPECT_EQ(m.LinkName(0), "wing");
+  EXPECT_EQ(m.Links().Mass1(0), 0);
+  EXPECT_EQ(m.Links().Mass2(0), 1);
+  EXPECT_EQ(m.Directory().LinkName(0), "wing");
   // Stretched by 0.5 beyond its rest length: the spring pulls them together, K (L - L0).
-  EXPECT_NEAR(m.Force(0, 0), 0.01 * 0.5, 1e-12);
+  EXPECT_NEAR(m.Masses().Force(0, 0), 0.01 * 0.5, 1e-12);
   // Turned away from each other, neither sees the other: no link.
   m.SetSpeed(0, 0, -0.001);
   m.SetSpeed(1, 0, 0.001);
@@ -228,15 +229,15 @@ TEST(Flock, SeparationOfNearlyCoincidentBirdsIsBoundedAndFinite) {
     // The speed is a difference of positions near δ: their rounding, 4 ulps of 1 + δ.
     const double tol = 1e-12 * bound + 4 * std::numeric_limits<double>::epsilon() * (1 + delta);
     for (int bird : {0, 1}) {
-      const double f = m.Speed(bird, 0) * (bird == 0 ? -1 : 1);  // pushed apart
+      const double f = m.Masses().Speed(bird, 0) * (bird == 0 ? -1 : 1);  // pushed apart
       EXPECT_TRUE(std::isfinite(f));
       EXPECT_LE(std::abs(f), bound * (1 + 1e-12));
       EXPECT_NEAR(f, want, tol);
-      EXPECT_EQ(m.Speed(bird, 1), 0.0);
-      EXPECT_EQ(m.Speed(bird, 2), 0.0);
+      EXPECT_EQ(m.Masses().Speed(bird, 1), 0.0);
+      EXPECT_EQ(m.Masses().Speed(bird, 2), 0.0);
     }
     if (delta >= 10.0) {
-      EXPECT_NEAR(m.Speed(1, 0), s / delta, 1e-5 * s / delta);
+      EXPECT_NEAR(m.Masses().Speed(1, 0), s / delta, 1e-5 * s / delta);
     }
   }
   // At δ = ε the bound itself.
@@ -251,7 +252,7 @@ TEST(Flock, SeparationOfNearlyCoincidentBirdsIsBoundedAndFinite) {
   const int birds[] = {0, 1};
   m.SetFlock(def, birds, "wing");
   m.Step();
-  EXPECT_NEAR(m.Speed(1, 0), bound, 1e-12 * bound);
+  EXPECT_NEAR(m.Masses().Speed(1, 0), bound, 1e-12 * bound);
   // A softening that is not > 0 is refused.
   for (double bad : {0.0, -1.0, std::nan("")}) {
     Model<double> n(3);
@@ -276,17 +277,18 @@ TEST(Flock, LiveEditsKeepTheTablesConsistent) {
   MsdProgram p;
   ResolveMsdMessage(m, ParseMsdText("setK bird 5", 2), p);
   EXPECT_EQ(ApplyMsdOp(m, p.ops.back(), p, nullptr), MsdResult::kMissing);
-  for (int l = sceneLinks; l < m.LinkCount(); ++l) EXPECT_EQ(m.Stiffness(l), 0.002);
+  for (int l = sceneLinks; l < m.LinkCount(); ++l) EXPECT_EQ(m.Links().Stiffness(l), 0.002);
   // A link made live: before the flock's block, with the next creation number.
   LinkParams post;
   post.stiffness = 0.1;
-  const int made = m.TryAddLink(post, {.nameId = m.FindName("post"), .mass1 = 0, .mass2 = 1});
+  const int made =
+      m.TryAddLink(post, {.nameId = m.Directory().FindName("post"), .mass1 = 0, .mass2 = 1});
   ASSERT_GE(made, 0);
-  EXPECT_EQ(m.LinkIndexOfId(made), sceneLinks);
+  EXPECT_EQ(m.Directory().LinkIndexOfId(made), sceneLinks);
   EXPECT_EQ(m.LinkCount(), sceneLinks + 1 + flockLinks);
   EXPECT_FALSE(m.IsFlockLink(sceneLinks));
   EXPECT_TRUE(m.IsFlockLink(sceneLinks + 1));
-  for (int l = 1; l < m.LinkCount(); ++l) EXPECT_LT(m.LinkId(l - 1), m.LinkId(l));
+  for (int l = 1; l < m.LinkCount(); ++l) EXPECT_LT(m.Links().Id(l - 1), m.Links().Id(l));
   EXPECT_FALSE(
       m.TrySetLinkKind(m.LinkCount() - 1, LinkKind::kTangential, std::vector<double>{1, 0}.data()));
   // A bird deleted: its links go, the flock goes on with the others.
@@ -297,8 +299,8 @@ TEST(Flock, LiveEditsKeepTheTablesConsistent) {
     m.Step();
     ASSERT_EQ(m.LinkCount(), sceneLinks + 1 + m.FlockLinkCount());
     for (int l = 0; l < m.LinkCount(); ++l) {
-      ASSERT_LT(m.LinkMass1(l), m.MassCount());
-      ASSERT_LT(m.LinkMass2(l), m.MassCount());
+      ASSERT_LT(m.Links().Mass1(l), m.MassCount());
+      ASSERT_LT(m.Links().Mass2(l), m.MassCount());
     }
   }
   // `get` answers the flock's links: one answer a link.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "engine/model_debug.h"
 #include "engine/tick_threads.h"
 #include "test_util.h"
 
@@ -81,16 +82,16 @@ TEST_P(GatherLayoutWidths, GivesTheScatteringKernelsBits) {
         IntegratorKind::kVelocityVerlet, IntegratorKind::kRk4}) {
     Model<double> scattered = PlateScene<double>(dims, kind);
     Model<double> gathered = PlateScene<double>(dims, kind);
-    scattered.SetGatherLayout(GatherLayout::kOff);
-    gathered.SetGatherLayout(GatherLayout::kOn);
-    ASSERT_FALSE(scattered.UsesGatherLayout());
-    ASSERT_TRUE(gathered.UsesGatherLayout());
+    ModelDebug::SetGatherLayout(scattered, GatherLayout::kOff);
+    ModelDebug::SetGatherLayout(gathered, GatherLayout::kOn);
+    ASSERT_FALSE(ModelDebug::UsesGatherLayout(scattered));
+    ASSERT_TRUE(ModelDebug::UsesGatherLayout(gathered));
     ExpectSameBits(scattered, gathered, 400, "double");
   }
   Model<float> scattered = PlateScene<float>(dims, IntegratorKind::kMsd);
   Model<float> gathered = PlateScene<float>(dims, IntegratorKind::kMsd);
-  scattered.SetGatherLayout(GatherLayout::kOff);
-  gathered.SetGatherLayout(GatherLayout::kOn);
+  ModelDebug::SetGatherLayout(scattered, GatherLayout::kOff);
+  ModelDebug::SetGatherLayout(gathered, GatherLayout::kOn);
   ExpectSameBits(scattered, gathered, 400, "float");
 }
 
@@ -99,10 +100,10 @@ TEST_P(GatherLayoutWidths, EveryInstructionSetGivesTheSameBits) {
     if (!KernelIsaAvailable(isa)) continue;
     Model<double> baseline = PlateScene<double>(GetParam(), IntegratorKind::kMsd);
     Model<double> wide = PlateScene<double>(GetParam(), IntegratorKind::kMsd);
-    baseline.SetGatherLayout(GatherLayout::kOff);
-    ASSERT_TRUE(baseline.SetKernelIsa(KernelIsa::kBaseline));
-    wide.SetGatherLayout(GatherLayout::kOn);
-    ASSERT_TRUE(wide.SetKernelIsa(isa));
+    ModelDebug::SetGatherLayout(baseline, GatherLayout::kOff);
+    ASSERT_TRUE(ModelDebug::SetKernelIsa(baseline, KernelIsa::kBaseline));
+    ModelDebug::SetGatherLayout(wide, GatherLayout::kOn);
+    ASSERT_TRUE(ModelDebug::SetKernelIsa(wide, isa));
     ExpectSameBits(baseline, wide, 300, KernelIsaName(isa).data());
   }
 }
@@ -116,15 +117,15 @@ TEST(GatherLayout, AutoTakesItWhereMostLinksHaveGroundDamping) {
     if (i % 4 > 0) plate.AddLink(Link(i - 1, i, 0.1, 0.01));
     if (i >= 4) plate.AddLink(Link(i - 4, i, 0.1, 0.01));
   }
-  EXPECT_FALSE(plate.UsesGatherLayout());  // gathers: the scattering kernels are as fast
+  EXPECT_FALSE(ModelDebug::UsesGatherLayout(plate));  // gathers: the scattering kernels are as fast
   for (int l = 0; l < plate.LinkCount(); ++l) plate.SetGroundDamping(l, 0.001);
-  EXPECT_TRUE(plate.UsesGatherLayout());
+  EXPECT_TRUE(ModelDebug::UsesGatherLayout(plate));
   Model<double> chain(1);
   for (int i = 0; i < 10; ++i) {
     chain.AddMass(Mass(1, true, {double(i)}));
     if (i > 0) chain.AddLink(Link(i - 1, i, 0.1, 0.01));
   }
-  EXPECT_FALSE(chain.UsesGatherLayout());
+  EXPECT_FALSE(ModelDebug::UsesGatherLayout(chain));
 }
 
 // N threads against one, at sizes over the threshold (Model::kMinThreadedElements).
@@ -133,7 +134,7 @@ TEST(TickThreadsModel, ThreadsGiveOneThreadsBits) {
     TickThreads pool(threads);
     Model<double> one = PlateScene<double>(3, IntegratorKind::kMsd, 50, 40);
     Model<double> many = PlateScene<double>(3, IntegratorKind::kMsd, 50, 40);
-    one.SetGatherLayout(GatherLayout::kOn);
+    ModelDebug::SetGatherLayout(one, GatherLayout::kOn);
     many.SetThreads(&pool);
     ASSERT_EQ(many.ThreadsUsed(), threads);
     ASSERT_EQ(one.ThreadsUsed(), 1);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "engine/model_debug.h"
 #include "test_util.h"
 
 namespace msd::test {
@@ -60,7 +61,7 @@ Model<S> MixedScene(int dims, IntegratorKind kind, Layout layout = Layout::kChai
     if (a != b) model.AddLink(Link(a, b, 0.01, 0.005));
   }
   const int powered = model.AddLink(WithRest(Link(3, 20, 0.02, 0.01), 2.0));
-  model.SetPower(model.LinkIndexOfId(powered), S(1.5));
+  model.SetPower(model.Directory().LinkIndexOfId(powered), S(1.5));
   model.SetWallMin(0, S(-0.2));
   model.SetWallMax(0, S(5.1));
   for (int i = 0; i < kMasses; i += 4) model.SetSpeed(i, dims - 1, S(0.05));
@@ -78,13 +79,13 @@ void ExpectPathsAgree(int dims, IntegratorKind kind, double fmaTolerance, Layout
   const double tolerance = kMayContract ? fmaTolerance : 0.0;
   Model<S> specialised = MixedScene<S>(dims, kind, layout);
   Model<S> general = MixedScene<S>(dims, kind, layout);
-  general.SetSpecialisedKernels(false);
+  ModelDebug::SetSpecialisedKernels(general, false);
   double worst = 0, scale = 0;
   for (int t = 0; t < 400; ++t) {
     specialised.Step();
     general.Step();
-    const auto a = specialised.Positions();
-    const auto b = general.Positions();
+    const auto a = specialised.Masses().Positions();
+    const auto b = general.Masses().Positions();
     for (size_t r = 0; r < a.size(); ++r) {
       worst = std::max(worst, std::abs(static_cast<double>(a[r]) - static_cast<double>(b[r])));
       scale = std::max(scale, std::abs(static_cast<double>(b[r])));
@@ -94,9 +95,9 @@ void ExpectPathsAgree(int dims, IntegratorKind kind, double fmaTolerance, Layout
   // The scene moves: a check on equal positions that could not tell a frozen model.
   const Model<S> start = MixedScene<S>(dims, kind, layout);
   double moved = 0;
-  for (size_t r = 0; r < start.Positions().size(); ++r)
-    moved = std::max(moved, std::abs(static_cast<double>(start.Positions()[r]) -
-                                     static_cast<double>(general.Positions()[r])));
+  for (size_t r = 0; r < start.Masses().Positions().size(); ++r)
+    moved = std::max(moved, std::abs(static_cast<double>(start.Masses().Positions()[r]) -
+                                     static_cast<double>(general.Masses().Positions()[r])));
   EXPECT_GT(moved, 0.01);
   EXPECT_EQ(specialised.GuardEvents(), 0u);
 }
@@ -125,8 +126,8 @@ void ExpectIsasGiveTheSameBits(int dims, IntegratorKind kind, KernelIsa isa) {
   for (Layout layout : {Layout::kChainFirst, Layout::kRowsFirst}) {
     Model<S> baseline = MixedScene<S>(dims, kind, layout);
     Model<S> wide = MixedScene<S>(dims, kind, layout);
-    ASSERT_TRUE(baseline.SetKernelIsa(KernelIsa::kBaseline));
-    ASSERT_TRUE(wide.SetKernelIsa(isa));
+    ASSERT_TRUE(ModelDebug::SetKernelIsa(baseline, KernelIsa::kBaseline));
+    ASSERT_TRUE(ModelDebug::SetKernelIsa(wide, isa));
     for (int t = 0; t < 400; ++t) {
       baseline.Step();
       wide.Step();
@@ -160,11 +161,11 @@ TEST_P(KernelPaths, Avx512GivesTheBaselinesBits) {
 
 TEST(KernelIsa, ModelsStartWithTheBestAvailable) {
   const Model<double> model(13);
-  EXPECT_EQ(model.GetKernelIsa(), BestKernelIsa());
-  EXPECT_TRUE(KernelIsaAvailable(model.GetKernelIsa()));
+  EXPECT_EQ(ModelDebug::GetKernelIsa(model), BestKernelIsa());
+  EXPECT_TRUE(KernelIsaAvailable(ModelDebug::GetKernelIsa(model)));
   Model<double> copy = model;
-  EXPECT_TRUE(copy.SetKernelIsa(KernelIsa::kBaseline));
-  EXPECT_EQ(copy.GetKernelIsa(), KernelIsa::kBaseline);
+  EXPECT_TRUE(ModelDebug::SetKernelIsa(copy, KernelIsa::kBaseline));
+  EXPECT_EQ(ModelDebug::GetKernelIsa(copy), KernelIsa::kBaseline);
 }
 
 // A 1-D chain through every mass (ModelKernels::ChainMsd, the fused step): longer than its
@@ -191,17 +192,18 @@ template <typename S>
 void ExpectChainKernelGivesTheGeneralBits(KernelIsa isa) {
   Model<S> chain = ChainScene<S>();
   Model<S> general = ChainScene<S>();
-  ASSERT_TRUE(chain.SetKernelIsa(isa));
-  general.SetSpecialisedKernels(false);
-  ASSERT_TRUE(chain.UsesChainKernel());
-  ASSERT_FALSE(general.UsesChainKernel());
+  ASSERT_TRUE(ModelDebug::SetKernelIsa(chain, isa));
+  ModelDebug::SetSpecialisedKernels(general, false);
+  ASSERT_TRUE(ModelDebug::UsesChainKernel(chain));
+  ASSERT_FALSE(ModelDebug::UsesChainKernel(general));
   for (int t = 0; t < 400; ++t) {
     if (t % 50 == 3)
       for (Model<S>* m : {&chain, &general}) m->AddForce(7 + t % 200, 0, S(0.02));
     chain.Step();
     general.Step();
     ASSERT_EQ(HashPositions(chain), HashPositions(general)) << KernelIsaName(isa) << ", tick " << t;
-    for (int i = 0; i < 300; i += 37) ASSERT_EQ(chain.Force(i, 0), general.Force(i, 0)) << i;
+    for (int i = 0; i < 300; i += 37)
+      ASSERT_EQ(chain.Masses().Force(i, 0), general.Masses().Force(i, 0)) << i;
   }
   EXPECT_NE(HashPositions(chain), HashPositions(ChainScene<S>()));  // it moved
   EXPECT_EQ(chain.GuardEvents(), 0u);
@@ -217,15 +219,15 @@ TEST(ChainKernel, GivesTheGeneralPathsBits) {
 }
 
 TEST(ChainKernel, OnlyForAOneDimensionalChainThroughEveryMass) {
-  EXPECT_TRUE(ChainScene<double>().UsesChainKernel());
+  EXPECT_TRUE(ModelDebug::UsesChainKernel(ChainScene<double>()));
   Model<double> branched = ChainScene<double>();
   branched.AddLink(Link(3, 9, 0.01, 0.0));  // a second segment
-  EXPECT_FALSE(branched.UsesChainKernel());
+  EXPECT_FALSE(ModelDebug::UsesChainKernel(branched));
   Model<double> extra = ChainScene<double>();
   extra.AddMass(Mass(1.0, true, {0.5}));  // a mass the chain does not reach
-  EXPECT_FALSE(extra.UsesChainKernel());
-  EXPECT_FALSE(MixedScene<double>(1, IntegratorKind::kMsd).UsesChainKernel());
-  EXPECT_FALSE(MixedScene<double>(2, IntegratorKind::kMsd).UsesChainKernel());
+  EXPECT_FALSE(ModelDebug::UsesChainKernel(extra));
+  EXPECT_FALSE(ModelDebug::UsesChainKernel(MixedScene<double>(1, IntegratorKind::kMsd)));
+  EXPECT_FALSE(ModelDebug::UsesChainKernel(MixedScene<double>(2, IntegratorKind::kMsd)));
 }
 
 // 1, 2, 3 and 13 have compiled widths; 5 and 16 take the loop over dims.

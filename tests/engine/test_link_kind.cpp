@@ -29,22 +29,22 @@ TEST(LinkKind, PlainBecomesTangentialThenNormalThenPlain) {
   const double y[] = {0, 1}, x[] = {2, 0};  // not unit: normalised
   // Link 1 joins (3, 4) and (6, 1): d = (-3, 3). Tangential to y: L = 3 along y.
   m.SetLinkKind(1, LinkKind::kTangential, y);
-  EXPECT_EQ(m.Kind(1), LinkKind::kTangential);
-  EXPECT_EQ(m.Direction(1)[0], 0.0);
-  EXPECT_EQ(m.Direction(1)[1], 1.0);
-  EXPECT_DOUBLE_EQ(m.Length(1), 3.0);
+  EXPECT_EQ(m.Links().Kind(1), LinkKind::kTangential);
+  EXPECT_EQ(m.Links().Direction(1)[0], 0.0);
+  EXPECT_EQ(m.Links().Direction(1)[1], 1.0);
+  EXPECT_DOUBLE_EQ(m.Links().Length(1), 3.0);
   // The rows of the other two stay theirs: inserted in link order.
-  EXPECT_EQ(m.Direction(0)[1], 1.0);
-  EXPECT_EQ(m.Direction(2)[0], 1.0);
+  EXPECT_EQ(m.Links().Direction(0)[1], 1.0);
+  EXPECT_EQ(m.Links().Direction(2)[0], 1.0);
   m.SetLinkKind(1, LinkKind::kNormal, x);  // normal to x: L = |d_y| = 3
-  EXPECT_EQ(m.Kind(1), LinkKind::kNormal);
-  EXPECT_EQ(m.Direction(1)[0], 1.0);
-  EXPECT_DOUBLE_EQ(m.Length(1), 3.0);
+  EXPECT_EQ(m.Links().Kind(1), LinkKind::kNormal);
+  EXPECT_EQ(m.Links().Direction(1)[0], 1.0);
+  EXPECT_DOUBLE_EQ(m.Links().Length(1), 3.0);
   m.SetLinkKind(1, LinkKind::kPlain, {});
-  EXPECT_EQ(m.Kind(1), LinkKind::kPlain);
-  EXPECT_DOUBLE_EQ(m.Length(1), std::sqrt(18.0));
-  EXPECT_EQ(m.Direction(2)[0], 1.0);  // its row moved down one place with the erase
-  EXPECT_EQ(m.Direction(0)[1], 1.0);
+  EXPECT_EQ(m.Links().Kind(1), LinkKind::kPlain);
+  EXPECT_DOUBLE_EQ(m.Links().Length(1), std::sqrt(18.0));
+  EXPECT_EQ(m.Links().Direction(2)[0], 1.0);  // its row moved down one place with the erase
+  EXPECT_EQ(m.Links().Direction(0)[1], 1.0);
 }
 
 TEST(LinkKind, ForceAfterTheChangeIsTheNewKinds) {
@@ -58,8 +58,8 @@ TEST(LinkKind, ForceAfterTheChangeIsTheNewKinds) {
   const double y[] = {0, 1};
   m.SetLinkKind(0, LinkKind::kTangential, y);
   m.Step();
-  EXPECT_NEAR(m.Force(0, 0), 0.0, 1e-12);
-  EXPECT_NEAR(m.Force(0, 1), -2.0, 1e-12);
+  EXPECT_NEAR(m.Masses().Force(0, 0), 0.0, 1e-12);
+  EXPECT_NEAR(m.Masses().Force(0, 1), -2.0, 1e-12);
 }
 
 TEST(LinkKind, ChangedAtCreationTicksAsIfCreatedSo) {
@@ -102,7 +102,7 @@ TEST(LinkKind, InReservedRoomEqualsTheDirectChangeAndWithoutRoomIsRefused) {
   ASSERT_TRUE(live.TrySetLinkKind(1, LinkKind::kTangential, v));
   EXPECT_EQ(live.StructureVersion(), direct.StructureVersion());
   EXPECT_FALSE(tight.TrySetLinkKind(1, LinkKind::kTangential, v));
-  EXPECT_EQ(tight.Kind(1), LinkKind::kPlain);
+  EXPECT_EQ(tight.Links().Kind(1), LinkKind::kPlain);
   direct.Run(200);
   live.Run(200);
   EXPECT_EQ(HashPositions(direct), HashPositions(live));
@@ -115,7 +115,7 @@ TEST(LinkKind, BadChangesAreRefused) {
   EXPECT_THROW(m.SetLinkKind(1, LinkKind::kTangential, three), std::invalid_argument);
   EXPECT_THROW(m.SetLinkKind(1, LinkKind::kNormal, inf), std::invalid_argument);
   EXPECT_THROW(m.SetLinkKind(1, LinkKind::kTable, {}), std::invalid_argument);
-  EXPECT_EQ(m.Kind(1), LinkKind::kPlain);  // unchanged
+  EXPECT_EQ(m.Links().Kind(1), LinkKind::kPlain);  // unchanged
 }
 
 TEST(SideTable, DeletingAPlainLinkBeforeAnOrientedOneKeepsItsVector) {
@@ -124,15 +124,15 @@ TEST(SideTable, DeletingAPlainLinkBeforeAnOrientedOneKeepsItsVector) {
   Model<double> m = ThreeLinks();
   m.DeleteLink(1);  // plain; link 2 (normal to x) becomes link 1
   ASSERT_EQ(m.LinkCount(), 2);
-  EXPECT_EQ(m.Kind(1), LinkKind::kNormal);
-  EXPECT_EQ(m.Direction(1)[0], 1.0);
-  EXPECT_EQ(m.Direction(0)[1], 1.0);
+  EXPECT_EQ(m.Links().Kind(1), LinkKind::kNormal);
+  EXPECT_EQ(m.Links().Direction(1)[0], 1.0);
+  EXPECT_EQ(m.Links().Direction(0)[1], 1.0);
   // (0,0)-(6,1) normal to x: L = 1.
-  EXPECT_DOUBLE_EQ(m.Length(1), 1.0);
+  EXPECT_DOUBLE_EQ(m.Links().Length(1), 1.0);
   m.DeleteLink(0);  // tangential; the normal link keeps its row
-  EXPECT_EQ(m.Kind(0), LinkKind::kNormal);
-  EXPECT_EQ(m.Direction(0)[0], 1.0);
-  EXPECT_DOUBLE_EQ(m.Length(0), 1.0);
+  EXPECT_EQ(m.Links().Kind(0), LinkKind::kNormal);
+  EXPECT_EQ(m.Links().Direction(0)[0], 1.0);
+  EXPECT_DOUBLE_EQ(m.Links().Length(0), 1.0);
 }
 
 }  // namespace

@@ -26,8 +26,8 @@ struct Pair {
     model.AddLink(link);
     model.Step();
   }
-  double F1(int axis) const { return model.Force(0, axis); }
-  double F2(int axis) const { return model.Force(1, axis); }
+  double F1(int axis) const { return model.Masses().Force(0, axis); }
+  double F2(int axis) const { return model.Masses().Force(1, axis); }
 };
 
 constexpr double kTol = 1e-12;
@@ -65,7 +65,7 @@ TEST(PlainLink, ThreeDimensionsProjectsOnTheDifference) {
 
 TEST(PlainLink, RestLengthDefaultsToTheLengthAtCreation) {
   Pair p({1, 2, 2}, {0, 0, 0}, Link(0, 1, 2, 0.5));
-  EXPECT_DOUBLE_EQ(p.model.RestLength(0), 3.0);
+  EXPECT_DOUBLE_EQ(p.model.Links().RestLength(0), 3.0);
   for (int a = 0; a < 3; ++a) EXPECT_EQ(p.F1(a), 0.0);  // at rest: no spring, no damping
 }
 
@@ -79,12 +79,12 @@ TEST(PlainLink, DampingActsOnTheChangeOfLength) {
   m.AddLink(WithRest(Link(0, 1, 0, 0.5), 2));
   m.SetSpeed(0, 0, 1);
   m.Step();
-  EXPECT_EQ(m.Force(0, 0), 0.0);
-  EXPECT_DOUBLE_EQ(m.Position(0, 0), 4.0);
+  EXPECT_EQ(m.Masses().Force(0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(m.Masses().Position(0, 0), 4.0);
   m.SetStiffness(0, 2);
   m.Step();
-  EXPECT_NEAR(m.Force(0, 0), -4.5, kTol);
-  EXPECT_NEAR(m.Force(1, 0), 4.5, kTol);
+  EXPECT_NEAR(m.Masses().Force(0, 0), -4.5, kTol);
+  EXPECT_NEAR(m.Masses().Force(1, 0), 4.5, kTol);
 }
 
 TEST(PlainLink, DampingIn2DUsesTheEuclideanLengthChange) {
@@ -97,8 +97,8 @@ TEST(PlainLink, DampingIn2DUsesTheEuclideanLengthChange) {
   m.SetSpeed(0, 1, 0.8);
   m.Step();
   m.Step();
-  EXPECT_NEAR(m.Force(0, 0), -1.8, 1e-12);
-  EXPECT_NEAR(m.Force(0, 1), -2.4, 1e-12);
+  EXPECT_NEAR(m.Masses().Force(0, 0), -1.8, 1e-12);
+  EXPECT_NEAR(m.Masses().Force(0, 1), -2.4, 1e-12);
 }
 
 TEST(PowerLink, PowerTwoAndMinusTwo) {
@@ -158,12 +158,12 @@ TEST(LengthLimits, NoForceOutsideLminLmax) {
   m.SetSpeed(0, 0, 0.25);
   m.Step();
   m.Step();
-  EXPECT_EQ(m.Force(0, 0), 0.0);
-  EXPECT_DOUBLE_EQ(m.Position(0, 0), 6.5);
+  EXPECT_EQ(m.Masses().Force(0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(m.Masses().Position(0, 0), 6.5);
   // setLMax brings it back inside: the spring acts again.
   m.SetMaxLength(0, 10);
   m.Step();
-  EXPECT_LT(m.Force(0, 0), -6);  // K (6.5 - 3) plus damping of the outward motion
+  EXPECT_LT(m.Masses().Force(0, 0), -6);  // K (6.5 - 3) plus damping of the outward motion
 }
 
 TEST(GroundDamping, AddsMinusD2SpeedToEachMass) {
@@ -178,10 +178,10 @@ TEST(GroundDamping, AddsMinusD2SpeedToEachMass) {
     m.SetSpeed(0, 0, 1);
     m.SetSpeed(1, 1, -2);
     m.Step();
-    EXPECT_NEAR(m.Force(0, 0), -0.25, kTol);
-    EXPECT_NEAR(m.Force(0, 1), 0, kTol);
-    EXPECT_NEAR(m.Force(1, 0), 0, kTol);
-    EXPECT_NEAR(m.Force(1, 1), 0.5, kTol);
+    EXPECT_NEAR(m.Masses().Force(0, 0), -0.25, kTol);
+    EXPECT_NEAR(m.Masses().Force(0, 1), 0, kTol);
+    EXPECT_NEAR(m.Masses().Force(1, 0), 0, kTol);
+    EXPECT_NEAR(m.Masses().Force(1, 1), 0.5, kTol);
   }
 }
 
@@ -199,8 +199,8 @@ TEST(CooperMaddock, TwoLinksMakeEq420) {
     m.AddLink(inverse);
     m.Step();
     const double radial = -k * (len - l0 * l0 / len);  // along the unit vector (0.6, 0.8)
-    EXPECT_NEAR(m.Force(0, 0), radial * 0.6, 1e-12) << len;
-    EXPECT_NEAR(m.Force(0, 1), radial * 0.8, 1e-12) << len;
+    EXPECT_NEAR(m.Masses().Force(0, 0), radial * 0.6, 1e-12) << len;
+    EXPECT_NEAR(m.Masses().Force(0, 1), radial * 0.8, 1e-12) << len;
   }
 }
 
@@ -211,7 +211,7 @@ TEST(TangentialLink, ForceAlongTheVectorOnly) {
   EXPECT_EQ(p.F1(1), 0.0);
   EXPECT_NEAR(p.F1(2), -4, kTol);
   EXPECT_NEAR(p.F2(2), 4, kTol);
-  EXPECT_DOUBLE_EQ(p.model.Length(0), 3.0);
+  EXPECT_DOUBLE_EQ(p.model.Links().Length(0), 3.0);
   // On the other side of the plane the force changes sign.
   Pair q({1, 2, -3}, {0, 0, 0}, WithRest(Link(0, 1, 2, 0, LinkKind::kTangential, {0, 0, 1}), 1));
   EXPECT_NEAR(q.F1(2), 4, kTol);
@@ -229,7 +229,7 @@ TEST(NormalLink, ForceInTheHyperplaneOnly) {
   EXPECT_NEAR(p.F1(0), -1.8, kTol);
   EXPECT_NEAR(p.F1(1), -2.4, kTol);
   EXPECT_EQ(p.F1(2), 0.0);
-  EXPECT_DOUBLE_EQ(p.model.Length(0), 5.0);
+  EXPECT_DOUBLE_EQ(p.model.Links().Length(0), 5.0);
   // Oblique vector (1, 1, 0): the difference (2, 0, 1) leaves (1, -1, 1) in the plane, L = √3.
   Pair q({2, 0, 1}, {0, 0, 0}, WithRest(Link(0, 1, 1, 0, LinkKind::kNormal, {1, 1, 0}), 0));
   EXPECT_NEAR(q.F1(0), -1, kTol);  // K L / L times (1, -1, 1)

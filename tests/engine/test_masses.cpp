@@ -24,11 +24,11 @@ TEST(FixedMass, NeverMovesUnderForcesLinksOrSpeedInAnyScheme) {
         m.AddForce(0, 1, -1);
         m.Step();
       }
-      EXPECT_EQ(m.Position(0, 0), 1.0) << static_cast<int>(kind) << " x" << substeps;
-      EXPECT_EQ(m.Position(0, 1), 2.0) << static_cast<int>(kind) << " x" << substeps;
-      EXPECT_EQ(m.Speed(0, 0), 0.0);
-      EXPECT_EQ(m.Speed(0, 1), 0.0);
-      EXPECT_NE(m.Position(1, 0), 3.0);  // the mobile end did move
+      EXPECT_EQ(m.Masses().Position(0, 0), 1.0) << static_cast<int>(kind) << " x" << substeps;
+      EXPECT_EQ(m.Masses().Position(0, 1), 2.0) << static_cast<int>(kind) << " x" << substeps;
+      EXPECT_EQ(m.Masses().Speed(0, 0), 0.0);
+      EXPECT_EQ(m.Masses().Speed(0, 1), 0.0);
+      EXPECT_NE(m.Masses().Position(1, 0), 3.0);  // the mobile end did move
     }
   }
 }
@@ -39,14 +39,14 @@ TEST(FixedMass, SetFixedStopsAMassWhereItIs) {
     m.AddMass(Mass(1, true, {0}));
     m.SetSpeed(0, 0, 0.25);
     m.Run(4);
-    const double x = m.Position(0, 0);
+    const double x = m.Masses().Position(0, 0);
     EXPECT_NEAR(x, 1.0, 1e-12);
     m.SetMobile(0, false);
     m.Run(10);
-    EXPECT_EQ(m.Position(0, 0), x);
+    EXPECT_EQ(m.Masses().Position(0, 0), x);
     m.SetMobile(0, true);  // mobile again, at rest
     m.Run(10);
-    EXPECT_EQ(m.Position(0, 0), x);
+    EXPECT_EQ(m.Masses().Position(0, 0), x);
   }
 }
 
@@ -59,11 +59,12 @@ TEST(FixedMass, PositionMessageMovesItAndItStaysThere) {
     m.AddMass(Mass(1, true, {1}));
     m.AddLink(Link(0, 1, 0.1, 0));  // L0 = 1
     m.SetPosition(0, 0, 0.5);
-    EXPECT_EQ(m.Position(0, 0), 0.5);
+    EXPECT_EQ(m.Masses().Position(0, 0), 0.5);
     m.Run(50);
-    EXPECT_EQ(m.Position(0, 0), 0.5);
-    EXPECT_EQ(m.Speed(0, 0), 0.0);
-    EXPECT_GT(m.Position(1, 0), 1.0);  // the link, now compressed, pushed the mobile end away
+    EXPECT_EQ(m.Masses().Position(0, 0), 0.5);
+    EXPECT_EQ(m.Masses().Speed(0, 0), 0.0);
+    EXPECT_GT(m.Masses().Position(1, 0),
+              1.0);  // the link, now compressed, pushed the mobile end away
   }
 }
 
@@ -78,12 +79,12 @@ TEST(MassValue, ZeroOrNegativeIsRefused) {
   m.AddMass(Mass(2, true, {0}));
   m.SetMass(0, 0);
   m.SetMass(0, -3);
-  EXPECT_EQ(m.Mass(0), 2.0);
+  EXPECT_EQ(m.Masses().Mass(0), 2.0);
   m.SetMass(0, 4);
-  EXPECT_EQ(m.Mass(0), 4.0);
+  EXPECT_EQ(m.Masses().Mass(0), 4.0);
   m.AddForce(0, 0, 8);
   m.Step();
-  EXPECT_DOUBLE_EQ(m.Position(0, 0), 2.0);  // F/M with the new M
+  EXPECT_DOUBLE_EQ(m.Masses().Position(0, 0), 2.0);  // F/M with the new M
 }
 
 TEST(ForceMessage, ForcesAddWithinATickAndLastOneTick) {
@@ -94,22 +95,22 @@ TEST(ForceMessage, ForcesAddWithinATickAndLastOneTick) {
     m.AddForce(0, 0, 3);  // adds: 4 in x
     m.AddForce(0, 1, -2);
     m.Step();
-    EXPECT_EQ(m.Force(0, 0), 4.0);
-    EXPECT_EQ(m.Force(0, 1), -2.0);
-    const double vx = m.Speed(0, 0);
+    EXPECT_EQ(m.Masses().Force(0, 0), 4.0);
+    EXPECT_EQ(m.Masses().Force(0, 1), -2.0);
+    const double vx = m.Masses().Speed(0, 0);
     EXPECT_GT(vx, 0.0);
     m.Step();
-    EXPECT_EQ(m.Force(0, 0), 0.0);  // cleared after its tick
-    EXPECT_NEAR(m.Speed(0, 0), kind == IntegratorKind::kMsd ? 2.0 : vx, 2.0);
+    EXPECT_EQ(m.Masses().Force(0, 0), 0.0);  // cleared after its tick
+    EXPECT_NEAR(m.Masses().Speed(0, 0), kind == IntegratorKind::kMsd ? 2.0 : vx, 2.0);
     if (kind == IntegratorKind::kMsd) {
       // The report's scheme: x[1] = F/M = 2, then it coasts at 2 per tick.
-      EXPECT_EQ(m.Position(0, 0), 4.0);
-      EXPECT_EQ(m.Position(0, 1), -2.0);
-      EXPECT_EQ(m.Speed(0, 0), 2.0);
+      EXPECT_EQ(m.Masses().Position(0, 0), 4.0);
+      EXPECT_EQ(m.Masses().Position(0, 1), -2.0);
+      EXPECT_EQ(m.Masses().Speed(0, 0), 2.0);
     }
-    const double before = m.Speed(0, 0);
+    const double before = m.Masses().Speed(0, 0);
     m.Run(5);
-    EXPECT_NEAR(m.Speed(0, 0), before, 1e-12);  // no force: constant speed
+    EXPECT_NEAR(m.Masses().Speed(0, 0), before, 1e-12);  // no force: constant speed
   }
 }
 
@@ -123,9 +124,9 @@ TEST(Walls, ClampEveryMobileMassPerAxis) {
     m.SetSpeed(0, 0, 0.5);
     m.SetSpeed(0, 1, -0.5);
     m.Run(10);
-    EXPECT_EQ(m.Position(0, 0), 1.5);
-    EXPECT_EQ(m.Position(0, 1), -0.75);
-    EXPECT_EQ(m.Position(1, 0), 5.0);
+    EXPECT_EQ(m.Masses().Position(0, 0), 1.5);
+    EXPECT_EQ(m.Masses().Position(0, 1), -0.75);
+    EXPECT_EQ(m.Masses().Position(1, 0), 5.0);
     EXPECT_EQ(m.WallMax(0), 1.5);
     EXPECT_EQ(m.WallMin(0), -1e10);  // the default
   }
@@ -145,15 +146,15 @@ TEST(Grab, ReleasedMassKeepsTheSpeedOfItsLastMove) {
       const double to[2] = {0.1 + 0.5 * t, -0.1 - 0.25 * t};
       m.MoveGrab(to);
       m.Step();
-      EXPECT_NEAR(m.Position(1, 0), to[0], 1e-12) << "tick " << t;
-      EXPECT_NEAR(m.Position(1, 1), to[1], 1e-12);
+      EXPECT_NEAR(m.Masses().Position(1, 0), to[0], 1e-12) << "tick " << t;
+      EXPECT_NEAR(m.Masses().Position(1, 1), to[1], 1e-12);
     }
     m.Release();
     EXPECT_EQ(m.Grabbed(), -1);
     m.Run(4);
-    EXPECT_NEAR(m.Speed(1, 0), 0.5, 1e-12) << static_cast<int>(kind);
-    EXPECT_NEAR(m.Speed(1, 1), -0.25, 1e-12);
-    EXPECT_NEAR(m.Position(1, 0), 2.6 + 4 * 0.5, 1e-12);
+    EXPECT_NEAR(m.Masses().Speed(1, 0), 0.5, 1e-12) << static_cast<int>(kind);
+    EXPECT_NEAR(m.Masses().Speed(1, 1), -0.25, 1e-12);
+    EXPECT_NEAR(m.Masses().Position(1, 0), 2.6 + 4 * 0.5, 1e-12);
   }
 }
 

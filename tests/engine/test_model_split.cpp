@@ -30,18 +30,18 @@ TEST(LinkParams, TheCreationCallMakesTheLinkALinkDefMakes) {
   Model<double> fromCall = Pair();
   const LinkParams& params = def;  // the LinkDef's own parameters
   ASSERT_EQ(fromCall.TryAddLink(params, {.nameId = 0, .mass1 = 0, .mass2 = 1}), 0);
-  EXPECT_EQ(fromCall.GroundDamping(0), 0.01);
-  EXPECT_EQ(fromCall.RestLength(0), 1.5);
+  EXPECT_EQ(fromCall.Links().GroundDamping(0), 0.01);
+  EXPECT_EQ(fromCall.Links().RestLength(0), 1.5);
   for (int t = 0; t < 50; ++t) {
     fromDef.Step();
     fromCall.Step();
   }
-  EXPECT_EQ(fromCall.Position(1, 0), fromDef.Position(1, 0));
+  EXPECT_EQ(fromCall.Masses().Position(1, 0), fromDef.Masses().Position(1, 0));
   // Without a rest length, L0 is the length at creation (msd).
   LinkParams plain;
   plain.stiffness = 0.1;
   ASSERT_EQ(fromCall.TryAddLink(plain, {.nameId = 0, .mass1 = 0, .mass2 = 1}), 1);
-  EXPECT_EQ(fromCall.RestLength(1), fromCall.Length(1));
+  EXPECT_EQ(fromCall.Links().RestLength(1), fromCall.Links().Length(1));
 }
 
 TEST(LinkParams, TheCreationCallRefusesWhatAddLinkRefuses) {
@@ -80,28 +80,30 @@ TEST(LinkParams, TheMessageCarriesThem) {
   EXPECT_EQ(msg.link.maxLength, 7);
   Model<double> m = Pair();
   ASSERT_EQ(RunMsdMessage(m, msg), MsdResult::kApplied);
-  EXPECT_EQ(m.Stiffness(0), 0.25);
-  EXPECT_EQ(m.Power(0), 2);
-  EXPECT_EQ(m.MaxLength(0), 7);
+  EXPECT_EQ(m.Links().Stiffness(0), 0.25);
+  EXPECT_EQ(m.Links().Power(0), 2);
+  EXPECT_EQ(m.Links().MaxLength(0), 7);
 }
 
 // The index of every creation number, by a linear scan: what MassIndexOfId must agree with.
 int ScanMass(const Model<double>& m, int id) {
   for (int i = 0; i < m.MassCount(); ++i)
-    if (m.MassId(i) == id) return i;
+    if (m.Masses().Id(i) == id) return i;
   return -1;
 }
 int ScanLink(const Model<double>& m, int id) {
   for (int i = 0; i < m.LinkCount(); ++i)
-    if (m.LinkId(i) == id) return i;
+    if (m.Links().Id(i) == id) return i;
   return -1;
 }
 
 void ExpectIndexAgrees(const Model<double>& m, int step) {
-  for (int id = -1; id <= m.NextMassId() + 1; ++id)
-    ASSERT_EQ(m.MassIndexOfId(id), ScanMass(m, id)) << "mass " << id << " at step " << step;
-  for (int id = -1; id <= m.NextLinkId() + 1; ++id)
-    ASSERT_EQ(m.LinkIndexOfId(id), ScanLink(m, id)) << "link " << id << " at step " << step;
+  for (int id = -1; id <= m.Directory().NextMassId() + 1; ++id)
+    ASSERT_EQ(m.Directory().MassIndexOfId(id), ScanMass(m, id))
+        << "mass " << id << " at step " << step;
+  for (int id = -1; id <= m.Directory().NextLinkId() + 1; ++id)
+    ASSERT_EQ(m.Directory().LinkIndexOfId(id), ScanLink(m, id))
+        << "link " << id << " at step " << step;
 }
 
 // Random structural edits (the messages' own paths: creation within room, delete, undelete,
@@ -110,7 +112,7 @@ TEST(IdIndex, StaysRightThroughDeleteUndeleteAndClear) {
   std::mt19937 rng(25);
   Model<double> m(1);
   m.ReserveCapacity({.masses = 64, .links = 128, .sideRows = 0, .names = 4, .tables = 0});
-  const std::uint32_t name = m.InternName("x");
+  const std::uint32_t name = m.Directory().InternName("x");
   std::vector<int> deletedMasses, deletedLinks;
   for (int step = 0; step < 3000; ++step) {
     const int op = static_cast<int>(rng() % 100);
@@ -125,24 +127,24 @@ TEST(IdIndex, StaysRightThroughDeleteUndeleteAndClear) {
       ASSERT_GE(m.TryAddLink(p, {.nameId = name, .mass1 = a, .mass2 = b}), 0);
     } else if (op < 68 && m.MassCount() > 0) {
       const int i = static_cast<int>(rng() % static_cast<unsigned>(m.MassCount()));
-      deletedMasses.push_back(m.MassId(i));
+      deletedMasses.push_back(m.Masses().Id(i));
       m.DeleteMass(i);
     } else if (op < 80 && m.LinkCount() > 0) {
       const int l = static_cast<int>(rng() % static_cast<unsigned>(m.LinkCount()));
-      deletedLinks.push_back(m.LinkId(l));
+      deletedLinks.push_back(m.Links().Id(l));
       m.DeleteLink(l);
     } else if (op < 90 && !deletedMasses.empty() && m.MassCount() < 60) {  // undelete a mass
       const int id = deletedMasses.back();
       deletedMasses.pop_back();
       const double x[] = {1.0};
-      if (id < m.NextMassId() && m.MassIndexOfId(id) < 0) {
+      if (id < m.Directory().NextMassId() && m.Directory().MassIndexOfId(id) < 0) {
         ASSERT_EQ(m.TryAddMass(name, true, 1.0, x, id), id);
       }
     } else if (op < 98 && !deletedLinks.empty() && m.MassCount() >= 2 && m.LinkCount() < 120) {
       const int id = deletedLinks.back();
       deletedLinks.pop_back();
       LinkParams p;
-      if (id < m.NextLinkId() && m.LinkIndexOfId(id) < 0) {
+      if (id < m.Directory().NextLinkId() && m.Directory().LinkIndexOfId(id) < 0) {
         ASSERT_EQ(m.TryAddLink(p, {.nameId = name, .mass1 = 0, .mass2 = 1, .restoreId = id}), id);
       }
     } else if (op >= 98) {

@@ -14,7 +14,7 @@ Model<double> Build(const std::string& text) {
 
 int Mass(const Model<double>& m, const std::string& name) {
   std::vector<int> out;
-  m.MassesNamed(name, out);
+  m.Directory().MassesNamed(name, out);
   return out.size() == 1 ? out[0] : -1;
 }
 
@@ -29,32 +29,32 @@ TEST(MsdScript, MassesAndLinksOfEveryKind) {
       "tLink t b c 0.3 0.03 0 0 2\n"
       "nLink n b c 0.4 0.04 0 0 1 -2 1 inf\n");
   ASSERT_EQ(m.MassCount(), 4);
-  EXPECT_FALSE(m.IsMobile(Mass(m, "c")));
-  EXPECT_TRUE(m.IsMobile(Mass(m, "a")));
-  EXPECT_TRUE(m.IsMobile(Mass(m, "b")));
-  EXPECT_FALSE(m.IsMobile(Mass(m, "z")));
-  EXPECT_EQ(m.Mass(Mass(m, "a")), 2.0);
-  EXPECT_EQ(m.Position(Mass(m, "a"), 1), 4.0);
-  EXPECT_EQ(m.Position(Mass(m, "b"), 2), 7.0);
+  EXPECT_FALSE(m.Masses().IsMobile(Mass(m, "c")));
+  EXPECT_TRUE(m.Masses().IsMobile(Mass(m, "a")));
+  EXPECT_TRUE(m.Masses().IsMobile(Mass(m, "b")));
+  EXPECT_FALSE(m.Masses().IsMobile(Mass(m, "z")));
+  EXPECT_EQ(m.Masses().Mass(Mass(m, "a")), 2.0);
+  EXPECT_EQ(m.Masses().Position(Mass(m, "a"), 1), 4.0);
+  EXPECT_EQ(m.Masses().Position(Mass(m, "b"), 2), 7.0);
   ASSERT_EQ(m.LinkCount(), 4);
-  EXPECT_EQ(m.Kind(0), LinkKind::kPlain);
-  EXPECT_EQ(m.RestLength(0), 5.0);  // the distance at creation, as msd
-  EXPECT_EQ(m.Stiffness(1), 0.2);
-  EXPECT_EQ(m.Damping(1), 0.02);
-  EXPECT_EQ(m.Power(1), 2.0);
-  EXPECT_EQ(m.MinLength(1), 0.5);
-  EXPECT_EQ(m.MaxLength(1), 9.0);
-  EXPECT_EQ(m.Kind(2), LinkKind::kTangential);
-  EXPECT_EQ(m.RestLength(2), 7.0);    // the component along z
-  EXPECT_EQ(m.Direction(2)[2], 1.0);  // normalised
-  EXPECT_EQ(m.Kind(3), LinkKind::kNormal);
-  EXPECT_EQ(m.RestLength(3), 0.0);  // b - c = (0, 0, 7) has nothing in the xy plane
-  EXPECT_EQ(m.Mass(Mass(m, "b")), 0.5);
-  EXPECT_EQ(m.Power(3), -2.0);
-  EXPECT_EQ(m.MinLength(3), 1.0);
-  EXPECT_EQ(m.MaxLength(3), INFINITY);
-  EXPECT_EQ(m.LinkName(2), "t");
-  EXPECT_EQ(m.MassName(m.LinkMass1(2)), "b");
+  EXPECT_EQ(m.Links().Kind(0), LinkKind::kPlain);
+  EXPECT_EQ(m.Links().RestLength(0), 5.0);  // the distance at creation, as msd
+  EXPECT_EQ(m.Links().Stiffness(1), 0.2);
+  EXPECT_EQ(m.Links().Damping(1), 0.02);
+  EXPECT_EQ(m.Links().Power(1), 2.0);
+  EXPECT_EQ(m.Links().MinLength(1), 0.5);
+  EXPECT_EQ(m.Links().MaxLength(1), 9.0);
+  EXPECT_EQ(m.Links().Kind(2), LinkKind::kTangential);
+  EXPECT_EQ(m.Links().RestLength(2), 7.0);    // the component along z
+  EXPECT_EQ(m.Links().Direction(2)[2], 1.0);  // normalised
+  EXPECT_EQ(m.Links().Kind(3), LinkKind::kNormal);
+  EXPECT_EQ(m.Links().RestLength(3), 0.0);  // b - c = (0, 0, 7) has nothing in the xy plane
+  EXPECT_EQ(m.Masses().Mass(Mass(m, "b")), 0.5);
+  EXPECT_EQ(m.Links().Power(3), -2.0);
+  EXPECT_EQ(m.Links().MinLength(3), 1.0);
+  EXPECT_EQ(m.Links().MaxLength(3), INFINITY);
+  EXPECT_EQ(m.Directory().LinkName(2), "t");
+  EXPECT_EQ(m.Directory().MassName(m.Links().Mass1(2)), "b");
 }
 
 TEST(MsdScript, NamesAddressEveryElementThatCarriesThem) {
@@ -67,11 +67,11 @@ TEST(MsdScript, NamesAddressEveryElementThatCarriesThem) {
       "forceX s 2\n"
       "setM 2 4\n");  // by creation number
   ASSERT_EQ(m.LinkCount(), 3);
-  for (int l = 0; l < 3; ++l) EXPECT_EQ(m.Stiffness(l), 0.3);
-  EXPECT_EQ(m.Mass(2), 4.0);
+  for (int l = 0; l < 3; ++l) EXPECT_EQ(m.Links().Stiffness(l), 0.3);
+  EXPECT_EQ(m.Masses().Mass(2), 4.0);
   Model<double> run = m;
   run.Step();
-  for (int i = 1; i <= 3; ++i) EXPECT_EQ(run.Force(i, 0), 2.0);
+  for (int i = 1; i <= 3; ++i) EXPECT_EQ(run.Masses().Force(i, 0), 2.0);
 }
 
 TEST(MsdScript, ForcesPositionsWallsAndParameters) {
@@ -89,33 +89,33 @@ TEST(MsdScript, ForcesPositionsWallsAndParameters) {
       "setLMin l 0.25; setLMax l 8\n"
       "setM a 2\n");
   const int a = Mass(m, "a");
-  EXPECT_EQ(m.Position(a, 1), 5.0);
-  EXPECT_EQ(m.Position(a, 2), -1.0);
+  EXPECT_EQ(m.Masses().Position(a, 1), 5.0);
+  EXPECT_EQ(m.Masses().Position(a, 2), -1.0);
   EXPECT_EQ(m.WallMin(0), -2.0);
   EXPECT_EQ(m.WallMax(0), 2.0);
   EXPECT_EQ(m.WallMin(1), -3.5);  // Nmin 2 after Ymin
   EXPECT_EQ(m.WallMax(1), 6.0);
   EXPECT_EQ(m.WallMin(2), -4.0);
   EXPECT_EQ(m.WallMax(2), 4.5);
-  EXPECT_EQ(m.Stiffness(0), 0.1);
-  EXPECT_EQ(m.Damping(0), 0.01);
-  EXPECT_EQ(m.GroundDamping(0), 0.001);
-  EXPECT_EQ(m.RestLength(0), 1.5);
-  EXPECT_EQ(m.MinLength(0), 0.25);
-  EXPECT_EQ(m.MaxLength(0), 8.0);
-  EXPECT_EQ(m.Mass(a), 2.0);
+  EXPECT_EQ(m.Links().Stiffness(0), 0.1);
+  EXPECT_EQ(m.Links().Damping(0), 0.01);
+  EXPECT_EQ(m.Links().GroundDamping(0), 0.001);
+  EXPECT_EQ(m.Links().RestLength(0), 1.5);
+  EXPECT_EQ(m.Links().MinLength(0), 0.25);
+  EXPECT_EQ(m.Links().MaxLength(0), 8.0);
+  EXPECT_EQ(m.Masses().Mass(a), 2.0);
   // Position messages zero the speed, as msd: after one tick the mass moved by the forces
   // (1.5, 2, 3) plus the link's pull, over M = 2.
   m.SetStiffness(0, 0);
   m.SetDamping(0, 0);
   m.SetGroundDamping(0, 0);
   m.Step();
-  EXPECT_EQ(m.Force(a, 0), 1.5);  // forceX and forceN 1 add up
-  EXPECT_EQ(m.Force(a, 1), 2.0);
-  EXPECT_EQ(m.Force(a, 2), 3.0);
-  EXPECT_DOUBLE_EQ(m.Position(a, 0), 1.75);
-  EXPECT_DOUBLE_EQ(m.Position(a, 1), 6.0);  // 5 + 1, clamped at Ymax 6
-  EXPECT_DOUBLE_EQ(m.Position(a, 2), 0.5);
+  EXPECT_EQ(m.Masses().Force(a, 0), 1.5);  // forceX and forceN 1 add up
+  EXPECT_EQ(m.Masses().Force(a, 1), 2.0);
+  EXPECT_EQ(m.Masses().Force(a, 2), 3.0);
+  EXPECT_DOUBLE_EQ(m.Masses().Position(a, 0), 1.75);
+  EXPECT_DOUBLE_EQ(m.Masses().Position(a, 1), 6.0);  // 5 + 1, clamped at Ymax 6
+  EXPECT_DOUBLE_EQ(m.Masses().Position(a, 2), 0.5);
 }
 
 TEST(MsdScript, FixedMobileAndDeletion) {
@@ -127,12 +127,12 @@ TEST(MsdScript, FixedMobileAndDeletion) {
       "deleteLink bc\n"
       "deleteMass 1\n");  // b: takes ab with it
   ASSERT_EQ(m.MassCount(), 2);
-  EXPECT_FALSE(m.IsMobile(0));
-  EXPECT_TRUE(m.IsMobile(1));
+  EXPECT_FALSE(m.Masses().IsMobile(0));
+  EXPECT_TRUE(m.Masses().IsMobile(1));
   ASSERT_EQ(m.LinkCount(), 1);
-  EXPECT_EQ(m.LinkName(0), "ca");
-  EXPECT_EQ(m.LinkId(0), 2);
-  EXPECT_EQ(m.MassId(1), 2);
+  EXPECT_EQ(m.Directory().LinkName(0), "ca");
+  EXPECT_EQ(m.Links().Id(0), 2);
+  EXPECT_EQ(m.Masses().Id(1), 2);
 }
 
 TEST(MsdScript, AtTickAppliesBeforeThatStep) {
@@ -153,7 +153,7 @@ TEST(MsdScript, AtTickAppliesBeforeThatStep) {
   for (int t = 0; t < 9; ++t) {
     schedule.RunBefore(m, t, counters, nullptr, [] {});
     m.Step();
-    x.push_back(m.Position(0, 0));
+    x.push_back(m.Masses().Position(0, 0));
   }
   // Ticks 1, 2: at rest at 0; posX before step 2; both forces before step 5 move it by 2.
   EXPECT_EQ(x[1], 0.0);
@@ -161,7 +161,7 @@ TEST(MsdScript, AtTickAppliesBeforeThatStep) {
   EXPECT_EQ(x[4], 10.0);
   EXPECT_EQ(x[5], 12.0);  // after step 5: F/M = 2
   EXPECT_EQ(x[6], 14.0);
-  EXPECT_EQ(m.Mass(0), 4.0);
+  EXPECT_EQ(m.Masses().Mass(0), 4.0);
 }
 
 // Each bad script: the message must name the file and the line.
@@ -222,16 +222,16 @@ TEST(MsdScript, LinkTailsTakeAnyPrefixOfPowLminLmax) {
       "tLink t sun probe 0.5 0 1 0 3\n"
       "nLink n sun probe 0.5 0 0 1 1 0.5 7\n");
   ASSERT_EQ(m.LinkCount(), 4);
-  EXPECT_EQ(m.Power(0), -2.0);
-  EXPECT_EQ(m.MinLength(0), 0.0);
-  EXPECT_EQ(m.MaxLength(0), INFINITY);
-  EXPECT_EQ(m.Power(1), 2.0);
-  EXPECT_EQ(m.MinLength(1), 0.25);
-  EXPECT_EQ(m.MaxLength(1), INFINITY);
-  EXPECT_EQ(m.Power(2), 3.0);
-  EXPECT_EQ(m.Power(3), 1.0);
-  EXPECT_EQ(m.MinLength(3), 0.5);
-  EXPECT_EQ(m.MaxLength(3), 7.0);
+  EXPECT_EQ(m.Links().Power(0), -2.0);
+  EXPECT_EQ(m.Links().MinLength(0), 0.0);
+  EXPECT_EQ(m.Links().MaxLength(0), INFINITY);
+  EXPECT_EQ(m.Links().Power(1), 2.0);
+  EXPECT_EQ(m.Links().MinLength(1), 0.25);
+  EXPECT_EQ(m.Links().MaxLength(1), INFINITY);
+  EXPECT_EQ(m.Links().Power(2), 3.0);
+  EXPECT_EQ(m.Links().Power(3), 1.0);
+  EXPECT_EQ(m.Links().MinLength(3), 0.5);
+  EXPECT_EQ(m.Links().MaxLength(3), 7.0);
 }
 
 TEST(MsdScript, BangStepsTheModelAndResetRestoresIt) {
@@ -241,8 +241,8 @@ TEST(MsdScript, BangStepsTheModelAndResetRestoresIt) {
   Model<double> stepped = Build(head);
   stepped.Run(2);
   const Model<double> banged = Build(head + "bang\nbang\n");
-  EXPECT_EQ(banged.Position(1, 0), stepped.Position(1, 0));
-  EXPECT_NE(banged.Position(1, 0), 2.0);
+  EXPECT_EQ(banged.Masses().Position(1, 0), stepped.Masses().Position(1, 0));
+  EXPECT_NE(banged.Masses().Position(1, 0), 2.0);
   // A scheduled reset puts the model back to its state at load: structure and values.
   const MsdScript script =
       ParseMsdScript(head + "at 5 deleteLink s\nat 5 setM m 3\nat 10 restore\n", "t.msd");
@@ -254,13 +254,13 @@ TEST(MsdScript, BangStepsTheModelAndResetRestoresIt) {
     schedule.RunBefore(m, t, counters, nullptr, [&] { m = atLoad; });
     if (t == 9) {
       EXPECT_EQ(m.LinkCount(), 0);
-      EXPECT_EQ(m.Mass(1), 3.0);
+      EXPECT_EQ(m.Masses().Mass(1), 3.0);
     }
     if (t < 10) m.Step();
   }
   EXPECT_EQ(m.LinkCount(), 1);
-  EXPECT_EQ(m.Mass(1), 1.0);
-  EXPECT_EQ(m.Position(1, 0), 2.0);
+  EXPECT_EQ(m.Masses().Mass(1), 1.0);
+  EXPECT_EQ(m.Masses().Position(1, 0), 2.0);
   EXPECT_EQ(counters.applied, 3u);
 }
 

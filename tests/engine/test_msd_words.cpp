@@ -62,10 +62,10 @@ TEST(MsdWords, ScheduledDeletionThenNewLinkAndMassLoad) {
   EXPECT_EQ(counters.applied, 5u);
   EXPECT_EQ(counters.noRoom + counters.missing + counters.refused, 0u);
   ASSERT_EQ(model.LinkCount(), 1);
-  EXPECT_EQ(model.LinkName(0), "l10");
-  EXPECT_EQ(model.LinkId(0), 2);  // numbers are never reused: l1 0, l9 1, l10 2
+  EXPECT_EQ(model.Directory().LinkName(0), "l10");
+  EXPECT_EQ(model.Links().Id(0), 2);  // numbers are never reused: l1 0, l9 1, l10 2
   ASSERT_EQ(model.MassCount(), 2);
-  EXPECT_EQ(model.MassId(1), 2);
+  EXPECT_EQ(model.Masses().Id(1), 2);
 }
 
 TEST(MsdWords, GetAnswersEveryElementByNumberOrName) {
@@ -151,10 +151,10 @@ TEST(MsdWords, FlatListsAndInfos) {
 TEST(MsdWords, RenamingILinkAndSetLtab) {
   Model<double> model = Two();
   RunMsdMessage(model, ParseMsdText("setMassId m tip", 2));
-  EXPECT_EQ(model.MassName(1), "tip");
-  EXPECT_EQ(model.MassName(2), "tip");
+  EXPECT_EQ(model.Directory().MassName(1), "tip");
+  EXPECT_EQ(model.Directory().MassName(2), "tip");
   RunMsdMessage(model, ParseMsdText("setLinkId 1 spring", 2));
-  EXPECT_EQ(model.LinkName(1), "spring");
+  EXPECT_EQ(model.Directory().LinkName(1), "spring");
   RunMsdMessage(model, ParseMsdText("iLink i a tip 0.25 0", 2));  // every pair: a-1, a-2
   EXPECT_EQ(model.LinkCount(), 4);
   EXPECT_EQ(Ask(model, "get massesPos tip").size(), 2u);
@@ -185,26 +185,26 @@ TEST(MsdWords, ResetIsMsdsClearAndRestoreIsTheStateAtLoad) {
     if (t == 3) {
       EXPECT_EQ(model.MassCount(), 0);
       EXPECT_EQ(model.LinkCount(), 0);
-      EXPECT_EQ(model.NextMassId(), 0);
+      EXPECT_EQ(model.Directory().NextMassId(), 0);
     }
     if (t == 5) {
       ASSERT_EQ(model.MassCount(), 1);
-      EXPECT_EQ(model.MassId(0), 0);
-      EXPECT_EQ(model.MassName(0), "d");
-      EXPECT_EQ(model.Position(0, 0), 4.0);  // clamped by the wall Xmax 4, kept by reset
+      EXPECT_EQ(model.Masses().Id(0), 0);
+      EXPECT_EQ(model.Directory().MassName(0), "d");
+      EXPECT_EQ(model.Masses().Position(0, 0), 4.0);  // clamped by the wall Xmax 4, kept by reset
     }
     model.Step();
   }
   ASSERT_EQ(model.MassCount(), 2);
-  EXPECT_EQ(model.MassName(0), "a");
+  EXPECT_EQ(model.Directory().MassName(0), "a");
   EXPECT_EQ(model.LinkCount(), 1);
   EXPECT_EQ(counters.applied, 3u);
   // A Pd-style script: reset first, then the model (msd patches begin so).
   Model<double> fresh = BuildModel<double>(
       ParseMsdScript("dims 1\nmass a fixed 1 0\nreset\nmass b mobile 1 1\n", "f.msd"));
   ASSERT_EQ(fresh.MassCount(), 1);
-  EXPECT_EQ(fresh.MassId(0), 0);
-  EXPECT_EQ(fresh.MassName(0), "b");
+  EXPECT_EQ(fresh.Masses().Id(0), 0);
+  EXPECT_EQ(fresh.Directory().MassName(0), "b");
 }
 
 }  // namespace

@@ -29,26 +29,30 @@ TEST(Cylinder, NormalLinksHoldMassesAtRadiusL0AndLeaveZFree) {
   for (int t = 1; t <= ticks; ++t) {
     m.Step();
     for (int i = 1; i <= n; ++i)
-      worst = std::max(worst, std::abs(std::hypot(m.Position(i, 0), m.Position(i, 1)) - radius));
+      worst = std::max(
+          worst,
+          std::abs(std::hypot(m.Masses().Position(i, 0), m.Masses().Position(i, 1)) - radius));
   }
   // The centripetal force v²/R = K (r - R) puts the orbit 0.004 out, plus the ring-down of
   // the kick: within 1% of L0 all along. Without the links it would be at hypot(2, 400).
   EXPECT_LT(worst, 0.02);
   for (int i = 1; i <= n; ++i) {
     // No force along z at all: z moves at its speed, to rounding.
-    EXPECT_NEAR(m.Position(i, 2), 0.1 * (i - 1) + ticks * (0.001 * i - 0.004), 1e-9);
-    EXPECT_NEAR(m.Speed(i, 2), 0.001 * i - 0.004, 1e-12);
+    EXPECT_NEAR(m.Masses().Position(i, 2), 0.1 * (i - 1) + ticks * (0.001 * i - 0.004), 1e-9);
+    EXPECT_NEAR(m.Masses().Speed(i, 2), 0.001 * i - 0.004, 1e-12);
   }
   // And they still go round (20000 ticks at 0.02 on a radius 2 is about 32 turns).
-  for (int i = 1; i <= n; ++i) EXPECT_GT(std::hypot(m.Speed(i, 0), m.Speed(i, 1)), 0.5 * speed);
+  for (int i = 1; i <= n; ++i)
+    EXPECT_GT(std::hypot(m.Masses().Speed(i, 0), m.Masses().Speed(i, 1)), 0.5 * speed);
 }
 
 // §4.4.3: in 2-D a plain link with damping cannot slow a circular orbit (L[n] is constant, so
 // D (L[n] - L[n-1]) is zero); two zero-stiffness tangential links along x and y to the centre
 // damp the motion itself, like the viscosity of a medium.
 double KineticEnergy(const Model<double>& m, int mass) {
-  return 0.5 * m.Mass(mass) *
-         (m.Speed(mass, 0) * m.Speed(mass, 0) + m.Speed(mass, 1) * m.Speed(mass, 1));
+  return 0.5 * m.Masses().Mass(mass) *
+         (m.Masses().Speed(mass, 0) * m.Masses().Speed(mass, 0) +
+          m.Masses().Speed(mass, 1) * m.Masses().Speed(mass, 1));
 }
 
 Model<double> Orbit(bool viscous) {
@@ -83,7 +87,8 @@ TEST(ViscousDamping, TangentialLinksDampARotationAPlainLinkCannot) {
   EXPECT_LT(highest, 1.05 * e0);
   // Viscous: drained (D/M = 0.02 per axis would take e^-2·0.02·t; by 20000 ticks nothing is left).
   EXPECT_LT(KineticEnergy(viscous, 1), 1e-6 * e0);
-  const double r = std::hypot(viscous.Position(1, 0) + 5, viscous.Position(1, 1) + 5);
+  const double r =
+      std::hypot(viscous.Masses().Position(1, 0) + 5, viscous.Masses().Position(1, 1) + 5);
   EXPECT_NEAR(r, 1.95, 1e-3);  // at rest at L0
 }
 

@@ -23,7 +23,7 @@ Model<double> Chain() {
 }
 
 bool SameBits(const Model<double>& a, const Model<double>& b) {
-  const auto pa = a.Positions(), pb = b.Positions();
+  const auto pa = a.Masses().Positions(), pb = b.Masses().Positions();
   return pa.size() == pb.size() &&
          std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(double)) == 0;
 }

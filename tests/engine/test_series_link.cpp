@@ -43,9 +43,11 @@ struct Rig {
   // positive); checks that it lies along the link.
   double Force() const {
     double f = 0;
-    for (size_t c = 0; c < dir.size(); ++c) f += model.Force(0, static_cast<int>(c)) * dir[c];
     for (size_t c = 0; c < dir.size(); ++c)
-      EXPECT_NEAR(model.Force(0, static_cast<int>(c)), f * dir[c], 1e-12 * (1 + std::abs(f)));
+      f += model.Masses().Force(0, static_cast<int>(c)) * dir[c];
+    for (size_t c = 0; c < dir.size(); ++c)
+      EXPECT_NEAR(model.Masses().Force(0, static_cast<int>(c)), f * dir[c],
+                  1e-12 * (1 + std::abs(f)));
     return f;
   }
 };
@@ -68,7 +70,7 @@ TEST(SeriesLink, HeldStretchRelaxesGeometricallyToZeroInEveryWidth) {
       last = f;
     }
     EXPECT_LT(std::abs(last), 1e-15 * k * x);  // to 0, up to the rounding of x - e
-    EXPECT_NEAR(rig.model.SeriesElongation(0), x, 1e-12);
+    EXPECT_NEAR(rig.model.Links().SeriesElongation(0), x, 1e-12);
   }
 }
 
@@ -85,7 +87,7 @@ TEST(SeriesLink, AStepOfStretchGivesKxAtOnce) {
   rig.model.Step();
   EXPECT_NEAR(rig.Force(), k * x / (1.0 + k / d), 1e-15);
   EXPECT_NEAR(rig.Force(), k * x, k * x * (k / d));
-  EXPECT_NEAR(rig.model.SeriesElongation(0), (k / d) * x / (1.0 + k / d), 1e-15);
+  EXPECT_NEAR(rig.model.Links().SeriesElongation(0), (k / d) * x / (1.0 + k / d), 1e-15);
 }
 
 TEST(SeriesLink, ASlowRampApproachesTheDampersForce) {
@@ -113,12 +115,12 @@ TEST(SeriesLink, PowShapesTheStretchAndLimitsFreezeTheDamper) {
     EXPECT_NEAR(rig.Force(), k * x * std::pow(q, n), 1e-14) << "tick " << n;
   }
   // Outside [Lmin, Lmax] (eq. 4.18) no force, and with F = 0 the damper does not move.
-  const double e = rig.model.SeriesElongation(0);
+  const double e = rig.model.Links().SeriesElongation(0);
   rig.model.SetMaxLength(0, 1.2);
   rig.Stretch(0.5);
   rig.model.Run(5);
   EXPECT_EQ(rig.Force(), 0.0);
-  EXPECT_EQ(rig.model.SeriesElongation(0), e);
+  EXPECT_EQ(rig.model.Links().SeriesElongation(0), e);
 }
 
 TEST(SeriesLink, StableForAnyKOverD) {
@@ -147,9 +149,9 @@ TEST(SeriesLink, MovesMassesAsTheMaxwellElementDoes) {
   m.AddLink(Link(0, 1, 0.5, 0.05, LinkKind::kSeries));
   m.SetPosition(1, 0, 1.5);
   m.Run(20000);
-  EXPECT_TRUE(std::isfinite(m.Position(1, 0)));
-  EXPECT_LT(std::abs(m.Speed(1, 0)), 1e-9);
-  EXPECT_LT(std::abs(m.Force(1, 0)), 1e-9);
+  EXPECT_TRUE(std::isfinite(m.Masses().Position(1, 0)));
+  EXPECT_LT(std::abs(m.Masses().Speed(1, 0)), 1e-9);
+  EXPECT_LT(std::abs(m.Masses().Force(1, 0)), 1e-9);
 }
 
 TEST(SeriesLink, ScriptFormAndResetClearsTheDamper) {
@@ -160,11 +162,11 @@ TEST(SeriesLink, ScriptFormAndResetClearsTheDamper) {
       "s.msd");
   Model<double> m = BuildModel<double>(script);
   ASSERT_EQ(m.LinkCount(), 2);
-  EXPECT_EQ(m.Kind(0), LinkKind::kSeries);
-  EXPECT_EQ(m.Kind(1), LinkKind::kSeries);
-  EXPECT_EQ(m.Stiffness(0), 0.5);
-  EXPECT_EQ(m.Damping(0), 2.0);
-  EXPECT_EQ(m.RestLength(0), 5.0);  // L0 is the length at creation, as msd
+  EXPECT_EQ(m.Links().Kind(0), LinkKind::kSeries);
+  EXPECT_EQ(m.Links().Kind(1), LinkKind::kSeries);
+  EXPECT_EQ(m.Links().Stiffness(0), 0.5);
+  EXPECT_EQ(m.Links().Damping(0), 2.0);
+  EXPECT_EQ(m.Links().RestLength(0), 5.0);  // L0 is the length at creation, as msd
   const Model<double> atLoad = m;
   MsdSchedule schedule(script, m);
   MsdCounters counters;
@@ -173,10 +175,10 @@ TEST(SeriesLink, ScriptFormAndResetClearsTheDamper) {
     schedule.RunBefore(m, t, counters, nullptr, [&] { m = atLoad; });
     m.Step();
   }
-  EXPECT_GT(m.SeriesElongation(0), 0.1);
+  EXPECT_GT(m.Links().SeriesElongation(0), 0.1);
   schedule.RunBefore(m, 10, counters, nullptr, [&] { m = atLoad; });  // what Physics::Reset does
-  EXPECT_EQ(m.SeriesElongation(0), 0.0);
-  EXPECT_EQ(m.SeriesElongation(1), 0.0);
+  EXPECT_EQ(m.Links().SeriesElongation(0), 0.0);
+  EXPECT_EQ(m.Links().SeriesElongation(1), 0.0);
   // A series link is refused a vector, and a kind change to series is refused.
   EXPECT_THROW(ParseMsdScript("dims 2\nmass a fixed 1 0 0\nmass b fixed 1 1 0\n"
                               "sLink s a b 1 1 0 1 1 0 inf 9\n",
@@ -202,8 +204,8 @@ TEST(SeriesLink, ScheduledSLinkIsMadeInTheRoomReservedAtLoad) {
   EXPECT_EQ(counters.applied, 2u);
   EXPECT_EQ(counters.noRoom, 0u);
   ASSERT_EQ(m.LinkCount(), 1);
-  EXPECT_EQ(m.Kind(0), LinkKind::kSeries);
-  EXPECT_GT(m.SeriesElongation(0), 0.0);
+  EXPECT_EQ(m.Links().Kind(0), LinkKind::kSeries);
+  EXPECT_GT(m.Links().SeriesElongation(0), 0.0);
 }
 
 TEST(SeriesLink, SceneKindSeriesWithRelaxationTime) {
@@ -245,7 +247,7 @@ TEST(SeriesLink, PlainLinksBesideASeriesLinkAreUnchanged) {
     m.SetPosition(20, 1, 0.5);
     m.Run(500);
     std::vector<double> x;
-    for (int i = 0; i < 40; ++i) x.push_back(m.Position(i, 1));
+    for (int i = 0; i < 40; ++i) x.push_back(m.Masses().Position(i, 1));
     return x;
   };
   EXPECT_EQ(chain(false), chain(true));

@@ -46,7 +46,7 @@ TEST(CheckStability, TheBoundIsTheSchemesOwn) {
     double peak = 0;
     for (int t = 0; t < 5000; ++t) {
       m.Step();
-      peak = std::max(peak, std::abs(m.Position(1, 0) - 1));
+      peak = std::max(peak, std::abs(m.Masses().Position(1, 0) - 1));
     }
     return peak > 1;  // 1000 times the start; near Nyquist a stable one rings at ~20 times
   };
@@ -69,11 +69,11 @@ TEST(Guard, HugeSpeedIsContainedAndCounted) {
   m.Step();
   EXPECT_EQ(m.GuardEvents(), 1u);
   EXPECT_EQ(m.LastGuardMass(), 1);
-  EXPECT_EQ(m.Position(1, 0), 1.0);  // back at its rest
-  EXPECT_EQ(m.Speed(1, 0), 0.0);
+  EXPECT_EQ(m.Masses().Position(1, 0), 1.0);  // back at its rest
+  EXPECT_EQ(m.Masses().Speed(1, 0), 0.0);
   for (int t = 0; t < 100; ++t) {
     m.Step();
-    for (double x : m.Positions()) ASSERT_TRUE(std::isfinite(x) && std::abs(x) < 10);
+    for (double x : m.Masses().Positions()) ASSERT_TRUE(std::isfinite(x) && std::abs(x) < 10);
   }
   EXPECT_EQ(m.GuardEvents(), 1u);
 }
@@ -88,11 +88,11 @@ TEST(Guard, HugeForceGivingInfinityIsContained) {
     m.AddForce(0, 1, 1e308);  // the sum is inf
     m.Step();
     EXPECT_GE(m.GuardEvents(), 1u);
-    EXPECT_EQ(m.Position(0, 0), 3.0);
-    EXPECT_EQ(m.Position(0, 1), 4.0);
+    EXPECT_EQ(m.Masses().Position(0, 0), 3.0);
+    EXPECT_EQ(m.Masses().Position(0, 1), 4.0);
     m.Run(50);
-    for (double x : m.Positions()) EXPECT_TRUE(std::isfinite(x));
-    for (double f : m.Forces()) EXPECT_TRUE(std::isfinite(f));
+    for (double x : m.Masses().Positions()) EXPECT_TRUE(std::isfinite(x));
+    for (double f : m.Masses().Forces()) EXPECT_TRUE(std::isfinite(f));
   }
 }
 
@@ -106,7 +106,7 @@ TEST(Guard, UnstableSceneNeverLeaksNaN) {
   m.SetPosition(5, 0, 5.1f);
   for (int t = 0; t < 2000; ++t) {
     m.Step();
-    for (float x : m.Positions()) ASSERT_TRUE(std::isfinite(x)) << "tick " << t;
+    for (float x : m.Masses().Positions()) ASSERT_TRUE(std::isfinite(x)) << "tick " << t;
   }
   EXPECT_GT(m.GuardEvents(), 0u);
 }
@@ -126,15 +126,15 @@ TEST(Guard, NonFiniteSetterValuesAreRefusedAndCounted) {
   m.SetMaxLength(0, NAN);
   m.SetPower(0, INFINITY);
   EXPECT_EQ(m.RejectedValues(), before + 11);
-  EXPECT_EQ(m.Position(1, 0), 1.0);
-  EXPECT_EQ(m.Mass(1), 2.0);
-  EXPECT_EQ(m.Stiffness(0), 0.1);
-  EXPECT_EQ(m.Damping(0), 0.01);
-  EXPECT_EQ(m.RestLength(0), 1.0);
+  EXPECT_EQ(m.Masses().Position(1, 0), 1.0);
+  EXPECT_EQ(m.Masses().Mass(1), 2.0);
+  EXPECT_EQ(m.Links().Stiffness(0), 0.1);
+  EXPECT_EQ(m.Links().Damping(0), 0.01);
+  EXPECT_EQ(m.Links().RestLength(0), 1.0);
   m.SetMaxLength(0, INFINITY);  // an infinite Lmax is the default, not an error
   EXPECT_EQ(m.RejectedValues(), before + 11);
   m.Run(10);
-  EXPECT_EQ(m.Position(1, 0), 1.0);  // nothing was applied: still at rest
+  EXPECT_EQ(m.Masses().Position(1, 0), 1.0);  // nothing was applied: still at rest
 }
 
 }  // namespace

@@ -21,33 +21,33 @@ Model<double> Chain(IntegratorKind kind = IntegratorKind::kMsd) {
 
 TEST(Deletion, DeletingAMassDeletesItsLinksAndKeepsNumbersAndNames) {
   Model<double> m = Chain();
-  m.DeleteMass(m.MassIndexOfId(1));
+  m.DeleteMass(m.Directory().MassIndexOfId(1));
   ASSERT_EQ(m.MassCount(), 3);
   ASSERT_EQ(m.LinkCount(), 1);  // ab and bc went with b
-  EXPECT_EQ(m.MassIndexOfId(1), -1);
-  EXPECT_EQ(m.MassIndexOfId(0), 0);
-  EXPECT_EQ(m.MassIndexOfId(2), 1);
-  EXPECT_EQ(m.MassIndexOfId(3), 2);
-  EXPECT_EQ(m.MassId(1), 2);
-  EXPECT_EQ(m.MassName(1), "c");
+  EXPECT_EQ(m.Directory().MassIndexOfId(1), -1);
+  EXPECT_EQ(m.Directory().MassIndexOfId(0), 0);
+  EXPECT_EQ(m.Directory().MassIndexOfId(2), 1);
+  EXPECT_EQ(m.Directory().MassIndexOfId(3), 2);
+  EXPECT_EQ(m.Masses().Id(1), 2);
+  EXPECT_EQ(m.Directory().MassName(1), "c");
   std::vector<int> named;
-  m.MassesNamed("c", named);
+  m.Directory().MassesNamed("c", named);
   EXPECT_EQ(named, std::vector<int>{1});
   named.clear();
-  m.MassesNamed("b", named);
+  m.Directory().MassesNamed("b", named);
   EXPECT_TRUE(named.empty());
-  EXPECT_EQ(m.LinkIndexOfId(2), 0);
-  EXPECT_EQ(m.LinkIndexOfId(0), -1);
-  EXPECT_EQ(m.LinkName(0), "cd");
-  EXPECT_EQ(m.MassId(m.LinkMass1(0)), 2);  // the surviving link still joins c and d
-  EXPECT_EQ(m.MassId(m.LinkMass2(0)), 3);
-  EXPECT_DOUBLE_EQ(m.Position(m.MassIndexOfId(3), 0), 3.0);
+  EXPECT_EQ(m.Directory().LinkIndexOfId(2), 0);
+  EXPECT_EQ(m.Directory().LinkIndexOfId(0), -1);
+  EXPECT_EQ(m.Directory().LinkName(0), "cd");
+  EXPECT_EQ(m.Masses().Id(m.Links().Mass1(0)), 2);  // the surviving link still joins c and d
+  EXPECT_EQ(m.Masses().Id(m.Links().Mass2(0)), 3);
+  EXPECT_DOUBLE_EQ(m.Masses().Position(m.Directory().MassIndexOfId(3), 0), 3.0);
   // Numbers are never reused.
   EXPECT_EQ(m.AddMass(Mass(1, true, {9, 9}, "e")), 4);
   EXPECT_EQ(m.AddLink(Link(4, 3, 0.1, 0)), 3);
-  m.DeleteLink(m.LinkIndexOfId(2));
+  m.DeleteLink(m.Directory().LinkIndexOfId(2));
   EXPECT_EQ(m.LinkCount(), 1);
-  EXPECT_EQ(m.LinkId(0), 3);
+  EXPECT_EQ(m.Links().Id(0), 3);
 }
 
 TEST(Deletion, TheRestSimulatesAsIfBuiltWithoutIt) {
@@ -70,22 +70,22 @@ TEST(Deletion, TheRestSimulatesAsIfBuiltWithoutIt) {
       cut.Step();
       whole.Step();
       for (int i = 3; i < 6; ++i)
-        ASSERT_EQ(cut.Position(i - 1, 0), whole.Position(i, 0))
+        ASSERT_EQ(cut.Masses().Position(i - 1, 0), whole.Masses().Position(i, 0))
             << "scheme " << static_cast<int>(kind) << " tick " << t;
     }
     // The first chain's mass 2 lost its link to mass 1 and coasts.
-    const double v = cut.Speed(1, 0);
+    const double v = cut.Masses().Speed(1, 0);
     cut.Run(10);
-    EXPECT_NEAR(cut.Speed(1, 0), v, 1e-12);
+    EXPECT_NEAR(cut.Masses().Speed(1, 0), v, 1e-12);
   }
 }
 
 TEST(Deletion, GrabFollowsTheIndexShift) {
   Model<double> m = Chain();
-  m.GrabMass(m.MassIndexOfId(3));
-  m.DeleteMass(m.MassIndexOfId(1));
-  EXPECT_EQ(m.Grabbed(), m.MassIndexOfId(3));
-  m.DeleteMass(m.MassIndexOfId(3));
+  m.GrabMass(m.Directory().MassIndexOfId(3));
+  m.DeleteMass(m.Directory().MassIndexOfId(1));
+  EXPECT_EQ(m.Grabbed(), m.Directory().MassIndexOfId(3));
+  m.DeleteMass(m.Directory().MassIndexOfId(3));
   EXPECT_EQ(m.Grabbed(), -1);
   m.Run(10);  // still runs
 }
@@ -139,8 +139,8 @@ TEST(Determinism, FloatAndDoubleDifferButStayClose) {
   bool differ = false;
   for (int i = 0; i < d.MassCount(); ++i)
     for (int a = 0; a < 2; ++a) {
-      worst = std::max(worst, std::abs(d.Position(i, a) - f.Position(i, a)));
-      differ |= d.Position(i, a) != static_cast<double>(f.Position(i, a));
+      worst = std::max(worst, std::abs(d.Masses().Position(i, a) - f.Masses().Position(i, a)));
+      differ |= d.Masses().Position(i, a) != static_cast<double>(f.Masses().Position(i, a));
     }
   EXPECT_TRUE(differ);
   EXPECT_LT(worst, 1e-4);  // float rounding, 200 ticks on positions of order 5

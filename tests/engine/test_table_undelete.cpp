@@ -57,7 +57,7 @@ std::string Motion(Model<double> m, int ticks) {
     m.Step();
     for (int i = 0; i < m.MassCount(); ++i)
       for (int a = 0; a < m.Dims(); ++a) {
-        std::snprintf(buf, sizeof buf, "%.17g ", m.Position(i, a));
+        std::snprintf(buf, sizeof buf, "%.17g ", m.Masses().Position(i, a));
         out += buf;
       }
     out += "\n";
@@ -70,15 +70,16 @@ std::string Structure(const Model<double>& m) {
   std::string out;
   char buf[256];
   for (int i = 0; i < m.MassCount(); ++i) {
-    std::snprintf(buf, sizeof buf, "m%d %s %.17g %d %.17g %.17g\n", m.MassId(i),
-                  m.MassName(i).c_str(), m.Mass(i), m.IsMobile(i), m.Position(i, 0),
-                  m.Position(i, 1));
+    std::snprintf(buf, sizeof buf, "m%d %s %.17g %d %.17g %.17g\n", m.Masses().Id(i),
+                  m.Directory().MassName(i).c_str(), m.Masses().Mass(i), m.Masses().IsMobile(i),
+                  m.Masses().Position(i, 0), m.Masses().Position(i, 1));
     out += buf;
   }
   for (int l = 0; l < m.LinkCount(); ++l) {
-    std::snprintf(buf, sizeof buf, "l%d %d %d-%d %.17g %.17g %.17g %.17g %p\n", m.LinkId(l),
-                  static_cast<int>(m.Kind(l)), m.LinkMass1(l), m.LinkMass2(l), m.Stiffness(l),
-                  m.Damping(l), m.RestLength(l), m.Power(l), static_cast<const void*>(m.Table(l)));
+    std::snprintf(buf, sizeof buf, "l%d %d %d-%d %.17g %.17g %.17g %.17g %p\n", m.Links().Id(l),
+                  static_cast<int>(m.Links().Kind(l)), m.Links().Mass1(l), m.Links().Mass2(l),
+                  m.Links().Stiffness(l), m.Links().Damping(l), m.Links().RestLength(l),
+                  m.Links().Power(l), static_cast<const void*>(m.Links().Table(l)));
     out += buf;
   }
   return out;
@@ -139,9 +140,9 @@ TEST(TabLink, MovesAsTheTableLinkOfItsFile) {
     return m;
   };
   const Model<double> byMessage = build(table.string(), true);
-  ASSERT_EQ(byMessage.Kind(0), LinkKind::kTable);
-  ASSERT_NE(byMessage.Table(0), nullptr);
-  EXPECT_EQ(byMessage.Table(0)->Source(), table.string());
+  ASSERT_EQ(byMessage.Links().Kind(0), LinkKind::kTable);
+  ASSERT_NE(byMessage.Links().Table(0), nullptr);
+  EXPECT_EQ(byMessage.Links().Table(0)->Source(), table.string());
   const std::string motion = Motion(byMessage, 400);
   EXPECT_EQ(motion, Motion(build(table.string(), false), 400));
   EXPECT_NE(motion, Motion(build(other.string(), true), 400));
@@ -169,14 +170,14 @@ TEST(TabLink, ResolvedOnACopyAppliesOnTheLiveModel) {
   GrowFor(copy, program.ops[0]);  // a copy has only the room it uses
   ASSERT_EQ(ApplyMsdOp(copy, program.ops[0], program, nullptr), MsdResult::kApplied);
   ASSERT_EQ(ApplyMsdOp(live, program.ops[0], program, nullptr), MsdResult::kApplied);
-  EXPECT_EQ(live.TableCount(), 1u);
+  EXPECT_EQ(live.Directory().TableCount(), 1u);
   EXPECT_EQ(Structure(live), Structure(copy));  // the same table object, too (%p)
   // A second link of the same file shares it: nothing new to adopt.
   MsdProgram second;
   ResolveMsdMessage(copy, ParseMsdText("tabLink u a b 0 0 " + table.string(), 2), second);
   EXPECT_TRUE(second.tables.empty());
   EXPECT_EQ(ApplyMsdOp(live, second.ops[0], second, nullptr), MsdResult::kApplied);
-  EXPECT_EQ(live.TableCount(), 1u);
+  EXPECT_EQ(live.Directory().TableCount(), 1u);
   // Deleting both links and resetting keeps the table in the model's list: never freed there.
   const std::weak_ptr<const ForceTable> weak = program.tables[0];
   program.Clear();
@@ -196,7 +197,7 @@ TEST(TabLink, ScriptReadsItsTableBesideTheScript) {
   const MsdScript s = LoadMsdScript(script.string());
   Model<double> m = BuildModel<double>(s);
   ASSERT_EQ(m.LinkCount(), 1);
-  EXPECT_EQ(m.Table(0)->Source(), (dir / "beside.txt").lexically_normal().string());
+  EXPECT_EQ(m.Links().Table(0)->Source(), (dir / "beside.txt").lexically_normal().string());
   MsdSchedule schedule(s, m);
   MsdCounters counters;
   for (int t = 0; t <= 10; ++t) {
@@ -204,7 +205,7 @@ TEST(TabLink, ScriptReadsItsTableBesideTheScript) {
     m.Step();
   }
   EXPECT_EQ(m.LinkCount(), 2);
-  EXPECT_EQ(m.Table(1), m.Table(0));  // one file, one table
+  EXPECT_EQ(m.Links().Table(1), m.Links().Table(0));  // one file, one table
   fs::remove_all(dir);
 }
 

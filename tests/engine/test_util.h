@@ -85,10 +85,10 @@ template <typename S>
 std::vector<double> Trace(Model<S>& model, int mass, int axis, int ticks) {
   std::vector<double> out;
   out.reserve(ticks + 1);
-  out.push_back(model.Position(mass, axis));
+  out.push_back(model.Masses().Position(mass, axis));
   for (int t = 0; t < ticks; ++t) {
     model.Step();
-    out.push_back(model.Position(mass, axis));
+    out.push_back(model.Masses().Position(mass, axis));
   }
   return out;
 }
@@ -97,7 +97,7 @@ std::vector<double> Trace(Model<S>& model, int mass, int axis, int ticks) {
 template <typename S>
 std::uint64_t HashPositions(const Model<S>& model) {
   std::uint64_t h = 1469598103934665603ull;
-  for (S x : model.Positions()) {
+  for (S x : model.Masses().Positions()) {
     unsigned char bytes[sizeof(S)];
     std::memcpy(bytes, &x, sizeof(S));
     for (unsigned char byte : bytes) h = (h ^ byte) * 1099511628211ull;

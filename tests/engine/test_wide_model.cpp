@@ -65,7 +65,7 @@ template <typename S>
 void Excite(Model<S>& m, WideModel<S>& w, int lane) {
   const S scale = static_cast<S>(0.5 + 0.1 * lane);
   for (int l = 0; l < m.LinkCount(); ++l) {
-    const S k = m.Stiffness(l) * scale, d = m.Damping(l) + static_cast<S>(0.01) * k;
+    const S k = m.Links().Stiffness(l) * scale, d = m.Links().Damping(l) + static_cast<S>(0.01) * k;
     m.SetStiffness(l, k);
     w.SetStiffness(lane, l, k);
     m.SetDamping(l, d);
@@ -77,7 +77,7 @@ void Excite(Model<S>& m, WideModel<S>& w, int lane) {
   const int axis = m.Dims() - 1;
   m.AddForce(7, axis, static_cast<S>(0.01 * lane));
   w.AddForce(lane, 7, axis, static_cast<S>(0.01 * lane));
-  const S x = m.Position(9, axis) + static_cast<S>(0.1);
+  const S x = m.Masses().Position(9, axis) + static_cast<S>(0.1);
   m.SetPosition(9, axis, x);
   w.SetPosition(lane, 9, axis, x);
 }
@@ -106,18 +106,19 @@ void ExpectSame(int dims, WideIsa isa, double fmaTolerance) {
   for (int lane = 0; lane < lanes; ++lane)
     for (int i = 0; i < proto.MassCount(); ++i)
       for (int c = 0; c < dims; ++c) {
-        const double x = loop[lane].Position(i, c);
-        scale = std::max(scale, std::abs(x - proto.Position(i, c)));
+        const double x = loop[lane].Masses().Position(i, c);
+        scale = std::max(scale, std::abs(x - proto.Masses().Position(i, c)));
         worst = std::max(worst, std::abs(x - wide.Position(lane, i, c)));
-        worst = std::max(worst, std::abs(double(loop[lane].Speed(i, c)) - wide.Speed(lane, i, c)));
-        if (proto.IsMobile(i))
-          worst =
-              std::max(worst, std::abs(double(loop[lane].Force(i, c)) - wide.Force(lane, i, c)));
+        worst = std::max(
+            worst, std::abs(double(loop[lane].Masses().Speed(i, c)) - wide.Speed(lane, i, c)));
+        if (proto.Masses().IsMobile(i))
+          worst = std::max(
+              worst, std::abs(double(loop[lane].Masses().Force(i, c)) - wide.Force(lane, i, c)));
         if (!kMayContract) {
-          ASSERT_EQ(loop[lane].Position(i, c), wide.Position(lane, i, c))
+          ASSERT_EQ(loop[lane].Masses().Position(i, c), wide.Position(lane, i, c))
               << WideIsaName(isa) << " lane " << lane << " mass " << i << " axis " << c;
-          if (proto.IsMobile(i)) {  // (a fixed mass's force row is the plan's business)
-            ASSERT_EQ(loop[lane].Force(i, c), wide.Force(lane, i, c)) << i;
+          if (proto.Masses().IsMobile(i)) {  // (a fixed mass's force row is the plan's business)
+            ASSERT_EQ(loop[lane].Masses().Force(i, c), wide.Force(lane, i, c)) << i;
           }
         }
       }
@@ -148,7 +149,8 @@ TEST(WideModel, GroupsLeftOutDoNotMove) {
   EXPECT_EQ(wide.Position(far, proto.MassCount() - 1, 0), before);
   EXPECT_NE(wide.Position(0, proto.MassCount() - 1, 0), before);
   wide.ResetLane(0);
-  EXPECT_EQ(wide.Position(0, proto.MassCount() - 1, 0), proto.Position(proto.MassCount() - 1, 0));
+  EXPECT_EQ(wide.Position(0, proto.MassCount() - 1, 0),
+            proto.Masses().Position(proto.MassCount() - 1, 0));
 }
 
 TEST(WideModel, GuardResetsADivergedCopyAsTheModelDoes) {
@@ -163,13 +165,14 @@ TEST(WideModel, GuardResetsADivergedCopyAsTheModelDoes) {
     wide.Step(1);
     for (int i = 0; i < proto.MassCount(); ++i)
       for (int c = 0; c < 2; ++c)
-        ASSERT_EQ(wide.Position(1, i, c), one.Position(i, c)) << "tick " << t << " mass " << i;
+        ASSERT_EQ(wide.Position(1, i, c), one.Masses().Position(i, c))
+            << "tick " << t << " mass " << i;
   }
   EXPECT_EQ(one.GuardEvents(), 1u);
   EXPECT_EQ(wide.GuardEvents(1), one.GuardEvents());
   EXPECT_EQ(wide.GuardEvents(0), 0u);
   for (int i = 0; i < proto.MassCount(); ++i)
-    for (int c = 0; c < 2; ++c) EXPECT_EQ(wide.Position(1, i, c), one.Position(i, c));
+    for (int c = 0; c < 2; ++c) EXPECT_EQ(wide.Position(1, i, c), one.Masses().Position(i, c));
 }
 
 TEST(WideModel, RefusesWhatItDoesNotCover) {

@@ -26,9 +26,9 @@ inline LinkDef LinkOf(int a, int b, double k, double d = 0, double rest = -1,
 
 template <typename S>
 bool AllFinite(const Model<S>& m) {
-  for (S x : m.Positions())
+  for (S x : m.Masses().Positions())
     if (!std::isfinite(x)) return false;
-  for (S f : m.Forces())
+  for (S f : m.Masses().Forces())
     if (!std::isfinite(f)) return false;
   return true;
 }
@@ -40,7 +40,7 @@ void StepFinite(Model<S>& m, int ticks, double limit = 1e9) {
   for (int t = 0; t < ticks; ++t) {
     m.Step();
     ASSERT_TRUE(AllFinite(m)) << "tick " << t;
-    for (S x : m.Positions()) ASSERT_LE(std::abs(double(x)), limit) << "tick " << t;
+    for (S x : m.Masses().Positions()) ASSERT_LE(std::abs(double(x)), limit) << "tick " << t;
   }
 }
 

@@ -46,7 +46,7 @@ TEST(Limits, MeasuredRootsMatchTheDerivedMap) {
         if (StiffnessLimit(kind, s, d) <= k) continue;
         Model<double> m = OscillatorBank<double>(kind, s, {{k, d}}, 0.01);
         std::vector<double> x(4000);
-        for (double& v : x) v = m.Position(1, 0), m.Step();
+        for (double& v : x) v = m.Masses().Position(1, 0), m.Step();
         const OscillationFit fit =
             FitOscillation(std::span<const double>(x.data(), UsefulLength(x, 1e-9 * 0.01)));
         const double h = 1.0 / s;
@@ -72,7 +72,7 @@ double Growth(IntegratorKind kind, int s, double k, double d, int ticks, bool* g
   double first = 0, last = 0;
   *peak = 0;
   for (int t = 0; t < ticks; ++t) {
-    const double x = std::abs(double(m.Position(1, 0)));
+    const double x = std::abs(double(m.Masses().Position(1, 0)));
     if (t < ticks / 4) first = std::max(first, x);
     if (t >= 3 * ticks / 4) last = std::max(last, x);
     *peak = std::max(*peak, x / 1e-4);

@@ -29,7 +29,7 @@ void InverseSquareCollapse(int dims) {
     *events = m.GuardEvents();
     *last = m.LastGuardMass();
     *hash = 0;
-    for (S x : m.Positions()) *hash = *hash * 31 + double(x);
+    for (S x : m.Masses().Positions()) *hash = *hash * 31 + double(x);
   };
   std::uint64_t e1, e2;
   int l1, l2;
@@ -65,14 +65,14 @@ TEST(LinksExtremes, PowerLawsAtLargeStretch) {
     m.AddLink(l);
     m.Step();
     if (p < 2) {  // eq. 4.19; a larger force throws the mass past the guard, which clears it
-      EXPECT_NEAR(m.Force(1, 0), -std::pow(1e6, p), 1e-12 * std::pow(1e6, p)) << "P=" << p;
+      EXPECT_NEAR(m.Masses().Force(1, 0), -std::pow(1e6, p), 1e-12 * std::pow(1e6, p)) << "P=" << p;
     } else {
       EXPECT_EQ(m.GuardEvents(), 1u) << "P=" << p;
     }
     StepFinite(m, 2000);
     if (p >= 2) {
       EXPECT_GT(m.GuardEvents(), 0u) << "P=" << p << ": a 1e12 step is beyond the guard";
-      EXPECT_EQ(m.MassName(m.LastGuardMass()), "bob");
+      EXPECT_EQ(m.Directory().MassName(m.LastGuardMass()), "bob");
     } else {
       EXPECT_EQ(m.GuardEvents(), 0u);
     }
@@ -104,8 +104,8 @@ TEST(LinksExtremes, CoincidentMassesFeelNoForce) {
       m.AddLink(t);
       StepFinite(m, 100);
       for (int a = 0; a < dims; ++a) {
-        EXPECT_EQ(m.Position(0, a), 0.25);
-        EXPECT_EQ(m.Force(0, a), 0.0);
+        EXPECT_EQ(m.Masses().Position(0, a), 0.25);
+        EXPECT_EQ(m.Masses().Force(0, a), 0.0);
       }
     }
   }
@@ -131,8 +131,8 @@ TEST(LinksExtremes, ZeroLengthTangentialVectorIsRefused) {
   t.direction = {0.0, 1.0};
   m.AddLink(t);
   StepFinite(m, 50);
-  EXPECT_EQ(m.Force(1, 0), 0.0);
-  EXPECT_EQ(m.Force(1, 1), 0.0);
+  EXPECT_EQ(m.Masses().Force(1, 0), 0.0);
+  EXPECT_EQ(m.Masses().Force(1, 1), 0.0);
 }
 
 // Lmin = Lmax: the window Lmin < L < Lmax of eq. 4.18 is empty, so no force ever, not even
@@ -149,9 +149,9 @@ TEST(LinksExtremes, EqualLengthLimitsNeverForce) {
     m.SetSpeed(1, 0, 0.01);  // sweeps L from 0.5 through 1 and 2.5 to 3.5 in 300 ticks
     for (int t = 0; t < 300; ++t) {
       m.Step();
-      ASSERT_EQ(m.Force(1, 0), 0.0) << "Lmin = Lmax = " << lim << ", tick " << t;
+      ASSERT_EQ(m.Masses().Force(1, 0), 0.0) << "Lmin = Lmax = " << lim << ", tick " << t;
     }
-    EXPECT_NEAR(m.Position(1, 0), 0.5 + 300 * 0.01, 1e-12);
+    EXPECT_NEAR(m.Masses().Position(1, 0), 0.5 + 300 * 0.01, 1e-12);
   }
 }
 

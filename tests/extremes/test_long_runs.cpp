@@ -35,13 +35,17 @@ struct Chain {
   double Energy() const {
     const Model<S>& m = model;
     double e = 0;
-    auto prev = [&](int i) { return double(m.Position(i, 0)) - double(m.Speed(i, 0)); };
-    for (int i = 0; i < m.MassCount(); ++i) e += 0.5 * m.Mass(i) * std::pow(m.Speed(i, 0), 2);
+    auto prev = [&](int i) {
+      return double(m.Masses().Position(i, 0)) - double(m.Masses().Speed(i, 0));
+    };
+    for (int i = 0; i < m.MassCount(); ++i)
+      e += 0.5 * m.Masses().Mass(i) * std::pow(m.Masses().Speed(i, 0), 2);
     for (int l = 0; l < m.LinkCount(); ++l) {
-      const int a = m.LinkMass1(l), b = m.LinkMass2(l);
-      const double en = std::abs(double(m.Position(b, 0)) - m.Position(a, 0)) - m.RestLength(l);
-      const double ep = std::abs(prev(b) - prev(a)) - m.RestLength(l);
-      e += 0.5 * m.Stiffness(l) * en * ep;
+      const int a = m.Links().Mass1(l), b = m.Links().Mass2(l);
+      const double en = std::abs(double(m.Masses().Position(b, 0)) - m.Masses().Position(a, 0)) -
+                        m.Links().RestLength(l);
+      const double ep = std::abs(prev(b) - prev(a)) - m.Links().RestLength(l);
+      e += 0.5 * m.Links().Stiffness(l) * en * ep;
     }
     return e;
   }
@@ -110,7 +114,7 @@ double DenormalSlowdown(double* maxAbs) {
   while (maxY >= normalMin && guard++ < 200) {
     m.Run(200);
     maxY = 0;
-    for (S x : m.Positions()) maxY = std::max(maxY, std::abs(double(x)));
+    for (S x : m.Masses().Positions()) maxY = std::max(maxY, std::abs(double(x)));
   }
   *maxAbs = maxY;
   const double late = timeWindow();
@@ -161,7 +165,7 @@ TEST(LongRuns, FloatAgainstDoubleDiverges) {
   Model<double> d = analysis::ModalChain<double>(IntegratorKind::kMsd, 1, 8, 1.0);
   Model<float> f = analysis::ModalChain<float>(IntegratorKind::kMsd, 1, 8, 1.0);
   std::vector<double> eq;
-  for (int i = 0; i < d.MassCount(); ++i) eq.push_back(d.Position(i, 1));
+  for (int i = 0; i < d.MassCount(); ++i) eq.push_back(d.Masses().Position(i, 1));
   for (int i = 1; i + 1 < d.MassCount(); ++i) {
     const float y = float(0.01 * std::sin(0.7 * i));
     d.SetPosition(i, 1, y);
@@ -170,8 +174,8 @@ TEST(LongRuns, FloatAgainstDoubleDiverges) {
   auto rel = [&]() {
     double diff = 0, norm = 0;
     for (int i = 0; i < d.MassCount(); ++i) {
-      diff += std::pow(d.Position(i, 1) - double(f.Position(i, 1)), 2);
-      norm += std::pow(d.Position(i, 1), 2);
+      diff += std::pow(d.Masses().Position(i, 1) - double(f.Masses().Position(i, 1)), 2);
+      norm += std::pow(d.Masses().Position(i, 1), 2);
     }
     return std::sqrt(diff / norm);
   };
@@ -184,7 +188,7 @@ TEST(LongRuns, FloatAgainstDoubleDiverges) {
   EXPECT_LT(at1e3, 1e-3);
   EXPECT_GT(at1e5, 10 * at1e3);
   EXPECT_EQ(f.GuardEvents(), 0u);
-  for (int i = 0; i < f.MassCount(); ++i) EXPECT_LT(std::abs(f.Position(i, 1)), 0.05f);
+  for (int i = 0; i < f.MassCount(); ++i) EXPECT_LT(std::abs(f.Masses().Position(i, 1)), 0.05f);
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ void HugeAndTiny() {
       StepFinite(m, 500);
       EXPECT_EQ(m.GuardEvents() == 0, stable) << "M=" << mass << " K=" << k;
       if (stable) {
-        EXPECT_LE(std::abs(double(m.Position(1, 0))), 2.0);
+        EXPECT_LE(std::abs(double(m.Masses().Position(1, 0))), 2.0);
       }
     }
 }
@@ -51,7 +51,7 @@ TEST(ValuesExtremes, NonPositiveOrNonFiniteMassIsRefused) {
     EXPECT_THROW(m.AddMass(MassAt({0.0}, bad)), std::invalid_argument);
   m.AddMass(MassAt({0.0}));
   for (double bad : {0.0, -1.0, std::nan(""), HUGE_VAL}) m.SetMass(0, bad);
-  EXPECT_EQ(m.Mass(0), 1.0);
+  EXPECT_EQ(m.Masses().Mass(0), 1.0);
 }
 
 // Model<float> checks a definition in float: M = 1e-50 (0 in float), M = 1e50 (inf in
@@ -105,12 +105,12 @@ void OverflowContained() {
     for (int t = 0; t < 50; ++t) {
       m.Step();
       EXPECT_TRUE(AllFinite(m)) << "tick " << t;
-      trace.push_back(double(m.Position(1, 0)));
-      trace.push_back(double(m.Position(2, 0)));
+      trace.push_back(double(m.Masses().Position(1, 0)));
+      trace.push_back(double(m.Masses().Position(2, 0)));
     }
     trace.push_back(double(m.GuardEvents()));
     EXPECT_GT(m.GuardEvents(), 0u);
-    EXPECT_EQ(m.MassName(m.LastGuardMass()), "loud");
+    EXPECT_EQ(m.Directory().MassName(m.LastGuardMass()), "loud");
   };
   std::vector<double> a, b;
   run(a);
@@ -141,7 +141,7 @@ TEST(ValuesExtremes, MillionMasses) {
   std::printf("10^6 masses: build %.2f s, %.2f ms per tick, %.0f bytes per mass+link\n", build,
               tick * 1e3, bytesPerMass);
   EXPECT_LT(bytesPerMass, 400.0);
-  EXPECT_NE(m.Position(kMasses / 2 + 1, 0), float(kMasses / 2 + 1));  // the pulse moved it
+  EXPECT_NE(m.Masses().Position(kMasses / 2 + 1, 0), float(kMasses / 2 + 1));  // the pulse moved it
 }
 
 }  // namespace

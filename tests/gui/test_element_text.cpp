@@ -6,9 +6,9 @@
 
 #include "app/gui/element_text.h"
 #include "app/gui/window.h"
+#include "instruments/play/scene_player.h"
 #include "instruments/scene/scene.h"
 #include "instruments/scene/scene_model.h"
-#include "instruments/play/scene_player.h"
 
 namespace msd::gui {
 namespace {
@@ -41,7 +41,7 @@ TEST(ElementText, MassesAndLinksByNumberAndName) {
 TEST(ElementText, AGroupsCountFollowsDeletions) {
   Model<double> d = ChainModel();
   EXPECT_EQ(GroupLinkCount(d, "chain"), 3);
-  d.DeleteLink(d.LinkIndexOfId(1));
+  d.DeleteLink(d.Directory().LinkIndexOfId(1));
   EXPECT_EQ(GroupLinkCount(d, "chain"), 2);
 }
 

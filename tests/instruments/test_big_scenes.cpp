@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "instruments/play/scene_player.h"
 #include "instruments/scene/scene.h"
 #include "instruments/scene/scene_model.h"
-#include "instruments/play/scene_player.h"
 #include "instruments/scene/split_mix64.h"
 
 namespace msd {
@@ -33,28 +33,31 @@ void ExpectSameModel(const Model<double>& a, const Model<double>& b) {
   ASSERT_EQ(a.MassCount(), b.MassCount());
   ASSERT_EQ(a.LinkCount(), b.LinkCount());
   EXPECT_EQ(a.StructureVersion(), b.StructureVersion());
-  EXPECT_EQ(a.NameCount(), b.NameCount());
+  EXPECT_EQ(a.Directory().NameCount(), b.Directory().NameCount());
   for (int m = 0; m < a.MassCount(); ++m) {
-    ASSERT_EQ(a.MassId(m), b.MassId(m)) << m;
-    ASSERT_EQ(a.MassName(m), b.MassName(m)) << m;
-    ASSERT_EQ(a.MassNameId(m), b.MassNameId(m)) << m;
-    ASSERT_EQ(Bits(a.Mass(m)), Bits(b.Mass(m))) << m;
-    ASSERT_EQ(a.IsMobile(m), b.IsMobile(m)) << m;
+    ASSERT_EQ(a.Masses().Id(m), b.Masses().Id(m)) << m;
+    ASSERT_EQ(a.Directory().MassName(m), b.Directory().MassName(m)) << m;
+    ASSERT_EQ(a.Directory().MassNameId(m), b.Directory().MassNameId(m)) << m;
+    ASSERT_EQ(Bits(a.Masses().Mass(m)), Bits(b.Masses().Mass(m))) << m;
+    ASSERT_EQ(a.Masses().IsMobile(m), b.Masses().IsMobile(m)) << m;
     for (int x = 0; x < a.Dims(); ++x) {
-      ASSERT_EQ(Bits(a.Position(m, x)), Bits(b.Position(m, x))) << m << " axis " << x;
-      ASSERT_EQ(Bits(a.PreviousPosition(m)[x]), Bits(b.PreviousPosition(m)[x])) << m;
+      ASSERT_EQ(Bits(a.Masses().Position(m, x)), Bits(b.Masses().Position(m, x)))
+          << m << " axis " << x;
+      ASSERT_EQ(Bits(a.Masses().PreviousPosition(m)[x]), Bits(b.Masses().PreviousPosition(m)[x]))
+          << m;
     }
   }
   for (int l = 0; l < a.LinkCount(); ++l) {
-    ASSERT_EQ(a.LinkId(l), b.LinkId(l)) << l;
-    ASSERT_EQ(a.LinkMass1(l), b.LinkMass1(l)) << l;
-    ASSERT_EQ(a.LinkMass2(l), b.LinkMass2(l)) << l;
-    ASSERT_EQ(a.LinkName(l), b.LinkName(l)) << l;
-    ASSERT_EQ(a.Kind(l), b.Kind(l)) << l;
-    for (auto get : {&Model<double>::Stiffness, &Model<double>::Damping,
-                     &Model<double>::GroundDamping, &Model<double>::RestLength,
-                     &Model<double>::MinLength, &Model<double>::MaxLength, &Model<double>::Power})
-      ASSERT_EQ(Bits((a.*get)(l)), Bits((b.*get)(l))) << l;
+    ASSERT_EQ(a.Links().Id(l), b.Links().Id(l)) << l;
+    ASSERT_EQ(a.Links().Mass1(l), b.Links().Mass1(l)) << l;
+    ASSERT_EQ(a.Links().Mass2(l), b.Links().Mass2(l)) << l;
+    ASSERT_EQ(a.Directory().LinkName(l), b.Directory().LinkName(l)) << l;
+    ASSERT_EQ(a.Links().Kind(l), b.Links().Kind(l)) << l;
+    for (auto get :
+         {&LinkView<double>::Stiffness, &LinkView<double>::Damping,
+          &LinkView<double>::GroundDamping, &LinkView<double>::RestLength,
+          &LinkView<double>::MinLength, &LinkView<double>::MaxLength, &LinkView<double>::Power})
+      ASSERT_EQ(Bits((a.Links().*get)(l)), Bits((b.Links().*get)(l))) << l;
   }
 }
 
@@ -211,7 +214,7 @@ TEST(BigScene, CopyWithRoomIsACopyWithThatRoom) {
     once.Step();
   }
   for (int i = 0; i < m.MassCount() * m.Dims(); ++i)
-    ASSERT_EQ(Bits(plain.Positions()[i]), Bits(once.Positions()[i])) << i;
+    ASSERT_EQ(Bits(plain.Masses().Positions()[i]), Bits(once.Masses().Positions()[i])) << i;
 }
 
 TEST(BigScene, TheMemoryEstimateBoundsWhatALoadReserves) {

@@ -18,8 +18,8 @@
 
 #include "engine/msd_program.h"
 #include "instruments/edit/model_editor.h"
-#include "instruments/scene/scene_model.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene_model.h"
 #include "instruments/scene/scene_writer.h"
 
 namespace msd {
@@ -52,22 +52,25 @@ std::string Exact(Model<double> m) {
   std::string out;
   char buf[300];
   for (int i = 0; i < m.MassCount(); ++i) {
-    std::snprintf(buf, sizeof buf, "m%d %s %.17g %d %.17g %.17g\n", m.MassId(i),
-                  m.MassName(i).c_str(), m.Mass(i), m.IsMobile(i), m.Position(i, 0),
-                  m.Position(i, 1));
+    std::snprintf(buf, sizeof buf, "m%d %s %.17g %d %.17g %.17g\n", m.Masses().Id(i),
+                  m.Directory().MassName(i).c_str(), m.Masses().Mass(i), m.Masses().IsMobile(i),
+                  m.Masses().Position(i, 0), m.Masses().Position(i, 1));
     out += buf;
   }
   for (int l = 0; l < m.LinkCount(); ++l) {
     std::snprintf(buf, sizeof buf, "l%d %d %d-%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %p\n",
-                  m.LinkId(l), static_cast<int>(m.Kind(l)), m.LinkMass1(l), m.LinkMass2(l),
-                  m.Stiffness(l), m.Damping(l), m.RestLength(l), m.Power(l), m.MinLength(l),
-                  m.MaxLength(l), m.GroundDamping(l), static_cast<const void*>(m.Table(l)));
+                  m.Links().Id(l), static_cast<int>(m.Links().Kind(l)), m.Links().Mass1(l),
+                  m.Links().Mass2(l), m.Links().Stiffness(l), m.Links().Damping(l),
+                  m.Links().RestLength(l), m.Links().Power(l), m.Links().MinLength(l),
+                  m.Links().MaxLength(l), m.Links().GroundDamping(l),
+                  static_cast<const void*>(m.Links().Table(l)));
     out += buf;
   }
   for (int t = 0; t < 300; ++t) {
     m.Step();
     for (int i = 0; i < m.MassCount(); ++i) {
-      std::snprintf(buf, sizeof buf, "%.17g %.17g ", m.Position(i, 0), m.Position(i, 1));
+      std::snprintf(buf, sizeof buf, "%.17g %.17g ", m.Masses().Position(i, 0),
+                    m.Masses().Position(i, 1));
       out += buf;
     }
     out += "\n";
@@ -91,7 +94,7 @@ std::string Simulate(const fs::path& scene, int ticks) {
     for (int i = 0; i < model.MassCount(); ++i) {
       out += std::to_string(t) + "," + std::to_string(i);
       for (int a = 0; a < model.Dims(); ++a) {
-        std::snprintf(buf, sizeof buf, ",%.17g", model.Position(i, a));
+        std::snprintf(buf, sizeof buf, ",%.17g", model.Masses().Position(i, a));
         out += buf;
       }
       out += "\n";
@@ -132,8 +135,8 @@ TEST(EditorTableLink, MadeFromThePanelKindUndoneDeletedSavedAndReloaded) {
   EXPECT_EQ(made[0].table, table.string());
   const Model<double>& doc = e.Document();
   const int l = doc.LinkCount() - 1;
-  ASSERT_EQ(doc.Kind(l), LinkKind::kTable);
-  e.Set({{}, {doc.LinkId(l)}}, EditParam::kL0, 0.6);  // the diagonal is 0.707: stretched
+  ASSERT_EQ(doc.Links().Kind(l), LinkKind::kTable);
+  e.Set({{}, {doc.Links().Id(l)}}, EditParam::kL0, 0.6);  // the diagonal is 0.707: stretched
   const std::string edited = Exact(doc);
   ASSERT_NE(edited, square);
   // The messages the editor sent, run on another model (as the live one runs them), give it.
@@ -144,7 +147,7 @@ TEST(EditorTableLink, MadeFromThePanelKindUndoneDeletedSavedAndReloaded) {
   e.Redo();
   EXPECT_EQ(Exact(doc), edited);
   // Deleted (alone, and with mass 2) and undone: the same model, the table link in its place.
-  e.Delete({{}, {doc.LinkId(l)}});
+  e.Delete({{}, {doc.Links().Id(l)}});
   e.Undo();
   EXPECT_EQ(Exact(doc), edited);
   e.Delete({{2}, {}});
@@ -172,7 +175,7 @@ TEST(EditorTableLink, MadeFromThePanelKindUndoneDeletedSavedAndReloaded) {
       for (int i = 0; i < m.MassCount(); ++i) {
         rows += std::to_string(t) + "," + std::to_string(i);
         for (int a = 0; a < 2; ++a) {
-          std::snprintf(buf, sizeof buf, ",%.17g", m.Position(i, a));
+          std::snprintf(buf, sizeof buf, ",%.17g", m.Masses().Position(i, a));
           rows += buf;
         }
         rows += "\n";
@@ -218,7 +221,7 @@ TEST(EditorUndo, ADeletionUndoneLeavesTheModelExactlyAsItWas) {
   // Redo deletes the same numbers again, and undo restores them again, any number of times.
   for (int round = 0; round < 3; ++round) {
     e.Redo();
-    EXPECT_EQ(e.Document().MassIndexOfId(1), -1);
+    EXPECT_EQ(e.Document().Directory().MassIndexOfId(1), -1);
     e.Undo();
     EXPECT_EQ(Exact(e.Document()), before);
   }

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "engine/msd_program.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 namespace {
@@ -179,8 +179,8 @@ TEST(HostileScene, HugeDirectionIsNormalisedNotZeroed) {
   for (const MassDef& d : def.masses) m.AddMass(d);
   for (const LinkDef& l : def.links) m.AddLink(l);
   ASSERT_EQ(m.LinkCount(), 1);
-  EXPECT_NEAR(m.Direction(0)[0], std::sqrt(0.5), 1e-12);  // was 0: the norm overflowed
-  EXPECT_NEAR(m.Direction(0)[1], std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(m.Links().Direction(0)[0], std::sqrt(0.5), 1e-12);  // was 0: the norm overflowed
+  EXPECT_NEAR(m.Links().Direction(0)[1], std::sqrt(0.5), 1e-12);
   EXPECT_TRUE(IsUsableDirection(std::array<double, 2>{1e200, 1e200}.data(), 2));
 }
 

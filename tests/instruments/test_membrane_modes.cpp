@@ -65,7 +65,7 @@ TEST(MembraneModes, MeasuredPeaksMatchTheDiscreteSchemesModes) {
   for (LinkDef& l : bare.links) l.groundDamping = 0;
   const Model<double> model = BuildSceneModel<double>(bare, IntegratorKind::kMsd, 1);
   const analysis::Modes modes = analysis::LinearisedModes(model);
-  const int zs = model.MassIndexOfId(strike), zm = model.MassIndexOfId(mic);
+  const int zs = model.Directory().MassIndexOfId(strike), zm = model.Directory().MassIndexOfId(mic);
   std::vector<Mode> across;  // modes across the plane (z): what a strike on z excites
   double loudest = 0;
   for (int k = 0; k < modes.omega2.size(); ++k) {

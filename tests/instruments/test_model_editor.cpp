@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "instruments/edit/model_editor.h"
-#include "instruments/scene/scene_model.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene_model.h"
 #include "instruments/scene/scene_writer.h"
 
 namespace msd {
@@ -28,19 +28,22 @@ std::string Describe(Model<double> m) {
   std::string out;
   char buf[200];
   for (int i = 0; i < m.MassCount(); ++i) {
-    std::snprintf(buf, sizeof buf, "m %d %.17g %d %.17g %.17g\n", m.MassId(i), m.Mass(i),
-                  m.IsMobile(i), m.Position(i, 0), m.Position(i, 1));
+    std::snprintf(buf, sizeof buf, "m %d %.17g %d %.17g %.17g\n", m.Masses().Id(i),
+                  m.Masses().Mass(i), m.Masses().IsMobile(i), m.Masses().Position(i, 0),
+                  m.Masses().Position(i, 1));
     out += buf;
   }
   for (int l = 0; l < m.LinkCount(); ++l) {
     std::snprintf(buf, sizeof buf, "l %d %d %d %.17g %.17g %.17g %.17g %.17g %.17g\n",
-                  static_cast<int>(m.Kind(l)), m.LinkMass1(l), m.LinkMass2(l), m.Stiffness(l),
-                  m.Damping(l), m.RestLength(l), m.Power(l), m.MinLength(l), m.MaxLength(l));
+                  static_cast<int>(m.Links().Kind(l)), m.Links().Mass1(l), m.Links().Mass2(l),
+                  m.Links().Stiffness(l), m.Links().Damping(l), m.Links().RestLength(l),
+                  m.Links().Power(l), m.Links().MinLength(l), m.Links().MaxLength(l));
     out += buf;
   }
   for (int t = 0; t < 300; ++t) m.Step();
   for (int i = 0; i < m.MassCount(); ++i) {
-    std::snprintf(buf, sizeof buf, "x %.17g %.17g\n", m.Position(i, 0), m.Position(i, 1));
+    std::snprintf(buf, sizeof buf, "x %.17g %.17g\n", m.Masses().Position(i, 0),
+                  m.Masses().Position(i, 1));
     out += buf;
   }
   return out;
@@ -67,17 +70,18 @@ std::string Canonical(const Model<double>& m) {
   std::vector<std::string> lines;
   char buf[300];
   for (int i = 0; i < m.MassCount(); ++i) {
-    std::snprintf(buf, sizeof buf, "m %.17g %d %.17g %.17g", m.Mass(i), m.IsMobile(i),
-                  m.Position(i, 0), m.Position(i, 1));
+    std::snprintf(buf, sizeof buf, "m %.17g %d %.17g %.17g", m.Masses().Mass(i),
+                  m.Masses().IsMobile(i), m.Masses().Position(i, 0), m.Masses().Position(i, 1));
     lines.push_back(buf);
   }
   for (int l = 0; l < m.LinkCount(); ++l) {
-    const int a = m.LinkMass1(l), b = m.LinkMass2(l);
+    const int a = m.Links().Mass1(l), b = m.Links().Mass2(l);
     std::snprintf(buf, sizeof buf,
                   "l %d (%.17g %.17g)-(%.17g %.17g) %.17g %.17g %.17g %.17g %.17g %.17g",
-                  static_cast<int>(m.Kind(l)), m.Position(a, 0), m.Position(a, 1), m.Position(b, 0),
-                  m.Position(b, 1), m.Stiffness(l), m.Damping(l), m.RestLength(l), m.Power(l),
-                  m.MinLength(l), m.MaxLength(l));
+                  static_cast<int>(m.Links().Kind(l)), m.Masses().Position(a, 0),
+                  m.Masses().Position(a, 1), m.Masses().Position(b, 0), m.Masses().Position(b, 1),
+                  m.Links().Stiffness(l), m.Links().Damping(l), m.Links().RestLength(l),
+                  m.Links().Power(l), m.Links().MinLength(l), m.Links().MaxLength(l));
     lines.push_back(buf);
   }
   std::sort(lines.begin(), lines.end());
@@ -94,7 +98,7 @@ double MotionGap(Model<double> a, Model<double> b) {
     b.Step();
     for (int i = 0; i < a.MassCount(); ++i)
       for (int k = 0; k < a.Dims(); ++k)
-        gap = std::max(gap, std::abs(a.Position(i, k) - b.Position(i, k)));
+        gap = std::max(gap, std::abs(a.Masses().Position(i, k) - b.Masses().Position(i, k)));
   }
   return gap;
 }
@@ -193,8 +197,8 @@ TEST(ModelEditor, SeriesLinkSurvivesUndoDeleteAndBothSaves) {
   EXPECT_EQ(made[0].link.kind, LinkKind::kSeries);
   EXPECT_EQ(made[0].vectorSize, 0);
   const int series = e.Document().LinkCount() - 1;
-  ASSERT_EQ(e.Document().Kind(series), LinkKind::kSeries);
-  const int seriesId = e.Document().LinkId(series);
+  ASSERT_EQ(e.Document().Links().Kind(series), LinkKind::kSeries);
+  const int seriesId = e.Document().Links().Id(series);
   e.Set({{}, {seriesId}}, EditParam::kL0, 0.6);  // diagonal 0.707: the damper has work to do
   e.Set({{}, {seriesId}}, EditParam::kPow, 1.5);
   e.Set({{}, {seriesId}}, EditParam::kLmax, 0.9);
@@ -205,10 +209,10 @@ TEST(ModelEditor, SeriesLinkSurvivesUndoDeleteAndBothSaves) {
   EXPECT_EQ(Describe(e.Document()), before);
   for (int i = 0; i < 4; ++i) e.Redo();
   EXPECT_EQ(Describe(e.Document()), edited);
-  EXPECT_EQ(e.Document().Kind(e.Document().LinkCount() - 1), LinkKind::kSeries);
+  EXPECT_EQ(e.Document().Links().Kind(e.Document().LinkCount() - 1), LinkKind::kSeries);
   // Deleting it and undoing makes a series link again, with every parameter (it was the last
   // link, so it comes back in its place: the same model line by line and the same motion).
-  e.Delete({{}, {e.Document().LinkId(e.Document().LinkCount() - 1)}});
+  e.Delete({{}, {e.Document().Links().Id(e.Document().LinkCount() - 1)}});
   EXPECT_EQ(e.Document().LinkCount(), 4);
   EXPECT_NE(Describe(e.Document()), edited);
   const auto remade = e.Undo();
@@ -224,7 +228,7 @@ TEST(ModelEditor, SeriesLinkSurvivesUndoDeleteAndBothSaves) {
   EXPECT_EQ(Describe(e.Document()), edited);
   const Model<double>& doc = e.Document();
   int seriesLinks = 0;
-  for (int l = 0; l < doc.LinkCount(); ++l) seriesLinks += doc.Kind(l) == LinkKind::kSeries;
+  for (int l = 0; l < doc.LinkCount(); ++l) seriesLinks += doc.Links().Kind(l) == LinkKind::kSeries;
   EXPECT_EQ(seriesLinks, 1);
 
   // Saved both ways, reloaded: kinds and parameters, and the motion tick by tick, exactly.
@@ -288,7 +292,7 @@ TEST(SceneWriter, SavedTomlKeepsVoicesAndMappingsAndReloadsToTheEditedModel) {
   e.Set({{}, {0, 1}}, EditParam::kK, 0.123);
   const int n = e.Document().MassCount();
   e.AddMass(std::vector<double>(static_cast<std::size_t>(def.dims), 0.25), 2, true);
-  e.AddLink(e.Document().MassId(0), e.NewMass(), kEditorLinkKinds[0], 0.05, 0.001);
+  e.AddLink(e.Document().Masses().Id(0), e.NewMass(), kEditorLinkKinds[0], 0.05, 0.001);
   const auto path = Temp("saved.toml");
   SaveEditedScene(def, e.Document(), path.string());
   const auto reloaded = LoadScene(path.string());

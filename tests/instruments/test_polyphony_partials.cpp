@@ -43,7 +43,7 @@ Partials Analyse(const SceneDef& def, int upper) {
   const auto& w = p.modes.omega2;
   const double top = w(w.size() - 1);
   // The exciter's coordinate (the first binding's first mass, on its axis).
-  const int target = model.MassIndexOfId(def.notes.at(0).masses.at(0));
+  const int target = model.Directory().MassIndexOfId(def.notes.at(0).masses.at(0));
   int dof = -1;
   for (std::size_t i = 0; i < p.modes.dofMass.size(); ++i)
     if (p.modes.dofMass[i] == target && p.modes.dofAxis[i] == def.notes[0].axis)
@@ -61,7 +61,7 @@ Partials Analyse(const SceneDef& def, int upper) {
   int last = static_cast<int>(w.size() - 1);
   while (last > 0 && !reached(last)) --last;
   p.pick.push_back(last);
-  for (int m : p.modes.dofMass) p.massIds.push_back(model.MassId(m));
+  for (int m : p.modes.dofMass) p.massIds.push_back(model.Masses().Id(m));
   return p;
 }
 

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "instruments/edit/model_editor.h"
-#include "instruments/scene/scene_model.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene_model.h"
 #include "instruments/scene/scene_writer.h"
 #include "render/offline_render.h"
 
@@ -123,16 +123,18 @@ std::vector<std::string> AsSet(const Model<double>& m) {
   std::vector<std::string> out;
   char buf[400];
   for (int i = 0; i < m.MassCount(); ++i) {
-    std::snprintf(buf, sizeof buf, "m %.17g %d %.17g %.17g %.17g", m.Mass(i), m.IsMobile(i),
-                  m.Position(i, 0), m.Position(i, 1), m.Position(i, 2));
+    std::snprintf(buf, sizeof buf, "m %.17g %d %.17g %.17g %.17g", m.Masses().Mass(i),
+                  m.Masses().IsMobile(i), m.Masses().Position(i, 0), m.Masses().Position(i, 1),
+                  m.Masses().Position(i, 2));
     out.push_back(buf);
   }
   for (int l = 0; l < m.LinkCount(); ++l) {
-    const int a = m.LinkMass1(l), b = m.LinkMass2(l);
+    const int a = m.Links().Mass1(l), b = m.Links().Mass2(l);
     std::snprintf(buf, sizeof buf, "l %d (%.17g %.17g %.17g)-(%.17g %.17g %.17g) %.17g %.17g %.17g",
-                  static_cast<int>(m.Kind(l)), m.Position(a, 0), m.Position(a, 1), m.Position(a, 2),
-                  m.Position(b, 0), m.Position(b, 1), m.Position(b, 2), m.Stiffness(l),
-                  m.Damping(l), m.MaxLength(l));
+                  static_cast<int>(m.Links().Kind(l)), m.Masses().Position(a, 0),
+                  m.Masses().Position(a, 1), m.Masses().Position(a, 2), m.Masses().Position(b, 0),
+                  m.Masses().Position(b, 1), m.Masses().Position(b, 2), m.Links().Stiffness(l),
+                  m.Links().Damping(l), m.Links().MaxLength(l));
     out.push_back(buf);
   }
   std::sort(out.begin(), out.end());
@@ -148,7 +150,7 @@ TEST(SaveRoundTrip, EditedStruckMembraneSavesTheNewElementsBeforeTheHammer) {
   const SceneDef& def = scene->Def();
   ModelEditor e{ModelOf(*scene)};
   e.AddMass(std::vector<double>{5.5, 5.5, 0.5}, 1.5, true);
-  e.AddLink(e.Document().MassId(40), e.NewMass(), kEditorLinkKinds[0], 0.02, 0.001);
+  e.AddLink(e.Document().Masses().Id(40), e.NewMass(), kEditorLinkKinds[0], 0.02, 0.001);
   SaveEditedScene(def, e.Document(), (dir / "edited.toml").string());
   const auto reloaded = LoadScene((dir / "edited.toml").string());
   const Model<double> m = ModelOf(*reloaded);
@@ -158,7 +160,8 @@ TEST(SaveRoundTrip, EditedStruckMembraneSavesTheNewElementsBeforeTheHammer) {
   const SceneDef& r = reloaded->Def();
   ASSERT_EQ(r.notes.size(), 1u);
   ASSERT_EQ(r.notes[0].hammers.size(), 1u);
-  EXPECT_EQ(m.MassIndexOfId(r.notes[0].hammers[0]), m.MassCount() - 1);  // the hammer is last
+  EXPECT_EQ(m.Directory().MassIndexOfId(r.notes[0].hammers[0]),
+            m.MassCount() - 1);  // the hammer is last
   EXPECT_EQ(r.notes[0].masses, def.notes[0].masses);
   EXPECT_EQ(r.listens[0].mass, def.listens[0].mass);
   fs::remove_all(dir.parent_path());
@@ -194,7 +197,7 @@ TEST(SaveRoundTrip, EditsToAHammerOrABirdAreRefusedNamingTheirTable) {
   }
   {
     ModelEditor e{ModelOf(*membrane)};
-    e.AddLink(hammer, e.Document().MassId(0), kEditorLinkKinds[0], 0.01, 0);
+    e.AddLink(hammer, e.Document().Masses().Id(0), kEditorLinkKinds[0], 0.01, 0);
     expectRefused(*membrane, e, "joins a strike's hammer");
   }
   const auto flock = LoadScene(FindPreset("flock"));

@@ -66,11 +66,12 @@ Channels RunOurs(const SceneDef& def, int samples, int at) {
   for (int n = 0; n < samples; ++n) {
     if (n == at)
       for (const NoteBinding& b : def.notes)
-        for (int id : b.masses) model.AddForce(model.MassIndexOfId(id), 0, b.force);
+        for (int id : b.masses) model.AddForce(model.Directory().MassIndexOfId(id), 0, b.force);
     model.Step();
     for (const ListenDef& l : def.listens) {
-      const int m = model.MassIndexOfId(l.mass);
-      const double v = l.what == ListenWhat::kForce ? model.Force(m, 0) : model.Position(m, 0);
+      const int m = model.Directory().MassIndexOfId(l.mass);
+      const double v =
+          l.what == ListenWhat::kForce ? model.Masses().Force(m, 0) : model.Masses().Position(m, 0);
       out[static_cast<size_t>(l.channel)][n] += l.gain * v;
     }
   }
@@ -320,9 +321,9 @@ TEST(MdlExport, PlainStringExportsAsSpringDampers) {
     if (n == 10) m1.AddForce(1, 0, 0.1), m2.AddForce(1, 0, 0.1);
     m1.Step();
     m2.Step();
-    const double u = m1.Position(2, 0) - 2;
+    const double u = m1.Masses().Position(2, 0) - 2;
     peak = std::max(peak, std::abs(u));
-    worst = std::max(worst, std::abs(u - m2.Position(2, 0)));
+    worst = std::max(worst, std::abs(u - m2.Masses().Position(2, 0)));
   }
   EXPECT_GT(peak, 1e-3);
   EXPECT_LE(worst, 1e-12 * peak);

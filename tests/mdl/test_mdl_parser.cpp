@@ -297,16 +297,16 @@ TEST(MdlScene, AProxyFollowsItsMassesAndSharesItsForce) {
   ASSERT_EQ(def.proxies.size(), 1u);
   Model<double> model = BuildSceneModel<double>(def, def.integrator, 1);
   ASSERT_EQ(model.ProxyCount(), 1);
-  const int proxy = model.MassIndexOfId(def.proxies[0].proxy);
-  EXPECT_EQ(model.MassName(proxy), "proxy_0");
+  const int proxy = model.Directory().MassIndexOfId(def.proxies[0].proxy);
+  EXPECT_EQ(model.Directory().MassName(proxy), "proxy_0");
   model.Step();  // the spring to g at 1 pulls the point at 0.5 between s_0 and s_1
   const double f = 0.2 * (0 - 1);  // F = K (x_p - x_g) at the first tick, the point at 0
-  EXPECT_NEAR(model.Position(0, 0), -0.5 * f, 1e-15);  // each mass -w F / M
-  EXPECT_NEAR(model.Position(1, 0), -0.5 * f, 1e-15);
-  EXPECT_EQ(model.Position(2, 0), 0.0);
-  const double placed = 0.5 * model.Position(0, 0) + 0.5 * model.Position(1, 0);
+  EXPECT_NEAR(model.Masses().Position(0, 0), -0.5 * f, 1e-15);  // each mass -w F / M
+  EXPECT_NEAR(model.Masses().Position(1, 0), -0.5 * f, 1e-15);
+  EXPECT_EQ(model.Masses().Position(2, 0), 0.0);
+  const double placed = 0.5 * model.Masses().Position(0, 0) + 0.5 * model.Masses().Position(1, 0);
   model.Step();  // placed before this tick's links, and held there by the mass stage
-  EXPECT_EQ(model.Position(proxy, 0), placed);
+  EXPECT_EQ(model.Masses().Position(proxy, 0), placed);
   try {
     TomlSceneText("", model, "", "");
     ADD_FAILURE() << "a .toml held a proxy";

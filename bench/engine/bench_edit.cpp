@@ -15,7 +15,7 @@ void BM_Tick(benchmark::State& state) {
   Model<float> m =
       msd::bench::MakeChain<float>(2, static_cast<int>(state.range(0)), IntegratorKind::kMsd);
   for (auto _ : state) m.Step();
-  benchmark::DoNotOptimize(m.Position(1, 0));
+  benchmark::DoNotOptimize(m.Masses().Position(1, 0));
 }
 
 void BM_TickAfterEdit(benchmark::State& state) {
@@ -27,7 +27,7 @@ void BM_TickAfterEdit(benchmark::State& state) {
     m.SetPower(0, power);
     m.Step();
   }
-  benchmark::DoNotOptimize(m.Position(1, 0));
+  benchmark::DoNotOptimize(m.Masses().Position(1, 0));
 }
 
 BENCHMARK(BM_Tick)->RangeMultiplier(10)->Range(100, 100000);

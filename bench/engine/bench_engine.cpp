@@ -1,15 +1,16 @@
 // ns per element-update (a mass or a link, per tick) of Model::Step for a chain, a 2-D grid
 // and a random graph; sizes 10 to 10^6 elements; dims 1, 2, 3, 13; float and double; each
 // integrator. Names: step/TOPOLOGY/PRECISION/dDIMS/INTEGRATOR/ELEMENTS, and
-// general/... for the same scenes forced through the general kernels (SetSpecialisedKernels).
-// series/... (bench_series.cpp): a chain of series links. The counter ns_per_elem is the
-// figure to read. docs/performance-engine.md has the filters.
+// general/... for the same scenes forced through the general kernels
+// (ModelDebug::SetSpecialisedKernels). series/... (bench_series.cpp): a chain of series links. The
+// counter ns_per_elem is the figure to read. docs/performance-engine.md has the filters.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "bench/engine/scenes.h"
 #include "engine/integrator_names.h"
+#include "engine/model_debug.h"
 
 namespace msd::bench {
 namespace {
@@ -18,14 +19,14 @@ template <typename S>
 void StepScene(benchmark::State& state, Topology topology, int dims, int elements,
                IntegratorKind integrator, bool specialised) {
   Model<S> m = MakeScene<S>(topology, dims, elements, integrator);
-  m.SetSpecialisedKernels(specialised);
+  msd::ModelDebug::SetSpecialisedKernels(m, specialised);
   m.Run(8);  // settle caches and the first tick's branches
   const double updates = m.MassCount() + m.LinkCount();
   for (auto _ : state) {
     m.Step();
     benchmark::ClobberMemory();
   }
-  benchmark::DoNotOptimize(m.Position(m.MassCount() / 2, 0));
+  benchmark::DoNotOptimize(m.Masses().Position(m.MassCount() / 2, 0));
   state.counters["elements"] = updates;
   // elapsed / (iterations * updates * 1e-9) = ns per element-update
   state.counters["ns_per_elem"] = benchmark::Counter(

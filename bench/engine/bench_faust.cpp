@@ -67,7 +67,7 @@ void BM_MsdsynthString(benchmark::State& state) {
   for (auto _ : state) {
     for (int t = 0; t < kBlock; ++t) {
       m.Step();
-      out[t] = m.Position(3, 0);
+      out[t] = m.Masses().Position(3, 0);
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();

@@ -56,7 +56,7 @@ void StepFlock(benchmark::State& state, int dims, int n, bool boids) {
     visited += static_cast<double>(m.Flock().search.CellsVisited());
     ++ticks;
   }
-  benchmark::DoNotOptimize(m.Position(n / 2, 0));
+  benchmark::DoNotOptimize(m.Masses().Position(n / 2, 0));
   state.counters["links"] = links / ticks;
   state.counters["cells_per_bird"] = visited / ticks / n;
   if (m.GuardEvents() != 0) state.SkipWithError("the guard fired");

@@ -32,8 +32,8 @@ Model<double> Thinned(int masses) {
   msd::LinkDef link;
   link.stiffness = 0.1;
   for (int i = 0; i + 1 < masses; ++i) {
-    link.mass1 = m.MassId(i);
-    link.mass2 = m.MassId(i + 1);
+    link.mass1 = m.Masses().Id(i);
+    link.mass2 = m.Masses().Id(i + 1);
     m.AddLink(link);
   }
   return m;
@@ -51,10 +51,10 @@ std::vector<int> Probes(int range) {
 
 void BM_MassIndexOfId(benchmark::State& state) {
   const Model<double> m = Thinned(static_cast<int>(state.range(0)));
-  const std::vector<int> ids = Probes(m.NextMassId());
+  const std::vector<int> ids = Probes(m.Directory().NextMassId());
   for (auto _ : state) {
     int sum = 0;
-    for (int id : ids) sum += m.MassIndexOfId(id);
+    for (int id : ids) sum += m.Directory().MassIndexOfId(id);
     benchmark::DoNotOptimize(sum);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(ids.size()));
@@ -62,10 +62,10 @@ void BM_MassIndexOfId(benchmark::State& state) {
 
 void BM_LinkIndexOfId(benchmark::State& state) {
   const Model<double> m = Thinned(static_cast<int>(state.range(0)));
-  const std::vector<int> ids = Probes(m.NextLinkId());
+  const std::vector<int> ids = Probes(m.Directory().NextLinkId());
   for (auto _ : state) {
     int sum = 0;
-    for (int id : ids) sum += m.LinkIndexOfId(id);
+    for (int id : ids) sum += m.Directory().LinkIndexOfId(id);
     benchmark::DoNotOptimize(sum);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(ids.size()));

@@ -42,7 +42,7 @@ void StepSeriesChain(benchmark::State& state, int dims, int elements) {
     m.Step();
     benchmark::ClobberMemory();
   }
-  benchmark::DoNotOptimize(m.Position(m.MassCount() / 2, 0));
+  benchmark::DoNotOptimize(m.Masses().Position(m.MassCount() / 2, 0));
   state.counters["elements"] = updates;
   state.counters["ns_per_elem"] = benchmark::Counter(
       updates * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);

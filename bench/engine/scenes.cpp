@@ -74,7 +74,7 @@ Model<S> MakeGrid(int dims, int elements, IntegratorKind integrator) {
   for (int r = 0; r + 1 < w; ++r)
     for (int c = 0; c < w; ++c) m.AddLink(Link(r * w + c, (r + 1) * w + c, 0.3, 0.002));
   for (int i = 0; i < m.MassCount(); ++i)
-    if (m.IsMobile(i))
+    if (m.Masses().IsMobile(i))
       for (int a = 0; a < dims; ++a) m.SetSpeed(i, a, S(Wiggle(i, a)));
   return m;
 }
@@ -99,7 +99,7 @@ Model<S> MakeRandomGraph(int dims, int elements, IntegratorKind integrator) {
     m.AddLink(Link(a, b, 0.05, 0.005));
   }
   for (int i = 0; i < n; i += 7)
-    if (m.IsMobile(i)) m.AddForce(i, 0, S(0.01));
+    if (m.Masses().IsMobile(i)) m.AddForce(i, 0, S(0.01));
   return m;
 }
 

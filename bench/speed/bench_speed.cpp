@@ -2,7 +2,7 @@
 // and the share of real time at 48 kHz, for the 3-D struck plate (a `grid` generator of
 // SIDE x SIDE masses in the x-y plane, border fixed, links under tension, moving across the
 // plane) and the `membrane` preset, in the old scattering kernels and the new gathered layout
-// (Model::SetGatherLayout) in one binary, so their ratio is measured in one run.
+// (ModelDebug::SetGatherLayout) in one binary, so their ratio is measured in one run.
 //
 //   plate/LAYOUT/SIDE            LAYOUT 0: scattering (the kernels before issue 29), 1: gathered
 //   threads/N/SIDE               gathered, N threads (engine/tick_threads.h)
@@ -17,6 +17,7 @@
 
 #include "engine/denormals.h"
 #include "engine/model.h"
+#include "engine/model_debug.h"
 #include "engine/tick_threads.h"
 #include "instruments/scene/scene.h"
 #include "instruments/scene/scene_model.h"
@@ -47,7 +48,7 @@ void Tick(benchmark::State& state, msd::Model<double>& model) {
   for (int i = 0; i < 480; ++i) model.StepFlushed();  // 10 ms in
   for (auto _ : state) {
     for (int t = 0; t < kBlock; ++t) model.StepFlushed();
-    benchmark::DoNotOptimize(model.Position(0, 2));
+    benchmark::DoNotOptimize(model.Masses().Position(0, 2));
   }
   const double elements = model.MassCount() + model.LinkCount();
   const double ticks = static_cast<double>(state.iterations()) * kBlock;
@@ -60,7 +61,8 @@ void Tick(benchmark::State& state, msd::Model<double>& model) {
 
 void BM_Plate(benchmark::State& state) {
   msd::Model<double> model = Build(msd::LoadSceneText(PlateScene(state.range(1)), "plate.toml"));
-  model.SetGatherLayout(state.range(0) ? msd::GatherLayout::kOn : msd::GatherLayout::kOff);
+  msd::ModelDebug::SetGatherLayout(
+      model, state.range(0) ? msd::GatherLayout::kOn : msd::GatherLayout::kOff);
   Tick(state, model);
 }
 BENCHMARK(BM_Plate)
@@ -71,9 +73,10 @@ BENCHMARK(BM_Plate)
 void BM_Threads(benchmark::State& state) {
   msd::TickThreads pool(static_cast<int>(state.range(0)));
   msd::Model<double> model = Build(msd::LoadSceneText(PlateScene(state.range(1)), "plate.toml"));
-  model.SetGatherLayout(msd::GatherLayout::kOn);
+  msd::ModelDebug::SetGatherLayout(model, msd::GatherLayout::kOn);
   model.SetThreads(&pool);
-  model.SetMinThreadedElements(0);  // the plot shows where two threads start to pay
+  msd::ModelDebug::SetMinThreadedElements(model,
+                                          0);  // the plot shows where two threads start to pay
   if (model.ThreadsUsed() != pool.Count()) {
     state.SkipWithError("under Model::kMinThreadedElements: ticked on one thread");
     return;
@@ -92,7 +95,8 @@ void BM_Membrane(benchmark::State& state) {
       Build(msd::LoadSceneFile(std::string(MSD_PRESETS) + "/membrane/membrane.toml", kRate));
   if (state.range(1) == 0)
     for (int l = 0; l < model.LinkCount(); ++l) model.SetGroundDamping(l, 0.0);
-  model.SetGatherLayout(state.range(0) ? msd::GatherLayout::kOn : msd::GatherLayout::kOff);
+  msd::ModelDebug::SetGatherLayout(
+      model, state.range(0) ? msd::GatherLayout::kOn : msd::GatherLayout::kOff);
   Tick(state, model);
 }
 BENCHMARK(BM_Membrane)

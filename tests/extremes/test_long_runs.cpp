@@ -79,10 +79,23 @@ TEST(Soak, EnergyBoundedOverAHundredMillionTicks) {
 // Masses tied by damped springs of rest length 0 to one fixed anchor at the origin: x, L,
 // the forces and the speeds all decay together, through the subnormal range and on to 0. (A
 // scene meets this whenever a coordinate rests at exactly 0, e.g. a string's transverse y.)
-// Time per tick at the start against after the decay: the engine must not slow down, whether
-// or not the host flushes denormals (this test process does not: MXCSR is at its default).
+// Time per tick at the start against after the decay (printed), and no subnormal coordinate,
+// whether or not the host flushes denormals (this test process does not: MXCSR is at its default).
+// Also counts, into *subnormals, the subnormal coordinates met at the end of the decay and after
+// each run of the late window: none is the deterministic proof (the time ratio, printed, is
+// what a loaded machine can blur: 4.9x once at load 11; bench/ holds the speed figures).
+// Without the flush the count cannot be 0: the decay loop ends when the largest |x| is below
+// the smallest normal, and a run of 200 ticks shrinks x by e^-10, less than the width of the
+// subnormal range (2^-23 in float, 2^-52 in double), so that |x| is itself subnormal.
 template <typename S>
-double DenormalSlowdown(double* maxAbs) {
+int CountSubnormal(const Model<S>& m) {
+  int n = 0;
+  for (S x : m.Positions()) n += std::fpclassify(x) == FP_SUBNORMAL;
+  return n;
+}
+
+template <typename S>
+double DenormalSlowdown(double* maxAbs, int* subnormals) {
   using Clock = std::chrono::steady_clock;
   constexpr int kMasses = 2000;
   Model<S> m(1);
@@ -96,6 +109,7 @@ double DenormalSlowdown(double* maxAbs) {
     for (int r = 0; r < 9; ++r) {
       const auto t0 = Clock::now();
       m.Run(100);
+      *subnormals += CountSubnormal(m);
       t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     }
     std::nth_element(t.begin(), t.begin() + 4, t.end());
@@ -113,6 +127,7 @@ double DenormalSlowdown(double* maxAbs) {
     for (S x : m.Positions()) maxY = std::max(maxY, std::abs(double(x)));
   }
   *maxAbs = maxY;
+  *subnormals = CountSubnormal(m);
   const double late = timeWindow();
   return late / early;
 }
@@ -122,18 +137,19 @@ double DenormalSlowdown(double* maxAbs) {
 // and 2.4x (double) on the development host (docs/accuracy.md "Denormals").
 TEST(LongRuns, DenormalRangeDecayDoesNotSlowDownWithoutHostFlush) {
   double yf = 0, yd = 0;
-  const double sf = DenormalSlowdown<float>(&yf);
-  const double sd = DenormalSlowdown<double>(&yd);
+  int nf = 0, nd = 0;
+  const double sf = DenormalSlowdown<float>(&yf, &nf);
+  const double sd = DenormalSlowdown<double>(&yd, &nd);
   std::printf("subnormal decay, no FTZ: float %.2fx (max |x| %.3g), double %.2fx (%.3g)\n", sf, yf,
               sd, yd);
+  EXPECT_EQ(nf, 0);
+  EXPECT_EQ(nd, 0);
   // Flushed, the motion comes down to within 1000 of the smallest normal number (measured
   // 3.9e-37 in float, 7.2e-307 in double, from 1e-3) and stays there: once the change of
   // length is itself subnormal, the damping term flushes to 0 and that last normal-range
   // residue rings undamped, an inaudible limit cycle with no subnormal arithmetic in it.
   EXPECT_LT(yf, 1e3 * double(std::numeric_limits<float>::min()));
   EXPECT_LT(yd, 1e3 * std::numeric_limits<double>::min());
-  EXPECT_LT(sf, 3.0);
-  EXPECT_LT(sd, 3.0);
 }
 
 // As the host runs it: the audio thread sets FTZ and DAZ (docs/design.md, "Threads and real
@@ -143,12 +159,13 @@ TEST(LongRuns, DenormalRangeDecayDoesNotSlowDownWithHostFlush) {
   const unsigned saved = _mm_getcsr();
   _mm_setcsr(saved | 0x8040);  // FTZ (bit 15) | DAZ (bit 6)
   double yf = 0, yd = 0;
-  const double sf = DenormalSlowdown<float>(&yf);
-  const double sd = DenormalSlowdown<double>(&yd);
+  int nf = 0, nd = 0;
+  const double sf = DenormalSlowdown<float>(&yf, &nf);
+  const double sd = DenormalSlowdown<double>(&yd, &nd);
   _mm_setcsr(saved);
   std::printf("subnormal decay, FTZ+DAZ: float %.2fx, double %.2fx\n", sf, sd);
-  EXPECT_LT(sf, 3.0);
-  EXPECT_LT(sd, 3.0);
+  EXPECT_EQ(nf, 0);
+  EXPECT_EQ(nd, 0);
 #else
   GTEST_SKIP() << "x86 only";
 #endif

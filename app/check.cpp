@@ -20,8 +20,8 @@
 #include "fileformats/sound_compare.h"
 #include "fileformats/wav_reader.h"
 #include "fileformats/wav_writer.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 #include "render/check_case.h"
 
 namespace msd::app {

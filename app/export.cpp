@@ -6,9 +6,9 @@
 
 #include "app/commands.h"
 #include "app/output_file.h"
+#include "instruments/play/scene_player.h"
 #include "instruments/scene/mdl_writer.h"
 #include "instruments/scene/scene.h"
-#include "instruments/play/scene_player.h"
 
 namespace msd::app {
 

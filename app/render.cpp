@@ -49,7 +49,7 @@ bool NamedFlac(const std::string& path) {
 void RefuseUnstable(const std::shared_ptr<const Scene>& scene, double rate) {
   const SceneDef& def = SceneAtRate(scene, rate)->Def();
   const auto model = BuildSceneModel<double>(def, def.integrator, def.substeps);
-  const double tickRate = def.ticksEvery > 0 ? rate / def.ticksEvery : def.tickRate;
+  const double tickRate = def.clock.everySamples > 0 ? rate / def.clock.everySamples : def.clock.hz;
   const auto lines = SummariseStability(model, tickRate);
   if (lines.empty()) return;
   for (std::size_t i = 0; i + 1 < lines.size(); ++i)
@@ -116,7 +116,7 @@ int Render(const RenderOptions& o) {
   auto scene = LoadScene(o.preset);
   const SceneDef& def = scene->Def();
   CheckOutputFormat(o, def.channels);
-  if (def.externalClock)  // H17: it rendered silence with rc 0 and no word
+  if (def.clock.External())  // H17: it rendered silence with rc 0 and no word
     throw std::runtime_error(def.file +
                              ": tick_rate = \"external\": the model ticks only on a live bang "
                              "(play, OSC /msd/bang, Pd), and render sends none");
@@ -147,9 +147,9 @@ int Render(const RenderOptions& o) {
     for (int a = 1; a <= def.dims; ++a) std::fprintf(trace->get(), ",v%d", a);
     std::fputc('\n', trace->get());
     auto tick = std::make_shared<long long>(0);
-    const double tickRate = def.audioRate        ? o.rate  // a tick per sample
-                            : def.ticksEvery > 0 ? o.rate / def.ticksEvery
-                                                 : def.tickRate;
+    const double tickRate = def.clock.Audio()            ? o.rate  // a tick per sample
+                            : def.clock.everySamples > 0 ? o.rate / def.clock.everySamples
+                                                         : def.clock.hz;
     ro.tickObserver = [&, tick, tickRate](const ScenePlayer& p) {
       std::fprintf(trace->get(), "%lld,%.6f", *tick, static_cast<double>(*tick) / tickRate);
       for (int a = 0; a < p.Dims(); ++a)

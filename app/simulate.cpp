@@ -14,9 +14,9 @@
 #include "engine/integrator_names.h"
 #include "engine/stability.h"
 #include "engine/tick_threads.h"
+#include "instruments/play/physics.h"
 #include "instruments/scene/mdl_scene.h"
 #include "instruments/scene/msd_script.h"
-#include "instruments/play/physics.h"
 #include "instruments/scene/scene.h"
 #include "instruments/scene/scene_model.h"
 
@@ -113,7 +113,7 @@ int Simulate(const SimulateOptions& o, const SceneDef& scene) {
   // One line a link group; --strict: an error, and nothing written.
   // frequency_hz needs a tick rate: a scene file's (not a script's, nor ticks_every's).
   const bool toml = std::filesystem::path(o.scene).extension() == ".toml";
-  const double tickRate = toml && scene.ticksEvery == 0 ? scene.tickRate : 0.0;
+  const double tickRate = toml && scene.clock.everySamples == 0 ? scene.clock.hz : 0.0;
   const auto unstable = SummariseStability(model, tickRate);
   for (const std::string& w : unstable)
     std::fprintf(stderr, "%s: %s: %s\n", o.scene.c_str(), o.strict ? "error" : "warning",
@@ -207,7 +207,7 @@ Runner AddSimulateCommand(CLI::App& app) {
     const SceneDef scene = isScene ? LoadSceneFile(o->scene, rate)
                            : isMdl ? SceneFromMdlFile(o->scene, rate)
                                    : SceneFromMsdScript(o->scene);
-    if (o->rate > 0 && !scene.audioRate)
+    if (o->rate > 0 && !scene.clock.Audio())
       throw std::runtime_error("--rate: " + o->scene +
                                " does not tick at the audio rate (tick_rate = \"audio\")");
     RegisterSceneInputs(scene);

@@ -16,6 +16,7 @@
 #include <memory>
 #include <numeric>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "host/audio_engine.h"
@@ -32,9 +33,9 @@
 #include "host/stop_signal.h"
 #include "host/terminal_command.h"
 #include "instruments/edit/command_gate.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_edit.h"
 #include "instruments/play/tick_budget.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::host {
 
@@ -142,7 +143,13 @@ int RunLiveSession(const LiveOptions& o, LiveFrontEnd* frontEnd) {
   auto scene = LoadScene(o.preset);
   if (o.tick == "external") {  // the scene's model, clocked by `bang` (terminal, OSC)
     SceneDef def = scene->Def();
-    def.externalClock = true;
+    // An audio-rate model ticks every sample (its one clock); before issue 25 the flag was
+    // taken and ignored there, and `bang` did nothing.
+    if (def.clock.Audio())
+      throw std::runtime_error("--tick external: " + o.preset +
+                               " ticks at the audio rate (tick_rate = \"audio\"): a tick every "
+                               "sample, never on bang");
+    def.clock.kind = Clock::Kind::kExternal;  // ticks_every's N is kept, as before
     scene = std::make_shared<const Scene>(std::move(def));
   }
 

@@ -17,8 +17,8 @@
 #include "host/audio_engine.h"
 #include "host/osc_clock.h"
 #include "host/spsc_queue.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::host {
 

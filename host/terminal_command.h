@@ -16,8 +16,8 @@
 #include <cstdint>
 #include <string>
 
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::host {
 

@@ -8,8 +8,8 @@
 
 #include "fileformats/midi_file.h"
 #include "fileformats/wav_writer.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 #include "instruments/scene/toml_fields.h"
 #include "render/default_note.h"
 #include "render/offline_render.h"

@@ -3,7 +3,8 @@
 // click and masses and links by a box; the panel's Editor section sets M K D L0 Pow Lmin Lmax
 // of the selection, fixes and unfixes, deletes, undoes, redoes and saves. Every edit is a
 // step of instruments/edit/model_editor.h, whose typed msd messages go to the live model through
-// the session's CommandGate (instruments/edit/command_gate.h), as `edit` and OSC do. Main thread only.
+// the session's CommandGate (instruments/edit/command_gate.h), as `edit` and OSC do. Main thread
+// only.
 #pragma once
 
 #include <imgui.h>
@@ -19,9 +20,9 @@
 #include "app/gui/window.h"
 #include "instruments/edit/command_gate.h"
 #include "instruments/edit/model_editor.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
 #include "instruments/play/scene_snapshot.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::gui {
 

@@ -14,8 +14,8 @@
 #include "host/audio_engine.h"
 #include "host/snapshot_feed.h"
 #include "instruments/edit/command_gate.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::gui {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 namespace {

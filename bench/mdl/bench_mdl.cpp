@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "instruments/scene/mdl_scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/mdl_scene.h"
 #include "render/default_note.h"
 #include "render/offline_render.h"
 

@@ -14,8 +14,8 @@
 
 #include "engine/denormals.h"
 #include "instruments/play/polyphony.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "instruments/play/physics.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
 #include "instruments/play/voices.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 

@@ -1,7 +1,8 @@
-// The calls a note makes on one copy of the scene's model: the exciters (instruments/play/exciters.h),
-// retuning (instruments/play/retune.h) and the mics (instruments/play/listen.h). A Physics is one; so is
-// a lane of the copies laid out wide (instruments/play/wide_physics.h). Masses and links by
-// creation number. Audio thread: nothing here allocates, locks or throws.
+// The calls a note makes on one copy of the scene's model: the exciters
+// (instruments/play/exciters.h), retuning (instruments/play/retune.h) and the mics
+// (instruments/play/listen.h). A Physics is one; so is a lane of the copies laid out wide
+// (instruments/play/wide_physics.h). Masses and links by creation number. Audio thread: nothing
+// here allocates, locks or throws.
 #pragma once
 
 #include "instruments/scene/scene.h"

@@ -7,11 +7,11 @@
 #include "engine/stability.h"
 #include "instruments/play/listen.h"
 #include "instruments/play/load_state.h"
-#include "instruments/scene/msd_script.h"
 #include "instruments/play/rt_probe.h"
-#include "instruments/scene/scene_model.h"
 #include "instruments/play/snapshot_fill.h"
 #include "instruments/play/wide_physics.h"
+#include "instruments/scene/msd_script.h"
+#include "instruments/scene/scene_model.h"
 
 namespace msd {
 
@@ -26,7 +26,7 @@ class PhysicsOf final : public Physics {
   PhysicsOf(const SceneDef& def, std::shared_ptr<const void> keepAlive)
       : model_(LoadModel(def, &schedule_)),
         // ticks every N samples: the rate is the host's, not known here
-        tickRate_(def.ticksEvery > 0 ? 0.0 : def.tickRate) {
+        tickRate_(def.clock.everySamples > 0 ? 0.0 : def.clock.hz) {
     bool resets = false;
     for (const MsdOp& op : schedule_->Program().ops) resets |= op.verb == MsdVerb::kRestore;
     if (keepAlive && !resets) {

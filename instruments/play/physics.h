@@ -9,8 +9,8 @@
 
 #include "engine/msd_program.h"
 #include "instruments/play/model_access.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_snapshot.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 

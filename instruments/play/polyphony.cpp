@@ -144,7 +144,7 @@ double Polyphony::ScaleOf(const Copy& c) const noexcept {
   if (!c.retuned) return 1.0;
   const double pitch =
       std::clamp(PlayedNote(c.note) + c.pitch, 0.0, static_cast<double>(tuning_.highestNote));
-  return StiffnessScale(tuning_, pitch, def_.tickRate);
+  return StiffnessScale(tuning_, pitch, def_.clock.hz);
 }
 
 // Only K and D depend on the scale: the rest lengths and the other links stay as they are.

@@ -7,11 +7,11 @@
 // starts a note later takes them too (K and D scaled by its retuning).
 //
 // Layout: where the model allows (engine/wide_model.h), the copies' state is laid out across
-// copies and ticked as one wide model, a group of lanes at a time (instruments/play/wide_physics.h),
-// with the same samples as ticking them one by one; otherwise they are ticked one by one.
-// A free copy is taken lowest first, so the sounding copies gather in the low groups, and a
-// group with no copy sounding is not ticked: idle copies cost nothing. Everything is built at
-// load; the audio-thread calls allocate nothing.
+// copies and ticked as one wide model, a group of lanes at a time
+// (instruments/play/wide_physics.h), with the same samples as ticking them one by one; otherwise
+// they are ticked one by one. A free copy is taken lowest first, so the sounding copies gather in
+// the low groups, and a group with no copy sounding is not ticked: idle copies cost nothing.
+// Everything is built at load; the audio-thread calls allocate nothing.
 //
 // MPE (docs/mpe.md, instruments/play/mpe.h): a note is keyed by its channel too when that channel
 // is in a zone, and its copy follows its channel's bend, pressure and slide through the

@@ -144,13 +144,13 @@ Retuning AnalyseRetuning(const SceneDef& def) {
   // s·λ_max < 4 ⇔ 1 − cos ω* < 2 λ₁/λ_max; and ω* < π.
   r.highestNote = -1;
   for (int n = 0; n <= 127; ++n) {
-    const double omega = NoteOmega(n, def.tickRate);
-    if (omega < std::numbers::pi && StiffnessScale(r, n, def.tickRate) * r.lambdaMax < 4.0)
+    const double omega = NoteOmega(n, def.clock.hz);
+    if (omega < std::numbers::pi && StiffnessScale(r, n, def.clock.hz) * r.lambdaMax < 4.0)
       r.highestNote = n;
   }
   r.note = "polyphony: tuned by the lowest mode (" + std::to_string(std::sqrt(r.lambda1)) +
            " rad/tick as loaded); playable up to note " + std::to_string(r.highestNote) +
-           ", higher notes are clamped to it" + ReachNote(r, def.tickRate);
+           ", higher notes are clamped to it" + ReachNote(r, def.clock.hz);
   return r;
 }
 

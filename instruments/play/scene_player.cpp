@@ -17,10 +17,10 @@
 #include "instruments/play/output_guard.h"
 #include "instruments/play/physics.h"
 #include "instruments/play/polyphony.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_edit.h"
 #include "instruments/play/tick_clock.h"
 #include "instruments/play/voices.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 
@@ -44,13 +44,13 @@ struct ScenePlayer::Impl {
         maxBlockFrames(maxBlock),
         physics(MakePhysics(def, scene)),  // the state at load made at its first use
         // tick_rate = "audio": a tick every sample, at this rate (SceneAtRate loaded it for it)
-        clock(rate, def.tickRate, def.audioRate ? 1 : def.ticksEvery, def.externalClock),
+        clock(rate, def.clock.hz, def.clock.SamplesPerTick(), def.clock.External()),
         grab(def.dims),
         voices(def, rate, maxBlock, scene->LoadSounds(rate)),
         mics(def.listens, *physics, rate),
         // An audio-rate scene heard through its mics only ticks every sample (kAudio).
-        mode(def.audioRate && def.voices.empty() && def.mappings.empty() ? Mode::kAudio
-                                                                         : Mode::kControl),
+        mode(def.clock.Audio() && def.voices.empty() && def.mappings.empty() ? Mode::kAudio
+                                                                             : Mode::kControl),
         warnings(physics->StabilityWarnings()),
         colourById(ColourKeys(def)),
         linkGroups(LinkGroupsOf(def)) {

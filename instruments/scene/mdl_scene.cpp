@@ -73,7 +73,7 @@ void AppendMdlModel(const mdl::MdlModel& model, SceneDef& def) {
                m.type == mdl::MassType::kOsc;
     d.position.assign(1, m.x0);
     // x[-1] = X1, less mi-gen~'s speed a second (its X0 - V / rate).
-    const double speed = (m.x0 - m.x1) + m.speed / def.tickRate;
+    const double speed = (m.x0 - m.x1) + m.speed / def.clock.hz;
     if (d.mobile && speed != 0) d.speed.assign(1, speed);
     def.masses.push_back(std::move(d));
   }
@@ -127,7 +127,7 @@ void AppendMdlModel(const mdl::MdlModel& model, SceneDef& def) {
   }
 }
 
-SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double audioRate) {
+SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double sampleRate) {
   mdl::MdlModel model;
   try {
     model = mdl::ParseMdl(text, path);
@@ -138,8 +138,8 @@ SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double
   def.file = path;
   def.name = std::filesystem::path(path).stem().string();
   def.dims = 1;
-  def.audioRate = true;
-  def.tickRate = audioRate;
+  def.clock.kind = Clock::Kind::kAudio;
+  def.clock.hz = sampleRate;
   def.sourceText = text;
   def.gain = 1.0f;
   def.defaultSeconds = 2.0;
@@ -199,12 +199,12 @@ SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double
   return def;
 }
 
-SceneDef SceneFromMdlFile(const std::string& path, double audioRate) {
+SceneDef SceneFromMdlFile(const std::string& path, double sampleRate) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScriptError(path + ":0: file: cannot be read");
   std::ostringstream s;
   s << in.rdbuf();
-  return SceneFromMdlText(s.str(), path, audioRate);
+  return SceneFromMdlText(s.str(), path, sampleRate);
 }
 
 }  // namespace msd

@@ -17,9 +17,9 @@ inline constexpr double kMdlImpulse = 1.0;
 inline constexpr double kMdlDefaultNoteSeconds = 0.05;
 inline constexpr int kMdlDefaultNoteVelocity = 100;
 
-// Throws ScriptError "FILE:LINE: MODULE: why". `audioRate` as for LoadSceneText.
-SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double audioRate);
-SceneDef SceneFromMdlFile(const std::string& path, double audioRate = 48000.0);
+// Throws ScriptError "FILE:LINE: MODULE: why". `sampleRate` as for LoadSceneText.
+SceneDef SceneFromMdlText(std::string_view text, const std::string& path, double sampleRate);
+SceneDef SceneFromMdlFile(const std::string& path, double sampleRate = 48000.0);
 // The model's masses and links appended to `def` (dims 1), creation numbers following on.
 void AppendMdlModel(const mdl::MdlModel& model, SceneDef& def);
 

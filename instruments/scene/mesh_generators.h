@@ -1,7 +1,7 @@
 // Meshes from outside (annex .2): `[[generate]] type = "delaunay"`, masses at given or seeded
 // random points (in a box or a polygon) linked along their Delaunay triangulation (CGAL,
-// instruments/scene/delaunay.h), and `type = "mesh"`, the vertices and edges of an .obj or .off file
-// (fileformats/mesh_file.h). docs/scenes.md has the keys.
+// instruments/scene/delaunay.h), and `type = "mesh"`, the vertices and edges of an .obj or .off
+// file (fileformats/mesh_file.h). docs/scenes.md has the keys.
 #pragma once
 
 #include <toml++/toml.h>

@@ -62,7 +62,7 @@ std::shared_ptr<const Scene> LoadScene(const std::string& presetOrPath) {
 
 std::shared_ptr<const Scene> SceneAtRate(std::shared_ptr<const Scene> scene, double sampleRate) {
   const SceneDef& d = scene->Def();
-  if (!d.audioRate || d.tickRate == sampleRate) return scene;
+  if (!d.clock.Audio() || d.clock.hz == sampleRate) return scene;
   // Hz and seconds convert for the rate at load (engine/tuning.h): the file is read again.
   if (fs::path(d.file).extension() == ".mdl")
     return std::make_shared<Scene>(SceneFromMdlText(d.sourceText, d.file, sampleRate));

@@ -1,8 +1,9 @@
 // How the masses and links of an edited model are numbered in the file it is saved to
-// (instruments/scene/scene_writer.h): 0, 1, 2... in the saved order (instruments/scene/saved_layout.h:
-// the model's, but for the elements a binding makes at load). Everything else a scene
-// keeps names them by their creation numbers at load, which deletions leave with gaps: the
-// scheduled `at` lines of its script and the mass and link keys of [[map]], [[note]],
+// (instruments/scene/scene_writer.h): 0, 1, 2... in the saved order
+// (instruments/scene/saved_layout.h: the model's, but for the elements a binding makes at load).
+// Everything else a scene keeps names them by their creation numbers at load, which deletions leave
+// with gaps: the scheduled `at` lines of its script and the mass and link keys of [[map]],
+// [[note]],
 // [[listen]], [[gesture]] and [osc]/[[osc]]. These are renumbered here, so that they name the
 // same elements in the saved file; one that names a deleted element is refused, with where
 // it is written. Off the audio thread; throws ScriptError.

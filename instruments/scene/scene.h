@@ -213,18 +213,35 @@ inline constexpr int kMaxChannels = 64;
 // most this many, about 0.1 GB and under a second (docs/reliability.md).
 inline constexpr int kMaxModalDofs = 1024;
 
+// [model] tick_rate and ticks_every (docs/scenes.md): when the model ticks. The TOML is
+// unchanged: tick_rate = N (kRate), "audio" (kAudio) or "external" (kExternal); ticks_every = N.
+struct Clock {
+  enum class Kind {
+    kRate,      // the sample clock: `hz` ticks a second, or a tick every `everySamples` samples
+    kAudio,     // one tick per output sample, at the rate the scene was loaded for
+    kExternal,  // a tick per `bang` only
+  };
+  Kind kind = Kind::kRate;
+  // Ticks per second, by which the scene's seconds and Hz were converted to ticks. kAudio: the
+  // rate the scene was loaded for (SceneAtRate loads it again for another).
+  double hz = 200.0;
+  // ticks_every = N (> 0): a tick every N samples instead of `hz`; 0: none. Only with kRate
+  // in a file (the loader refuses it beside "audio" or "external").
+  int everySamples = 0;
+
+  bool Audio() const { return kind == Kind::kAudio; }
+  bool External() const { return kind == Kind::kExternal; }
+  // Samples between ticks when they are fixed (kAudio: 1; ticks_every: N), else 0.
+  int SamplesPerTick() const { return Audio() ? 1 : everySamples; }
+};
+
 struct SceneDef {
   std::string name;
   std::string description;
   std::string file;  // where it came from
   int dims = 2;
-  double tickRate = 200.0;     // ticks per second
-  bool externalClock = false;  // tick_rate = "external": a tick per `bang` only
-  // tick_rate = "audio": one tick per output sample. tickRate is the rate the scene was
-  // loaded for (its Hz and seconds converted for it); SceneAtRate loads it again for another.
-  bool audioRate = false;
+  Clock clock;
   std::string sourceText;  // audio-rate scenes: the file's text, to load again at a rate
-  int ticksEvery = 0;      // if > 0: a tick every N samples instead of tickRate
   IntegratorKind integrator = IntegratorKind::kMsd;
   int substeps = 1;
   // [model] threads = N (issue 29): N threads tick the model (engine/tick_threads.h); the
@@ -283,11 +300,12 @@ class Scene {
 };
 
 // Parses a TOML scene file. Throws ScriptError "FILE:LINE: FIELD: problem".
-// `audioRate`: as for LoadSceneText.
-SceneDef LoadSceneFile(const std::string& path, double audioRate = 48000.0);
+// `sampleRate`: as for LoadSceneText.
+SceneDef LoadSceneFile(const std::string& path, double sampleRate = 48000.0);
 // The same for a scene held in memory; path names it in errors and anchors its relative paths.
-// `audioRate` is the rate a tick_rate = "audio" scene is loaded for (ignored by others).
-SceneDef LoadSceneText(std::string_view text, const std::string& path, double audioRate = 48000.0);
+// `sampleRate` is the output rate a tick_rate = "audio" scene is loaded for: its clock.hz, by
+// which its seconds and Hz become ticks (ignored by other scenes).
+SceneDef LoadSceneText(std::string_view text, const std::string& path, double sampleRate = 48000.0);
 // An audio-rate scene loaded again for `sampleRate` when it was loaded for another; any other
 // scene as it is. Off the audio thread. Throws ScriptError.
 std::shared_ptr<const Scene> SceneAtRate(std::shared_ptr<const Scene> scene, double sampleRate);

@@ -193,8 +193,8 @@ void ForEachTable(const toml::table& root, const std::string& file, const char* 
 
 class Loader {
  public:
-  Loader(const toml::table& root, std::string file, double audioRate)
-      : root_(root), file_(std::move(file)), audioRate_(audioRate) {}
+  Loader(const toml::table& root, std::string file, double sampleRate)
+      : root_(root), file_(std::move(file)), sampleRate_(sampleRate) {}
 
   SceneDef Load() {
     TomlFields top(root_, file_, "");
@@ -242,7 +242,7 @@ class Loader {
       throw ScriptError(file_ + ":" + std::to_string(polyphonyLine_) +
                         ": scene.polyphony: " + what);
     };
-    if (!def_.audioRate) fail("needs [model] tick_rate = \"audio\"");
+    if (!def_.clock.Audio()) fail("needs [model] tick_rate = \"audio\"");
     if (!def_.voices.empty() || !def_.mappings.empty())
       fail("a polyphonic scene is heard through [[listen]] only (no [[voice]] or [[map]])");
     if (def_.listens.empty()) fail("needs at least one [[listen]]");
@@ -295,26 +295,26 @@ class Loader {
     if (f.Has("tick_rate") && f.Node("tick_rate")->is_string()) {
       const std::string rate = f.String("tick_rate");
       if (rate == "audio") {
-        def_.audioRate = true;
-        def_.tickRate = audioRate_;
+        def_.clock.kind = Clock::Kind::kAudio;
+        def_.clock.hz = sampleRate_;
       } else if (rate == "external") {
-        def_.externalClock = true;
+        def_.clock.kind = Clock::Kind::kExternal;
       } else {
         f.Fail("tick_rate",
                "\'" + EchoToken(rate) + "\' is not a number of Hz, \"audio\" or \"external\"");
       }
     } else {
-      def_.tickRate = f.Number("tick_rate", 200.0, 1.0, 192000.0);
+      def_.clock.hz = f.Number("tick_rate", 200.0, 1.0, 192000.0);
     }
     // Room for live creations (edit, OSC) beyond what the scene and its schedule need.
     def_.reserveMasses =
         static_cast<int>(f.Integer("reserve_masses", def_.reserveMasses, 0, 1 << 24));
     def_.reserveLinks = static_cast<int>(f.Integer("reserve_links", def_.reserveLinks, 0, 1 << 24));
-    def_.ticksEvery = static_cast<int>(f.Integer("ticks_every", 0, 0, 1 << 20));
-    if (def_.ticksEvery > 0 && (def_.audioRate || def_.externalClock))
+    def_.clock.everySamples = static_cast<int>(f.Integer("ticks_every", 0, 0, 1 << 20));
+    if (def_.clock.everySamples > 0 && def_.clock.kind != Clock::Kind::kRate)
       f.Fail("ticks_every", std::string("has no meaning with tick_rate = \"") +
-                                (def_.audioRate ? "audio\" (a tick every sample)"
-                                                : "external\" (a tick on each bang)"));
+                                (def_.clock.Audio() ? "audio\" (a tick every sample)"
+                                                    : "external\" (a tick on each bang)"));
     const std::string integ = f.String("integrator", "msd");
     const auto kind = ParseIntegrator(integ);
     if (!kind)
@@ -425,7 +425,7 @@ class Loader {
       TomlFields lf(*lt, file_, f.FieldName("link"));
       OnlyLinkKeysAnd(lf, *lt, {});
       g.hasLinks = true;
-      ReadLinkParams(lf, g.link, g.mass, def_.tickRate);
+      ReadLinkParams(lf, g.link, g.mass, def_.clock.hz);
     }
     // Each factor is bounded above; their product (and the links it makes) is checked here,
     // before Generate allocates anything.
@@ -451,7 +451,7 @@ class Loader {
     CheckRoom(
         f, "count", f.Integer("count", 100, 2, 1'000'000),
         f.Integer("count", 100, 2, 1'000'000) * f.Integer("neighbours", 3, 1, kMaxFlockNeighbours));
-    GeneratedFlock g = ReadFlockGenerator(f, def_.dims, def_.tickRate, first);
+    GeneratedFlock g = ReadFlockGenerator(f, def_.dims, def_.clock.hz, first);
     for (auto& m : g.masses) AddMass(f, "count", std::move(m));
     def_.flock = std::move(g.flock);
   }
@@ -460,13 +460,13 @@ class Loader {
   void ReadMeshGenerator(const TomlFields& f, const toml::table& t) {
     MeshGeneratorContext ctx;
     ctx.dims = def_.dims;
-    ctx.tickRate = def_.tickRate;
+    ctx.tickRate = def_.clock.hz;
     ctx.sceneFile = file_;
     ctx.firstId = static_cast<int>(def_.masses.size());
     ctx.checkRoom = [&](const char* key, long long m, long long l) { CheckRoom(f, key, m, l); };
     ctx.readLink = [&](const TomlFields& lf, LinkDef& l, double mass) {
       OnlyLinkKeysAnd(lf, t.get("link")->ref<toml::table>(), {});
-      ReadLinkParams(lf, l, mass, def_.tickRate);
+      ReadLinkParams(lf, l, mass, def_.clock.hz);
     };
     GeneratedStructure s = GenerateMesh(f, t, ctx);
     if (!s.file.empty()) def_.meshFiles.push_back(s.file);
@@ -520,10 +520,10 @@ class Loader {
     const bool perAxis = f.Bool("per_axis", false);
     if (perAxis && def.kind != LinkKind::kTangential && def.kind != LinkKind::kNormal)
       f.Fail("per_axis", "needs kind = \"tangential\" or \"normal\"");
-    ReadLinkParams(f, def, masses_.Mass(b[0]), def_.tickRate, perAxis);
+    ReadLinkParams(f, def, masses_.Mass(b[0]), def_.clock.hz, perAxis);
     if (f.Has("relaxation_s")) {  // a series link's tau = D / K, in seconds
       if (def.kind != LinkKind::kSeries) f.Fail("relaxation_s", "needs kind = \"series\"");
-      def.damping = def.stiffness * f.Number("relaxation_s", 1, 0, 1e9) * def_.tickRate;
+      def.damping = def.stiffness * f.Number("relaxation_s", 1, 0, 1e9) * def_.clock.hz;
     }
     if (def.kind == LinkKind::kTable) {
       const std::string path = Relative(file_, f.String("table"));
@@ -907,7 +907,7 @@ class Loader {
     if (b.type == ExciterKind::kPluck) b.amount = f.Number("amount", 0.1, -1e6, 1e6);
     if (b.type == ExciterKind::kStrike) AddHammers(f, b);
     b.retune = f.Bool("retune", true);
-    b.releaseTicks = f.Number("release_s", 0.5, 1e-3, 1e3) * def_.tickRate;
+    b.releaseTicks = f.Number("release_s", 0.5, 1e-3, 1e3) * def_.clock.hz;
     b.hold = f.Bool("hold", false);
     if (b.hold && b.type != ExciterKind::kForce) f.Fail("hold", "belongs to type = \"force\"");
     if (b.hold && def_.polyphony == 0)
@@ -922,7 +922,7 @@ class Loader {
   void AddHammers(const TomlFields& f, NoteBinding& b) {
     const double hammerMass = f.Number("hammer_mass", 1.0, 1e-12, 1e12);
     const double k = f.Number("stiffness", 0.1, 0.0, 1e12);
-    b.hammerSpeed = f.Number("speed", 100.0, 0.0, 1e9) / def_.tickRate;
+    b.hammerSpeed = f.Number("speed", 100.0, 0.0, 1e9) / def_.clock.hz;
     b.contact = f.Number("contact", 1.0, 1e-9, 1e9);
     CheckRoom(f, "mass", static_cast<long long>(b.masses.size()),
               static_cast<long long>(b.masses.size()));
@@ -968,7 +968,7 @@ class Loader {
     l.gain = f.Number("gain", 1.0, -1e12, 1e12);
     l.channel = static_cast<int>(f.Integer("channel", -1, 0, def_.channels - 1));
     if (f.Has("dc_block"))
-      l.dcBlockHz = f.Number("dc_block", 0.0, 1e-3, std::min(20000.0, def_.tickRate / 4));
+      l.dcBlockHz = f.Number("dc_block", 0.0, 1e-3, std::min(20000.0, def_.clock.hz / 4));
     def_.listens.push_back(l);
   }
 
@@ -1062,8 +1062,8 @@ class Loader {
         (std::abs(e.outMin) > kMaxBendRange || std::abs(e.outMax) > kMaxBendRange))
       f.Fail("out", "pitch is in semitones, within -96..96");
     if (e.param == ExpressionParam::kSpeed) {  // per second, as [[note]] speed; per tick here
-      e.outMin /= def_.tickRate;
-      e.outMax /= def_.tickRate;
+      e.outMin /= def_.clock.hz;
+      e.outMax /= def_.clock.hz;
     }
   }
 
@@ -1135,14 +1135,14 @@ class Loader {
     GestureDef g;
     g.line = f.Line();
     const double at = f.Number("at", 0.0, 0.0, 1e6);
-    g.tick = static_cast<std::int64_t>(std::llround(at * def_.tickRate));
+    g.tick = static_cast<std::int64_t>(std::llround(at * def_.clock.hz));
     const std::string type = f.String("type");
     if (type == "grab") {
       g.kind = GestureDef::Kind::kGrab;
       g.mass = masses_.ResolveOne(f, "mass");
       g.to = Vector(f, "to", def_.dims);
       g.durationTicks = std::max<std::int64_t>(
-          1, std::llround(f.Number("duration", 0.1, 0.0, 1e6) * def_.tickRate));
+          1, std::llround(f.Number("duration", 0.1, 0.0, 1e6) * def_.clock.hz));
     } else if (type == "force") {
       g.kind = GestureDef::Kind::kForce;
       g.mass = masses_.ResolveOne(f, "mass");
@@ -1164,7 +1164,7 @@ class Loader {
 
   const toml::table& root_;
   std::string file_;
-  double audioRate_;
+  double sampleRate_;
   SceneDef def_;
   MassTable masses_;
   std::string scriptPath_;
@@ -1177,16 +1177,16 @@ class Loader {
 
 }  // namespace
 
-SceneDef LoadSceneText(std::string_view text, const std::string& path, double audioRate) {
+SceneDef LoadSceneText(std::string_view text, const std::string& path, double sampleRate) {
   const toml::table root = ParseTomlText(text, path);
-  SceneDef def = Loader(root, path, audioRate).Load();
-  if (def.audioRate) def.sourceText = text;
+  SceneDef def = Loader(root, path, sampleRate).Load();
+  if (def.clock.Audio()) def.sourceText = text;
   return def;
 }
 
-SceneDef LoadSceneFile(const std::string& path, double audioRate) {
+SceneDef LoadSceneFile(const std::string& path, double sampleRate) {
   const toml::table root = ParseTomlFile(path);
-  return Loader(root, path, audioRate).Load();
+  return Loader(root, path, sampleRate).Load();
 }
 
 SceneDef SceneFromMsdScript(const std::string& path) {

@@ -31,11 +31,11 @@ std::string ModelScriptFor(const std::string& tomlPath);
 // scene (keeping the source's voices, mappings, bindings and gestures when it was TOML; with
 // its included script's scheduled lines, the model and the lines in ModelScriptFor(path)). Every
 // reference to a mass or link by creation number (the scheduled lines; [[map]], [[note]],
-// [[listen]], [[gesture]], [osc]) is renumbered for the saved order (instruments/scene/saved_numbers.h);
-// one that names a deleted element is refused. Written whole or not at all. Throws
-// std::runtime_error (or ScriptError) naming the file.
-// Never replaces a device, a FIFO, a directory or a file the scene reads (its sources,
-// tables, meshes, MIDI); the scene's own file and its included script only with `saveOver`
+// [[listen]], [[gesture]], [osc]) is renumbered for the saved order
+// (instruments/scene/saved_numbers.h); one that names a deleted element is refused. Written whole
+// or not at all. Throws std::runtime_error (or ScriptError) naming the file. Never replaces a
+// device, a FIFO, a directory or a file the scene reads (its sources, tables, meshes, MIDI); the
+// scene's own file and its included script only with `saveOver`
 // (`play --save-over`), else refused naming the flag.
 void SaveEditedScene(const SceneDef& def, const Model<double>& model, const std::string& path,
                      bool saveOver = false);

@@ -134,5 +134,23 @@ TEST(AudioRate, PlayWarnsOnceForNotesAboveThePlayableRange) {
   EXPECT_EQ(Count(in.err, "above the playable range"), 0u) << in.err;
 }
 
+// An audio-rate model ticks every sample, so `--tick external` (a tick per bang) cannot apply to
+// it: one line and exit 1 (issue 25's Clock). Before, the flag was taken and ignored: the model
+// still ticked every sample, and a bang did nothing. A control-rate scene still takes it.
+TEST(AudioRate, PlayRefusesTickExternalOnAnAudioRateScene) {
+  ScratchDir dir;
+  const Result r = RunMsdsynth(dir,
+                               "play bell --audio-api none --midi-in none --tick external "
+                               "--seconds 0.2 < /dev/null");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("--tick external: bell ticks at the audio rate"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(Count(r.err, "\n"), 1u) << r.err;
+  const Result control = RunMsdsynth(dir,
+                                     "play sine --audio-api none --midi-in none "
+                                     "--tick external --seconds 0.2 < /dev/null");
+  EXPECT_EQ(control.status, 0) << control.err;
+}
+
 }  // namespace
 }  // namespace msd::cli::test

@@ -16,8 +16,8 @@
 #include <string_view>
 #include <vector>
 
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::fuzz {
 

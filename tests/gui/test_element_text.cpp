@@ -6,9 +6,9 @@
 
 #include "app/gui/element_text.h"
 #include "app/gui/window.h"
+#include "instruments/play/scene_player.h"
 #include "instruments/scene/scene.h"
 #include "instruments/scene/scene_model.h"
-#include "instruments/play/scene_player.h"
 
 namespace msd::gui {
 namespace {

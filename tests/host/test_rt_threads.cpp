@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "host/audio_engine.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 #include "tests/host/rt_interpose.h"
 
 namespace msd::host {

@@ -8,8 +8,8 @@
 
 #include "fileformats/midi_event.h"
 #include "fileformats/spectrogram.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace msd::test {
 

@@ -29,7 +29,7 @@ AdditiveRun RenderThrow() {
   const SceneDef def = LoadPresetDef("additive");
   AdditiveRun run;
   run.partialHz = def.voices.at(0).frequencies;
-  run.tickRate = def.tickRate;
+  run.tickRate = def.clock.hz;
   RenderSpec spec;
   spec.tickObserver = [&run](const ScenePlayer& p) {
     run.x.push_back(p.MassValue(kMass, 0, 0));

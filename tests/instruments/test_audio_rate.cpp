@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "engine/tuning.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {
@@ -49,7 +49,7 @@ TEST(AudioRate, TicksOncePerSampleAtTheHostsRate) {
 TEST(AudioRate, HzConvertedForTheActualRate) {
   for (double rate : {44100.0, 96000.0}) {
     auto at = SceneAtRate(SceneOf(kHzChain), rate);
-    EXPECT_EQ(at->Def().tickRate, rate);
+    EXPECT_EQ(at->Def().clock.hz, rate);
     ASSERT_FALSE(at->Def().links.empty());
     EXPECT_DOUBLE_EQ(at->Def().links[0].stiffness, tuning::StiffnessForFrequency(6000, 1, rate));
   }

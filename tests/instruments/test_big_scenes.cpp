@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "instruments/play/scene_player.h"
 #include "instruments/scene/scene.h"
 #include "instruments/scene/scene_model.h"
-#include "instruments/play/scene_player.h"
 #include "instruments/scene/split_mix64.h"
 
 namespace msd {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {
@@ -54,14 +54,14 @@ void ExpectChannelIsTheMonoRender(const SceneDef& def) {
 
 TEST(Channels, AudioRateSceneHearsItsMicsOnTheirChannel) {
   SceneDef d = LoadPresetDef("string");
-  ASSERT_TRUE(d.audioRate);
+  ASSERT_TRUE(d.clock.Audio());
   ExpectChannelIsTheMonoRender(d);
 }
 
 TEST(Channels, ControlRateSceneHearsItsMicsOnTheirChannel) {
   SceneDef d = LoadPresetDef("string");  // the same string, ticked at 4 kHz (kControl)
-  d.audioRate = false;
-  d.tickRate = 4000;
+  d.clock.kind = Clock::Kind::kRate;
+  d.clock.hz = 4000;
   ExpectChannelIsTheMonoRender(d);
 }
 

@@ -1,5 +1,6 @@
-// The Delaunay triangulation behind `[[generate]] type = "delaunay"` (instruments/scene/delaunay.h),
-// checked against what is known of it, not against CGAL's own answer:
+// The Delaunay triangulation behind `[[generate]] type = "delaunay"`
+// (instruments/scene/delaunay.h), checked against what is known of it, not against CGAL's own
+// answer:
 // - Euler: a triangulation of n points, h of them on the hull, has E = 3n - 3 - h edges and
 //   2n - 2 - h triangles (any triangulation, Delaunay or not); in 3-D, V - E + F - T = 1 with
 //   F = 2T + h - 2 gives E = n + T + h - 3;

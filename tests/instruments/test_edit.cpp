@@ -8,10 +8,10 @@
 #include <fstream>
 #include <vector>
 
-#include "instruments/scene/msd_script.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_edit.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/msd_script.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 namespace {

@@ -18,8 +18,8 @@
 
 #include "engine/msd_program.h"
 #include "instruments/edit/model_editor.h"
-#include "instruments/scene/scene_model.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene_model.h"
 #include "instruments/scene/scene_writer.h"
 
 namespace msd {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "engine/msd_program.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 namespace {

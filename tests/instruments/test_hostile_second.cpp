@@ -22,11 +22,11 @@
 #include "fileformats/spectrogram.h"
 #include "fileformats/wav_reader.h"
 #include "fileformats/wav_writer.h"
+#include "instruments/play/scene_edit.h"
+#include "instruments/play/scene_player.h"
 #include "instruments/scene/msd_script.h"
 #include "instruments/scene/scene.h"
-#include "instruments/play/scene_edit.h"
 #include "instruments/scene/scene_model.h"
-#include "instruments/play/scene_player.h"
 #include "instruments/scene/scene_writer.h"
 #include "synth/io/sound_file.h"
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <vector>
 
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_edit.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 namespace {

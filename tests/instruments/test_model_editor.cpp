@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "instruments/edit/model_editor.h"
-#include "instruments/scene/scene_model.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene_model.h"
 #include "instruments/scene/scene_writer.h"
 
 namespace msd {
@@ -302,7 +302,8 @@ TEST(SceneWriter, SavedTomlKeepsVoicesAndMappingsAndReloadsToTheEditedModel) {
   EXPECT_EQ(r.ccs.size(), def.ccs.size());
   EXPECT_EQ(r.notes.size(), def.notes.size());
   EXPECT_EQ(r.gestures.size(), def.gestures.size());
-  EXPECT_EQ(r.tickRate, def.tickRate);
+  EXPECT_EQ(r.clock.hz, def.clock.hz);
+  EXPECT_EQ(r.clock.kind, def.clock.kind);
   std::filesystem::remove(path);
 }
 

@@ -19,8 +19,8 @@
 #include "fileformats/midi_file.h"
 #include "fileformats/midi_writer.h"
 #include "instruments/play/mpe.h"
-#include "instruments/scene/msd_script.h"
 #include "instruments/play/polyphony.h"
+#include "instruments/scene/msd_script.h"
 #include "instruments/scene/scene.h"
 #include "tests/instruments/instrument_render.h"
 

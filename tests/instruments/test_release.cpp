@@ -44,7 +44,7 @@ TEST(Release, EveryPolyphonicPresetFalls30DbIn3ReleaseTimes) {
     ASSERT_FALSE(def.notes.empty());
     const NoteBinding& b = def.notes[0];
     const int note = std::clamp(60, b.low, b.high);
-    const double release = b.releaseTicks / def.tickRate;  // seconds (the scene ticks at kRate)
+    const double release = b.releaseTicks / def.clock.hz;  // seconds (the scene ticks at kRate)
     const double off = 0.5;
     RenderSpec spec;
     spec.seconds = off + 3 * release + 0.05;

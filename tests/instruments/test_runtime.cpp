@@ -11,8 +11,8 @@
 
 #include "engine/msd_message.h"
 #include "instruments/edit/command_gate.h"
-#include "instruments/scene/scene.h"
 #include "instruments/play/scene_player.h"
+#include "instruments/scene/scene.h"
 #include "tests/instruments/instrument_render.h"
 
 namespace msd::test {

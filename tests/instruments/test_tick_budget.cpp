@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "instruments/scene/scene.h"
 #include "instruments/play/tick_budget.h"
+#include "instruments/scene/scene.h"
 
 namespace msd {
 namespace {

@@ -93,6 +93,8 @@ CONTROL_PATH = {
     ("host/recorder.cpp", "Recorder::Stop"),
     ("host/osc_request.cpp", "Refuse"),
     ("host/osc_receiver.cpp", "OscReceiver::OscReceiver"),
+    # play --tick external on an audio-rate scene: refused before anything opens (issue 25).
+    ("host/live_session.cpp", "RunLiveSession"),
     ("host/osc_decoder.cpp", "OscDecoder::Decode"),
     ("host/osc_sender.cpp", "SplitHostPort"),
     ("host/terminal_command.cpp", "Number"),

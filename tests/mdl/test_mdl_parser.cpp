@@ -224,8 +224,8 @@ TEST(MdlScene, LabelsNameMassesAndLinksOutputsAreChannels) {
       "@out1 posOutput @m\n@out2 frcOutput @o\n",
       "s.mdl", 44100);
   EXPECT_EQ(def.dims, 1);
-  EXPECT_TRUE(def.audioRate);
-  EXPECT_EQ(def.tickRate, 44100);
+  EXPECT_TRUE(def.clock.Audio());
+  EXPECT_EQ(def.clock.hz, 44100);
   ASSERT_EQ(def.masses.size(), 4u);  // g, m, o, and o's origin (after the file's)
   EXPECT_EQ(def.masses[1].name, "m");
   EXPECT_FALSE(def.masses[0].mobile);

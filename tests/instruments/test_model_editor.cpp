@@ -306,7 +306,8 @@ TEST(SceneWriter, SavedTomlKeepsVoicesAndMappingsAndReloadsToTheEditedModel) {
   EXPECT_EQ(r.ccs.size(), def.ccs.size());
   EXPECT_EQ(r.notes.size(), def.notes.size());
   EXPECT_EQ(r.gestures.size(), def.gestures.size());
-  EXPECT_EQ(r.tickRate, def.tickRate);
+  EXPECT_EQ(r.clock.hz, def.clock.hz);
+  EXPECT_EQ(r.clock.kind, def.clock.kind);
   std::filesystem::remove(path);
 }
 

@@ -94,7 +94,7 @@ TEST(Soak, EnergyBoundedOverAHundredMillionTicks) {
 template <typename S>
 int CountSubnormal(const Model<S>& m) {
   int n = 0;
-  for (S x : m.Positions()) n += std::fpclassify(x) == FP_SUBNORMAL;
+  for (S x : m.Masses().Positions()) n += std::fpclassify(x) == FP_SUBNORMAL;
   return n;
 }
 

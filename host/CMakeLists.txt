@@ -7,6 +7,8 @@ add_library(msd_host STATIC
   stop_signal.cpp
   terminal_command.cpp
   live_session.cpp
+  live_doors.cpp
+  osc_door.cpp
   headless_stream.cpp
   osc_request.cpp
   osc_stream.cpp

@@ -62,8 +62,30 @@ class LiveFrontEnd {
   virtual std::uint64_t Frames() const = 0;
 };
 
-// Runs until Ctrl-C, SIGTERM, `quit`, --seconds, a closed window or a lost stream. Returns the
-// exit status; errors are one line on stderr. `frontEnd` may be null.
+// A live session as an object (issue 25): it owns the stream (the device, or --audio-api none's
+// timer), the engine and its players, the recorder, the MIDI inputs and the doors (terminal,
+// OSC, window: host/live_doors.h), and its destructor stops the stream and the MIDI inputs
+// before anything they call into goes, on every exit.
+class LiveSession {
+ public:
+  // Loads the scene and opens the stream, the OSC socket and the recorder; nothing runs yet.
+  // Throws HostError (a device, a socket or a rate it cannot take), ScriptError (the scene).
+  LiveSession(const LiveOptions& options, LiveFrontEnd* frontEnd);
+  ~LiveSession();
+  LiveSession(const LiveSession&) = delete;
+  LiveSession& operator=(const LiveSession&) = delete;
+  // Starts the MIDI inputs, the stream and the window, then polls the doors until Ctrl-C,
+  // SIGTERM, `quit`, --seconds, a closed window or a lost stream. Returns the exit status.
+  // Throws HostError when the MIDI inputs, the stream or the window cannot start.
+  int Run();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// A LiveSession run: the exit status; a HostError is one line on stderr and status 1.
+// `frontEnd` may be null.
 int RunLiveSession(const LiveOptions& options, LiveFrontEnd* frontEnd);
 
 }  // namespace msd::host

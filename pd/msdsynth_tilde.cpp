@@ -2,19 +2,20 @@
 // preset name or a scene file (.toml) or an msd script (.msd). It runs the same ScenePlayer
 // as `msdsynth render`, block by block in Pd's DSP chain, so its outlets carry render's
 // samples. `note N V`, `cc C V` and `bend V` (-8192..8191) are MIDI at the next block's first
-// sample; every other message is an msd message to its model (ScenePlayer::PrepareEdit), and
+// sample; every other message is an msd message to its model (CommandGate::Edit), and
 // `get` answers on the last outlet. One signal outlet a channel of the scene.
 #include <m_pd.h>
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "instruments/play/scene_edit.h"
+#include "instruments/edit/command_gate.h"
 #include "instruments/play/scene_player.h"
 #include "pd/msd_object.h"
 
@@ -103,8 +104,15 @@ void Message(Synth* x, t_symbol* s, int argc, t_atom* argv) {
       for (const msd::MsdOp& op : x->player->ResolveAnswers(m)) x->player->Answer(op, sink);
       return;
     }
-    msd::SceneEdit* edit = x->player->PrepareEdit(text);
-    x->player->Apply(msd::SceneCommand{msd::SceneCommand::Edit{edit}});
+    // Through the one gate every door uses (instruments/edit/command_gate.h): Pd runs messages
+    // and DSP on one thread, so its post is Apply itself, which always takes it; no tick budget
+    // (Pd's own clock).
+    msd::CommandGate gate(*x->player, [x](const msd::SceneCommand& c, std::int64_t) {
+      x->player->Apply(c);
+      return true;
+    });
+    if (const std::string why = gate.Edit(text); !why.empty())
+      pd_error(x, "msdsynth~: %s", why.c_str());
   } catch (const std::exception& e) {
     pd_error(x, "msdsynth~: %s", e.what());
   }

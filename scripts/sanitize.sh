@@ -40,6 +40,6 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   cmake --build build-tsan -j"$jobs" --target host_tests
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
     ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
-    -R '^(SpscQueue|TripleBuffer|SnapshotFeed|Recorder|TerminalCommand|AudioEngine|RtProbe)'
+    -R '^(SpscQueue|TripleBuffer|SnapshotFeed|Recorder|TerminalCommand|AudioEngine|RtProbe|LiveSession)'
   echo "sanitize: TSan passed after $(( $(date +%s) - start )) s"
 fi

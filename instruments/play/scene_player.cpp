@@ -563,14 +563,6 @@ void ScenePlayer::CancelEdit(SceneEdit* edit) {
   impl_->mailbox->Cancel(edit);
 }
 
-bool ScenePlayer::SubmitEdit(const std::string& message,
-                             const std::function<bool(const SceneCommand&)>& post) {
-  SceneEdit* e = PrepareEdit(message);
-  if (post(SceneCommand::Edit{e})) return true;
-  CancelEdit(e);
-  return false;
-}
-
 int ScenePlayer::CollectEdits() {
   return impl_->mailbox->Collect();
 }

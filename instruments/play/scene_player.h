@@ -192,8 +192,6 @@ class ScenePlayer {
   // position and speed of masses; K, D and L0 of links; on every sounding copy, and K, D, L0
   // on the copies that start later): any other throws ScriptError "edit: polyphony: ...",
   // counted as Refusal::kPolyEdit.
-  // PrepareEdit, then post(command); CancelEdit when post returns false. Returns post's answer.
-  bool SubmitEdit(const std::string& message, const std::function<bool(const SceneCommand&)>& post);
   // Control thread: frees the edits the audio thread is done with; returns how many.
   int CollectEdits();
   // Edits installed with their off-thread plan, and those whose plan did not fit the live

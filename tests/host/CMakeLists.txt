@@ -12,6 +12,7 @@ add_executable(host_tests
   test_audio_engine.cpp
   test_osc_request.cpp
   test_osc_pool.cpp
+  test_live_session.cpp
 )
 target_link_libraries(host_tests PRIVATE msd_host msd_fileformats GTest::gtest_main)
 target_compile_definitions(host_tests PRIVATE MSD_HOST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -17,6 +17,7 @@
 #include "host/osc_request.h"
 #include "host/osc_stream.h"
 #include "host/recorder.h"
+#include "instruments/edit/command_gate.h"
 #include "instruments/play/polyphony.h"
 #include "instruments/play/scene_player.h"
 #include "tests/host/rt_interpose.h"
@@ -343,8 +344,9 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
     while (!done.load()) {
       live->CollectEdits();
       if (posted < static_cast<int>(edits.size()) && block.load() > 100 * (posted + 1)) {
-        ASSERT_TRUE(live->SubmitEdit(edits[posted],
-                                     [&](const SceneCommand& c) { return engine.PostCommand(c); }));
+        CommandGate gate(
+            *live, [&](const SceneCommand& c, std::int64_t) { return engine.PostCommand(c); });
+        ASSERT_EQ(gate.Edit(edits[posted]), "");
         ++posted;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -553,8 +555,9 @@ TEST(RtSafetyScript, ScheduledMessagesNamingWhatAnEditRemovedAreCountedNoOps) {
   engine.SetRtProbe(&msd_rt_probe);
   std::vector<float> out(64 * 2);
   for (int i = 0; i < 20; ++i) engine.Process(out.data(), 64, SteadyNowNs(), false);
-  ASSERT_TRUE(live->SubmitEdit("deleteMass m",
-                               [&](const SceneCommand& c) { return engine.PostCommand(c); }));
+  CommandGate gate(*live,
+                   [&](const SceneCommand& c, std::int64_t) { return engine.PostCommand(c); });
+  ASSERT_EQ(gate.Edit("deleteMass m"), "");
   const RtProbeCounts before = msd_rt_probe_counts();
   for (int i = 0; i < 800; ++i) engine.Process(out.data(), 64, SteadyNowNs(), false);
   const RtProbeCounts after = msd_rt_probe_counts();

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "instruments/edit/command_gate.h"
 #include "instruments/play/scene_player.h"
 #include "instruments/scene/scene.h"
 #include "instruments/scene/scene_model.h"
@@ -262,10 +263,11 @@ TEST(BigScene, AnEditOfAPlayerWhoseCopyIsMadeLateLandsLikeAnother) {
   std::vector<float> out(64);
   for (int b = 0; b < 20; ++b) player.Process({}, out, 64);
   EXPECT_EQ(player.EditedElements(), 10u + 9u);
-  ASSERT_TRUE(player.SubmitEdit("link c 0 9 0.5 0", [&](const SceneCommand& c) {
+  CommandGate gate(player, [&](const SceneCommand& c, std::int64_t) {
     player.Apply(c);
     return true;
-  }));
+  });
+  ASSERT_EQ(gate.Edit("link c 0 9 0.5 0"), "");
   player.CollectEdits();
   EXPECT_EQ(player.EditedElements(), 10u + 10u);
   EXPECT_EQ(player.EditsInstalled() + player.EditsRebuiltInPlace(), 1u);

@@ -93,8 +93,11 @@ CONTROL_PATH = {
     ("host/recorder.cpp", "Recorder::Stop"),
     ("host/osc_request.cpp", "Refuse"),
     ("host/osc_receiver.cpp", "OscReceiver::OscReceiver"),
-    # play --tick external on an audio-rate scene: refused before anything opens (issue 25).
-    ("host/live_session.cpp", "RunLiveSession"),
+    # A live session's refusals, before or as it starts (issue 25): --tick external on an
+    # audio-rate scene, a device rate outside the voices' range, a window that cannot open.
+    ("host/live_session.cpp", "SessionScene"),
+    ("host/live_session.cpp", "LiveSession::Impl::Impl"),
+    ("host/live_doors.cpp", "WindowDoor::WindowDoor"),
     ("host/osc_decoder.cpp", "OscDecoder::Decode"),
     ("host/osc_sender.cpp", "SplitHostPort"),
     ("host/terminal_command.cpp", "Number"),

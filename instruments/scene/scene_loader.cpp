@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <string_view>
+#include <utility>
 
 #include "engine/huge_pages.h"
 #include "engine/integrator_names.h"
@@ -189,6 +191,31 @@ void ForEachTable(const toml::table& root, const std::string& file, const char* 
                         ": must be a table");
     fn(TomlFields(*t, file, std::string(key) + "[" + std::to_string(i++) + "]"), *t);
   }
+}
+
+// [[link]] kind: the link's force law (docs/scenes.md).
+LinkKind ReadLinkKind(const TomlFields& f) {
+  static constexpr std::pair<std::string_view, LinkKind> kKinds[] = {
+      {"plain", LinkKind::kPlain},
+      {"tangential", LinkKind::kTangential},
+      {"normal", LinkKind::kNormal},
+      {"table", LinkKind::kTable},
+      {"series", LinkKind::kSeries},
+      {"signed", LinkKind::kSigned},
+      {"quadratic", LinkKind::kSignedQuadratic},
+      {"cubic", LinkKind::kSignedCubic},
+      {"pluck", LinkKind::kSignedPluck},
+      {"bow", LinkKind::kSignedBow},
+      {"constant", LinkKind::kSignedConstant},
+      {"clipped", LinkKind::kSignedClipped},
+      {"smooth_bow", LinkKind::kSignedBowSmooth},
+  };
+  const std::string kind = f.String("kind", "plain");
+  for (const auto& [name, k] : kKinds)
+    if (kind == name) return k;
+  f.Fail("kind", "\'" + EchoToken(kind) +
+                     "\' is not plain, tangential, normal, table, series, signed, quadratic, "
+                     "cubic, pluck, bow, constant, clipped or smooth_bow");
 }
 
 class Loader {
@@ -482,37 +509,7 @@ class Loader {
     LinkDef def;
     const std::vector<int> a = masses_.Resolve(f, "mass1");
     const std::vector<int> b = masses_.Resolve(f, "mass2");
-    const std::string kind = f.String("kind", "plain");
-    if (kind == "plain")
-      def.kind = LinkKind::kPlain;
-    else if (kind == "tangential")
-      def.kind = LinkKind::kTangential;
-    else if (kind == "normal")
-      def.kind = LinkKind::kNormal;
-    else if (kind == "table")
-      def.kind = LinkKind::kTable;
-    else if (kind == "series")
-      def.kind = LinkKind::kSeries;
-    else if (kind == "signed")
-      def.kind = LinkKind::kSigned;
-    else if (kind == "quadratic")
-      def.kind = LinkKind::kSignedQuadratic;
-    else if (kind == "cubic")
-      def.kind = LinkKind::kSignedCubic;
-    else if (kind == "pluck")
-      def.kind = LinkKind::kSignedPluck;
-    else if (kind == "bow")
-      def.kind = LinkKind::kSignedBow;
-    else if (kind == "constant")
-      def.kind = LinkKind::kSignedConstant;
-    else if (kind == "clipped")
-      def.kind = LinkKind::kSignedClipped;
-    else if (kind == "smooth_bow")
-      def.kind = LinkKind::kSignedBowSmooth;
-    else
-      f.Fail("kind", "\'" + EchoToken(kind) +
-                         "\' is not plain, tangential, normal, table, series, signed, quadratic, "
-                         "cubic, pluck, bow, constant, clipped or smooth_bow");
+    def.kind = ReadLinkKind(f);
     if (IsSignedKind(def.kind) && def_.dims != 1)
       f.Fail("kind", "a signed (.mdl) link needs dims = 1");
     // A signed link's difference may be negative: no lower bound unless one is given.
@@ -533,55 +530,71 @@ class Loader {
         f.Fail("table", e.what());
       }
     }
-    // per_axis: one link a dimension along e_i, with stiffness/damping given per axis
-    // (the 13 damping links of the evolving scale, §5.3.2).
+    LinkAxes axes{{}, {def.stiffness}, {def.damping}};
+    ReadLinkAxes(f, def.kind, perAxis, axes);
+    CheckLinksByName(f, a.size(), b.size(), axes.directions.size());
+    for (int i : a)
+      for (int j : b)
+        if (i != j) AddLinks(def, i, j, axes, perAxis);
+  }
+
+  // A link's directions, and its stiffness and damping for each (one value for all, or one a
+  // direction).
+  struct LinkAxes {
     std::vector<std::vector<double>> directions;
-    std::vector<double> ks(1, def.stiffness), ds(1, def.damping);
+    std::vector<double> ks, ds;
+  };
+
+  // per_axis: one link a dimension along e_i, with stiffness/damping given per axis (the 13
+  // damping links of the evolving scale, §5.3.2); an oriented link: its direction; else none.
+  void ReadLinkAxes(const TomlFields& f, LinkKind kind, bool perAxis, LinkAxes& axes) const {
     if (perAxis) {
-      if (f.Has("stiffness") && f.Node("stiffness")->is_array()) ks = f.Numbers("stiffness");
-      if (f.Has("damping") && f.Node("damping")->is_array()) ds = f.Numbers("damping");
-      for (auto* v : {&ks, &ds})
+      if (f.Has("stiffness") && f.Node("stiffness")->is_array()) axes.ks = f.Numbers("stiffness");
+      if (f.Has("damping") && f.Node("damping")->is_array()) axes.ds = f.Numbers("damping");
+      for (auto* v : {&axes.ks, &axes.ds})
         if (v->size() != 1 && static_cast<int>(v->size()) != def_.dims)
-          f.Fail(v == &ks ? "stiffness" : "damping", "needs 1 or dims values");
+          f.Fail(v == &axes.ks ? "stiffness" : "damping", "needs 1 or dims values");
       for (int i = 0; i < def_.dims; ++i) {
         std::vector<double> e(def_.dims, 0.0);
         e[i] = 1.0;
-        directions.push_back(e);
+        axes.directions.push_back(e);
       }
-    } else if (def.kind == LinkKind::kTangential || def.kind == LinkKind::kNormal) {
-      directions.push_back(Vector(f, "direction", def_.dims));
-      if (!IsUsableDirection(directions[0].data(), def_.dims))
+    } else if (kind == LinkKind::kTangential || kind == LinkKind::kNormal) {
+      axes.directions.push_back(Vector(f, "direction", def_.dims));
+      if (!IsUsableDirection(axes.directions[0].data(), def_.dims))
         f.Fail("direction", "an oriented link needs a finite, non-zero vector");
     } else {
       if (f.Has("direction"))  // H22: a plain, series or table link has no direction
         f.Fail("direction", "needs kind = \"tangential\" or \"normal\"");
-      directions.push_back({});
+      axes.directions.push_back({});
     }
-    // Names stand for every mass carrying them: bound the product before making the links.
-    const long long pairs = static_cast<long long>(a.size()) * static_cast<long long>(b.size());
-    CheckRoom(f, "mass1", 0, pairs * static_cast<long long>(directions.size()));
-    if (pairs > 1) {
-      linkedByName_ += pairs * static_cast<long long>(directions.size());
-      if (linkedByName_ > kMaxLinksByName)
-        f.Fail("mass1", "names " + std::to_string(a.size()) + " x " + std::to_string(b.size()) +
-                            " masses: the links made through names add up to " +
-                            std::to_string(linkedByName_) + "; at most " +
-                            std::to_string(kMaxLinksByName));
+  }
+
+  // Names stand for every mass carrying them: bound the product before making the links.
+  void CheckLinksByName(const TomlFields& f, std::size_t a, std::size_t b, std::size_t axes) {
+    const long long pairs = static_cast<long long>(a) * static_cast<long long>(b);
+    CheckRoom(f, "mass1", 0, pairs * static_cast<long long>(axes));
+    if (pairs <= 1) return;
+    linkedByName_ += pairs * static_cast<long long>(axes);
+    if (linkedByName_ > kMaxLinksByName)
+      f.Fail("mass1", "names " + std::to_string(a) + " x " + std::to_string(b) +
+                          " masses: the links made through names add up to " +
+                          std::to_string(linkedByName_) + "; at most " +
+                          std::to_string(kMaxLinksByName));
+  }
+
+  // The links of `def` between masses i and j: one an axis.
+  void AddLinks(const LinkDef& def, int i, int j, const LinkAxes& axes, bool perAxis) {
+    for (std::size_t k = 0; k < axes.directions.size(); ++k) {
+      LinkDef l = def;
+      l.mass1 = i;
+      l.mass2 = j;
+      l.direction = axes.directions[k];
+      l.stiffness = axes.ks[axes.ks.size() == 1 ? 0 : k];
+      l.damping = axes.ds[axes.ds.size() == 1 ? 0 : k];
+      if (perAxis && !def.name.empty()) l.name = def.name;
+      def_.links.push_back(std::move(l));
     }
-    for (int i : a)
-      for (int j : b) {
-        if (i == j) continue;
-        for (size_t k = 0; k < directions.size(); ++k) {
-          LinkDef l = def;
-          l.mass1 = i;
-          l.mass2 = j;
-          l.direction = directions[k];
-          l.stiffness = ks[ks.size() == 1 ? 0 : k];
-          l.damping = ds[ds.size() == 1 ? 0 : k];
-          if (perAxis && !def.name.empty()) l.name = def.name;
-          def_.links.push_back(std::move(l));
-        }
-      }
   }
 
   // [model] mdl = "F.mdl": its masses and links follow the scene's own, named by their

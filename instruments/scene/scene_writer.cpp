@@ -183,20 +183,18 @@ std::set<int> HeaderLines(const std::string& source) {
 
 constexpr const char* kSavedNote = "# The model, saved by the editor";
 
-std::string TomlText(const std::string& source, const Model<double>& m, const SavedLayout& saved,
-                     const std::string& directory, const std::string& script) {
-  if (m.ProxyCount() > 0)
-    throw ScriptError("save: the model has " + std::to_string(m.ProxyCount()) +
-                      " points between a macro's masses (.mdl proxies), which a .toml cannot "
-                      "hold; keep the .mdl");
-  // With a script, the model is the script's (ModelScriptFor): no model tables here.
-  // The source's lines but those of the model's tables; a flock's [[generate]] table stays,
-  // to make its birds again as a flock (instruments/scene/saved_layout.h).
+// The source's lines but those of the model's tables; a flock's [[generate]] table stays, to
+// make its birds again as a flock (instruments/scene/saved_layout.h). With a script, the model
+// is the script's (ModelScriptFor): [model] names it. Blank lines at the end stay one, so that
+// saving again gives the same text. `hasModel`: whether the source had a [model] table.
+std::string KeptSourceText(const std::string& source, const SavedLayout& saved,
+                           const std::string& script, bool& hasModel) {
   const std::set<int> headers = HeaderLines(source);
   std::istringstream in(source);
   std::ostringstream o;
   std::string line, table, base;
-  bool hasModel = false, keep = false;
+  bool keep = false;
+  hasModel = false;
   for (int number = 1; std::getline(in, line); ++number) {
     const std::string t = Trim(line);
     if (headers.count(number) && !t.empty() && t[0] == '[') {
@@ -220,11 +218,67 @@ std::string TomlText(const std::string& source, const Model<double>& m, const Sa
     o << line << "\n";
     if (t.rfind("[model]", 0) == 0 && !script.empty()) o << "script = \"" << script << "\"\n";
   }
-  // Blank lines at the end stay one, so that saving again gives the same text.
   std::string kept = o.str();
   while (kept.size() >= 2 && kept.compare(kept.size() - 2, 2, "\n\n") == 0) kept.pop_back();
-  o.str(kept);
-  o.seekp(0, std::ios::end);
+  return kept;
+}
+
+// [walls], when they are not the default ones.
+void WriteWalls(std::ostream& o, const Model<double>& m) {
+  const int dims = m.Dims();
+  const Model<double> fresh(dims);
+  bool walls = false;
+  for (int a = 0; a < dims; ++a)
+    walls |= m.WallMin(a) != fresh.WallMin(a) || m.WallMax(a) != fresh.WallMax(a);
+  if (!walls) return;
+  o << "[walls]\nmin = [";
+  for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.WallMin(a));
+  o << "]\nmax = [";
+  for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.WallMax(a));
+  o << "]\n";
+}
+
+void WriteMass(std::ostream& o, const Model<double>& m, int i) {
+  o << "\n[[mass]]\n";
+  if (!m.MassName(i).empty()) o << "name = \"" << m.MassName(i) << "\"\n";
+  o << "mass = " << TomlNum(m.Mass(i)) << "\n";
+  if (!m.IsMobile(i)) o << "mobile = false\n";
+  o << "position = [";
+  for (int a = 0; a < m.Dims(); ++a) o << (a ? ", " : "") << TomlNum(m.Position(i, a));
+  o << "]\n";
+}
+
+void WriteLink(std::ostream& o, const Model<double>& m, int l, const SavedLayout& saved,
+               const std::string& directory) {
+  const LinkKind k = m.Kind(l);
+  o << "\n[[link]]\n";
+  if (!m.LinkName(l).empty()) o << "name = \"" << m.LinkName(l) << "\"\n";
+  o << "mass1 = " << saved.massNumber[static_cast<size_t>(m.LinkMass1(l))]
+    << "\nmass2 = " << saved.massNumber[static_cast<size_t>(m.LinkMass2(l))] << "\n";
+  if (k != LinkKind::kPlain) o << "kind = \"" << KindName(k) << "\"\n";
+  if (Oriented(k)) {
+    o << "direction = [";
+    for (int a = 0; a < m.Dims(); ++a) o << (a ? ", " : "") << TomlNum(m.Direction(l)[a]);
+    o << "]\n";
+  }
+  if (k == LinkKind::kTable) o << "table = \"" << TableFile(m, l, directory) << "\"\n";
+  o << "stiffness = " << TomlNum(m.Stiffness(l)) << "\ndamping = " << TomlNum(m.Damping(l)) << "\n";
+  if (m.Power(l) != 1) o << "power = " << TomlNum(m.Power(l)) << "\n";
+  if (m.MinLength(l) != 0) o << "min_length = " << TomlNum(m.MinLength(l)) << "\n";
+  if (!std::isinf(m.MaxLength(l))) o << "max_length = " << TomlNum(m.MaxLength(l)) << "\n";
+  if (!RestIsCreationLength(m, l)) o << "rest_length = " << TomlNum(m.RestLength(l)) << "\n";
+  if (m.GroundDamping(l) != 0) o << "ground_damping = " << TomlNum(m.GroundDamping(l)) << "\n";
+}
+
+std::string TomlText(const std::string& source, const Model<double>& m, const SavedLayout& saved,
+                     const std::string& directory, const std::string& script) {
+  if (m.ProxyCount() > 0)
+    throw ScriptError("save: the model has " + std::to_string(m.ProxyCount()) +
+                      " points between a macro's masses (.mdl proxies), which a .toml cannot "
+                      "hold; keep the .mdl");
+  bool hasModel = false;
+  std::ostringstream o;
+  o << KeptSourceText(source, saved, script, hasModel);
   const int dims = m.Dims();
   if (!hasModel) {
     o << "\n[model]\ndims = " << dims << "\n";
@@ -243,47 +297,9 @@ std::string TomlText(const std::string& source, const Model<double>& m, const Sa
   o << "\n"
     << kSavedNote << ": " << saved.masses.size() << " masses, " << saved.links.size() << " links"
     << made << ".\n";
-  const Model<double> fresh(dims);
-  bool walls = false;
-  for (int a = 0; a < dims; ++a)
-    walls |= m.WallMin(a) != fresh.WallMin(a) || m.WallMax(a) != fresh.WallMax(a);
-  if (walls) {
-    o << "[walls]\nmin = [";
-    for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.WallMin(a));
-    o << "]\nmax = [";
-    for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.WallMax(a));
-    o << "]\n";
-  }
-  for (int i : saved.masses) {
-    o << "\n[[mass]]\n";
-    if (!m.MassName(i).empty()) o << "name = \"" << m.MassName(i) << "\"\n";
-    o << "mass = " << TomlNum(m.Mass(i)) << "\n";
-    if (!m.IsMobile(i)) o << "mobile = false\n";
-    o << "position = [";
-    for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.Position(i, a));
-    o << "]\n";
-  }
-  for (int l : saved.links) {
-    const LinkKind k = m.Kind(l);
-    o << "\n[[link]]\n";
-    if (!m.LinkName(l).empty()) o << "name = \"" << m.LinkName(l) << "\"\n";
-    o << "mass1 = " << saved.massNumber[static_cast<size_t>(m.LinkMass1(l))]
-      << "\nmass2 = " << saved.massNumber[static_cast<size_t>(m.LinkMass2(l))] << "\n";
-    if (k != LinkKind::kPlain) o << "kind = \"" << KindName(k) << "\"\n";
-    if (Oriented(k)) {
-      o << "direction = [";
-      for (int a = 0; a < dims; ++a) o << (a ? ", " : "") << TomlNum(m.Direction(l)[a]);
-      o << "]\n";
-    }
-    if (k == LinkKind::kTable) o << "table = \"" << TableFile(m, l, directory) << "\"\n";
-    o << "stiffness = " << TomlNum(m.Stiffness(l)) << "\ndamping = " << TomlNum(m.Damping(l))
-      << "\n";
-    if (m.Power(l) != 1) o << "power = " << TomlNum(m.Power(l)) << "\n";
-    if (m.MinLength(l) != 0) o << "min_length = " << TomlNum(m.MinLength(l)) << "\n";
-    if (!std::isinf(m.MaxLength(l))) o << "max_length = " << TomlNum(m.MaxLength(l)) << "\n";
-    if (!RestIsCreationLength(m, l)) o << "rest_length = " << TomlNum(m.RestLength(l)) << "\n";
-    if (m.GroundDamping(l) != 0) o << "ground_damping = " << TomlNum(m.GroundDamping(l)) << "\n";
-  }
+  WriteWalls(o, m);
+  for (int i : saved.masses) WriteMass(o, m, i);
+  for (int l : saved.links) WriteLink(o, m, l, saved, directory);
   return o.str();
 }
 

@@ -13,7 +13,7 @@ option(MSD_NATIVE "Tune for this machine (-march=native)" OFF)
 add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 warns falsely on std::string concatenation at -O2/-O3 (GCC bug 105329), and on
-  # the move of a boost::container::small_vector (MassDef's coordinates, engine/defs.h)
+  # the move of a boost::container::small_vector (MassDef's coordinates, engine/mass_def.h)
   # inlined into a std::vector's growth: a memcpy of size() elements read as possibly more
   # than the inline room (-Wstringop-overread).
   add_compile_options(-Wno-restrict -Wno-stringop-overread)

@@ -9,8 +9,6 @@
 #include <string>
 #include <vector>
 
-#include <boost/container/small_vector.hpp>
-
 namespace msd {
 
 class ForceTable;
@@ -89,21 +87,9 @@ inline constexpr long long SceneBytesEstimate(long long masses, long long links,
          links * (272LL + 16LL * dims);
 }
 
-// A mass's coordinates: up to 3 kept inline (Boost.Container's small_vector), more on the
-// heap. A generated chain or grid of millions of masses then makes no allocation a mass: its
-// table is one block of memory (issue 11: faulting in millions of small heap chunks was most
-// of a big generated scene's load).
-using Coordinates = boost::container::small_vector<double, 3>;
-
-struct MassDef {
-  std::string name;
-  double mass = 1.0;  // M > 0; refused otherwise
-  bool mobile = true;
-  Coordinates position;  // one value per dimension; missing values are 0
-  // Its speed at load, model units per tick (x[0] - x[-1]); empty: at rest. A .mdl mass's
-  // delayed position (docs/mdl.md).
-  std::vector<double> speed = {};
-};
+// A mass's definition, with its Boost.Container coordinates, is in engine/mass_def.h: only
+// the units that build or read masses include Boost (issue 25).
+struct MassDef;
 
 struct LinkDef {
   std::string name;

@@ -2,6 +2,7 @@
 #include "engine/model.h"
 
 #include "engine/huge_pages.h"
+#include "engine/mass_def.h"
 #include "engine/sum_squares.h"
 
 #include <algorithm>

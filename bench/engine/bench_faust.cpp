@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "engine/mass_def.h"
 
 #include "faust_string.h"  // generated: class FaustString
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "engine/mass_def.h"
 
 namespace msd::bench {
 

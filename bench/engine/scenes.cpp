@@ -1,5 +1,7 @@
 #include "bench/engine/scenes.h"
 
+#include "engine/mass_def.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>

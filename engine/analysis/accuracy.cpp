@@ -9,6 +9,7 @@
 #include "engine/analysis/fit.h"
 #include "engine/analysis/limits.h"
 #include "engine/analysis/modal.h"
+#include "engine/mass_def.h"
 #include "engine/tuning.h"
 
 namespace msd::analysis {

@@ -9,6 +9,7 @@
 
 #include "engine/defs.h"
 #include "engine/flock.h"
+#include "engine/mass_def.h"
 
 namespace msd {
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/defs.h"
+#include "engine/mass_def.h"
 
 namespace msd {
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/defs.h"
+#include "engine/mass_def.h"
 #include "engine/msd_message.h"
 #include "instruments/scene/flock_generator.h"
 #include "instruments/scene/msd_script.h"

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "engine/mass_def.h"
 #include "tests/engine/test_util.h"
 
 namespace msd::test {

@@ -26,7 +26,7 @@ add_library(msd_fileformats STATIC
   spectral_features.cpp
 )
 target_include_directories(msd_fileformats PUBLIC ${PROJECT_SOURCE_DIR})
+# Eigen stays private: only spectrogram.cpp's FFT uses it (issue 25).
 target_link_libraries(msd_fileformats
-  PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::SNDFILE PkgConfig::SMF PkgConfig::PNG)
+  PRIVATE Eigen3::Eigen PkgConfig::SNDFILE PkgConfig::SMF PkgConfig::PNG)
 

@@ -48,14 +48,14 @@ RgbImage RenderComparisonImage(const SoundComparison& c) {
   const Spectrogram& cand = c.candidate[channel];
   float loudest = -1e30f;
   for (std::size_t i = 0; i < c.reference.size(); ++i)
-    loudest = std::max({loudest, c.reference[i].db.maxCoeff(), c.candidate[i].db.maxCoeff()});
+    loudest = std::max({loudest, c.reference[i].db.Max(), c.candidate[i].db.Max()});
 
   SpectrogramPngOptions levels;
   levels.height = kPanelHeight;
   levels.rangeDb = static_cast<float>(c.tolerance.activeRangeDb) + 30.0f;
   SpectrogramPngOptions refOptions = levels, candOptions = levels;
-  refOptions.topDb = loudest - ref.db.maxCoeff();  // both on the loudest cell's scale
-  candOptions.topDb = loudest - cand.db.maxCoeff();
+  refOptions.topDb = loudest - ref.db.Max();  // both on the loudest cell's scale
+  candOptions.topDb = loudest - cand.db.Max();
   SpectrogramPngOptions diffOptions = levels;
   diffOptions.scale = ColourScale::kDiverging;
   // The difference scale: at least 3 dB, to the largest deviation rounded up, at most 60 dB.

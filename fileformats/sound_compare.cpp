@@ -71,7 +71,7 @@ Spectrogram KeepBinsBelow(const Spectrogram& s, double maxHz) {
   if (maxHz <= 0.0) return s;
   Spectrogram out = s;
   const int bins = std::min(s.bins(), static_cast<int>(std::floor(maxHz / s.binHz())) + 1);
-  out.db = s.db.leftCols(bins);
+  out.db = s.db.LeftColumns(bins);
   return out;
 }
 

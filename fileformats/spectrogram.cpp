@@ -48,7 +48,7 @@ Spectrogram ComputeSpectrogram(std::span<const float> mono, double sampleRate,
   out.fftSize = n;
   out.hop = options.hop;
   out.floorDb = options.floorDb;
-  out.db.resize(frames, bins);
+  out.db.Resize(frames, bins);
 
   Eigen::FFT<float> fft;
   fft.SetFlag(Eigen::FFT<float>::HalfSpectrum);

@@ -7,9 +7,11 @@
 // on a bin reads 0 dB (and a constant of 1 reads 0 dB at DC); dB = 20*log10(magnitude), floored at
 // floorDb.
 
+#include <algorithm>
+#include <cstddef>
+#include <limits>
 #include <span>
-
-#include <Eigen/Core>
+#include <vector>
 
 namespace msd::render {
 
@@ -25,8 +27,58 @@ struct SpectrogramOptions {
   float floorDb = -120.0f;
 };
 
+// A rows x columns table of floats in one std::vector, row by row. It keeps Eigen out of the
+// units that read spectrograms: Eigen/Core preprocessed to 132,000 lines in each of them
+// (issue 25); only spectrogram.cpp's FFT uses Eigen now.
+class DbMatrix {
+ public:
+  DbMatrix() = default;
+  DbMatrix(int rows, int columns, float value = 0.0f)
+      : rows_(rows),
+        columns_(columns),
+        cells_(static_cast<std::size_t>(rows) * static_cast<std::size_t>(columns), value) {}
+
+  int rows() const { return rows_; }
+  int cols() const { return columns_; }
+  // Every cell becomes `value`.
+  void Resize(int rows, int columns, float value = 0.0f) { *this = DbMatrix(rows, columns, value); }
+
+  float& operator()(int row, int column) { return cells_[Cell(row, column)]; }
+  float operator()(int row, int column) const { return cells_[Cell(row, column)]; }
+  std::span<const float> Row(int row) const {
+    return std::span<const float>(cells_).subspan(Cell(row, 0), static_cast<std::size_t>(columns_));
+  }
+
+  // The largest and the smallest cell; -inf and +inf when the matrix is empty.
+  float Max() const {
+    return cells_.empty() ? -std::numeric_limits<float>::infinity()
+                          : *std::max_element(cells_.begin(), cells_.end());
+  }
+  float Min() const {
+    return cells_.empty() ? std::numeric_limits<float>::infinity()
+                          : *std::min_element(cells_.begin(), cells_.end());
+  }
+  // The first `columns` columns of every row.
+  DbMatrix LeftColumns(int columns) const {
+    DbMatrix out(rows_, columns);
+    for (int r = 0; r < rows_; ++r)
+      for (int c = 0; c < columns; ++c) out(r, c) = (*this)(r, c);
+    return out;
+  }
+
+ private:
+  std::size_t Cell(int row, int column) const {
+    return static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
+           static_cast<std::size_t>(column);
+  }
+
+  int rows_ = 0;
+  int columns_ = 0;
+  std::vector<float> cells_;
+};
+
 struct Spectrogram {
-  Eigen::MatrixXf db;  // frames() x bins(): row k is frame k, column b is bin b
+  DbMatrix db;  // frames() x bins(): row k is frame k, column b is bin b
   double sampleRate = 0.0;
   int fftSize = 0;
   int hop = 0;

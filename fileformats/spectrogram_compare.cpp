@@ -40,7 +40,7 @@ float ActiveThreshold(std::span<const Spectrogram> as, std::span<const Spectrogr
                       const CompareTolerance& tol) {
   float loudest = -1e30f;
   for (std::size_t c = 0; c < as.size(); ++c)
-    loudest = std::max({loudest, as[c].db.maxCoeff(), bs[c].db.maxCoeff()});
+    loudest = std::max({loudest, as[c].db.Max(), bs[c].db.Max()});
   return loudest - static_cast<float>(tol.activeRangeDb);
 }
 

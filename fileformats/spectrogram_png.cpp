@@ -119,7 +119,7 @@ RgbImage RenderSpectrogramImage(const Spectrogram& s, const SpectrogramPngOption
   RgbImage image(kLeft + plotW + kRight, kTop + plotH + kBottom, kBackground);
 
   const bool diverging = o.scale == ColourScale::kDiverging;
-  const float top = diverging ? o.rangeDb : s.db.maxCoeff() + o.topDb;
+  const float top = diverging ? o.rangeDb : s.db.Max() + o.topDb;
   const std::vector<RowBins> rows = MapRows(s, o, maxHz, plotH);
   for (int x = 0; x < plotW; ++x) {
     const int f0 = static_cast<int>(static_cast<long long>(x) * s.frames() / plotW);

@@ -1,6 +1,9 @@
 // The STFT: framing, scaling to dB, peak position.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -12,9 +15,25 @@ namespace msd::render {
 namespace {
 
 int PeakBin(const Spectrogram& s, int frame) {
-  Eigen::Index bin = 0;
-  s.db.row(frame).maxCoeff(&bin);
-  return static_cast<int>(bin);
+  const std::span<const float> row = s.db.Row(frame);
+  return static_cast<int>(std::max_element(row.begin(), row.end()) - row.begin());
+}
+
+TEST(DbMatrix, CellsRowsAndLeftColumns) {
+  DbMatrix m(2, 3, -120.0f);
+  m(0, 1) = -3.0f;
+  m(1, 2) = 6.0f;
+  EXPECT_EQ(m.rows(), 2);
+  EXPECT_EQ(m.cols(), 3);
+  EXPECT_EQ(m.Max(), 6.0f);
+  EXPECT_EQ(m.Min(), -120.0f);
+  EXPECT_EQ(std::vector<float>(m.Row(1).begin(), m.Row(1).end()),
+            (std::vector<float>{-120.0f, -120.0f, 6.0f}));
+  const DbMatrix left = m.LeftColumns(2);
+  EXPECT_EQ(left.cols(), 2);
+  EXPECT_EQ(left(0, 1), -3.0f);
+  EXPECT_EQ(left.Max(), -3.0f);  // column 2's 6 dB is cut
+  EXPECT_EQ(DbMatrix().Max(), -std::numeric_limits<float>::infinity());
 }
 
 TEST(Spectrogram, ShapeAndAxes) {
@@ -25,8 +44,8 @@ TEST(Spectrogram, ShapeAndAxes) {
   EXPECT_DOUBLE_EQ(s.FrameSeconds(10), 10 * 512 / 48000.0);
   EXPECT_DOUBLE_EQ(s.BinFrequency(1024), 24000.0);
   // Silence sits at the floor everywhere.
-  EXPECT_EQ(s.db.maxCoeff(), -120.0f);
-  EXPECT_EQ(s.db.minCoeff(), -120.0f);
+  EXPECT_EQ(s.db.Max(), -120.0f);
+  EXPECT_EQ(s.db.Min(), -120.0f);
 }
 
 TEST(Spectrogram, OnBinSinePeaksInItsBinAtItsLevel) {
@@ -58,9 +77,10 @@ TEST(Spectrogram, FramesAreCentredOnTheirTime) {
   std::vector<float> click(48000, 0.0f);
   click[24000] = 1.0f;
   const Spectrogram s = ComputeSpectrogram(click, 48000.0, {1024, 256});
-  Eigen::Index loudest = 0;
-  s.db.col(100).maxCoeff(&loudest);
-  EXPECT_NEAR(s.FrameSeconds(static_cast<int>(loudest)), 0.5, 0.5 * 256 / 48000.0 + 1e-12);
+  int loudest = 0;  // the first frame where bin 100 is loudest
+  for (int f = 1; f < s.frames(); ++f)
+    if (s.db(f, 100) > s.db(loudest, 100)) loudest = f;
+  EXPECT_NEAR(s.FrameSeconds(loudest), 0.5, 0.5 * 256 / 48000.0 + 1e-12);
 }
 
 TEST(Spectrogram, ConstantReadsItsLevelAtDc) {

@@ -42,7 +42,7 @@ TEST_P(GoldenRender, MatchesTheStoredRender) {
   const render::SoundComparison r =
       render::CompareSounds(golden, render::RenderCheckCase(c), c.compare);
   // A golden of silence would pass a silent render: the instrument must sound.
-  EXPECT_GT(r.reference.front().db.maxCoeff(), -40.0f);
+  EXPECT_GT(r.reference.front().db.Max(), -40.0f);
   EXPECT_TRUE(r.same) << c.stem << ": " << r.Line();
   EXPECT_GT(r.metric.activeCells, r.reference.front().frames() * 4)
       << "too few active cells to judge";

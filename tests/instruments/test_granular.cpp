@@ -83,7 +83,7 @@ TEST(Granular, EachGestureMovesTheCentroid) {
 // the grain's bandwidth (1 / 90 ms); the mean over a second is smooth again.
 render::Spectrogram MeanSpectrum(const render::Spectrogram& s, double t0, double t1) {
   render::Spectrogram out = s;
-  out.db.resize(1, s.bins());
+  out.db.Resize(1, s.bins());
   const int f0 = FrameAt(s, t0), f1 = FrameAt(s, t1);
   for (int b = 0; b < s.bins(); ++b) {
     double power = 0.0;

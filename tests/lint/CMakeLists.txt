@@ -13,3 +13,8 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME lint_layers_self_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers.py --self-test)
 endif()
+if(Python3_Interpreter_FOUND)
+  add_test(NAME lint_heavy_headers
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/heavy_headers.py
+                   ${PROJECT_SOURCE_DIR})
+endif()

@@ -7,39 +7,57 @@
 #     sanitizer build runs under jalv on a JACK dummy server (lv2_jalv_e2e, issue 28's H23);
 #  2. the queue, triple-buffer, snapshot-feed and host tests under TSan, in build-tsan/.
 # The fuzz corpora replay in step 1 (fuzz_corpus_*), so a fuzz regression is caught here too.
-# Usage: scripts/sanitize.sh [asan|tsan]   (both by default). Soak tests are never run here.
+# Usage: scripts/sanitize.sh [asan|tsan|all] [build|test|all]   (all and all by default):
+# `build` configures and builds only the targets whose tests that half runs, `test` runs
+# them (after `build`); .ci/run builds one half while the other's tests run (issue 25).
+# Soak tests are never run here.
 # Both builds compile at -O1 with line tables only (-g1; CMakeLists.txt adds it for
 # MSD_SANITIZE), as OSS-Fuzz builds its sanitizer jobs: the reports keep their file:line
 # stacks, and the step compiles in less time than at -O2 -g (it is most of CI's run time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# shellcheck source=scripts/build_flags.sh
+source scripts/build_flags.sh
 flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
-  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1")
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DMSD_BENCH=OFF "${MSD_FAST_BUILD_FLAGS[@]}")
 jobs="$(nproc)"
 which="${1:-all}"
+step="${2:-all}"
 start=$(date +%s)
 
+# The targets of the ASan+UBSan half: every test binary whose tests it runs, msdsynth (for
+# test_cli and the golden checks), the corpus replays and the plugin with its gap check (for
+# lv2_jalv_e2e). host_rt_safety, the e2e checkers, the GUI and the benchmarks are not built.
+asan_targets=(test_engine test_render test_synth test_instruments test_extremes test_gui_raster
+  host_tests test_cli msdsynth replay_msd_script replay_scene_toml replay_midi_file
+  replay_sound_file replay_terminal_command replay_live_edits replay_osc_packet replay_mesh_file
+  test_meshes test_msd_words test_mdl test_mdl_faust msdsynth_lv2 lv2_gap_check)
+asan_excluded='^(host_rt_safety|e2e_|gui_|lint_|lv2_validate|lv2_host|lv2_jalv16|pd_)|NoAlloc|RtSafety'
+tsan_tests='^(SpscQueue|TripleBuffer|SnapshotFeed|Recorder|TerminalCommand|AudioEngine|RtProbe)'
+
 if [ "$which" = all ] || [ "$which" = asan ]; then
-  cmake -S . -B build-asan "${flags[@]}" -DMSD_SANITIZE=address,undefined \
-    -DMSD_BENCH=OFF >/dev/null
-  cmake --build build-asan -j"$jobs" --target test_engine test_render test_synth \
-    test_instruments test_extremes test_gui_raster host_tests test_cli msdsynth replay_msd_script \
-    replay_scene_toml replay_midi_file replay_sound_file replay_terminal_command replay_live_edits \
-    replay_osc_packet replay_mesh_file test_meshes test_msd_words test_mdl test_mdl_faust \
-    msdsynth_lv2 lv2_gap_check
-  ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1" \
-  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE soak \
-    -E '^(host_rt_safety|e2e_|gui_|lint_|lv2_validate|lv2_host|lv2_jalv16|pd_)|NoAlloc|RtSafety'
-  echo "sanitize: ASan+UBSan passed after $(( $(date +%s) - start )) s"
+  if [ "$step" = all ] || [ "$step" = build ]; then
+    cmake -S . -B build-asan "${flags[@]}" -DMSD_SANITIZE=address,undefined >/dev/null
+    cmake --build build-asan -j"$jobs" --target "${asan_targets[@]}"
+    echo "sanitize: ASan+UBSan built after $(( $(date +%s) - start )) s"
+  fi
+  if [ "$step" = all ] || [ "$step" = test ]; then
+    ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1" \
+    UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+      ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE soak -E "$asan_excluded"
+    echo "sanitize: ASan+UBSan passed after $(( $(date +%s) - start )) s"
+  fi
 fi
 
 if [ "$which" = all ] || [ "$which" = tsan ]; then
-  cmake -S . -B build-tsan "${flags[@]}" -DMSD_SANITIZE=thread \
-    -DMSD_BENCH=OFF >/dev/null
-  cmake --build build-tsan -j"$jobs" --target host_tests
-  TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
-    ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
-    -R '^(SpscQueue|TripleBuffer|SnapshotFeed|Recorder|TerminalCommand|AudioEngine|RtProbe)'
-  echo "sanitize: TSan passed after $(( $(date +%s) - start )) s"
+  if [ "$step" = all ] || [ "$step" = build ]; then
+    cmake -S . -B build-tsan "${flags[@]}" -DMSD_SANITIZE=thread >/dev/null
+    cmake --build build-tsan -j"$jobs" --target host_tests
+    echo "sanitize: TSan built after $(( $(date +%s) - start )) s"
+  fi
+  if [ "$step" = all ] || [ "$step" = test ]; then
+    TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
+      ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R "$tsan_tests"
+    echo "sanitize: TSan passed after $(( $(date +%s) - start )) s"
+  fi
 fi

@@ -6,7 +6,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
-  build-essential cmake pkg-config git \
+  build-essential cmake ninja-build lld pkg-config git \
   librtaudio-dev librtmidi-dev libeigen3-dev libsndfile1-dev \
   libsamplerate0-dev libsmf-dev libtomlplusplus-dev libcli11-dev libpng-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libboost-dev \

@@ -7,7 +7,8 @@ prints:
   - the units, and how many of them include Boost, Eigen, CGAL, toml++ and GoogleTest
     (read from the preprocessor's line markers, so an indirect include counts);
   - the preprocessed lines of all units, and of the Boost and Eigen parts of them;
-  - the preprocessed lines of engine/defs.h and fileformats/spectrogram.h on their own.
+  - the preprocessed lines of engine/defs.h, engine/mass_def.h and fileformats/spectrogram.h
+    on their own ("absent" where the tree has no such header).
 
 Usage: scripts/include_cost.py [BUILD_DIR]   (build/ by default; run from the source root)
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON
@@ -30,6 +31,9 @@ LIBRARIES = {
     "toml++": re.compile(r"/toml\+\+/"),
     "gtest": re.compile(r"/gtest/"),
 }
+# MSD_INCLUDE_COST_HEADER=REGEX also counts the units that include a path matching REGEX.
+if os.environ.get("MSD_INCLUDE_COST_HEADER"):
+    LIBRARIES["header"] = re.compile(os.environ["MSD_INCLUDE_COST_HEADER"])
 MARKER = re.compile(rb'^# \d+ "([^"]*)"')
 
 
@@ -98,7 +102,7 @@ def main():
         lines = sum(libs[name] for _, _, libs in ok)
         print(f"units including {name}: {len(units)} ({lines:,} preprocessed lines of it)")
     eigen_flags = ["-I/usr/include/eigen3"]
-    for header in ("engine/defs.h", "engine/element_defs.h", "fileformats/spectrogram.h"):
+    for header in ("engine/defs.h", "engine/mass_def.h", "fileformats/spectrogram.h"):
         print(f"preprocessed lines of {header}: {header_lines(root, header, eigen_flags)}")
     if os.environ.get("MSD_INCLUDE_COST_LIST"):
         for name in ("boost", "eigen"):

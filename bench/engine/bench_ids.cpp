@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/mass_def.h"
 #include "engine/model.h"
 
 namespace {

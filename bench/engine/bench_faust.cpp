@@ -12,8 +12,8 @@
 
 #include <vector>
 
-#include "engine/model.h"
 #include "engine/mass_def.h"
+#include "engine/model.h"
 
 #include "faust_string.h"  // generated: class FaustString
 

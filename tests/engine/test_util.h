@@ -9,8 +9,8 @@
 #include <cstring>
 #include <vector>
 
-#include "engine/model.h"
 #include "engine/mass_def.h"
+#include "engine/model.h"
 
 namespace msd::test {
 

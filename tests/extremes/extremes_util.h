@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/model.h"
 #include "engine/mass_def.h"
+#include "engine/model.h"
 #include "tests/engine/test_util.h"
 
 namespace msd::test {

@@ -12,7 +12,15 @@
 // bits at any vector width or thread count.
 #pragma once
 
+#include "engine/gather_rows3.h"
+
 namespace msd {
+
+// Whether an instruction set's build has the row kernel of gather_rows3.h (its tag says so).
+template <typename Isa>
+inline constexpr bool kRows3 = requires {
+  Isa::kMaskedRows;
+};
 
 template <typename Isa>
 struct GatherKernels {
@@ -25,6 +33,28 @@ struct GatherKernels {
   static constexpr int kClassPlain = 2;    // GeneralLinks, plain P = 1 with ground damping:
                                            // added when 0 < L < infinity
   static constexpr int kClassGeneral = 3;  // GeneralLinks, any other: GeneralTerm's answer
+
+  // Whether a link's F·d is added (GatherRows's rule), from its class and TickRows::linkOn.
+  // Branch-free: bit `on` (0, 1 or 2) of a mask per class.
+  template <typename S>
+  static bool Applies(int cls, S on) {
+    constexpr unsigned kMasks = 0b111 | 0b110 << 3 | 0b010 << 6 | 0b010 << 9;  // classes 0-3
+    return (kMasks >> (3 * cls + static_cast<int>(on)) & 1u) != 0;
+  }
+
+  // The slot form: link l's F·d (t, dims values) into its two slots, -F·d on mass 1 and +F·d
+  // on mass 2 (eq. 4.12; f - t is f + (-t) in IEEE arithmetic), or -0 on both when the force
+  // does not apply, so the mass pass adds what GatherRows adds, in the same order.
+  template <int kDim, typename S>
+  static void WriteSlots(const TickRows<S>& m, int l, const S* t, bool apply) {
+    const int dims = kDim > 0 ? kDim : m.dims;
+    S* s1 = m.slotRows + m.slotOf[2 * static_cast<size_t>(l)];
+    S* s2 = m.slotRows + m.slotOf[2 * static_cast<size_t>(l) + 1];
+    for (int c = 0; c < dims; ++c) {
+      s1[c] = apply ? -t[c] : S(-0.0);
+      s2[c] = apply ? t[c] : S(-0.0);
+    }
+  }
 
   // (a) for links [first, first + n), n <= kTile, 1-3 axes: gathered into a tile of axis
   // rows, then every step across the tile's links, stride 1, so the compiler vectorises it
@@ -72,6 +102,23 @@ struct GatherKernels {
       on[j] = pos1 * (S(2) - static_cast<S>(L < std::numeric_limits<S>::infinity()));
       if constexpr (kUpdatePrev) prevL[j] = L;
     }
+    if (m.slotRows) {
+      const std::uint8_t* __restrict cls = m.linkClass + first;
+      const std::uint32_t* __restrict slotOf = m.slotOf + 2 * static_cast<size_t>(first);
+      S* __restrict slots = m.slotRows;
+      for (int j = 0; j < n; ++j) {
+        const bool apply = Applies(cls[j], on[j]);
+        S* s1 = slots + slotOf[2 * j];
+        S* s2 = slots + slotOf[2 * j + 1];
+        for (int c = 0; c < kDim; ++c) {
+          const S t = F[j] * D[c][j];
+          const S minus = -t;
+          s1[c] = apply ? minus : S(-0.0);
+          s2[c] = apply ? t : S(-0.0);
+        }
+      }
+      return;
+    }
     S* __restrict out = m.linkForce + static_cast<size_t>(first) * kDim;
     for (int j = 0; j < n; ++j)
       for (int c = 0; c < kDim; ++c) out[j * kDim + c] = F[j] * D[c][j];
@@ -102,6 +149,7 @@ struct GatherKernels {
     m.linkOn[l] = pos1 * (S(2) - static_cast<S>(L < std::numeric_limits<S>::infinity()));
     S* out = m.linkForce + static_cast<size_t>(l) * dims;
     for (int c = 0; c < dims; ++c) out[c] = F * d[c];
+    if (m.slotRows) WriteSlots<kDim>(m, l, out, Applies(m.linkClass[l], m.linkOn[l]));
     if (updatePrevLength) m.prevL[l] = L;
   }
 
@@ -122,10 +170,24 @@ struct GatherKernels {
       int kn = 0;
       for (; g < gEnd && *g < t0 + n; ++g) kept[kn++] = m.prevL[*g];
       if constexpr (kDim >= 1 && kDim <= 3) {
-        if (updatePrevLength)
-          LinkTile<kDim, kVelocity, true>(m, t0, n, pos, vel, invH);
-        else
-          LinkTile<kDim, kVelocity, false>(m, t0, n, pos, vel, invH);
+        int done = 0;  // the links the row kernel took (a multiple of 4)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+        if constexpr (kRows3<Isa> && kDim == 3 && !kVelocity && std::is_same_v<S, double>) {
+          if (m.slotRows) {
+            done = n & ~3;
+            if (updatePrevLength)
+              GatherRows3::Links<true>(m, t0, done, pos, invH, Applies<double>);
+            else
+              GatherRows3::Links<false>(m, t0, done, pos, invH, Applies<double>);
+          }
+        }
+#endif
+        if (done < n) {
+          if (updatePrevLength)
+            LinkTile<kDim, kVelocity, true>(m, t0 + done, n - done, pos, vel, invH);
+          else
+            LinkTile<kDim, kVelocity, false>(m, t0 + done, n - done, pos, vel, invH);
+        }
       } else {
         for (int l = t0; l < t0 + n; ++l)
           LinkRow<kDim, kVelocity>(m, l, pos, vel, invH, updatePrevLength);
@@ -139,6 +201,7 @@ struct GatherKernels {
         const bool on = Base::template GeneralTerm<kDim, kVelocity>(m, l, side, pos, vel, invH,
                                                                     updatePrevLength, out);
         m.linkOn[l] = on ? S(1) : S(0);
+        if (m.slotRows) WriteSlots<kDim>(m, l, out, on);
       }
     }
   }
@@ -218,8 +281,69 @@ struct GatherKernels {
   // ... and the one fused with the report's mass stage, in place over m.prev: x[n+1] =
   // h^2 F/M + 2 x[n] - x[n-1] (eq. 4.5-4.7), the walls, the guard's test, with
   // MsdMassRunsImpl's operations. Returns true when the guard must look.
+  // (b) in the slot form, for masses [first, last), over their rows with stride 1 (the width
+  // does not matter): each row's force, its kSlots slots added in order (then each slot's
+  // ground damping -D2 v, v the row's speed), then the report's mass stage as MsdPass's, with
+  // each mass's values on its rows. Both sides of each select are computed, so the compiler
+  // may vectorise it without computing anything the scalar code does not.
+  template <int kSlots, bool kGround, bool kExt, typename S>
+  // (The rows are parameters: GCC takes __restrict as a promise of no overlap only there.)
+  static bool SlotRowsLoop(size_t r0, size_t r1, size_t plane, const S* __restrict slot,
+                           const S* __restrict ground, const S* __restrict ext,
+                           const S* __restrict pos, const S* __restrict invMass,
+                           const S* __restrict mobile, const S* __restrict wallMin,
+                           const S* __restrict wallMax, S* __restrict out, S* __restrict force,
+                           S limit, S h2, S invH) {
+    using Mask = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+    Mask bad = 0;
+    for (size_t r = r0; r < r1; ++r) {
+      S f = kExt ? ext[r] : S(0);
+      const S v = (pos[r] - out[r]) * invH;  // out: x[n-1] until x[n+1] replaces it
+      for (int s = 0; s < kSlots; ++s) {
+        f += slot[s * plane + r];
+        if constexpr (kGround) {
+          const S g = ground[s * plane + r];
+          const S damped = f - g * v;
+          f = g != S(0) ? damped : f;
+        }
+      }
+      force[r] = f;
+      S x = f * (invMass[r] * h2) + S(2) * pos[r] - out[r];  // eq. 4.5-4.7
+      x = std::min(std::max(x, wallMin[r]), wallMax[r]);
+      x = mobile[r] != S(0) ? x : pos[r];  // a fixed mass never moves
+      out[r] = x;
+      bad |= std::bit_cast<Mask>(std::abs(x) <= limit ? S(0) : S(1));
+    }
+    return bad != 0;
+  }
+
+  template <int kSlots, bool kGround, bool kExt, typename S>
+  static bool SlotRowsPass(const TickRows<S>& m, int first, int last, S h2, S invH) {
+    const size_t dims = static_cast<size_t>(m.dims);
+    return SlotRowsLoop<kSlots, kGround, kExt>(
+        static_cast<size_t>(first) * dims, static_cast<size_t>(last) * dims, m.slotPlane,
+        m.slotRows, m.slotGround, m.ext, m.pos, m.rowInvMass, m.rowMobile, m.rowWallMin,
+        m.rowWallMax, m.prev, m.force, m.guardLimit, h2, invH);
+  }
+
+  template <typename S>
+  static bool SlotPass(const TickRows<S>& m, int first, int last, S h2, S invH) {
+    const bool ground = m.slotGround != nullptr, ext = m.ext != nullptr;
+    auto with = [&](auto slots) {
+      constexpr int kSlots = decltype(slots)::value;
+      if (ground)
+        return ext ? SlotRowsPass<kSlots, true, true>(m, first, last, h2, invH)
+                   : SlotRowsPass<kSlots, true, false>(m, first, last, h2, invH);
+      return ext ? SlotRowsPass<kSlots, false, true>(m, first, last, h2, invH)
+                 : SlotRowsPass<kSlots, false, false>(m, first, last, h2, invH);
+    };
+    return m.slotCount <= 4 ? with(std::integral_constant<int, 4>{})
+                            : with(std::integral_constant<int, 8>{});
+  }
+
   template <typename S>
   static bool MsdPass(const TickRows<S>& m, int first, int last, S h2, S invH) {
+    if (m.slotRows) return SlotPass(m, first, last, h2, invH);
     return Base::WithWidth(m.dims, [&](auto width) {
       constexpr int kDim = decltype(width)::value;
       using Mask = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;

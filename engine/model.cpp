@@ -79,6 +79,7 @@ bool Model<S>::SetKernelIsa(KernelIsa isa) {
   kernels_ = isa == KernelIsa::kAvx512 ? Avx512Kernels<S>()
              : isa == KernelIsa::kAvx2 ? Avx2Kernels<S>()
                                        : BaselineKernels<S>();
+  planDirty_ = true;  // the slot form's default follows the instruction set (SlotFormPays)
   return true;
 }
 
@@ -99,8 +100,8 @@ void Model<S>::SetIntegrator(IntegratorKind kind, int substeps) {
     vel_[i] = speed;
     prev_[i] = pos_[i] - speed * h;
   }
-  ResizeScratch();  // keeps vel_ (the speeds) for the velocity schemes, clears it otherwise
-  if (threads_.pool) planDirty_ = true;  // threads tick the report's scheme only
+  ResizeScratch();    // keeps vel_ (the speeds) for the velocity schemes, clears it otherwise
+  planDirty_ = true;  // threads and the slot form tick the report's scheme only
 }
 
 template <typename S>
@@ -577,6 +578,7 @@ void Model<S>::SetMass(int mass, S m) {
   if (!Finite(m) || !(m > S(0))) return;
   massValue_[mass] = m;
   if (mobile_[mass]) invMass_[mass] = S(1) / m;
+  if (slots_) SetRowInvMass(mass);
 }
 
 template <typename S>
@@ -609,6 +611,7 @@ void Model<S>::SetGroundDamping(int link, S d2) {
   if (!Finite(d2)) return;
   d2_[link] = d2;
   Classify(link);
+  if (slots_) planDirty_ = true;  // the slot form's copy of D2 (BuildSlots)
 }
 template <typename S>
 void Model<S>::SetRestLength(int link, S l0) {
@@ -639,10 +642,12 @@ void Model<S>::SetPower(int link, S p) {
 template <typename S>
 void Model<S>::SetWallMin(int axis, S lo) {
   if (!std::isnan(lo)) wallMin_[axis] = lo;
+  if (slots_) SetRowWalls();
 }
 template <typename S>
 void Model<S>::SetWallMax(int axis, S hi) {
   if (!std::isnan(hi)) wallMax_[axis] = hi;
+  if (slots_) SetRowWalls();
 }
 
 template <typename S>

@@ -347,6 +347,8 @@ class Model {
   // within the capacity of a first build, allocation-free.
   void BuildGather();
   bool WantsGather() const;
+  bool GatherPays() const;
+  bool SlotFormPays() const;
   void StepMsdGathered(S h);
   static void GatheredJob(void* model, int thread, int phase);
   void BuildPlanInto(std::vector<std::uint32_t>& links, std::vector<int>& mobileRuns,
@@ -464,6 +466,18 @@ class Model {
   std::vector<S> linkForce_, linkOn_;
   std::vector<int> incidentStart_, incidentCursor_, generalLinks_;
   std::vector<std::uint32_t> incident_;
+  // The slot form (TickRows::slotRows, BuildSlots), for the report's scheme: slots_ says it
+  // is in use. Its room is made at the first build (BuildSlots): a rebuild that needs more
+  // (more links on a mass than kMaxSlots, or rows past the room) keeps the incidence lists.
+  static constexpr int kMaxSlots = 8;
+  bool slots_ = false;
+  int slotCount_ = 0;
+  std::vector<S> slotRows_, slotGround_, rowInvMass_, rowMobile_, rowWallMin_, rowWallMax_;
+  std::vector<std::uint32_t> slotOf_;
+  std::vector<std::uint8_t> linkClass_;
+  bool BuildSlots();
+  void SetRowInvMass(int mass);
+  void SetRowWalls();
   // Not copied with the model (a copy may tick on another thread); kept by an assignment.
   // split: the threads a tick runs on (1 in a copy); stale: assigned over, the shares must be
   // cut again for the new structure (the next Step rebuilds the plan, allocation-free).

@@ -56,6 +56,13 @@ struct ModelDebug {
   static bool UsesGatherLayout(Model<S>&& m) {
     return UsesGatherLayout(m);
   }
+  // Whether the gathered layout takes its slot form (TickRows::slotRows), and with how many
+  // slots a mass (4 or Model::kMaxSlots; 0 when not).
+  template <typename S>
+  static int SlotsPerMass(Model<S>& m) {
+    m.PreparePlan();
+    return m.slots_ ? m.slotCount_ : 0;
+  }
   // Another floor than Model::kMinThreadedElements (benchmarks: where do threads start to
   // pay?). Off the audio thread.
   template <typename S>

@@ -9,6 +9,7 @@
 // compiler chooses. Masses are cut into runs of mobile masses and a list of fixed ones.
 #include <algorithm>
 #include <limits>
+#include <type_traits>
 
 #include "engine/model.h"
 
@@ -54,6 +55,12 @@ bool Model<S>::WantsGather() const {
   if (!specialised_ || flock_.active || LinkCount() == 0 || IsChain() || !proxies_.empty())
     return false;
   if (gatherMode_ != GatherLayout::kAuto) return gatherMode_ == GatherLayout::kOn;
+  return GatherPays() || SlotFormPays();
+}
+
+// Where the gathered layout pays without its slot form: threads, or ground damping on most links.
+template <typename S>
+bool Model<S>::GatherPays() const {
   const bool threaded = threads_.pool && threads_.pool->Count() > 1 &&
                         integrator_ == IntegratorKind::kMsd &&
                         MassCount() + LinkCount() >= minThreadedElements_;
@@ -67,6 +74,15 @@ bool Model<S>::WantsGather() const {
                 lMin_[l] <= S(0) && lMax_[l] == std::numeric_limits<S>::infinity() &&
                 d2_[l] != S(0);
   return threaded || (dims_ > 1 && 2 * grounded > LinkCount());
+}
+
+// Where the slot form pays on one thread: 3-D double rows in the AVX-512 build, whose row kernel
+// (gather_rows3.h) makes a plate's tick 1.5 times as fast as the scattering kernels'
+// (docs/performance.md); elsewhere it is not measured to pay.
+template <typename S>
+bool Model<S>::SlotFormPays() const {
+  return std::is_same_v<S, double> && dims_ == 3 && integrator_ == IntegratorKind::kMsd &&
+         isa_ == KernelIsa::kAvx512;
 }
 
 // The incidence lists of gather_kernels.h: for each mass its links' ends in increasing link
@@ -89,12 +105,15 @@ void Model<S>::BuildGather() {
     generalLinks_.reserve(linkRoom);
     incidentStart_.reserve(massRoom + 1);
     incidentCursor_.reserve(massRoom);
+    linkClass_.reserve(linkRoom);
   }
+  slots_ = false;
   if (!gather_) return;
   linkForce_.resize(static_cast<size_t>(links) * dims_);
   linkOn_.resize(static_cast<size_t>(links));
   incident_.resize(2 * static_cast<size_t>(links));
   generalLinks_.clear();
+  linkClass_.resize(static_cast<size_t>(links));
   incidentStart_.assign(static_cast<size_t>(masses) + 1, 0);
   for (int l = 0; l < links; ++l) ++incidentStart_[m1_[l] + 1], ++incidentStart_[m2_[l] + 1];
   for (int i = 0; i < masses; ++i) incidentStart_[i + 1] += incidentStart_[i];
@@ -113,12 +132,18 @@ void Model<S>::BuildGather() {
         cls = plain ? 2 : 3;
         if (!plain) generalLinks_.push_back(l);
       }
+      linkClass_[static_cast<size_t>(l)] = static_cast<std::uint8_t>(cls);
       const std::uint32_t ground = !IsSignedKind(kind_[l]) && d2_[l] != S(0) ? 2u : 0u;
       const std::uint32_t code =
           static_cast<std::uint32_t>(l) << TickRows<S>::kIncidentShift | cls << 2 | ground;
       incident_[static_cast<size_t>(incidentCursor_[m1_[l]]++)] = code;
       incident_[static_cast<size_t>(incidentCursor_[m2_[l]]++)] = code | 1u;
     }
+  }
+  slots_ = BuildSlots();
+  if (!slots_ && gatherMode_ == GatherLayout::kAuto && !GatherPays()) {
+    gather_ = false;  // taken for the slot form, which this structure cannot have
+    return;
   }
   // The threads' shares: links in equal parts; masses by their work (two per mass, one per
   // link end), so each share gathers about as much.
@@ -133,6 +158,86 @@ void Model<S>::BuildGather() {
     const long long target = work * t / threads_.split;
     while (i < masses && 2LL * i + incidentStart_[i] < target) ++i;
     massSplit_[t] = t == threads_.split ? masses : i;
+  }
+}
+
+// The slot form of the gathered layout (TickRows::slotRows), for the report's scheme: each
+// mass's k-th incident link (in link order) writes its slot k, so the mass pass adds the same
+// terms in the same order as GatherRows, over rows with stride 1. The room is made at the first
+// build (at load) for the structure's capacity; a later build that needs more returns false and
+// the tick keeps the incidence lists, without allocating.
+template <typename S>
+bool Model<S>::BuildSlots() {
+  if (integrator_ != IntegratorKind::kMsd) return false;
+  const int masses = MassCount(), links = LinkCount();
+  int most = 0;
+  for (int i = 0; i < masses; ++i) most = std::max(most, incidentStart_[i + 1] - incidentStart_[i]);
+  if (most == 0 || most > kMaxSlots) return false;
+  const int slots = most <= 4 ? 4 : kMaxSlots;  // GatherKernels::SlotPass's two forms
+  const size_t plane = static_cast<size_t>(masses) * dims_;
+  const size_t rows = plane * static_cast<size_t>(slots);
+  if (rows >= (size_t{1} << 32)) return false;  // slotOf_ holds 32-bit offsets
+  if (slotRows_.capacity() == 0) {  // the first build: room for the structure's capacity
+    const size_t massRoom = std::max(dir_.massId_.capacity(), static_cast<size_t>(masses));
+    const size_t linkRoom = std::max(m1_.capacity(), static_cast<size_t>(links));
+    const size_t room = std::max(rows, massRoom * dims_ * 4);
+    slotRows_.reserve(room);
+    slotGround_.reserve(room);
+    for (auto* row : {&rowInvMass_, &rowMobile_, &rowWallMin_, &rowWallMax_})
+      row->reserve(massRoom * dims_);
+    slotOf_.reserve(2 * linkRoom);
+  }
+  if (rows > slotRows_.capacity() || plane > rowInvMass_.capacity() ||
+      2 * static_cast<size_t>(links) > slotOf_.capacity())
+    return false;
+  slotCount_ = slots;
+  slotRows_.assign(rows, S(-0.0));
+  slotOf_.resize(2 * static_cast<size_t>(links));
+  bool ground = false;
+  for (int i = 0; i < masses; ++i)
+    for (int e = incidentStart_[i]; e < incidentStart_[i + 1]; ++e) {
+      const std::uint32_t code = incident_[static_cast<size_t>(e)];
+      const size_t l = code >> TickRows<S>::kIncidentShift;
+      slotOf_[2 * l + (code & 1)] = static_cast<std::uint32_t>(
+          static_cast<size_t>(e - incidentStart_[i]) * plane + static_cast<size_t>(i) * dims_);
+      ground |= (code & 2) != 0;
+    }
+  slotGround_.clear();
+  if (ground) {
+    slotGround_.assign(rows, S(0));
+    for (int i = 0; i < masses; ++i)
+      for (int e = incidentStart_[i]; e < incidentStart_[i + 1]; ++e) {
+        const std::uint32_t code = incident_[static_cast<size_t>(e)];
+        if (!(code & 2)) continue;
+        const size_t l = code >> TickRows<S>::kIncidentShift;
+        std::fill_n(slotGround_.begin() + slotOf_[2 * l + (code & 1)], dims_, d2_[l]);
+      }
+  }
+  rowInvMass_.resize(plane);
+  rowMobile_.resize(plane);
+  for (int i = 0; i < masses; ++i) SetRowInvMass(i);
+  SetRowWalls();
+  return true;
+}
+
+// A mass's values on its rows of the slot form (Model::SetMass, SetMobile's rebuild).
+template <typename S>
+void Model<S>::SetRowInvMass(int mass) {
+  const size_t r = Row(mass);
+  if (r + dims_ > rowInvMass_.size()) return;
+  std::fill_n(rowInvMass_.begin() + r, dims_, invMass_[mass]);
+  std::fill_n(rowMobile_.begin() + r, dims_, mobile_[mass] ? S(1) : S(0));
+}
+
+// The walls on every row of the slot form (Model::SetWallMin / SetWallMax).
+template <typename S>
+void Model<S>::SetRowWalls() {
+  const size_t plane = rowInvMass_.size();
+  rowWallMin_.resize(plane);
+  rowWallMax_.resize(plane);
+  for (size_t r = 0; r < plane; ++r) {
+    rowWallMin_[r] = wallMin_[r % dims_];
+    rowWallMax_[r] = wallMax_[r % dims_];
   }
 }
 
@@ -197,6 +302,16 @@ template bool Model<float>::InstallPlan(TickPlan&);
 template bool Model<double>::InstallPlan(TickPlan&);
 template void Model<float>::BuildGather();
 template void Model<double>::BuildGather();
+template bool Model<float>::BuildSlots();
+template bool Model<double>::BuildSlots();
+template void Model<float>::SetRowInvMass(int);
+template void Model<double>::SetRowInvMass(int);
+template void Model<float>::SetRowWalls();
+template void Model<double>::SetRowWalls();
+template bool Model<float>::GatherPays() const;
+template bool Model<double>::GatherPays() const;
+template bool Model<float>::SlotFormPays() const;
+template bool Model<double>::SlotFormPays() const;
 template bool Model<float>::WantsGather() const;
 template bool Model<double>::WantsGather() const;
 template void Model<float>::BuildPlanInto(std::vector<std::uint32_t>&, std::vector<int>&,

@@ -30,7 +30,9 @@ namespace msd {
 
 #ifdef MSD_HAVE_AVX512_KERNELS
 namespace {
-struct IsaAvx512 {};
+struct IsaAvx512 {
+  static constexpr bool kMaskedRows = true;  // gather_rows3.h
+};
 }  // namespace
 
 template <typename S>

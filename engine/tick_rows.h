@@ -77,6 +77,22 @@ struct TickRows {
   const int* generalLinks;  // the links of class 3 (GeneralTerm), sorted
   std::size_t generalCount;
   const S* ext;  // the messages' forces for this tick, or null (none pending)
+  // The slot form of the gathered layout (the report's scheme only; Model::BuildSlots): each
+  // mass has slotCount slots, one per incident link in increasing link order, the rest -0
+  // (the identity of IEEE addition, so a mass with fewer links sums to the same bits). Slot s
+  // of mass i is the row slotRows + s * slotPlane + i * dims; the link pass writes -F·d (mass 1)
+  // and +F·d (mass 2) there, or -0 where the force does not apply, at slotOf[2l] and
+  // slotOf[2l + 1]. slotGround: the same rows, each link end's ground damping D2 (0 if none),
+  // or null when no link has any. The mass pass then reads rows with stride 1, any width:
+  // rowInvMass, rowMobile (1 or 0) and rowWallMin / rowWallMax are each mass's values on its
+  // rows. Null slotRows: the incidence lists above.
+  S* slotRows;
+  const S* slotGround;
+  const std::uint32_t* slotOf;
+  const std::uint8_t* linkClass;  // GatherKernels::kClass* of each link
+  std::size_t slotPlane;
+  int slotCount;
+  const S *rowInvMass, *rowMobile, *rowWallMin, *rowWallMax;
 
   LinkSegment Segment(std::size_t s) const {
     return DecodeSegment(linkPlan, segments, s, links, m1, m2);

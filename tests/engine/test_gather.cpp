@@ -9,6 +9,7 @@
 #include <sched.h>
 
 #include <atomic>
+#include <cmath>
 #include <random>
 #include <thread>
 #include <vector>
@@ -111,9 +112,9 @@ TEST_P(GatherLayoutWidths, EveryInstructionSetGivesTheSameBits) {
 INSTANTIATE_TEST_SUITE_P(Widths, GatherLayoutWidths, ::testing::Values(1, 2, 3, 5, 13));
 
 TEST(GatherLayout, AutoTakesItWhereMostLinksHaveGroundDamping) {
-  Model<double> plate(3);
+  Model<double> plate(2);
   for (int i = 0; i < 16; ++i) {
-    plate.AddMass(Mass(1, i % 4 != 0, {double(i % 4), double(i / 4), 0}));
+    plate.AddMass(Mass(1, i % 4 != 0, {double(i % 4), double(i / 4)}));
     if (i % 4 > 0) plate.AddLink(Link(i - 1, i, 0.1, 0.01));
     if (i >= 4) plate.AddLink(Link(i - 4, i, 0.1, 0.01));
   }
@@ -126,6 +127,60 @@ TEST(GatherLayout, AutoTakesItWhereMostLinksHaveGroundDamping) {
     if (i > 0) chain.AddLink(Link(i - 1, i, 0.1, 0.01));
   }
   EXPECT_FALSE(ModelDebug::UsesGatherLayout(chain));
+}
+
+// The slot form (TickRows::slotRows): 4 slots a mass for a plate, Model::kMaxSlots for the
+// scene above (a chain and random links over the grid), none past kMaxSlots links on a mass;
+// the same bits as the scattering kernels in each case.
+TEST(GatherSlots, TakesFourOrEightSlotsAndNoneForAHub) {
+  Model<double> plate = PlateScene<double>(3, IntegratorKind::kMsd);
+  Model<double> grid(3);
+  for (int i = 0; i < 36; ++i) {
+    grid.AddMass(Mass(1, i % 6 != 0, {double(i % 6), double(i / 6), 0.01 * (i % 5)}));
+    if (i % 6 > 0) grid.AddLink(WithRest(Link(i - 1, i, 0.1, 0.01), 0.9));
+    if (i >= 6) grid.AddLink(WithRest(Link(i - 6, i, 0.1, 0.01), 0.9));
+  }
+  Model<double> hub(3);
+  for (int i = 0; i < 12; ++i) {
+    hub.AddMass(Mass(1, i != 0, {std::cos(i * 0.5), std::sin(i * 0.5), 0.1 * i}));
+    if (i > 0) hub.AddLink(WithRest(Link(0, i, 0.1, 0.01), 0.5));  // 11 links on mass 0
+  }
+  hub.SetSpeed(3, 2, 0.05);
+  grid.SetSpeed(14, 2, 0.05);
+  const std::pair<Model<double>*, int> cases[] = {{&plate, 8},  // Model::kMaxSlots
+                                                  {&grid, 4},
+                                                  {&hub, 0}};
+  for (auto [model, slots] : cases) {
+    Model<double> scattered = *model;
+    ModelDebug::SetGatherLayout(scattered, GatherLayout::kOff);
+    ModelDebug::SetGatherLayout(*model, GatherLayout::kOn);
+    ASSERT_TRUE(ModelDebug::UsesGatherLayout(*model));
+    EXPECT_EQ(ModelDebug::SlotsPerMass(*model), slots);
+    ExpectSameBits(scattered, *model, 300, "slots");
+  }
+}
+
+// What the slot form copies onto its rows (masses, mobility, walls, ground damping) follows
+// the setters mid-run, and a change of integrator leaves it.
+TEST(GatherSlots, FollowsTheSettersMidRun) {
+  Model<double> scattered = PlateScene<double>(3, IntegratorKind::kMsd);
+  Model<double> slotted = PlateScene<double>(3, IntegratorKind::kMsd);
+  ModelDebug::SetGatherLayout(scattered, GatherLayout::kOff);
+  ModelDebug::SetGatherLayout(slotted, GatherLayout::kOn);
+  ASSERT_GT(ModelDebug::SlotsPerMass(slotted), 0);
+  ExpectSameBits(scattered, slotted, 50, "before");
+  for (Model<double>* m : {&scattered, &slotted}) {
+    m->SetMass(8, 3.5);
+    m->SetWallMax(2, 0.02);
+    m->SetGroundDamping(2, 0.01);
+    m->SetGroundDamping(5, 0.0);
+    m->SetMobile(9, false);
+  }
+  ExpectSameBits(scattered, slotted, 100, "after the setters");
+  for (Model<double>* m : {&scattered, &slotted}) m->SetMobile(9, true);
+  ExpectSameBits(scattered, slotted, 50, "mobile again");
+  slotted.SetIntegrator(IntegratorKind::kCentredDamping);
+  EXPECT_EQ(ModelDebug::SlotsPerMass(slotted), 0);
 }
 
 // N threads against one, at sizes over the threshold (Model::kMinThreadedElements).

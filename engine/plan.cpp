@@ -81,8 +81,17 @@ bool Model<S>::GatherPays() const {
 // (docs/performance.md); elsewhere it is not measured to pay.
 template <typename S>
 bool Model<S>::SlotFormPays() const {
-  return std::is_same_v<S, double> && dims_ == 3 && integrator_ == IntegratorKind::kMsd &&
-         isa_ == KernelIsa::kAvx512;
+  if (!std::is_same_v<S, double> || dims_ != 3 || integrator_ != IntegratorKind::kMsd ||
+      isa_ != KernelIsa::kAvx512)
+    return false;
+  // Not where most links are in stride-1 runs (a chain, a grid made row by row): the
+  // scattering kernels' runs were not measured against it.
+  int inRuns = 0;
+  for (size_t s = 0; s < linkPlan_.size(); ++s) {
+    const LinkSegment seg = Segment(s);
+    if (seg.kind == SegmentKind::kRun) inRuns += seg.count;
+  }
+  return 2 * inRuns <= LinkCount();
 }
 
 // The incidence lists of gather_kernels.h: for each mass its links' ends in increasing link
@@ -168,39 +177,45 @@ void Model<S>::BuildGather() {
 // the tick keeps the incidence lists, without allocating.
 template <typename S>
 bool Model<S>::BuildSlots() {
-  if (integrator_ != IntegratorKind::kMsd) return false;
+  // Up to 3 axes (SceneBytesEstimate counts its room there), and at most 4 slot rows a link
+  // end (so a mass's padding stays within that room).
+  if (integrator_ != IntegratorKind::kMsd || dims_ > 3) return false;
   const int masses = MassCount(), links = LinkCount();
   int most = 0;
   for (int i = 0; i < masses; ++i) most = std::max(most, incidentStart_[i + 1] - incidentStart_[i]);
   if (most == 0 || most > kMaxSlots) return false;
   const int slots = most <= 4 ? 4 : kMaxSlots;  // GatherKernels::SlotPass's two forms
+  if (static_cast<long long>(slots) * masses > 8LL * links) return false;
   const size_t plane = static_cast<size_t>(masses) * dims_;
   const size_t rows = plane * static_cast<size_t>(slots);
   if (rows >= (size_t{1} << 32)) return false;  // slotOf_ holds 32-bit offsets
+  bool ground = false;
+  for (int i = 0; i < masses && !ground; ++i)
+    for (int e = incidentStart_[i]; e < incidentStart_[i + 1]; ++e)
+      ground |= (incident_[static_cast<size_t>(e)] & 2) != 0;
   if (slotRows_.capacity() == 0) {  // the first build: room for the structure's capacity
     const size_t massRoom = std::max(dir_.massId_.capacity(), static_cast<size_t>(masses));
     const size_t linkRoom = std::max(m1_.capacity(), static_cast<size_t>(links));
-    const size_t room = std::max(rows, massRoom * dims_ * 4);
+    const size_t room = std::min(massRoom * slots, 8 * linkRoom) * dims_;
     slotRows_.reserve(room);
-    slotGround_.reserve(room);
+    if (ground) slotGround_.reserve(room);  // (none: ground damping set later keeps the lists)
     for (auto* row : {&rowInvMass_, &rowMobile_, &rowWallMin_, &rowWallMax_})
       row->reserve(massRoom * dims_);
     slotOf_.reserve(2 * linkRoom);
   }
   if (rows > slotRows_.capacity() || plane > rowInvMass_.capacity() ||
-      2 * static_cast<size_t>(links) > slotOf_.capacity())
+      2 * static_cast<size_t>(links) > slotOf_.capacity() ||
+      (ground && rows > slotGround_.capacity()))
     return false;
   slotCount_ = slots;
   slotRows_.assign(rows, S(-0.0));
   slotOf_.resize(2 * static_cast<size_t>(links));
-  bool ground = false;
   for (int i = 0; i < masses; ++i)
     for (int e = incidentStart_[i]; e < incidentStart_[i + 1]; ++e) {
       const std::uint32_t code = incident_[static_cast<size_t>(e)];
       const size_t l = code >> TickRows<S>::kIncidentShift;
       slotOf_[2 * l + (code & 1)] = static_cast<std::uint32_t>(
           static_cast<size_t>(e - incidentStart_[i]) * plane + static_cast<size_t>(i) * dims_);
-      ground |= (code & 2) != 0;
     }
   slotGround_.clear();
   if (ground) {

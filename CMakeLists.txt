@@ -39,6 +39,8 @@ if(MSD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+  # Every target of the fuzz build, the replay_* tests too: engine/limits.h's fuzz-build bound.
+  add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 endif()
 
 find_package(PkgConfig REQUIRED)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/limits.h"
 #include "engine/msd_message.h"
 #include "instruments/scene/split_mix64.h"
 #include "instruments/scene/toml_fields.h"
@@ -13,7 +14,9 @@ namespace {
 // Above 3-D the search's grid (3 axes, engine/flock_search.cpp) does not bound the candidates:
 // birds^2 x dims a tick, at most this (about 0.2 s a tick here; 2,900 birds in 32-D, 8,200 in
 // 4-D).
-constexpr long long kMaxFlockPairWork = 1LL << 28;
+// The fuzz build (engine/limits.h) bounds every flock, 2-D and 3-D too, at kMaxFuzzFlockPairWork.
+constexpr long long kMaxFlockPairWork = kFuzzBuild ? kMaxFuzzFlockPairWork : 1LL << 28;
+constexpr int kFlockPairWorkAboveDims = kFuzzBuild ? 1 : 3;
 
 // SplitMix64 (instruments/scene/split_mix64.h), as the other generators: fully specified, so a seed
 // gives the same flock on every machine.
@@ -71,15 +74,17 @@ GeneratedFlock ReadFlockGenerator(const TomlFields& f, int dims, double tickRate
   const int count = static_cast<int>(f.Integer("count", 100, 2, 1'000'000));
   // The neighbour search's grid spans 3 axes: above 3-D it compares about every pair, count^2 x
   // dims a tick (a 32-D flock of 100,000 birds took minutes a tick). Bounded at load.
-  if (dims > 3 && static_cast<long long>(count) * count * dims > kMaxFlockPairWork)
-    f.Fail("count", std::to_string(count) + " birds in " + std::to_string(dims) +
-                        "-D: the neighbour search compares count x count x dims = " +
-                        std::to_string(static_cast<long long>(count) * count * dims) +
-                        " values a tick above 3-D; at most " + std::to_string(kMaxFlockPairWork) +
-                        " (about " +
-                        std::to_string(static_cast<long long>(
-                            std::sqrt(static_cast<double>(kMaxFlockPairWork) / dims))) +
-                        " birds)");
+  if (dims > kFlockPairWorkAboveDims &&
+      static_cast<long long>(count) * count * dims > kMaxFlockPairWork)
+    f.Fail("count",
+           std::to_string(count) + " birds in " + std::to_string(dims) +
+               "-D: the neighbour search compares count x count x dims = " +
+               std::to_string(static_cast<long long>(count) * count * dims) +
+               (kFuzzBuild ? " values a tick; the fuzz build takes" : " values a tick above 3-D;") +
+               " at most " + std::to_string(kMaxFlockPairWork) + " (about " +
+               std::to_string(static_cast<long long>(
+                   std::sqrt(static_cast<double>(kMaxFlockPairWork) / dims))) +
+               " birds)");
   const double mass = f.Number("mass", 1.0);
   if (!(mass > 0)) f.Fail("mass", "must be > 0");
   const std::vector<double> lo = Box(f, "box_min", dims, -1.0);

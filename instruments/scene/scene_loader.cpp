@@ -379,12 +379,26 @@ class Loader {
       f.Fail(key, "makes " + std::to_string(l) + " links; at most " + std::to_string(kMaxLinks));
     // [scene] polyphony: the scene and its copies, counted before anything is generated.
     const long long copies = def_.polyphony > 0 ? def_.polyphony + 1LL : 1;
+    if (const std::string e = FuzzBoundExcess(m, l, copies); !e.empty()) f.Fail(key, e);
     if (SceneBytesEstimate(m, l, def_.dims, def_.integrator) * copies > kMaxSceneBytes)
       f.Fail(key, "needs more than 1 GiB for " + std::to_string(m) + " masses and " +
                       std::to_string(l) + " links in " + std::to_string(def_.dims) + "-D" +
                       (copies > 1 ? " (the scene and its " + std::to_string(def_.polyphony) +
                                         " copies of [scene] polyphony)"
                                   : std::string()));
+  }
+
+  // The fuzz build's bound (engine/limits.h; no other build has it): "" when `masses` and
+  // `links` in all, in `copies` models, are within it; else why not, for a one-line error.
+  std::string FuzzBoundExcess(long long masses, long long links, long long copies) const {
+    const long long work = (masses + links) * def_.dims * def_.substeps * copies;
+    if (!kFuzzBuild || work <= kMaxFuzzSceneElements) return "";
+    std::string times = " x " + std::to_string(def_.dims) + " dims";
+    if (def_.substeps > 1) times += " x " + std::to_string(def_.substeps) + " substeps";
+    if (copies > 1) times += " x " + std::to_string(copies) + " models ([scene] polyphony)";
+    return "makes " + std::to_string(masses) + " masses and " + std::to_string(links) + " links" +
+           times + " = " + std::to_string(work) + "; the fuzz build takes at most " +
+           std::to_string(kMaxFuzzSceneElements) + " (engine/limits.h)";
   }
 
   int AddMass(const TomlFields& f, const char* key, MassDef m) {
@@ -616,7 +630,7 @@ class Loader {
     const long long masses = static_cast<long long>(def_.masses.size() + model.masses.size() * 2);
     const long long links =
         static_cast<long long>(def_.links.size() + model.links.size() + model.masses.size());
-    if (masses > kMaxMasses || links > kMaxLinks ||
+    if (masses > kMaxMasses || links > kMaxLinks || !FuzzBoundExcess(masses, links, 1).empty() ||
         SceneBytesEstimate(masses, links, 1, def_.integrator) > kMaxSceneBytes)
       throw ScriptError(where + "'" + mdlPath_ + "' passes the scene limits (docs/scenes.md)");
     AppendMdlModel(model, def_);
@@ -631,6 +645,12 @@ class Loader {
                         "-D but the scene is " + std::to_string(def_.dims) + "-D");
     // The script's masses come after the scene's own; the mirror takes them for references.
     ApplyAtLoad(masses_.Mirror(), script);
+    // The mirror holds the scene's masses and the script's masses and links.
+    const Model<double>& all = masses_.Mirror();
+    if (const std::string e = FuzzBoundExcess(
+            all.MassCount(), all.LinkCount() + static_cast<long long>(def_.links.size()), 1);
+        !e.empty())
+      throw ScriptError(file_ + ":" + std::to_string(scriptLine_) + ": model.script: " + e);
     def_.script = std::move(script);
   }
 

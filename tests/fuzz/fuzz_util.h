@@ -49,8 +49,14 @@ inline void CheckFinite(std::span<const float> out) {
     if (!std::isfinite(v)) Bug("non-finite output sample");
 }
 
-// Builds a player and runs `samples` frames in blocks of 64, MIDI as given (frame 0 of the
-// first block). Errors while building are the input's fault and return false.
+// The ticks RunScene plays at most: at the audio rate 512 samples are 512 ticks, which under
+// ASan+UBSan cost seconds for a model the fuzz build's bounds accept (docs/reliability.md).
+// At the default 200 Hz, 512 samples are 3 ticks: the bound is not reached.
+inline constexpr std::int64_t kMaxRunTicks = 16;
+
+// Builds a player and runs `samples` frames in blocks of 16, MIDI as given (frame 0 of the
+// first block), until kMaxRunTicks ticks are done. Errors while building are the input's
+// fault and return false.
 inline bool RunScene(SceneDef def, int samples, std::span<const MidiMessage> midi = {}) {
   std::unique_ptr<ScenePlayer> player;
   try {
@@ -59,9 +65,10 @@ inline bool RunScene(SceneDef def, int samples, std::span<const MidiMessage> mid
   } catch (const std::exception&) {
     return false;
   }
-  std::vector<float> out(64 * static_cast<std::size_t>(player->Channels()));
-  for (int done = 0; done < samples; done += 64) {
-    player->Process(done == 0 ? midi : std::span<const MidiMessage>(), out, 64);
+  constexpr int kBlock = 16;
+  std::vector<float> out(kBlock * static_cast<std::size_t>(player->Channels()));
+  for (int done = 0; done < samples && player->Ticks() < kMaxRunTicks; done += kBlock) {
+    player->Process(done == 0 ? midi : std::span<const MidiMessage>(), out, kBlock);
     CheckFinite(out);
   }
   return true;

@@ -26,3 +26,9 @@ foreach(h ${_harnesses})
   add_test(NAME fuzz_corpus_${h}
            COMMAND replay_${h} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h})
 endforeach()
+
+# The fuzz build's bounds (engine/limits.h): refused there, loaded in every other build.
+add_executable(test_fuzz_bounds test_fuzz_bounds.cpp)
+target_include_directories(test_fuzz_bounds PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_fuzz_bounds PRIVATE msd_instruments GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_fuzz_bounds DISCOVERY_TIMEOUT 30)

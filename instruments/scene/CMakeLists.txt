@@ -7,6 +7,11 @@ add_library(msd_scene STATIC
   flock_generator.cpp
   mesh_generators.cpp
   scene_loader.cpp
+  scene_load_context.cpp
+  scene_structure.cpp
+  scene_bindings.cpp
+  scene_expression.cpp
+  scene_osc.cpp
   mdl_scene.cpp
   mdl_writer.cpp
   presets.cpp

@@ -57,12 +57,12 @@ CONTROL_PATH = {
     ("instruments/scene/delaunay_cgal.cpp", "Coincide"),
     ("instruments/scene/delaunay_cgal.cpp", "CGAL::spatial_sort"),
     ("instruments/scene/delaunay_cgal.cpp", "TriangulateDelaunay"),
-    ("instruments/scene/scene_loader.cpp", "ForEachTable"),
+    ("instruments/scene/scene_load_context.h", "ForEachTable"),
     ("instruments/scene/scene_loader.cpp", "CheckPolyphony"),
-    ("instruments/scene/scene_loader.cpp", "Sub"),
-    ("instruments/scene/scene_loader.cpp", "ReadSceneAndModel"),
-    ("instruments/scene/scene_loader.cpp", "ReadScript"),
-    ("instruments/scene/scene_loader.cpp", "ReadMdl"),  # [model] mdl: at load
+    ("instruments/scene/scene_load_context.cpp", "LoadContext::Sub"),
+    ("instruments/scene/scene_loader.cpp", "ReadModel"),
+    ("instruments/scene/scene_structure.cpp", "ReadScript"),
+    ("instruments/scene/scene_structure.cpp", "ReadMdl"),  # [model] mdl: at load
     ("instruments/scene/mdl_scene.cpp", "SceneFromMdlText"),  # a .mdl at load
     ("instruments/scene/mdl_scene.cpp", "SceneFromMdlFile"),
     ("instruments/scene/mdl_writer.cpp", "Refuse"),  # msdsynth export

@@ -87,6 +87,13 @@ inline constexpr long long SceneBytesEstimate(long long masses, long long links,
          links * (272LL + 16LL * dims);
 }
 
+// A mass's parameters (§4.2: M, and whether it moves): one struct for the scene's mass
+// (MassDef) and the creation call (Model::TryAddMass), as LinkParams is for links.
+struct MassParams {
+  double mass = 1.0;  // M > 0; refused otherwise
+  bool mobile = true;
+};
+
 // A mass's definition, with its Boost.Container coordinates, is in engine/mass_def.h: only
 // the units that build or read masses include Boost (issue 25).
 struct MassDef;

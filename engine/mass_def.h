@@ -19,10 +19,8 @@ namespace msd {
 // of a big generated scene's load).
 using Coordinates = boost::container::small_vector<double, 3>;
 
-struct MassDef {
+struct MassDef : MassParams {
   std::string name;
-  double mass = 1.0;  // M > 0; refused otherwise
-  bool mobile = true;
   Coordinates position;  // one value per dimension; missing values are 0
   // Its speed at load, model units per tick (x[0] - x[-1]); empty: at rest. A .mdl mass's
   // delayed position (docs/mdl.md).

@@ -189,16 +189,17 @@ int Model<S>::AddMass(const MassDef& def) {
 }
 
 template <typename S>
-int Model<S>::TryAddMass(std::uint32_t nameId, bool mobile, double m, const double* x,
-                         int restoreId) noexcept {
-  const S mass = static_cast<S>(m);
-  if (!(mass > S(0)) || !std::isfinite(mass) || !std::isfinite(S(1) / mass)) return -1;
+int Model<S>::TryAddMass(const MassParams& params, const MassPlace& place) noexcept {
+  const S mass = static_cast<S>(params.mass);
+  const double* x = place.position;
+  const int restoreId = place.restoreId;
+  if (!(mass > S(0)) || !std::isfinite(mass) || !std::isfinite(S(1) / mass) || !x) return -1;
   for (int a = 0; a < dims_; ++a)
     if (!(std::abs(x[a]) <= static_cast<double>(guardLimit_))) return -1;
   if (restoreId >= 0 && (restoreId >= dir_.nextMassId_ || dir_.MassIndexOfId(restoreId) >= 0))
     return -1;
-  if (nameId >= dir_.names_.Count() || !RoomForMass()) return -1;
-  return InsertMass(nameId, mobile, mass, x, dims_, restoreId);
+  if (place.nameId >= dir_.names_.Count() || !RoomForMass()) return -1;
+  return InsertMass(place.nameId, params.mobile, mass, x, dims_, restoreId);
 }
 
 template <typename S>

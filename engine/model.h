@@ -65,6 +65,16 @@ struct LinkPlace {
   int restoreId = -1;
 };
 
+// Where Model::TryAddMass puts a mass and what it calls it: its name by its id in the model's
+// name table, its position (Dims() values; required), and restoreId >= 0 for a mass made
+// again with that creation number (undelete). What the mass is, is its MassParams
+// (engine/defs.h).
+struct MassPlace {
+  std::uint32_t nameId = 0;
+  const double* position = nullptr;
+  int restoreId = -1;
+};
+
 template <typename S>
 class Model {
  public:
@@ -127,8 +137,7 @@ class Model {
   // `restoreId` >= 0 makes a deleted element again with that creation number, at the place in
   // the model's order it had (the msd message `undelete`, the editor's undo): refused (-1) when
   // the number was never given or is in use. It returns that number.
-  int TryAddMass(std::uint32_t nameId, bool mobile, double mass, const double* position,
-                 int restoreId = -1) noexcept;
+  int TryAddMass(const MassParams& params, const MassPlace& place) noexcept;
   int TryAddLink(const LinkParams& params, const LinkPlace& place) noexcept;
   bool TrySetLinkKind(int link, LinkKind kind, const double* direction) noexcept;
   // The room the structure has: elements, rows of oriented links, distinct names.

@@ -382,7 +382,10 @@ MsdResult ApplyMsdOp(Model<S>& model, const MsdOp& op, MsdProgram& program,
       if (op.restoreId >= 0 && (op.restoreId >= model.Directory().NextMassId() ||
                                 model.Directory().MassIndexOfId(op.restoreId) >= 0))
         return MsdResult::kRefused;
-      return model.TryAddMass(op.nameId, op.mobile, op.value, op.vector.data(), op.restoreId) >= 0
+      return model.TryAddMass(
+                 {.mass = op.value, .mobile = op.mobile},
+                 {.nameId = op.nameId, .position = op.vector.data(), .restoreId = op.restoreId}) >=
+                     0
                  ? MsdResult::kApplied
                  : MsdResult::kNoRoom;
     }

@@ -180,8 +180,8 @@ TEST(Flock, EveryLinkJoinsABirdToOneOfItsVisibleNearest) {
 // length; and a mutual pair is one link (a flock of two that see each other: one link).
 TEST(Flock, TwoBirdsFacingEachOtherMakeOneLink) {
   Model<double> m(2);
-  m.AddMass(MassDef{"a", 1.0, true, {0, 0}});
-  m.AddMass(MassDef{"b", 1.0, true, {1, 0}});
+  m.AddMass(MassDef{{1.0, true}, "a", {0, 0}});
+  m.AddMass(MassDef{{1.0, true}, "b", {1, 0}});
   m.SetSpeed(0, 0, 0.001);
   m.SetSpeed(1, 0, -0.001);
   FlockDef def;
@@ -214,8 +214,8 @@ TEST(Flock, SeparationOfNearlyCoincidentBirdsIsBoundedAndFinite) {
   for (double delta : {0.0, 1e-300, 1e-150, 1e-9, 1e-3, 0.01, 0.1, 1.0, 10.0}) {
     SCOPED_TRACE(testing::Message() << "delta " << delta);
     Model<double> m(3);
-    m.AddMass(MassDef{"a", 1.0, true, {0, 0, 0}});
-    m.AddMass(MassDef{"b", 1.0, true, {delta, 0, 0}});
+    m.AddMass(MassDef{{1.0, true}, "a", {0, 0, 0}});
+    m.AddMass(MassDef{{1.0, true}, "b", {delta, 0, 0}});
     FlockDef def;
     def.rule = FlockDef::Rule::kBoids;
     def.neighbours = 1;
@@ -242,8 +242,8 @@ TEST(Flock, SeparationOfNearlyCoincidentBirdsIsBoundedAndFinite) {
   }
   // At δ = ε the bound itself.
   Model<double> m(3);
-  m.AddMass(MassDef{"a", 1.0, true, {0, 0, 0}});
-  m.AddMass(MassDef{"b", 1.0, true, {eps, 0, 0}});
+  m.AddMass(MassDef{{1.0, true}, "a", {0, 0, 0}});
+  m.AddMass(MassDef{{1.0, true}, "b", {eps, 0, 0}});
   FlockDef def;
   def.rule = FlockDef::Rule::kBoids;
   def.neighbours = 1;
@@ -256,8 +256,8 @@ TEST(Flock, SeparationOfNearlyCoincidentBirdsIsBoundedAndFinite) {
   // A softening that is not > 0 is refused.
   for (double bad : {0.0, -1.0, std::nan("")}) {
     Model<double> n(3);
-    n.AddMass(MassDef{"a", 1.0, true, {0, 0, 0}});
-    n.AddMass(MassDef{"b", 1.0, true, {1, 0, 0}});
+    n.AddMass(MassDef{{1.0, true}, "a", {0, 0, 0}});
+    n.AddMass(MassDef{{1.0, true}, "b", {1, 0, 0}});
     FlockDef d = def;
     d.separationSoftening = bad;
     EXPECT_THROW(n.SetFlock(d, birds, "wing"), std::invalid_argument);

@@ -69,6 +69,43 @@ TEST(LinkParams, TheCreationCallRefusesWhatAddLinkRefuses) {
   EXPECT_EQ(m.LinkCount(), 0);
 }
 
+// TryAddMass takes a MassParams, as TryAddLink takes a LinkParams (it was 5 positional
+// arguments): the creation call, given a MassDef's own parameters, makes the mass AddMass
+// makes from the MassDef, and refuses what AddMass refuses.
+TEST(MassParams, TheCreationCallMakesTheMassAMassDefMakes) {
+  MassDef def;
+  def.name = "m";
+  def.mass = 2.5;
+  def.mobile = false;
+  def.position = {0.5, -1.0};
+  Model<double> fromDef(2);
+  fromDef.AddMass(def);
+  Model<double> fromCall(2);
+  fromCall.ReserveCapacity({.masses = 4, .links = 0, .sideRows = 0, .names = 4, .tables = 0});
+  const std::uint32_t name = fromCall.Directory().InternName("m");
+  const MassParams& params = def;  // the MassDef's own parameters
+  ASSERT_EQ(fromCall.TryAddMass(params, {.nameId = name, .position = def.position.data()}), 0);
+  EXPECT_EQ(fromCall.Masses().Mass(0), fromDef.Masses().Mass(0));
+  EXPECT_EQ(fromCall.Masses().IsMobile(0), fromDef.Masses().IsMobile(0));
+  EXPECT_FALSE(fromCall.Masses().IsMobile(0));
+  EXPECT_EQ(fromCall.Masses().Position(0, 1), -1.0);
+  EXPECT_EQ(fromCall.Directory().MassName(0), "m");
+  const double x[] = {0.0, 0.0};
+  EXPECT_EQ(fromCall.TryAddMass({.mass = 0.0}, {.nameId = name, .position = x}), -1);
+  EXPECT_THROW(fromDef.AddMass([] {
+    MassDef d;
+    d.mass = 0.0;
+    d.position = {0.0, 0.0};
+    return d;
+  }()),
+               std::invalid_argument);
+  EXPECT_EQ(fromCall.TryAddMass({.mass = NAN}, {.nameId = name, .position = x}), -1);
+  EXPECT_EQ(fromCall.TryAddMass({}, {.nameId = name}), -1);  // no position
+  EXPECT_EQ(fromCall.TryAddMass({}, {.nameId = name, .position = x, .restoreId = 0}),
+            -1);  // in use
+  EXPECT_EQ(fromCall.MassCount(), 1);
+}
+
 // The message carries the same struct: what the parser reads is what the model makes.
 TEST(LinkParams, TheMessageCarriesThem) {
   const MsdMessage msg = ParseMsdText("link s 0 1 0.25 0.03 2 0.1 7", 1);
@@ -118,7 +155,7 @@ TEST(IdIndex, StaysRightThroughDeleteUndeleteAndClear) {
     const int op = static_cast<int>(rng() % 100);
     if (op < 30 && m.MassCount() < 60) {
       const double x[] = {static_cast<double>(rng() % 100)};
-      ASSERT_GE(m.TryAddMass(name, true, 1.0, x), 0);
+      ASSERT_GE(m.TryAddMass({}, {.nameId = name, .position = x}), 0);
     } else if (op < 55 && m.MassCount() >= 2 && m.LinkCount() < 120) {
       LinkParams p;
       p.stiffness = 0.01;
@@ -138,7 +175,7 @@ TEST(IdIndex, StaysRightThroughDeleteUndeleteAndClear) {
       deletedMasses.pop_back();
       const double x[] = {1.0};
       if (id < m.Directory().NextMassId() && m.Directory().MassIndexOfId(id) < 0) {
-        ASSERT_EQ(m.TryAddMass(name, true, 1.0, x, id), id);
+        ASSERT_EQ(m.TryAddMass({}, {.nameId = name, .position = x, .restoreId = id}), id);
       }
     } else if (op < 98 && !deletedLinks.empty() && m.MassCount() >= 2 && m.LinkCount() < 120) {
       const int id = deletedLinks.back();

@@ -38,11 +38,8 @@ std::vector<LinkGroup> LinkGroupsOf(const SceneDef& def) {
                            [&](const LinkGroup& g) { return g.name == d.name; });
     if (it == groups.end()) {
       LinkGroup g;
+      static_cast<LinkParams&>(g) = d;  // the first link's parameters
       g.name = d.name;
-      g.stiffness = d.stiffness;
-      g.damping = d.damping;
-      g.restLength = d.restLength;
-      g.hasRestLength = d.hasRestLength;
       groups.push_back(g);
       it = groups.end() - 1;
     }

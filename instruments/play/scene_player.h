@@ -103,12 +103,11 @@ struct SceneCommand {
   }
 };
 
-// Links that share a name, for the GUI's sliders; values as loaded, in model units.
-struct LinkGroup {
+// Links that share a name, for the GUI's sliders: the parameters of the first, as loaded, in
+// model units (hasRestLength false: each link's L0 is its length at creation).
+struct LinkGroup : LinkParams {
   std::string name;
   std::vector<int> links;  // creation numbers
-  double stiffness = 0, damping = 0, restLength = 0;
-  bool hasRestLength = false;  // false: each link's L0 is its length at creation
 };
 
 // Why a command was refused (SceneCounters::refused; `play` prints each that happened).

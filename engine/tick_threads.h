@@ -35,7 +35,7 @@ class TickThreads {
   using Job = void (*)(void* ctx, int thread, int phase);
   void Run(Job job, void* ctx, int phases) noexcept;
 
-  // The real-time probe (instruments/rt_probe.h) each worker calls around its share of a
+  // The real-time probe (instruments/play/rt_probe.h) each worker calls around its share of a
   // job, so that the RtSafety tests count the workers' allocations, locks and waits too.
   // Before the first Run.
   void SetProbe(void (*enter)(), void (*leave)()) noexcept {

@@ -10,7 +10,7 @@
 #include "engine/model.h"
 #include "instruments/scene/scene.h"
 #include "instruments/scene/scene_model.h"
-#include "tests/host/rt_interpose.h"
+#include "tests/host/rt_engine.h"
 
 namespace msd::host {
 namespace {
@@ -29,7 +29,7 @@ TEST_P(RtSafetyFlock, TenThousandTicksAllocateNothing) {
   const SceneDef def = LoadSceneText(FlockScene(dims, rule), "flock.toml");
   Model<double> m = BuildSceneModel<double>(def, def.integrator, def.substeps);
   m.PreparePlan();
-  const RtProbeCounts before = msd_rt_probe_counts();
+  const RtWindow window;
   msd_rt_probe.enter();
   std::uint64_t links = 0;
   for (int t = 0; t < 10000; ++t) {
@@ -37,10 +37,10 @@ TEST_P(RtSafetyFlock, TenThousandTicksAllocateNothing) {
     links += static_cast<std::uint64_t>(m.FlockLinkCount());
   }
   msd_rt_probe.leave();
-  const RtProbeCounts after = msd_rt_probe_counts();
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
-  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  const RtCounts rt = window.Counts();
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
+  EXPECT_EQ(rt.mutexLocks, 0u);
   // The flock did relink: links every tick, up to birds x neighbours.
   EXPECT_GT(links, 10000u * 150u);
   EXPECT_LE(m.FlockLinkCount(), 900);

@@ -17,7 +17,7 @@
 #include "host/audio_engine.h"
 #include "instruments/play/polyphony.h"
 #include "instruments/play/scene_player.h"
-#include "tests/host/rt_interpose.h"
+#include "tests/host/rt_engine.h"
 
 namespace msd::host {
 namespace {
@@ -51,15 +51,12 @@ TEST_P(RtSafetyMpe, SixteenChannelsOfExpressionAtOneKilohertzNeitherAllocateLock
   constexpr double kRate = 48000;
   constexpr int kFrames = 64;
   constexpr int kBlocks = 1500;  // 2 s of audio
-  EngineConfig config;
-  config.sampleRate = kRate;
-  config.maxBlockFrames = 256;
+  EngineConfig config = RtConfig(kRate);
   config.midiQueueCapacity = 16384;
   auto owned = std::make_unique<ScenePlayer>(MpeScene(GetParam()), kRate, 256);
   const ScenePlayer* player = owned.get();
   ASSERT_NE(player->Polyphonic(), nullptr);
-  AudioEngine engine(config, std::move(owned));
-  engine.SetRtProbe(&msd_rt_probe);
+  ProbedEngine engine(config, std::move(owned));
   SpscQueue<HostMidiEvent>& controller = engine.AddMidiSource();
   std::atomic<bool> done{false};
   std::atomic<long> sent{0}, dropped{0}, notes{0};
@@ -109,21 +106,19 @@ TEST_P(RtSafetyMpe, SixteenChannelsOfExpressionAtOneKilohertzNeitherAllocateLock
     }
   });
   std::vector<float> out(kFrames * 2);
-  const RtProbeCounts before = msd_rt_probe_counts();
-  const std::uint64_t waitsBefore = msd_rt_probe_waits();
+  const RtWindow window;
   for (int i = 0; i < kBlocks; ++i) {
     engine.Process(out.data(), kFrames, SteadyNowNs(), false);
     std::this_thread::sleep_for(std::chrono::microseconds(1333));  // about real time
   }
-  const RtProbeCounts after = msd_rt_probe_counts();
-  const std::uint64_t waitsAfter = msd_rt_probe_waits();
+  const RtCounts rt = window.Counts();
   done.store(true);
   midi.join();
-  EXPECT_EQ(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks));
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
-  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
-  EXPECT_EQ(waitsAfter - waitsBefore, 0u);
+  EXPECT_EQ(rt.callbacks, static_cast<std::uint64_t>(kBlocks));
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
+  EXPECT_EQ(rt.mutexLocks, 0u);
+  EXPECT_EQ(rt.waits, 0u);
   const SceneCounters c = player->Counters();
   // About 48,000 expression messages a second for 2 s or more, and 500 notes a second.
   EXPECT_GT(sent.load(), 80000);

@@ -20,7 +20,7 @@
 #include "instruments/edit/command_gate.h"
 #include "instruments/play/polyphony.h"
 #include "instruments/play/scene_player.h"
-#include "tests/host/rt_interpose.h"
+#include "tests/host/rt_engine.h"
 
 namespace msd::host {
 namespace {
@@ -36,14 +36,11 @@ TEST_P(RtSafety, CallbackNeitherAllocatesNorLocks) {
   constexpr double kRate = 48000;
   constexpr int kFrames = 64;
   constexpr int kBlocks = 3000;  // 4 s of audio
-  EngineConfig config;
-  config.sampleRate = kRate;
-  config.maxBlockFrames = 256;
+  EngineConfig config = RtConfig(kRate);
   auto make = [&] {
     return std::make_unique<ScenePlayer>(LoadScene(Scene(GetParam())), kRate, 256);
   };
-  AudioEngine engine(config, make());
-  engine.SetRtProbe(&msd_rt_probe);
+  ProbedEngine engine(config, make());
   const std::string wav =
       (std::filesystem::temp_directory_path() / ("rt_safety_" + GetParam() + ".wav")).string();
   Recorder recorder(wav, static_cast<int>(kRate), 2);
@@ -94,13 +91,13 @@ TEST_P(RtSafety, CallbackNeitherAllocatesNorLocks) {
   });
 
   std::vector<float> out(kFrames * 2);
-  const RtProbeCounts before = msd_rt_probe_counts();
+  const RtWindow window;
   for (int i = 0; i < kBlocks; ++i) {
     engine.Process(out.data(), kFrames, SteadyNowNs(), false);
     block.store(i);
     std::this_thread::sleep_for(std::chrono::microseconds(100));  // let the other threads run
   }
-  const RtProbeCounts after = msd_rt_probe_counts();
+  const RtCounts rt = window.Counts();
   done.store(true);
   midi.join();
   control.join();
@@ -109,10 +106,10 @@ TEST_P(RtSafety, CallbackNeitherAllocatesNorLocks) {
   recorder.Stop();
   const EngineStatus s = engine.ReadStatus();
 
-  EXPECT_EQ(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks));
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
-  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  EXPECT_EQ(rt.callbacks, static_cast<std::uint64_t>(kBlocks));
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
+  EXPECT_EQ(rt.mutexLocks, 0u);
   EXPECT_EQ(s.presetSwitches, 2u);
   EXPECT_EQ(s.midiReceived, static_cast<std::uint64_t>(sent.load()));
   EXPECT_EQ(engine.MidiDropped(), 0u);
@@ -166,11 +163,8 @@ TEST_P(RtSafetyExciters, NoteFloodNeitherAllocatesLocksNorWaits) {
   constexpr double kRate = 48000;
   constexpr int kFrames = 64;
   constexpr int kBlocks = 1500;  // 2 s of audio
-  EngineConfig config;
-  config.sampleRate = kRate;
-  config.maxBlockFrames = 256;
-  AudioEngine engine(config, std::make_unique<ScenePlayer>(LoadScene(GetParam()), kRate, 256));
-  engine.SetRtProbe(&msd_rt_probe);
+  EngineConfig config = RtConfig(kRate);
+  ProbedEngine engine(config, std::make_unique<ScenePlayer>(LoadScene(GetParam()), kRate, 256));
   SpscQueue<HostMidiEvent>& keys = engine.AddMidiSource();
   std::atomic<bool> done{false};
   std::atomic<int> sent{0};
@@ -184,22 +178,20 @@ TEST_P(RtSafetyExciters, NoteFloodNeitherAllocatesLocksNorWaits) {
     }
   });
   std::vector<float> out(kFrames * 2);
-  const RtProbeCounts before = msd_rt_probe_counts();
-  const std::uint64_t waitsBefore = msd_rt_probe_waits();
+  const RtWindow window;
   for (int i = 0; i < kBlocks; ++i) {
     engine.Process(out.data(), kFrames, SteadyNowNs(), false);
     std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
-  const RtProbeCounts after = msd_rt_probe_counts();
-  const std::uint64_t waitsAfter = msd_rt_probe_waits();
+  const RtCounts rt = window.Counts();
   done.store(true);
   midi.join();
   const EngineStatus s = engine.ReadStatus();
-  EXPECT_EQ(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks));
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
-  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
-  EXPECT_EQ(waitsAfter - waitsBefore, 0u);
+  EXPECT_EQ(rt.callbacks, static_cast<std::uint64_t>(kBlocks));
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
+  EXPECT_EQ(rt.mutexLocks, 0u);
+  EXPECT_EQ(rt.waits, 0u);
   EXPECT_GT(s.midiReceived, 5u * kBlocks);  // a flood: several notes every block
   bool finite = true;
   for (float v : out) finite &= std::isfinite(v);
@@ -233,14 +225,11 @@ TEST_P(RtSafetyPolyphony, ThousandNotesASecondNeitherAllocateLockNorWait) {
   constexpr double kRate = 48000;
   constexpr int kFrames = 64;
   constexpr int kBlocks = 1500;  // 2 s of audio
-  EngineConfig config;
-  config.sampleRate = kRate;
-  config.maxBlockFrames = 256;
+  EngineConfig config = RtConfig(kRate);
   auto owned = std::make_unique<ScenePlayer>(WithCcBindings(GetParam()), kRate, 256);
   const ScenePlayer* player = owned.get();
   ASSERT_TRUE(player->Polyphonic()->Wide()) << player->Polyphonic()->LayoutNote();
-  AudioEngine engine(config, std::move(owned));
-  engine.SetRtProbe(&msd_rt_probe);
+  ProbedEngine engine(config, std::move(owned));
   SpscQueue<HostMidiEvent>& keys = engine.AddMidiSource();
   std::atomic<bool> done{false};
   std::atomic<int> sent{0}, notes{0};
@@ -269,21 +258,19 @@ TEST_P(RtSafetyPolyphony, ThousandNotesASecondNeitherAllocateLockNorWait) {
     }
   });
   std::vector<float> out(kFrames * 2);
-  const RtProbeCounts before = msd_rt_probe_counts();
-  const std::uint64_t waitsBefore = msd_rt_probe_waits();
+  const RtWindow window;
   for (int i = 0; i < kBlocks; ++i) {
     engine.Process(out.data(), kFrames, SteadyNowNs(), false);
     std::this_thread::sleep_for(std::chrono::microseconds(1333));  // about real time
   }
-  const RtProbeCounts after = msd_rt_probe_counts();
-  const std::uint64_t waitsAfter = msd_rt_probe_waits();
+  const RtCounts rt = window.Counts();
   done.store(true);
   midi.join();
-  EXPECT_EQ(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks));
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
-  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
-  EXPECT_EQ(waitsAfter - waitsBefore, 0u);
+  EXPECT_EQ(rt.callbacks, static_cast<std::uint64_t>(kBlocks));
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
+  EXPECT_EQ(rt.mutexLocks, 0u);
+  EXPECT_EQ(rt.waits, 0u);
   const SceneCounters c = player->Counters();
   EXPECT_GT(notes.load(), 1500);    // about 1,000 a second for 2 s or more
   EXPECT_GT(c.notesStolen, 1000u);  // steals
@@ -307,13 +294,10 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
   constexpr double kRate = 48000;
   constexpr int kFrames = 64;
   constexpr int kBlocks = 2600;  // room for the 23 edits, one every 100 blocks
-  EngineConfig config;
-  config.sampleRate = kRate;
-  config.maxBlockFrames = 256;
+  EngineConfig config = RtConfig(kRate);
   auto player = std::make_unique<ScenePlayer>(LoadScene("additive"), kRate, 256);
   ScenePlayer* live = player.get();
-  AudioEngine engine(config, std::move(player));
-  engine.SetRtProbe(&msd_rt_probe);
+  ProbedEngine engine(config, std::move(player));
   const std::vector<std::string> edits = {"setLMax chain 2",
                                           "setPow 5 2",
                                           "setFixed 7",
@@ -353,22 +337,22 @@ TEST(RtSafetyEdits, StructuralEditsInstallWithoutAllocating) {
     }
   });
   std::vector<float> out(kFrames * 2);
-  const RtProbeCounts before = msd_rt_probe_counts();
+  const RtWindow window;
   for (int i = 0; i < kBlocks; ++i) {
     engine.Process(out.data(), kFrames, SteadyNowNs(), false);
     block.store(i);
     std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
-  const RtProbeCounts after = msd_rt_probe_counts();
+  const RtCounts rt = window.Counts();
   done.store(true);
   control.join();
   live->CollectEdits();
   EXPECT_EQ(posted, static_cast<int>(edits.size()));
   EXPECT_EQ(live->EditsInstalled(), edits.size());  // every plan fitted the live structure
   EXPECT_EQ(live->EditsRebuiltInPlace(), 0u);
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
-  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
+  EXPECT_EQ(rt.mutexLocks, 0u);
   EXPECT_EQ(engine.ReadStatus().samplesSanitised, 0u);
 }
 
@@ -385,15 +369,12 @@ TEST(RtSafetyChannels, SixteenOutputsNeitherAllocateNorLock) {
   constexpr double kRate = 48000;
   constexpr int kFrames = 128, kBlocks = 600, kChannels = 16;
   const std::string sixteen = std::string(MSD_HOST_TEST_DATA) + "/../../cli/data/sixteen.toml";
-  EngineConfig config;
-  config.sampleRate = kRate;
-  config.maxBlockFrames = 256;
+  EngineConfig config = RtConfig(kRate);
   config.outputChannels = kChannels;
   auto make = [&](const std::string& scene) {
     return std::make_unique<ScenePlayer>(LoadScene(scene), kRate, 256);
   };
-  AudioEngine engine(config, make(sixteen));
-  engine.SetRtProbe(&msd_rt_probe);
+  ProbedEngine engine(config, make(sixteen));
   const std::string wav =
       (std::filesystem::temp_directory_path() / "rt_safety_sixteen.wav").string();
   Recorder recorder(wav, static_cast<int>(kRate), kChannels);
@@ -404,7 +385,7 @@ TEST(RtSafetyChannels, SixteenOutputsNeitherAllocateNorLock) {
   std::vector<std::unique_ptr<ScenePlayer>> next;  // built before the probed run
   next.push_back(make(Scene("sine")));
   next.push_back(make(sixteen));
-  const RtProbeCounts before = msd_rt_probe_counts();
+  const RtWindow window;
   for (int i = 0; i < kBlocks; ++i) {
     if (i == kBlocks / 3 || i == 2 * kBlocks / 3) {
       std::unique_ptr<ScenePlayer> p = std::move(next[i == kBlocks / 3 ? 0 : 1]);
@@ -418,12 +399,12 @@ TEST(RtSafetyChannels, SixteenOutputsNeitherAllocateNorLock) {
         for (int c = 0; c < kChannels; ++c)
           peak[c] = std::max(peak[c], std::fabs(static_cast<double>(out[f * kChannels + c])));
   }
-  const RtProbeCounts after = msd_rt_probe_counts();
+  const RtCounts rt = window.Counts();
   recorder.Stop();
-  EXPECT_EQ(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks));
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
-  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  EXPECT_EQ(rt.callbacks, static_cast<std::uint64_t>(kBlocks));
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
+  EXPECT_EQ(rt.mutexLocks, 0u);
   EXPECT_EQ(engine.ReadStatus().presetSwitches, 2u);
   EXPECT_EQ(recorder.FramesWritten(), static_cast<std::uint64_t>(kBlocks) * kFrames);
   for (int c = 0; c < kChannels; ++c) EXPECT_GT(peak[c], 0.2) << "output " << c + 1;
@@ -464,8 +445,8 @@ std::string ScheduledScript(bool withCreation) {
 // The script's scene played for 400 blocks of 64 frames; `counts`: the probe's over them.
 struct ScheduledRun {
   ScenePlayer* player = nullptr;  // owned by engine
-  std::unique_ptr<AudioEngine> engine;
-  RtProbeCounts counts{};
+  std::unique_ptr<ProbedEngine> engine;
+  RtCounts counts{};
 };
 
 ScheduledRun RunScheduled(const std::string& name, bool withCreation) {
@@ -475,20 +456,15 @@ ScheduledRun RunScheduled(const std::string& name, bool withCreation) {
     out << ScheduledScript(withCreation);
     std::ofstream(path.parent_path() / "msd_rt_table.txt") << "-1 -0.1\n0 0\n1 0.1\n";
   }
-  EngineConfig config;
-  config.sampleRate = 48000;
-  config.maxBlockFrames = 256;
+  EngineConfig config = RtConfig(48000);
   auto owned = std::make_unique<ScenePlayer>(LoadScene(path.string()), 48000.0, 256);
   ScheduledRun run;
   run.player = owned.get();
-  run.engine = std::make_unique<AudioEngine>(config, std::move(owned));
-  run.engine->SetRtProbe(&msd_rt_probe);
+  run.engine = std::make_unique<ProbedEngine>(config, std::move(owned));
   std::vector<float> out(64 * 2);
-  const RtProbeCounts before = msd_rt_probe_counts();
+  const RtWindow window;
   for (int i = 0; i < 400; ++i) run.engine->Process(out.data(), 64, SteadyNowNs(), false);
-  const RtProbeCounts after = msd_rt_probe_counts();
-  run.counts = {after.callbacks - before.callbacks, after.allocations - before.allocations,
-                after.frees - before.frees, after.mutexLocks - before.mutexLocks};
+  run.counts = window.Counts();
   return run;
 }
 
@@ -519,20 +495,17 @@ TEST(RtSafetyScript, AScheduledCreationRunsInTheRoomReservedAtLoad) {
 
 TEST(RtSafetyScript, TheProbeSeesAnAllocationOnTheAudioThread) {
   // The checks above can fail: a tick observer that allocates is counted.
-  EngineConfig config;
-  config.sampleRate = 48000;
-  config.maxBlockFrames = 256;
+  EngineConfig config = RtConfig(48000);
   auto owned = std::make_unique<ScenePlayer>(LoadScene("sine"), 48000.0, 256);
   std::vector<std::unique_ptr<int>> kept;
   kept.reserve(1000);
   owned->SetTickObserver([&kept](const ScenePlayer&) { kept.push_back(std::make_unique<int>(1)); });
-  AudioEngine engine(config, std::move(owned));
-  engine.SetRtProbe(&msd_rt_probe);
+  ProbedEngine engine(config, std::move(owned));
   std::vector<float> out(64 * 2);
-  const RtProbeCounts before = msd_rt_probe_counts();
+  const RtWindow window;
   for (int i = 0; i < 100; ++i) engine.Process(out.data(), 64, SteadyNowNs(), false);
-  const RtProbeCounts after = msd_rt_probe_counts();
-  EXPECT_GE(after.allocations - before.allocations, kept.size());
+  const RtCounts rt = window.Counts();
+  EXPECT_GE(rt.allocations, kept.size());
   EXPECT_GT(kept.size(), 0u);
 }
 
@@ -546,27 +519,24 @@ TEST(RtSafetyScript, ScheduledMessagesNamingWhatAnEditRemovedAreCountedNoOps) {
     out << "dims 1\nmass a fixed 1 0\nmass m mobile 1 1\nlink s a m 0.1 0.01\n"
            "at 100 forceX m 1\nat 120 setK s 0.2\nat 140 forceX 1 0.5\nat 160 deleteLink s\n";
   }
-  EngineConfig config;
-  config.sampleRate = 48000;
-  config.maxBlockFrames = 256;
+  EngineConfig config = RtConfig(48000);
   auto owned = std::make_unique<ScenePlayer>(LoadScene(path.string()), 48000.0, 256);
   ScenePlayer* live = owned.get();
-  AudioEngine engine(config, std::move(owned));
-  engine.SetRtProbe(&msd_rt_probe);
+  ProbedEngine engine(config, std::move(owned));
   std::vector<float> out(64 * 2);
   for (int i = 0; i < 20; ++i) engine.Process(out.data(), 64, SteadyNowNs(), false);
   CommandGate gate(*live,
                    [&](const SceneCommand& c, std::int64_t) { return engine.PostCommand(c); });
   ASSERT_EQ(gate.Edit("deleteMass m"), "");
-  const RtProbeCounts before = msd_rt_probe_counts();
+  const RtWindow window;
   for (int i = 0; i < 800; ++i) engine.Process(out.data(), 64, SteadyNowNs(), false);
-  const RtProbeCounts after = msd_rt_probe_counts();
+  const RtCounts rt = window.Counts();
   live->CollectEdits();
   const SceneCounters c = live->Counters();
   EXPECT_GT(c.ticks, 160u);
   EXPECT_EQ(c.messagesMissing, 4u);  // forceX m, setK s, forceX 1, deleteLink s: all gone
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
   EXPECT_EQ(live->EditsInstalled(), 1u);
 }
 
@@ -575,17 +545,14 @@ TEST(RtSafetyScript, ScheduledMessagesNamingWhatAnEditRemovedAreCountedNoOps) {
 // audio thread every 2 ticks and after each query, drained by a sender thread. The audio
 // thread allocates, frees and locks nothing.
 TEST(RtSafetyOsc, RequestsAndTheStreamRunWithoutAllocating) {
-  EngineConfig config;
-  config.sampleRate = 48000;
-  config.maxBlockFrames = 256;
+  EngineConfig config = RtConfig(48000);
   auto owned = std::make_unique<ScenePlayer>(LoadScene("additive"), 48000.0, 256);
   ScenePlayer* live = owned.get();
   OscStream stream(64, 64, 256, {OscSelection{}}, 2);
   stream.SetActive(live);
   live->SetTickObserver([&stream](const ScenePlayer& p) { stream.OnTick(p); });
-  AudioEngine engine(config, std::move(owned));
+  ProbedEngine engine(config, std::move(owned));
   engine.SetBlockHook(&stream);
-  engine.SetRtProbe(&msd_rt_probe);
   std::atomic<bool> done{false};
   std::atomic<int> posted{0}, sent{0};
   std::thread control([&] {
@@ -637,12 +604,12 @@ TEST(RtSafetyOsc, RequestsAndTheStreamRunWithoutAllocating) {
     }
   });
   std::vector<float> out(64 * 2);
-  const RtProbeCounts before = msd_rt_probe_counts();
+  const RtWindow window;
   for (int i = 0; i < 3000; ++i) {
     engine.Process(out.data(), 64, SteadyNowNs(), false);
     std::this_thread::sleep_for(std::chrono::microseconds(100));
   }
-  const RtProbeCounts after = msd_rt_probe_counts();
+  const RtCounts rt = window.Counts();
   done.store(true);
   control.join();
   sender.join();
@@ -650,9 +617,9 @@ TEST(RtSafetyOsc, RequestsAndTheStreamRunWithoutAllocating) {
   EXPECT_GT(posted.load(), 100);
   EXPECT_GT(sent.load(), 100);  // stream frames and query answers went out
   EXPECT_GT(stream.Counters().framesWritten, 100u);
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
-  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
+  EXPECT_EQ(rt.mutexLocks, 0u);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include "host/audio_engine.h"
 #include "instruments/play/scene_player.h"
 #include "instruments/scene/scene.h"
-#include "tests/host/rt_interpose.h"
+#include "tests/host/rt_engine.h"
 
 namespace msd::host {
 namespace {
@@ -55,30 +55,25 @@ TEST(RtSafetyThreads, CallbackAndWorkersNeitherAllocateNorLockNorWait) {
   for (const std::string& w : player->Warnings())
     threaded |= w.find("threads: 2 threads tick the model") != std::string::npos;
   ASSERT_TRUE(threaded) << "the plate should run on 2 threads";
-  EngineConfig config;
-  config.sampleRate = kRate;
-  config.maxBlockFrames = 256;
-  AudioEngine engine(config, std::move(player));
-  engine.SetRtProbe(&msd_rt_probe);
+  EngineConfig config = RtConfig(kRate);
+  ProbedEngine engine(config, std::move(player));
   SpscQueue<HostMidiEvent>& keys = engine.AddMidiSource();
   std::vector<float> out(kFrames * 2);
   double energy = 0;
   bool finite = true;
-  const RtProbeCounts before = msd_rt_probe_counts();
-  const std::uint64_t waitsBefore = msd_rt_probe_waits();
+  const RtWindow window;
   for (int b = 0; b < kBlocks; ++b) {
     if (b % 50 == 0) keys.TryPush(HostMidiEvent{SteadyNowNs(), 0x90, 60, 110});
     engine.Process(out.data(), kFrames, SteadyNowNs(), false);
     for (float v : out) energy += double(v) * v, finite &= std::isfinite(v);
   }
-  const RtProbeCounts after = msd_rt_probe_counts();
-  const std::uint64_t waitsAfter = msd_rt_probe_waits();
+  const RtCounts rt = window.Counts();
   // The worker is counted: it enters the probe once a tick, beside the callbacks.
-  EXPECT_GE(after.callbacks - before.callbacks, static_cast<std::uint64_t>(kBlocks) * kFrames);
-  EXPECT_EQ(after.allocations - before.allocations, 0u);
-  EXPECT_EQ(after.frees - before.frees, 0u);
-  EXPECT_EQ(after.mutexLocks - before.mutexLocks, 0u);
-  EXPECT_EQ(waitsAfter - waitsBefore, 0u);
+  EXPECT_GE(rt.callbacks, static_cast<std::uint64_t>(kBlocks) * kFrames);
+  EXPECT_EQ(rt.allocations, 0u);
+  EXPECT_EQ(rt.frees, 0u);
+  EXPECT_EQ(rt.mutexLocks, 0u);
+  EXPECT_EQ(rt.waits, 0u);
   EXPECT_TRUE(finite);
   EXPECT_GT(energy, 0.0);  // the plate sounds
 }

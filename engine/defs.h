@@ -80,14 +80,17 @@ inline constexpr int RowsPerMass(IntegratorKind integrator) {
 // link, and an oriented link's vector). BigScene.TheMemoryEstimateBoundsWhatALoadReserves
 // holds it to the definition's capacities and Model::MemoryBytes for every integrator, from
 // 1 to 32 dims, within 2x. The edit copy of the model and its state at load, made at the
-// first edit, are not counted. The report's scheme, up to 3 axes, may take the slot form of
-// the gathered layout (Model::BuildSlots: at most 8 slot rows a link, as many of ground
-// damping, two rows of the masses' values, 9 B a link).
+// first edit, are not counted. The report's scheme, up to 3 axes and kMaxSlotFormElements,
+// may take the slot form of the gathered layout (Model::BuildSlots: at most 8 slot rows a link,
+// as many of ground damping, two rows of the masses' values, 9 B a link); bigger scenes never
+// do, so the largest the 1 GiB check takes stay as they were.
+inline constexpr long long kMaxSlotFormElements = 1LL << 20;  // masses + links
 inline constexpr long long SceneBytesEstimate(long long masses, long long links, int dims,
                                               IntegratorKind integrator) {
-  const long long slots = integrator == IntegratorKind::kMsd && dims <= 3
-                              ? links * (128LL * dims + 9) + masses * 16LL * dims
-                              : 0;
+  const long long slots =
+      integrator == IntegratorKind::kMsd && dims <= 3 && masses + links <= kMaxSlotFormElements
+          ? links * (128LL * dims + 9) + masses * 16LL * dims
+          : 0;
   return masses * (192LL + 8LL * dims * (RowsPerMass(integrator) + 2)) +
          links * (272LL + 16LL * dims) + slots;
 }

@@ -181,6 +181,7 @@ bool Model<S>::BuildSlots() {
   // end (so a mass's padding stays within that room).
   if (integrator_ != IntegratorKind::kMsd || dims_ > 3) return false;
   const int masses = MassCount(), links = LinkCount();
+  if (static_cast<long long>(masses) + links > kMaxSlotFormElements) return false;
   int most = 0;
   for (int i = 0; i < masses; ++i) most = std::max(most, incidentStart_[i + 1] - incidentStart_[i]);
   if (most == 0 || most > kMaxSlots) return false;

@@ -255,6 +255,20 @@ TEST(BigScene, TheMemoryEstimateBoundsWhatALoadReserves) {
       }
 }
 
+// The largest scenes the 1 GiB check took before the slot form (docs/performance.md, issue 11)
+// are still within it: the slot form's room is counted only up to kMaxSlotFormElements. (The
+// first estimate with it refused both.)
+TEST(BigScene, TheSlotFormLeavesTheLargestScenesWithinTheBound) {
+  EXPECT_LE(SceneBytesEstimate(2'000'000, 1'999'999, 1, IntegratorKind::kMsd), kMaxSceneBytes);
+  EXPECT_LE(SceneBytesEstimate(1080LL * 1080, 2LL * 1080 * 1079, 2, IntegratorKind::kMsd),
+            kMaxSceneBytes);
+  // Up to the bound it is counted; one mass more and it is not (the model then keeps the
+  // incidence lists), so the estimate drops although the scene grew.
+  constexpr long long half = kMaxSlotFormElements / 2;
+  EXPECT_GT(SceneBytesEstimate(half, half, 3, IntegratorKind::kMsd),
+            SceneBytesEstimate(half + 1, half, 3, IntegratorKind::kMsd));
+}
+
 TEST(BigScene, AnEditOfAPlayerWhoseCopyIsMadeLateLandsLikeAnother) {
   // The player's edit copy is made at the first edit, from the state at load brought to the
   // tick: an edit after some ticks of a scripted change lands as it did with the early copy.

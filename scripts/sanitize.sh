@@ -31,7 +31,7 @@ start=$(date +%s)
 asan_targets=(test_engine test_render test_synth test_instruments test_extremes test_gui_raster
   host_tests test_cli msdsynth replay_msd_script replay_scene_toml replay_midi_file
   replay_sound_file replay_terminal_command replay_live_edits replay_osc_packet replay_mesh_file
-  test_meshes test_msd_words test_mdl test_mdl_faust msdsynth_lv2 lv2_gap_check)
+  test_meshes test_msd_words test_mdl test_mdl_faust msdsynth_lv2 lv2_gap_check test_fuzz_bounds)
 asan_excluded='^(host_rt_safety|e2e_|gui_|lint_|lv2_validate|lv2_host|lv2_jalv16|pd_)|NoAlloc|RtSafety'
 # The TSan half runs host_tests' thread suites; the RtProbe tests are host_rt_safety's, whose
 # interposed malloc TSan's own would clash with, so the half does not build them.

@@ -1,6 +1,8 @@
 // Hostile command lines (issue 11): numeric flags refuse NaN, infinities and out-of-range
 // values with the flag's name; outputs never replace an input, a device or a user's OUT.tmp.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 
 #include <filesystem>
 #include <string>
@@ -110,9 +112,14 @@ TEST(HostileCli, CompareCheckAndAccuracyRefuseAnOutputThatIsAnInput) {
 TEST(HostileCli, DevNullStaysADeviceAndOutTmpIsKept) {
   ScratchDir dir;
   const std::string script = dir.Write("s.msd", kScript);
-  const Result r = RunMsdsynth(dir, "simulate " + script + " --ticks 5 -o /dev/null");
+  // A device node of our own, /dev/null's (1, 3): were the output renamed over it, the
+  // machine's /dev/null would be spared.
+  const std::string null = dir.Path("null");
+  if (::mknod(null.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0)
+    GTEST_SKIP() << "mknod needs root (CAP_MKNOD) here";
+  const Result r = RunMsdsynth(dir, "simulate " + script + " --ticks 5 -o " + null);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  EXPECT_TRUE(std::filesystem::is_character_file(null));
   const std::string mine = dir.Write("out.csv.tmp", "mine");
   EXPECT_EQ(RunMsdsynth(dir, "simulate " + script + " --ticks 5 -o " + dir.Path("out.csv")).status,
             0);

@@ -7,20 +7,17 @@
 #include "engine/defs.h"
 #include "fileformats/mesh_file.h"
 #include "instruments/scene/delaunay.h"
+#include "instruments/scene/scene_load_context.h"
 #include "instruments/scene/split_mix64.h"
 
 namespace msd {
 
 namespace {
 
+// The scene's own reading of a vector (scene_load_context.h), `fallback` on every axis when absent.
 std::vector<double> Vector(const TomlFields& f, const std::string& key, int dims, double fallback) {
   if (!f.Has(key)) return std::vector<double>(dims, fallback);
-  std::vector<double> v = f.Numbers(key);
-  if (static_cast<int>(v.size()) > dims)
-    f.Fail(key, "has " + std::to_string(v.size()) + " values for a " + std::to_string(dims) +
-                    "-D space");
-  v.resize(dims, 0.0);
-  return v;
+  return scene_load::Vector(f, key, dims);
 }
 
 // An array of points, each an array of at most `width` numbers (zeros after), or of exactly

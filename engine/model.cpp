@@ -1,6 +1,7 @@
 // Structure and messages of the Model. The tick itself is in step.cpp.
 #include "engine/model.h"
 
+#include "engine/erase_at.h"
 #include "engine/huge_pages.h"
 #include "engine/mass_def.h"
 #include "engine/sum_squares.h"
@@ -18,11 +19,6 @@ namespace {
 template <typename V>  // std::vector<double> or Coordinates
 bool AllFinite(const V& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
-}
-template <typename V>
-void EraseAt(V& v, size_t at, size_t count = 1) {
-  v.erase(v.begin() + static_cast<std::ptrdiff_t>(at),
-          v.begin() + static_cast<std::ptrdiff_t>(at + count));
 }
 // The unit vector of v (n values) into u; false for a zero (or underflowing) or non-finite
 // vector. When the plain sum of squares overflows (1e200 1e200), v is scaled by its largest

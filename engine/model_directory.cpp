@@ -2,15 +2,12 @@
 
 #include <algorithm>
 
+#include "engine/erase_at.h"
 #include "engine/huge_pages.h"
 
 namespace msd {
 
 namespace {
-template <typename V>
-void EraseAt(V& v, std::size_t at) {
-  v.erase(v.begin() + static_cast<std::ptrdiff_t>(at));
-}
 template <typename V>
 std::size_t Bytes(const V& v) {
   return v.capacity() * sizeof(typename V::value_type);

@@ -6,14 +6,14 @@
 
 namespace msd::render {
 
-namespace {
-
-std::string Fixed(double value, int decimals) {
+std::string FixedLabel(double value, int decimals) {
   char buffer[64];
   const auto r =
       std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   return std::string(buffer, r.ptr);
 }
+
+namespace {
 
 int DecimalsFor(double step) {
   int decimals = 0;
@@ -52,15 +52,15 @@ std::vector<Tick> LinearTicks(double lo, double hi, int maxTicks) {
   for (long long i = static_cast<long long>(first), k = 0; k < limit; ++i, ++k) {
     const double v = static_cast<double>(i) * step;
     if (v > hi + step * 1e-9) break;
-    ticks.push_back({v, Fixed(v, decimals)});
+    ticks.push_back({v, FixedLabel(v, decimals)});
   }
   return ticks;
 }
 
 std::string FrequencyLabel(double hz) {
-  if (hz < 1000.0) return Fixed(hz, DecimalsFor(hz));
+  if (hz < 1000.0) return FixedLabel(hz, DecimalsFor(hz));
   const double k = hz / 1000.0;
-  return Fixed(k, std::min(DecimalsFor(k), 1)) + "k";
+  return FixedLabel(k, std::min(DecimalsFor(k), 1)) + "k";
 }
 
 std::vector<Tick> LinearFrequencyTicks(double lo, double hi, int maxTicks) {

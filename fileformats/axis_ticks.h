@@ -24,6 +24,9 @@ std::vector<Tick> LinearFrequencyTicks(double lo, double hi, int maxTicks);
 // Frequency ticks for a log axis: 1, 2, 5 times powers of ten in [lo, hi], labelled as above.
 std::vector<Tick> LogFrequencyTicks(double lo, double hi);
 
+// value with exactly `decimals` digits after the point ("0.50" for 0.5, 2), as printf's %.*f.
+std::string FixedLabel(double value, int decimals);
+
 // "20", "500", "1k", "1.5k", "12k".
 std::string FrequencyLabel(double hz);
 

@@ -9,14 +9,11 @@
 #include "fileformats/input_file.h"
 #include "fileformats/render_error.h"
 #include "fileformats/smf_check.h"
+#include "fileformats/smf_handle.h"
 
 namespace msd::render {
 
 namespace {
-
-struct SmfDeleter {
-  void operator()(smf_t* smf) const { smf_delete(smf); }
-};
 
 std::vector<std::uint8_t> ReadBytes(const std::string& path) {
   std::string text, why;

@@ -9,14 +9,11 @@
 
 #include "fileformats/atomic_file.h"
 #include "fileformats/render_error.h"
+#include "fileformats/smf_handle.h"
 
 namespace msd::render {
 
 namespace {
-
-struct SmfDeleter {
-  void operator()(smf_t* smf) const { smf_delete(smf); }
-};
 
 int MessageLength(std::uint8_t status) {
   const int kind = status & 0xF0;

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "fileformats/axis_ticks.h"
+
 namespace msd::render {
 
 namespace {
@@ -44,12 +46,6 @@ std::vector<DeviationSpan> PerOctave(const CompareResult& r, const Spectrogram& 
   for (std::size_t i = 0; i < out.size(); ++i)
     out[i].meanDb = cells[i] > 0 ? out[i].meanDb / static_cast<double>(cells[i]) : 0.0;
   return out;
-}
-
-std::string Fixed(double v, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
 }
 
 std::string Figure(double v) {
@@ -123,10 +119,10 @@ std::vector<int> SoundComparison::DifferingChannels() const {
 std::string SoundComparison::Line() const {
   std::string line = std::string(same ? "same" : "differs") + ": mean " + Figure(metric.meanAbsDb) +
                      " dB (tolerance " + Figure(tolerance.meanAbsDb) + "), worst frame " +
-                     Figure(metric.worstFrameLsd) + " dB at " + Fixed(worstSeconds, 2) +
+                     Figure(metric.worstFrameLsd) + " dB at " + FixedLabel(worstSeconds, 2) +
                      " s (tolerance " + Figure(tolerance.worstFrameLsd) +
                      "), largest bin deviation " + Figure(metric.largestDb) + " dB at " +
-                     Fixed(largestHz, 1) + " Hz";
+                     FixedLabel(largestHz, 1) + " Hz";
   if (channels > 1)
     for (int c : DifferingChannels())
       line += "; channel " + std::to_string(c + 1) + " differs: mean " +

@@ -65,7 +65,19 @@ std::shared_ptr<const Scene> SessionScene(const LiveOptions& o) {
   return std::make_shared<const Scene>(std::move(def));
 }
 
-// The audio device, or with --audio-api none a timer thread in its place.
+// Waits up to timeoutMs for any of `fds` to be readable (none: sleeps).
+void WaitForAny(const std::vector<int>& fds, int timeoutMs) {
+  std::vector<pollfd> p;
+  for (int fd : fds) p.push_back({fd, POLLIN, 0});
+  poll(p.data(), static_cast<nfds_t>(p.size()), timeoutMs);
+}
+
+constexpr int kIdleWaitMs = 20;  // the loop's wait when no door paces it
+
+}  // namespace
+
+// The audio device, or with --audio-api none a timer thread in its place. Outside the
+// anonymous namespace: it is a member of LiveSession::Impl, a class with external linkage.
 class SessionStream {
  public:
   SessionStream(const LiveOptions& o, int channels) {
@@ -93,17 +105,6 @@ class SessionStream {
   std::unique_ptr<AudioStream> stream_;
   std::unique_ptr<HeadlessStream> timer_;
 };
-
-// Waits up to timeoutMs for any of `fds` to be readable (none: sleeps).
-void WaitForAny(const std::vector<int>& fds, int timeoutMs) {
-  std::vector<pollfd> p;
-  for (int fd : fds) p.push_back({fd, POLLIN, 0});
-  poll(p.data(), static_cast<nfds_t>(p.size()), timeoutMs);
-}
-
-constexpr int kIdleWaitMs = 20;  // the loop's wait when no door paces it
-
-}  // namespace
 
 struct LiveSession::Impl final : SessionControl {
   Impl(const LiveOptions& options, LiveFrontEnd* frontEnd);

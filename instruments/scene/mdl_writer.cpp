@@ -13,7 +13,7 @@ namespace msd {
 namespace {
 
 // Numbers that read back to the same double.
-std::string Num(double v) {
+std::string Digits17(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.17g", v);
   return b;
@@ -99,11 +99,12 @@ class Writer {
         g = l;
     if (g >= 0) {
       gravity.insert(g);
-      o_ << "@" << mass_[i] << " massG " << Num(model_.Masses().Mass(i)) << " 0. " << Num(x1) << " "
-         << Num(model_.Links().Power(g)) << "\n";
+      o_ << "@" << mass_[i] << " massG " << Digits17(model_.Masses().Mass(i)) << " 0. "
+         << Digits17(x1) << " " << Digits17(model_.Links().Power(g)) << "\n";
       return;
     }
-    o_ << "@" << mass_[i] << " mass " << Num(model_.Masses().Mass(i)) << " 0. " << Num(x1) << "\n";
+    o_ << "@" << mass_[i] << " mass " << Digits17(model_.Masses().Mass(i)) << " 0. " << Digits17(x1)
+       << "\n";
   }
 
   void WriteLink(int l) {
@@ -132,8 +133,8 @@ class Writer {
         Refuse(LinkElement(l), "Lmax bounds its force");
       if (lMin > std::numeric_limits<double>::lowest()) {  // a contact at -T: x > -T
         if (lMin != l0) Refuse(LinkElement(l), "a bounded signed link is a contact: L0 = Lmin");
-        o_ << "@" << link_[l] << " contact" << ends << Num(k) << " " << Num(d) << " " << Num(c - l0)
-           << "\n";
+        o_ << "@" << link_[l] << " contact" << ends << Digits17(k) << " " << Digits17(d) << " "
+           << Digits17(c - l0) << "\n";
         return;
       }
       if (l0 != c && k != 0) Refuse(LinkElement(l), "its rest length is not its offset at load");
@@ -144,15 +145,15 @@ class Writer {
       if (c != 0) Refuse(LinkElement(l), "a non-linear .mdl link needs its masses together");
       const double p = model_.Links().Power(l);
       if (kind == LinkKind::kSignedPluck) {
-        o_ << "@" << link_[l] << " nlPluck" << ends << Num(k) << " " << Num(p);
-        if (d != 0) o_ << " " << Num(d);  // mi-gen~'s optional Z
+        o_ << "@" << link_[l] << " nlPluck" << ends << Digits17(k) << " " << Digits17(p);
+        if (d != 0) o_ << " " << Digits17(d);  // mi-gen~'s optional Z
         o_ << "\n";
       } else if (kind == LinkKind::kSignedBow || kind == LinkKind::kSignedBowSmooth) {
-        o_ << "@" << link_[l] << " nlBow" << ends << Num(d) << " " << Num(p)
+        o_ << "@" << link_[l] << " nlBow" << ends << Digits17(d) << " " << Digits17(p)
            << (kind == LinkKind::kSignedBowSmooth ? " 1" : "") << "\n";
       } else {
         o_ << "@" << link_[l] << (kind == LinkKind::kSignedCubic ? " nlSpring3" : " nlSpring2")
-           << ends << Num(k) << " " << Num(p) << " " << Num(d) << "\n";
+           << ends << Digits17(k) << " " << Digits17(p) << " " << Digits17(d) << "\n";
       }
     } else {
       Refuse(LinkElement(l),
@@ -170,19 +171,19 @@ class Writer {
       Refuse(LinkElement(l), "a bounded clipped link is a contact: L0 = Lmin");
     if (!contact && l0 != c) Refuse(LinkElement(l), "its rest length is not its offset at load");
     o_ << "@" << link_[l] << (contact ? " nlContact" : " nlSpringDamper") << ends
-       << Num(model_.Links().Stiffness(l)) << " " << Num(model_.Links().Power(l)) << " "
-       << Num(model_.Links().GroundDamping(l)) << " " << Num(model_.Links().Damping(l));
-    if (contact) o_ << " " << Num(c - l0);
+       << Digits17(model_.Links().Stiffness(l)) << " " << Digits17(model_.Links().Power(l)) << " "
+       << Digits17(model_.Links().GroundDamping(l)) << " " << Digits17(model_.Links().Damping(l));
+    if (contact) o_ << " " << Digits17(c - l0);
     o_ << "\n";
   }
 
   void Linear(int l, const std::string& ends, double k, double d) {
     if (d == 0)
-      o_ << "@" << link_[l] << " spring" << ends << Num(k) << "\n";
+      o_ << "@" << link_[l] << " spring" << ends << Digits17(k) << "\n";
     else if (k == 0)
-      o_ << "@" << link_[l] << " damper" << ends << Num(d) << "\n";
+      o_ << "@" << link_[l] << " damper" << ends << Digits17(d) << "\n";
     else
-      o_ << "@" << link_[l] << " springDamper" << ends << Num(k) << " " << Num(d) << "\n";
+      o_ << "@" << link_[l] << " springDamper" << ends << Digits17(k) << " " << Digits17(d) << "\n";
   }
 
   // Mics in channel order as outputs; force notes' masses as force inputs.

@@ -13,6 +13,10 @@
 
 namespace msd::cli::test {
 
+// A two-mass msd script that loads: the hostile CLI tests write it where a scene is expected.
+inline constexpr const char* kScript =
+    "dims 1\nmass a mobile 1 0\nmass b fixed 1 1\nlink l a b 0.1 0.01\n";
+
 // The binary under test: ctest sets MSDSYNTH to $<TARGET_FILE:msdsynth>. Missing, every test
 // fails: a CLI test that quietly passes without the binary would prove nothing.
 inline std::string Binary() {

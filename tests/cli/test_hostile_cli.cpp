@@ -12,8 +12,6 @@
 namespace msd::cli::test {
 namespace {
 
-const char* kScript = "dims 1\nmass a mobile 1 0\nmass b fixed 1 1\nlink l a b 0.1 0.01\n";
-
 void ExpectFlagRefused(const std::string& args, const std::string& flag) {
   ScratchDir dir;
   const std::string script = dir.Write("s.msd", kScript);

@@ -10,8 +10,6 @@
 namespace msd::cli::test {
 namespace {
 
-const char* kScript = "dims 1\nmass a mobile 1 0\nmass b fixed 1 1\nlink l a b 0.1 0.01\n";
-
 // H10: `check DIR --junit S` where S is the script a case's scene includes overwrote the
 // script with JUnit XML (exit 0): only case files, their scene and MIDI and goldens counted.
 TEST(HostileSecondCli, CheckRefusesAJunitThatIsAFileTheScenesRead) {

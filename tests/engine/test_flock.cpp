@@ -117,7 +117,7 @@ std::string FlockScene(int dims, std::uint64_t seed, int count, const std::strin
          "\nspeed = 20\nstiffness = 0.002\ndamping = 0.01\n" + extra;
 }
 
-Model<double> Build(const std::string& text) {
+Model<double> BuildFlock(const std::string& text) {
   const SceneDef def = LoadSceneText(text, "flock.toml");
   return BuildSceneModel<double>(def, def.integrator, def.substeps);
 }
@@ -131,7 +131,7 @@ TEST(Flock, EveryLinkJoinsABirdToOneOfItsVisibleNearest) {
     for (std::uint64_t seed : {1u, 2u, 3u})
       for (const char* extra : {"field_of_view = 120\n", "field_of_view = 240\nneighbours = 4\n",
                                 "rule = \"boids\"\nfield_of_view = 200\n"}) {
-        Model<double> m = Build(FlockScene(dims, seed, 150, extra));
+        Model<double> m = BuildFlock(FlockScene(dims, seed, 150, extra));
         const auto& flock = m.Flock();
         ASSERT_TRUE(m.HasFlock());
         const int k = flock.def.neighbours;
@@ -268,7 +268,7 @@ TEST(Flock, SeparationOfNearlyCoincidentBirdsIsBoundedAndFinite) {
 // them (kMissing), a link made live goes before them and keeps its creation number, a
 // deleted bird leaves the flock, and the counts agree with the tables throughout.
 TEST(Flock, LiveEditsKeepTheTablesConsistent) {
-  Model<double> m = Build(FlockScene(2, 5, 40, ""));
+  Model<double> m = BuildFlock(FlockScene(2, 5, 40, ""));
   m.ReserveCapacity({64, 64, 8, 64});
   m.Run(3);
   const int flockLinks = m.FlockLinkCount();

@@ -68,12 +68,6 @@ Model<S> MixedScene(int dims, IntegratorKind kind, Layout layout = Layout::kChai
   return model;
 }
 
-#ifdef __FMA__
-constexpr bool kMayContract = true;
-#else
-constexpr bool kMayContract = false;
-#endif
-
 template <typename S>
 void ExpectPathsAgree(int dims, IntegratorKind kind, double fmaTolerance, Layout layout) {
   const double tolerance = kMayContract ? fmaTolerance : 0.0;

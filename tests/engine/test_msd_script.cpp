@@ -12,7 +12,7 @@ Model<double> Build(const std::string& text) {
   return BuildModel<double>(ParseMsdScript(text, "t.msd"));
 }
 
-int Mass(const Model<double>& m, const std::string& name) {
+int MassNamed(const Model<double>& m, const std::string& name) {
   std::vector<int> out;
   m.Directory().MassesNamed(name, out);
   return out.size() == 1 ? out[0] : -1;
@@ -29,13 +29,13 @@ TEST(MsdScript, MassesAndLinksOfEveryKind) {
       "tLink t b c 0.3 0.03 0 0 2\n"
       "nLink n b c 0.4 0.04 0 0 1 -2 1 inf\n");
   ASSERT_EQ(m.MassCount(), 4);
-  EXPECT_FALSE(m.Masses().IsMobile(Mass(m, "c")));
-  EXPECT_TRUE(m.Masses().IsMobile(Mass(m, "a")));
-  EXPECT_TRUE(m.Masses().IsMobile(Mass(m, "b")));
-  EXPECT_FALSE(m.Masses().IsMobile(Mass(m, "z")));
-  EXPECT_EQ(m.Masses().Mass(Mass(m, "a")), 2.0);
-  EXPECT_EQ(m.Masses().Position(Mass(m, "a"), 1), 4.0);
-  EXPECT_EQ(m.Masses().Position(Mass(m, "b"), 2), 7.0);
+  EXPECT_FALSE(m.Masses().IsMobile(MassNamed(m, "c")));
+  EXPECT_TRUE(m.Masses().IsMobile(MassNamed(m, "a")));
+  EXPECT_TRUE(m.Masses().IsMobile(MassNamed(m, "b")));
+  EXPECT_FALSE(m.Masses().IsMobile(MassNamed(m, "z")));
+  EXPECT_EQ(m.Masses().Mass(MassNamed(m, "a")), 2.0);
+  EXPECT_EQ(m.Masses().Position(MassNamed(m, "a"), 1), 4.0);
+  EXPECT_EQ(m.Masses().Position(MassNamed(m, "b"), 2), 7.0);
   ASSERT_EQ(m.LinkCount(), 4);
   EXPECT_EQ(m.Links().Kind(0), LinkKind::kPlain);
   EXPECT_EQ(m.Links().RestLength(0), 5.0);  // the distance at creation, as msd
@@ -49,7 +49,7 @@ TEST(MsdScript, MassesAndLinksOfEveryKind) {
   EXPECT_EQ(m.Links().Direction(2)[2], 1.0);  // normalised
   EXPECT_EQ(m.Links().Kind(3), LinkKind::kNormal);
   EXPECT_EQ(m.Links().RestLength(3), 0.0);  // b - c = (0, 0, 7) has nothing in the xy plane
-  EXPECT_EQ(m.Masses().Mass(Mass(m, "b")), 0.5);
+  EXPECT_EQ(m.Masses().Mass(MassNamed(m, "b")), 0.5);
   EXPECT_EQ(m.Links().Power(3), -2.0);
   EXPECT_EQ(m.Links().MinLength(3), 1.0);
   EXPECT_EQ(m.Links().MaxLength(3), INFINITY);
@@ -88,7 +88,7 @@ TEST(MsdScript, ForcesPositionsWallsAndParameters) {
       "setK l 0.1; setD l 0.01; setD2 l 0.001; setL l 1.5\n"
       "setLMin l 0.25; setLMax l 8\n"
       "setM a 2\n");
-  const int a = Mass(m, "a");
+  const int a = MassNamed(m, "a");
   EXPECT_EQ(m.Masses().Position(a, 1), 5.0);
   EXPECT_EQ(m.Masses().Position(a, 2), -1.0);
   EXPECT_EQ(m.WallMin(0), -2.0);

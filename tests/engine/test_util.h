@@ -14,6 +14,14 @@
 
 namespace msd::test {
 
+// Whether the compiler may fuse a*b+c into one rounding (an FMA build): exact comparisons
+// against a scalar reference then hold only within a few ulps.
+#ifdef __FMA__
+inline constexpr bool kMayContract = true;
+#else
+inline constexpr bool kMayContract = false;
+#endif
+
 inline MassDef Mass(double m, bool mobile, std::vector<double> x, std::string name = {}) {
   MassDef def;
   def.name = std::move(name);

@@ -17,12 +17,6 @@
 namespace msd::test {
 namespace {
 
-#ifdef __FMA__
-constexpr bool kMayContract = true;
-#else
-constexpr bool kMayContract = false;
-#endif
-
 template <typename S>
 Model<S> Plate(int dims) {
   constexpr int kCols = 5, kRows = 4;

@@ -18,15 +18,15 @@
 namespace msd::render {
 namespace {
 
-constexpr int kRate = 48000;
+constexpr int kCompareRate = 48000;
 
 // Two channels: a 440 Hz sine on the left, 880 Hz on the right (or swapped).
 WavData Stereo(bool swapped, double seconds = 1.0) {
-  const int n = static_cast<int>(seconds * kRate);
-  const std::vector<float> a = test::Sine(440.0, 0.5, kRate, n);
-  const std::vector<float> b = test::Sine(880.0, 0.5, kRate, n);
+  const int n = static_cast<int>(seconds * kCompareRate);
+  const std::vector<float> a = test::Sine(440.0, 0.5, kCompareRate, n);
+  const std::vector<float> b = test::Sine(880.0, 0.5, kCompareRate, n);
   WavData w;
-  w.sampleRate = kRate;
+  w.sampleRate = kCompareRate;
   w.channels = 2;
   for (int i = 0; i < n; ++i) {
     w.interleaved.push_back(swapped ? b[i] : a[i]);
@@ -73,9 +73,9 @@ TEST(SoundCompare, LengthsRatesAndChannels) {
   r44.sampleRate = 44100;
   EXPECT_THROW(CompareSounds(Stereo(false), r44), std::invalid_argument);
   WavData mono;
-  mono.sampleRate = kRate;
+  mono.sampleRate = kCompareRate;
   mono.channels = 1;
-  mono.interleaved = test::Sine(440.0, 0.5, kRate, kRate);
+  mono.interleaved = test::Sine(440.0, 0.5, kCompareRate, kCompareRate);
   EXPECT_THROW(CompareSounds(Stereo(false), mono), std::invalid_argument);
 }
 
@@ -83,7 +83,8 @@ TEST(SoundCompare, PerSecondFindsTheTime) {
   // The right channel drops by 6 dB in the second half-second of a 2 s sound.
   const WavData a = Stereo(false, 2.0);
   WavData b = a;
-  for (std::size_t f = kRate + kRate / 2; f < b.frames(); ++f) b.interleaved[2 * f + 1] *= 0.5f;
+  for (std::size_t f = kCompareRate + kCompareRate / 2; f < b.frames(); ++f)
+    b.interleaved[2 * f + 1] *= 0.5f;
   const SoundComparison c = CompareSounds(a, b);
   ASSERT_EQ(c.perSecond.size(), 3u);  // frames at 0..2 s
   EXPECT_LT(c.perSecond[0].largestDb, 0.01);
@@ -115,7 +116,7 @@ TEST(Flac, Pcm24RoundTripAndFloatRefused) {
   const std::string path = dir.Path("g.flac");
   const WavData a = Stereo(false, 0.25);
   WavFormat f;
-  f.sampleRate = kRate;
+  f.sampleRate = kCompareRate;
   f.channels = 2;
   f.container = SoundContainer::kFlac;
   WriteWav(path, f, a.interleaved);

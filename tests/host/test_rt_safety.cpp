@@ -25,7 +25,7 @@
 namespace msd::host {
 namespace {
 
-std::string Scene(const std::string& name) {
+std::string ScenePath(const std::string& name) {
   if (name == "sine") return std::string(MSD_HOST_TEST_DATA) + "/sine.toml";
   return name;
 }
@@ -38,7 +38,7 @@ TEST_P(RtSafety, CallbackNeitherAllocatesNorLocks) {
   constexpr int kBlocks = 3000;  // 4 s of audio
   EngineConfig config = RtConfig(kRate);
   auto make = [&] {
-    return std::make_unique<ScenePlayer>(LoadScene(Scene(GetParam())), kRate, 256);
+    return std::make_unique<ScenePlayer>(LoadScene(ScenePath(GetParam())), kRate, 256);
   };
   ProbedEngine engine(config, make());
   const std::string wav =
@@ -383,7 +383,7 @@ TEST(RtSafetyChannels, SixteenOutputsNeitherAllocateNorLock) {
   std::vector<float> out(static_cast<std::size_t>(kFrames) * kChannels);
   std::vector<double> peak(kChannels, 0.0);
   std::vector<std::unique_ptr<ScenePlayer>> next;  // built before the probed run
-  next.push_back(make(Scene("sine")));
+  next.push_back(make(ScenePath("sine")));
   next.push_back(make(sixteen));
   const RtWindow window;
   for (int i = 0; i < kBlocks; ++i) {

@@ -74,4 +74,12 @@ int FirstFrameAbove(const render::Spectrogram& s, const std::vector<double>& per
   return -1;
 }
 
+// The largest sample-to-sample change of x over [from, to): a click or a step.
+double LargestStep(const std::vector<double>& x, std::size_t from, std::size_t to) {
+  double m = 0;
+  for (std::size_t i = std::max<std::size_t>(from, 1); i < to && i < x.size(); ++i)
+    m = std::max(m, std::abs(x[i] - x[i - 1]));
+  return m;
+}
+
 }  // namespace msd::test

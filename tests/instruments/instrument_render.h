@@ -46,4 +46,7 @@ double MaxOver(const render::Spectrogram& s, const std::vector<double>& perFrame
 int FirstFrameAbove(const render::Spectrogram& s, const std::vector<double>& perFrame, double t0,
                     double threshold);
 
+// The largest |x[i] - x[i - 1]| for i in [max(from, 1), to): a click or a step in a signal.
+double LargestStep(const std::vector<double>& x, std::size_t from, std::size_t to);
+
 }  // namespace msd::test

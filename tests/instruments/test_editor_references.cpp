@@ -27,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir() {
+fs::path RefsDir() {
   const fs::path d = fs::temp_directory_path() / ("msd-editor-refs-" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
@@ -107,7 +107,7 @@ std::string Simulate(const fs::path& scene, int ticks) {
   return out;
 }
 
-ModelEditor Square() {
+ModelEditor RefSquare() {
   ModelEditor e{Model<double>(2)};
   const double corners[4][2] = {{0, 0}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
   for (const auto& c : corners) e.AddMass(std::vector<double>{c[0], c[1]}, 1, true);
@@ -123,9 +123,9 @@ fs::path WriteTable(const fs::path& dir, const std::string& name, double outer) 
 }
 
 TEST(EditorTableLink, MadeFromThePanelKindUndoneDeletedSavedAndReloaded) {
-  const fs::path dir = Dir();
+  const fs::path dir = RefsDir();
   const fs::path table = WriteTable(dir, "stiff.txt", 0.4);
-  ModelEditor e = Square();
+  ModelEditor e = RefSquare();
   EXPECT_THROW(e.AddLink(0, 2, Kind("table"), 0, 0.001), ScriptError);  // no file
   const std::string square = Exact(e.Document());
   const auto made = e.AddLink(0, 2, Kind("table"), 0, 0.001, table.string());
@@ -198,12 +198,12 @@ TEST(EditorTableLink, MadeFromThePanelKindUndoneDeletedSavedAndReloaded) {
 // saved file is the same bytes and `simulate` the same rows; the live model, given the same
 // messages, is the document.
 TEST(EditorUndo, ADeletionUndoneLeavesTheModelExactlyAsItWas) {
-  ModelEditor e = Square();
+  ModelEditor e = RefSquare();
   e.AddLink(0, 2, Kind("tangential"), 0.02, 0.001);
   e.AddLink(1, 3, Kind("series"), 0.02, 0.5);
   Model<double> live = e.Document();  // the live model as the editor found it
   const std::string before = Exact(e.Document());
-  const fs::path dir = Dir();
+  const fs::path dir = RefsDir();
   const SceneDef def = EmptyScene(2);
   SaveEditedScene(def, e.Document(), (dir / "before.msd").string());
   std::vector<MsdMessage> sent;
@@ -316,7 +316,7 @@ value = 0.2
 )";
 
 TEST(SceneWriter, ReferencesAreRenumberedForTheSavedOrderOrRefused) {
-  const fs::path dir = Dir();
+  const fs::path dir = RefsDir();
   const fs::path scene = dir / "refs.toml";
   std::ofstream(scene) << kScene;
   const auto loaded = LoadScene(scene.string());
@@ -375,7 +375,7 @@ TEST(SceneWriter, ReferencesAreRenumberedForTheSavedOrderOrRefused) {
 // scene is `simulate` of a script written by hand for the edited model (the numbers worked
 // out below).
 TEST(SceneWriter, TomlKeepsTheIncludedScriptsScheduledLines) {
-  const fs::path dir = Dir();
+  const fs::path dir = RefsDir();
   // The script makes the whole model (a script is checked alone, so its numbers are its own).
   std::ofstream(dir / "net.msd") << "dims 2\n"
                                     "mass a fixed 1 0 0\n"              // 0

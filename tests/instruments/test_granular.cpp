@@ -14,8 +14,8 @@
 namespace msd::test {
 namespace {
 
-constexpr int kFft = 4096;  // 11.7 Hz bins: the 110 Hz fundamental is well resolved
-constexpr int kHop = 1200;  // 25 ms
+constexpr int kGrainFft = 4096;  // 11.7 Hz bins: the 110 Hz fundamental is well resolved
+constexpr int kGrainHop = 1200;  // 25 ms
 constexpr double kGestureSeconds[3] = {2.0, 4.0, 6.0};
 constexpr double kF0 = 110.0;
 
@@ -28,7 +28,7 @@ render::Spectrogram RenderWithCcs(int keep) {
     if (g.kind != GestureDef::Kind::kControlChange || ccs++ < keep) gestures.push_back(g);
   EXPECT_EQ(ccs, 3) << "the demo should hold the report's three CC gestures";
   def.gestures = gestures;
-  return Analyse(RenderMono(def, RenderSpec{}), kFft, kHop);
+  return Analyse(RenderMono(def, RenderSpec{}), kGrainFft, kGrainHop);
 }
 
 struct CentroidStats {

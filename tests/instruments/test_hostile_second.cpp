@@ -33,7 +33,7 @@
 namespace msd {
 namespace {
 
-std::string LoadError(const std::string& text) {
+std::string HostileLoadError(const std::string& text) {
   try {
     LoadSceneText(text, "hostile.toml");
   } catch (const ScriptError& e) {
@@ -55,21 +55,21 @@ std::string PolyChain(int polyphony, int count, bool retune = true) {
 // counted one copy) and asked the dense modal analysis for an n x n eigenproblem (8 TB).
 TEST(HostileSecond, PolyphonyCopiesAndTheModalAnalysisAreCountedAtLoad) {
   // Refused before the chain is made.
-  std::string e = LoadError(PolyChain(256, 1000000));
+  std::string e = HostileLoadError(PolyChain(256, 1000000));
   EXPECT_NE(e.find("generate[0].count: needs more than 1 GiB for 1000000 masses and 999999 "
                    "links in 1-D (the scene and its 256 copies of [scene] polyphony)"),
             std::string::npos)
       << e;
-  e = LoadError(PolyChain(256, 30000));
+  e = HostileLoadError(PolyChain(256, 30000));
   EXPECT_NE(e.find("(the scene and its 256 copies of [scene] polyphony)"), std::string::npos) << e;
   // Within 1 GiB but beyond the dense analysis: refused, naming the way out.
-  e = LoadError(PolyChain(4, 3000));
+  e = HostileLoadError(PolyChain(4, 3000));
   EXPECT_NE(e.find("scene.polyphony: retuning analyses the modes of 2998 degrees of freedom "
                    "(mobile masses x dims); at most 1024"),
             std::string::npos)
       << e;
-  EXPECT_EQ(LoadError(PolyChain(4, 3000, false)), "");
-  EXPECT_EQ(LoadError(PolyChain(4, 1000)), "");
+  EXPECT_EQ(HostileLoadError(PolyChain(4, 3000, false)), "");
+  EXPECT_EQ(HostileLoadError(PolyChain(4, 1000)), "");
 }
 
 namespace fs = std::filesystem;
@@ -175,24 +175,25 @@ TEST(HostileSecond, TableLinesThatAreNotPointsAreRefused) {
 // H17: ticks_every beside tick_rate = "audio" was ignored.
 TEST(HostileSecond, TicksEveryWithAnAudioOrExternalClockIsRefused) {
   EXPECT_NE(
-      LoadError("[model]\ntick_rate = \"audio\"\nticks_every = 4\n")
+      HostileLoadError("[model]\ntick_rate = \"audio\"\nticks_every = 4\n")
           .find("hostile.toml:3: model.ticks_every: has no meaning with tick_rate = \"audio\""),
       std::string::npos);
-  EXPECT_NE(LoadError("[model]\ntick_rate = \"external\"\nticks_every = 4\n").find("external"),
-            std::string::npos);
-  EXPECT_EQ(LoadError("[model]\ntick_rate = 200\nticks_every = 4\n"), "");
+  EXPECT_NE(
+      HostileLoadError("[model]\ntick_rate = \"external\"\nticks_every = 4\n").find("external"),
+      std::string::npos);
+  EXPECT_EQ(HostileLoadError("[model]\ntick_rate = 200\nticks_every = 4\n"), "");
 }
 
 // H19: a scene's `name = ""` was taken, and could never be named again.
 TEST(HostileSecond, SceneNamesAreWordsThatAreNotNumbers) {
   const std::string head = "[model]\ndims = 1\n[[mass]]\nposition = [0]\nname = ";
-  EXPECT_NE(LoadError(head + "\"\"\n").find("hostile.toml:5: mass[0].name: '' is empty"),
+  EXPECT_NE(HostileLoadError(head + "\"\"\n").find("hostile.toml:5: mass[0].name: '' is empty"),
             std::string::npos)
-      << LoadError(head + "\"\"\n");
-  EXPECT_NE(LoadError(head + "\"7\"\n").find("is a number"), std::string::npos);
-  EXPECT_NE(LoadError(head + "\"a b\"\n").find("one word"), std::string::npos);
-  EXPECT_EQ(LoadError(head + "\"a\"\n"), "");
-  EXPECT_EQ(LoadError("[model]\ndims = 1\n[[mass]]\nposition = [0]\n"), "");
+      << HostileLoadError(head + "\"\"\n");
+  EXPECT_NE(HostileLoadError(head + "\"7\"\n").find("is a number"), std::string::npos);
+  EXPECT_NE(HostileLoadError(head + "\"a b\"\n").find("one word"), std::string::npos);
+  EXPECT_EQ(HostileLoadError(head + "\"a\"\n"), "");
+  EXPECT_EQ(HostileLoadError("[model]\ndims = 1\n[[mass]]\nposition = [0]\n"), "");
 }
 
 // H14: an 80-byte scene, a 32-D flock of 100,000 birds: one tick ran for minutes (the search
@@ -200,14 +201,15 @@ TEST(HostileSecond, SceneNamesAreWordsThatAreNotNumbers) {
 // got inf", a key never written.
 TEST(HostileSecond, AFlocksSearchIsBoundedAtLoad) {
   const std::string flock = "[model]\ndims = 32\n[[generate]]\ntype = \"flock\"\ncount = ";
-  std::string e = LoadError(flock + "100000\n");
+  std::string e = HostileLoadError(flock + "100000\n");
   EXPECT_NE(e.find("hostile.toml:5: generate[0].count: 100000 birds in 32-D: the neighbour "
                    "search compares"),
             std::string::npos)
       << e;
-  EXPECT_EQ(LoadError(flock + "2000\n"), "");
-  EXPECT_EQ(LoadError("[model]\ndims = 2\n[[generate]]\ntype = \"flock\"\ncount = 10000\n"), "");
-  e = LoadError(
+  EXPECT_EQ(HostileLoadError(flock + "2000\n"), "");
+  EXPECT_EQ(HostileLoadError("[model]\ndims = 2\n[[generate]]\ntype = \"flock\"\ncount = 10000\n"),
+            "");
+  e = HostileLoadError(
       "[model]\ndims = 2\n[[generate]]\ntype = \"flock\"\nbox_min = [-1e308, -1e308]\n"
       "box_max = [1e308, 1e308]\n");
   EXPECT_NE(e.find("box_max: the box is too large"), std::string::npos) << e;
@@ -234,7 +236,7 @@ TEST(HostileSecond, ASpectrogramsCellsAreBoundedBeforeAllocating) {
 // H22: accepted silently: a Delaunay box_min above box_max, .obj corners 1/2/3/4 and 3/, a
 // series link with a direction, min_length above max_length, a WAV named .flac.
 TEST(HostileSecond, WhatWasAcceptedSilentlyIsRefused) {
-  std::string e = LoadError(
+  std::string e = HostileLoadError(
       "[model]\ndims = 2\n[[generate]]\ntype = \"delaunay\"\ncount = 10\nbox_min = [1, 1]\n"
       "box_max = [-1, -1]\n");
   EXPECT_NE(e.find("box_max: must be at least box_min"), std::string::npos) << e;
@@ -242,13 +244,13 @@ TEST(HostileSecond, WhatWasAcceptedSilentlyIsRefused) {
       "[model]\ndims = 2\n[[mass]]\nname = \"a\"\nposition = [0, 0]\n"
       "[[mass]]\nname = \"b\"\nposition = [1, 0]\n[[link]]\nmass1 = \"a\"\n"
       "mass2 = \"b\"\n";
-  e = LoadError(two + "kind = \"series\"\ndirection = [1, 0]\n");
+  e = HostileLoadError(two + "kind = \"series\"\ndirection = [1, 0]\n");
   EXPECT_NE(e.find("direction: needs kind = \"tangential\" or \"normal\""), std::string::npos) << e;
-  e = LoadError(two + "min_length = 2\nmax_length = 1\n");
+  e = HostileLoadError(two + "min_length = 2\nmax_length = 1\n");
   EXPECT_NE(e.find("max_length: min_length 2.000000 is above max_length 1.000000"),
             std::string::npos)
       << e;
-  EXPECT_EQ(LoadError(two + "min_length = 1\nmax_length = 2\n"), "");
+  EXPECT_EQ(HostileLoadError(two + "min_length = 1\nmax_length = 2\n"), "");
   const fs::path obj = Dir() / "m.obj";
   for (const char* corner : {"1/2/3/4", "3/", "1/x"}) {
     std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 " << corner << "\n";

@@ -20,7 +20,7 @@ namespace {
 constexpr int kTickFrames = 240;  // a tick every 240 samples: 200 Hz at 48 kHz
 
 // A fixed-ended chain a - b - c - d - f of plain links l1..l4 (repro 2 of the issue).
-const char* kChain =
+const char* kOrderChain =
     "dims 1\n"
     "mass a fixed 1 0\nmass b mobile 1 1.2\nmass c mobile 1 2\nmass d mobile 1 2.9\n"
     "mass f fixed 1 4\n"
@@ -69,7 +69,7 @@ TEST(MessageOrder, EditsAfterAScheduledDeletionResolveOnTheModelAsItIsThen) {
   // deleteMass f`. The copy used to resolve them on a model that still held a, so their
   // indices pointed past the live arrays. Now the copy has run the deletion too: the edits
   // do what the same messages scheduled at that tick do, bit for bit, with plans that fit.
-  const std::string script = std::string(kChain) + "at 100 deleteMass a\n";
+  const std::string script = std::string(kOrderChain) + "at 100 deleteMass a\n";
   ScenePlayer reference(Load("repro2-ref.msd", script + "at 150 deleteLink l4\n"
                                                         "at 150 deleteMass f\n"),
                         48000, kTickFrames);
@@ -93,7 +93,7 @@ TEST(MessageOrder, AnEditPreparedBeforeAScheduledDeletionButRunAfterItResyncsThe
   // reaches tick 100 (its scheduled deletion) before the edit arrives. The copy learns the
   // live order from the tick stamped on the edit and rebuilds itself, so the next edit's plan
   // fits again and the motion is that of the messages in the live order.
-  const std::string script = std::string(kChain) + "at 100 deleteMass a\n";
+  const std::string script = std::string(kOrderChain) + "at 100 deleteMass a\n";
   ScenePlayer reference(Load("race-ref.msd", script + "at 110 setLMax l3 0.95\n"
                                                       "at 200 deleteLink l2\n"),
                         48000, kTickFrames);
@@ -133,7 +133,7 @@ TEST(MessageOrder, ScheduledEditedAndCommandedInEachOrder) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const std::string script = std::string(kChain) + "at 100 deleteLink l1\n";
+    const std::string script = std::string(kOrderChain) + "at 100 deleteLink l1\n";
     ScenePlayer reference(Load(std::string(c.name) + "-ref.msd", script + c.reference), 48000,
                           kTickFrames);
     ScenePlayer live(Load(std::string(c.name) + ".msd", script), 48000, kTickFrames);
@@ -222,7 +222,7 @@ TEST(MessageOrder, TheStateAtLoadIsMadeAtTheFirstEditAndIsTheOneLoaded) {
   // instruments/play/load_state.h: a player that is only played never makes its state at load. The
   // one the first edit makes, by building the scene again, is the one loaded, its load-time
   // messages included: a reset puts back what a fresh player starts from, bit for bit.
-  const std::string script = std::string(kChain) + "speedX c 0.05\nsetK l2 0.2\n";
+  const std::string script = std::string(kOrderChain) + "speedX c 0.05\nsetK l2 0.2\n";
   ScenePlayer fresh(Load("lazy-ref.msd", script), 48000, kTickFrames);
   ScenePlayer live(Load("lazy.msd", script), 48000, kTickFrames);
   Blocks(live, 50);
@@ -238,10 +238,10 @@ TEST(MessageOrder, TheStateAtLoadIsMadeAtTheFirstEditAndIsTheOneLoaded) {
 
 TEST(MessageOrder, AScriptThatSchedulesAResetMakesItsStateAtLoadAtLoad) {
   // The audio thread meets that reset before any edit could make the state: it is made at load.
-  const std::string script = std::string(kChain) + "speedX c 0.05\nat 20 restore\n";
+  const std::string script = std::string(kOrderChain) + "speedX c 0.05\nat 20 restore\n";
   ScenePlayer live(Load("lazy-scheduled.msd", script), 48000, kTickFrames);
-  ScenePlayer fresh(Load("lazy-scheduled-ref.msd", std::string(kChain) + "speedX c 0.05\n"), 48000,
-                    kTickFrames);
+  ScenePlayer fresh(Load("lazy-scheduled-ref.msd", std::string(kOrderChain) + "speedX c 0.05\n"),
+                    48000, kTickFrames);
   EXPECT_TRUE(live.StateAtLoadMade());
   Blocks(live, 20);
   EXPECT_FALSE(SameBits(State(fresh, 5), State(live, 5)));

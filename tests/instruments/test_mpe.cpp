@@ -211,13 +211,6 @@ double WindowPitch(const std::vector<TimedMidiEvent>& midi, int ch, int note, st
   return 69.0 + 12.0 * std::log2(hz / static_cast<double>(length));
 }
 
-double LargestStep(const std::vector<double>& x, std::size_t from, std::size_t to) {
-  double m = 0;
-  for (std::size_t i = std::max<std::size_t>(from, 1); i < to && i < x.size(); ++i)
-    m = std::max(m, std::abs(x[i] - x[i - 1]));
-  return m;
-}
-
 // A fifth up over 0.5 s and back over 0.5 s, a bend message every ms, on member channel 2.
 std::vector<Message> FifthUpAndBack(int ch, int note, double t0) {
   std::vector<Message> ms = {Bend(0.0, ch, 0.0),
@@ -477,7 +470,7 @@ TEST(MpePressure, TheBowedPresetSoundsWithItsKeysPressure) {
 
 // ---- bad input -----------------------------------------------------------------------------
 
-std::string LoadError(const std::string& text) {
+std::string MpeLoadError(const std::string& text) {
   try {
     LoadSceneText(text, "bad.toml");
   } catch (const ScriptError& e) {
@@ -530,18 +523,18 @@ TEST(MpeScene, BadTablesGiveOneLineNamingFileLineAndField) {
       {"[mpe]\nzone = \"middle\"\n", "bad.toml:21: mpe.zone: 'middle' is not lower or upper"},
   };
   for (const Case& c : cases) {
-    const std::string error = LoadError(base + c.text);
+    const std::string error = MpeLoadError(base + c.text);
     EXPECT_EQ(error.rfind(c.expected, 0), 0u) << error << "\n  expected: " << c.expected;
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }
   // Without polyphony there are no copies to drive.
   std::string mono = base;
   mono.replace(mono.find("polyphony = 2"), 13, "channels = 1");
-  const std::string monoError = LoadError(mono + "[mpe]\nzone = \"lower\"\n");
+  const std::string monoError = MpeLoadError(mono + "[mpe]\nzone = \"lower\"\n");
   EXPECT_EQ(monoError, "bad.toml:21: mpe.zone: [mpe] needs [scene] polyphony") << monoError;
   // A good table loads.
-  EXPECT_EQ(LoadError(base + "[mpe]\nzone = \"upper\"\nmembers = 4\nbend_range = 24\n"
-                             "[[expression]]\nsource = \"bend\"\nparam = \"pitch\"\n"),
+  EXPECT_EQ(MpeLoadError(base + "[mpe]\nzone = \"upper\"\nmembers = 4\nbend_range = 24\n"
+                                "[[expression]]\nsource = \"bend\"\nparam = \"pitch\"\n"),
             "");
 }
 

@@ -35,13 +35,6 @@ std::vector<double> Play(Polyphony& p, int samples) {
   return out;
 }
 
-double LargestStep(const std::vector<double>& x, std::size_t from, std::size_t to) {
-  double m = 0;
-  for (std::size_t i = std::max<std::size_t>(from, 1); i < to && i < x.size(); ++i)
-    m = std::max(m, std::abs(x[i] - x[i - 1]));
-  return m;
-}
-
 double Peak(const std::vector<double>& x, std::size_t from, std::size_t to) {
   double m = 0;
   for (std::size_t i = from; i < to && i < x.size(); ++i) m = std::max(m, std::abs(x[i]));

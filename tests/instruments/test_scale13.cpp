@@ -18,8 +18,8 @@
 namespace msd::test {
 namespace {
 
-constexpr int kFft = 4096;  // 11.7 Hz bins; degrees are 15.6 Hz apart or more
-constexpr int kHop = 480;   // 10 ms
+constexpr int kScaleFft = 4096;  // 11.7 Hz bins; degrees are 15.6 Hz apart or more
+constexpr int kScaleHop = 480;   // 10 ms
 constexpr double kTonicHz = 261.63;
 
 double DegreeHz(int degree) {
@@ -54,7 +54,7 @@ render::Spectrogram Render(const std::string& preset,
   RenderSpec spec;
   spec.seconds = seconds;
   spec.midi = midi;
-  return Analyse(RenderMono(LoadPresetDef(preset), spec), kFft, kHop);
+  return Analyse(RenderMono(LoadPresetDef(preset), spec), kScaleFft, kScaleHop);
 }
 
 std::vector<double> DegreeBand(const render::Spectrogram& s, int degree) {
@@ -112,7 +112,7 @@ TEST(Scale13, ANoteAtRestExcitesOnlyItsOwnAxis) {
         ++otherAxisTicks;
     }
   };
-  const render::Spectrogram s = Analyse(RenderMono(def, spec), kFft, kHop);
+  const render::Spectrogram s = Analyse(RenderMono(def, spec), kScaleFft, kScaleHop);
   EXPECT_GT(ownAxis, 1e-3) << "the note should move its own axis";
   EXPECT_EQ(otherAxisTicks, 0) << "an axis at rest moved";
   // The sound: degree 4 only. With its own mapping taken out, the other 12 degrees must be

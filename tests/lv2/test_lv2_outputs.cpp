@@ -16,9 +16,9 @@
 namespace msd::lv2test {
 namespace {
 
-constexpr double kRate = 48000;
-constexpr double kSeconds = 1;
-constexpr float kTolerance = 1e-6f;  // as test_lv2_render.cpp: float precision
+constexpr double kOutputsRate = 48000;
+constexpr double kOutputsSeconds = 1;
+constexpr float kOutputsTolerance = 1e-6f;  // as test_lv2_render.cpp: float precision
 const std::string kScene = std::string(MSD_SOURCE_DIR) + "/tests/cli/data/sixteen.toml";
 
 render::WavData RenderSixteen() {
@@ -55,13 +55,13 @@ TEST(Lv2Outputs, Instrument16PlaysChannelKOnOutK) {
   ASSERT_EQ(ref.channels, 16);
   PluginWorld world(MSD_LV2_BUNDLE_DIR, kPlugin16);
   ASSERT_EQ(lilv_plugin_get_num_ports(world.Plugin()), 28u);
-  TestInstance plugin(world, kRate, 512);
+  TestInstance plugin(world, kOutputsRate, 512);
   LoadSixteen(plugin);
   const std::size_t skip = plugin.Outputs().at(0).size();  // what played before the swap
   plugin.SetHooks({msd_rt_probe.enter, msd_rt_probe.leave});
   const RtProbeCounts before = msd_rt_probe_counts();
   std::vector<float> left, right;
-  plugin.Render(kSeconds, 256, {}, left, right);
+  plugin.Render(kOutputsSeconds, 256, {}, left, right);
   const RtProbeCounts after = msd_rt_probe_counts();
   EXPECT_GT(after.callbacks - before.callbacks, 0u);
   EXPECT_EQ(after.allocations - before.allocations, 0u) << "allocations in run()";
@@ -72,19 +72,19 @@ TEST(Lv2Outputs, Instrument16PlaysChannelKOnOutK) {
     const std::vector<float> out(all.begin() + static_cast<std::ptrdiff_t>(skip), all.end());
     const auto [worst, peak] = Difference(ref, k, out);
     EXPECT_GT(peak, 0.2f) << "out_" << k + 1 << ": the render's channel is silent";
-    EXPECT_LE(worst, kTolerance) << "out_" << k + 1;
+    EXPECT_LE(worst, kOutputsTolerance) << "out_" << k + 1;
   }
 }
 
 TEST(Lv2Outputs, StereoInstrumentPlaysAWideScenesFirstTwoChannels) {
   const render::WavData ref = RenderSixteen();
   PluginWorld world(MSD_LV2_BUNDLE_DIR);
-  TestInstance plugin(world, kRate, 512);
+  TestInstance plugin(world, kOutputsRate, 512);
   LoadSixteen(plugin);
   std::vector<float> left, right;
-  plugin.Render(kSeconds, 256, {}, left, right);
-  EXPECT_LE(Difference(ref, 0, left).first, kTolerance);
-  EXPECT_LE(Difference(ref, 1, right).first, kTolerance);
+  plugin.Render(kOutputsSeconds, 256, {}, left, right);
+  EXPECT_LE(Difference(ref, 0, left).first, kOutputsTolerance);
+  EXPECT_LE(Difference(ref, 1, right).first, kOutputsTolerance);
   EXPECT_GT(Difference(ref, 1, left).first, 0.1f) << "out_l is channel 1, not channel 2";
 }
 

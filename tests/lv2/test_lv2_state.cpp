@@ -17,7 +17,7 @@
 namespace msd::lv2test {
 namespace {
 
-constexpr double kRate = 48000;
+constexpr double kStateRate = 48000;
 
 float WorstDifference(const std::vector<float>& a, const std::vector<float>& b) {
   EXPECT_EQ(a.size(), b.size());
@@ -40,7 +40,7 @@ TEST(Lv2State, SavedSessionReopensSoundingTheSame) {
   PluginWorld world(bundle);
   std::vector<float> l, r;
 
-  TestInstance a(world, kRate, 256);
+  TestInstance a(world, kStateRate, 256);
   a.Activate();
   a.Run(64, nullptr, nullptr);  // plays additive, the default
   a.QueuePatchSet(std::string(kNs) + "scene", scene, true);
@@ -73,7 +73,7 @@ TEST(Lv2State, SavedSessionReopensSoundingTheSame) {
     EXPECT_NE(text.find("macro1"), std::string::npos) << text;
   }
 
-  TestInstance b(world, kRate, 256);
+  TestInstance b(world, kStateRate, 256);
   b.Activate();
   b.Restore(saved);
   b.Settle();  // the restore's load runs on the worker and swaps in
@@ -87,7 +87,7 @@ TEST(Lv2State, SavedSessionReopensSoundingTheSame) {
   EXPECT_EQ(WorstDifference(outA, outB), 0.0f) << "restored instance sounds different";
 
   // The same scene without the macros and edits sounds different: the state matters.
-  TestInstance c(world, kRate, 256);
+  TestInstance c(world, kStateRate, 256);
   c.Activate();
   c.QueuePatchSet(std::string(kNs) + "scene", scene, true);
   c.Run(64, nullptr, nullptr);
@@ -105,7 +105,7 @@ TEST(Lv2State, BadSceneIsRefusedAndTheOldOnePlaysOn) {
   const std::string bad = (dir / "bad.toml").string();
   std::ofstream(bad) << "[scene]\nname = \"bad\"\n[model]\ndims = 99999999999\n";
   PluginWorld world(bundle);
-  TestInstance a(world, kRate, 256), ref(world, kRate, 256);
+  TestInstance a(world, kStateRate, 256), ref(world, kStateRate, 256);
   a.Activate();
   ref.Activate();
   std::vector<float> outA, outRef, r;

@@ -12,7 +12,7 @@
 namespace msd::synth {
 namespace {
 
-constexpr float kRate = 48000.0f;
+constexpr float kGrainRate = 48000.0f;
 
 // Ramp source: frame i holds i / (frames - 1), so a sample's value says where it was read.
 std::vector<float> Ramp(std::size_t frames) {
@@ -54,7 +54,7 @@ TEST(Granular, GrainsReadTheHeadRegionAtThePitch) {
   for (float pitch : {1.0f, 2.0f, 0.5f}) {
     for (float position : {0.1f, 0.5f, 0.8f}) {
       Granular granular({.maxGrains = 4, .numHeads = 1, .seed = 3});
-      granular.Init(kRate);
+      granular.Init(kGrainRate);
       granular.SetSource(source.data(), kFrames, 1);
       granular.SetGrainLength(0.01f);  // 480 samples
       granular.SetDensity(20.0f);      // one grain every 2400 samples: no overlap
@@ -83,7 +83,7 @@ TEST(Granular, GrainNearTheEndIsMovedToFit) {
   constexpr std::size_t kFrames = 4800;
   const std::vector<float> source = Ramp(kFrames);
   Granular granular({.maxGrains = 4, .numHeads = 1, .seed = 3});
-  granular.Init(kRate);
+  granular.Init(kGrainRate);
   granular.SetSource(source.data(), kFrames, 1);
   granular.SetGrainLength(0.02f);  // 960 samples
   granular.SetDensity(10.0f);
@@ -103,7 +103,7 @@ TEST(Granular, HeadGainScalesItsGrains) {
   const std::vector<float> source(kFrames, 0.5f);
   auto peak = [&](float gain) {
     Granular granular({.maxGrains = 8, .numHeads = 1, .seed = 3});
-    granular.Init(kRate);
+    granular.Init(kGrainRate);
     granular.SetSource(source.data(), kFrames, 1);
     granular.SetGrainLength(0.01f);
     granular.SetDensity(20.0f);
@@ -127,7 +127,7 @@ TEST(Granular, StereoSourceKeepsChannelsAndMonoSourceIsCentred) {
     stereo[2 * i + 1] = -0.75f;
   }
   Granular granular({.maxGrains = 16, .numHeads = 2, .seed = 5});
-  granular.Init(kRate);
+  granular.Init(kGrainRate);
   granular.SetSource(stereo.data(), kFrames, 2);
   granular.SetGrainLength(0.05f);
   granular.SetDensity(30.0f);
@@ -149,7 +149,7 @@ TEST(Granular, StereoSourceKeepsChannelsAndMonoSourceIsCentred) {
 TEST(Granular, FullPoolDropsGrainsAndStaysBounded) {
   const std::vector<float> source(48000, 1.0f);
   Granular granular({.maxGrains = 16, .numHeads = 8, .seed = 9});
-  granular.Init(kRate);
+  granular.Init(kGrainRate);
   granular.SetSource(source.data(), source.size(), 1);
   granular.SetGrainLength(0.5f);
   granular.SetDensity(100.0f);
@@ -173,7 +173,7 @@ std::vector<float> RenderScenario(std::size_t block, uint32_t seed) {
     return s;
   }();
   Granular granular({.maxGrains = 64, .numHeads = 8, .seed = seed});
-  granular.Init(kRate);
+  granular.Init(kGrainRate);
   granular.SetSource(source.data(), kFrames, 2);
   granular.SetGrainLength(0.013f);
   granular.SetPitch(1.3f);
@@ -219,7 +219,7 @@ TEST(Granular, SeedDecidesTheJitter) {
 
 TEST(Granular, NoSourceIsSilent) {
   Granular granular;
-  granular.Init(kRate);
+  granular.Init(kGrainRate);
   granular.SetSource(nullptr, 100, 1);
   std::vector<float> out(4800, 1.0f);
   granular.ProcessBlock(out);

@@ -12,7 +12,7 @@
 namespace msd::synth {
 namespace {
 
-constexpr float kRate = 48000.0f;
+constexpr float kSineRate = 48000.0f;
 
 std::vector<float> Render(SinePlayer& p, std::size_t n) {
   std::vector<float> out(n);
@@ -29,17 +29,17 @@ float Peak(const std::vector<float>& x) {
 TEST(SinePlayer, NoteSoundsAtItsTemperedPitch) {
   for (int note : {45, 60, 69, 100}) {
     SinePlayer player(4);
-    player.Init(kRate);
+    player.Init(kSineRate);
     player.NoteOn(note, 100);
     Render(player, 4800);
     const double hz = 440.0 * std::pow(2.0, (note - 69) / 12.0);
-    EXPECT_NEAR(test::PeakFrequency(Render(player, 32768), kRate), hz, 1e-3 * hz) << note;
+    EXPECT_NEAR(test::PeakFrequency(Render(player, 32768), kSineRate), hz, 1e-3 * hz) << note;
   }
 }
 
 TEST(SinePlayer, EnvelopeFollowsVelocityAndRelease) {
   SinePlayer player(4);
-  player.Init(kRate);
+  player.Init(kSineRate);
   player.SetEnvelope({.attack = 0.01f, .decay = 0.05f, .sustain = 0.5f, .release = 0.1f});
   player.NoteOn(69, 127);
   // Linear 10 ms attack to 1 (velocity 127): at most 0.5 in the first 5 ms, near 1 at 10 ms.
@@ -61,7 +61,7 @@ TEST(SinePlayer, EnvelopeFollowsVelocityAndRelease) {
 
 TEST(SinePlayer, NoClicksOnNoteOnOffAndSteal) {
   SinePlayer player(2);
-  player.Init(kRate);
+  player.Init(kSineRate);
   std::vector<float> out;
   const int notes[] = {60, 64, 67, 72, 60, 76};  // more notes than voices: steals
   for (int note : notes) {
@@ -74,14 +74,14 @@ TEST(SinePlayer, NoClicksOnNoteOnOffAndSteal) {
   for (std::size_t i = 1; i < out.size(); ++i)
     worst = std::max(worst, std::fabs(out[i] - out[i - 1]));
   // Two voices at most, top note 659 Hz: sine slope plus the 0.5 ms attack (1/24 per sample).
-  const double bound = 2.0 * (2.0 * std::sin(M_PI * 659.3 / kRate) + 1.0 / 24.0);
+  const double bound = 2.0 * (2.0 * std::sin(M_PI * 659.3 / kSineRate) + 1.0 / 24.0);
   EXPECT_LE(worst, bound);
   EXPECT_LE(player.ActiveVoices(), 2);
 }
 
 TEST(SinePlayer, PolyphonyIsFixed) {
   SinePlayer player(8);
-  player.Init(kRate);
+  player.Init(kSineRate);
   for (int n = 40; n < 80; ++n) player.NoteOn(n, 90);
   EXPECT_EQ(player.ActiveVoices(), 8);
   for (float s : Render(player, 2048)) ASSERT_LE(std::fabs(s), 8.0f);
@@ -89,7 +89,7 @@ TEST(SinePlayer, PolyphonyIsFixed) {
 
 std::vector<float> Scenario(std::size_t block) {
   SinePlayer player(4);
-  player.Init(kRate);
+  player.Init(kSineRate);
   std::vector<float> out(9000);
   const std::vector<std::size_t> events = {0, 100, 1234, 3000, 3001, 7000};
   int i = 0;

@@ -15,9 +15,8 @@ endforeach()
 # MSD_TEST_PCH (CI sets it, scripts/build_flags.sh; issue 25): the test executables of 5
 # files or more precompile libstdc++ and GoogleTest once. Those headers are about 100,000 of a
 # test file's 120,000 preprocessed lines, and parsing them was about half of its compile time
-# (-fsyntax-only 1.9 s of 4.5 s at -O1 with ASan). A unity build would save more, but the test
-# files of one executable share file-local names (kRate, Build, Fail...): 5 of the 8 largest
-# did not compile as one.
+# (-fsyntax-only 1.9 s of 4.5 s at -O1 with ASan). In the unity build (scripts/build_flags.sh)
+# each batch of 8 files includes the precompiled header once.
 option(MSD_TEST_PCH "Precompile libstdc++ and GoogleTest for the larger test executables" OFF)
 set(MSD_TEST_PCH_HEADERS <gtest/gtest.h> <algorithm> <array> <atomic> <chrono> <cmath>
     <cstdint> <cstdio> <cstdlib> <cstring> <filesystem> <fstream> <functional> <map> <memory>

@@ -20,6 +20,12 @@ cd "$(dirname "$0")/.."
 source scripts/build_flags.sh
 flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
   "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DMSD_BENCH=OFF "${MSD_FAST_BUILD_FLAGS[@]}")
+# The TSan half compiles with clang (scripts/setup.sh installs clang-14) where it is installed:
+# 20-36 % less compile time a file than g++ at sanitizer flags (docs/design.md, "Build and CI"); its
+# suites (queues, buffers, the engine's threads) do not need the ISA kernels, which only g++
+# builds (engine/step_avx2.cpp). The ASan+UBSan half stays g++ so that it runs those kernels.
+tsan_compiler=()
+if command -v clang++-14 >/dev/null 2>&1; then tsan_compiler=(-DCMAKE_CXX_COMPILER=clang++-14); fi
 jobs="$(nproc)"
 which="${1:-all}"
 step="${2:-all}"
@@ -53,7 +59,7 @@ fi
 
 if [ "$which" = all ] || [ "$which" = tsan ]; then
   if [ "$step" = all ] || [ "$step" = build ]; then
-    cmake -S . -B build-tsan "${flags[@]}" -DMSD_SANITIZE=thread >/dev/null
+    cmake -S . -B build-tsan "${flags[@]}" "${tsan_compiler[@]}" -DMSD_SANITIZE=thread >/dev/null
     cmake --build build-tsan -j"$jobs" --target host_tests
     echo "sanitize: TSan built after $(( $(date +%s) - start )) s"
   fi

@@ -80,7 +80,8 @@ struct GatherKernels {
     const S* __restrict dmp = m.d + first;
     const S* __restrict l0 = m.l0 + first;
     S* __restrict prevL = m.prevL + first;
-    S* __restrict on = m.linkOn + first;
+    S onTile[kTile];  // the slot form reads linkOn only here: it stays in the tile
+    S* __restrict on = m.slotRows ? onTile : m.linkOn + first;
     S F[kTile];
     for (int j = 0; j < n; ++j) {
       S sq = 0;  // d·d in axis order (engine/sum_squares.h)
@@ -282,63 +283,82 @@ struct GatherKernels {
   // h^2 F/M + 2 x[n] - x[n-1] (eq. 4.5-4.7), the walls, the guard's test, with
   // MsdMassRunsImpl's operations. Returns true when the guard must look.
   // (b) in the slot form, for masses [first, last), over their rows with stride 1 (the width
-  // does not matter): each row's force, its kSlots slots added in order (then each slot's
-  // ground damping -D2 v, v the row's speed), then the report's mass stage as MsdPass's, with
-  // each mass's values on its rows. Both sides of each select are computed, so the compiler
-  // may vectorise it without computing anything the scalar code does not.
-  template <int kSlots, bool kGround, bool kExt, typename S>
+  // does not matter): each row's force, its kSlots slots added in order (each then followed by
+  // its ground damping -D2 v, v the row's speed, where the slot has it: kGround), then the
+  // report's mass stage as MsdPass's, with each mass's values on its rows. Both sides of each
+  // select are computed, so the compiler may vectorise it without computing anything the
+  // scalar code does not. Without walls (kWalls false: every axis's are infinite) the clamp is
+  // left out: min(max(x, -inf), inf) is x for every x, a NaN too.
+  static constexpr int kGroundNone = 0;   // no slot has ground damping
+  static constexpr int kGroundSlots = 1;  // each slot's D2 in TickRows::slotGround (0: none)
+  static constexpr int kGroundRows = 2;   // one D2 for the first rowGround[r] slots of a row
+  template <int kSlots, int kGround, bool kExt, bool kWalls, typename S>
   // (The rows are parameters: GCC takes __restrict as a promise of no overlap only there.)
   static bool SlotRowsLoop(size_t r0, size_t r1, size_t plane, const S* __restrict slot,
-                           const S* __restrict ground, const S* __restrict ext,
+                           const S* __restrict ground, S d2, const S* __restrict ext,
                            const S* __restrict pos, const S* __restrict invMass,
-                           const S* __restrict mobile, const S* __restrict wallMin,
-                           const S* __restrict wallMax, S* __restrict out, S* __restrict force,
-                           S limit, S h2, S invH) {
+                           const S* __restrict wallMin, const S* __restrict wallMax,
+                           S* __restrict out, S* __restrict force, S limit, S h2, S invH) {
     using Mask = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
     Mask bad = 0;
     for (size_t r = r0; r < r1; ++r) {
       S f = kExt ? ext[r] : S(0);
-      const S v = (pos[r] - out[r]) * invH;  // out: x[n-1] until x[n+1] replaces it
+      const S v = (pos[r] - out[r]) * invH;                 // out: x[n-1] until x[n+1] replaces it
+      const S gv = kGround == kGroundRows ? d2 * v : S(0);  // each slot's D2 v: one product
       for (int s = 0; s < kSlots; ++s) {
         f += slot[s * plane + r];
-        if constexpr (kGround) {
+        if constexpr (kGround == kGroundSlots) {
           const S g = ground[s * plane + r];
           const S damped = f - g * v;
           f = g != S(0) ? damped : f;
+        } else if constexpr (kGround == kGroundRows) {
+          const S damped = f - gv;
+          f = S(s) < ground[r] ? damped : f;
         }
       }
       force[r] = f;
-      S x = f * (invMass[r] * h2) + S(2) * pos[r] - out[r];  // eq. 4.5-4.7
-      x = std::min(std::max(x, wallMin[r]), wallMax[r]);
-      x = mobile[r] != S(0) ? x : pos[r];  // a fixed mass never moves
+      const S w = invMass[r];
+      S x = f * (w * h2) + S(2) * pos[r] - out[r];  // eq. 4.5-4.7
+      if constexpr (kWalls) x = std::min(std::max(x, wallMin[r]), wallMax[r]);
+      x = w < S(0) ? pos[r] : x;  // a fixed mass (-1) never moves
       out[r] = x;
       bad |= std::bit_cast<Mask>(std::abs(x) <= limit ? S(0) : S(1));
     }
     return bad != 0;
   }
 
-  template <int kSlots, bool kGround, bool kExt, typename S>
+  template <int kSlots, int kGround, bool kExt, bool kWalls, typename S>
   static bool SlotRowsPass(const TickRows<S>& m, int first, int last, S h2, S invH) {
     const size_t dims = static_cast<size_t>(m.dims);
-    return SlotRowsLoop<kSlots, kGround, kExt>(
+    const S* ground = kGround == kGroundRows ? m.rowGround : m.slotGround;
+    return SlotRowsLoop<kSlots, kGround, kExt, kWalls>(
         static_cast<size_t>(first) * dims, static_cast<size_t>(last) * dims, m.slotPlane,
-        m.slotRows, m.slotGround, m.ext, m.pos, m.rowInvMass, m.rowMobile, m.rowWallMin,
-        m.rowWallMax, m.prev, m.force, m.guardLimit, h2, invH);
+        m.slotRows, ground, m.slotD2, m.ext, m.pos, m.rowInvMass, m.rowWallMin, m.rowWallMax,
+        m.prev, m.force, m.guardLimit, h2, invH);
   }
 
   template <typename S>
   static bool SlotPass(const TickRows<S>& m, int first, int last, S h2, S invH) {
-    const bool ground = m.slotGround != nullptr, ext = m.ext != nullptr;
-    auto with = [&](auto slots) {
-      constexpr int kSlots = decltype(slots)::value;
-      if (ground)
-        return ext ? SlotRowsPass<kSlots, true, true>(m, first, last, h2, invH)
-                   : SlotRowsPass<kSlots, true, false>(m, first, last, h2, invH);
-      return ext ? SlotRowsPass<kSlots, false, true>(m, first, last, h2, invH)
-                 : SlotRowsPass<kSlots, false, false>(m, first, last, h2, invH);
+    const bool ext = m.ext != nullptr;
+    bool walls = false;
+    for (int c = 0; c < m.dims; ++c)
+      walls |= !(m.wallMin[c] == -std::numeric_limits<S>::infinity() &&
+                 m.wallMax[c] == std::numeric_limits<S>::infinity());
+    auto with = [&](auto slots, auto ground) {
+      constexpr int kSlots = decltype(slots)::value, kGround = decltype(ground)::value;
+      if (walls)
+        return ext ? SlotRowsPass<kSlots, kGround, true, true>(m, first, last, h2, invH)
+                   : SlotRowsPass<kSlots, kGround, false, true>(m, first, last, h2, invH);
+      return ext ? SlotRowsPass<kSlots, kGround, true, false>(m, first, last, h2, invH)
+                 : SlotRowsPass<kSlots, kGround, false, false>(m, first, last, h2, invH);
     };
-    return m.slotCount <= 4 ? with(std::integral_constant<int, 4>{})
-                            : with(std::integral_constant<int, 8>{});
+    auto withGround = [&](auto slots) {
+      if (m.rowGround) return with(slots, std::integral_constant<int, kGroundRows>{});
+      if (m.slotGround) return with(slots, std::integral_constant<int, kGroundSlots>{});
+      return with(slots, std::integral_constant<int, kGroundNone>{});
+    };
+    return m.slotCount <= 4 ? withGround(std::integral_constant<int, 4>{})
+                            : withGround(std::integral_constant<int, 8>{});
   }
 
   template <typename S>

@@ -3,7 +3,8 @@
 // subtraction; four links' rows are transposed to axis rows for the length, eq. 4.10-4.11
 // and the projection (4.15-4.17), and each F·d row goes to its slots with one masked store.
 // The same IEEE operations in the same order as GatherKernels::LinkTile (d·d in axis order,
-// no FMA), so the same bits. Included by gather_kernels.h, inside step_avx512.cpp's
+// no FMA), so the same bits. Whether each force applies (TickRows::linkOn) stays in the tile:
+// the slot form reads it nowhere else. Included by gather_kernels.h, inside step_avx512.cpp's
 // `#pragma GCC target`; GCC on x86-64 only, as that file.
 #pragma once
 
@@ -47,7 +48,7 @@ struct GatherRows3 {
     const double* __restrict dmp = m.d + first;
     const double* __restrict l0 = m.l0 + first;
     double* __restrict prevL = m.prevL + first;
-    double* __restrict on = m.linkOn + first;
+    alignas(64) double on[kTile];  // TickRows::linkOn's values, read by the stores only
     for (int j = 0; j < n; ++j) {  // as GatherKernels::LinkTile, the same operations
       // d·d in axis order: (0 + x²) is x² exactly, so ((x² + y²) + z²).
       const double sq = (x[j] * x[j] + y[j] * y[j]) + z[j] * z[j];

@@ -481,10 +481,12 @@ class Model {
   static constexpr int kMaxSlots = 8;
   bool slots_ = false;
   int slotCount_ = 0;
-  std::vector<S> slotRows_, slotGround_, rowInvMass_, rowMobile_, rowWallMin_, rowWallMax_;
+  S slotD2_ = 0;  // rowGround_'s one ground damping (TickRows::slotD2)
+  std::vector<S> slotRows_, slotGround_, rowGround_, rowInvMass_, rowWallMin_, rowWallMax_;
   std::vector<std::uint32_t> slotOf_;
   std::vector<std::uint8_t> linkClass_;
   bool BuildSlots();
+  bool BuildRowGround();
   void SetRowInvMass(int mass);
   void SetRowWalls();
   // Not copied with the model (a copy may tick on another thread); kept by an assignment.

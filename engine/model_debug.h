@@ -63,6 +63,14 @@ struct ModelDebug {
     m.PreparePlan();
     return m.slots_ ? m.slotCount_ : 0;
   }
+  // How the slot form finds ground damping (GatherKernels::kGround*): 0 none, 1 each slot's D2
+  // (TickRows::slotGround), 2 one D2 for each mass's first slots (TickRows::rowGround).
+  template <typename S>
+  static int SlotGroundForm(Model<S>& m) {
+    m.PreparePlan();
+    if (!m.slots_) return 0;
+    return !m.rowGround_.empty() ? 2 : !m.slotGround_.empty() ? 1 : 0;
+  }
   // Another floor than Model::kMinThreadedElements (benchmarks: where do threads start to
   // pay?). Off the audio thread.
   template <typename S>

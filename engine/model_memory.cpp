@@ -27,7 +27,7 @@ size_t Model<S>::MemoryBytes() const {
   bytes += Bytes(linkForce_) + Bytes(linkOn_) + Bytes(incidentStart_) + Bytes(incidentCursor_);
   bytes += Bytes(generalLinks_) + Bytes(incident_) + Bytes(slotOf_) + Bytes(linkClass_);
   for (const auto* v :
-       {&slotRows_, &slotGround_, &rowInvMass_, &rowMobile_, &rowWallMin_, &rowWallMax_})
+       {&slotRows_, &slotGround_, &rowGround_, &rowInvMass_, &rowWallMin_, &rowWallMax_})
     bytes += Bytes(*v);
   for (const auto* v :
        {&wallMin_, &wallMax_, &x0_, &v0_, &acc_, &kx_, &kv_, &grabTarget_, &grabFrom_})

@@ -8,6 +8,8 @@
 // in the same order as the general path, so the two agree up to the FMA contraction the
 // compiler chooses. Masses are cut into runs of mobile masses and a list of fixed ones.
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -200,8 +202,8 @@ bool Model<S>::BuildSlots() {
     const size_t room = std::min(massRoom * slots, 8 * linkRoom) * dims_;
     slotRows_.reserve(room);
     if (ground) slotGround_.reserve(room);  // (none: ground damping set later keeps the lists)
-    for (auto* row : {&rowInvMass_, &rowMobile_, &rowWallMin_, &rowWallMax_})
-      row->reserve(massRoom * dims_);
+    for (auto* row : {&rowInvMass_, &rowWallMin_, &rowWallMax_}) row->reserve(massRoom * dims_);
+    if (ground) rowGround_.reserve(massRoom * dims_);
     slotOf_.reserve(2 * linkRoom);
   }
   if (rows > slotRows_.capacity() || plane > rowInvMass_.capacity() ||
@@ -218,8 +220,10 @@ bool Model<S>::BuildSlots() {
       slotOf_[2 * l + (code & 1)] = static_cast<std::uint32_t>(
           static_cast<size_t>(e - incidentStart_[i]) * plane + static_cast<size_t>(i) * dims_);
     }
+  // Ground damping: the compact rows where they apply (BuildRowGround), else D2 in every slot.
   slotGround_.clear();
-  if (ground) {
+  rowGround_.clear();
+  if (ground && !BuildRowGround()) {
     slotGround_.assign(rows, S(0));
     for (int i = 0; i < masses; ++i)
       for (int e = incidentStart_[i]; e < incidentStart_[i + 1]; ++e) {
@@ -230,19 +234,56 @@ bool Model<S>::BuildSlots() {
       }
   }
   rowInvMass_.resize(plane);
-  rowMobile_.resize(plane);
   for (int i = 0; i < masses; ++i) SetRowInvMass(i);
   SetRowWalls();
   return true;
 }
 
-// A mass's values on its rows of the slot form (Model::SetMass, SetMobile's rebuild).
+// The compact form of ground damping in the slot form (TickRows::rowGround): where every link
+// end with ground damping has the same D2 and is among the first slots of its mass (the
+// membrane: every link has it), each mass's rows hold how many of its slots have it, and the
+// mass pass multiplies D2 by the speed once a row instead of loading D2 for each slot. Returns
+// false (and leaves rowGround_ empty) where it does not apply or has no room.
+template <typename S>
+bool Model<S>::BuildRowGround() {
+  const int masses = MassCount();
+  const size_t plane = static_cast<size_t>(masses) * dims_;
+  if (plane > rowGround_.capacity()) return false;
+  using Bits = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+  bool seen = false;
+  S g = 0;
+  for (int i = 0; i < masses; ++i) {
+    bool prefix = true;  // the slots so far all have ground damping
+    for (int e = incidentStart_[i]; e < incidentStart_[i + 1]; ++e) {
+      const std::uint32_t code = incident_[static_cast<size_t>(e)];
+      if (!(code & 2)) {
+        prefix = false;
+        continue;
+      }
+      const S d2 = d2_[code >> TickRows<S>::kIncidentShift];
+      if (!prefix || (seen && std::bit_cast<Bits>(d2) != std::bit_cast<Bits>(g))) return false;
+      seen = true;
+      g = d2;
+    }
+  }
+  rowGround_.resize(plane);
+  for (int i = 0; i < masses; ++i) {
+    int n = 0;
+    for (int e = incidentStart_[i]; e < incidentStart_[i + 1]; ++e)
+      n += (incident_[static_cast<size_t>(e)] & 2) != 0;
+    std::fill_n(rowGround_.begin() + Row(i), dims_, static_cast<S>(n));
+  }
+  slotD2_ = g;
+  return true;
+}
+
+// A mass's values on its rows of the slot form (Model::SetMass, SetMobile's rebuild): 1/M, or
+// -1 for a fixed mass (the mass pass tests the sign: a mobile mass's 1/M is never negative).
 template <typename S>
 void Model<S>::SetRowInvMass(int mass) {
   const size_t r = Row(mass);
   if (r + dims_ > rowInvMass_.size()) return;
-  std::fill_n(rowInvMass_.begin() + r, dims_, invMass_[mass]);
-  std::fill_n(rowMobile_.begin() + r, dims_, mobile_[mass] ? S(1) : S(0));
+  std::fill_n(rowInvMass_.begin() + r, dims_, mobile_[mass] ? invMass_[mass] : S(-1));
 }
 
 // The walls on every row of the slot form (Model::SetWallMin / SetWallMax).
@@ -320,6 +361,8 @@ template void Model<float>::BuildGather();
 template void Model<double>::BuildGather();
 template bool Model<float>::BuildSlots();
 template bool Model<double>::BuildSlots();
+template bool Model<float>::BuildRowGround();
+template bool Model<double>::BuildRowGround();
 template void Model<float>::SetRowInvMass(int);
 template void Model<double>::SetRowInvMass(int);
 template void Model<float>::SetRowWalls();

@@ -80,12 +80,13 @@ void Model<S>::FillRows() {
   r.ext = nullptr;
   r.slotRows = slots_ ? slotRows_.data() : nullptr;
   r.slotGround = slots_ && !slotGround_.empty() ? slotGround_.data() : nullptr;
+  r.rowGround = slots_ && !rowGround_.empty() ? rowGround_.data() : nullptr;
+  r.slotD2 = slotD2_;
   r.slotOf = slotOf_.data();
   r.linkClass = linkClass_.data();
   r.slotPlane = static_cast<size_t>(MassCount()) * dims_;
   r.slotCount = slotCount_;
   r.rowInvMass = rowInvMass_.data();
-  r.rowMobile = rowMobile_.data();
   r.rowWallMin = rowWallMin_.data();
   r.rowWallMax = rowWallMax_.data();
 }

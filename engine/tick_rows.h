@@ -83,16 +83,21 @@ struct TickRows {
   // of mass i is the row slotRows + s * slotPlane + i * dims; the link pass writes -F·d (mass 1)
   // and +F·d (mass 2) there, or -0 where the force does not apply, at slotOf[2l] and
   // slotOf[2l + 1]. slotGround: the same rows, each link end's ground damping D2 (0 if none),
-  // or null when no link has any. The mass pass then reads rows with stride 1, any width:
-  // rowInvMass, rowMobile (1 or 0) and rowWallMin / rowWallMax are each mass's values on its
+  // or null when no link has any or when rowGround holds it: where every link end with ground
+  // damping has the same D2 (slotD2) and those ends are the first slots of their mass,
+  // rowGround holds on each mass's rows how many slots have it (else null). The mass pass then
+  // reads rows with stride 1, any width: rowInvMass (1/M, or -1 for a fixed mass: a mobile
+  // mass's 1/M is never negative) and rowWallMin / rowWallMax are each mass's values on its
   // rows. Null slotRows: the incidence lists above.
   S* slotRows;
   const S* slotGround;
+  const S* rowGround;
+  S slotD2;
   const std::uint32_t* slotOf;
   const std::uint8_t* linkClass;  // GatherKernels::kClass* of each link
   std::size_t slotPlane;
   int slotCount;
-  const S *rowInvMass, *rowMobile, *rowWallMin, *rowWallMax;
+  const S *rowInvMass, *rowWallMin, *rowWallMax;
 
   LinkSegment Segment(std::size_t s) const {
     return DecodeSegment(linkPlan, segments, s, links, m1, m2);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <random>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "engine/model.h"
@@ -181,6 +182,86 @@ TEST(GatherSlots, FollowsTheSettersMidRun) {
   ExpectSameBits(scattered, slotted, 50, "mobile again");
   slotted.SetIntegrator(IntegratorKind::kCentredDamping);
   EXPECT_EQ(ModelDebug::SlotsPerMass(slotted), 0);
+}
+
+// A 3-D plate made mass by mass as the grid generator makes it (the link to the left, then the
+// one above), its border fixed, every link with ground damping D2 (the membrane preset), no
+// walls; struck across the plane.
+Model<double> GroundedPlate(int width, int rows, double d2) {
+  Model<double> model(3);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < width; ++c) {
+      const int i = r * width + c;
+      const bool border = r == 0 || c == 0 || r == rows - 1 || c == width - 1;
+      model.AddMass(Mass(1.0 + 0.1 * (i % 3), !border, {double(c), double(r), 0.0}));
+      if (c > 0) model.AddLink(WithRest(Link(i - 1, i, 0.05, 0.01), 0.5));
+      if (r > 0) model.AddLink(WithRest(Link(i - width, i, 0.04, 0.02), 0.5));
+    }
+  for (int l = 0; l < model.LinkCount(); ++l) model.SetGroundDamping(l, d2);
+  for (int i = width + 1; i < width * rows; i += 5) model.SetSpeed(i, 2, 0.05);
+  return model;
+}
+
+// Ground damping in the slot form: one D2 for each mass's first slots (TickRows::rowGround)
+// where every grounded link end has the same D2 and comes first on its mass, each slot's D2
+// otherwise; both the scattering kernels' bits, which add each link's -D2 v right after its
+// F·d: a mass pass that added the damping terms in another order would differ within ticks.
+TEST(GatherSlots, GroundDampingTakesOneD2ARowWhereItCan) {
+  Model<double> membrane = GroundedPlate(9, 8, 0.02);
+  // Links without ground damping after the grounded ones: a mass's grounded slots still
+  // come first (3 of 4, or 4 of 8: the rows hold how many).
+  Model<double> withChain = GroundedPlate(9, 8, 0.02);
+  for (int i = 0; i + 1 < withChain.MassCount(); i += 3)
+    withChain.AddLink(WithRest(Link(i, i + 1, 0.02, 0.004), 0.4));
+  // One link with another D2, and a mass whose first link has none: each slot's D2.
+  Model<double> twoD2 = GroundedPlate(9, 8, 0.02);
+  twoD2.SetGroundDamping(30, 0.01);
+  Model<double> notFirst = GroundedPlate(9, 8, 0.02);
+  notFirst.SetGroundDamping(0, 0.0);
+  // The link whose D2 stays as it is when the others change mid-run (-1: none).
+  const std::tuple<Model<double>*, int, int> cases[] = {
+      {&membrane, 2, -1}, {&withChain, 2, -1}, {&twoD2, 1, 30}, {&notFirst, 1, 0}};
+  for (auto [model, form, keep] : cases) {
+    Model<double> scattered = *model;
+    ModelDebug::SetGatherLayout(scattered, GatherLayout::kOff);
+    ASSERT_FALSE(ModelDebug::UsesGatherLayout(scattered));
+    ASSERT_TRUE(ModelDebug::UsesGatherLayout(*model));  // auto: ground damping on most links
+    ASSERT_GT(ModelDebug::SlotsPerMass(*model), 0);
+    EXPECT_EQ(ModelDebug::SlotGroundForm(*model), form);
+    for (int t = 0; t < 100; ++t) scattered.Step(), model->Step();
+    // Mid-run, the rows follow a setter: the grid's D2 changed.
+    for (Model<double>* m : {&scattered, model})
+      for (int l = 0; l < 8 * 8 + 9 * 7; ++l)
+        if (l != keep) m->SetGroundDamping(l, 0.03);
+    EXPECT_EQ(ModelDebug::SlotGroundForm(*model), form);
+    ExpectSameBits(scattered, *model, 300, form == 2 ? "one D2 a row" : "each slot's D2");
+  }
+}
+
+// N threads in the slot form against the scattering kernels on one thread: each thread's masses
+// read their own slots, which the links of any thread wrote, in each mass's link order. The
+// 50 x 40 scene of PlateScene (8 slots, each slot's ground damping, walls, force messages),
+// and a grounded plate of 64 x 40 (4 slots, one D2 a row, no walls).
+TEST(TickThreadsModel, ThreadsInTheSlotFormGiveTheScatteringKernelsBits) {
+  for (int threads : {2, 3, 4}) {
+    TickThreads pool(threads);
+    for (int scene = 0; scene < 2; ++scene) {
+      auto make = [scene] {
+        return scene == 0 ? PlateScene<double>(3, IntegratorKind::kMsd, 50, 40)
+                          : GroundedPlate(64, 40, 0.02);
+      };
+      Model<double> one = make();
+      Model<double> many = make();
+      ModelDebug::SetGatherLayout(one, GatherLayout::kOff);
+      ModelDebug::SetGatherLayout(many, GatherLayout::kOn);
+      many.SetThreads(&pool);
+      ASSERT_EQ(many.ThreadsUsed(), threads);
+      ASSERT_FALSE(ModelDebug::UsesGatherLayout(one));
+      ASSERT_EQ(ModelDebug::SlotsPerMass(many), scene == 0 ? 8 : 4);
+      EXPECT_EQ(ModelDebug::SlotGroundForm(many), scene == 0 ? 1 : 2);
+      ExpectSameBits(one, many, 150, scene == 0 ? "threads, PlateScene" : "threads, grounded");
+    }
+  }
 }
 
 // N threads against one, at sizes over the threshold (Model::kMinThreadedElements).

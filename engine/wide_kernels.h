@@ -21,7 +21,9 @@ struct WideKernels {
   // One link on a group's lanes: a and b the rows of its masses' positions, fa and fb their
   // force rows (kDim rows of G lanes each; distinct masses, so nothing aliases: the pointers
   // are parameters, so the compiler takes their __restrict and vectorises the loop).
-  template <int kDim, typename S>
+  // kFreshA, kFreshB: the link is the first on its mass 1 (2), whose row it then writes as
+  // 0 - F·d (0 + F·d): WideRows::fresh.
+  template <int kDim, bool kFreshA, bool kFreshB, typename S>
   static inline void LinkLanes(const S* __restrict a, const S* __restrict b, S* __restrict fa,
                                S* __restrict fb, const S* __restrict k, const S* __restrict dmp,
                                S* __restrict prevL, S l0, S lMin, S lMax) {
@@ -42,8 +44,8 @@ struct WideKernels {
       prevL[j] = L;
       for (int c = 0; c < kDim; ++c) {  // eq. 4.12: -F·d on mass 1, +F·d on mass 2
         const S fd = F * d[c];
-        fa[c * G + j] -= fd;
-        fb[c * G + j] += fd;
+        fa[c * G + j] = (kFreshA ? S(0) : fa[c * G + j]) - fd;
+        fb[c * G + j] = (kFreshB ? S(0) : fb[c * G + j]) + fd;
       }
     }
   }
@@ -92,14 +94,34 @@ struct WideKernels {
     constexpr std::size_t kRow = static_cast<std::size_t>(kDim) * G;  // one mass, all lanes
     const std::size_t rows = static_cast<std::size_t>(m.masses) * kRow;
     // The tick's forces start from the messages' (zero without any), as in Model::EvalForces;
-    // then every link adds to them in link order, as in Model's every path.
-    std::copy(m.ext, m.ext + rows, m.force);
+    // then every link adds to them in link order, as in Model's every path. Without messages
+    // each mass's first link writes its row fresh (WideRows::fresh) instead of the copy.
+    if (!m.fresh) std::copy(m.ext, m.ext + rows, m.force);
     for (int l = 0; l < m.links; ++l) {
       const std::size_t r1 = static_cast<std::size_t>(m.m1[l]) * kRow;
       const std::size_t r2 = static_cast<std::size_t>(m.m2[l]) * kRow;
       const std::size_t lanes = static_cast<std::size_t>(l) * G;
-      LinkLanes<kDim>(m.pos + r1, m.pos + r2, m.force + r1, m.force + r2, m.k + lanes, m.d + lanes,
-                      m.prevL + lanes, m.l0[l], m.lMin[l], m.lMax[l]);
+      auto link = [&](auto freshA, auto freshB) {
+        LinkLanes<kDim, decltype(freshA)::value, decltype(freshB)::value>(
+            m.pos + r1, m.pos + r2, m.force + r1, m.force + r2, m.k + lanes, m.d + lanes,
+            m.prevL + lanes, m.l0[l], m.lMin[l], m.lMax[l]);
+      };
+      using No = std::false_type;
+      using Yes = std::true_type;
+      switch (m.fresh ? m.fresh[l] : 0) {
+        case 0:
+          link(No{}, No{});
+          break;
+        case 1:
+          link(Yes{}, No{});
+          break;
+        case 2:
+          link(No{}, Yes{});
+          break;
+        default:
+          link(Yes{}, Yes{});
+          break;
+      }
     }
     Mask<S> bad = 0;  // the guard's test folded in, as in Model's mass runs
     for (int i = 0; i < m.masses; ++i) {

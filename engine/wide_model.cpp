@@ -85,6 +85,17 @@ WideModel<S>::WideModel(const Model<S>& atLoad, int lanes)
     linksOfMass_[m1_.back()].push_back(l);
     linksOfMass_[m2_.back()].push_back(l);
   }
+  linkFresh_.assign(links_, 0);
+  for (int i = 0; i < masses_; ++i) {
+    if (linksOfMass_[i].empty()) {
+      linkFresh_.clear();
+      break;
+    }
+  }
+  for (int i = 0; i < masses_ && !linkFresh_.empty(); ++i) {
+    const int first = linksOfMass_[i].front();  // the lists are in link order
+    linkFresh_[first] |= m1_[first] == i ? 1 : 2;
+  }
   for (int i = 0; i < masses_; ++i) {
     mobile_.push_back(atLoad.Masses().IsMobile(i) ? 1 : 0);
     invMass_.push_back(atLoad.Masses().IsMobile(i) ? S(1) / atLoad.Masses().Mass(i) : S(0));
@@ -176,6 +187,7 @@ void WideModel<S>::Step(std::uint64_t groups) noexcept {
     rows.prev = prev_[g];
     rows.force = force_.data() + g * block;
     rows.ext = ext_.data() + g * block;
+    rows.fresh = !extPending_[g] && !linkFresh_.empty() ? linkFresh_.data() : nullptr;
     rows.k = k_.data() + g * linkBlock;
     rows.d = d_.data() + g * linkBlock;
     rows.prevL = prevL_.data() + g * linkBlock;

@@ -56,6 +56,11 @@ struct WideRows {
   S* prev = nullptr;  // x[n-1] in, x[n+1] out
   S* force = nullptr;
   const S* ext = nullptr;
+  // Per link: bit 0 when it is the first link (in link order) on its mass 1, bit 1 on its
+  // mass 2. Set (else null) when no force message waits in the group and every mass has a
+  // link: each mass's force row then starts at its first link, 0 - F·d or 0 + F·d, the
+  // bits of adding to a row copied from the zero messages, without that copy.
+  const std::uint8_t* fresh = nullptr;
   const S* k = nullptr;
   const S* d = nullptr;
   S* prevL = nullptr;
@@ -137,6 +142,7 @@ class WideModel {
   std::vector<S> laneWallMin_, laneWallMax_;
   std::vector<std::uint8_t> mobile_;
   std::vector<std::vector<int>> linksOfMass_;
+  std::vector<std::uint8_t> linkFresh_;  // WideRows::fresh; empty when a mass has no link
   S guardLimit_;
   // The state at load, per row (a copy's reset).
   std::vector<S> loadPos_, loadPrev_, loadForce_, loadExt_, loadK_, loadD_, loadPrevL_;

@@ -36,10 +36,10 @@ struct GatherKernels {
 
   // Whether a link's F·d is added (GatherRows's rule), from its class and TickRows::linkOn.
   // Branch-free: bit `on` (0, 1 or 2) of a mask per class.
+  static constexpr unsigned kApplyMasks = 0b111 | 0b110 << 3 | 0b010 << 6 | 0b010 << 9;
   template <typename S>
   static bool Applies(int cls, S on) {
-    constexpr unsigned kMasks = 0b111 | 0b110 << 3 | 0b010 << 6 | 0b010 << 9;  // classes 0-3
-    return (kMasks >> (3 * cls + static_cast<int>(on)) & 1u) != 0;
+    return (kApplyMasks >> (3 * cls + static_cast<int>(on)) & 1u) != 0;  // classes 0-3
   }
 
   // The slot form: link l's F·d (t, dims values) into its two slots, -F·d on mass 1 and +F·d
@@ -177,9 +177,9 @@ struct GatherKernels {
           if (m.slotRows) {
             done = n & ~3;
             if (updatePrevLength)
-              GatherRows3::Links<true>(m, t0, done, pos, invH, Applies<double>);
+              GatherRows3::Links<true>(m, t0, done, pos, invH, kApplyMasks);
             else
-              GatherRows3::Links<false>(m, t0, done, pos, invH, Applies<double>);
+              GatherRows3::Links<false>(m, t0, done, pos, invH, kApplyMasks);
           }
         }
 #endif

@@ -20,13 +20,13 @@ namespace msd {
 struct GatherRows3 {
   static constexpr int kTile = 64;
 
-  // Links [first, first + n), n <= kTile and a multiple of 4, of the slot form; `applies` is
-  // GatherKernels::Applies. Three passes over the tile, so that the lengths and forces of many
+  // Links [first, first + n), n <= kTile and a multiple of 4, of the slot form; applyMasks is
+  // GatherKernels::kApplyMasks. Three passes over the tile, so that the lengths and forces of many
   // links are in flight at once: the rows and their transposes, then eq. 4.10-4.11 across
   // the tile (stride 1: the compiler vectorises it), then the F·d rows into the slots.
-  template <bool kUpdatePrev, typename Applies>
+  template <bool kUpdatePrev>
   static void Links(const TickRows<double>& m, int first, int n, const double* pos, double invH,
-                    Applies applies) {
+                    unsigned applyMasks) {
     const __mmask8 xyz = 0x7;
     alignas(64) double row[kTile][4], x[kTile], y[kTile], z[kTile], F[kTile];
     const int* m1 = m.m1 + first;
@@ -48,24 +48,29 @@ struct GatherRows3 {
     const double* __restrict dmp = m.d + first;
     const double* __restrict l0 = m.l0 + first;
     double* __restrict prevL = m.prevL + first;
-    alignas(64) double on[kTile];  // TickRows::linkOn's values, read by the stores only
-    for (int j = 0; j < n; ++j) {  // as GatherKernels::LinkTile, the same operations
+    alignas(64) std::int32_t on[kTile];  // TickRows::linkOn's values, read by the stores only
+    for (int j = 0; j < n; ++j) {        // as GatherKernels::LinkTile, the same operations
       // d·d in axis order: (0 + x²) is x² exactly, so ((x² + y²) + z²).
       const double sq = (x[j] * x[j] + y[j] * y[j]) + z[j] * z[j];
       const double L = std::sqrt(sq);  // eq. 4.13-4.14
       const double pos1 = static_cast<double>(L > 0.0);
       const double dL = (L - prevL[j]) * invH;                                // eq. 4.10
       F[j] = pos1 * (k[j] * (L - l0[j]) + dmp[j] * dL) / (L + (1.0 - pos1));  // eq. 4.11
-      on[j] = pos1 * (2.0 - static_cast<double>(L < std::numeric_limits<double>::infinity()));
+      on[j] = static_cast<std::int32_t>(
+          pos1 * (2.0 - static_cast<double>(L < std::numeric_limits<double>::infinity())));
       if constexpr (kUpdatePrev) prevL[j] = L;
     }
-    const std::uint8_t* cls = m.linkClass + first;
+    // Whether each force applies: GatherKernels::Applies, across the tile.
+    const std::uint8_t* __restrict cls = m.linkClass + first;
+    alignas(64) std::int32_t apply[kTile];
+    for (int j = 0; j < n; ++j)
+      apply[j] = static_cast<std::int32_t>(applyMasks >> (3 * cls[j] + on[j]) & 1u);
     const std::uint32_t* slotOf = m.slotOf + 2 * static_cast<size_t>(first);
     const __m256d minusZero = _mm256_set1_pd(-0.0);
     for (int j = 0; j < n; ++j) {
       double* s1 = m.slotRows + slotOf[2 * j];
       double* s2 = m.slotRows + slotOf[2 * j + 1];
-      if (applies(cls[j], on[j])) {
+      if (apply[j]) {
         const __m256d t = _mm256_mul_pd(_mm256_set1_pd(F[j]), _mm256_load_pd(row[j]));
         _mm256_mask_storeu_pd(s1, xyz, _mm256_xor_pd(t, minusZero));  // -F·d on mass 1
         _mm256_mask_storeu_pd(s2, xyz, t);                            // +F·d on mass 2

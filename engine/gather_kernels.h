@@ -287,8 +287,8 @@ struct GatherKernels {
   // its ground damping -D2 v, v the row's speed, where the slot has it: kGround), then the
   // report's mass stage as MsdPass's, with each mass's values on its rows. Both sides of each
   // select are computed, so the compiler may vectorise it without computing anything the
-  // scalar code does not. Without walls (kWalls false: every axis's are infinite) the clamp is
-  // left out: min(max(x, -inf), inf) is x for every x, a NaN too.
+  // scalar code does not. kWalls false: every axis has the same walls (the default +-1e10),
+  // and the clamp takes them as two numbers (lo, hi) instead of loading each row's.
   static constexpr int kGroundNone = 0;   // no slot has ground damping
   static constexpr int kGroundSlots = 1;  // each slot's D2 in TickRows::slotGround (0: none)
   static constexpr int kGroundRows = 2;   // one D2 for the first rowGround[r] slots of a row
@@ -297,7 +297,7 @@ struct GatherKernels {
   static bool SlotRowsLoop(size_t r0, size_t r1, size_t plane, const S* __restrict slot,
                            const S* __restrict ground, S d2, const S* __restrict ext,
                            const S* __restrict pos, const S* __restrict invMass,
-                           const S* __restrict wallMin, const S* __restrict wallMax,
+                           const S* __restrict wallMin, const S* __restrict wallMax, S lo, S hi,
                            S* __restrict out, S* __restrict force, S limit, S h2, S invH) {
     using Mask = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
     Mask bad = 0;
@@ -319,7 +319,10 @@ struct GatherKernels {
       force[r] = f;
       const S w = invMass[r];
       S x = f * (w * h2) + S(2) * pos[r] - out[r];  // eq. 4.5-4.7
-      if constexpr (kWalls) x = std::min(std::max(x, wallMin[r]), wallMax[r]);
+      if constexpr (kWalls)
+        x = std::min(std::max(x, wallMin[r]), wallMax[r]);
+      else
+        x = std::min(std::max(x, lo), hi);
       x = w < S(0) ? pos[r] : x;  // a fixed mass (-1) never moves
       out[r] = x;
       bad |= std::bit_cast<Mask>(std::abs(x) <= limit ? S(0) : S(1));
@@ -334,16 +337,17 @@ struct GatherKernels {
     return SlotRowsLoop<kSlots, kGround, kExt, kWalls>(
         static_cast<size_t>(first) * dims, static_cast<size_t>(last) * dims, m.slotPlane,
         m.slotRows, ground, m.slotD2, m.ext, m.pos, m.rowInvMass, m.rowWallMin, m.rowWallMax,
-        m.prev, m.force, m.guardLimit, h2, invH);
+        m.wallMin[0], m.wallMax[0], m.prev, m.force, m.guardLimit, h2, invH);
   }
 
   template <typename S>
   static bool SlotPass(const TickRows<S>& m, int first, int last, S h2, S invH) {
     const bool ext = m.ext != nullptr;
-    bool walls = false;
-    for (int c = 0; c < m.dims; ++c)
-      walls |= !(m.wallMin[c] == -std::numeric_limits<S>::infinity() &&
-                 m.wallMax[c] == std::numeric_limits<S>::infinity());
+    using Bits = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+    bool walls = false;  // the axes' walls differ: each row's
+    for (int c = 1; c < m.dims; ++c)
+      walls |= std::bit_cast<Bits>(m.wallMin[c]) != std::bit_cast<Bits>(m.wallMin[0]) ||
+               std::bit_cast<Bits>(m.wallMax[c]) != std::bit_cast<Bits>(m.wallMax[0]);
     auto with = [&](auto slots, auto ground) {
       constexpr int kSlots = decltype(slots)::value, kGround = decltype(ground)::value;
       if (walls)

@@ -238,6 +238,22 @@ TEST(GatherSlots, GroundDampingTakesOneD2ARowWhereItCan) {
   }
 }
 
+// The mass pass's clamp: two numbers where every axis has the same walls (the default, and
+// here [-3, 3] on every axis, which the plate's far masses hit), each row's where they differ.
+TEST(GatherSlots, OneWallForEveryAxisClampsAsEachRowsWalls) {
+  for (bool same : {true, false}) {
+    Model<double> slotted = GroundedPlate(9, 8, 0.02);
+    for (int c = 0; c < 3; ++c) {
+      slotted.SetWallMin(c, -3.0);
+      slotted.SetWallMax(c, same || c != 1 ? 3.0 : 2.5);
+    }
+    Model<double> scattered = slotted;
+    ModelDebug::SetGatherLayout(scattered, GatherLayout::kOff);
+    ASSERT_GT(ModelDebug::SlotsPerMass(slotted), 0);
+    ExpectSameBits(scattered, slotted, 200, same ? "one wall" : "each row's walls");
+  }
+}
+
 // N threads in the slot form against the scattering kernels on one thread: each thread's masses
 // read their own slots, which the links of any thread wrote, in each mass's link order. The
 // 50 x 40 scene of PlateScene (8 slots, each slot's ground damping, walls, force messages),

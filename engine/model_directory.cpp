@@ -2,17 +2,11 @@
 
 #include <algorithm>
 
+#include "engine/capacity_bytes.h"
 #include "engine/erase_at.h"
 #include "engine/huge_pages.h"
 
 namespace msd {
-
-namespace {
-template <typename V>
-std::size_t Bytes(const V& v) {
-  return v.capacity() * sizeof(typename V::value_type);
-}
-}  // namespace
 
 int ModelDirectory::LinkIndexOfId(int id) const {
   if (id < kFlockLinkIdBase) return linkIndex_.Find(id);
@@ -105,8 +99,9 @@ void ModelDirectory::FollowCapacity() {
 }
 
 std::size_t ModelDirectory::MemoryBytes() const {
-  return Bytes(massId_) + Bytes(massName_) + Bytes(linkId_) + Bytes(linkName_) +
-         massIndex_.MemoryBytes() + linkIndex_.MemoryBytes() + names_.MemoryBytes();
+  return CapacityBytes(massId_) + CapacityBytes(massName_) + CapacityBytes(linkId_) +
+         CapacityBytes(linkName_) + massIndex_.MemoryBytes() + linkIndex_.MemoryBytes() +
+         names_.MemoryBytes();
 }
 
 }  // namespace msd

@@ -44,3 +44,20 @@ foreach(area ${_areas})
     endforeach()
   endif()
 endforeach()
+
+# In the sanitizer builds (scripts/sanitize.sh) the tests' own code compiles at -O0: it is
+# about a third of a test file's compile time at -O1 with ASan, and the time the tests run is
+# spent in the libraries, which keep -O1 (docs/design.md, "Build and CI").
+if(MSD_SANITIZE)
+  foreach(area ${_areas})
+    if(IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt)
+      get_property(_targets DIRECTORY ${area} PROPERTY BUILDSYSTEM_TARGETS)
+      foreach(t ${_targets})
+        get_target_property(_type ${t} TYPE)
+        if(_type STREQUAL "EXECUTABLE")
+          target_compile_options(${t} PRIVATE -O0)
+        endif()
+      endforeach()
+    endif()
+  endforeach()
+endif()

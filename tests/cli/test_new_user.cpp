@@ -38,7 +38,7 @@ std::map<std::string, std::string> PresetFolders() {
   return out;
 }
 
-int Count(const std::string& text, const std::string& what) {
+int CountOf(const std::string& text, const std::string& what) {
   int n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
@@ -260,7 +260,7 @@ TEST(NewUserSummary, ALongRenderShowsProgressOnATerminalOnly) {
     return ReadFile(log);
   };
   const std::string shown = onTerminal("");
-  EXPECT_GE(Count(shown, "\r\033[Krender: "), 2) << "updated in place: " << shown;
+  EXPECT_GE(CountOf(shown, "\r\033[Krender: "), 2) << "updated in place: " << shown;
   EXPECT_NE(shown.find("\r\033[Kmsdsynth: render: wrote"), std::string::npos)
       << "the line cleared before the summary: " << shown;
   const std::string quiet = onTerminal("--quiet");
@@ -339,7 +339,7 @@ TEST(NewUserStability, OneLinePerLinkGroupWithTheLargestStableValue) {
   const Result r =
       RunMsdsynth(dir, "simulate " + StiffChain(dir) + " --ticks 10 -o " + dir.Path("s.csv"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(Count(r.err, "warning:"), 1) << r.err;
+  EXPECT_EQ(CountOf(r.err, "warning:"), 1) << r.err;
   // 64 mobile masses with two links each: ΣK/M = 2 K/M < 4, K/M < 2, f < 48000/4 = 12000 Hz
   // (engine/tuning.h: K = 2 M (1 - cos ω), K/M = 2 at ω = π/2); 13000 Hz is K = 2.26105.
   const std::regex line(

@@ -10,7 +10,7 @@ namespace {
 
 // A 2-D chain of 12 masses (ends fixed) plus a tangential link: runs, gathers and a general
 // segment in one plan.
-Model<double> Chain() {
+Model<double> InstallChain() {
   Model<double> m(2);
   m.Reserve(12, 12);
   for (int i = 0; i < 12; ++i)
@@ -37,7 +37,7 @@ void Edit(Model<double>& m) {
 }
 
 TEST(PlanInstall, OffThreadPlanTicksLikeTheInPlaceRebuild) {
-  Model<double> inPlace = Chain(), live = Chain();
+  Model<double> inPlace = InstallChain(), live = InstallChain();
   inPlace.Run(50);
   live.Run(50);
   // The control thread's copy, taken while the structures agree, gets the same edit and
@@ -55,13 +55,13 @@ TEST(PlanInstall, OffThreadPlanTicksLikeTheInPlaceRebuild) {
   }
   EXPECT_TRUE(SameBits(inPlace, live));
   // And the edit took effect: the model differs from one that was never edited.
-  Model<double> unedited = Chain();
+  Model<double> unedited = InstallChain();
   unedited.Run(250);
   EXPECT_FALSE(SameBits(unedited, live));
 }
 
 TEST(PlanInstall, APlanForAnotherStructureIsRefusedAndTheTickRebuilds) {
-  Model<double> live = Chain();
+  Model<double> live = InstallChain();
   Model<double> copy = live;
   copy.SetPower(3, 2.0);
   TickPlan plan;
@@ -70,7 +70,7 @@ TEST(PlanInstall, APlanForAnotherStructureIsRefusedAndTheTickRebuilds) {
   EXPECT_NE(plan.structureVersion, live.StructureVersion());
   EXPECT_FALSE(live.InstallPlan(plan));
   EXPECT_FALSE(plan.links.empty());  // left with the caller, untouched
-  Model<double> reference = Chain();
+  Model<double> reference = InstallChain();
   reference.DeleteLink(7);
   live.Run(100);
   reference.Run(100);
@@ -80,7 +80,7 @@ TEST(PlanInstall, APlanForAnotherStructureIsRefusedAndTheTickRebuilds) {
 TEST(PlanInstall, SwappedPlanKeepsRoomForInPlaceRebuilds) {
   // The plan compiled on the copy reserves the live model's capacity, so a later rebuild in
   // place (a change that did not come through a copy) stays within it.
-  Model<double> live = Chain();
+  Model<double> live = InstallChain();
   Model<double> copy = live;  // a copy's vectors hold only their size
   copy.SetPower(3, 2.0);
   TickPlan plan;

@@ -234,7 +234,7 @@ TEST(EditorUndo, ADeletionUndoneLeavesTheModelExactlyAsItWas) {
   fs::remove_all(dir);
 }
 
-const char* kScene = R"(# references by creation number, and one by name
+const char* kRefsScene = R"(# references by creation number, and one by name
 [scene]
 name = "refs"
 
@@ -318,7 +318,7 @@ value = 0.2
 TEST(SceneWriter, ReferencesAreRenumberedForTheSavedOrderOrRefused) {
   const fs::path dir = RefsDir();
   const fs::path scene = dir / "refs.toml";
-  std::ofstream(scene) << kScene;
+  std::ofstream(scene) << kRefsScene;
   const auto loaded = LoadScene(scene.string());
   const SceneDef& def = loaded->Def();
   ModelEditor e{BuildSceneModel<double>(def, def.integrator, def.substeps)};
@@ -357,7 +357,7 @@ TEST(SceneWriter, ReferencesAreRenumberedForTheSavedOrderOrRefused) {
     ADD_FAILURE() << "saved a mapping of a deleted mass";
   } catch (const ScriptError& err) {
     // The line of the first [[map]]'s `mass = 3`.
-    const std::string source = kScene;
+    const std::string source = kRefsScene;
     const std::size_t key = source.find("mass = 3", source.find("[[map]]"));
     const long line = 1 + std::count(source.begin(), source.begin() + static_cast<long>(key), '\n');
     EXPECT_NE(

@@ -17,7 +17,7 @@
 namespace msd {
 namespace {
 
-constexpr int kTickFrames = 240;  // a tick every 240 samples: 200 Hz at 48 kHz
+constexpr int kOrderTickFrames = 240;  // a tick every 240 samples: 200 Hz at 48 kHz
 
 // A fixed-ended chain a - b - c - d - f of plain links l1..l4 (repro 2 of the issue).
 const char* kOrderChain =
@@ -46,8 +46,8 @@ bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 void Blocks(ScenePlayer& p, int n) {
-  std::vector<float> out(kTickFrames);
-  for (int i = 0; i < n; ++i) p.Process({}, out, kTickFrames);  // one tick a block
+  std::vector<float> out(kOrderTickFrames);
+  for (int i = 0; i < n; ++i) p.Process({}, out, kOrderTickFrames);  // one tick a block
 }
 
 TEST(MessageOrder, AScheduledMessageWhoseMassAnEditDeletedIsACountedNoOp) {
@@ -55,7 +55,7 @@ TEST(MessageOrder, AScheduledMessageWhoseMassAnEditDeletedIsACountedNoOp) {
   ScenePlayer p(Load("repro1.msd",
                      "dims 1\nmass a fixed 1 0\nmass m mobile 1 1\n"
                      "link s a m 0.1 0.01\nat 300 forceX m 1\n"),
-                48000, kTickFrames);
+                48000, kOrderTickFrames);
   Blocks(p, 200);
   p.Apply(SceneCommand::Edit{p.PrepareEdit("deleteMass m")});
   Blocks(p, 200);  // past tick 300
@@ -72,8 +72,8 @@ TEST(MessageOrder, EditsAfterAScheduledDeletionResolveOnTheModelAsItIsThen) {
   const std::string script = std::string(kOrderChain) + "at 100 deleteMass a\n";
   ScenePlayer reference(Load("repro2-ref.msd", script + "at 150 deleteLink l4\n"
                                                         "at 150 deleteMass f\n"),
-                        48000, kTickFrames);
-  ScenePlayer live(Load("repro2.msd", script), 48000, kTickFrames);
+                        48000, kOrderTickFrames);
+  ScenePlayer live(Load("repro2.msd", script), 48000, kOrderTickFrames);
   Blocks(reference, 150);
   Blocks(live, 150);
   live.Apply(SceneCommand::Edit{live.PrepareEdit("deleteLink l4")});
@@ -96,8 +96,8 @@ TEST(MessageOrder, AnEditPreparedBeforeAScheduledDeletionButRunAfterItResyncsThe
   const std::string script = std::string(kOrderChain) + "at 100 deleteMass a\n";
   ScenePlayer reference(Load("race-ref.msd", script + "at 110 setLMax l3 0.95\n"
                                                       "at 200 deleteLink l2\n"),
-                        48000, kTickFrames);
-  ScenePlayer live(Load("race.msd", script), 48000, kTickFrames);
+                        48000, kOrderTickFrames);
+  ScenePlayer live(Load("race.msd", script), 48000, kOrderTickFrames);
   Blocks(reference, 90);
   Blocks(live, 90);
   SceneEdit* late = live.PrepareEdit("setLMax l3 0.95");  // the copy: before tick 100
@@ -135,8 +135,8 @@ TEST(MessageOrder, ScheduledEditedAndCommandedInEachOrder) {
     SCOPED_TRACE(c.name);
     const std::string script = std::string(kOrderChain) + "at 100 deleteLink l1\n";
     ScenePlayer reference(Load(std::string(c.name) + "-ref.msd", script + c.reference), 48000,
-                          kTickFrames);
-    ScenePlayer live(Load(std::string(c.name) + ".msd", script), 48000, kTickFrames);
+                          kOrderTickFrames);
+    ScenePlayer live(Load(std::string(c.name) + ".msd", script), 48000, kOrderTickFrames);
     Blocks(reference, 300);
     int tick = 0;
     auto until = [&](int t) {
@@ -178,7 +178,7 @@ TEST(MessageOrder, LiveCreationsUseTheRoomReservedAndAreRefusedPastIt) {
     std::ofstream(dir / "tiny.toml") << "[model]\ndims = 2\nscript = \"tiny.msd\"\n"
                                         "reserve_masses = 2\nreserve_links = 1\n";
   }
-  ScenePlayer p(LoadScene((dir / "tiny.toml").string()), 48000, kTickFrames);
+  ScenePlayer p(LoadScene((dir / "tiny.toml").string()), 48000, kOrderTickFrames);
   p.Apply(SceneCommand::Edit{p.PrepareEdit("mass n mobile 1 1 0")});
   p.Apply(SceneCommand::Edit{p.PrepareEdit("link spring a n 0.1 0.01")});
   p.Apply(SceneCommand::Edit{p.PrepareEdit("forceX n 0.5")});
@@ -206,7 +206,7 @@ TEST(MessageOrder, ExternalClockTicksOnBangOnly) {
     std::ofstream(dir / "external.toml")
         << "[model]\ndims = 1\ntick_rate = \"external\"\nscript = \"osc.msd\"\n";
   }
-  ScenePlayer p(LoadScene((dir / "external.toml").string()), 48000, kTickFrames);
+  ScenePlayer p(LoadScene((dir / "external.toml").string()), 48000, kOrderTickFrames);
   Blocks(p, 100);
   EXPECT_EQ(p.Counters().ticks, 0u);
   EXPECT_EQ(p.MassValue(1, 0, 0), 2.0);
@@ -223,8 +223,8 @@ TEST(MessageOrder, TheStateAtLoadIsMadeAtTheFirstEditAndIsTheOneLoaded) {
   // one the first edit makes, by building the scene again, is the one loaded, its load-time
   // messages included: a reset puts back what a fresh player starts from, bit for bit.
   const std::string script = std::string(kOrderChain) + "speedX c 0.05\nsetK l2 0.2\n";
-  ScenePlayer fresh(Load("lazy-ref.msd", script), 48000, kTickFrames);
-  ScenePlayer live(Load("lazy.msd", script), 48000, kTickFrames);
+  ScenePlayer fresh(Load("lazy-ref.msd", script), 48000, kOrderTickFrames);
+  ScenePlayer live(Load("lazy.msd", script), 48000, kOrderTickFrames);
   Blocks(live, 50);
   EXPECT_FALSE(live.StateAtLoadMade());
   EXPECT_FALSE(SameBits(State(fresh, 5), State(live, 5)));  // it moved
@@ -239,9 +239,9 @@ TEST(MessageOrder, TheStateAtLoadIsMadeAtTheFirstEditAndIsTheOneLoaded) {
 TEST(MessageOrder, AScriptThatSchedulesAResetMakesItsStateAtLoadAtLoad) {
   // The audio thread meets that reset before any edit could make the state: it is made at load.
   const std::string script = std::string(kOrderChain) + "speedX c 0.05\nat 20 restore\n";
-  ScenePlayer live(Load("lazy-scheduled.msd", script), 48000, kTickFrames);
+  ScenePlayer live(Load("lazy-scheduled.msd", script), 48000, kOrderTickFrames);
   ScenePlayer fresh(Load("lazy-scheduled-ref.msd", std::string(kOrderChain) + "speedX c 0.05\n"),
-                    48000, kTickFrames);
+                    48000, kOrderTickFrames);
   EXPECT_TRUE(live.StateAtLoadMade());
   Blocks(live, 20);
   EXPECT_FALSE(SameBits(State(fresh, 5), State(live, 5)));

@@ -18,7 +18,7 @@
 namespace msd::test {
 namespace {
 
-constexpr int kBlock = 256;
+constexpr int kRuntimeBlock = 256;
 
 std::shared_ptr<const Scene> Keys() {
   return LoadScene(SourcePath("presets/keys/keys.toml"));
@@ -26,9 +26,9 @@ std::shared_ptr<const Scene> Keys() {
 
 // `seconds` of a player's output (all channels, interleaved).
 std::vector<float> Play(ScenePlayer& p, double seconds) {
-  std::vector<float> all, out(kBlock * p.Channels());
-  for (int n = static_cast<int>(seconds * kRate); n > 0; n -= kBlock) {
-    const int frames = std::min(n, kBlock);
+  std::vector<float> all, out(kRuntimeBlock * p.Channels());
+  for (int n = static_cast<int>(seconds * kRate); n > 0; n -= kRuntimeBlock) {
+    const int frames = std::min(n, kRuntimeBlock);
     p.Process({}, out, frames);
     all.insert(all.end(), out.begin(), out.begin() + frames * p.Channels());
   }
@@ -46,7 +46,7 @@ double LargestDifference(const std::vector<float>& a, const std::vector<float>& 
 // returns how far their next 0.2 s apart are.
 template <typename F>
 double ChangeAfter(F&& command) {
-  ScenePlayer plain(Keys(), kRate, kBlock), changed(Keys(), kRate, kBlock);
+  ScenePlayer plain(Keys(), kRate, kRuntimeBlock), changed(Keys(), kRate, kRuntimeBlock);
   Play(plain, 0.2);
   Play(changed, 0.2);
   command(changed);
@@ -55,19 +55,19 @@ double ChangeAfter(F&& command) {
 
 // The sounding copies' output is of the order of 0.1; a command that reaches them changes it
 // by far more than rounding, one that is dropped changes nothing (0).
-constexpr double kHeard = 1e-4;
+constexpr double kRuntimeHeard = 1e-4;
 
 TEST(PolyphonyCommands, ForcePositionAndStiffnessEditsReachTheSoundingCopies) {
   EXPECT_GT(ChangeAfter(
                 [](ScenePlayer& p) { p.Apply(SceneCommand::Edit{p.PrepareEdit("forceX 5 0.5")}); }),
-            kHeard);
+            kRuntimeHeard);
   EXPECT_GT(
       ChangeAfter([](ScenePlayer& p) { p.Apply(SceneCommand::Edit{p.PrepareEdit("posX 7 6.5")}); }),
-      kHeard);
+      kRuntimeHeard);
   EXPECT_GT(ChangeAfter([](ScenePlayer& p) {
               p.Apply(SceneCommand::Edit{p.PrepareEdit("setK spring 0.05")});
             }),
-            kHeard);
+            kRuntimeHeard);
 }
 
 TEST(PolyphonyCommands, GrabAndLinkGroupReachTheSoundingCopies) {
@@ -78,16 +78,16 @@ TEST(PolyphonyCommands, GrabAndLinkGroupReachTheSoundingCopies) {
               g.point.axes[1] = g.point.axes[2] = -1;
               p.Apply(g);
             }),
-            kHeard);
+            kRuntimeHeard);
   EXPECT_GT(ChangeAfter([](ScenePlayer& p) {
               ASSERT_FALSE(p.LinkGroups().empty());
               p.Apply(SceneCommand::SetLinkGroup{0, CcParam::kDamping, 0.05f});
             }),
-            kHeard);
+            kRuntimeHeard);
 }
 
 TEST(PolyphonyCommands, ACommandTheCopiesCannotTakeIsRefusedAndCounted) {
-  ScenePlayer p(Keys(), kRate, kBlock);
+  ScenePlayer p(Keys(), kRate, kRuntimeBlock);
   Play(p, 0.1);
   EXPECT_THROW(p.PrepareEdit("deleteMass 3"), ScriptError);
   EXPECT_THROW(p.PrepareEdit("setFixed 4"), ScriptError);
@@ -114,7 +114,7 @@ struct MassAnswers final : MsdAnswerSink {
 };
 
 TEST(PolyphonyCommands, GetAnswersTheSoundingCopyAndRefusesWhatItCannot) {
-  ScenePlayer p(Keys(), kRate, kBlock);
+  ScenePlayer p(Keys(), kRate, kRuntimeBlock);
   const MsdOp positions = p.ResolveAnswers(ParseMsdText("get massesPos", p.Dims())).at(0);
   const MsdOp one = p.ResolveAnswers(ParseMsdText("get massesSpeeds 8", p.Dims())).at(0);
   MassAnswers atRest, speedAtRest;
@@ -152,9 +152,9 @@ TEST(PolyphonyCommands, ForceGestureIsPlayed) {
   pushed.gestures.push_back(g);
   std::stable_sort(pushed.gestures.begin(), pushed.gestures.end(),
                    [](const GestureDef& a, const GestureDef& b) { return a.tick < b.tick; });
-  ScenePlayer plain(std::make_shared<Scene>(d), kRate, kBlock);
-  ScenePlayer withForce(std::make_shared<Scene>(pushed), kRate, kBlock);
-  EXPECT_GT(LargestDifference(Play(plain, 0.3), Play(withForce, 0.3)), kHeard);
+  ScenePlayer plain(std::make_shared<Scene>(d), kRate, kRuntimeBlock);
+  ScenePlayer withForce(std::make_shared<Scene>(pushed), kRate, kRuntimeBlock);
+  EXPECT_GT(LargestDifference(Play(plain, 0.3), Play(withForce, 0.3)), kRuntimeHeard);
 }
 
 // ---- Bounded edits (finding 4, H08) ---------------------------------------------------
@@ -255,8 +255,8 @@ TEST(BoundedEdits, ARoomRefusalLeavesTheCopysRoomTheLiveModels) {
 // ---- The observer keeps the batch path (finding 5) ------------------------------------
 
 TEST(TickObserver, AnIntervalKeepsTheAudioRateBatchPathAndTheSamples) {
-  ScenePlayer plain(LoadScene("string"), kRate, kBlock),
-      observed(LoadScene("string"), kRate, kBlock);
+  ScenePlayer plain(LoadScene("string"), kRate, kRuntimeBlock),
+      observed(LoadScene("string"), kRate, kRuntimeBlock);
   std::vector<std::int64_t> seen;
   seen.reserve(1000);
   observed.SetTickObserver([&seen](const ScenePlayer& p) { seen.push_back(p.Ticks()); }, 64);

@@ -9,11 +9,12 @@
 # The fuzz corpora replay in step 1 (fuzz_corpus_*), so a fuzz regression is caught here too.
 # Usage: scripts/sanitize.sh [asan|tsan|all] [build|test|all]   (all and all by default):
 # `build` configures and builds only the targets whose tests that half runs, `test` runs
-# them (after `build`); .ci/run builds one half while the other's tests run (issue 25).
+# them (after `build`); .ci/run runs each half whole, one after the other (issue 25).
 # Soak tests are never run here.
 # Both builds compile at -O1 with line tables only (-g1; CMakeLists.txt adds it for
 # MSD_SANITIZE), as OSS-Fuzz builds its sanitizer jobs: the reports keep their file:line
 # stacks, and the step compiles in less time than at -O2 -g (it is most of CI's run time).
+# The tests' own code compiles at -O0 (tests/CMakeLists.txt); the libraries keep -O1.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # shellcheck source=scripts/build_flags.sh

@@ -65,6 +65,10 @@ foreach(name notes flood latency errors audio osc osclatency channels)
   set_tests_properties(e2e_jack_${name} PROPERTIES ENVIRONMENT "${_e2e_env}" RUN_SERIAL TRUE
                        TIMEOUT 120)
 endforeach()
+# tests/lib/jack_dummy.sh: its reclaim of JACK's registry frees dead msd-* entries but leaves
+# a name another run has locked alone (a second suite on the same machine).
+add_test(NAME e2e_jack_reclaim COMMAND bash ${PROJECT_SOURCE_DIR}/tests/lib/test_reclaim.sh)
+set_tests_properties(e2e_jack_reclaim PROPERTIES RUN_SERIAL TRUE TIMEOUT 60)
 # OSC-in latency: two JACK runs of 10 s, soak (the default suite keeps MIDI's).
 set_tests_properties(e2e_jack_osclatency PROPERTIES LABELS soak)
 # Issue 29: the 64 x 64 plate on 2 threads for 30 s (bench: long, and it times the machine).

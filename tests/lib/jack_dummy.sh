@@ -19,12 +19,21 @@ use_jack_server() {  # NAME: a fixed name per test; exports JACK_DEFAULT_SERVER,
 }
 
 # Restarts each dead msd-* server named in the registry for a moment, which frees its slot;
-# a live server refuses the second start, so nothing running is touched.
+# a live server refuses the second start, and a name another run has locked is skipped, so
+# nothing running is touched.
 reclaim_jack_registry() {
   local registry=/dev/shm/jack-shm-registry name pid
   [ -r "$registry" ] || return 0
   for name in $(strings "$registry" | sed -n 's/^jack-[0-9]*:\(msd-[A-Za-z0-9_-]*\):$/\1/p'); do
     [ "$name" = "$JACK_DEFAULT_SERVER" ] && continue
+    # A name whose lock another run holds (use_jack_server) is that run's: between two of its
+    # servers (e2e_jack_latency's two periods) it looks dead here, and a restart would take
+    # the name from under it. Such a name is left alone.
+    exec 8>"${TMPDIR:-/tmp}/$name.lock"
+    if ! flock -n 8; then
+      exec 8>&-
+      continue
+    fi
     jackd -n "$name" -d dummy -r "$rate" -p 256 >/dev/null 2>&1 &
     pid=$!
     for _ in $(seq 30); do
@@ -34,6 +43,7 @@ reclaim_jack_registry() {
     done
     kill "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
+    exec 8>&-
   done
 }
 

@@ -16,7 +16,10 @@ endforeach()
 # files or more precompile libstdc++ and GoogleTest once. Those headers are about 100,000 of a
 # test file's 120,000 preprocessed lines, and parsing them was about half of its compile time
 # (-fsyntax-only 1.9 s of 4.5 s at -O1 with ASan). In the unity build (scripts/build_flags.sh)
-# each batch of 8 files includes the precompiled header once.
+# each batch of 16 files includes the precompiled header once.
+# In the sanitizer builds (scripts/sanitize.sh) the tests' own code compiles at -O0: it is
+# about a third of a test file's compile time at -O1 with ASan, and the time the tests run is
+# spent in the libraries, which keep -O1 (docs/design.md, "Build and CI").
 option(MSD_TEST_PCH "Precompile libstdc++ and GoogleTest for the larger test executables" OFF)
 set(MSD_TEST_PCH_HEADERS <gtest/gtest.h> <algorithm> <array> <atomic> <chrono> <cmath>
     <cstdint> <cstdio> <cstdlib> <cstring> <filesystem> <fstream> <functional> <map> <memory>
@@ -24,14 +27,20 @@ set(MSD_TEST_PCH_HEADERS <gtest/gtest.h> <algorithm> <array> <atomic> <chrono> <
     <unordered_map> <utility> <vector>)
 foreach(area ${_areas})
   get_filename_component(_name ${area} NAME)
-  if(MSD_TEST_PCH AND IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt AND (NOT DEFINED MSD_TEST_AREAS OR _name IN_LIST MSD_TEST_AREAS))
+  if(IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt AND (NOT DEFINED MSD_TEST_AREAS OR _name IN_LIST MSD_TEST_AREAS))
     get_property(_targets DIRECTORY ${area} PROPERTY BUILDSYSTEM_TARGETS)
     foreach(t ${_targets})
       get_target_property(_type ${t} TYPE)
+      if(NOT _type STREQUAL "EXECUTABLE")
+        continue()
+      endif()
+      if(MSD_SANITIZE)
+        target_compile_options(${t} PRIVATE -O0)
+      endif()
       get_target_property(_sources ${t} SOURCES)
       list(FILTER _sources INCLUDE REGEX "\\.cpp$")
       list(LENGTH _sources _count)
-      if(_type STREQUAL "EXECUTABLE" AND _count GREATER_EQUAL 5)
+      if(MSD_TEST_PCH AND _count GREATER_EQUAL 5)
         target_precompile_headers(${t} PRIVATE ${MSD_TEST_PCH_HEADERS})
         if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
           # With the headers precompiled, GCC 12 at -O3 warns falsely on the memcpy of
@@ -44,20 +53,3 @@ foreach(area ${_areas})
     endforeach()
   endif()
 endforeach()
-
-# In the sanitizer builds (scripts/sanitize.sh) the tests' own code compiles at -O0: it is
-# about a third of a test file's compile time at -O1 with ASan, and the time the tests run is
-# spent in the libraries, which keep -O1 (docs/design.md, "Build and CI").
-if(MSD_SANITIZE)
-  foreach(area ${_areas})
-    if(IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt)
-      get_property(_targets DIRECTORY ${area} PROPERTY BUILDSYSTEM_TARGETS)
-      foreach(t ${_targets})
-        get_target_property(_type ${t} TYPE)
-        if(_type STREQUAL "EXECUTABLE")
-          target_compile_options(${t} PRIVATE -O0)
-        endif()
-      endforeach()
-    endif()
-  endforeach()
-endif()
